@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The README's two commands, in one script, run from the repository root as root:
+#   bash scripts/bootstrap.sh figures   install what is missing, build, render scenes/ into figures/
+#   bash scripts/bootstrap.sh test      install what is missing, build, run the whole test suite
+# The install step installs only missing Debian packages and is silent when nothing is missing.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+usage() { echo "usage: bash scripts/bootstrap.sh figures|test" >&2; exit 2; }
+[ $# -eq 1 ] || usage
+case "$1" in figures|test) ;; *) usage ;; esac
+
+# Every Debian package the build, the figures and the tests need (README, "Dependencies").
+packages=(
+  cmake ninja-build g++
+  libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  libvtk9-dev libosmesa6-dev fonts-dejavu-core
+  libgtest-dev libbenchmark-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}\n' "$p" 2>/dev/null | grep -q '^install ok installed$' || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "bootstrap: missing Debian packages: ${missing[*]}; run as root to install them" >&2
+    exit 1
+  fi
+  echo "bootstrap: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build
+
+unset DISPLAY
+case "$1" in
+  figures)
+    ./build/loci pose 30 130 230
+    ;;
+  test)
+    ctest --test-dir build --output-on-failure
+    ;;
+esac

@@ -1,0 +1,37 @@
+/// @file arguments.cpp
+#include "app/arguments.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "io/input_error.hpp"
+#include "io/manipulator_file.hpp"
+
+namespace loci {
+
+double parseFiniteNumber(std::string_view text, std::string_view what) {
+  const std::string s(text);
+  char* end = nullptr;
+  const double value = s.empty() ? 0.0 : std::strtod(s.c_str(), &end);
+  const std::string culprit = std::string(what) + " '" + s + "'";
+  if (s.empty() || end != s.c_str() + s.size()) throw InputError(culprit + ": not a number");
+  if (!std::isfinite(value))  // nan, inf, or beyond the range of a double
+    throw InputError(culprit + ": must be a finite number");
+  return value;
+}
+
+const Convention& conventionArgument(std::string_view name) {
+  if (const Convention* c = findConvention(name)) return *c;
+  std::string known;
+  for (const Convention& c : conventions())
+    known += (known.empty() ? "" : ", ") + std::string(c.name);
+  throw InputError("--convention '" + std::string(name) + "': unknown convention (known: " + known +
+                   ")");
+}
+
+Manipulator manipulatorArgument(const std::optional<std::string>& file) {
+  return file ? loadManipulatorFile(*file) : paperManipulator();
+}
+
+}  // namespace loci

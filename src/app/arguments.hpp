@@ -1,0 +1,23 @@
+/// @file arguments.hpp
+/// @brief Checked conversions of command-line arguments, shared by the subcommands.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "kinematics/convention.hpp"
+#include "kinematics/manipulator.hpp"
+
+namespace loci {
+
+/// `text` as a finite double; InputError naming `what` (e.g. "angle θ2") otherwise.
+double parseFiniteNumber(std::string_view text, std::string_view what);
+
+/// The convention called `name`; InputError listing the known ones otherwise.
+const Convention& conventionArgument(std::string_view name);
+
+/// The manipulator of `--manipulator FILE`, or the paper's when there is none.
+Manipulator manipulatorArgument(const std::optional<std::string>& file);
+
+}  // namespace loci

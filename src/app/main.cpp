@@ -1,0 +1,7 @@
+/// @file main.cpp
+/// @brief The loci executable: parse, run, map errors to exit statuses (SPEC: 0, 1, 2).
+#include "app/cli.hpp"
+
+int main(int argc, char** argv) {
+  return loci::runCli(argc, argv);
+}

@@ -1,0 +1,137 @@
+/// @file pose_command.cpp
+#include "app/pose_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "app/arguments.hpp"
+#include "io/input_error.hpp"
+#include "kinematics/pose.hpp"
+
+namespace loci {
+namespace {
+
+nlohmann::json matrixJson(const Mat3& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) rows.push_back({m(i, 0), m(i, 1), m(i, 2)});
+  return rows;
+}
+
+nlohmann::json vectorJson(const Vec3& v) {
+  return {v[0], v[1], v[2]};
+}
+
+/// Non-finite numbers have no JSON form: +∞ (a singular condition number) becomes null.
+nlohmann::json numberJson(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nullptr;
+}
+
+nlohmann::json poseJson(const PoseAnalysis& p, const Convention& convention) {
+  return {
+      {"angles_deg", vectorJson(p.anglesDeg)},
+      {"convention", convention.name},
+      {"lengths", vectorJson(p.lengths)},
+      {"C", matrixJson(p.c)},
+      {"D", matrixJson(p.d)},
+      {"det_C", p.detC},
+      {"det_D", p.detD},
+      {"D_omega", matrixJson(p.dOmega)},
+      {"det_D_omega", p.detDOmega},
+      {"E", matrixJson(p.e)},
+      {"det_E", p.detE},
+      {"rotation", matrixJson(p.orientation.rotation)},
+      {"condition_number", numberJson(p.conditionNumber)},
+      {"singularity", toString(p.singularity)},
+      {"representation_singular", p.representationSingular},
+  };
+}
+
+std::string fixed(double x, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, x);
+  return buffer;
+}
+
+std::string scientific(double x) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.6e", x);
+  return buffer;
+}
+
+void printMatrix(std::ostream& out, const char* name, const Mat3& m) {
+  for (int i = 0; i < 3; ++i) {
+    out << (i == 0 ? name : "         ");
+    for (int j = 0; j < 3; ++j) {
+      char buffer[32];
+      std::snprintf(buffer, sizeof buffer, " %14.6e", m(i, j));
+      out << buffer;
+    }
+    out << '\n';
+  }
+}
+
+void printHuman(std::ostream& out, const PoseAnalysis& p, const Convention& convention) {
+  out << "pose          θ = (" << fixed(p.anglesDeg[0], 6) << ", " << fixed(p.anglesDeg[1], 6)
+      << ", " << fixed(p.anglesDeg[2], 6) << ") deg, convention " << convention.name << ": "
+      << convention.formula << "\n";
+  out << "lengths       L = (" << fixed(p.lengths[0], 4) << ", " << fixed(p.lengths[1], 4) << ", "
+      << fixed(p.lengths[2], 4) << ") mm\n";
+  out << "det C         " << scientific(p.detC) << " mm^3\n";
+  out << "det D         " << scientific(p.detD) << " mm^6/rad^3\n";
+  out << "det D_omega   " << scientific(p.detDOmega)
+      << " mm^6/rad^3  (det D = det E · det D_omega, "
+      << "det E = " << fixed(p.detE, 6) << ")\n";
+  out << "condition     "
+      << (std::isfinite(p.conditionNumber) ? fixed(p.conditionNumber, 4) : "inf")
+      << "  (of J = C^-1 D_omega)\n";
+  out << "singularity   " << toString(p.singularity)
+      << (p.representationSingular ? "; the angles are singular here (det E = 0)" : "") << "\n";
+  printMatrix(out, "C       ", p.c);
+  printMatrix(out, "D       ", p.d);
+  printMatrix(out, "D_omega ", p.dOmega);
+}
+
+}  // namespace
+
+CLI::App& addPoseCommand(CLI::App& app, PoseOptions& options) {
+  CLI::App* pose = app.add_subcommand("pose",
+                                      "Kinematics of one pose: lengths, Jacobians, "
+                                      "determinants, condition number, singularity");
+  pose->add_option("angles", options.angles, "θ1 θ2 θ3 in degrees")->required()->expected(3);
+  std::string conventionNames;
+  for (const Convention& c : conventions())
+    conventionNames += "\n  " + std::string(c.name) + ": " + std::string(c.formula);
+  pose->add_option("--convention", options.convention,
+                   "Orientation convention (default xyz):" + conventionNames);
+  pose->add_option("--manipulator", options.manipulatorFile,
+                   "Manipulator TOML file (base, platform; mm); default: the paper's geometry");
+  pose->add_flag("--json", options.json, "Print one JSON object");
+  pose->add_option("--tolerance", options.tolerance,
+                   "Dimensionless singularity tolerance (default 1e-6; see README)");
+  return *pose;
+}
+
+void runPose(const PoseOptions& options, std::ostream& out) {
+  if (options.angles.size() != 3)
+    throw InputError("pose: expected three angles θ1 θ2 θ3 (degrees), got " +
+                     std::to_string(options.angles.size()));
+  Vec3 angles;
+  for (int j = 0; j < 3; ++j)
+    angles[j] = parseFiniteNumber(options.angles[j], "angle θ" + std::to_string(j + 1));
+  if (!std::isfinite(options.tolerance) || options.tolerance < 0)
+    throw InputError("--tolerance: must be a finite number ≥ 0");
+  const Convention& convention = conventionArgument(options.convention);
+  const Manipulator manipulator = manipulatorArgument(options.manipulatorFile);
+
+  const PoseAnalysis p =
+      analysePose(manipulator, convention, angles,
+                  {.length = options.tolerance, .determinant = options.tolerance});
+  if (options.json)
+    out << poseJson(p, convention).dump() << '\n';
+  else
+    printHuman(out, p, convention);
+}
+
+}  // namespace loci

@@ -1,0 +1,30 @@
+/// @file pose_command.hpp
+/// @brief `loci pose θ1 θ2 θ3`: the kinematics of one pose, for people or as JSON.
+#pragma once
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace loci {
+
+struct PoseOptions {
+  std::vector<std::string> angles;  ///< θ1 θ2 θ3 in degrees, as typed
+  std::string convention = "xyz";
+  std::optional<std::string> manipulatorFile;
+  bool json = false;
+  double tolerance = 1e-6;
+};
+
+/// Adds the `pose` subcommand to `app`, filling `options`.
+CLI::App& addPoseCommand(CLI::App& app, PoseOptions& options);
+
+/// Runs it; throws InputError for bad input.
+void runPose(const PoseOptions& options, std::ostream& out);
+
+}  // namespace loci

@@ -1,0 +1,64 @@
+/// @file rotation.hpp
+/// @brief Basic right-handed rotations about the coordinate axes and their derivatives.
+#pragma once
+
+#include <cmath>
+
+#include "kinematics/types.hpp"
+
+namespace loci {
+
+enum class Axis { X, Y, Z };
+
+/// Rotation by `angle` (radians) about `axis`, from its cosine and sine:
+///   Rx = [1 0 0; 0 c −s; 0 s c], Ry = [c 0 s; 0 1 0; −s 0 c], Rz = [c −s 0; s c 0; 0 0 1].
+inline Mat3 basicRotation(Axis axis, double c, double s) {
+  Mat3 r;
+  switch (axis) {
+    case Axis::X:
+      r << 1, 0, 0, 0, c, -s, 0, s, c;
+      break;
+    case Axis::Y:
+      r << c, 0, s, 0, 1, 0, -s, 0, c;
+      break;
+    case Axis::Z:
+      r << c, -s, 0, s, c, 0, 0, 0, 1;
+      break;
+  }
+  return r;
+}
+
+/// d/dangle of basicRotation(axis, cos angle, sin angle): the same pattern with c → −s, s → c
+/// and the fixed axis's 1 → 0.
+inline Mat3 basicRotationDerivative(Axis axis, double c, double s) {
+  Mat3 r;
+  switch (axis) {
+    case Axis::X:
+      r << 0, 0, 0, 0, -s, -c, 0, c, -s;
+      break;
+    case Axis::Y:
+      r << -s, 0, c, 0, 0, 0, -c, 0, -s;
+      break;
+    case Axis::Z:
+      r << -s, -c, 0, c, -s, 0, 0, 0, 0;
+      break;
+  }
+  return r;
+}
+
+inline Mat3 rotX(double angle) {
+  return basicRotation(Axis::X, std::cos(angle), std::sin(angle));
+}
+inline Mat3 rotY(double angle) {
+  return basicRotation(Axis::Y, std::cos(angle), std::sin(angle));
+}
+inline Mat3 rotZ(double angle) {
+  return basicRotation(Axis::Z, std::cos(angle), std::sin(angle));
+}
+
+/// The vector ω of a skew-symmetric matrix [ω]×.
+inline Vec3 vee(const Mat3& skew) {
+  return Vec3(skew(2, 1), skew(0, 2), skew(1, 0));
+}
+
+}  // namespace loci

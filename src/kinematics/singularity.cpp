@@ -1,0 +1,48 @@
+/// @file singularity.cpp
+#include "kinematics/singularity.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace loci {
+
+std::string_view toString(Singularity s) {
+  switch (s) {
+    case Singularity::None:
+      return "none";
+    case Singularity::TypeI:
+      return "type I";
+    case Singularity::TypeII:
+      return "type II";
+    case Singularity::TypeIII:
+      return "type III";
+  }
+  return "none";
+}
+
+double normalizedMinLength(const Manipulator& m, const Vec3& lengths) {
+  double smallest = 1.0;
+  for (int i = 0; i < 3; ++i) {
+    const double longest = m.base[i].norm() + m.platform[i].norm();
+    smallest = std::min(smallest, longest > 0 ? lengths[i] / longest : 0.0);
+  }
+  return smallest;
+}
+
+double normalizedDetDOmega(const Manipulator& m, double detDOmega) {
+  double bound = 1.0;
+  for (int i = 0; i < 3; ++i) bound *= 2.0 * m.base[i].norm() * m.platform[i].norm();
+  return bound > 0 ? detDOmega / bound : 0.0;
+}
+
+Singularity classifySingularity(const Manipulator& m, const Vec3& lengths, double detDOmega,
+                                const SingularityTolerance& tolerance) {
+  const bool typeI = normalizedMinLength(m, lengths) <= tolerance.length;
+  const bool typeII = std::abs(normalizedDetDOmega(m, detDOmega)) <= tolerance.determinant;
+  if (typeI && typeII) return Singularity::TypeIII;
+  if (typeI) return Singularity::TypeI;
+  if (typeII) return Singularity::TypeII;
+  return Singularity::None;
+}
+
+}  // namespace loci

@@ -1,0 +1,40 @@
+/// @file singularity.hpp
+/// @brief Singularity classification (Gosselin & Angeles; paper section 3), scale-free.
+#pragma once
+
+#include <string_view>
+
+#include "kinematics/manipulator.hpp"
+#include "kinematics/types.hpp"
+
+namespace loci {
+
+/// Type I: det C = 0 (an actuator at zero length; in practice at a stroke limit).
+/// Type II: det D_ω = 0 (the platform gains freedom; stiffness is lost in some direction).
+/// Type III: both.
+enum class Singularity { None, TypeI, TypeII, TypeIII };
+
+std::string_view toString(Singularity s);
+
+/// Dimensionless tolerances, the same for every geometry and unit of length.
+///
+/// Type I when min_i L_i / (|A_i| + |B_i|) ≤ length, the actuator's length relative to the
+/// longest it can be. Type II when |det D_ω| / Π_i 2 |A_i| |B_i| ≤ determinant: by Hadamard's
+/// inequality the ratio lies in [−1, 1] (row i of D_ω is 2 A_i × R B_i). The paper's geometry
+/// reaches about 0.2 in it; a pose 1e-6 rad off the locus is at about 1e-7.
+/// The Euler-angle representation is singular when |det E| ≤ determinant (det E = cos θ2).
+struct SingularityTolerance {
+  double length = 1e-6;
+  double determinant = 1e-6;
+};
+
+/// min_i L_i / (|A_i| + |B_i|): 0 at a type I singularity, at most 1.
+double normalizedMinLength(const Manipulator& m, const Vec3& lengths);
+
+/// det D_ω / Π_i 2 |A_i| |B_i|: 0 at a type II singularity, within [−1, 1].
+double normalizedDetDOmega(const Manipulator& m, double detDOmega);
+
+Singularity classifySingularity(const Manipulator& m, const Vec3& lengths, double detDOmega,
+                                const SingularityTolerance& tolerance = {});
+
+}  // namespace loci

@@ -1,0 +1,20 @@
+/// @file run_loci.hpp
+/// @brief Runs the loci executable as a user would, with DISPLAY unset, and captures its
+/// exit status, standard output and standard error.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace loci::test {
+
+struct RunResult {
+  int exitStatus;  ///< the process's exit status, or 128 + signal if it was killed
+  std::string out;
+  std::string err;
+};
+
+/// Runs LOCI_EXECUTABLE with `arguments` (no shell involved).
+RunResult runLoci(const std::vector<std::string>& arguments);
+
+}  // namespace loci::test

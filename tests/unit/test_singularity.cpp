@@ -1,0 +1,103 @@
+/// @file test_singularity.cpp
+/// @brief Classification into none / type I / type II / type III, and the representation
+/// singularity of the Euler angles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "kinematics/inverse_position.hpp"
+#include "kinematics/jacobians.hpp"
+#include "kinematics/pose.hpp"
+#include "test_support.hpp"
+
+namespace loci {
+namespace {
+
+double detDOmegaAt(const Manipulator& m, const Vec3& anglesDeg) {
+  return analysePose(m, defaultConvention(), anglesDeg).detDOmega;
+}
+
+/// A zero of det D_ω on the segment θ3 ∈ [lo, hi] at fixed θ1, θ2, by bisection (degrees).
+Vec3 typeIIPose(const Manipulator& m, double theta1, double theta2, double lo, double hi) {
+  double fLo = detDOmegaAt(m, Vec3(theta1, theta2, lo));
+  EXPECT_LT(fLo * detDOmegaAt(m, Vec3(theta1, theta2, hi)), 0) << "no sign change to bisect";
+  for (int k = 0; k < 200 && hi - lo > 1e-13; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    const double fMid = detDOmegaAt(m, Vec3(theta1, theta2, mid));
+    if ((fMid < 0) == (fLo < 0)) {
+      lo = mid;
+      fLo = fMid;
+    } else {
+      hi = mid;
+    }
+  }
+  return Vec3(theta1, theta2, 0.5 * (lo + hi));
+}
+
+TEST(Singularity, NamesAreThePapersTypes) {
+  EXPECT_EQ(toString(Singularity::None), "none");
+  EXPECT_EQ(toString(Singularity::TypeI), "type I");
+  EXPECT_EQ(toString(Singularity::TypeII), "type II");
+  EXPECT_EQ(toString(Singularity::TypeIII), "type III");
+}
+
+TEST(Singularity, ThePapersCheckPoseIsRegular) {
+  const PoseAnalysis p = analysePose(paperManipulator(), defaultConvention(), Vec3(30, 130, 230));
+  EXPECT_EQ(p.singularity, Singularity::None);
+  EXPECT_FALSE(p.representationSingular);
+  EXPECT_GT(std::abs(normalizedDetDOmega(paperManipulator(), p.detDOmega)), 1e-3);
+  // L2 / (|A2| + |B2|), |A2|² = 60² + 210² + 330², |B2|² = 240² + 30² + 240²
+  EXPECT_NEAR(normalizedMinLength(paperManipulator(), p.lengths),
+              233.9549 / (std::sqrt(156600.0) + std::sqrt(116100.0)), 1e-6);
+}
+
+// At L_i = 0, R B_i = A_i, so row i of D_ω, 2 A_i × R B_i, vanishes too: type III.
+TEST(Singularity, ZeroLengthIsTypeIII) {
+  Manipulator m = paperManipulator();
+  const Vec3 angles(10, 20, 30);
+  const Mat3 r = orientation(defaultConvention(), radians(angles)).rotation;
+  m.platform[2] = r.transpose() * m.base[2];
+  const PoseAnalysis p = analysePose(m, defaultConvention(), angles);
+  EXPECT_NEAR(p.lengths[2], 0.0, 1e-12);
+  EXPECT_NEAR(p.detC, 0.0, 1e-6);
+  EXPECT_EQ(p.singularity, Singularity::TypeIII);
+}
+
+TEST(Singularity, TypeIWhenOnlyTheLengthIsWithinTolerance) {
+  const Manipulator m = paperManipulator();
+  const PoseAnalysis p = analysePose(m, defaultConvention(), Vec3(30, 130, 230));
+  // min L_i / (|A_i| + |B_i|) = 0.3177 here: within 0.5, outside 0.3.
+  EXPECT_EQ(classifySingularity(m, p.lengths, p.detDOmega, {.length = 0.5, .determinant = 0}),
+            Singularity::TypeI);
+  EXPECT_EQ(classifySingularity(m, p.lengths, p.detDOmega, {.length = 0.3, .determinant = 0}),
+            Singularity::None);
+}
+
+TEST(Singularity, OnTheLocusIsTypeIIAndAwayFromItIsNot) {
+  const Manipulator m = paperManipulator();
+  // det D_ω changes sign along θ3 at θ1 = 60°, θ2 = 45°, between 0° and 360°; find a bracket.
+  double lo = 0;
+  while (detDOmegaAt(m, Vec3(60, 45, lo)) * detDOmegaAt(m, Vec3(60, 45, lo + 1)) > 0) lo += 1;
+  ASSERT_LT(lo, 360);
+  const Vec3 onLocus = typeIIPose(m, 60, 45, lo, lo + 1);
+  const PoseAnalysis p = analysePose(m, defaultConvention(), onLocus);
+  EXPECT_EQ(p.singularity, Singularity::TypeII);
+  EXPECT_LT(std::abs(normalizedDetDOmega(m, p.detDOmega)), 1e-12);
+  EXPECT_GT(p.conditionNumber, 1e9);
+
+  const PoseAnalysis off = analysePose(m, defaultConvention(), onLocus + Vec3(0, 0, 0.5));
+  EXPECT_EQ(off.singularity, Singularity::None);
+}
+
+// θ2 = 90°: det D = 0 because det E = cos θ2 = 0; the manipulator itself is regular there.
+TEST(Singularity, Theta2At90IsARepresentationSingularityOnly) {
+  for (const Convention& c : conventions()) {
+    const PoseAnalysis p = analysePose(paperManipulator(), c, Vec3(60, 90, 100));
+    EXPECT_TRUE(p.representationSingular) << c.name;
+    EXPECT_EQ(p.singularity, Singularity::None) << c.name;
+    EXPECT_LT(std::abs(p.detD), 1e-12 * std::abs(p.detDOmega)) << c.name;
+  }
+}
+
+}  // namespace
+}  // namespace loci

@@ -31,7 +31,10 @@ void TomlDiagnostics::error(const toml::source_region& where, std::string_view m
 void TomlDiagnostics::throwIfAny() const {
   if (errors_.empty()) return;
   std::string all;
-  for (const std::string& e : errors_) all += (all.empty() ? "" : "\n") + e;
+  for (const std::string& e : errors_) {
+    if (!all.empty()) all += '\n';
+    all += e;
+  }
   throw InputError(all);
 }
 

@@ -40,7 +40,12 @@ void TomlDiagnostics::throwIfAny() const {
 
 std::string TomlDiagnostics::location(const toml::source_position& at) const {
   std::string s = file_.string();
-  if (at.line > 0) s += ":" + std::to_string(at.line) + ":" + std::to_string(at.column);
+  if (at.line > 0) {
+    s += ':';
+    s += std::to_string(at.line);
+    s += ':';
+    s += std::to_string(at.column);
+  }
   return s;
 }
 

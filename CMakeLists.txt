@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(loci VERSION 0.1.0 DESCRIPTION "Singularity loci of a 3-DOF spherical parallel manipulator"
-        LANGUAGES CXX)
+        LANGUAGES C CXX)  # C: VTK's config looks for MPI C
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,8 +16,15 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel FiltersCore FiltersGeneral IOImage IOXML
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation)
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports false -Wrestrict warnings inside std::string's operator+ (GCC bug 105329).
+add_compile_options($<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
 add_subdirectory(src)
 

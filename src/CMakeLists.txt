@@ -1,5 +1,7 @@
 # Layers, each its own target, each depending only on the ones before it:
-#   loci_kinematics (Eigen only) <- loci_io (TOML files) <- loci (the command line)
+#   loci_kinematics (Eigen only) <- loci_fields (sampling, refinement) <- loci_io (TOML files)
+#   loci_fields <- loci_render (VTK, OSMesa)
+#   loci_io, loci_render <- loci (the command line)
 
 add_library(loci_kinematics STATIC
   kinematics/convention.cpp
@@ -9,16 +11,47 @@ add_library(loci_kinematics STATIC
 target_include_directories(loci_kinematics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(loci_kinematics PUBLIC Eigen3::Eigen)
 
+add_library(loci_fields STATIC
+  fields/field.cpp
+  fields/refine.cpp
+  fields/sampling.cpp)
+target_link_libraries(loci_fields PUBLIC loci_kinematics)
+
 add_library(loci_io STATIC
+  io/atomic_file.cpp
   io/manipulator_file.cpp
+  io/scene_file.cpp
   io/toml_diagnostics.cpp)
-target_link_libraries(loci_io PUBLIC loci_kinematics tomlplusplus::tomlplusplus)
+target_link_libraries(loci_io PUBLIC loci_fields tomlplusplus::tomlplusplus)
+
+# The VTK modules loci draws with; autoinit registers their object factories (without it the
+# OpenGL classes are missing and images come out black).
+set(LOCI_VTK_MODULES
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral
+  VTK::IOImage VTK::IOXML VTK::RenderingCore VTK::RenderingOpenGL2
+  VTK::RenderingFreeType VTK::RenderingAnnotation)
+
+add_library(loci_render STATIC
+  render/contours.cpp
+  render/encode.cpp
+  render/figure.cpp
+  render/offscreen_window_osmesa.cpp)
+# libOSMesa first, so that GL 1.1 symbols bind to it rather than to libGL (offscreen_window_osmesa.cpp).
+target_link_libraries(loci_render PUBLIC loci_fields ${OSMESA_LIBRARY} ${LOCI_VTK_MODULES} ${CMAKE_DL_LIBS})
+target_include_directories(loci_render PRIVATE ${OSMESA_INCLUDE_DIR})
+vtk_module_autoinit(TARGETS loci_render MODULES ${LOCI_VTK_MODULES})
+# The OSMesa backend's stand-ins for GLEW's lookups must win over the libraries' own.
+target_link_options(loci_render INTERFACE
+  -Wl,--export-dynamic-symbol=glewInit
+  -Wl,--export-dynamic-symbol=glXGetProcAddress
+  -Wl,--export-dynamic-symbol=glXGetProcAddressARB)
 
 add_executable(loci
   app/arguments.cpp
   app/cli.cpp
   app/main.cpp
-  app/pose_command.cpp)
+  app/pose_command.cpp
+  app/render_command.cpp)
 target_compile_definitions(loci PRIVATE LOCI_VERSION="${PROJECT_VERSION}")
-target_link_libraries(loci PRIVATE loci_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(loci PRIVATE loci_io loci_render CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(loci PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

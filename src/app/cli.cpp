@@ -7,6 +7,8 @@
 #include <string>
 
 #include "app/pose_command.hpp"
+#include "app/render_command.hpp"
+#include "io/scene_file.hpp"
 #include "io/input_error.hpp"
 
 namespace loci {
@@ -20,6 +22,10 @@ int runCli(int argc, char** argv) {
 
   PoseOptions pose;
   CLI::App& poseCommand = addPoseCommand(app, pose);
+  RenderOptions render;
+  CLI::App& renderCommand = addRenderCommand(app, render);
+  CLI::App& schemaCommand = *app.add_subcommand(
+      "schema", "Print the scene file schema (every key, its type, default and meaning)");
 
   // CLI11 would call an unknown first word a stray positional; name it for what it is.
   if (argc > 1 && argv[1][0] != '-') {
@@ -51,13 +57,16 @@ int runCli(int argc, char** argv) {
   }
 
   try {
+    int status = kExitSuccess;
     if (poseCommand.parsed()) runPose(pose, std::cout);
+    if (schemaCommand.parsed()) std::cout << sceneSchemaMarkdown();
+    if (renderCommand.parsed()) status = runRender(render);
     std::cout.flush();
     if (!std::cout) {
       std::cerr << "loci: cannot write to standard output\n";
       return kExitFailure;
     }
-    return kExitSuccess;
+    return status;
   } catch (const InputError& e) {
     std::cerr << "loci: " << e.what() << "\n";
     return kExitBadInput;

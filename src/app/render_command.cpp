@@ -1,0 +1,230 @@
+/// @file render_command.cpp
+#include "app/render_command.hpp"
+
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include <vtkImageData.h>
+#include <vtkPolyData.h>
+
+#include "app/cli.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "io/scene_file.hpp"
+#include "render/encode.hpp"
+#include "render/figure.hpp"
+#include "render/offscreen_window.hpp"
+
+namespace loci {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The outcome of one scene, as a worker reports it.
+struct SceneOutcome {
+  std::size_t index = 0;
+  bool ok = false;
+  double seconds = 0;
+  std::string message;  // the error, one line
+};
+
+SceneOutcome renderOne(const Scene& scene, std::size_t index, const RenderOptions& options,
+                       OffscreenWindow& window) {
+  const auto start = std::chrono::steady_clock::now();
+  SceneOutcome outcome{index, false, 0, ""};
+  try {
+    Figure figure = computeFigure(scene);
+    renderFigure(scene, figure, window);
+    if (options.dataDir) {
+      writeFileAtomically(fs::path(*options.dataDir) / (scene.name + ".vti"),
+                          encodeVti(figure.fields));
+      writeFileAtomically(fs::path(*options.dataDir) / (scene.name + ".vtp"),
+                          encodeVtp(figure.curves));
+    }
+    writeFileAtomically(fs::path(options.outputDir) / (scene.name + ".png"),
+                        encodePng(figure.image));
+    outcome.ok = true;
+  } catch (const std::exception& e) {
+    outcome.message = e.what();
+  }
+  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+/// One line per outcome, over a pipe: index, ok, seconds, message (newlines flattened).
+std::string serialise(const SceneOutcome& o) {
+  std::string message = o.message;
+  for (char& ch : message)
+    if (ch == '\n' || ch == '\t') ch = ' ';
+  std::ostringstream s;
+  s.precision(17);
+  s << o.index << '\t' << o.ok << '\t' << o.seconds << '\t' << message << '\n';
+  return s.str();
+}
+
+std::optional<SceneOutcome> deserialise(const std::string& line) {
+  std::istringstream s(line);
+  SceneOutcome o;
+  std::string message;
+  if (!(s >> o.index >> o.ok >> o.seconds)) return std::nullopt;
+  s.get();
+  std::getline(s, o.message);
+  return o;
+}
+
+void makeDirectory(const std::string& dir, const char* option) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw InputError(std::string(option) + " '" + dir + "': cannot create the directory: " +
+                     (ec ? ec.message() : "a file is in the way"));
+}
+
+/// Renders `scenes` in `jobs` forked processes (or in this one for jobs = 1), calling
+/// `report` for each outcome as it arrives.
+template <typename Report>
+void renderAll(const std::vector<Scene>& scenes, const RenderOptions& options, Report report) {
+  const std::size_t jobs = std::min<std::size_t>(options.jobs, scenes.size());
+  if (jobs <= 1) {
+    OffscreenWindow window;
+    for (std::size_t k = 0; k < scenes.size(); ++k) report(renderOne(scenes[k], k, options, window));
+    return;
+  }
+  // Each worker renders scenes w, w + jobs, w + 2·jobs, ... with its own context, and reports
+  // one line per scene on its pipe. Forked before any OpenGL exists in this process.
+  std::vector<pid_t> workers;
+  std::vector<FILE*> pipes;
+  for (std::size_t w = 0; w < jobs; ++w) {
+    int fds[2];
+    if (pipe(fds) != 0) throw std::runtime_error("cannot create a pipe for -j");
+    std::cout.flush();
+    std::cerr.flush();
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("cannot fork a worker for -j");
+    if (pid == 0) {
+      close(fds[0]);
+      for (FILE* p : pipes) fclose(p);
+      int status = 0;
+      try {
+        OffscreenWindow window;
+        for (std::size_t k = w; k < scenes.size(); k += jobs) {
+          const std::string line = serialise(renderOne(scenes[k], k, options, window));
+          if (write(fds[1], line.data(), line.size()) != static_cast<ssize_t>(line.size()))
+            status = 1;
+        }
+      } catch (const std::exception& e) {
+        std::cerr << "loci: " << e.what() << "\n";
+        status = 1;
+      }
+      close(fds[1]);
+      _exit(status);
+    }
+    close(fds[1]);
+    workers.push_back(pid);
+    pipes.push_back(fdopen(fds[0], "r"));
+  }
+  // Read the workers' reports as they come (one poll loop over the pipes).
+  std::vector<bool> seen(scenes.size(), false);
+  std::vector<pollfd> fds;
+  for (FILE* p : pipes) fds.push_back({fileno(p), POLLIN, 0});
+  std::vector<std::string> partial(pipes.size());
+  std::size_t open = pipes.size();
+  while (open > 0) {
+    if (poll(fds.data(), fds.size(), -1) < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    for (std::size_t w = 0; w < fds.size(); ++w) {
+      if (fds[w].fd < 0 || fds[w].revents == 0) continue;
+      char buffer[4096];
+      const ssize_t n = read(fds[w].fd, buffer, sizeof buffer);
+      if (n <= 0) {
+        fds[w].fd = -1;
+        --open;
+        continue;
+      }
+      partial[w].append(buffer, static_cast<std::size_t>(n));
+      for (std::size_t nl; (nl = partial[w].find('\n')) != std::string::npos;) {
+        if (const auto o = deserialise(partial[w].substr(0, nl)); o && o->index < scenes.size()) {
+          seen[o->index] = true;
+          report(*o);
+        }
+        partial[w].erase(0, nl + 1);
+      }
+    }
+  }
+  for (FILE* p : pipes) fclose(p);
+  for (pid_t pid : workers) waitpid(pid, nullptr, 0);
+  for (std::size_t k = 0; k < scenes.size(); ++k)
+    if (!seen[k]) report(SceneOutcome{k, false, 0, "the worker rendering it stopped"});
+}
+
+}  // namespace
+
+CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options) {
+  CLI::App* render =
+      app.add_subcommand("render", "Render scene files (TOML) into PNG figures, offscreen");
+  render->add_option("scenes", options.scenes, "Scene files, NAME.toml → DIR/NAME.png")
+      ->required();
+  render->add_option("-o,--output", options.outputDir, "Directory for the PNGs (default figures)");
+  render->add_option("--data", options.dataDir,
+                     "Also write DIR/NAME.vti (the sampled fields) and DIR/NAME.vtp (the curves)");
+  render->add_option("-j,--jobs", options.jobs, "Render N scenes at a time, in N processes")
+      ->check(CLI::Range(1, 64));
+  return *render;
+}
+
+int runRender(const RenderOptions& options) {
+  makeDirectory(options.outputDir, "-o");
+  if (options.dataDir) makeDirectory(*options.dataDir, "--data");
+
+  // Every scene is read first: bad ones are reported and skipped, the others rendered.
+  std::vector<Scene> scenes;
+  int badScenes = 0;
+  for (const std::string& file : options.scenes) {
+    try {
+      scenes.push_back(loadSceneFile(file));
+    } catch (const InputError& e) {
+      std::cerr << "loci: " << e.what() << "\n";
+      ++badScenes;
+    }
+  }
+
+  const bool terminal = isatty(STDERR_FILENO);
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t done = 0, failed = 0;
+  renderAll(scenes, options, [&](const SceneOutcome& o) {
+    ++done;
+    if (!o.ok) {
+      ++failed;
+      std::cerr << "loci: " << scenes[o.index].name << ": " << o.message << "\n";
+    } else if (terminal) {
+      char line[160];
+      std::snprintf(line, sizeof line, "[%zu/%zu] %s  %.2f s\n", done, scenes.size(),
+                    scenes[o.index].name.c_str(), o.seconds);
+      std::cerr << line;
+    }
+  });
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  char summary[200];
+  std::snprintf(summary, sizeof summary, "loci render: %zu of %zu figures written to %s in %.2f s",
+                done - failed, scenes.size() + badScenes, options.outputDir.c_str(), seconds);
+  std::cerr << summary;
+  if (failed + badScenes > 0) std::cerr << "; " << failed + badScenes << " failed";
+  std::cerr << "\n";
+  if (badScenes > 0) return kExitBadInput;
+  return failed > 0 ? kExitFailure : kExitSuccess;
+}
+
+}  // namespace loci

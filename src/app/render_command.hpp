@@ -1,0 +1,28 @@
+/// @file render_command.hpp
+/// @brief `loci render SCENE... [-o DIR] [--data DIR] [-j N]`: scene files to PNG figures.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace loci {
+
+struct RenderOptions {
+  std::vector<std::string> scenes;
+  std::string outputDir = "figures";
+  std::optional<std::string> dataDir;
+  int jobs = 1;
+};
+
+CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options);
+
+/// Renders every scene; a bad or failing scene does not stop the others. Returns the exit
+/// status: 2 if a scene file was bad, else 1 if a figure failed, else 0.
+int runRender(const RenderOptions& options);
+
+}  // namespace loci

@@ -1,0 +1,53 @@
+/// @file plane.hpp
+/// @brief A plane of orientation angles: one angle fixed, the other two sampled on a grid.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+#include "kinematics/types.hpp"
+
+namespace loci {
+
+/// One angle θ_fixed held at `fixedDeg`; the free angles (u, v) are the other two in
+/// increasing index order (θ1 fixed → u = θ2, v = θ3). Degrees throughout.
+struct Plane {
+  int fixedAxis = 0;  ///< 0, 1, 2 for θ1, θ2, θ3
+  double fixedDeg = 0;
+  std::array<double, 2> uRange{0, 360};
+  std::array<double, 2> vRange{0, 360};
+  double stepDeg = 1;
+
+  /// The index (0, 1, 2) of the angle u, resp. v, stands for.
+  int uAxis() const { return fixedAxis == 0 ? 1 : 0; }
+  int vAxis() const { return fixedAxis == 2 ? 1 : 2; }
+
+  /// Grid points along u and v: the range divided into whole steps, ends included.
+  int uCount() const { return count(uRange); }
+  int vCount() const { return count(vRange); }
+  std::size_t size() const { return static_cast<std::size_t>(uCount()) * vCount(); }
+
+  /// Grid spacing: the range split evenly into (count − 1) steps, as close to stepDeg as fits.
+  double uSpacing() const { return (uRange[1] - uRange[0]) / (uCount() - 1); }
+  double vSpacing() const { return (vRange[1] - vRange[0]) / (vCount() - 1); }
+
+  double u(int i) const { return uRange[0] + i * uSpacing(); }
+  double v(int j) const { return vRange[0] + j * vSpacing(); }
+
+  /// θ (degrees) at plane coordinates (u, v).
+  Vec3 angles(double u, double v) const {
+    Vec3 t;
+    t[fixedAxis] = fixedDeg;
+    t[uAxis()] = u;
+    t[vAxis()] = v;
+    return t;
+  }
+
+ private:
+  int count(const std::array<double, 2>& r) const {
+    return 1 + std::max(1, static_cast<int>(std::lround((r[1] - r[0]) / stepDeg)));
+  }
+};
+
+}  // namespace loci

@@ -1,0 +1,57 @@
+/// @file contours.hpp
+/// @brief Level curves of a sampled field: marching squares on the grid (vtkContourFilter),
+/// then every vertex moved onto the exact curve of the analytic field.
+#pragma once
+
+#include <vtkSmartPointer.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "fields/field.hpp"
+#include "fields/sampling.hpp"
+
+class vtkImageData;
+class vtkPolyData;
+
+namespace loci {
+
+/// The sampled fields as a vtkImageData over (u, v) in degrees, one named point array per
+/// field (det_D, det_D_omega, L1, L2, L3).
+vtkSmartPointer<vtkImageData> toImageData(const SampledPlane& sampled);
+
+/// How far refined vertices are from their curves: the worst |f − level| over the vertices.
+struct CurveResidual {
+  double determinantRelative = 0;  ///< for det fields, divided by max |f| over the plane
+  double lengthMm = 0;             ///< for length fields, in mm
+  int vertices = 0;
+
+  void merge(const CurveResidual& other) {
+    determinantRelative = std::max(determinantRelative, other.determinantRelative);
+    lengthMm = std::max(lengthMm, other.lengthMm);
+    vertices += other.vertices;
+  }
+};
+
+/// The curves f = level for each level, as polylines of points (u, v, 0) in degrees (double
+/// precision), each vertex refined onto the analytic curve.
+///
+/// The zero set of det D is the union of the zero sets of its factors det D_ω (the
+/// manipulator's singularities) and det E (the angles'), so det D = 0 is drawn as the two:
+/// each is a smooth curve family on its own, exact and continuous where the two cross, where a
+/// contour of the product would be ambiguous.
+///
+/// Cell arrays: `field` (index in kAllFields of the field asked for), `level`, and
+/// `representation` (1 for curves where only the angles are singular, det E = 0). Point arrays
+/// L1, L2, L3: the actuator lengths at each vertex by inverse position (the curve in joint
+/// space).
+vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageData* image,
+                                         const Manipulator& m, const Convention& c, Field field,
+                                         const std::vector<double>& levels,
+                                         CurveResidual* residual = nullptr);
+
+/// The refinement tolerance on |f − level|: 1e-12 · max |f| for determinants (the target is
+/// 1e-9), 1e-9 mm for lengths (the target is 1e-6 mm).
+double refinementTolerance(Field field, double maxAbs);
+
+}  // namespace loci

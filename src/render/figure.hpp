@@ -1,0 +1,36 @@
+/// @file figure.hpp
+/// @brief One figure of a scene: its sampled fields, its curves, and its image.
+#pragma once
+
+#include <vtkSmartPointer.h>
+
+#include "fields/sampling.hpp"
+#include "fields/scene.hpp"
+#include "render/contours.hpp"
+
+class vtkImageData;
+class vtkPolyData;
+
+namespace loci {
+
+class OffscreenWindow;
+
+/// Everything one scene produces.
+struct Figure {
+  SampledPlane sampled;                    ///< the fields on the plane's grid
+  vtkSmartPointer<vtkImageData> fields;    ///< the same as vtkImageData (named arrays)
+  vtkSmartPointer<vtkPolyData> curves;     ///< every curve drawn in the figure, refined
+  CurveResidual residual;                  ///< the curves' worst distance from exact
+  vtkSmartPointer<vtkImageData> image;     ///< the rendered picture (RGB)
+};
+
+/// Samples, contours and refines; no rendering.
+Figure computeFigure(const Scene& scene);
+
+/// Draws the figure's panels into `window` and renders it into figure.image.
+void renderFigure(const Scene& scene, Figure& figure, OffscreenWindow& window);
+
+/// The title shown when the scene gives none: the field(s), the plane and the convention.
+std::string defaultTitle(const Scene& scene);
+
+}  // namespace loci

@@ -1,0 +1,136 @@
+/// @file offscreen_window_osmesa.cpp
+/// @brief OffscreenWindow on Mesa's OSMesa, for VTK builds without native offscreen support.
+///
+/// Debian 12 builds VTK 9.1 for X only (no VTK_OPENGL_HAS_OSMESA), so vtkOSOpenGLRenderWindow
+/// is missing. Instead, loci makes an OSMesa context current itself (core profile 3.2, 24-bit
+/// depth) and lets a vtkGenericOpenGLRenderWindow draw into whatever context is current. Two
+/// things stand between GLEW, which VTK uses to load OpenGL entry points, and that context:
+///
+/// 1. Debian's GLEW is built for GLX and looks entry points up with glXGetProcAddressARB (or
+///    glXGetProcAddress). The executable defines both, returning OSMesaGetProcAddress, and
+///    links libOSMesa ahead of VTK's GL libraries so that GL 1.1 symbols bind to it.
+/// 2. glewInit() loads every GL entry point, then fails with GLEW_ERROR_NO_GLX_DISPLAY (4)
+///    when it looks for a GLX display for its GLX extensions — which an OSMesa context never
+///    has. VTK 9.1 treats any non-zero result as fatal ("GLEW could not be initialized:
+///    Unknown error") and leaves the window uninitialised. The executable therefore also
+///    defines glewInit, calling GLEW's own and reporting that one result as success.
+/// The executable exports these symbols (-Wl,--export-dynamic-symbol, see src/CMakeLists.txt)
+/// so that they take precedence over the libraries' definitions.
+///
+/// VTK's module autoinit (vtk_module_autoinit in CMake) must be on for the targets that
+/// render, or the object factories are missing and the image comes out black.
+#include <GL/osmesa.h>
+#include <dlfcn.h>
+#include <vtkCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <stdexcept>
+#include <vector>
+
+#include "render/offscreen_window.hpp"
+
+extern "C" {
+
+// (1) GLEW's lookups of GL entry points, answered by OSMesa.
+void* glXGetProcAddressARB(const unsigned char* name) {
+  return reinterpret_cast<void*>(OSMesaGetProcAddress(reinterpret_cast<const char*>(name)));
+}
+void* glXGetProcAddress(const unsigned char* name) { return glXGetProcAddressARB(name); }
+
+// (2) glewInit with GLEW_ERROR_NO_GLX_DISPLAY (4) taken for GLEW_OK (0): the GL part, all
+// that VTK uses, loaded; only the GLX part, meaningless here, did not.
+unsigned int glewInit(void) {
+  using GlewInit = unsigned int (*)(void);
+  static const auto real = reinterpret_cast<GlewInit>(dlsym(RTLD_NEXT, "glewInit"));
+  if (real == nullptr) return 1;  // GLEW_ERROR_NO_GL_VERSION: VTK reports it
+  const unsigned int result = real();
+  constexpr unsigned int kGlewOk = 0, kGlewErrorNoGlxDisplay = 4;
+  return result == kGlewErrorNoGlxDisplay ? kGlewOk : result;
+}
+
+}  // extern "C"
+
+namespace loci {
+
+struct OffscreenWindow::Backend {
+  OSMesaContext context = nullptr;
+  std::vector<unsigned char> buffer;  // OSMesa's default framebuffer, RGBA
+  int width = 0, height = 0;
+  vtkNew<vtkGenericOpenGLRenderWindow> window;
+
+  void makeCurrent(int w, int h) {
+    if (w != width || h != height) {
+      buffer.assign(static_cast<std::size_t>(w) * h * 4, 0);
+      width = w;
+      height = h;
+    }
+    if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, w, h))
+      throw std::runtime_error("OSMesa: cannot make the offscreen context current");
+  }
+};
+
+OffscreenWindow::OffscreenWindow() : backend_(std::make_unique<Backend>()) {
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_STENCIL_BITS,
+                            8,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            2,
+                            0};
+  backend_->context = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (backend_->context == nullptr)
+    throw std::runtime_error("OSMesa: cannot create an OpenGL 3.2 core context");
+  backend_->makeCurrent(16, 16);
+
+  vtkGenericOpenGLRenderWindow* w = backend_->window;
+  // The context is current whenever VTK asks: it is the only one in this process.
+  w->SetReadyForRendering(true);
+  w->SetIsDirect(true);
+  w->SetSupportsOpenGL(true);
+  w->SetIsCurrent(true);
+  w->SetOffScreenRendering(true);
+  w->SetMultiSamples(8);
+}
+
+OffscreenWindow::~OffscreenWindow() {
+  backend_->window->Finalize();
+  OSMesaDestroyContext(backend_->context);
+}
+
+vtkRenderWindow* OffscreenWindow::window() { return backend_->window; }
+
+void OffscreenWindow::resize(int width, int height) {
+  backend_->makeCurrent(width, height);
+  backend_->window->SetSize(width, height);
+}
+
+vtkSmartPointer<vtkImageData> OffscreenWindow::render() {
+  backend_->window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(backend_->window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  vtkSmartPointer<vtkImageData> image = grab->GetOutput();
+  return image;
+}
+
+void OffscreenWindow::clear() {
+  vtkRendererCollection* renderers = backend_->window->GetRenderers();
+  while (renderers->GetNumberOfItems() > 0)
+    backend_->window->RemoveRenderer(renderers->GetFirstRenderer());
+}
+
+}  // namespace loci

@@ -38,7 +38,7 @@ cmake --build build
 unset DISPLAY
 case "$1" in
   figures)
-    ./build/loci pose 30 130 230
+    ./build/loci render scenes/*.toml -o figures -j 2
     ;;
   test)
     ctest --test-dir build --output-on-failure

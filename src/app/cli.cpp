@@ -8,8 +8,8 @@
 
 #include "app/pose_command.hpp"
 #include "app/render_command.hpp"
-#include "io/scene_file.hpp"
 #include "io/input_error.hpp"
+#include "io/scene_file.hpp"
 
 namespace loci {
 

@@ -97,7 +97,8 @@ void renderAll(const std::vector<Scene>& scenes, const RenderOptions& options, R
   const std::size_t jobs = std::min<std::size_t>(options.jobs, scenes.size());
   if (jobs <= 1) {
     OffscreenWindow window;
-    for (std::size_t k = 0; k < scenes.size(); ++k) report(renderOne(scenes[k], k, options, window));
+    for (std::size_t k = 0; k < scenes.size(); ++k)
+      report(renderOne(scenes[k], k, options, window));
     return;
   }
   // Each worker renders scenes w, w + jobs, w + 2·jobs, ... with its own context, and reports
@@ -174,8 +175,7 @@ void renderAll(const std::vector<Scene>& scenes, const RenderOptions& options, R
 CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options) {
   CLI::App* render =
       app.add_subcommand("render", "Render scene files (TOML) into PNG figures, offscreen");
-  render->add_option("scenes", options.scenes, "Scene files, NAME.toml → DIR/NAME.png")
-      ->required();
+  render->add_option("scenes", options.scenes, "Scene files, NAME.toml → DIR/NAME.png")->required();
   render->add_option("-o,--output", options.outputDir, "Directory for the PNGs (default figures)");
   render->add_option("--data", options.dataDir,
                      "Also write DIR/NAME.vti (the sampled fields) and DIR/NAME.vtp (the curves)");

@@ -25,14 +25,17 @@ std::string_view fieldName(Field f);
 std::optional<Field> fieldFromName(std::string_view name);
 
 /// True for L1, L2, L3 (mm); false for the determinants (mm⁶).
-inline bool isLength(Field f) { return f == Field::L1 || f == Field::L2 || f == Field::L3; }
+inline bool isLength(Field f) {
+  return f == Field::L1 || f == Field::L2 || f == Field::L3;
+}
 
 /// Which leg a length field is (0, 1, 2).
-inline int legOf(Field f) { return static_cast<int>(f) - static_cast<int>(Field::L1); }
+inline int legOf(Field f) {
+  return static_cast<int>(f) - static_cast<int>(Field::L1);
+}
 
 /// The value of `field` at angles θ (degrees).
-double evaluateField(Field field, const Manipulator& m, const Convention& c,
-                     const Vec3& anglesDeg);
+double evaluateField(Field field, const Manipulator& m, const Convention& c, const Vec3& anglesDeg);
 
 /// The value of every field at angles θ (degrees), indexed by Field, sharing R and ∂R.
 std::array<double, kAllFields.size()> evaluateAllFields(const Manipulator& m, const Convention& c,

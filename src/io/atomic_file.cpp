@@ -18,8 +18,8 @@ void writeFileAtomically(const std::filesystem::path& target, std::string_view b
   std::string temporary = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
   const int fd = mkstemp(temporary.data());
   if (fd < 0)
-    throw std::runtime_error(target.string() + ": cannot create a file in " + dir.string() +
-                             ": " + std::strerror(errno));
+    throw std::runtime_error(target.string() + ": cannot create a file in " + dir.string() + ": " +
+                             std::strerror(errno));
   const auto fail = [&](const char* what) {
     const int error = errno;
     close(fd);
@@ -41,8 +41,8 @@ void writeFileAtomically(const std::filesystem::path& target, std::string_view b
   if (std::rename(temporary.c_str(), target.c_str()) != 0) {
     const int error = errno;
     unlink(temporary.c_str());
-    throw std::runtime_error(target.string() + ": cannot rename into place: " +
-                             std::strerror(error));
+    throw std::runtime_error(target.string() +
+                             ": cannot rename into place: " + std::strerror(error));
   }
 }
 

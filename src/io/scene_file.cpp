@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 #include "io/input_error.hpp"
@@ -41,26 +42,50 @@ constexpr std::array kSchema{
              "`surface`: the fields as surfaces in a 3D plot (a determinant colour-mapped, with "
              "its zero level; lengths one colour each, with a legend). `contour`: the level "
              "curves of one field."},
-    SceneKey{"panels", "fields", KeyType::StringList, "required",
-             "Fields: `det_D`, `det_D_omega` (mm⁶), `L1`, `L2`, `L3` (mm). A surface panel takes "
-             "one determinant or one to three lengths; a contour panel exactly one field."},
+    SceneKey{
+        "panels", "fields", KeyType::StringList, "required",
+        "Fields: `det_D`, `det_D_omega` (mm⁶), `det_E` (= cos θ2 for xyz and zyx), `L1`, `L2`, "
+        "`L3` (mm). A surface panel takes one determinant or one to three lengths; a contour "
+        "panel exactly one field. `det_D` = `det_E` · `det_D_omega`."},
     SceneKey{"panels", "levels", KeyType::NumberList, "[0]",
              "Contour panels: the levels drawn, in the field's unit (mm⁶ or mm)."},
     SceneKey{"panels", "height", KeyType::Number, "1",
              "The panel's share of the figure's height, relative to the other panels; > 0."},
 };
 
+/// A number for a message, as short as it reads ("0.001", "360").
+std::string shortNumber(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", x);
+  return buffer;
+}
+
+std::string knownFields() {
+  std::string known;
+  for (Field f : kAllFields) known += (known.empty() ? "" : ", ") + std::string(fieldName(f));
+  return known;
+}
+
 std::string_view typeText(KeyType t) {
   switch (t) {
-    case KeyType::String: return "string";
-    case KeyType::Number: return "number";
-    case KeyType::Integer: return "integer";
-    case KeyType::NumberPair: return "[number, number]";
-    case KeyType::IntegerPair: return "[integer, integer]";
-    case KeyType::StringList: return "[string, ...]";
-    case KeyType::NumberList: return "[number, ...]";
-    case KeyType::Table: return "table";
-    case KeyType::TableArray: return "array of tables";
+    case KeyType::String:
+      return "string";
+    case KeyType::Number:
+      return "number";
+    case KeyType::Integer:
+      return "integer";
+    case KeyType::NumberPair:
+      return "[number, number]";
+    case KeyType::IntegerPair:
+      return "[integer, integer]";
+    case KeyType::StringList:
+      return "[string, ...]";
+    case KeyType::NumberList:
+      return "[number, ...]";
+    case KeyType::Table:
+      return "table";
+    case KeyType::TableArray:
+      return "array of tables";
   }
   return "";
 }
@@ -75,15 +100,24 @@ bool hasType(const toml::node& n, KeyType t) {
   const auto isInteger = [](const toml::node& e) { return e.is_integer(); };
   const auto isString = [](const toml::node& e) { return e.is_string(); };
   switch (t) {
-    case KeyType::String: return n.is_string();
-    case KeyType::Number: return n.is_number();
-    case KeyType::Integer: return n.is_integer();
-    case KeyType::NumberPair: return allOf(isNumber, 2);
-    case KeyType::IntegerPair: return allOf(isInteger, 2);
-    case KeyType::StringList: return allOf(isString, std::nullopt);
-    case KeyType::NumberList: return allOf(isNumber, std::nullopt);
-    case KeyType::Table: return n.is_table();
-    case KeyType::TableArray: return n.is_array_of_tables();
+    case KeyType::String:
+      return n.is_string();
+    case KeyType::Number:
+      return n.is_number();
+    case KeyType::Integer:
+      return n.is_integer();
+    case KeyType::NumberPair:
+      return allOf(isNumber, 2);
+    case KeyType::IntegerPair:
+      return allOf(isInteger, 2);
+    case KeyType::StringList:
+      return allOf(isString, std::nullopt);
+    case KeyType::NumberList:
+      return allOf(isNumber, std::nullopt);
+    case KeyType::Table:
+      return n.is_table();
+    case KeyType::TableArray:
+      return n.is_array_of_tables();
   }
   return false;
 }
@@ -103,7 +137,8 @@ void checkKeys(const toml::table& table, std::string_view schemaTable, const std
       std::string known;
       for (const SceneKey& k : kSchema)
         if (k.table == schemaTable) known += (known.empty() ? "" : ", ") + std::string(k.key);
-      d.error(key.source(), "unknown key '" + fullName(key.str()) + "' (known here: " + known + ")");
+      d.error(key.source(),
+              "unknown key '" + fullName(key.str()) + "' (known here: " + known + ")");
       continue;
     }
     if (!hasType(value, spec->type)) {
@@ -144,7 +179,8 @@ void readPlane(const toml::table& t, Plane& plane, TomlDiagnostics& d) {
     const std::array<std::string_view, 3> names{"theta1", "theta2", "theta3"};
     const auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end())
-      d.error(fixed->source(), "plane.fixed: expected theta1, theta2 or theta3, got '" + name + "'");
+      d.error(fixed->source(),
+              "plane.fixed: expected theta1, theta2 or theta3, got '" + name + "'");
     else
       plane.fixedAxis = static_cast<int>(it - names.begin());
   }
@@ -154,19 +190,19 @@ void readPlane(const toml::table& t, Plane& plane, TomlDiagnostics& d) {
   plane.stepDeg = number(t.get("step"), 1);
   for (const char* axis : {"u", "v"}) {
     const auto& r = axis[0] == 'u' ? plane.uRange : plane.vRange;
-    if (const toml::node* n = t.get(axis); n && std::isfinite(r[0]) && std::isfinite(r[1]) &&
-                                           !(r[1] > r[0]))
+    if (const toml::node* n = t.get(axis);
+        n && std::isfinite(r[0]) && std::isfinite(r[1]) && !(r[1] > r[0]))
       d.error(n->source(), std::string("plane.") + axis + ": the range must increase, got [" +
-                               std::to_string(r[0]) + ", " + std::to_string(r[1]) + "]");
+                               shortNumber(r[0]) + ", " + shortNumber(r[1]) + "]");
   }
   if (const toml::node* n = t.get("step"); n && n->is_number()) {
     const double step = plane.stepDeg;
-    const double longest = std::max(plane.uRange[1] - plane.uRange[0],
-                                    plane.vRange[1] - plane.vRange[0]);
+    const double longest =
+        std::max(plane.uRange[1] - plane.uRange[0], plane.vRange[1] - plane.vRange[0]);
     if (!(step > 0))
-      d.error(n->source(), "plane.step: must be > 0 degrees, got " + std::to_string(step));
+      d.error(n->source(), "plane.step: must be > 0 degrees, got " + shortNumber(step));
     else if (longest / step > 4000)
-      d.error(n->source(), "plane.step: " + std::to_string(step) + "° gives " +
+      d.error(n->source(), "plane.step: " + shortNumber(step) + "° gives " +
                                std::to_string(static_cast<long>(longest / step) + 1) +
                                " samples along an axis; at most 4001");
   }
@@ -190,7 +226,7 @@ void readPanel(const toml::table& t, const std::string& path, Panel& panel, Toml
         panel.fields.push_back(*f);
       else
         d.error(a[k].source(), path + ".fields[" + std::to_string(k) + "]: unknown field '" + name +
-                                   "' (known: det_D, det_D_omega, L1, L2, L3)");
+                                   "' (known: " + knownFields() + ")");
     }
     const bool allLengths = std::all_of(panel.fields.begin(), panel.fields.end(), isLength);
     if (panel.fields.size() != a.size()) {
@@ -225,16 +261,19 @@ void readPanel(const toml::table& t, const std::string& path, Panel& panel, Toml
 
 }  // namespace
 
-std::span<const SceneKey> sceneSchema() { return kSchema; }
+std::span<const SceneKey> sceneSchema() {
+  return kSchema;
+}
 
 std::string sceneSchemaMarkdown() {
   std::string md = "| table | key | type | default | meaning |\n|---|---|---|---|---|\n";
   for (const SceneKey& k : kSchema) {
-    const std::string table = k.table.empty() ? "(top level)"
+    const std::string table = k.table.empty()       ? "(top level)"
                               : k.table == "panels" ? "[[panels]]"
                                                     : "[" + std::string(k.table) + "]";
     md += "| " + table + " | `" + std::string(k.key) + "` | " + std::string(typeText(k.type)) +
-          " | " + (k.defaultValue == "required" ? "required" : "`" + std::string(k.defaultValue) + "`") +
+          " | " +
+          (k.defaultValue == "required" ? "required" : "`" + std::string(k.defaultValue) + "`") +
           " | " + std::string(k.meaning) + " |\n";
   }
   return md;
@@ -274,7 +313,8 @@ Scene loadSceneFile(const std::filesystem::path& file) {
     readPlane(*plane, scene.plane, d);
   }
 
-  if (const toml::array* panels = root["panels"].as_array(); panels && panels->is_array_of_tables()) {
+  if (const toml::array* panels = root["panels"].as_array();
+      panels && panels->is_array_of_tables()) {
     if (panels->empty()) d.error(panels->source(), "panels: at least one panel");
     if (panels->size() > 6) d.error(panels->source(), "panels: at most six panels");
     for (std::size_t k = 0; k < panels->size(); ++k) {

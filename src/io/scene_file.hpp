@@ -13,8 +13,17 @@
 namespace loci {
 
 /// The TOML type a key must have.
-enum class KeyType { String, Number, Integer, NumberPair, IntegerPair, StringList, NumberList,
-                     Table, TableArray };
+enum class KeyType {
+  String,
+  Number,
+  Integer,
+  NumberPair,
+  IntegerPair,
+  StringList,
+  NumberList,
+  Table,
+  TableArray
+};
 
 /// One key of the schema: where it lives, its type, its default and its meaning.
 struct SceneKey {

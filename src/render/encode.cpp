@@ -32,7 +32,11 @@ std::string encodeXml(Data* data) {
   return writer->GetOutputString();
 }
 
-std::string encodeVti(vtkImageData* fields) { return encodeXml<vtkXMLImageDataWriter>(fields); }
-std::string encodeVtp(vtkPolyData* curves) { return encodeXml<vtkXMLPolyDataWriter>(curves); }
+std::string encodeVti(vtkImageData* fields) {
+  return encodeXml<vtkXMLImageDataWriter>(fields);
+}
+std::string encodeVtp(vtkPolyData* curves) {
+  return encodeXml<vtkXMLPolyDataWriter>(curves);
+}
 
 }  // namespace loci

@@ -75,16 +75,22 @@ const char* const kSubscriptDigits[3] = {"₁", "₂", "₃"};
 
 std::string fieldLabel(Field f) {
   switch (f) {
-    case Field::DetD: return "det[D]";
-    case Field::DetDOmega: return "det[D_ω]";
-    default: return std::string("L") + kSubscriptDigits[legOf(f)];
+    case Field::DetD:
+      return "det[D]";
+    case Field::DetDOmega:
+      return "det[D_ω]";
+    case Field::DetE:
+      return "det E";
+    default:
+      return std::string("L") + kSubscriptDigits[legOf(f)];
   }
 }
 
+/// A number for a label, with a true minus sign (U+2212) rather than a hyphen.
 std::string formatNumber(double x, const char* format = "%g") {
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, x);
-  return buffer;
+  std::snprintf(buffer, sizeof buffer, format, std::abs(x) < 1e-300 ? 0.0 : std::abs(x));
+  return (x < 0 ? "−" : "") + std::string(buffer);
 }
 
 std::string superscript(int n) {
@@ -166,7 +172,8 @@ vtkSmartPointer<vtkBillboardTextActor3D> billboard(const std::string& text, int 
 class Lines {
  public:
   void add(const Vec3& a, const Vec3& b) {
-    const vtkIdType ids[2] = {points_->InsertNextPoint(a.data()), points_->InsertNextPoint(b.data())};
+    const vtkIdType ids[2] = {points_->InsertNextPoint(a.data()),
+                              points_->InsertNextPoint(b.data())};
     cells_->InsertNextCell(2, ids);
   }
   vtkSmartPointer<vtkActor> actor(const double colour[3], double width) const {
@@ -188,20 +195,21 @@ class Lines {
   vtkNew<vtkCellArray> cells_;
 };
 
-/// The curves of `curves` whose cell arrays say (field, level), or all of `field`'s.
-vtkSmartPointer<vtkPolyData> selectCurves(vtkPolyData* curves, Field field,
-                                          const double* level = nullptr) {
+/// The curves of `curves` whose cell arrays say (field, level[, representation]).
+vtkSmartPointer<vtkPolyData> selectCurves(vtkPolyData* curves, Field field, double level,
+                                          int representation = -1) {
   auto out = vtkSmartPointer<vtkPolyData>::New();
   out->SetPoints(curves->GetPoints());
   vtkNew<vtkCellArray> lines;
   auto* fieldIds = vtkIntArray::SafeDownCast(curves->GetCellData()->GetArray("field"));
   auto* levels = vtkDoubleArray::SafeDownCast(curves->GetCellData()->GetArray("level"));
+  auto* kinds = vtkIntArray::SafeDownCast(curves->GetCellData()->GetArray("representation"));
   vtkCellArray* all = curves->GetLines();
   vtkNew<vtkIdList> ids;
   vtkIdType cell = 0;
   for (all->InitTraversal(); all->GetNextCell(ids); ++cell)
-    if (fieldIds->GetValue(cell) == static_cast<int>(field) &&
-        (level == nullptr || levels->GetValue(cell) == *level))
+    if (fieldIds->GetValue(cell) == static_cast<int>(field) && levels->GetValue(cell) == level &&
+        (representation < 0 || kinds->GetValue(cell) == representation))
       lines->InsertNextCell(ids);
   out->SetLines(lines);
   return out;
@@ -310,8 +318,8 @@ void addAxes3D(vtkRenderer* r, const Plane& p, const ZAxis& z, double zLo, doubl
                         {0.5 * (u0 + u1), v0 - 9 * tick, w0}, VTK_TEXT_CENTERED, VTK_TEXT_TOP));
   r->AddActor(billboard(std::string(kThetaLabels[p.vAxis()]) + " (deg)", titleSize,
                         {u1 + 9 * tick, 0.5 * (v0 + v1), w0}, VTK_TEXT_LEFT, VTK_TEXT_TOP));
-  r->AddActor(billboard(z.title, titleSize, {u0, v0, w1 + 3 * tick}, VTK_TEXT_CENTERED,
-                        VTK_TEXT_BOTTOM));
+  r->AddActor(
+      billboard(z.title, titleSize, {u0, v0, w1 + 6 * tick}, VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM));
   r->AddActor(box.actor(kBlack, 1.5));
   r->AddActor(grid.actor(kGrey, 0.8));
   r->GetActors()->GetLastActor()->GetProperty()->SetOpacity(0.45);
@@ -328,6 +336,7 @@ void cameraFor3D(vtkRenderer* r, const Plane& p, double wMid) {
   camera->SetViewUp(0, 0, 1);
   camera->SetViewAngle(20);
   r->ResetCamera();
+  camera->Zoom(1.25);
   r->ResetCameraClippingRange();
 }
 
@@ -346,7 +355,10 @@ void surfacePanel(vtkRenderer* r, const Panel& panel, const Figure& fig) {
     ZAxis z;
     z.unit = std::pow(10.0, exponent);
     z.scale = 0.32 * span / maxAbs;
-    z.title = fieldLabel(f) + " (×10" + superscript(exponent) + " mm⁶)";
+    // The unit of the labels: ×10^k mm⁶ (det E is a pure number).
+    std::string unit = exponent == 0 ? "" : "×10" + superscript(exponent);
+    if (f != Field::DetE) unit += unit.empty() ? "mm⁶" : " mm⁶";
+    z.title = fieldLabel(f) + (unit.empty() ? "" : " (" + unit + ")");
     const double top = std::ceil(maxAbs / z.unit / niceStep(maxAbs / z.unit, 3)) *
                        niceStep(maxAbs / z.unit, 3) * z.unit;
 
@@ -380,15 +392,18 @@ void surfacePanel(vtkRenderer* r, const Panel& panel, const Figure& fig) {
     r->AddActor(surface);
 
     // The zero level on the surface (z = 0 there), as in the contour panel.
-    double zero = 0;
-    r->AddActor(curveActor(selectCurves(fig.curves, f, &zero), kBlack, 2.0));
+    r->AddActor(curveActor(selectCurves(fig.curves, f, 0.0), kBlack, 2.0));
 
     addAxes3D(r, p, z, -top, top);
 
     vtkNew<vtkScalarBarActor> bar;
     bar->SetLookupTable(table);
-    bar->SetTitle(("×10" + superscript(exponent) + " mm⁶").c_str());
-    bar->SetNumberOfLabels(5);
+    bar->SetTitle((fieldLabel(f) + (unit.empty() ? "" : "\n" + unit)).c_str());
+    vtkNew<vtkDoubleArray> barLabels;
+    for (double value : ticks(-top, top, niceStep(2 * top / z.unit, 6) * z.unit))
+      barLabels->InsertNextValue(value / z.unit);
+    bar->SetUseCustomLabels(true);
+    bar->SetCustomLabels(barLabels);
     bar->SetLabelFormat("%.1f");
     bar->SetUnconstrainedFontSize(true);
     styleText(bar->GetTitleTextProperty(), 16);
@@ -420,6 +435,17 @@ void surfacePanel(vtkRenderer* r, const Panel& panel, const Figure& fig) {
   z.title = "length (mm)";
   vtkNew<vtkLegendBoxActor> legend;
   legend->SetNumberOfEntries(static_cast<int>(panel.fields.size()));
+  vtkNew<vtkPolyData> square;  // the legend's colour swatch
+  {
+    vtkNew<vtkPoints> corners;
+    for (const auto& [x, y] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}})
+      corners->InsertNextPoint(x, y, 0);
+    vtkNew<vtkCellArray> polys;
+    const vtkIdType quad[4] = {0, 1, 2, 3};
+    polys->InsertNextCell(4, quad);
+    square->SetPoints(corners);
+    square->SetPolys(polys);
+  }
   for (std::size_t k = 0; k < panel.fields.size(); ++k) {
     const Field f = panel.fields[k];
     const double* colour = kSeriesColours[k % 3];
@@ -431,18 +457,16 @@ void surfacePanel(vtkRenderer* r, const Panel& panel, const Figure& fig) {
     surface->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
     surface->GetProperty()->SetAmbient(0.3);
     surface->GetProperty()->SetDiffuse(0.7);
-    surface->GetProperty()->SetOpacity(0.85);
     r->AddActor(surface);
-    legend->SetEntryString(static_cast<int>(k), fieldLabel(f).c_str());
-    legend->SetEntryColor(static_cast<int>(k), colour[0], colour[1], colour[2]);
+    double rgb[3] = {colour[0], colour[1], colour[2]};
+    legend->SetEntry(static_cast<int>(k), square, (fieldLabel(f) + " (mm)").c_str(), rgb);
   }
-  styleText(legend->GetEntryTextProperty(), 18);
+  styleText(legend->GetEntryTextProperty(), 16);
   legend->BorderOff();
   legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  legend->GetPositionCoordinate()->SetValue(0.86, 0.7);
-  legend->GetPosition2Coordinate()->SetValue(0.12, 0.2);
+  legend->GetPositionCoordinate()->SetValue(0.84, 0.72);
+  legend->GetPosition2Coordinate()->SetValue(0.14, 0.16);
   r->AddActor2D(legend);
-  r->SetUseDepthPeeling(true);
   addAxes3D(r, p, z, lo, hi);
   cameraFor3D(r, p, 0.5 * (hi - lo) * z.scale);
 }
@@ -457,9 +481,13 @@ void contourPanel(vtkRenderer* r, const Panel& panel, const Figure& fig, double 
   const double tick = 0.015 * span;
 
   const Field f = panel.fields[0];
+  bool representationLines = false;
   for (std::size_t k = 0; k < panel.levels.size(); ++k) {
     const double* colour = panel.levels.size() == 1 ? kBlue : kSeriesColours[k % 3];
-    r->AddActor(curveActor(selectCurves(fig.curves, f, &panel.levels[k]), colour, 2.0));
+    r->AddActor(curveActor(selectCurves(fig.curves, f, panel.levels[k], 0), colour, 2.0));
+    vtkSmartPointer<vtkPolyData> angles = selectCurves(fig.curves, f, panel.levels[k], 1);
+    representationLines = representationLines || angles->GetNumberOfLines() > 0;
+    r->AddActor(curveActor(angles, kGrey, 2.0));
   }
 
   Lines frame;
@@ -471,12 +499,14 @@ void contourPanel(vtkRenderer* r, const Panel& panel, const Figure& fig, double 
   for (double u : angleTicks(p.uRange)) {
     frame.add({u, v0, 0}, {u, v0 + tick, 0});
     frame.add({u, v1, 0}, {u, v1 - tick, 0});
-    r->AddActor2D(worldText(formatNumber(u), labelSize, u, v0 - tick, VTK_TEXT_CENTERED, VTK_TEXT_TOP));
+    r->AddActor2D(
+        worldText(formatNumber(u), labelSize, u, v0 - tick, VTK_TEXT_CENTERED, VTK_TEXT_TOP));
   }
   for (double v : angleTicks(p.vRange)) {
     frame.add({u0, v, 0}, {u0 + tick, v, 0});
     frame.add({u1, v, 0}, {u1 - tick, v, 0});
-    r->AddActor2D(worldText(formatNumber(v), labelSize, u0 - tick, v, VTK_TEXT_RIGHT, VTK_TEXT_CENTERED));
+    r->AddActor2D(
+        worldText(formatNumber(v), labelSize, u0 - tick, v, VTK_TEXT_RIGHT, VTK_TEXT_CENTERED));
   }
   r->AddActor(frame.actor(kBlack, 1.5));
   r->AddActor2D(worldText(std::string(kThetaLabels[p.uAxis()]) + " (deg)", titleSize,
@@ -489,12 +519,27 @@ void contourPanel(vtkRenderer* r, const Panel& panel, const Figure& fig, double 
   std::string heading;
   if (isLength(f)) {
     for (double level : panel.levels)
-      heading += (heading.empty() ? "" : ", ") + fieldLabel(f) + " = " + formatNumber(level, "%.4f") + " mm";
+      heading += (heading.empty() ? "" : ", ") + fieldLabel(f) + " = " +
+                 formatNumber(level, "%.4f") + " mm";
   } else {
-    heading = "Singularity loci: " + fieldLabel(f) + " = 0";
+    heading = "Singularity loci, " + fieldLabel(f) + " = " + formatNumber(panel.levels[0]);
   }
-  r->AddActor2D(worldText(heading, titleSize, 0.5 * (u0 + u1), v1 + 0.03 * span, VTK_TEXT_CENTERED,
-                          VTK_TEXT_BOTTOM));
+  if (!representationLines) {
+    r->AddActor2D(worldText(heading, titleSize, 0.5 * (u0 + u1), v1 + 0.03 * span,
+                            VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM));
+  } else {
+    // Which zero lines belong to the manipulator and which to the angles (det E = cos θ2).
+    r->AddActor2D(
+        worldText(heading, titleSize, u0, v1 + 0.03 * span, VTK_TEXT_LEFT, VTK_TEXT_BOTTOM));
+    auto own = worldText("━ det[D_ω] = 0: the manipulator", labelSize, u1, v1 + 0.075 * span,
+                         VTK_TEXT_RIGHT, VTK_TEXT_BOTTOM);
+    own->GetTextProperty()->SetColor(kBlue[0], kBlue[1], kBlue[2]);
+    r->AddActor2D(own);
+    auto angles = worldText("━ det E = 0: the angles only", labelSize, u1, v1 + 0.025 * span,
+                            VTK_TEXT_RIGHT, VTK_TEXT_BOTTOM);
+    angles->GetTextProperty()->SetColor(kGrey[0], kGrey[1], kGrey[2]);
+    r->AddActor2D(angles);
+  }
 
   // Parallel projection framing the square plus margins for labels; equal aspect.
   vtkCamera* camera = r->GetActiveCamera();
@@ -555,13 +600,13 @@ Figure computeFigure(const Scene& scene) {
   vtkNew<vtkAppendPolyData> append;
   for (const auto& [field, levels] : wanted) {
     CurveResidual r;
-    append->AddInputData(levelCurves(fig.sampled, fig.fields, scene.manipulator,
-                                     *scene.convention, field, levels, &r));
+    append->AddInputData(levelCurves(fig.sampled, fig.fields, scene.manipulator, *scene.convention,
+                                     field, levels, &r));
     fig.residual.merge(r);
   }
   if (wanted.empty()) {
-    fig.curves = levelCurves(fig.sampled, fig.fields, scene.manipulator, *scene.convention,
-                             Field::DetD, {});
+    fig.curves =
+        levelCurves(fig.sampled, fig.fields, scene.manipulator, *scene.convention, Field::DetD, {});
   } else {
     append->Update();
     fig.curves = append->GetOutput();

@@ -3,8 +3,8 @@
 /// which the OpenGL context lives (OSMesa today; EGL could slot in behind it).
 #pragma once
 
-#include <memory>
 #include <vtkSmartPointer.h>
+#include <memory>
 
 class vtkImageData;
 class vtkRenderWindow;

@@ -40,7 +40,9 @@ extern "C" {
 void* glXGetProcAddressARB(const unsigned char* name) {
   return reinterpret_cast<void*>(OSMesaGetProcAddress(reinterpret_cast<const char*>(name)));
 }
-void* glXGetProcAddress(const unsigned char* name) { return glXGetProcAddressARB(name); }
+void* glXGetProcAddress(const unsigned char* name) {
+  return glXGetProcAddressARB(name);
+}
 
 // (2) glewInit with GLEW_ERROR_NO_GLX_DISPLAY (4) taken for GLEW_OK (0): the GL part, all
 // that VTK uses, loaded; only the GLX part, meaningless here, did not.
@@ -108,7 +110,9 @@ OffscreenWindow::~OffscreenWindow() {
   OSMesaDestroyContext(backend_->context);
 }
 
-vtkRenderWindow* OffscreenWindow::window() { return backend_->window; }
+vtkRenderWindow* OffscreenWindow::window() {
+  return backend_->window;
+}
 
 void OffscreenWindow::resize(int width, int height) {
   backend_->makeCurrent(width, height);

@@ -1,0 +1,160 @@
+/// @file test_render_cli.cpp
+/// @brief `loci render` as a user runs it, with DISPLAY unset: PNGs of the right size that are
+/// not blank, the data files, no stray output, and batch behaviour when a scene is bad.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "run_loci.hpp"
+
+namespace loci {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runLoci;
+const std::string kData = LOCI_TEST_DATA "/scenes/";
+
+class RenderCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("loci-render-test-" + std::to_string(getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST_F(RenderCli, WritesAPngOfTheSceneSizeThatIsNotBlank) {
+  const test::RunResult r = runLoci({"render", kData + "good_small.toml", "-o", dir_.string()});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  // Not a terminal: one summary line, and no error or warning from VTK or OpenGL.
+  EXPECT_TRUE(std::regex_match(r.err, std::regex("loci render: 1 of 1 figures written to .* in "
+                                                 "[0-9.]+ s\n")))
+      << r.err;
+
+  const fs::path png = dir_ / "good_small.png";
+  ASSERT_TRUE(fs::exists(png));
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(png.c_str());
+  reader->Update();
+  int dims[3];
+  reader->GetOutput()->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 400);
+  EXPECT_EQ(dims[1], 600);
+  vtkDataArray* pixels = reader->GetOutput()->GetPointData()->GetScalars();
+  ASSERT_GE(pixels->GetNumberOfComponents(), 3);
+  std::set<long> colours;
+  long nonWhite = 0;
+  for (vtkIdType k = 0; k < pixels->GetNumberOfTuples(); ++k) {
+    const long r8 = static_cast<long>(pixels->GetComponent(k, 0)),
+               g8 = static_cast<long>(pixels->GetComponent(k, 1)),
+               b8 = static_cast<long>(pixels->GetComponent(k, 2));
+    colours.insert((r8 << 16) | (g8 << 8) | b8);
+    nonWhite += (r8 + g8 + b8) < 3 * 250;
+  }
+  const double share = static_cast<double>(nonWhite) / pixels->GetNumberOfTuples();
+  EXPECT_GT(share, 0.05) << "the image is nearly blank";
+  EXPECT_LT(share, 0.8) << "the background is not white";
+  EXPECT_GT(colours.size(), 200u) << "too few colours for a colour-mapped surface";
+  // No temporary file is left behind.
+  for (const auto& entry : fs::directory_iterator(dir_))
+    EXPECT_EQ(entry.path().filename(), "good_small.png");
+}
+
+TEST_F(RenderCli, DataFilesHoldTheFieldsAndTheCurves) {
+  const fs::path data = dir_ / "data";
+  const test::RunResult r =
+      runLoci({"render", kData + "good_small.toml", "-o", dir_.string(), "--data", data.string()});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  vtkNew<vtkXMLImageDataReader> image;
+  image->SetFileName((data / "good_small.vti").c_str());
+  image->Update();
+  int dims[3];
+  image->GetOutput()->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 73);
+  EXPECT_EQ(dims[1], 73);
+  for (const char* name : {"det_D", "det_D_omega", "det_E", "L1", "L2", "L3"})
+    EXPECT_NE(image->GetOutput()->GetPointData()->GetArray(name), nullptr) << name;
+
+  vtkNew<vtkXMLPolyDataReader> curves;
+  curves->SetFileName((data / "good_small.vtp").c_str());
+  curves->Update();
+  vtkPolyData* c = curves->GetOutput();
+  EXPECT_GT(c->GetNumberOfLines(), 0);
+  EXPECT_EQ(c->GetPoints()->GetDataType(), VTK_DOUBLE);
+  for (const char* name : {"L1", "L2", "L3"})
+    EXPECT_NE(c->GetPointData()->GetArray(name), nullptr) << name;
+}
+
+TEST_F(RenderCli, ABadSceneDoesNotStopTheOthersAndExitsTwo) {
+  const fs::path kept = dir_ / "bad_type.png";
+  { std::ofstream(kept) << "an earlier, good figure"; }
+  const test::RunResult r =
+      runLoci({"render", kData + "bad_type.toml", kData + "good_small.toml", "-o", dir_.string()});
+  EXPECT_EQ(r.exitStatus, 2);
+  EXPECT_NE(r.err.find("bad_type.toml:3:9: plane.value: expected number, got string"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("1 of 2 figures written"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "good_small.png"));
+  EXPECT_EQ(slurp(kept), "an earlier, good figure");  // nothing good is overwritten
+}
+
+TEST_F(RenderCli, ParallelJobsWriteTheSameBytes) {
+  const fs::path one = dir_ / "one", two = dir_ / "two";
+  const std::vector<std::string> scenes{kData + "good_small.toml", LOCI_SCENES "/fig08.toml"};
+  std::vector<std::string> args{"render"};
+  args.insert(args.end(), scenes.begin(), scenes.end());
+  auto withDir = [&](const fs::path& d, const char* jobs) {
+    std::vector<std::string> a = args;
+    a.insert(a.end(), {"-o", d.string(), "-j", jobs});
+    return a;
+  };
+  ASSERT_EQ(runLoci(withDir(one, "1")).exitStatus, 0);
+  ASSERT_EQ(runLoci(withDir(two, "2")).exitStatus, 0);
+  for (const char* name : {"good_small.png", "fig08.png"})
+    EXPECT_EQ(slurp(one / name), slurp(two / name)) << name;
+}
+
+TEST_F(RenderCli, AnOutputDirectoryThatCannotBeMadeIsAnErrorBeforeAnyWork) {
+  { std::ofstream(dir_ / "file") << "x"; }
+  const test::RunResult r =
+      runLoci({"render", kData + "good_small.toml", "-o", (dir_ / "file" / "sub").string()});
+  EXPECT_EQ(r.exitStatus, 2);
+  EXPECT_NE(r.err.find("-o '"), std::string::npos) << r.err;
+}
+
+TEST_F(RenderCli, MissingSceneArgumentIsUsageError) {
+  const test::RunResult r = runLoci({"render"});
+  EXPECT_EQ(r.exitStatus, 2);
+  EXPECT_NE(r.err.find("scenes"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace loci

@@ -1,0 +1,176 @@
+/// @file test_contours.cpp
+/// @brief The curves of every paper figure: each vertex on its curve (residuals recomputed
+/// here from the vertex coordinates), no branch missing, no jump along a polyline.
+#include <gtest/gtest.h>
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdList.h>
+#include <vtkImageData.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "io/scene_file.hpp"
+#include "kinematics/inverse_position.hpp"
+#include "render/figure.hpp"
+
+namespace loci {
+namespace {
+
+class PaperFigureCurves : public ::testing::TestWithParam<const char*> {
+ protected:
+  void SetUp() override {
+    scene_ = loadSceneFile(std::string(LOCI_SCENES) + "/" + GetParam() + ".toml");
+    figure_ = computeFigure(scene_);
+  }
+  Scene scene_;
+  Figure figure_;
+};
+
+double maxAbs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+TEST_P(PaperFigureCurves, EveryVertexIsOnItsCurve) {
+  vtkPolyData* curves = figure_.curves;
+  ASSERT_GT(curves->GetNumberOfLines(), 0);
+  auto* fields = vtkIntArray::SafeDownCast(curves->GetCellData()->GetArray("field"));
+  auto* levels = vtkDoubleArray::SafeDownCast(curves->GetCellData()->GetArray("level"));
+  ASSERT_NE(fields, nullptr);
+  ASSERT_NE(levels, nullptr);
+  double worstDet = 0, worstLength = 0;
+  vtkNew<vtkIdList> ids;
+  vtkIdType cell = 0;
+  vtkCellArray* lines = curves->GetLines();
+  for (lines->InitTraversal(); lines->GetNextCell(ids); ++cell) {
+    const Field f = static_cast<Field>(fields->GetValue(cell));
+    const double level = levels->GetValue(cell);
+    const double scale = isLength(f) ? 1.0 : maxAbs(figure_.sampled[f]);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
+      double x[3];
+      curves->GetPoint(ids->GetId(k), x);
+      EXPECT_EQ(x[2], 0.0);
+      const Vec3 angles = scene_.plane.angles(x[0], x[1]);
+      const double r =
+          std::abs(evaluateField(f, scene_.manipulator, *scene_.convention, angles) - level) /
+          scale;
+      (isLength(f) ? worstLength : worstDet) = std::max(isLength(f) ? worstLength : worstDet, r);
+      // The joint-space arrays are the lengths at the vertex.
+      const Vec3 l = actuatorLengths(scene_.manipulator,
+                                     orientation(*scene_.convention, radians(angles)).rotation);
+      for (int i = 0; i < 3; ++i)
+        EXPECT_DOUBLE_EQ(curves->GetPointData()
+                             ->GetArray(("L" + std::to_string(i + 1)).c_str())
+                             ->GetComponent(ids->GetId(k), 0),
+                         l[i]);
+    }
+  }
+  EXPECT_LE(worstDet, 1e-9);     // |det D| ≤ 1e-9 · max |det D| over the plane
+  EXPECT_LE(worstLength, 1e-6);  // |L_i − level| ≤ 1e-6 mm
+  std::printf("%s: %lld vertices, worst |det D|/max %.2e, worst |L − level| %.2e mm\n", GetParam(),
+              static_cast<long long>(curves->GetNumberOfPoints()), worstDet, worstLength);
+}
+
+// Wherever the field crosses its level between two neighbouring samples, a curve passes
+// within one cell of that grid edge: no branch is missing.
+TEST_P(PaperFigureCurves, NoBranchIsMissing) {
+  const Plane& p = scene_.plane;
+  vtkPolyData* curves = figure_.curves;
+  auto* fields = vtkIntArray::SafeDownCast(curves->GetCellData()->GetArray("field"));
+  auto* levels = vtkDoubleArray::SafeDownCast(curves->GetCellData()->GetArray("level"));
+  // Every (field, level) drawn, and a coarse occupancy grid of the curves' vertices.
+  std::vector<std::pair<Field, double>> drawn;
+  for (vtkIdType c = 0; c < curves->GetNumberOfLines(); ++c) {
+    const std::pair<Field, double> key{static_cast<Field>(fields->GetValue(c)),
+                                       levels->GetValue(c)};
+    if (std::find(drawn.begin(), drawn.end(), key) == drawn.end()) drawn.push_back(key);
+  }
+  ASSERT_FALSE(drawn.empty());
+  const int nu = p.uCount(), nv = p.vCount();
+  for (const auto& [field, level] : drawn) {
+    std::vector<char> near(static_cast<std::size_t>(nu) * nv, 0);
+    vtkNew<vtkIdList> ids;
+    vtkIdType c = 0;
+    vtkCellArray* lines = curves->GetLines();
+    for (lines->InitTraversal(); lines->GetNextCell(ids); ++c) {
+      if (static_cast<Field>(fields->GetValue(c)) != field || levels->GetValue(c) != level)
+        continue;
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
+        double x[3];
+        curves->GetPoint(ids->GetId(k), x);
+        const int i = static_cast<int>(std::floor((x[0] - p.uRange[0]) / p.uSpacing()));
+        const int j = static_cast<int>(std::floor((x[1] - p.vRange[0]) / p.vSpacing()));
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) {
+            const int a = std::clamp(i + di, 0, nu - 1), b = std::clamp(j + dj, 0, nv - 1);
+            near[static_cast<std::size_t>(b) * nu + a] = 1;
+          }
+      }
+    }
+    const std::vector<double>& f = figure_.sampled[field];
+    int crossings = 0, missed = 0;
+    for (int j = 0; j < nv; ++j)
+      for (int i = 0; i + 1 < nu; ++i) {
+        const std::size_t k = static_cast<std::size_t>(j) * nu + i;
+        if (((f[k] - level) < 0) != ((f[k + 1] - level) < 0) &&
+            std::abs(f[k] - level) > 1e-6 * maxAbs(f) &&
+            std::abs(f[k + 1] - level) > 1e-6 * maxAbs(f)) {
+          ++crossings;
+          missed += near[k] == 0;
+        }
+      }
+    EXPECT_GT(crossings, 0);
+    EXPECT_EQ(missed, 0) << fieldName(field) << " = " << level << ": " << missed << " of "
+                         << crossings << " grid-edge crossings have no curve nearby";
+  }
+}
+
+// Consecutive vertices of a polyline are neighbours: at most about one cell diagonal apart.
+TEST_P(PaperFigureCurves, PolylinesHaveNoJumps) {
+  vtkPolyData* curves = figure_.curves;
+  const double cell = std::max(scene_.plane.uSpacing(), scene_.plane.vSpacing());
+  vtkNew<vtkIdList> ids;
+  vtkCellArray* lines = curves->GetLines();
+  double longest = 0;
+  for (lines->InitTraversal(); lines->GetNextCell(ids);)
+    for (vtkIdType k = 1; k < ids->GetNumberOfIds(); ++k) {
+      double a[3], b[3];
+      curves->GetPoint(ids->GetId(k - 1), a);
+      curves->GetPoint(ids->GetId(k), b);
+      longest = std::max(longest, std::hypot(a[0] - b[0], a[1] - b[1]));
+    }
+  EXPECT_LE(longest, 1.5 * cell);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, PaperFigureCurves,
+                         ::testing::Values("fig02", "fig03", "fig04", "fig08", "fig09", "fig10",
+                                           "fig11", "fig12", "fig13"),
+                         [](const auto& info) { return std::string(info.param); });
+
+TEST(ImageData, HoldsEveryFieldAsANamedPointArray) {
+  Scene scene;
+  scene.plane.stepDeg = 30;
+  const Figure figure = computeFigure(scene);
+  for (Field f : kAllFields) {
+    vtkDataArray* a = figure.fields->GetPointData()->GetArray(std::string(fieldName(f)).c_str());
+    ASSERT_NE(a, nullptr) << fieldName(f);
+    EXPECT_EQ(a->GetNumberOfTuples(), 13 * 13);
+    EXPECT_EQ(a->GetComponent(13 * 2 + 3, 0), figure.sampled[f][13 * 2 + 3]);
+  }
+  double origin[3], spacing[3];
+  figure.fields->GetOrigin(origin);
+  figure.fields->GetSpacing(spacing);
+  EXPECT_EQ(origin[0], 0);
+  EXPECT_EQ(spacing[1], 30);
+}
+
+}  // namespace
+}  // namespace loci

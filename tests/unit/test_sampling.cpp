@@ -1,0 +1,76 @@
+/// @file test_sampling.cpp
+/// @brief Plane grids and sampled fields against the per-pose kinematics (kinematics/pose.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fields/sampling.hpp"
+#include "kinematics/pose.hpp"
+
+namespace loci {
+namespace {
+
+TEST(Plane, FreeAxesAreTheOtherTwoInIncreasingOrder) {
+  Plane p;
+  p.fixedAxis = 0;
+  EXPECT_EQ(p.uAxis(), 1);
+  EXPECT_EQ(p.vAxis(), 2);
+  p.fixedAxis = 1;
+  EXPECT_EQ(p.uAxis(), 0);
+  EXPECT_EQ(p.vAxis(), 2);
+  p.fixedAxis = 2;
+  EXPECT_EQ(p.uAxis(), 0);
+  EXPECT_EQ(p.vAxis(), 1);
+  p.fixedDeg = 120;
+  EXPECT_EQ(p.angles(10, 20), Vec3(10, 20, 120));
+}
+
+TEST(Plane, OneDegreeOverAFullTurnIs361By361) {
+  Plane p;
+  EXPECT_EQ(p.uCount(), 361);
+  EXPECT_EQ(p.vCount(), 361);
+  EXPECT_EQ(p.size(), 361u * 361u);
+  EXPECT_DOUBLE_EQ(p.u(0), 0);
+  EXPECT_DOUBLE_EQ(p.u(360), 360);
+  EXPECT_DOUBLE_EQ(p.v(45), 45);
+  p.uRange = {10, 20};
+  p.stepDeg = 0.25;
+  EXPECT_EQ(p.uCount(), 41);
+  EXPECT_DOUBLE_EQ(p.u(40), 20);
+}
+
+// Each sample equals the per-pose functions (an independent path through kinematics/pose.cpp)
+// to 1e-12 relative.
+TEST(Sampling, AgreesWithThePerPoseFunctions) {
+  for (const Convention& c : conventions())
+    for (int fixed = 0; fixed < 3; ++fixed) {
+      Plane p;
+      p.fixedAxis = fixed;
+      p.fixedDeg = 37.5;
+      p.stepDeg = 15;
+      const SampledPlane s = samplePlane(paperManipulator(), c, p);
+      for (int j = 0; j < p.vCount(); ++j)
+        for (int i = 0; i < p.uCount(); ++i) {
+          const std::size_t k = static_cast<std::size_t>(j) * p.uCount() + i;
+          const PoseAnalysis pose = analysePose(paperManipulator(), c, p.angles(p.u(i), p.v(j)));
+          const double detScale = std::abs(pose.dOmega.row(0).norm() * pose.dOmega.row(1).norm() *
+                                           pose.dOmega.row(2).norm());
+          EXPECT_NEAR(s[Field::DetD][k], pose.detD, 1e-12 * detScale);
+          EXPECT_NEAR(s[Field::DetDOmega][k], pose.detDOmega, 1e-12 * detScale);
+          EXPECT_NEAR(s[Field::DetE][k], pose.detE, 1e-12);
+          for (int leg = 0; leg < 3; ++leg)
+            EXPECT_NEAR(s[static_cast<Field>(static_cast<int>(Field::L1) + leg)][k],
+                        pose.lengths[leg], 1e-12 * pose.lengths[leg]);
+        }
+    }
+}
+
+TEST(Field, NamesRoundTrip) {
+  for (Field f : kAllFields) EXPECT_EQ(fieldFromName(fieldName(f)), f);
+  EXPECT_FALSE(fieldFromName("det_d").has_value());
+  EXPECT_TRUE(isLength(Field::L2));
+  EXPECT_FALSE(isLength(Field::DetE));
+}
+
+}  // namespace
+}  // namespace loci

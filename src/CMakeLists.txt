@@ -1,6 +1,7 @@
 # Layers, each its own target, each depending only on the ones before it:
 #   loci_kinematics (Eigen only) <- loci_fields (sampling, refinement) <- loci_io (TOML files)
-#   loci_fields <- loci_render (VTK, OSMesa)
+#   loci_compare (image metric, no dependencies)
+#   loci_fields, loci_compare, loci_io <- loci_render (VTK, OSMesa)
 #   loci_io, loci_render <- loci (the command line)
 
 add_library(loci_kinematics STATIC
@@ -17,6 +18,10 @@ add_library(loci_fields STATIC
   fields/sampling.cpp)
 target_link_libraries(loci_fields PUBLIC loci_kinematics)
 
+# Image comparison on plain RGB buffers: no dependencies at all.
+add_library(loci_compare STATIC compare/image_metric.cpp)
+target_include_directories(loci_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
 add_library(loci_io STATIC
   io/atomic_file.cpp
   io/manipulator_file.cpp
@@ -28,16 +33,17 @@ target_link_libraries(loci_io PUBLIC loci_fields tomlplusplus::tomlplusplus)
 # OpenGL classes are missing and images come out black).
 set(LOCI_VTK_MODULES
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral
-  VTK::IOImage VTK::IOXML VTK::RenderingCore VTK::RenderingOpenGL2
+  VTK::IOImage VTK::IOXML VTK::RenderingCore VTK::RenderingOpenGL2 VTK::CommonColor
   VTK::RenderingFreeType VTK::RenderingAnnotation)
 
 add_library(loci_render STATIC
   render/contours.cpp
   render/encode.cpp
   render/figure.cpp
-  render/offscreen_window_osmesa.cpp)
+  render/offscreen_window_osmesa.cpp
+  render/png_image.cpp)
 # libOSMesa first, so that GL 1.1 symbols bind to it rather than to libGL (offscreen_window_osmesa.cpp).
-target_link_libraries(loci_render PUBLIC loci_fields ${OSMESA_LIBRARY} ${LOCI_VTK_MODULES} ${CMAKE_DL_LIBS})
+target_link_libraries(loci_render PUBLIC loci_fields loci_compare loci_io ${OSMESA_LIBRARY} ${LOCI_VTK_MODULES} ${CMAKE_DL_LIBS})
 target_include_directories(loci_render PRIVATE ${OSMESA_INCLUDE_DIR})
 vtk_module_autoinit(TARGETS loci_render MODULES ${LOCI_VTK_MODULES})
 # The OSMesa backend's stand-ins for GLEW's lookups must win over the libraries' own.
@@ -49,6 +55,7 @@ target_link_options(loci_render INTERFACE
 add_executable(loci
   app/arguments.cpp
   app/cli.cpp
+  app/compare_command.cpp
   app/main.cpp
   app/pose_command.cpp
   app/render_command.cpp)

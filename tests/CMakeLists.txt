@@ -16,6 +16,11 @@ add_executable(fields_tests unit/test_sampling.cpp unit/test_refine.cpp)
 target_link_libraries(fields_tests PRIVATE loci_fields GTest::gtest_main)
 gtest_discover_tests(fields_tests PROPERTIES LABELS unit)
 
+# Unit tests of the image metric on synthetic images.
+add_executable(compare_tests unit/test_image_metric.cpp)
+target_link_libraries(compare_tests PRIVATE loci_compare GTest::gtest_main)
+gtest_discover_tests(compare_tests PROPERTIES LABELS unit)
+
 # Unit tests of the file readers.
 add_executable(io_tests unit/test_manipulator_file.cpp unit/test_scene_file.cpp)
 target_link_libraries(io_tests PRIVATE loci_io GTest::gtest_main)
@@ -25,9 +30,11 @@ target_compile_definitions(io_tests PRIVATE
 gtest_discover_tests(io_tests PROPERTIES LABELS unit)
 
 # Unit tests of the curves of every paper figure (VTK's contouring, no rendering).
-add_executable(render_tests render/test_contours.cpp)
+add_executable(render_tests render/test_contours.cpp render/test_compare_figures.cpp)
 target_link_libraries(render_tests PRIVATE loci_render loci_io GTest::gtest_main)
-target_compile_definitions(render_tests PRIVATE LOCI_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+target_compile_definitions(render_tests PRIVATE
+  LOCI_SCENES="${PROJECT_SOURCE_DIR}/scenes"
+  LOCI_FIGURES="${PROJECT_SOURCE_DIR}/figures")
 gtest_discover_tests(render_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
 # Tests that run the executable, as a user would, with DISPLAY unset.
@@ -40,3 +47,31 @@ target_compile_definitions(cli_tests PRIVATE
   LOCI_SCENES="${PROJECT_SOURCE_DIR}/scenes")
 add_dependencies(cli_tests loci)
 gtest_discover_tests(cli_tests PROPERTIES LABELS cli)
+
+# Image tests: one per scene in scenes/, rendered into the build tree and compared with
+# figures/NAME.png (tests/README.md: how baselines are made, reviewed and updated).
+set(LOCI_IMAGE_TEST_DIR ${PROJECT_BINARY_DIR}/image-tests)
+function(loci_add_image_test scene baseline)
+  cmake_parse_arguments(ARG "" "EXPECT;LABEL;PREFIX" "" ${ARGN})
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME ${ARG_PREFIX}${name}
+    COMMAND ${CMAKE_COMMAND} -DLOCI=$<TARGET_FILE:loci> -DSCENE=${scene} -DBASELINE=${baseline}
+      -DOUT_DIR=${LOCI_IMAGE_TEST_DIR}/${ARG_LABEL} -DEXPECT=${ARG_EXPECT}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/image/image_test.cmake)
+  set_tests_properties(${ARG_PREFIX}${name} PROPERTIES LABELS ${ARG_LABEL})
+endfunction()
+
+file(GLOB LOCI_SCENE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.toml)
+foreach(scene ${LOCI_SCENE_FILES})
+  get_filename_component(name ${scene} NAME_WE)
+  loci_add_image_test(${scene} ${PROJECT_SOURCE_DIR}/figures/${name}.png
+    EXPECT match LABEL image PREFIX image.)
+endforeach()
+
+# Tests of the tests: perturbed scenes must not pass for their unperturbed baselines.
+file(GLOB LOCI_PERTURBED_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/perturbed/*.toml)
+foreach(scene ${LOCI_PERTURBED_SCENES})
+  get_filename_component(name ${scene} NAME_WE)
+  loci_add_image_test(${scene} ${PROJECT_SOURCE_DIR}/figures/${name}.png
+    EXPECT differ LABEL perturbation PREFIX perturbed.)
+endforeach()

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "app/compare_command.hpp"
 #include "app/pose_command.hpp"
 #include "app/render_command.hpp"
 #include "io/input_error.hpp"
@@ -22,6 +23,8 @@ int runCli(int argc, char** argv) {
 
   PoseOptions pose;
   CLI::App& poseCommand = addPoseCommand(app, pose);
+  CompareOptions compare;
+  CLI::App& compareCommand = addCompareCommand(app, compare);
   RenderOptions render;
   CLI::App& renderCommand = addRenderCommand(app, render);
   CLI::App& schemaCommand = *app.add_subcommand(
@@ -61,6 +64,7 @@ int runCli(int argc, char** argv) {
     if (poseCommand.parsed()) runPose(pose, std::cout);
     if (schemaCommand.parsed()) std::cout << sceneSchemaMarkdown();
     if (renderCommand.parsed()) status = runRender(render);
+    if (compareCommand.parsed()) status = runCompare(compare);
     std::cout.flush();
     if (!std::cout) {
       std::cerr << "loci: cannot write to standard output\n";

@@ -26,6 +26,11 @@ struct Panel {
   double height = 1;           ///< share of the figure's height, relative to the other panels
 };
 
+/// Diverging colour maps for determinant surfaces, both legible with colour blindness:
+/// Moreland's cool-warm (blue–white–red, VTK's diverging colour space) and ColorBrewer's
+/// purple–orange (PuOr).
+enum class ColourMap { CoolWarm, PurpleOrange };
+
 struct Scene {
   std::string name;   ///< the file's stem: NAME.toml → NAME.png
   std::string title;  ///< empty: made from the panels, the plane and the convention
@@ -34,6 +39,7 @@ struct Scene {
   Plane plane;
   std::vector<Panel> panels;
   std::array<int, 2> size{1000, 1400};  ///< image width, height in pixels
+  ColourMap colourMap = ColourMap::CoolWarm;
 };
 
 }  // namespace loci

@@ -25,6 +25,9 @@ constexpr std::array kSchema{
              "the paper's geometry."},
     SceneKey{"", "size", KeyType::IntegerPair, "[1000, 1400]",
              "Image width and height in pixels, each 200 to 8000."},
+    SceneKey{"", "colormap", KeyType::String, "\"cool-warm\"",
+             "Colours of determinant surfaces, diverging about zero and colour-blind-safe: "
+             "`cool-warm` (Moreland's blue–white–red) or `purple-orange` (ColorBrewer PuOr)."},
     SceneKey{"", "plane", KeyType::Table, "required", "The plane of angles sampled."},
     SceneKey{"", "panels", KeyType::TableArray, "required",
              "The panels, top to bottom, one `[[panels]]` table each."},
@@ -294,6 +297,17 @@ Scene loadSceneFile(const std::filesystem::path& file) {
       scene.convention = convention;
     else
       d.error(c->source(), "convention: unknown convention '" + name + "' (known: xyz, zyx)");
+  }
+
+  if (const toml::node* c = root.get("colormap"); c && c->is_string()) {
+    const std::string name = c->value<std::string>().value_or("");
+    if (name == "cool-warm")
+      scene.colourMap = ColourMap::CoolWarm;
+    else if (name == "purple-orange")
+      scene.colourMap = ColourMap::PurpleOrange;
+    else
+      d.error(c->source(),
+              "colormap: unknown colour map '" + name + "' (known: cool-warm, purple-orange)");
   }
 
   if (const toml::node* n = root.get("size"); n && hasType(*n, KeyType::IntegerPair)) {

@@ -10,6 +10,7 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkColorSeries.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkCoordinate.h>
 #include <vtkDoubleArray.h>
@@ -340,7 +341,31 @@ void cameraFor3D(vtkRenderer* r, const Plane& p, double wMid) {
   r->ResetCameraClippingRange();
 }
 
-void surfacePanel(vtkRenderer* r, const Panel& panel, const Figure& fig) {
+/// A diverging map over [lo, hi], neutral at the middle.
+vtkSmartPointer<vtkColorTransferFunction> divergingColours(ColourMap map, double lo, double hi) {
+  auto colours = vtkSmartPointer<vtkColorTransferFunction>::New();
+  if (map == ColourMap::CoolWarm) {
+    // Moreland's cool-warm in VTK's diverging colour space: perceptually ordered on each side
+    // of a neutral zero, and legible with red-green colour blindness.
+    colours->SetColorSpaceToDiverging();
+    colours->AddRGBPoint(lo, 0.230, 0.299, 0.754);
+    colours->AddRGBPoint(hi, 0.706, 0.016, 0.150);
+  } else {
+    // ColorBrewer's PuOr, 11 classes, as a continuous map (purple negative, orange positive).
+    vtkNew<vtkColorSeries> series;
+    series->SetColorScheme(vtkColorSeries::BREWER_DIVERGING_PURPLE_ORANGE_11);
+    const int n = series->GetNumberOfColors();
+    colours->SetColorSpaceToLab();
+    for (int k = 0; k < n; ++k) {
+      const vtkColor3ub c = series->GetColor(n - 1 - k);
+      colours->AddRGBPoint(lo + (hi - lo) * k / (n - 1), c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
+    }
+  }
+  colours->Build();
+  return colours;
+}
+
+void surfacePanel(vtkRenderer* r, const Panel& panel, const Figure& fig, ColourMap colourMap) {
   const SampledPlane& s = fig.sampled;
   const Plane& p = s.plane;
   const double span = std::max(p.uRange[1] - p.uRange[0], p.vRange[1] - p.vRange[0]);
@@ -362,13 +387,8 @@ void surfacePanel(vtkRenderer* r, const Panel& panel, const Figure& fig) {
     const double top = std::ceil(maxAbs / z.unit / niceStep(maxAbs / z.unit, 3)) *
                        niceStep(maxAbs / z.unit, 3) * z.unit;
 
-    // Moreland's cool-warm diverging map (VTK's diverging colour space): perceptually
-    // ordered on each side of a neutral zero, and legible with red-green colour blindness.
-    vtkNew<vtkColorTransferFunction> colours;
-    colours->SetColorSpaceToDiverging();
-    colours->AddRGBPoint(-top / z.unit, 0.230, 0.299, 0.754);
-    colours->AddRGBPoint(top / z.unit, 0.706, 0.016, 0.150);
-    colours->Build();
+    vtkSmartPointer<vtkColorTransferFunction> colours =
+        divergingColours(colourMap, -top / z.unit, top / z.unit);
     vtkNew<vtkLookupTable> table;
     table->SetNumberOfTableValues(256);
     table->SetRange(-top / z.unit, top / z.unit);
@@ -639,7 +659,7 @@ void renderFigure(const Scene& scene, Figure& fig, OffscreenWindow& window) {
     r->SetBackground(1, 1, 1);
     w->AddRenderer(r);
     if (panel.kind == PanelKind::Surface)
-      surfacePanel(r, panel, fig);
+      surfacePanel(r, panel, fig, scene.colourMap);
     else
       contourPanel(r, panel, fig, width / (share * height));
     top -= share;

@@ -137,7 +137,7 @@ INSTANTIATE_TEST_SUITE_P(
                      "--convention 'yxz': unknown convention (known: xyz, zyx)"},
         BadArguments{"UnknownSubcommand",
                      {"posture", "30", "130", "230"},
-                     "unknown subcommand 'posture' (known: pose, render, schema)"},
+                     "unknown subcommand 'posture' (known: pose, compare, render, schema)"},
         BadArguments{"NoSubcommand", {}, "subcommand"},
         BadArguments{"UnknownOption", {"pose", "30", "130", "230", "--jsn"}, "--jsn"},
         BadArguments{

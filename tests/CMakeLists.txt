@@ -38,13 +38,15 @@ target_compile_definitions(render_tests PRIVATE
 gtest_discover_tests(render_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
 # Tests that run the executable, as a user would, with DISPLAY unset.
-add_executable(cli_tests cli/run_loci.cpp cli/test_pose_cli.cpp cli/test_render_cli.cpp)
+add_executable(cli_tests cli/run_loci.cpp cli/test_pose_cli.cpp cli/test_render_cli.cpp
+  cli/test_compare_cli.cpp)
 target_link_libraries(cli_tests PRIVATE loci_kinematics nlohmann_json::nlohmann_json
   VTK::IOImage VTK::IOXML GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   LOCI_EXECUTABLE="$<TARGET_FILE:loci>"
   LOCI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  LOCI_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+  LOCI_SCENES="${PROJECT_SOURCE_DIR}/scenes"
+  LOCI_FIGURES="${PROJECT_SOURCE_DIR}/figures")
 add_dependencies(cli_tests loci)
 gtest_discover_tests(cli_tests PROPERTIES LABELS cli)
 

@@ -75,7 +75,6 @@ std::string serialise(const SceneOutcome& o) {
 std::optional<SceneOutcome> deserialise(const std::string& line) {
   std::istringstream s(line);
   SceneOutcome o;
-  std::string message;
   if (!(s >> o.index >> o.ok >> o.seconds)) return std::nullopt;
   s.get();
   std::getline(s, o.message);

@@ -84,11 +84,9 @@ double refinementTolerance(Field field, double maxAbs) {
 
 vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageData* image,
                                          const Manipulator& m, const Convention& c, Field field,
-                                         const std::vector<double>& levels,
-                                         CurveResidual* residual) {
+                                         const std::vector<double>& levels) {
   const Plane& plane = sampled.plane;
   const double cell = std::max(plane.uSpacing(), plane.vSpacing());
-  const double fieldMax = maxAbsOf(sampled[field]);
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -101,22 +99,17 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
   std::array<vtkNew<vtkDoubleArray>, 3> lengths;
   for (int i = 0; i < 3; ++i) lengths[i]->SetName(("L" + std::to_string(i + 1)).c_str());
 
-  CurveResidual worst;
-  double worstResidual = 0;
   for (double level : levels) {
     // The curve families to trace: det D = 0 as its two factors' zero sets (see the header).
     std::vector<Field> traced{field};
     if (field == Field::DetD && level == 0) traced = {Field::DetDOmega, Field::DetE};
     for (Field piece : traced) {
       const LevelCurve curve{m, c, plane, piece, level};
-      const LevelCurve asked{m, c, plane, field, level};
       const double tolerance = refinementTolerance(piece, maxAbsOf(sampled[piece]));
       for (const std::vector<Vec2>& polyline : gridContours(image, piece, level)) {
         vtkNew<vtkIdList> ids;
         for (Vec2 uv : polyline) {
           refineOntoLevel(curve, uv, tolerance, cell);
-          worstResidual = std::max(worstResidual, std::abs(asked.residual(uv)));
-          ++worst.vertices;
           ids->InsertNextId(points->InsertNextPoint(uv[0], uv[1], 0.0));
           const Vec3 l =
               actuatorLengths(m, orientation(c, radians(plane.angles(uv[0], uv[1]))).rotation);
@@ -129,12 +122,6 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
       }
     }
   }
-  if (isLength(field))
-    worst.lengthMm = worstResidual;
-  else
-    worst.determinantRelative = fieldMax > 0 ? worstResidual / fieldMax : 0;
-  if (residual) *residual = worst;
-
   auto out = vtkSmartPointer<vtkPolyData>::New();
   out->SetPoints(points);
   out->SetLines(lines);

@@ -20,19 +20,6 @@ namespace loci {
 /// field (det_D, det_D_omega, L1, L2, L3).
 vtkSmartPointer<vtkImageData> toImageData(const SampledPlane& sampled);
 
-/// How far refined vertices are from their curves: the worst |f − level| over the vertices.
-struct CurveResidual {
-  double determinantRelative = 0;  ///< for det fields, divided by max |f| over the plane
-  double lengthMm = 0;             ///< for length fields, in mm
-  int vertices = 0;
-
-  void merge(const CurveResidual& other) {
-    determinantRelative = std::max(determinantRelative, other.determinantRelative);
-    lengthMm = std::max(lengthMm, other.lengthMm);
-    vertices += other.vertices;
-  }
-};
-
 /// The curves f = level for each level, as polylines of points (u, v, 0) in degrees (double
 /// precision), each vertex refined onto the analytic curve.
 ///
@@ -47,8 +34,7 @@ struct CurveResidual {
 /// space).
 vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageData* image,
                                          const Manipulator& m, const Convention& c, Field field,
-                                         const std::vector<double>& levels,
-                                         CurveResidual* residual = nullptr);
+                                         const std::vector<double>& levels);
 
 /// The refinement tolerance on |f − level|: 1e-12 · max |f| for determinants (the target is
 /// 1e-9), 1e-9 mm for lengths (the target is 1e-6 mm).

@@ -35,6 +35,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include "render/offscreen_window.hpp"
@@ -440,7 +441,7 @@ void surfacePanel(vtkRenderer* r, const Panel& panel, const Figure& fig, ColourM
   }
 
   // Lengths: one solid colour per field, a shared z axis in mm, and a legend.
-  double lo = INFINITY, hi = -INFINITY;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (Field f : panel.fields)
     for (double x : s[f]) {
       lo = std::min(lo, x);
@@ -619,10 +620,8 @@ Figure computeFigure(const Scene& scene) {
   }
   vtkNew<vtkAppendPolyData> append;
   for (const auto& [field, levels] : wanted) {
-    CurveResidual r;
-    append->AddInputData(levelCurves(fig.sampled, fig.fields, scene.manipulator, *scene.convention,
-                                     field, levels, &r));
-    fig.residual.merge(r);
+    append->AddInputData(
+        levelCurves(fig.sampled, fig.fields, scene.manipulator, *scene.convention, field, levels));
   }
   if (wanted.empty()) {
     fig.curves =

@@ -20,7 +20,6 @@ struct Figure {
   SampledPlane sampled;                  ///< the fields on the plane's grid
   vtkSmartPointer<vtkImageData> fields;  ///< the same as vtkImageData (named arrays)
   vtkSmartPointer<vtkPolyData> curves;   ///< every curve drawn in the figure, refined
-  CurveResidual residual;                ///< the curves' worst distance from exact
   vtkSmartPointer<vtkImageData> image;   ///< the rendered picture (RGB)
 };
 

@@ -11,6 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(LOCI_BUILD_TESTS "Build the test suite" ON)
+option(LOCI_BUILD_BENCHMARKS "Build the benchmarks (bench/)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus 3 REQUIRED)
@@ -27,6 +28,10 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_compile_options($<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
 add_subdirectory(src)
+
+if(LOCI_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 
 if(LOCI_BUILD_TESTS)
   enable_testing()

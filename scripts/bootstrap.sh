@@ -15,7 +15,7 @@ packages=(
   cmake ninja-build g++
   libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libvtk9-dev libosmesa6-dev fonts-dejavu-core
-  libgtest-dev
+  libgtest-dev libbenchmark-dev
 )
 missing=()
 for p in "${packages[@]}"; do

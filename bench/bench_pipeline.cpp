@@ -1,0 +1,94 @@
+/// @file bench_pipeline.cpp
+/// @brief Google Benchmark programs for each stage of a figure: sampling (a plane and a
+/// volume), contouring with refinement, rendering one figure, and PNG encoding.
+/// Run: build/bench/bench_pipeline (BENCHMARKS.md has the numbers and how to reproduce them).
+#include <benchmark/benchmark.h>
+
+#include <vtkImageData.h>
+
+#include "fields/sampling.hpp"
+#include "io/scene_file.hpp"
+#include "render/contours.hpp"
+#include "render/encode.hpp"
+#include "render/figure.hpp"
+#include "render/offscreen_window.hpp"
+
+namespace loci {
+namespace {
+
+Scene paperScene(const char* name) {
+  return loadSceneFile(std::string(LOCI_SCENES) + "/" + name + ".toml");
+}
+
+// All fields (det D, det D_ω, det E, L1–L3) on fig02's plane, 361 × 361 at 1°.
+void BM_SamplePlane(benchmark::State& state) {
+  const Scene scene = paperScene("fig02");
+  for (auto _ : state)
+    benchmark::DoNotOptimize(samplePlane(scene.manipulator, *scene.convention, scene.plane));
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(scene.plane.size()));
+}
+BENCHMARK(BM_SamplePlane)->Unit(benchmark::kMillisecond);
+
+// det D over a cube of angles, N³ samples, as planes of θ1 (the volume of the road ahead).
+void BM_SampleVolumeDetD(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Manipulator m = paperManipulator();
+  for (auto _ : state) {
+    double sum = 0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k)
+          sum += evaluateField(Field::DetD, m, defaultConvention(),
+                               Vec3(360.0 * i / (n - 1), 360.0 * j / (n - 1), 360.0 * k / (n - 1)));
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(state.iterations() * n * n * n);
+}
+BENCHMARK(BM_SampleVolumeDetD)->Arg(61)->Unit(benchmark::kMillisecond);
+
+// Sampling, marching squares and refinement of every curve of one figure.
+void BM_ComputeFigure(benchmark::State& state, const char* name) {
+  const Scene scene = paperScene(name);
+  for (auto _ : state) benchmark::DoNotOptimize(computeFigure(scene));
+}
+BENCHMARK_CAPTURE(BM_ComputeFigure, fig02, "fig02")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ComputeFigure, fig08, "fig08")->Unit(benchmark::kMillisecond);
+
+// Contouring with refinement alone, on sampled fields.
+void BM_ContourAndRefine(benchmark::State& state, const char* name) {
+  const Scene scene = paperScene(name);
+  const Figure figure = computeFigure(scene);
+  const Field field = scene.panels.back().fields[0];
+  const std::vector<double> levels = scene.panels.back().levels;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(levelCurves(figure.sampled, figure.fields, scene.manipulator,
+                                         *scene.convention, field, levels));
+}
+BENCHMARK_CAPTURE(BM_ContourAndRefine, fig02, "fig02")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ContourAndRefine, fig08_L3, "fig08")->Unit(benchmark::kMillisecond);
+
+// Drawing and reading back one figure in a window that is reused (as `loci render` does).
+void BM_RenderFigure(benchmark::State& state, const char* name) {
+  const Scene scene = paperScene(name);
+  Figure figure = computeFigure(scene);
+  OffscreenWindow window;
+  renderFigure(scene, figure, window);  // compile the shaders once
+  for (auto _ : state) renderFigure(scene, figure, window);
+}
+BENCHMARK_CAPTURE(BM_RenderFigure, fig02, "fig02")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RenderFigure, fig05, "fig05")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RenderFigure, fig08, "fig08")->Unit(benchmark::kMillisecond);
+
+void BM_EncodePng(benchmark::State& state) {
+  const Scene scene = paperScene("fig02");
+  Figure figure = computeFigure(scene);
+  OffscreenWindow window;
+  renderFigure(scene, figure, window);
+  for (auto _ : state) benchmark::DoNotOptimize(encodePng(figure.image));
+}
+BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace loci
+
+BENCHMARK_MAIN();

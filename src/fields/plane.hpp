@@ -2,6 +2,7 @@
 /// @brief A plane of orientation angles: one angle fixed, the other two sampled on a grid.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>

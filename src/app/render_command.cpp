@@ -199,6 +199,13 @@ int runRender(const RenderOptions& options) {
     }
   }
 
+  // NAME.toml → DIR/NAME.png: two scenes of one name would overwrite each other's figure.
+  for (std::size_t k = 0; k < scenes.size(); ++k)
+    for (std::size_t j = 0; j < k; ++j)
+      if (scenes[j].name == scenes[k].name)
+        throw InputError("scenes '" + scenes[j].file + "' and '" + scenes[k].file +
+                         "' would both write " + scenes[k].name + ".png; rename one");
+
   const bool terminal = isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   std::size_t done = 0, failed = 0;

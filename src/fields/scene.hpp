@@ -32,6 +32,7 @@ struct Panel {
 enum class ColourMap { CoolWarm, PurpleOrange };
 
 struct Scene {
+  std::string file;   ///< the scene file, as given
   std::string name;   ///< the file's stem: NAME.toml → NAME.png
   std::string title;  ///< empty: made from the panels, the plane and the convention
   Manipulator manipulator = paperManipulator();

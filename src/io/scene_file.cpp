@@ -119,8 +119,8 @@ bool hasType(const toml::node& n, KeyType t) {
       return allOf(isNumber, std::nullopt);
     case KeyType::Table:
       return n.is_table();
-    case KeyType::TableArray:
-      return n.is_array_of_tables();
+    case KeyType::TableArray:  // an empty array too: the reader says it has no tables
+      return n.is_array() && (n.as_array()->empty() || n.is_array_of_tables());
   }
   return false;
 }
@@ -198,16 +198,22 @@ void readPlane(const toml::table& t, Plane& plane, TomlDiagnostics& d) {
       d.error(n->source(), std::string("plane.") + axis + ": the range must increase, got [" +
                                shortNumber(r[0]) + ", " + shortNumber(r[1]) + "]");
   }
-  if (const toml::node* n = t.get("step"); n && n->is_number()) {
-    const double step = plane.stepDeg;
-    const double longest =
-        std::max(plane.uRange[1] - plane.uRange[0], plane.vRange[1] - plane.vRange[0]);
-    if (!(step > 0))
-      d.error(n->source(), "plane.step: must be > 0 degrees, got " + shortNumber(step));
-    else if (longest / step > 4000)
-      d.error(n->source(), "plane.step: " + shortNumber(step) + "° gives " +
-                               std::to_string(static_cast<long>(longest / step) + 1) +
-                               " samples along an axis; at most 4001");
+  // The grid's size, checked whether or not `step` is written: at most 4001 samples an axis.
+  const toml::node* stepNode = t.get("step");
+  const double step = plane.stepDeg;
+  if (stepNode && stepNode->is_number() && !(step > 0)) {
+    d.error(stepNode->source(), "plane.step: must be > 0 degrees, got " + shortNumber(step));
+  } else if (step > 0) {
+    for (const char* axis : {"u", "v"}) {
+      const auto& r = axis[0] == 'u' ? plane.uRange : plane.vRange;
+      const double samples = std::round((r[1] - r[0]) / step) + 1;  // as Plane counts them
+      if (samples <= 4001) continue;                                // false for nan and inf too
+      const toml::node* at = stepNode ? stepNode : t.get(axis);
+      d.error(at ? at->source() : t.source(),
+              std::string("plane.") + axis + " at a step of " + shortNumber(step) + "° gives " +
+                  (samples < 1e15 ? shortNumber(samples) : std::string("more than 1e15")) +
+                  " samples; at most 4001 along an axis");
+    }
   }
 }
 
@@ -288,6 +294,7 @@ Scene loadSceneFile(const std::filesystem::path& file) {
   checkKeys(root, "", "", toml::source_region{}, d);
 
   Scene scene;
+  scene.file = file.string();
   scene.name = file.stem().string();
   scene.title = root["title"].value<std::string>().value_or("");
 
@@ -328,7 +335,7 @@ Scene loadSceneFile(const std::filesystem::path& file) {
   }
 
   if (const toml::array* panels = root["panels"].as_array();
-      panels && panels->is_array_of_tables()) {
+      panels && hasType(*panels, KeyType::TableArray)) {
     if (panels->empty()) d.error(panels->source(), "panels: at least one panel");
     if (panels->size() > 6) d.error(panels->source(), "panels: at most six panels");
     for (std::size_t k = 0; k < panels->size(); ++k) {

@@ -150,6 +150,18 @@ TEST_F(RenderCli, AnOutputDirectoryThatCannotBeMadeIsAnErrorBeforeAnyWork) {
   EXPECT_NE(r.err.find("-o '"), std::string::npos) << r.err;
 }
 
+TEST_F(RenderCli, TwoScenesOfOneNameAreRefusedBeforeAnyWork) {
+  const fs::path other = dir_ / "copy";
+  fs::create_directories(other);
+  fs::copy_file(LOCI_SCENES "/fig08.toml", other / "fig08.toml");
+  const fs::path out = dir_ / "out";
+  const test::RunResult r = runLoci(
+      {"render", LOCI_SCENES "/fig08.toml", (other / "fig08.toml").string(), "-o", out.string()});
+  EXPECT_EQ(r.exitStatus, 2);
+  EXPECT_NE(r.err.find("would both write fig08.png; rename one"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "fig08.png"));
+}
+
 TEST_F(RenderCli, MissingSceneArgumentIsUsageError) {
   const test::RunResult r = runLoci({"render"});
   EXPECT_EQ(r.exitStatus, 2);

@@ -27,10 +27,24 @@ void BM_SamplePlane(benchmark::State& state) {
     benchmark::DoNotOptimize(samplePlane(scene.manipulator, *scene.convention, scene.plane));
   state.SetItemsProcessed(state.iterations() * static_cast<long>(scene.plane.size()));
 }
-BENCHMARK(BM_SamplePlane)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SamplePlane)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// det D over a cube of angles, N³ samples, as planes of θ1 (the volume of the road ahead).
-void BM_SampleVolumeDetD(benchmark::State& state) {
+// det D over the cube [0, 360]³ (the road ahead's whole singularity surface), all cores.
+void BM_SampleDetDCube(benchmark::State& state) {
+  const double step = 360.0 / static_cast<double>(state.range(0) - 1);
+  const Manipulator m = paperManipulator();
+  std::vector<double> out(static_cast<std::size_t>(state.range(0)) * state.range(0) *
+                          state.range(0));  // allocated once: the sampling is measured
+  for (auto _ : state) {
+    sampleDetDCube(m, defaultConvention(), step, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0) * state.range(0) * state.range(0));
+}
+BENCHMARK(BM_SampleDetDCube)->Arg(181)->Arg(361)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same through the per-pose functions on one core, for comparison.
+void BM_PerPoseDetD(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const Manipulator m = paperManipulator();
   for (auto _ : state) {
@@ -44,7 +58,7 @@ void BM_SampleVolumeDetD(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * n * n * n);
 }
-BENCHMARK(BM_SampleVolumeDetD)->Arg(61)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PerPoseDetD)->Arg(61)->Unit(benchmark::kMillisecond);
 
 // Sampling, marching squares and refinement of every curve of one figure.
 void BM_ComputeFigure(benchmark::State& state, const char* name) {

@@ -16,7 +16,8 @@ add_library(loci_fields STATIC
   fields/field.cpp
   fields/refine.cpp
   fields/sampling.cpp)
-target_link_libraries(loci_fields PUBLIC loci_kinematics)
+find_package(Threads REQUIRED)
+target_link_libraries(loci_fields PUBLIC loci_kinematics Threads::Threads)
 
 # Image comparison on plain RGB buffers: no dependencies at all.
 add_library(loci_compare STATIC compare/image_metric.cpp)

@@ -65,6 +65,23 @@ TEST(Sampling, AgreesWithThePerPoseFunctions) {
     }
 }
 
+TEST(Sampling, TheCubeAgreesWithThePerPoseFunctions) {
+  for (const Convention& c : conventions()) {
+    const std::vector<double> cube = sampleDetDCube(paperManipulator(), c, 30);
+    ASSERT_EQ(cube.size(), 13u * 13u * 13u);
+    for (int k = 0; k < 13; ++k)
+      for (int j = 0; j < 13; ++j)
+        for (int i = 0; i < 13; ++i) {
+          const PoseAnalysis pose =
+              analysePose(paperManipulator(), c, Vec3(30.0 * i, 30.0 * j, 30.0 * k));
+          const double scale =
+              pose.dOmega.row(0).norm() * pose.dOmega.row(1).norm() * pose.dOmega.row(2).norm();
+          EXPECT_NEAR(cube[i + 13 * (j + 13 * k)], pose.detD, 1e-12 * scale)
+              << c.name << " at " << 30 * i << ", " << 30 * j << ", " << 30 * k;
+        }
+  }
+}
+
 TEST(Field, NamesRoundTrip) {
   for (Field f : kAllFields) EXPECT_EQ(fieldFromName(fieldName(f)), f);
   EXPECT_FALSE(fieldFromName("det_d").has_value());

@@ -6,7 +6,6 @@
 #include <vtkActor.h>
 #include <vtkActor2D.h>
 #include <vtkAppendPolyData.h>
-#include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -14,6 +13,7 @@
 #include <vtkColorTransferFunction.h>
 #include <vtkCoordinate.h>
 #include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkIntArray.h>
 #include <vtkLegendBoxActor.h>
@@ -23,7 +23,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -55,6 +54,7 @@ constexpr double kVermillion[3] = {0.835, 0.369, 0.0};
 constexpr double kGreen[3] = {0.0, 0.620, 0.451};
 constexpr double kBlack[3] = {0.0, 0.0, 0.0};
 constexpr double kGrey[3] = {0.55, 0.55, 0.55};
+constexpr double kLightGrey[3] = {0.8, 0.8, 0.8};  // grid lines: opaque, so no translucent pass
 const double* const kSeriesColours[3] = {kBlue, kVermillion, kGreen};
 
 void styleText(vtkTextProperty* t, int size, bool bold = false) {
@@ -158,15 +158,13 @@ vtkSmartPointer<vtkTextActor> worldText(const std::string& text, int size, doubl
   return actor;
 }
 
-vtkSmartPointer<vtkBillboardTextActor3D> billboard(const std::string& text, int size,
-                                                   const Vec3& at, int justification,
-                                                   int verticalJustification) {
-  auto actor = vtkSmartPointer<vtkBillboardTextActor3D>::New();
-  actor->SetInput(text.c_str());
-  styleText(actor->GetTextProperty(), size);
-  actor->GetTextProperty()->SetJustification(justification);
-  actor->GetTextProperty()->SetVerticalJustification(verticalJustification);
-  actor->SetPosition(at[0], at[1], at[2]);
+/// A label anchored at a 3D world point and drawn as a 2D overlay: always legible, never hidden
+/// by a surface, and no translucent geometry (which would cost VTK 9.1 an order-independent
+/// translucency pass per renderer).
+vtkSmartPointer<vtkTextActor> label3D(const std::string& text, int size, const Vec3& at,
+                                      int justification, int verticalJustification) {
+  auto actor = worldText(text, size, at[0], at[1], justification, verticalJustification);
+  actor->GetPositionCoordinate()->SetValue(at[0], at[1], at[2]);
   return actor;
 }
 
@@ -240,21 +238,34 @@ struct ZAxis {
   std::string title;
 };
 
-/// A surface over the grid: points (u, v, world z), colour scalars = value / unit.
+/// A surface over the grid: points (u, v, world z), colour scalars = value / unit, and point
+/// normals of the height field by central differences (one-sided at the edges).
 vtkSmartPointer<vtkPolyData> surfaceData(const SampledPlane& s, Field f, const ZAxis& z) {
   const Plane& p = s.plane;
   const int nu = p.uCount(), nv = p.vCount();
   const std::vector<double>& values = s[f];
+  const auto height = [&](int i, int j) {
+    return (values[static_cast<std::size_t>(j) * nu + i] - z.offset) * z.scale;
+  };
   vtkNew<vtkPoints> points;
   points->SetNumberOfPoints(static_cast<vtkIdType>(values.size()));
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
   vtkNew<vtkDoubleArray> scalars;
   scalars->SetName("value");
   scalars->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
       const vtkIdType k = static_cast<vtkIdType>(j) * nu + i;
-      points->SetPoint(k, p.u(i), p.v(j), (values[k] - z.offset) * z.scale);
+      points->SetPoint(k, p.u(i), p.v(j), height(i, j));
       scalars->SetValue(k, values[k] / z.unit);
+      const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, nu - 1);
+      const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, nv - 1);
+      const Vec3 n = Vec3(-(height(i1, j) - height(i0, j)) / (p.u(i1) - p.u(i0)),
+                          -(height(i, j1) - height(i, j0)) / (p.v(j1) - p.v(j0)), 1.0)
+                         .normalized();
+      normals->SetTuple3(k, n[0], n[1], n[2]);
     }
   vtkNew<vtkCellArray> quads;
   quads->AllocateExact((nu - 1) * (nv - 1), 4 * (nu - 1) * (nv - 1));
@@ -264,21 +275,20 @@ vtkSmartPointer<vtkPolyData> surfaceData(const SampledPlane& s, Field f, const Z
       const vtkIdType quad[4] = {a, a + 1, a + 1 + nu, a + nu};
       quads->InsertNextCell(4, quad);
     }
-  vtkNew<vtkPolyData> surface;
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
   surface->SetPoints(points);
   surface->SetPolys(quads);
   surface->GetPointData()->SetScalars(scalars);
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputData(surface);
-  normals->SplittingOff();
-  normals->ConsistencyOff();
-  normals->Update();
-  return normals->GetOutput();
+  surface->GetPointData()->SetNormals(normals);
+  return surface;
 }
 
 /// A box with labelled ticks on three edges: u along the front, v along the right side, z up
 /// the front-left corner, for a camera looking from (+u, −v, +z).
-void addAxes3D(vtkRenderer* r, const Plane& p, const ZAxis& z, double zLo, double zHi) {
+/// Returns the bounds of the box and its label anchors, for framing the camera (the labels are
+/// 2D overlays, which VTK leaves out of a renderer's bounds).
+std::array<double, 6> addAxes3D(vtkRenderer* r, const Plane& p, const ZAxis& z, double zLo,
+                                double zHi) {
   const double u0 = p.uRange[0], u1 = p.uRange[1], v0 = p.vRange[0], v1 = p.vRange[1];
   const double w0 = (zLo - z.offset) * z.scale, w1 = (zHi - z.offset) * z.scale;
   const double tick = 0.02 * std::max(u1 - u0, v1 - v0);
@@ -298,36 +308,37 @@ void addAxes3D(vtkRenderer* r, const Plane& p, const ZAxis& z, double zLo, doubl
     box.add({u, v0, w0}, {u, v0 - tick, w0});
     grid.add({u, v1, w0}, {u, v1, w1});
     grid.add({u, v0, w0}, {u, v1, w0});
-    r->AddActor(billboard(formatNumber(u), labelSize, {u, v0 - 2.5 * tick, w0}, VTK_TEXT_CENTERED,
+    r->AddActor2D(label3D(formatNumber(u), labelSize, {u, v0 - 2.5 * tick, w0}, VTK_TEXT_CENTERED,
                           VTK_TEXT_TOP));
   }
   for (double v : angleTicks(p.vRange)) {
     box.add({u1, v, w0}, {u1 + tick, v, w0});
     grid.add({u0, v, w0}, {u0, v, w1});
     grid.add({u0, v, w0}, {u1, v, w0});
-    r->AddActor(billboard(formatNumber(v), labelSize, {u1 + 2.5 * tick, v, w0}, VTK_TEXT_LEFT,
-                          VTK_TEXT_TOP));
+    r->AddActor2D(
+        label3D(formatNumber(v), labelSize, {u1 + 2.5 * tick, v, w0}, VTK_TEXT_LEFT, VTK_TEXT_TOP));
   }
   for (double value : ticks(zLo, zHi, niceStep((zHi - zLo) / z.unit, 6) * z.unit)) {
     const double w = (value - z.offset) * z.scale;
     box.add({u0, v0, w}, {u0 - tick, v0, w});
     grid.add({u0, v0, w}, {u0, v1, w});
     grid.add({u0, v1, w}, {u1, v1, w});
-    r->AddActor(billboard(formatNumber(value / z.unit), labelSize, {u0 - 2 * tick, v0, w},
+    r->AddActor2D(label3D(formatNumber(value / z.unit), labelSize, {u0 - 2 * tick, v0, w},
                           VTK_TEXT_RIGHT, VTK_TEXT_CENTERED));
   }
-  r->AddActor(billboard(std::string(kThetaLabels[p.uAxis()]) + " (deg)", titleSize,
+  r->AddActor2D(label3D(std::string(kThetaLabels[p.uAxis()]) + " (deg)", titleSize,
                         {0.5 * (u0 + u1), v0 - 9 * tick, w0}, VTK_TEXT_CENTERED, VTK_TEXT_TOP));
-  r->AddActor(billboard(std::string(kThetaLabels[p.vAxis()]) + " (deg)", titleSize,
+  r->AddActor2D(label3D(std::string(kThetaLabels[p.vAxis()]) + " (deg)", titleSize,
                         {u1 + 9 * tick, 0.5 * (v0 + v1), w0}, VTK_TEXT_LEFT, VTK_TEXT_TOP));
-  r->AddActor(
-      billboard(z.title, titleSize, {u0, v0, w1 + 6 * tick}, VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM));
+  r->AddActor2D(
+      label3D(z.title, titleSize, {u0, v0, w1 + 6 * tick}, VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM));
   r->AddActor(box.actor(kBlack, 1.5));
-  r->AddActor(grid.actor(kGrey, 0.8));
-  r->GetActors()->GetLastActor()->GetProperty()->SetOpacity(0.45);
+  r->AddActor(grid.actor(kLightGrey, 0.8));
+  // Text hangs below and beside its anchor: leave room for it.
+  return {u0 - 4 * tick, u1 + 12 * tick, v0 - 12 * tick, v1, w0 - 4 * tick, w1 + 8 * tick};
 }
 
-void cameraFor3D(vtkRenderer* r, const Plane& p, double wMid) {
+void cameraFor3D(vtkRenderer* r, const Plane& p, double wMid, std::array<double, 6> bounds) {
   const Vec3 centre(0.5 * (p.uRange[0] + p.uRange[1]), 0.5 * (p.vRange[0] + p.vRange[1]), wMid);
   const double az = radians(37.5), el = radians(28.0);
   const Vec3 direction(std::cos(el) * std::sin(az), -std::cos(el) * std::cos(az), std::sin(el));
@@ -337,8 +348,8 @@ void cameraFor3D(vtkRenderer* r, const Plane& p, double wMid) {
   camera->SetPosition(eye.data());
   camera->SetViewUp(0, 0, 1);
   camera->SetViewAngle(20);
-  r->ResetCamera();
-  camera->Zoom(1.25);
+  r->ResetCamera(bounds.data());
+  camera->Zoom(1.2);
   r->ResetCameraClippingRange();
 }
 
@@ -415,7 +426,7 @@ void surfacePanel(vtkRenderer* r, const Panel& panel, const Figure& fig, ColourM
     // The zero level on the surface (z = 0 there), as in the contour panel.
     r->AddActor(curveActor(selectCurves(fig.curves, f, 0.0), kBlack, 2.0));
 
-    addAxes3D(r, p, z, -top, top);
+    const std::array<double, 6> bounds = addAxes3D(r, p, z, -top, top);
 
     vtkNew<vtkScalarBarActor> bar;
     bar->SetLookupTable(table);
@@ -436,7 +447,7 @@ void surfacePanel(vtkRenderer* r, const Panel& panel, const Figure& fig, ColourM
     bar->SetBarRatio(0.3);
     bar->SetTextPad(6);
     r->AddActor2D(bar);
-    cameraFor3D(r, p, 0);
+    cameraFor3D(r, p, 0, bounds);
     return;
   }
 
@@ -488,8 +499,7 @@ void surfacePanel(vtkRenderer* r, const Panel& panel, const Figure& fig, ColourM
   legend->GetPositionCoordinate()->SetValue(0.84, 0.72);
   legend->GetPosition2Coordinate()->SetValue(0.14, 0.16);
   r->AddActor2D(legend);
-  addAxes3D(r, p, z, lo, hi);
-  cameraFor3D(r, p, 0.5 * (hi - lo) * z.scale);
+  cameraFor3D(r, p, 0.5 * (hi - lo) * z.scale, addAxes3D(r, p, z, lo, hi));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -6,11 +6,13 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <numeric>
 #include <optional>
 #include <sstream>
 
@@ -94,14 +96,19 @@ void makeDirectory(const std::string& dir, const char* option) {
 template <typename Report>
 void renderAll(const std::vector<Scene>& scenes, const RenderOptions& options, Report report) {
   const std::size_t jobs = std::min<std::size_t>(options.jobs, scenes.size());
+  // Figures of one size one after the other: each change of size rebuilds the window's
+  // framebuffers.
+  std::vector<std::size_t> order(scenes.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return scenes[a].size < scenes[b].size; });
   if (jobs <= 1) {
     OffscreenWindow window;
-    for (std::size_t k = 0; k < scenes.size(); ++k)
-      report(renderOne(scenes[k], k, options, window));
+    for (std::size_t k : order) report(renderOne(scenes[k], k, options, window));
     return;
   }
-  // Each worker renders scenes w, w + jobs, w + 2·jobs, ... with its own context, and reports
-  // one line per scene on its pipe. Forked before any OpenGL exists in this process.
+  // Each worker renders scenes w, w + jobs, w + 2·jobs, ... of `order` with its own context,
+  // and reports one line per scene on its pipe. Forked before any OpenGL exists here.
   std::vector<pid_t> workers;
   std::vector<FILE*> pipes;
   for (std::size_t w = 0; w < jobs; ++w) {
@@ -117,8 +124,9 @@ void renderAll(const std::vector<Scene>& scenes, const RenderOptions& options, R
       int status = 0;
       try {
         OffscreenWindow window;
-        for (std::size_t k = w; k < scenes.size(); k += jobs) {
-          const std::string line = serialise(renderOne(scenes[k], k, options, window));
+        for (std::size_t n = w; n < order.size(); n += jobs) {
+          const std::string line =
+              serialise(renderOne(scenes[order[n]], order[n], options, window));
           if (write(fds[1], line.data(), line.size()) != static_cast<ssize_t>(line.size()))
             status = 1;
         }

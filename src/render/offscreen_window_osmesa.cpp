@@ -102,7 +102,9 @@ OffscreenWindow::OffscreenWindow() : backend_(std::make_unique<Backend>()) {
   w->SetSupportsOpenGL(true);
   w->SetIsCurrent(true);
   w->SetOffScreenRendering(true);
-  w->SetMultiSamples(8);
+  // 4× multisampling for smooth lines and edges. llvmpipe offers no more (asking for 8 gives
+  // byte-identical images); it is half the cost of a figure (BENCHMARKS.md).
+  w->SetMultiSamples(4);
 }
 
 OffscreenWindow::~OffscreenWindow() {

@@ -59,7 +59,8 @@ add_executable(loci
   app/compare_command.cpp
   app/main.cpp
   app/pose_command.cpp
-  app/render_command.cpp)
+  app/render_command.cpp
+  app/stop_signals.cpp)
 target_compile_definitions(loci PRIVATE LOCI_VERSION="${PROJECT_VERSION}")
 target_link_libraries(loci PRIVATE loci_io loci_render CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(loci PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

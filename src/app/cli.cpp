@@ -9,6 +9,7 @@
 #include "app/compare_command.hpp"
 #include "app/pose_command.hpp"
 #include "app/render_command.hpp"
+#include "app/stop_signals.hpp"
 #include "io/input_error.hpp"
 #include "io/scene_file.hpp"
 
@@ -59,6 +60,7 @@ int runCli(int argc, char** argv) {
     return kExitBadInput;
   }
 
+  installStopHandlers();  // before any output is written
   try {
     int status = kExitSuccess;
     if (poseCommand.parsed()) runPose(pose, std::cout);

@@ -20,6 +20,7 @@
 #include <vtkPolyData.h>
 
 #include "app/cli.hpp"
+#include "app/stop_signals.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/scene_file.hpp"
@@ -83,6 +84,19 @@ std::optional<SceneOutcome> deserialise(const std::string& line) {
   return o;
 }
 
+/// Removes DIR/.NAME.XXXXXX files that a killed writeFileAtomically of `target` left.
+void removeStaleTemporaries(const fs::path& target) {
+  const std::string prefix = temporaryPrefix(target);
+  const fs::path dir = fs::path(prefix).parent_path();
+  const std::string name = fs::path(prefix).filename().string();
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir.empty() ? "." : dir, ec)) {
+    const std::string file = entry.path().filename().string();
+    if (file.size() == name.size() + 6 && file.compare(0, name.size(), name) == 0)
+      fs::remove(entry.path(), ec);
+  }
+}
+
 void makeDirectory(const std::string& dir, const char* option) {
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -119,6 +133,7 @@ void renderAll(const std::vector<Scene>& scenes, const RenderOptions& options, R
     const pid_t pid = fork();
     if (pid < 0) throw std::runtime_error("cannot fork a worker for -j");
     if (pid == 0) {
+      forgetWorkersToStop();
       close(fds[0]);
       for (FILE* p : pipes) fclose(p);
       int status = 0;
@@ -139,6 +154,7 @@ void renderAll(const std::vector<Scene>& scenes, const RenderOptions& options, R
     }
     close(fds[1]);
     workers.push_back(pid);
+    addWorkerToStop(pid);
     pipes.push_back(fdopen(fds[0], "r"));
   }
   // Read the workers' reports as they come (one poll loop over the pipes).
@@ -213,6 +229,14 @@ int runRender(const RenderOptions& options) {
       if (scenes[j].name == scenes[k].name)
         throw InputError("scenes '" + scenes[j].file + "' and '" + scenes[k].file +
                          "' would both write " + scenes[k].name + ".png; rename one");
+
+  // What a killed run left: temporaries of the files this run writes.
+  for (const Scene& scene : scenes) {
+    removeStaleTemporaries(fs::path(options.outputDir) / (scene.name + ".png"));
+    if (options.dataDir)
+      for (const char* extension : {".vti", ".vtp"})
+        removeStaleTemporaries(fs::path(*options.dataDir) / (scene.name + extension));
+  }
 
   const bool terminal = isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();

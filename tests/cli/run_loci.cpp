@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
+#include <csignal>
 #include <cstring>
 #include <stdexcept>
 
@@ -33,7 +35,7 @@ std::vector<char*> pointers(std::vector<std::string>& strings) {
 
 }  // namespace
 
-RunResult runLoci(const std::vector<std::string>& arguments) {
+RunResult runLoci(const std::vector<std::string>& arguments, int signal, int afterMs) {
   std::vector<std::string> argv{LOCI_EXECUTABLE};
   argv.insert(argv.end(), arguments.begin(), arguments.end());
   std::vector<std::string> env = environmentWithoutDisplay();
@@ -57,8 +59,24 @@ RunResult runLoci(const std::vector<std::string>& arguments) {
   RunResult result{0, "", ""};
   std::array<pollfd, 2> fds{pollfd{outPipe[0], POLLIN, 0}, pollfd{errPipe[0], POLLIN, 0}};
   int open = 2;
+  const auto start = std::chrono::steady_clock::now();
+  bool signalled = signal == 0;
   while (open > 0) {
-    if (poll(fds.data(), fds.size(), -1) < 0) break;
+    int timeout = -1;
+    if (!signalled) {
+      const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>(
+                               std::chrono::steady_clock::now() - start)
+                               .count();
+      if (elapsed >= afterMs) {
+        kill(pid, signal);
+        signalled = true;
+      } else {
+        timeout = static_cast<int>(afterMs - elapsed);
+      }
+    }
+    const int ready = poll(fds.data(), fds.size(), timeout);
+    if (ready < 0) break;
+    if (ready == 0) continue;
     for (int k = 0; k < 2; ++k) {
       if (fds[k].fd < 0 || fds[k].revents == 0) continue;
       char buffer[65536];

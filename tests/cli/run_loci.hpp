@@ -14,7 +14,8 @@ struct RunResult {
   std::string err;
 };
 
-/// Runs LOCI_EXECUTABLE with `arguments` (no shell involved).
-RunResult runLoci(const std::vector<std::string>& arguments);
+/// Runs LOCI_EXECUTABLE with `arguments` (no shell involved). With signal > 0, sends it that
+/// signal `afterMs` milliseconds after the start.
+RunResult runLoci(const std::vector<std::string>& arguments, int signal = 0, int afterMs = 0);
 
 }  // namespace loci::test

@@ -14,6 +14,7 @@
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -160,6 +161,58 @@ TEST_F(RenderCli, TwoScenesOfOneNameAreRefusedBeforeAnyWork) {
   EXPECT_EQ(r.exitStatus, 2);
   EXPECT_NE(r.err.find("would both write fig08.png; rename one"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out / "fig08.png"));
+}
+
+/// Every file in `dir` is a whole PNG of a scene's size, and nothing else is there.
+void expectOnlyWholePngs(const fs::path& dir) {
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    ASSERT_EQ(entry.path().extension(), ".png") << "left behind: " << name;
+    vtkNew<vtkPNGReader> reader;
+    ASSERT_TRUE(reader->CanReadFile(entry.path().c_str())) << name;
+    reader->SetFileName(entry.path().c_str());
+    reader->Update();
+    int dims[3];
+    reader->GetOutput()->GetDimensions(dims);
+    EXPECT_EQ(dims[0], 1000) << name;
+    EXPECT_GE(dims[1], 900) << name;
+  }
+}
+
+std::vector<std::string> allScenesInto(const fs::path& out, const char* jobs) {
+  std::vector<std::string> args{"render"};
+  for (const auto& entry : fs::directory_iterator(LOCI_SCENES))
+    if (entry.path().extension() == ".toml") args.push_back(entry.path().string());
+  args.insert(args.end(), {"-o", out.string(), "-j", jobs});
+  return args;
+}
+
+TEST_F(RenderCli, SigintStopsABatchLeavingOnlyWholePngs) {
+  const fs::path out = dir_ / "out";
+  const test::RunResult r = runLoci(allScenesInto(out, "1"), SIGINT, 1500);
+  EXPECT_EQ(r.exitStatus, 128 + SIGINT) << r.err;
+  expectOnlyWholePngs(out);
+}
+
+TEST_F(RenderCli, SigtermStopsParallelWorkersLeavingOnlyWholePngs) {
+  const fs::path out = dir_ / "out";
+  const test::RunResult r = runLoci(allScenesInto(out, "2"), SIGTERM, 1500);
+  EXPECT_EQ(r.exitStatus, 128 + SIGTERM) << r.err;
+  usleep(300000);  // the workers, stopped too, remove their own temporaries
+  expectOnlyWholePngs(out);
+}
+
+TEST_F(RenderCli, AfterSigkillTheNextRunRemovesWhatWasLeft) {
+  const fs::path out = dir_ / "out";
+  runLoci(allScenesInto(out, "1"), SIGKILL, 1200);
+  for (const auto& entry : fs::directory_iterator(out)) {  // whole PNGs, or hidden temporaries
+    if (entry.path().extension() == ".png") {
+      EXPECT_TRUE(vtkNew<vtkPNGReader>()->CanReadFile(entry.path().c_str()));
+    }
+  }
+  { std::ofstream(out / ".fig02.png.abcdef") << "half a PNG"; }  // as a kill mid-write leaves
+  ASSERT_EQ(runLoci({"render", LOCI_SCENES "/fig02.toml", "-o", out.string()}).exitStatus, 0);
+  EXPECT_FALSE(fs::exists(out / ".fig02.png.abcdef"));
 }
 
 TEST_F(RenderCli, MissingSceneArgumentIsUsageError) {

@@ -77,3 +77,22 @@ foreach(scene ${LOCI_PERTURBED_SCENES})
   loci_add_image_test(${scene} ${PROJECT_SOURCE_DIR}/figures/${name}.png
     EXPECT differ LABEL perturbation PREFIX perturbed.)
 endforeach()
+
+# The bad-input corpus: one test per file of bad/scenes, bad/manipulators and bad/args, each
+# with its expected exit status and a fragment of the expected message (bad/run_case.cmake).
+file(GLOB LOCI_BAD_CASES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/bad/scenes/*.toml
+  ${CMAKE_CURRENT_SOURCE_DIR}/bad/manipulators/*.toml
+  ${CMAKE_CURRENT_SOURCE_DIR}/bad/args/*.args)
+foreach(case ${LOCI_BAD_CASES})
+  get_filename_component(kind ${case} DIRECTORY)
+  get_filename_component(kind ${kind} NAME)
+  get_filename_component(name ${case} NAME_WE)
+  add_test(NAME bad.${kind}.${name}
+    COMMAND ${CMAKE_COMMAND} -DLOCI=$<TARGET_FILE:loci> -DCASE=${case}
+      -DOUT=${PROJECT_BINARY_DIR}/bad-cases/${kind}.${name}
+      -DSCENES=${PROJECT_SOURCE_DIR}/scenes -DFIGURES=${PROJECT_SOURCE_DIR}/figures
+      -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/bad
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/bad/run_case.cmake)
+  set_tests_properties(bad.${kind}.${name} PROPERTIES LABELS bad)
+endforeach()

@@ -1,6 +1,6 @@
 /// @file test_pose_cli.cpp
-/// @brief `loci pose` as a user runs it: the JSON it prints, and exit status 2 with a message
-/// naming the culprit for every kind of bad input.
+/// @brief `loci pose` as a user runs it: the JSON it prints, the human-readable form, help and
+/// version. (Its bad inputs are in tests/bad/.)
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -98,60 +98,7 @@ TEST(PoseCli, HelpAndVersionExitZero) {
   EXPECT_EQ(v.out.rfind("loci ", 0), 0u) << v.out;
 }
 
-struct BadArguments {
-  const char* label;
-  std::vector<std::string> arguments;
-  std::string fragment;  // expected on stderr
-  friend void PrintTo(const BadArguments& b, std::ostream* os) { *os << b.label; }
-};
-
-class PoseBadInput : public ::testing::TestWithParam<BadArguments> {};
-
-TEST_P(PoseBadInput, ExitsTwoNamingTheCulprit) {
-  const test::RunResult r = runLoci(GetParam().arguments);
-  EXPECT_EQ(r.exitStatus, 2) << r.out << r.err;
-  EXPECT_EQ(r.out, "");
-  EXPECT_NE(r.err.find(GetParam().fragment), std::string::npos)
-      << "stderr: " << r.err << "\nexpected to contain: " << GetParam().fragment;
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    Arguments, PoseBadInput,
-    ::testing::Values(
-        BadArguments{"NotANumber", {"pose", "30", "abc", "230"}, "angle θ2 'abc': not a number"},
-        BadArguments{
-            "TrailingText", {"pose", "30deg", "130", "230"}, "angle θ1 '30deg': not a number"},
-        BadArguments{
-            "Nan", {"pose", "30", "130", "nan"}, "angle θ3 'nan': must be a finite number"},
-        BadArguments{
-            "Inf", {"pose", "inf", "130", "230"}, "angle θ1 'inf': must be a finite number"},
-        BadArguments{"Overflow",
-                     {"pose", "30", "1e999", "230"},
-                     "angle θ2 '1e999': must be a finite number"},
-        BadArguments{"TwoAngles", {"pose", "30", "130"}, "angles"},
-        BadArguments{
-            "FourAngles", {"pose", "30", "130", "230", "10"}, "angles: At Most 3 required"},
-        BadArguments{"NoAngles", {"pose"}, "angles"},
-        BadArguments{"UnknownConvention",
-                     {"pose", "30", "130", "230", "--convention", "yxz"},
-                     "--convention 'yxz': unknown convention (known: xyz, zyx)"},
-        BadArguments{"UnknownSubcommand",
-                     {"posture", "30", "130", "230"},
-                     "unknown subcommand 'posture' (known: pose, compare, render, schema)"},
-        BadArguments{"NoSubcommand", {}, "subcommand"},
-        BadArguments{"UnknownOption", {"pose", "30", "130", "230", "--jsn"}, "--jsn"},
-        BadArguments{
-            "NegativeTolerance", {"pose", "30", "130", "230", "--tolerance", "-1"}, "--tolerance"},
-        BadArguments{"MissingManipulator",
-                     {"pose", "30", "130", "230", "--manipulator", "/nonexistent/m.toml"},
-                     "/nonexistent/m.toml: cannot be opened for reading"},
-        BadArguments{"BadManipulator",
-                     {"pose", "30", "130", "230", "--manipulator", kData + "bad_nan.toml"},
-                     kData + "bad_nan.toml:1:33: base[1][1]: must be finite, got nan"},
-        BadArguments{"ManipulatorSyntax",
-                     {"pose", "30", "130", "230", "--manipulator", kData + "bad_syntax.toml"},
-                     kData + "bad_syntax.toml:2:"}),
-    [](const auto& info) { return std::string(info.param.label); });
+// Bad argument lists are CTest cases of tests/bad/args (tests/bad/run_case.cmake).
 
 // Negative angles are angles, not options.
 TEST(PoseCli, NegativeAnglesAreAccepted) {

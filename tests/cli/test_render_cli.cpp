@@ -29,6 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::runLoci;
 const std::string kData = LOCI_TEST_DATA "/scenes/";
+const std::string kBad = LOCI_TEST_DATA "/../bad/scenes/";
 
 class RenderCli : public ::testing::Test {
  protected:
@@ -114,12 +115,12 @@ TEST_F(RenderCli, DataFilesHoldTheFieldsAndTheCurves) {
 }
 
 TEST_F(RenderCli, ABadSceneDoesNotStopTheOthersAndExitsTwo) {
-  const fs::path kept = dir_ / "bad_type.png";
+  const fs::path kept = dir_ / "type.png";
   { std::ofstream(kept) << "an earlier, good figure"; }
   const test::RunResult r =
-      runLoci({"render", kData + "bad_type.toml", kData + "good_small.toml", "-o", dir_.string()});
+      runLoci({"render", kBad + "type.toml", kData + "good_small.toml", "-o", dir_.string()});
   EXPECT_EQ(r.exitStatus, 2);
-  EXPECT_NE(r.err.find("bad_type.toml:3:9: plane.value: expected number, got string"),
+  EXPECT_NE(r.err.find("type.toml:3:9: plane.value: expected number, got string"),
             std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("1 of 2 figures written"), std::string::npos) << r.err;

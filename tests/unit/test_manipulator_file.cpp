@@ -1,6 +1,7 @@
 /// @file test_manipulator_file.cpp
-/// @brief Manipulator files: good ones load exactly; each bad one is refused with a message
-/// naming the file, the line and column, and the key.
+/// @brief Manipulator files: good ones load exactly; a bad one's problems all come in one
+/// message; missing files and directories are named. (Each file of tests/bad/manipulators is a
+/// CTest case, labelled `bad`.)
 #include <gtest/gtest.h>
 
 #include <string>
@@ -12,6 +13,7 @@ namespace loci {
 namespace {
 
 const std::string kData = LOCI_TEST_DATA "/manipulators/";
+const std::string kBad = LOCI_TEST_DATA "/../bad/manipulators/";
 
 std::string errorOf(const std::string& file) {
   try {
@@ -37,43 +39,10 @@ TEST(ManipulatorFile, FloatsAndIntegersAreBothNumbers) {
   EXPECT_EQ(m.platform[2], Vec3(30.0, -210.0, 360.125));
 }
 
-struct BadFile {
-  const char* name;
-  const char* fragment;  // expected in the message, after "FILE:"
-  friend void PrintTo(const BadFile& b, std::ostream* os) { *os << b.name; }
-};
-
-class BadManipulatorFile : public ::testing::TestWithParam<BadFile> {};
-
-TEST_P(BadManipulatorFile, IsRefusedWithFileLineAndKey) {
-  const std::string file = kData + GetParam().name;
-  const std::string message = errorOf(file);
-  EXPECT_EQ(message.rfind(file + ":", 0), 0u) << message;  // starts with the file's name
-  EXPECT_NE(message.find(GetParam().fragment), std::string::npos)
-      << "message: " << message << "\nexpected to contain: " << GetParam().fragment;
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    Corpus, BadManipulatorFile,
-    ::testing::Values(
-        BadFile{"bad_two_rows.toml",
-                ":1:8: base: expected an array of three [x, y, z] rows, got an array of 2"},
-        BadFile{"bad_short_row.toml",
-                ":1:28: base[1]: expected [x, y, z] (three numbers, mm), got an array of 2"},
-        BadFile{"bad_string.toml", ":2:36: platform[1][1]: expected a number (mm), got a string"},
-        BadFile{"bad_nan.toml", ":1:33: base[1][1]: must be finite, got nan"},
-        BadFile{"bad_inf.toml", ":2:58: platform[2][2]: must be finite, got inf"},
-        BadFile{"bad_unknown_key.toml", ":3:1: unknown key 'platfrom'"},
-        BadFile{"bad_syntax.toml", ":2:63: syntax error: Error while parsing array"},
-        BadFile{"bad_missing_platform.toml", "missing key 'platform'"},
-        BadFile{"bad_types.toml", "base: expected an array of three [x, y, z] rows, got a string"}),
-    [](const auto& info) {
-      std::string n = info.param.name;
-      return n.substr(0, n.find('.'));
-    });
+// Each bad file of tests/bad/manipulators is a CTest case of its own (tests/bad/run_case.cmake).
 
 TEST(ManipulatorFile, ReportsEveryProblemOfAFileAtOnce) {
-  const std::string message = errorOf(kData + "bad_types.toml");
+  const std::string message = errorOf(kBad + "types.toml");
   EXPECT_NE(message.find(":1:8: base: expected an array"), std::string::npos) << message;
   EXPECT_NE(message.find(":2:58: platform[2][2]: expected a number (mm), got a boolean"),
             std::string::npos)

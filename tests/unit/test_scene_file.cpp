@@ -1,6 +1,7 @@
 /// @file test_scene_file.cpp
-/// @brief Scene files: the paper's twelve parse to what SPEC's table says; each bad file is
-/// refused with file:line:column and the key; scenes/README.md documents the schema in code.
+/// @brief Scene files: the paper's twelve parse to what SPEC's table says; defaults;
+/// scenes/README.md documents the schema in code. (Each file of tests/bad/scenes is a CTest
+/// case, labelled `bad`.)
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -85,58 +86,7 @@ TEST(SceneFile, DefaultsAndARelativeManipulatorFile) {
   EXPECT_EQ(s.manipulator.base[0], paperManipulator().base[0]);
 }
 
-struct BadScene {
-  const char* name;
-  const char* fragment;
-  friend void PrintTo(const BadScene& b, std::ostream* os) { *os << b.name; }
-};
-
-class BadSceneFile : public ::testing::TestWithParam<BadScene> {};
-
-TEST_P(BadSceneFile, IsRefusedWithFileLineAndKey) {
-  const std::string file = kData + GetParam().name;
-  std::string message = "(no error)";
-  try {
-    loadSceneFile(file);
-  } catch (const InputError& e) {
-    message = e.what();
-  }
-  EXPECT_EQ(message.rfind(file, 0), 0u) << message;
-  EXPECT_NE(message.find(GetParam().fragment), std::string::npos)
-      << "message: " << message << "\nexpected to contain: " << GetParam().fragment;
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    Corpus, BadSceneFile,
-    ::testing::Values(
-        BadScene{"bad_unknown_key.toml", ":1:1: unknown key 'titel' (known here: title,"},
-        BadScene{"bad_type.toml", ":3:9: plane.value: expected number, got string"},
-        BadScene{"bad_fixed.toml",
-                 ":2:9: plane.fixed: expected theta1, theta2 or theta3, got 'phi'"},
-        BadScene{"bad_step.toml", ":4:8: plane.step: must be > 0 degrees, got 0"},
-        BadScene{"bad_huge_step.toml",
-                 ":4:8: plane.u at a step of 0.001° gives 360001 samples; at most 4001"},
-        BadScene{"bad_huge_range.toml",
-                 ":4:5: plane.u at a step of 1° gives 1e+06 samples; at most 4001"},
-        BadScene{"bad_infinite_range.toml",
-                 ":4:5: plane.u at a step of 1° gives more than 1e15 samples"},
-        BadScene{"bad_empty_panels.toml", ":1:10: panels: at least one panel"},
-        BadScene{"bad_field.toml",
-                 ":6:11: panels[0].fields[0]: unknown field 'det_F' (known: det_D,"},
-        BadScene{"bad_nan.toml", ":3:9: plane.value: must be finite"},
-        BadScene{"bad_range.toml", ":4:5: plane.u: the range must increase, got [360, 0]"},
-        BadScene{"bad_size.toml", ":1:9: size[0]: must be 200 to 8000 pixels, got 10"},
-        BadScene{"bad_no_panels.toml", ": missing key 'panels'"},
-        BadScene{"bad_convention.toml", ":1:14: convention: unknown convention 'yxz'"},
-        BadScene{"bad_syntax.toml", ":1:7: syntax error"},
-        BadScene{"bad_panel_kind.toml", ":5:8: panels[0].kind: expected surface or contour"},
-        BadScene{"bad_two_dets.toml",
-                 ":6:10: panels[0].fields: a surface panel draws one determinant"},
-        BadScene{"bad_manipulator.toml", ":1:15: manipulator: "}),
-    [](const auto& info) {
-      std::string n = info.param.name;
-      return n.substr(0, n.find('.'));
-    });
+// Each bad file of tests/bad/scenes is a CTest case of its own (tests/bad/run_case.cmake).
 
 // scenes/README.md carries the schema exactly as `loci schema` prints it from the code.
 TEST(SceneSchema, ScenesReadmeDocumentsEveryKey) {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's two commands, in one script, run from the repository root as root:
 #   bash scripts/bootstrap.sh figures   install what is missing, build, render scenes/ into figures/
-#   bash scripts/bootstrap.sh test      install what is missing, build, run the whole test suite
+#   bash scripts/bootstrap.sh test      install what is missing, build, run the whole test suite,
+#                                       then again built with ASan + UBSan (CMakePresets.json)
 # The install step installs only missing Debian packages and is silent when nothing is missing.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -32,8 +33,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build
+cmake --preset release >/dev/null
+cmake --build --preset release
 
 unset DISPLAY
 case "$1" in
@@ -41,6 +42,10 @@ case "$1" in
     ./build/loci render scenes/*.toml -o figures -j 2
     ;;
   test)
-    ctest --test-dir build --output-on-failure
+    ctest --preset release
+    # The same suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
+    cmake --preset asan >/dev/null
+    cmake --build --preset asan
+    ctest --preset asan -j 2
     ;;
 esac

@@ -109,6 +109,7 @@ void makeDirectory(const std::string& dir, const char* option) {
 /// `report` for each outcome as it arrives.
 template <typename Report>
 void renderAll(const std::vector<Scene>& scenes, const RenderOptions& options, Report report) {
+  if (scenes.empty()) return;  // no context for nothing to draw
   const std::size_t jobs = std::min<std::size_t>(options.jobs, scenes.size());
   // Figures of one size one after the other: each change of size rebuilds the window's
   // framebuffers.

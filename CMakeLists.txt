@@ -12,6 +12,7 @@ endif()
 
 option(LOCI_BUILD_TESTS "Build the test suite" ON)
 option(LOCI_BUILD_BENCHMARKS "Build the benchmarks (bench/)" ON)
+option(LOCI_FUZZ "Build the libFuzzer target (clang; the fuzz preset)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus 3 REQUIRED)
@@ -31,6 +32,11 @@ add_subdirectory(src)
 
 if(LOCI_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(LOCI_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(LOCI_BUILD_TESTS)

@@ -2,7 +2,8 @@
 # The README's two commands, in one script, run from the repository root as root:
 #   bash scripts/bootstrap.sh figures   install what is missing, build, render scenes/ into figures/
 #   bash scripts/bootstrap.sh test      install what is missing, build, run the whole test suite,
-#                                       then again built with ASan + UBSan (CMakePresets.json)
+#                                       then again built with ASan + UBSan, then a 60 s fuzz run
+#                                       of the file parsers (CMakePresets.json)
 # The install step installs only missing Debian packages and is silent when nothing is missing.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -13,7 +14,7 @@ case "$1" in figures|test) ;; *) usage ;; esac
 
 # Every Debian package the build, the figures and the tests need (README, "Dependencies").
 packages=(
-  cmake ninja-build g++
+  cmake ninja-build g++ clang libclang-rt-14-dev
   libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libvtk9-dev libosmesa6-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev
@@ -47,5 +48,9 @@ case "$1" in
     cmake --preset asan >/dev/null
     cmake --build --preset asan
     ctest --preset asan -j 2
+    # A bounded fuzz run of the scene and manipulator parsers (libFuzzer, clang).
+    cmake --preset fuzz >/dev/null
+    cmake --build --preset fuzz
+    ctest --preset fuzz
     ;;
 esac

@@ -55,11 +55,7 @@ void readPoints(const toml::table& root, std::string_view key, std::array<Vec3, 
   }
 }
 
-}  // namespace
-
-Manipulator loadManipulatorFile(const std::filesystem::path& file) {
-  TomlDiagnostics diagnostics(file);
-  const toml::table root = diagnostics.parse();
+Manipulator readManipulator(const toml::table& root, TomlDiagnostics& diagnostics) {
   for (const auto& [key, value] : root)
     if (key != "base" && key != "platform")
       diagnostics.error(key.source(), "unknown key '" + std::string(key.str()) +
@@ -69,6 +65,18 @@ Manipulator loadManipulatorFile(const std::filesystem::path& file) {
   readPoints(root, "platform", m.platform, diagnostics);
   diagnostics.throwIfAny();
   return m;
+}
+
+}  // namespace
+
+Manipulator loadManipulatorFile(const std::filesystem::path& file) {
+  TomlDiagnostics diagnostics(file);
+  return readManipulator(diagnostics.parse(), diagnostics);
+}
+
+Manipulator parseManipulatorText(std::string_view text, const std::filesystem::path& file) {
+  TomlDiagnostics diagnostics(file);
+  return readManipulator(diagnostics.parseText(text), diagnostics);
 }
 
 }  // namespace loci

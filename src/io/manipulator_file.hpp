@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string_view>
 
 #include "kinematics/manipulator.hpp"
 
@@ -16,5 +17,8 @@ namespace loci {
 /// key for a syntax error, a missing or unknown key, a wrong shape or type, NaN or infinity;
 /// all problems of the file in one message.
 Manipulator loadManipulatorFile(const std::filesystem::path& file);
+
+/// The same for the contents `text` of a file called `file` (nothing is read from disk).
+Manipulator parseManipulatorText(std::string_view text, const std::filesystem::path& file);
 
 }  // namespace loci

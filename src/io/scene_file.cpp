@@ -133,8 +133,9 @@ void checkKeys(const toml::table& table, std::string_view schemaTable, const std
     return path.empty() ? std::string(key) : path + "." + std::string(key);
   };
   for (const auto& [key, value] : table) {
+    const std::string_view name = key.str();
     const auto spec = std::find_if(kSchema.begin(), kSchema.end(), [&](const SceneKey& k) {
-      return k.table == schemaTable && k.key == key.str();
+      return k.table == schemaTable && k.key == name;
     });
     if (spec == kSchema.end()) {
       std::string known;
@@ -268,29 +269,7 @@ void readPanel(const toml::table& t, const std::string& path, Panel& panel, Toml
     d.error(n->source(), path + ".height: must be > 0");
 }
 
-}  // namespace
-
-std::span<const SceneKey> sceneSchema() {
-  return kSchema;
-}
-
-std::string sceneSchemaMarkdown() {
-  std::string md = "| table | key | type | default | meaning |\n|---|---|---|---|---|\n";
-  for (const SceneKey& k : kSchema) {
-    const std::string table = k.table.empty()       ? "(top level)"
-                              : k.table == "panels" ? "[[panels]]"
-                                                    : "[" + std::string(k.table) + "]";
-    md += "| " + table + " | `" + std::string(k.key) + "` | " + std::string(typeText(k.type)) +
-          " | " +
-          (k.defaultValue == "required" ? "required" : "`" + std::string(k.defaultValue) + "`") +
-          " | " + std::string(k.meaning) + " |\n";
-  }
-  return md;
-}
-
-Scene loadSceneFile(const std::filesystem::path& file) {
-  TomlDiagnostics d(file);
-  const toml::table root = d.parse();
+Scene readScene(const toml::table& root, const std::filesystem::path& file, TomlDiagnostics& d) {
   checkKeys(root, "", "", toml::source_region{}, d);
 
   Scene scene;
@@ -362,6 +341,36 @@ Scene loadSceneFile(const std::filesystem::path& file) {
   }
   d.throwIfAny();
   return scene;
+}
+
+}  // namespace
+
+std::span<const SceneKey> sceneSchema() {
+  return kSchema;
+}
+
+std::string sceneSchemaMarkdown() {
+  std::string md = "| table | key | type | default | meaning |\n|---|---|---|---|---|\n";
+  for (const SceneKey& k : kSchema) {
+    const std::string table = k.table.empty()       ? "(top level)"
+                              : k.table == "panels" ? "[[panels]]"
+                                                    : "[" + std::string(k.table) + "]";
+    md += "| " + table + " | `" + std::string(k.key) + "` | " + std::string(typeText(k.type)) +
+          " | " +
+          (k.defaultValue == "required" ? "required" : "`" + std::string(k.defaultValue) + "`") +
+          " | " + std::string(k.meaning) + " |\n";
+  }
+  return md;
+}
+
+Scene loadSceneFile(const std::filesystem::path& file) {
+  TomlDiagnostics d(file);
+  return readScene(d.parse(), file, d);
+}
+
+Scene parseSceneText(std::string_view text, const std::filesystem::path& file) {
+  TomlDiagnostics d(file);
+  return readScene(d.parseText(text), file, d);
 }
 
 }  // namespace loci

@@ -43,4 +43,8 @@ std::string sceneSchemaMarkdown();
 /// file:line:column and the key's path.
 Scene loadSceneFile(const std::filesystem::path& file);
 
+/// The same for the contents `text` of a file called `file` (its `manipulator` key, if any, is
+/// still read from disk, relative to `file`).
+Scene parseSceneText(std::string_view text, const std::filesystem::path& file);
+
 }  // namespace loci

@@ -14,10 +14,24 @@ toml::table TomlDiagnostics::parse() const {
     throw InputError(file_.string() + ": is a directory, not a TOML file");
   std::ifstream in(file_, std::ios::binary);
   if (!in) throw InputError(file_.string() + ": cannot be opened for reading");
+  // Not a regular file (a pipe, /dev/zero) or too big: refused rather than read without end.
+  if (!std::filesystem::is_regular_file(file_, ec))
+    throw InputError(file_.string() + ": not a regular file");
+  const auto size = std::filesystem::file_size(file_, ec);
+  if (ec || size > kMaxFileBytes)
+    throw InputError(file_.string() + ": larger than " + std::to_string(kMaxFileBytes >> 20) +
+                     " MiB, too large for a TOML file of loci's");
   std::ostringstream text;
   text << in.rdbuf();
+  return parseText(text.str());
+}
+
+toml::table TomlDiagnostics::parseText(std::string_view text) const {
+  if (text.size() > kMaxFileBytes)
+    throw InputError(file_.string() + ": larger than " + std::to_string(kMaxFileBytes >> 20) +
+                     " MiB, too large for a TOML file of loci's");
   try {
-    return toml::parse(text.str(), file_.string());
+    return toml::parse(text, file_.string());
   } catch (const toml::parse_error& e) {
     throw InputError(location(e.source().begin) +
                      ": syntax error: " + std::string(e.description()));

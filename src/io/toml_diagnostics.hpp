@@ -2,6 +2,7 @@
 /// @brief Collects every problem found in one TOML file, each as "file:line:column: message".
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -17,8 +18,15 @@ class TomlDiagnostics {
  public:
   explicit TomlDiagnostics(std::filesystem::path file) : file_(std::move(file)) {}
 
-  /// Parses the file; a missing, unreadable or malformed file throws InputError.
+  /// Files larger than this are refused (a manipulator or scene file is a few hundred bytes).
+  static constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{1} << 20;
+
+  /// Parses the file; a missing, unreadable, irregular, oversized or malformed file throws
+  /// InputError.
   toml::table parse() const;
+
+  /// Parses `text` as the contents of the file (for tests and the fuzzer).
+  toml::table parseText(std::string_view text) const;
 
   /// Records a problem at `where` (a node's or a key's source region; an empty region, for a
   /// problem of the whole file such as a missing key, gives no line).

@@ -205,6 +205,10 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options) {
                      "Also write DIR/NAME.vti (the sampled fields) and DIR/NAME.vtp (the curves)");
   render->add_option("-j,--jobs", options.jobs, "Render N scenes at a time, in N processes")
       ->check(CLI::Range(1, 64));
+  render
+      ->add_option("--memory-budget", options.memoryBudgetGiB,
+                   "Refuse a scene estimated to need more memory than this, in GiB (default 2)")
+      ->check(CLI::Range(0.1, 1024.0));
   return *render;
 }
 
@@ -217,7 +221,18 @@ int runRender(const RenderOptions& options) {
   int badScenes = 0;
   for (const std::string& file : options.scenes) {
     try {
-      scenes.push_back(loadSceneFile(file));
+      Scene scene = loadSceneFile(file);
+      const double bytes = estimateFigureBytes(scene);
+      if (bytes > options.memoryBudgetGiB * (1 << 30)) {
+        char message[256];
+        std::snprintf(message, sizeof message,
+                      ": a %d x %d grid with a %d x %d image needs about %.1f GiB, more than the "
+                      "memory budget of %g GiB (--memory-budget)",
+                      scene.plane.uCount(), scene.plane.vCount(), scene.size[0], scene.size[1],
+                      bytes / (1 << 30), options.memoryBudgetGiB);
+        throw InputError(file + message);
+      }
+      scenes.push_back(std::move(scene));
     } catch (const InputError& e) {
       std::cerr << "loci: " << e.what() << "\n";
       ++badScenes;

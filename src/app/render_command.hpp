@@ -17,6 +17,7 @@ struct RenderOptions {
   std::string outputDir = "figures";
   std::optional<std::string> dataDir;
   int jobs = 1;
+  double memoryBudgetGiB = 2;  ///< a scene estimated to need more is refused up front
 };
 
 CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options);

@@ -606,6 +606,20 @@ std::string defaultTitle(const Scene& scene) {
          " angles";
 }
 
+double estimateFigureBytes(const Scene& scene) {
+  constexpr double kFixed = 300e6;          // VTK, Mesa's llvmpipe and their caches, measured
+  constexpr double kPerSample = 96;         // six sampled fields, and their vtkImageData copy
+  constexpr double kPerSurfacePoint = 220;  // points, normals, colours, quads, GPU copies:
+                                            // measured, fig05 at 0.5° (721², 638 MB)
+  constexpr double kPerPixel = 50;          // 4× multisampled colour and depth, resolve, read-back
+  double surfaces = 0;
+  for (const Panel& panel : scene.panels)
+    if (panel.kind == PanelKind::Surface) surfaces += static_cast<double>(panel.fields.size());
+  const double samples = static_cast<double>(scene.plane.uCount()) * scene.plane.vCount();
+  const double pixels = static_cast<double>(scene.size[0]) * scene.size[1];
+  return kFixed + samples * (kPerSample + kPerSurfacePoint * surfaces) + pixels * kPerPixel;
+}
+
 Figure computeFigure(const Scene& scene) {
   Figure fig;
   fig.sampled = samplePlane(scene.manipulator, *scene.convention, scene.plane);

@@ -29,6 +29,11 @@ Figure computeFigure(const Scene& scene);
 /// Draws the figure's panels into `window` and renders it into figure.image.
 void renderFigure(const Scene& scene, Figure& figure, OffscreenWindow& window);
 
+/// An estimate of the memory (bytes) that drawing the scene takes, from the sampled grid, the
+/// surfaces drawn and the image size; it errs on the high side (the paper's figures peak at
+/// 287–347 MB and are estimated at 415–445 MB; fig05 at 0.5° peaks at 638 MB, estimated 738).
+double estimateFigureBytes(const Scene& scene);
+
 /// The title shown when the scene gives none: the field(s), the plane and the convention.
 std::string defaultTitle(const Scene& scene);
 

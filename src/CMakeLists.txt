@@ -7,6 +7,7 @@
 add_library(loci_kinematics STATIC
   kinematics/convention.cpp
   kinematics/dexterity.cpp
+  kinematics/geometry_check.cpp
   kinematics/pose.cpp
   kinematics/singularity.cpp)
 target_include_directories(loci_kinematics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

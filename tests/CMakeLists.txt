@@ -7,7 +7,8 @@ add_executable(kinematics_tests
   unit/test_inverse_position.cpp
   unit/test_jacobians.cpp
   unit/test_singularity.cpp
-  unit/test_dexterity.cpp)
+  unit/test_dexterity.cpp
+  unit/test_geometry_check.cpp)
 target_link_libraries(kinematics_tests PRIVATE loci_kinematics GTest::gtest_main)
 gtest_discover_tests(kinematics_tests PROPERTIES LABELS unit)
 

@@ -3,10 +3,12 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <string>
 
 #include "io/input_error.hpp"
 #include "io/manipulator_file.hpp"
+#include "kinematics/geometry_check.hpp"
 
 namespace loci {
 
@@ -31,7 +33,15 @@ const Convention& conventionArgument(std::string_view name) {
 }
 
 Manipulator manipulatorArgument(const std::optional<std::string>& file) {
-  return file ? loadManipulatorFile(*file) : paperManipulator();
+  if (!file) return paperManipulator();
+  const Manipulator m = loadManipulatorFile(*file);
+  warnAboutGeometry(m, *file);
+  return m;
+}
+
+void warnAboutGeometry(const Manipulator& m, const std::string& where) {
+  for (const std::string& w : geometryWarnings(m))
+    std::cerr << "loci: warning: " << where << ": " << w << "\n";
 }
 
 }  // namespace loci

@@ -17,7 +17,11 @@ double parseFiniteNumber(std::string_view text, std::string_view what);
 /// The convention called `name`; InputError listing the known ones otherwise.
 const Convention& conventionArgument(std::string_view name);
 
-/// The manipulator of `--manipulator FILE`, or the paper's when there is none.
+/// The manipulator of `--manipulator FILE`, or the paper's when there is none; what is
+/// degenerate about it goes to stderr as warnings naming the file.
 Manipulator manipulatorArgument(const std::optional<std::string>& file);
+
+/// Prints geometryWarnings(m) to stderr, each as "loci: warning: WHERE: ...".
+void warnAboutGeometry(const Manipulator& m, const std::string& where);
 
 }  // namespace loci

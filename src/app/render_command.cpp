@@ -19,6 +19,7 @@
 #include <vtkImageData.h>
 #include <vtkPolyData.h>
 
+#include "app/arguments.hpp"
 #include "app/cli.hpp"
 #include "app/stop_signals.hpp"
 #include "io/atomic_file.hpp"
@@ -232,6 +233,8 @@ int runRender(const RenderOptions& options) {
                       bytes / (1 << 30), options.memoryBudgetGiB);
         throw InputError(file + message);
       }
+      if (!scene.manipulatorFile.empty())
+        warnAboutGeometry(scene.manipulator, file + ": manipulator " + scene.manipulatorFile);
       scenes.push_back(std::move(scene));
     } catch (const InputError& e) {
       std::cerr << "loci: " << e.what() << "\n";

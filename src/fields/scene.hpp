@@ -36,6 +36,7 @@ struct Scene {
   std::string name;   ///< the file's stem: NAME.toml → NAME.png
   std::string title;  ///< empty: made from the panels, the plane and the convention
   Manipulator manipulator = paperManipulator();
+  std::string manipulatorFile;  ///< where it was read from; empty for the paper's
   const Convention* convention = &defaultConvention();
   Plane plane;
   std::vector<Panel> panels;

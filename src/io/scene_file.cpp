@@ -334,6 +334,7 @@ Scene readScene(const toml::table& root, const std::filesystem::path& file, Toml
       const std::filesystem::path path = file.parent_path() / name;
       try {
         scene.manipulator = loadManipulatorFile(path);
+        scene.manipulatorFile = path.string();
       } catch (const InputError& e) {
         d.error(m->source(), "manipulator: " + std::string(e.what()));
       }

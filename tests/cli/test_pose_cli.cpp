@@ -77,6 +77,17 @@ TEST(PoseCli, ManipulatorFileIsUsed) {
   EXPECT_NE(other["lengths"], paper["lengths"]);
 }
 
+TEST(PoseCli, ADegenerateDesignIsWarnedAboutNamingTheFile) {
+  const std::string file = kData + "degenerate.toml";
+  const test::RunResult r = runLoci({"pose", "10", "20", "30", "--manipulator", file, "--json"});
+  EXPECT_EQ(r.exitStatus, 0) << r.err;
+  EXPECT_NE(r.err.find("loci: warning: " + file + ": A1 is at the joint O"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("loci: warning: " + file + ": |A3| = |B3| = 30 mm"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["singularity"], "type II");  // det D_ω ≡ 0
+}
+
 TEST(PoseCli, RepresentationSingularityIsReported) {
   const nlohmann::json j = poseJson({"60", "90", "100"});
   EXPECT_EQ(j["representation_singular"], true);

@@ -1,0 +1,19 @@
+/// @file geometry_check.hpp
+/// @brief Designs that are degenerate before any pose is chosen, as warnings that say why.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "kinematics/manipulator.hpp"
+
+namespace loci {
+
+/// What is degenerate about a geometry, one sentence each (empty when nothing is):
+/// - A_i or B_i at the joint O (a zero vector): row i of D_ω vanishes, so det D_ω ≡ 0;
+/// - det D_ω zero at every orientation tried (architecturally singular);
+/// - |A_i| = |B_i|, so L_i = 0 is reachable (where R B_i = A_i): a type I and III singularity.
+/// Relative tolerance 1e-9 of the geometry's size.
+std::vector<std::string> geometryWarnings(const Manipulator& m);
+
+}  // namespace loci

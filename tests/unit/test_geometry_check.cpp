@@ -1,0 +1,48 @@
+/// @file test_geometry_check.cpp
+/// @brief Degenerate designs are told apart from sound ones, each with the reason.
+#include <gtest/gtest.h>
+
+#include "kinematics/geometry_check.hpp"
+
+namespace loci {
+namespace {
+
+bool anyContains(const std::vector<std::string>& warnings, const std::string& fragment) {
+  for (const std::string& w : warnings)
+    if (w.find(fragment) != std::string::npos) return true;
+  return false;
+}
+
+TEST(GeometryWarnings, ThePapersDesignHasNone) {
+  EXPECT_TRUE(geometryWarnings(paperManipulator()).empty());
+}
+
+TEST(GeometryWarnings, APointAtTheJointIsSingularEverywhere) {
+  Manipulator m = paperManipulator();
+  m.platform[1] = Vec3::Zero();
+  const auto w = geometryWarnings(m);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(anyContains(w, "B2 is at the joint O")) << w[0];
+  EXPECT_TRUE(anyContains(w, "det D_omega is zero at every pose")) << w[0];
+}
+
+TEST(GeometryWarnings, EqualDistancesMakeZeroLengthReachable) {
+  Manipulator m = paperManipulator();
+  m.platform[0] = m.platform[0].normalized() * m.base[0].norm();
+  const auto w = geometryWarnings(m);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(anyContains(w, "actuator 1 can reach zero length")) << w[0];
+}
+
+// With every A_i on one line through O, the rows 2 A_i × R B_i are all orthogonal to that line:
+// det D_ω = 0 at every orientation.
+TEST(GeometryWarnings, CollinearBasePointsAreArchitecturallySingular) {
+  Manipulator m = paperManipulator();
+  m.base = {Vec3(100, 0, 0), Vec3(-200, 0, 0), Vec3(300, 0, 0)};
+  const auto w = geometryWarnings(m);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(anyContains(w, "architecturally singular")) << w[0];
+}
+
+}  // namespace
+}  // namespace loci

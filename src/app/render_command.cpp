@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <numeric>
@@ -127,13 +129,23 @@ void renderAll(const std::vector<Scene>& scenes, const RenderOptions& options, R
   // and reports one line per scene on its pipe. Forked before any OpenGL exists here.
   std::vector<pid_t> workers;
   std::vector<FILE*> pipes;
+  const auto abandon = [&](const char* what) {  // stop the workers started so far, then fail
+    for (pid_t pid : workers) kill(pid, SIGTERM);
+    for (FILE* p : pipes) fclose(p);
+    for (pid_t pid : workers) waitpid(pid, nullptr, 0);
+    throw std::runtime_error(what);
+  };
   for (std::size_t w = 0; w < jobs; ++w) {
     int fds[2];
-    if (pipe(fds) != 0) throw std::runtime_error("cannot create a pipe for -j");
+    if (pipe(fds) != 0) abandon("cannot create a pipe for -j");
     std::cout.flush();
     std::cerr.flush();
     const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("cannot fork a worker for -j");
+    if (pid < 0) {
+      close(fds[0]);
+      close(fds[1]);
+      abandon("cannot fork a worker for -j");
+    }
     if (pid == 0) {
       forgetWorkersToStop();
       close(fds[0]);
@@ -190,9 +202,20 @@ void renderAll(const std::vector<Scene>& scenes, const RenderOptions& options, R
     }
   }
   for (FILE* p : pipes) fclose(p);
-  for (pid_t pid : workers) waitpid(pid, nullptr, 0);
-  for (std::size_t k = 0; k < scenes.size(); ++k)
-    if (!seen[k]) report(SceneOutcome{k, false, 0, "the worker rendering it stopped"});
+  std::vector<int> statuses(jobs, 0);
+  for (std::size_t w = 0; w < jobs; ++w) waitpid(workers[w], &statuses[w], 0);
+  // A scene never reported: say how its worker (position n in `order` → worker n mod jobs) ended.
+  for (std::size_t n = 0; n < order.size(); ++n) {
+    if (seen[order[n]]) continue;
+    const int status = statuses[n % jobs];
+    std::string how = "the worker rendering it stopped";
+    if (WIFSIGNALED(status))
+      how += std::string(" (killed by signal ") + std::to_string(WTERMSIG(status)) + ", " +
+             strsignal(WTERMSIG(status)) + ")";
+    else if (WIFEXITED(status))
+      how += " (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
+    report(SceneOutcome{order[n], false, 0, how});
+  }
 }
 
 }  // namespace

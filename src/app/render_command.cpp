@@ -13,7 +13,9 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <future>
 #include <iostream>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -44,27 +46,68 @@ struct SceneOutcome {
   std::string message;  // the error, one line
 };
 
-SceneOutcome renderOne(const Scene& scene, std::size_t index, const RenderOptions& options,
-                       OffscreenWindow& window) {
-  const auto start = std::chrono::steady_clock::now();
-  SceneOutcome outcome{index, false, 0, ""};
-  try {
-    Figure figure = computeFigure(scene);
-    renderFigure(scene, figure, window);
-    if (options.dataDir) {
-      writeFileAtomically(fs::path(*options.dataDir) / (scene.name + ".vti"),
-                          encodeVti(figure.fields));
-      writeFileAtomically(fs::path(*options.dataDir) / (scene.name + ".vtp"),
-                          encodeVtp(figure.curves));
-    }
-    writeFileAtomically(fs::path(options.outputDir) / (scene.name + ".png"),
-                        encodePng(figure.image));
-    outcome.ok = true;
-  } catch (const std::exception& e) {
-    outcome.message = e.what();
+/// Writes a drawn figure's files: DIR/NAME.png, and with --data the .vti and .vtp.
+void writeOutputs(const Scene& scene, const Figure& figure, const RenderOptions& options) {
+  if (options.dataDir) {
+    writeFileAtomically(fs::path(*options.dataDir) / (scene.name + ".vti"),
+                        encodeVti(figure.fields));
+    writeFileAtomically(fs::path(*options.dataDir) / (scene.name + ".vtp"),
+                        encodeVtp(figure.curves));
   }
-  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return outcome;
+  writeFileAtomically(fs::path(options.outputDir) / (scene.name + ".png"), encodePng(figure.image));
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// Draws the scenes `indices` in one window, one after another, and writes each figure's files
+/// on a second thread while the next one is drawn; calls report(outcome) once a figure's files
+/// are written (or it failed).
+template <typename Report>
+void renderSequence(const std::vector<Scene>& scenes, const std::vector<std::size_t>& indices,
+                    const RenderOptions& options, Report report) {
+  OffscreenWindow window;
+  // The figure whose files are being written: its outcome, start, and the writing's result.
+  SceneOutcome pending;
+  std::chrono::steady_clock::time_point pendingStart;
+  std::future<std::string> written;  // the error, or empty
+  const auto settle = [&] {
+    if (!written.valid()) return;
+    pending.message = written.get();
+    pending.ok = pending.message.empty();
+    pending.seconds = secondsSince(pendingStart);
+    report(pending);
+  };
+  for (std::size_t k : indices) {
+    const auto start = std::chrono::steady_clock::now();
+    SceneOutcome outcome{k, false, 0, ""};
+    std::shared_ptr<Figure> figure;
+    try {
+      figure = std::make_shared<Figure>(computeFigure(scenes[k]));
+      renderFigure(scenes[k], *figure, window);
+    } catch (const std::exception& e) {
+      outcome.message = e.what();
+      figure.reset();
+    }
+    settle();  // the previous figure's files, written meanwhile
+    if (!figure) {
+      outcome.seconds = secondsSince(start);
+      report(outcome);
+      continue;
+    }
+    pending = outcome;
+    pendingStart = start;
+    written = std::async(std::launch::async, [&scene = scenes[k], figure, &options] {
+      try {
+        writeOutputs(scene, *figure, options);
+        return std::string();
+      } catch (const std::exception& e) {
+        return std::string(e.what());
+      }
+    });
+  }
+  settle();
 }
 
 /// One line per outcome, over a pipe: index, ok, seconds, message (newlines flattened).
@@ -121,8 +164,7 @@ void renderAll(const std::vector<Scene>& scenes, const RenderOptions& options, R
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return scenes[a].size < scenes[b].size; });
   if (jobs <= 1) {
-    OffscreenWindow window;
-    for (std::size_t k : order) report(renderOne(scenes[k], k, options, window));
+    renderSequence(scenes, order, options, report);
     return;
   }
   // Each worker renders scenes w, w + jobs, w + 2·jobs, ... of `order` with its own context,
@@ -152,13 +194,13 @@ void renderAll(const std::vector<Scene>& scenes, const RenderOptions& options, R
       for (FILE* p : pipes) fclose(p);
       int status = 0;
       try {
-        OffscreenWindow window;
-        for (std::size_t n = w; n < order.size(); n += jobs) {
-          const std::string line =
-              serialise(renderOne(scenes[order[n]], order[n], options, window));
+        std::vector<std::size_t> mine;
+        for (std::size_t n = w; n < order.size(); n += jobs) mine.push_back(order[n]);
+        renderSequence(scenes, mine, options, [&](const SceneOutcome& o) {
+          const std::string line = serialise(o);
           if (write(fds[1], line.data(), line.size()) != static_cast<ssize_t>(line.size()))
             status = 1;
-        }
+        });
       } catch (const std::exception& e) {
         std::cerr << "loci: " << e.what() << "\n";
         status = 1;

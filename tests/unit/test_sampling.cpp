@@ -82,6 +82,30 @@ TEST(Sampling, TheCubeAgreesWithThePerPoseFunctions) {
   }
 }
 
+// A convention whose factors turn by combinations of angles (tilt-and-torsion's shape,
+// Rz(θ1) Ry(θ2) Rz(θ3 − θ1)) takes the sampler's general path: it must agree too.
+TEST(Sampling, AConventionOfCombinedAnglesAgreesWithThePerPoseFunctions) {
+  const Convention tiltTorsion{
+      "tilt-torsion",
+      "R = Rz(θ1) Ry(θ2) Rz(θ3 − θ1)",
+      {{{Axis::Z, {1, 0, 0}}, {Axis::Y, {0, 1, 0}}, {Axis::Z, {-1, 0, 1}}}}};
+  Plane p;
+  p.fixedAxis = 1;
+  p.fixedDeg = 40;
+  p.stepDeg = 30;
+  const SampledPlane s = samplePlane(paperManipulator(), tiltTorsion, p);
+  for (int j = 0; j < p.vCount(); ++j)
+    for (int i = 0; i < p.uCount(); ++i) {
+      const std::size_t k = static_cast<std::size_t>(j) * p.uCount() + i;
+      const PoseAnalysis pose =
+          analysePose(paperManipulator(), tiltTorsion, p.angles(p.u(i), p.v(j)));
+      const double scale =
+          pose.dOmega.row(0).norm() * pose.dOmega.row(1).norm() * pose.dOmega.row(2).norm();
+      EXPECT_NEAR(s[Field::DetD][k], pose.detD, 1e-12 * scale);
+      EXPECT_NEAR(s[Field::L2][k], pose.lengths[1], 1e-12 * pose.lengths[1]);
+    }
+}
+
 TEST(Field, NamesRoundTrip) {
   for (Field f : kAllFields) EXPECT_EQ(fieldFromName(fieldName(f)), f);
   EXPECT_FALSE(fieldFromName("det_d").has_value());

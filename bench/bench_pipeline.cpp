@@ -5,6 +5,9 @@
 #include <benchmark/benchmark.h>
 
 #include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 
 #include "fields/sampling.hpp"
 #include "io/scene_file.hpp"
@@ -92,6 +95,19 @@ void BM_RenderFigure(benchmark::State& state, const char* name) {
 BENCHMARK_CAPTURE(BM_RenderFigure, fig02, "fig02")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RenderFigure, fig05, "fig05")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RenderFigure, fig08, "fig08")->Unit(benchmark::kMillisecond);
+
+// A window with one white renderer and nothing in it: what every figure pays per pixel before
+// anything is drawn (clearing, resolving the multisamples, reading the image back).
+void BM_RenderBlank(benchmark::State& state) {
+  OffscreenWindow window;
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1, 1, 1);
+  window.window()->AddRenderer(renderer);
+  window.resize(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  window.render();
+  for (auto _ : state) benchmark::DoNotOptimize(window.render());
+}
+BENCHMARK(BM_RenderBlank)->Args({1000, 900})->Args({1000, 2200})->Unit(benchmark::kMillisecond);
 
 void BM_EncodePng(benchmark::State& state) {
   const Scene scene = paperScene("fig02");

@@ -61,19 +61,13 @@ namespace loci {
 
 struct OffscreenWindow::Backend {
   OSMesaContext context = nullptr;
-  std::vector<unsigned char> buffer;  // OSMesa's default framebuffer, RGBA
-  int width = 0, height = 0;
+  // OSMesa's default framebuffer (RGBA). VTK draws into framebuffer objects of its own and reads
+  // the image back from them, so this one is never drawn into and stays at a token size: sized
+  // to each figure, it cost 60 MB of resident memory and its pages' faults (BENCHMARKS.md).
+  static constexpr int kDefaultFramebufferSize = 16;
+  std::vector<unsigned char> buffer =
+      std::vector<unsigned char>(4 * kDefaultFramebufferSize * kDefaultFramebufferSize);
   vtkNew<vtkGenericOpenGLRenderWindow> window;
-
-  void makeCurrent(int w, int h) {
-    if (w != width || h != height) {
-      buffer.assign(static_cast<std::size_t>(w) * h * 4, 0);
-      width = w;
-      height = h;
-    }
-    if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, w, h))
-      throw std::runtime_error("OSMesa: cannot make the offscreen context current");
-  }
 };
 
 OffscreenWindow::OffscreenWindow() : backend_(std::make_unique<Backend>()) {
@@ -93,7 +87,9 @@ OffscreenWindow::OffscreenWindow() : backend_(std::make_unique<Backend>()) {
   backend_->context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (backend_->context == nullptr)
     throw std::runtime_error("OSMesa: cannot create an OpenGL 3.2 core context");
-  backend_->makeCurrent(16, 16);
+  if (!OSMesaMakeCurrent(backend_->context, backend_->buffer.data(), GL_UNSIGNED_BYTE,
+                         Backend::kDefaultFramebufferSize, Backend::kDefaultFramebufferSize))
+    throw std::runtime_error("OSMesa: cannot make the offscreen context current");
 
   vtkGenericOpenGLRenderWindow* w = backend_->window;
   // The context is current whenever VTK asks: it is the only one in this process.
@@ -117,7 +113,6 @@ vtkRenderWindow* OffscreenWindow::window() {
 }
 
 void OffscreenWindow::resize(int width, int height) {
-  backend_->makeCurrent(width, height);
   backend_->window->SetSize(width, height);
 }
 

@@ -4,6 +4,10 @@
 /// Run: build/bench/bench_pipeline (BENCHMARKS.md has the numbers and how to reproduce them).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
@@ -95,6 +99,27 @@ void BM_RenderFigure(benchmark::State& state, const char* name) {
 BENCHMARK_CAPTURE(BM_RenderFigure, fig02, "fig02")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RenderFigure, fig05, "fig05")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RenderFigure, fig08, "fig08")->Unit(benchmark::kMillisecond);
+
+// The twelve paper figures drawn one after another in one window, in `loci render`'s order (by
+// size), with their fields computed and their shaders compiled beforehand: the drawing alone,
+// the floor under the whole batch.
+void BM_RenderTwelveWarm(benchmark::State& state) {
+  std::vector<Scene> scenes;
+  for (int n = 2; n <= 13; ++n) {
+    char name[8];
+    std::snprintf(name, sizeof name, "fig%02d", n);
+    scenes.push_back(paperScene(name));
+  }
+  std::stable_sort(scenes.begin(), scenes.end(),
+                   [](const Scene& a, const Scene& b) { return a.size < b.size; });
+  std::vector<Figure> figures;
+  for (const Scene& scene : scenes) figures.push_back(computeFigure(scene));
+  OffscreenWindow window;
+  for (std::size_t k = 0; k < scenes.size(); ++k) renderFigure(scenes[k], figures[k], window);
+  for (auto _ : state)
+    for (std::size_t k = 0; k < scenes.size(); ++k) renderFigure(scenes[k], figures[k], window);
+}
+BENCHMARK(BM_RenderTwelveWarm)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // A window with one white renderer and nothing in it: what every figure pays per pixel before
 // anything is drawn (clearing, resolving the multisamples, reading the image back).

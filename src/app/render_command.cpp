@@ -96,6 +96,13 @@ void renderSequence(const std::vector<Scene>& scenes, const std::vector<std::siz
       report(outcome);
       continue;
     }
+    // The writing thread gets only what writeOutputs needs: the sampled grid, and without
+    // --data the fields and curves, are freed now rather than while the next figure draws.
+    figure->sampled = {};
+    if (!options.dataDir) {
+      figure->fields = nullptr;
+      figure->curves = nullptr;
+    }
     pending = outcome;
     pendingStart = start;
     written = std::async(std::launch::async, [&scene = scenes[k], figure, &options] {
@@ -157,12 +164,13 @@ template <typename Report>
 void renderAll(const std::vector<Scene>& scenes, const RenderOptions& options, Report report) {
   if (scenes.empty()) return;  // no context for nothing to draw
   const std::size_t jobs = std::min<std::size_t>(options.jobs, scenes.size());
-  // Figures of one size one after the other: each change of size rebuilds the window's
-  // framebuffers.
+  // Figures of one size one after the other, as each change of size rebuilds the window's
+  // framebuffers; the largest first, while the heap is still small (the smallest first peaked
+  // 95 MB higher: the new framebuffers came on top of memory freed but kept by malloc).
   std::vector<std::size_t> order(scenes.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return scenes[a].size < scenes[b].size; });
+                   [&](std::size_t a, std::size_t b) { return scenes[a].size > scenes[b].size; });
   if (jobs <= 1) {
     renderSequence(scenes, order, options, report);
     return;

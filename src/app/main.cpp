@@ -1,7 +1,9 @@
 /// @file main.cpp
 /// @brief The loci executable: parse, run, map errors to exit statuses (SPEC: 0, 1, 2).
+#include <limits.h>
 #include <unistd.h>
 
+#include <array>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -28,7 +30,11 @@ void restartWithHugePagesForRender(int argc, char** argv) {
   const std::string hugePages = "glibc.malloc.hugetlb=1";
   const std::string value = tunables.empty() ? hugePages : tunables + ":" + hugePages;
   if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
-  execv("/proc/self/exe", argv);  // returns only on failure: go on as started
+  // The executable's own path rather than /proc/self/exe, whose name the process would take
+  // (ps, top would show "exe").
+  std::array<char, PATH_MAX> self{};
+  const ssize_t length = readlink("/proc/self/exe", self.data(), self.size() - 1);
+  if (length > 0) execv(self.data(), argv);  // returns only on failure: go on as started
   if (inherited == nullptr)
     unsetenv("GLIBC_TUNABLES");
   else

@@ -132,7 +132,11 @@ void BM_RenderBlank(benchmark::State& state) {
   window.render();
   for (auto _ : state) benchmark::DoNotOptimize(window.render());
 }
-BENCHMARK(BM_RenderBlank)->Args({1000, 900})->Args({1000, 2200})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderBlank)
+    ->Args({1000, 900})
+    ->Args({1000, 1500})
+    ->Args({1000, 2200})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_EncodePng(benchmark::State& state) {
   const Scene scene = paperScene("fig02");

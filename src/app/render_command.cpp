@@ -300,7 +300,7 @@ int runRender(const RenderOptions& options) {
       if (bytes > options.memoryBudgetGiB * (1 << 30)) {
         char message[256];
         std::snprintf(message, sizeof message,
-                      ": a %d x %d grid with a %d x %d image needs about %.1f GiB, more than the "
+                      ": a %d x %d grid with a %d x %d image needs about %.2f GiB, more than the "
                       "memory budget of %g GiB (--memory-budget)",
                       scene.plane.uCount(), scene.plane.vCount(), scene.size[0], scene.size[1],
                       bytes / (1 << 30), options.memoryBudgetGiB);

@@ -609,8 +609,9 @@ std::string defaultTitle(const Scene& scene) {
 double estimateFigureBytes(const Scene& scene) {
   constexpr double kFixed = 300e6;          // VTK, Mesa's llvmpipe and their caches, measured
   constexpr double kPerSample = 96;         // six sampled fields, and their vtkImageData copy
-  constexpr double kPerSurfacePoint = 220;  // points, normals, colours, quads, GPU copies:
-                                            // measured, fig05 at 0.5° (721², 638 MB)
+  constexpr double kPerSurfacePoint = 380;  // points, normals, colours, quads, GPU copies and
+                                            // llvmpipe's binned triangles: measured, fig05 at
+                                            // 0.5° (721²) peaks at 665–933 MB with huge pages
   constexpr double kPerPixel = 50;          // 4× multisampled colour and depth, resolve, read-back
   double surfaces = 0;
   for (const Panel& panel : scene.panels)

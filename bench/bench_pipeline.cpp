@@ -100,8 +100,8 @@ BENCHMARK_CAPTURE(BM_RenderFigure, fig02, "fig02")->Unit(benchmark::kMillisecond
 BENCHMARK_CAPTURE(BM_RenderFigure, fig05, "fig05")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RenderFigure, fig08, "fig08")->Unit(benchmark::kMillisecond);
 
-// The twelve paper figures drawn one after another in one window, in `loci render`'s order (by
-// size), with their fields computed and their shaders compiled beforehand: the drawing alone,
+// The twelve paper figures drawn one after another in one window, in `loci render`'s order (largest
+// first), with their fields computed and their shaders compiled beforehand: the drawing alone,
 // the floor under the whole batch.
 void BM_RenderTwelveWarm(benchmark::State& state) {
   std::vector<Scene> scenes;
@@ -111,7 +111,7 @@ void BM_RenderTwelveWarm(benchmark::State& state) {
     scenes.push_back(paperScene(name));
   }
   std::stable_sort(scenes.begin(), scenes.end(),
-                   [](const Scene& a, const Scene& b) { return a.size < b.size; });
+                   [](const Scene& a, const Scene& b) { return a.size > b.size; });
   std::vector<Figure> figures;
   for (const Scene& scene : scenes) figures.push_back(computeFigure(scene));
   OffscreenWindow window;

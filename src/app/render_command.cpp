@@ -166,7 +166,7 @@ void renderAll(const std::vector<Scene>& scenes, const RenderOptions& options, R
   const std::size_t jobs = std::min<std::size_t>(options.jobs, scenes.size());
   // Figures of one size one after the other, as each change of size rebuilds the window's
   // framebuffers; the largest first, while the heap is still small (the smallest first peaked
-  // 95 MB higher: the new framebuffers came on top of memory freed but kept by malloc).
+  // about 90 MB higher: the new framebuffers came on top of memory freed but kept by malloc).
   std::vector<std::size_t> order(scenes.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),

@@ -19,6 +19,8 @@
 #include <vtkLegendBoxActor.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLPolyDataMapper.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -29,6 +31,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtk_glew.h>
 
 #include <algorithm>
 #include <cmath>
@@ -238,6 +241,22 @@ struct ZAxis {
   std::string title;
 };
 
+/// A mapper that waits, once it has drawn, until llvmpipe has rasterized what it drew
+/// (glFinish). Otherwise the triangles of all a panel's surfaces are binned ahead of the
+/// rasterizer threads, and llvmpipe holds them all at once: fig05 (three surfaces, 780,000
+/// triangles) peaked at 340–397 MB alone, 284 MB with this, for 0.03 s more over the 12-figure
+/// batch (BENCHMARKS.md).
+class DrainingPolyDataMapper : public vtkOpenGLPolyDataMapper {
+ public:
+  static DrainingPolyDataMapper* New();
+  vtkTypeMacro(DrainingPolyDataMapper, vtkOpenGLPolyDataMapper)
+  void RenderPiece(vtkRenderer* renderer, vtkActor* actor) override {
+    Superclass::RenderPiece(renderer, actor);
+    glFinish();
+  }
+};
+vtkStandardNewMacro(DrainingPolyDataMapper);
+
 /// A surface over the grid: points (u, v, world z), colour scalars = value / unit, and point
 /// normals of the height field by central differences (one-sided at the edges).
 vtkSmartPointer<vtkPolyData> surfaceData(const SampledPlane& s, Field f, const ZAxis& z) {
@@ -410,7 +429,7 @@ void surfacePanel(vtkRenderer* r, const Panel& panel, const Figure& fig, ColourM
       table->SetTableValue(k, rgb[0], rgb[1], rgb[2], 1.0);
     }
 
-    vtkNew<vtkPolyDataMapper> mapper;
+    vtkNew<DrainingPolyDataMapper> mapper;
     mapper->SetInputData(surfaceData(s, f, z));
     mapper->SetLookupTable(table);
     mapper->SetScalarRange(-top / z.unit, top / z.unit);
@@ -481,7 +500,7 @@ void surfacePanel(vtkRenderer* r, const Panel& panel, const Figure& fig, ColourM
   for (std::size_t k = 0; k < panel.fields.size(); ++k) {
     const Field f = panel.fields[k];
     const double* colour = kSeriesColours[k % 3];
-    vtkNew<vtkPolyDataMapper> mapper;
+    vtkNew<DrainingPolyDataMapper> mapper;
     mapper->SetInputData(surfaceData(s, f, z));
     mapper->ScalarVisibilityOff();
     vtkNew<vtkActor> surface;
@@ -609,9 +628,8 @@ std::string defaultTitle(const Scene& scene) {
 double estimateFigureBytes(const Scene& scene) {
   constexpr double kFixed = 300e6;          // VTK, Mesa's llvmpipe and their caches, measured
   constexpr double kPerSample = 96;         // six sampled fields, and their vtkImageData copy
-  constexpr double kPerSurfacePoint = 380;  // points, normals, colours, quads, GPU copies and
-                                            // llvmpipe's binned triangles: measured, fig05 at
-                                            // 0.5° (721²) peaks at 665–933 MB with huge pages
+  constexpr double kPerSurfacePoint = 220;  // points, normals, colours, quads, GPU copies:
+                                            // measured, fig05 at 0.5° (721²) peaks at 601–631 MB
   constexpr double kPerPixel = 50;          // 4× multisampled colour and depth, resolve, read-back
   double surfaces = 0;
   for (const Panel& panel : scene.panels)

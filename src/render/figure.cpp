@@ -244,8 +244,8 @@ struct ZAxis {
 /// A mapper that waits, once it has drawn, until llvmpipe has rasterized what it drew
 /// (glFinish). Otherwise the triangles of all a panel's surfaces are binned ahead of the
 /// rasterizer threads, and llvmpipe holds them all at once: fig05 (three surfaces, 780,000
-/// triangles) peaked at 340–397 MB alone, 284 MB with this, for 0.03 s more over the 12-figure
-/// batch (BENCHMARKS.md).
+/// triangles) peaked at 332–388 MiB alone, 277 MiB with this, for 0.06 s more over the
+/// 12-figure batch (BENCHMARKS.md).
 class DrainingPolyDataMapper : public vtkOpenGLPolyDataMapper {
  public:
   static DrainingPolyDataMapper* New();
@@ -629,7 +629,7 @@ double estimateFigureBytes(const Scene& scene) {
   constexpr double kFixed = 300e6;          // VTK, Mesa's llvmpipe and their caches, measured
   constexpr double kPerSample = 96;         // six sampled fields, and their vtkImageData copy
   constexpr double kPerSurfacePoint = 220;  // points, normals, colours, quads, GPU copies:
-                                            // measured, fig05 at 0.5° (721²) peaks at 601–631 MB
+                                            // measured, fig05 at 0.5° (721²) peaks at 616 MiB
   constexpr double kPerPixel = 50;          // 4× multisampled colour and depth, resolve, read-back
   double surfaces = 0;
   for (const Panel& panel : scene.panels)

@@ -31,8 +31,8 @@ void renderFigure(const Scene& scene, Figure& figure, OffscreenWindow& window);
 
 /// An estimate of the memory (bytes) that drawing the scene takes, from the sampled grid, the
 /// surfaces drawn and the image size; it errs on the high side (the paper's figures peak at
-/// 265–297 MB and are estimated at 415–445 MB; fig05 at 0.5° peaks at 601–631 MB, estimated
-/// 738 MB).
+/// 259–290 MiB and are estimated at 397–424 MiB; fig05 at 0.5° peaks at 587–616 MiB, estimated
+/// at 704 MiB).
 double estimateFigureBytes(const Scene& scene);
 
 /// The title shown when the scene gives none: the field(s), the plane and the convention.

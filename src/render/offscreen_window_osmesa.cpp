@@ -101,6 +101,11 @@ OffscreenWindow::OffscreenWindow() : backend_(std::make_unique<Backend>()) {
   // 4× multisampling for smooth lines and edges. llvmpipe offers no more (asking for 8 gives
   // byte-identical images); it is half the cost of a figure (BENCHMARKS.md).
   w->SetMultiSamples(4);
+  // Nothing is ever shown, so no frame is swapped: when it swaps, VTK copies each finished
+  // frame into its display framebuffers, resolving the four samples a pixel, and loci reads the
+  // image from the render framebuffer anyway. The copy was 50 ms a 1000 × 2200 frame, 0.4 s of
+  // the 12-figure batch; the images are byte-identical without it (BENCHMARKS.md).
+  w->SetSwapBuffers(false);
 }
 
 OffscreenWindow::~OffscreenWindow() {

@@ -96,8 +96,8 @@ void renderSequence(const std::vector<Scene>& scenes, const std::vector<std::siz
       report(outcome);
       continue;
     }
-    // The writing thread gets only what writeOutputs needs: the sampled grid, and without
-    // --data the fields and curves, are freed now rather than while the next figure draws.
+    // The writing thread holds only what writeOutputs needs: the figure's sampled grid, and
+    // without --data its fields and curves, are let go of now.
     figure->sampled = {};
     if (!options.dataDir) {
       figure->fields = nullptr;
@@ -165,12 +165,15 @@ void renderAll(const std::vector<Scene>& scenes, const RenderOptions& options, R
   if (scenes.empty()) return;  // no context for nothing to draw
   const std::size_t jobs = std::min<std::size_t>(options.jobs, scenes.size());
   // Figures of one size one after the other, as each change of size rebuilds the window's
-  // framebuffers; the largest first, while the heap is still small (the smallest first peaked
-  // about 90 MB higher: the new framebuffers came on top of memory freed but kept by malloc).
+  // framebuffers; the largest first, while the heap is still small (smallest first, the peak was
+  // 90 MB higher when measured: the new framebuffers came on top of memory malloc had kept).
   std::vector<std::size_t> order(scenes.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return scenes[a].size > scenes[b].size; });
+  const auto larger = [&](std::size_t a, std::size_t b) {
+    const auto area = [&](std::size_t k) { return 1.0 * scenes[k].size[0] * scenes[k].size[1]; };
+    return area(a) != area(b) ? area(a) > area(b) : scenes[a].size > scenes[b].size;
+  };
+  std::stable_sort(order.begin(), order.end(), larger);
   if (jobs <= 1) {
     renderSequence(scenes, order, options, report);
     return;

@@ -31,7 +31,6 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
-#include <vtk_glew.h>
 
 #include <algorithm>
 #include <cmath>
@@ -242,18 +241,22 @@ struct ZAxis {
 };
 
 /// A mapper that waits, once it has drawn, until llvmpipe has rasterized what it drew
-/// (glFinish). Otherwise the triangles of all a panel's surfaces are binned ahead of the
-/// rasterizer threads, and llvmpipe holds them all at once: fig05 (three surfaces, 780,000
-/// triangles) peaked at 332–388 MiB alone, 277 MiB with this, for 0.06 s more over the
-/// 12-figure batch (BENCHMARKS.md).
+/// (WaitForCompletion, a glFinish). Otherwise the triangles of all a panel's surfaces are
+/// binned ahead of the rasterizer threads, and llvmpipe holds them all at once: fig05 (three
+/// surfaces, 780,000 triangles) peaked at 332–388 MiB alone, 277 MiB with this, for 0.06 s
+/// more over the 12-figure batch (BENCHMARKS.md).
 class DrainingPolyDataMapper : public vtkOpenGLPolyDataMapper {
  public:
   static DrainingPolyDataMapper* New();
   vtkTypeMacro(DrainingPolyDataMapper, vtkOpenGLPolyDataMapper)
   void RenderPiece(vtkRenderer* renderer, vtkActor* actor) override {
     Superclass::RenderPiece(renderer, actor);
-    glFinish();
+    renderer->GetRenderWindow()->WaitForCompletion();
   }
+
+ protected:  // reference-counted, as every VTK object: made by New() only
+  DrainingPolyDataMapper() = default;
+  ~DrainingPolyDataMapper() override = default;
 };
 vtkStandardNewMacro(DrainingPolyDataMapper);
 

@@ -126,7 +126,7 @@ vtkSmartPointer<vtkImageData> OffscreenWindow::render() {
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(backend_->window);
   grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
+  grab->ReadFrontBufferOff();  // the render framebuffer: with no swaps the front one stays blank
   grab->ShouldRerenderOff();
   grab->Update();
   vtkSmartPointer<vtkImageData> image = grab->GetOutput();

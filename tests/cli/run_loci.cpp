@@ -35,10 +35,16 @@ std::vector<char*> pointers(std::vector<std::string>& strings) {
 
 }  // namespace
 
-RunResult runLoci(const std::vector<std::string>& arguments, int signal, int afterMs) {
+RunResult runLoci(const std::vector<std::string>& arguments, int signal, int afterMs,
+                  const std::vector<std::string>& environment) {
   std::vector<std::string> argv{LOCI_EXECUTABLE};
   argv.insert(argv.end(), arguments.begin(), arguments.end());
   std::vector<std::string> env = environmentWithoutDisplay();
+  for (const std::string& added : environment) {
+    const std::string name = added.substr(0, added.find('=') + 1);
+    std::erase_if(env, [&](const std::string& e) { return e.rfind(name, 0) == 0; });
+    env.push_back(added);
+  }
 
   int outPipe[2], errPipe[2];
   if (pipe2(outPipe, O_CLOEXEC) != 0 || pipe2(errPipe, O_CLOEXEC) != 0)

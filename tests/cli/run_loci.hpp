@@ -15,7 +15,9 @@ struct RunResult {
 };
 
 /// Runs LOCI_EXECUTABLE with `arguments` (no shell involved). With signal > 0, sends it that
-/// signal `afterMs` milliseconds after the start.
-RunResult runLoci(const std::vector<std::string>& arguments, int signal = 0, int afterMs = 0);
+/// signal `afterMs` milliseconds after the start. `environment` entries (NAME=VALUE) are added
+/// to this process's environment, replacing a NAME already there.
+RunResult runLoci(const std::vector<std::string>& arguments, int signal = 0, int afterMs = 0,
+                  const std::vector<std::string>& environment = {});
 
 }  // namespace loci::test

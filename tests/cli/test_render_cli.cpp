@@ -144,6 +144,29 @@ TEST_F(RenderCli, ParallelJobsWriteTheSameBytes) {
     EXPECT_EQ(slurp(one / name), slurp(two / name)) << name;
 }
 
+// `loci render` starts itself again with glibc.malloc.hugetlb=1 added to GLIBC_TUNABLES
+// (src/app/main.cpp): with none set, with other tunables set (added to them) and with the
+// tunable turned off (no restart), the run ends as the first one and writes the same bytes.
+TEST_F(RenderCli, TheHugePageRestartKeepsArgumentsStatusAndOutput) {
+  const std::vector<std::vector<std::string>> environments{
+      {"GLIBC_TUNABLES="},
+      {"GLIBC_TUNABLES=glibc.malloc.perturb=0"},
+      {"GLIBC_TUNABLES=glibc.malloc.hugetlb=0"}};
+  std::vector<std::string> images;
+  for (std::size_t k = 0; k < environments.size(); ++k) {
+    const fs::path out = dir_ / std::to_string(k);
+    const test::RunResult r =
+        runLoci({"render", kData + "good_small.toml", kBad + "type.toml", "-o", out.string()}, 0, 0,
+                environments[k]);
+    EXPECT_EQ(r.exitStatus, 2) << environments[k][0];  // one scene bad, the other written
+    EXPECT_NE(r.err.find("1 of 2 figures written"), std::string::npos) << r.err;
+    images.push_back(slurp(out / "good_small.png"));
+    EXPECT_FALSE(images.back().empty());
+  }
+  EXPECT_EQ(images[0], images[1]);
+  EXPECT_EQ(images[0], images[2]);
+}
+
 TEST_F(RenderCli, AnOutputDirectoryThatCannotBeMadeIsAnErrorBeforeAnyWork) {
   { std::ofstream(dir_ / "file") << "x"; }
   const test::RunResult r =

@@ -30,8 +30,13 @@ void installStopHandlers() {
   sigemptyset(&action.sa_mask);
   sigaddset(&action.sa_mask, SIGINT);
   sigaddset(&action.sa_mask, SIGTERM);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
+  for (int signal : {SIGINT, SIGTERM}) {
+    // A signal ignored from the start stays ignored: a shell starts background jobs with
+    // SIGINT ignored, so that Ctrl-C in the terminal leaves them running (as nohup does).
+    struct sigaction inherited {};
+    if (sigaction(signal, nullptr, &inherited) == 0 && inherited.sa_handler == SIG_IGN) continue;
+    sigaction(signal, &action, nullptr);
+  }
 }
 
 void addWorkerToStop(pid_t pid) {

@@ -203,6 +203,8 @@ void expectOnlyWholePngs(const fs::path& dir) {
   }
 }
 
+/// The twelve paper scenes into `out`: 2.5 s of work here (the first figure written at about
+/// 0.6 s), so that a signal at 0.7–0.8 s lands mid-batch on a machine up to three times as fast.
 std::vector<std::string> allScenesInto(const fs::path& out, const char* jobs) {
   std::vector<std::string> args{"render"};
   for (const auto& entry : fs::directory_iterator(LOCI_SCENES))
@@ -213,14 +215,14 @@ std::vector<std::string> allScenesInto(const fs::path& out, const char* jobs) {
 
 TEST_F(RenderCli, SigintStopsABatchLeavingOnlyWholePngs) {
   const fs::path out = dir_ / "out";
-  const test::RunResult r = runLoci(allScenesInto(out, "1"), SIGINT, 1500);
+  const test::RunResult r = runLoci(allScenesInto(out, "1"), SIGINT, 800);
   EXPECT_EQ(r.exitStatus, 128 + SIGINT) << r.err;
   expectOnlyWholePngs(out);
 }
 
 TEST_F(RenderCli, SigtermStopsParallelWorkersLeavingOnlyWholePngs) {
   const fs::path out = dir_ / "out";
-  const test::RunResult r = runLoci(allScenesInto(out, "2"), SIGTERM, 1500);
+  const test::RunResult r = runLoci(allScenesInto(out, "2"), SIGTERM, 800);
   EXPECT_EQ(r.exitStatus, 128 + SIGTERM) << r.err;
   usleep(300000);  // the workers, stopped too, remove their own temporaries
   expectOnlyWholePngs(out);
@@ -228,7 +230,7 @@ TEST_F(RenderCli, SigtermStopsParallelWorkersLeavingOnlyWholePngs) {
 
 TEST_F(RenderCli, AfterSigkillTheNextRunRemovesWhatWasLeft) {
   const fs::path out = dir_ / "out";
-  runLoci(allScenesInto(out, "1"), SIGKILL, 1200);
+  runLoci(allScenesInto(out, "1"), SIGKILL, 700);
   for (const auto& entry : fs::directory_iterator(out)) {  // whole PNGs, or hidden temporaries
     if (entry.path().extension() == ".png") {
       EXPECT_TRUE(vtkNew<vtkPNGReader>()->CanReadFile(entry.path().c_str()));

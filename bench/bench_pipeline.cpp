@@ -110,8 +110,10 @@ void BM_RenderTwelveWarm(benchmark::State& state) {
     std::snprintf(name, sizeof name, "fig%02d", n);
     scenes.push_back(paperScene(name));
   }
-  std::stable_sort(scenes.begin(), scenes.end(),
-                   [](const Scene& a, const Scene& b) { return a.size > b.size; });
+  std::stable_sort(scenes.begin(), scenes.end(), [](const Scene& a, const Scene& b) {
+    const auto area = [](const Scene& s) { return 1.0 * s.size[0] * s.size[1]; };
+    return area(a) != area(b) ? area(a) > area(b) : a.size > b.size;  // as renderAll
+  });
   std::vector<Figure> figures;
   for (const Scene& scene : scenes) figures.push_back(computeFigure(scene));
   OffscreenWindow window;

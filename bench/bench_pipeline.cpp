@@ -43,7 +43,7 @@ void BM_SampleDetDCube(benchmark::State& state) {
   std::vector<double> out(static_cast<std::size_t>(state.range(0)) * state.range(0) *
                           state.range(0));  // allocated once: the sampling is measured
   for (auto _ : state) {
-    sampleDetDCube(m, defaultConvention(), step, out);
+    sampleDetDCube(m, defaultParametrisation(), step, out);
     benchmark::DoNotOptimize(out.data());
   }
   state.SetItemsProcessed(state.iterations() * state.range(0) * state.range(0) * state.range(0));
@@ -59,7 +59,7 @@ void BM_PerPoseDetD(benchmark::State& state) {
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
         for (int k = 0; k < n; ++k)
-          sum += evaluateField(Field::DetD, m, defaultConvention(),
+          sum += evaluateField(Field::DetD, m, defaultParametrisation(),
                                Vec3(360.0 * i / (n - 1), 360.0 * j / (n - 1), 360.0 * k / (n - 1)));
     benchmark::DoNotOptimize(sum);
   }

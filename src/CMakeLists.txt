@@ -5,7 +5,7 @@
 #   loci_io, loci_render <- loci (the command line)
 
 add_library(loci_kinematics STATIC
-  kinematics/convention.cpp
+  kinematics/parametrisation.cpp
   kinematics/dexterity.cpp
   kinematics/geometry_check.cpp
   kinematics/pose.cpp

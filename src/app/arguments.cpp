@@ -23,13 +23,10 @@ double parseFiniteNumber(std::string_view text, std::string_view what) {
   return value;
 }
 
-const Convention& conventionArgument(std::string_view name) {
-  if (const Convention* c = findConvention(name)) return *c;
-  std::string known;
-  for (const Convention& c : conventions())
-    known += (known.empty() ? "" : ", ") + std::string(c.name);
-  throw InputError("--convention '" + std::string(name) + "': unknown convention (known: " + known +
-                   ")");
+const Parametrisation& conventionArgument(std::string_view name) {
+  if (const Parametrisation* c = findParametrisation(name)) return *c;
+  throw InputError("--convention '" + std::string(name) +
+                   "': unknown convention (known: " + parametrisationNames() + ")");
 }
 
 Manipulator manipulatorArgument(const std::optional<std::string>& file) {

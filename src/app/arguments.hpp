@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "kinematics/convention.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "kinematics/manipulator.hpp"
 
 namespace loci {
@@ -15,7 +15,7 @@ namespace loci {
 double parseFiniteNumber(std::string_view text, std::string_view what);
 
 /// The convention called `name`; InputError listing the known ones otherwise.
-const Convention& conventionArgument(std::string_view name);
+const Parametrisation& conventionArgument(std::string_view name);
 
 /// The manipulator of `--manipulator FILE`, or the paper's when there is none; what is
 /// degenerate about it goes to stderr as warnings naming the file.

@@ -28,7 +28,7 @@ nlohmann::json numberJson(double x) {
   return std::isfinite(x) ? nlohmann::json(x) : nullptr;
 }
 
-nlohmann::json poseJson(const PoseAnalysis& p, const Convention& convention) {
+nlohmann::json poseJson(const PoseAnalysis& p, const Parametrisation& convention) {
   return {
       {"angles_deg", vectorJson(p.anglesDeg)},
       {"convention", convention.name},
@@ -72,7 +72,7 @@ void printMatrix(std::ostream& out, const char* name, const Mat3& m) {
   }
 }
 
-void printHuman(std::ostream& out, const PoseAnalysis& p, const Convention& convention) {
+void printHuman(std::ostream& out, const PoseAnalysis& p, const Parametrisation& convention) {
   out << "pose          θ = (" << fixed(p.anglesDeg[0], 6) << ", " << fixed(p.anglesDeg[1], 6)
       << ", " << fixed(p.anglesDeg[2], 6) << ") deg, convention " << convention.name << ": "
       << convention.formula << "\n";
@@ -101,7 +101,7 @@ CLI::App& addPoseCommand(CLI::App& app, PoseOptions& options) {
                                       "determinants, condition number, singularity");
   pose->add_option("angles", options.angles, "θ1 θ2 θ3 in degrees")->required()->expected(3);
   std::string conventionNames;
-  for (const Convention& c : conventions())
+  for (const Parametrisation& c : parametrisations())
     conventionNames += "\n  " + std::string(c.name) + ": " + std::string(c.formula);
   pose->add_option("--convention", options.convention,
                    "Orientation convention (default xyz):" + conventionNames);
@@ -122,7 +122,7 @@ void runPose(const PoseOptions& options, std::ostream& out) {
     angles[j] = parseFiniteNumber(options.angles[j], "angle θ" + std::to_string(j + 1));
   if (!std::isfinite(options.tolerance) || options.tolerance < 0)
     throw InputError("--tolerance: must be a finite number ≥ 0");
-  const Convention& convention = conventionArgument(options.convention);
+  const Parametrisation& convention = conventionArgument(options.convention);
   const Manipulator manipulator = manipulatorArgument(options.manipulatorFile);
 
   const PoseAnalysis p =

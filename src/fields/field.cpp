@@ -30,7 +30,7 @@ std::optional<Field> fieldFromName(std::string_view name) {
   return std::nullopt;
 }
 
-double evaluateField(Field field, const Manipulator& m, const Convention& c,
+double evaluateField(Field field, const Manipulator& m, const Parametrisation& c,
                      const Vec3& anglesDeg) {
   const Orientation o = orientation(c, radians(anglesDeg));
   switch (field) {
@@ -48,7 +48,7 @@ double evaluateField(Field field, const Manipulator& m, const Convention& c,
   return 0;
 }
 
-std::array<double, kAllFields.size()> evaluateAllFields(const Manipulator& m, const Convention& c,
+std::array<double, kAllFields.size()> evaluateAllFields(const Manipulator& m, const Parametrisation& c,
                                                         const Vec3& anglesDeg) {
   const Orientation o = orientation(c, radians(anglesDeg));
   const Vec3 lengths = actuatorLengths(m, o.rotation);

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string_view>
 
-#include "kinematics/convention.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "kinematics/manipulator.hpp"
 #include "kinematics/types.hpp"
 
@@ -35,10 +35,10 @@ inline int legOf(Field f) {
 }
 
 /// The value of `field` at angles θ (degrees).
-double evaluateField(Field field, const Manipulator& m, const Convention& c, const Vec3& anglesDeg);
+double evaluateField(Field field, const Manipulator& m, const Parametrisation& c, const Vec3& anglesDeg);
 
 /// The value of every field at angles θ (degrees), indexed by Field, sharing R and ∂R.
-std::array<double, kAllFields.size()> evaluateAllFields(const Manipulator& m, const Convention& c,
+std::array<double, kAllFields.size()> evaluateAllFields(const Manipulator& m, const Parametrisation& c,
                                                         const Vec3& anglesDeg);
 
 }  // namespace loci

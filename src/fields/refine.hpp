@@ -14,7 +14,7 @@ using Vec2 = Eigen::Vector2d;
 /// The level set {(u, v) : f(u, v) = level} of one field on one plane.
 struct LevelCurve {
   const Manipulator& manipulator;
-  const Convention& convention;
+  const Parametrisation& convention;
   const Plane& plane;
   Field field;
   double level;

@@ -14,26 +14,29 @@ namespace {
 /// Which fields a kernel writes, and where: out[f] is null for a field not wanted.
 using Outputs = std::array<double*, kAllFields.size()>;
 
-/// The convention's factors, if each is a rotation by one angle with weight 1 (every Euler
-/// sequence); the fast kernel needs that, others go through the per-pose functions.
+/// The parametrisation's factors, if it is a product of rotations by one coordinate each with
+/// weight 1 (every Euler sequence); the fast kernel needs that, others go through the per-pose
+/// functions.
 struct SingleAngleFactors {
   bool ok = true;
   std::array<int, 3> angle{};  // which θ factor k turns by
   std::array<Axis, 3> axis{};
 };
 
-SingleAngleFactors singleAngleFactors(const Convention& c) {
+SingleAngleFactors singleAngleFactors(const Parametrisation& c) {
   SingleAngleFactors s;
+  const std::array<RotationFactor, 3>* factors = c.axisFactors();
+  if (factors == nullptr) return {.ok = false};
   for (int k = 0; k < 3; ++k) {
     int nonzero = 0;
     for (int j = 0; j < 3; ++j)
-      if (c.factors[k].weights[j] != 0) {
+      if ((*factors)[k].weights[j] != 0) {
         ++nonzero;
         s.angle[k] = j;
-        s.ok = s.ok && c.factors[k].weights[j] == 1;
+        s.ok = s.ok && (*factors)[k].weights[j] == 1;
       }
     s.ok = s.ok && nonzero == 1;
-    s.axis[k] = c.factors[k].axis;
+    s.axis[k] = (*factors)[k].axis;
   }
   return s;
 }
@@ -82,7 +85,7 @@ double permutationSign(const std::array<int, 3>& angle) {
 /// column for factor k's angle is (F0 ⋯ F_{k−1}) a_k, the axis a_k carried into frame A, so det E =
 /// ± det[a0, F0 a1, F0 F1 a2] = ± det[a0, a1, F1 a2] (F0 turns about a0): it depends on the middle
 /// factor's angle alone.
-void sampleRows(const Manipulator& m, const Convention& c, const Plane& plane, int rowBegin,
+void sampleRows(const Manipulator& m, const Parametrisation& c, const Plane& plane, int rowBegin,
                 int rowEnd, const Outputs& out) {
   const int nu = plane.uCount();
   const SingleAngleFactors f = singleAngleFactors(c);
@@ -170,7 +173,7 @@ int samplingThreads() {
   return n == 0 ? 1 : static_cast<int>(std::min(n, 64u));
 }
 
-SampledPlane samplePlane(const Manipulator& m, const Convention& c, const Plane& plane) {
+SampledPlane samplePlane(const Manipulator& m, const Parametrisation& c, const Plane& plane) {
   SampledPlane s{plane, {}};
   Outputs out{};
   for (std::size_t f = 0; f < s.values.size(); ++f) {
@@ -187,7 +190,7 @@ int cubeSide(double stepDeg) {
   return slice.uCount();
 }
 
-void sampleDetDCube(const Manipulator& m, const Convention& c, double stepDeg,
+void sampleDetDCube(const Manipulator& m, const Parametrisation& c, double stepDeg,
                     std::span<double> out) {
   const int n = cubeSide(stepDeg);
   const std::size_t perSlice = static_cast<std::size_t>(n) * n;
@@ -206,7 +209,7 @@ void sampleDetDCube(const Manipulator& m, const Convention& c, double stepDeg,
   });
 }
 
-std::vector<double> sampleDetDCube(const Manipulator& m, const Convention& c, double stepDeg) {
+std::vector<double> sampleDetDCube(const Manipulator& m, const Parametrisation& c, double stepDeg) {
   const std::size_t n = static_cast<std::size_t>(cubeSide(stepDeg));
   std::vector<double> values(n * n * n);
   sampleDetDCube(m, c, stepDeg, values);

@@ -27,15 +27,15 @@ struct SampledPlane {
 };
 
 /// Samples every field (kAllFields) at every grid point of `plane`.
-SampledPlane samplePlane(const Manipulator& m, const Convention& c, const Plane& plane);
+SampledPlane samplePlane(const Manipulator& m, const Parametrisation& c, const Plane& plane);
 
 /// det D at every point of the cube [0, 360]³ at `stepDeg`: index i + n·(j + n·k) for
 /// (θ1, θ2, θ3) = (i, j, k)·spacing, n = 1 + round(360 / stepDeg).
-std::vector<double> sampleDetDCube(const Manipulator& m, const Convention& c, double stepDeg);
+std::vector<double> sampleDetDCube(const Manipulator& m, const Parametrisation& c, double stepDeg);
 
 /// The same into `out`, which must hold n³ values (reused buffers spare the allocation, which
 /// at 361³ costs more than the sampling).
-void sampleDetDCube(const Manipulator& m, const Convention& c, double stepDeg,
+void sampleDetDCube(const Manipulator& m, const Parametrisation& c, double stepDeg,
                     std::span<double> out);
 
 /// n = 1 + round(360 / stepDeg), the cube's samples along an axis.

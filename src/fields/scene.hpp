@@ -9,7 +9,7 @@
 
 #include "fields/field.hpp"
 #include "fields/plane.hpp"
-#include "kinematics/convention.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "kinematics/manipulator.hpp"
 
 namespace loci {
@@ -37,7 +37,7 @@ struct Scene {
   std::string title;  ///< empty: made from the panels, the plane and the convention
   Manipulator manipulator = paperManipulator();
   std::string manipulatorFile;  ///< where it was read from; empty for the paper's
-  const Convention* convention = &defaultConvention();
+  const Parametrisation* convention = &defaultParametrisation();
   Plane plane;
   std::vector<Panel> panels;
   std::array<int, 2> size{1000, 1400};  ///< image width, height in pixels

@@ -279,10 +279,11 @@ Scene readScene(const toml::table& root, const std::filesystem::path& file, Toml
 
   if (const toml::node* c = root.get("convention"); c && c->is_string()) {
     const std::string name = c->value<std::string>().value_or("");
-    if (const Convention* convention = findConvention(name))
+    if (const Parametrisation* convention = findParametrisation(name))
       scene.convention = convention;
     else
-      d.error(c->source(), "convention: unknown convention '" + name + "' (known: xyz, zyx)");
+      d.error(c->source(), "convention: unknown convention '" + name +
+                               "' (known: " + parametrisationNames() + ")");
   }
 
   if (const toml::node* c = root.get("colormap"); c && c->is_string()) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "kinematics/convention.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "kinematics/jacobians.hpp"
 #include "kinematics/singularity.hpp"
 
@@ -34,7 +34,7 @@ std::vector<std::string> geometryWarnings(const Manipulator& m) {
     double largest = 0;
     for (int k = 0; k < 64; ++k) {
       const Vec3 angles(radians(37.0 * k + 11), radians(53.0 * k + 7), radians(71.0 * k + 3));
-      const Mat3 r = orientation(defaultConvention(), angles).rotation;
+      const Mat3 r = orientation(defaultParametrisation(), angles).rotation;
       largest =
           std::max(largest, std::abs(normalizedDetDOmega(m, jacobianDOmega(m, r).determinant())));
     }

@@ -6,7 +6,7 @@
 /// writes C L̇ + D θ̇ = 0 with the same D: a sign slip; loci keeps the paper's D.)
 #pragma once
 
-#include "kinematics/convention.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "kinematics/manipulator.hpp"
 #include "kinematics/types.hpp"
 

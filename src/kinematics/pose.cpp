@@ -9,7 +9,7 @@
 
 namespace loci {
 
-PoseAnalysis analysePose(const Manipulator& m, const Convention& convention, const Vec3& anglesDeg,
+PoseAnalysis analysePose(const Manipulator& m, const Parametrisation& convention, const Vec3& anglesDeg,
                          const SingularityTolerance& tolerance) {
   PoseAnalysis p;
   p.anglesDeg = anglesDeg;

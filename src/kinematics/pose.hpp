@@ -2,7 +2,7 @@
 /// @brief Everything loci knows about one pose, computed in one call.
 #pragma once
 
-#include "kinematics/convention.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "kinematics/manipulator.hpp"
 #include "kinematics/singularity.hpp"
 #include "kinematics/types.hpp"
@@ -27,7 +27,7 @@ struct PoseAnalysis {
   bool representationSingular;  ///< the angles are singular (|det E| ≤ tolerance)
 };
 
-PoseAnalysis analysePose(const Manipulator& m, const Convention& convention, const Vec3& anglesDeg,
+PoseAnalysis analysePose(const Manipulator& m, const Parametrisation& convention, const Vec3& anglesDeg,
                          const SingularityTolerance& tolerance = {});
 
 }  // namespace loci

@@ -17,7 +17,7 @@
 #include <cmath>
 
 #include "fields/refine.hpp"
-#include "kinematics/convention.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "kinematics/inverse_position.hpp"
 
 namespace loci {
@@ -83,7 +83,7 @@ double refinementTolerance(Field field, double maxAbs) {
 }
 
 vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageData* image,
-                                         const Manipulator& m, const Convention& c, Field field,
+                                         const Manipulator& m, const Parametrisation& c, Field field,
                                          const std::vector<double>& levels) {
   const Plane& plane = sampled.plane;
   const double cell = std::max(plane.uSpacing(), plane.vSpacing());

@@ -33,7 +33,7 @@ vtkSmartPointer<vtkImageData> toImageData(const SampledPlane& sampled);
 /// L1, L2, L3: the actuator lengths at each vertex by inverse position (the curve in joint
 /// space).
 vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageData* image,
-                                         const Manipulator& m, const Convention& c, Field field,
+                                         const Manipulator& m, const Parametrisation& c, Field field,
                                          const std::vector<double>& levels);
 
 /// The refinement tolerance on |f − level|: 1e-12 · max |f| for determinants (the target is

@@ -50,7 +50,7 @@ TEST(PoseCli, JsonNumbersRoundTripExactly) {
     const Vec3 angles(12.345678901234567, 271.5, -33.25);
     const nlohmann::json j =
         poseJson({"12.345678901234567", "271.5", "-33.25", "--convention", convention});
-    const PoseAnalysis p = analysePose(paperManipulator(), *findConvention(convention), angles);
+    const PoseAnalysis p = analysePose(paperManipulator(), *findParametrisation(convention), angles);
     EXPECT_EQ(j["convention"], convention);
     for (int i = 0; i < 3; ++i) {
       EXPECT_EQ(j["lengths"][i].get<double>(), p.lengths[i]);

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "kinematics/convention.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "kinematics/dexterity.hpp"
 #include "kinematics/inverse_position.hpp"
 #include "kinematics/jacobians.hpp"
@@ -18,7 +18,7 @@ namespace {
 TEST(ConditionNumber, IsTheSquareRootOfTheEigenvalueRatioOfJTJ) {
   for (int n = 0; n < 300; ++n) {
     const Manipulator m = n < 100 ? paperManipulator() : test::randomManipulator();
-    const Mat3 r = orientation(defaultConvention(), radians(test::randomAnglesDeg())).rotation;
+    const Mat3 r = orientation(defaultParametrisation(), radians(test::randomAnglesDeg())).rotation;
     const Vec3 lengths = actuatorLengths(m, r);
     const Mat3 dOmega = jacobianDOmega(m, r);
     Mat3 j = dOmega;

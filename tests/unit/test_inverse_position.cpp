@@ -2,7 +2,7 @@
 /// @brief The actuator lengths (eq. 1–5) against the paper's printed values and eq. (5).
 #include <gtest/gtest.h>
 
-#include "kinematics/convention.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "kinematics/inverse_position.hpp"
 #include "test_support.hpp"
 
@@ -12,7 +12,7 @@ namespace {
 // Section 5: the lengths at (30°, 130°, 230°), xyz, printed to 4 decimals (the paper misprints
 // L3 once as 677.0713; 667.0713 is the value it uses).
 TEST(InversePosition, PapersLengthsAt30_130_230) {
-  const Orientation o = orientation(*findConvention("xyz"), radians(Vec3(30, 130, 230)));
+  const Orientation o = orientation(*findParametrisation("xyz"), radians(Vec3(30, 130, 230)));
   const Vec3 lengths = actuatorLengths(paperManipulator(), o.rotation);
   EXPECT_NEAR(lengths[0], 400.1622, 5e-5);
   EXPECT_NEAR(lengths[1], 233.9549, 5e-5);
@@ -23,7 +23,7 @@ TEST(InversePosition, PapersLengthsAt30_130_230) {
 TEST(InversePosition, AgreesWithEquation5) {
   for (int n = 0; n < 200; ++n) {
     const Manipulator m = n == 0 ? paperManipulator() : test::randomManipulator();
-    for (const Convention& c : conventions()) {
+    for (const Parametrisation& c : parametrisations()) {
       const Mat3 r = orientation(c, radians(test::randomAnglesDeg())).rotation;
       const Vec3 lengths = actuatorLengths(m, r);
       for (int i = 0; i < 3; ++i) {
@@ -41,7 +41,7 @@ TEST(InversePosition, AgreesWithEquation5) {
 
 TEST(InversePosition, LengthIsZeroWhereThePlatformPointMeetsTheBasePoint) {
   Manipulator m = paperManipulator();
-  const Mat3 r = orientation(defaultConvention(), radians(Vec3(10, 20, 30))).rotation;
+  const Mat3 r = orientation(defaultParametrisation(), radians(Vec3(10, 20, 30))).rotation;
   m.platform[1] = r.transpose() * m.base[1];
   EXPECT_NEAR(actuatorLengths(m, r)[1], 0.0, 1e-12);
 }

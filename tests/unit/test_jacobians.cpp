@@ -7,9 +7,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "kinematics/convention.hpp"
 #include "kinematics/inverse_position.hpp"
 #include "kinematics/jacobians.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "test_support.hpp"
 
 namespace loci {
@@ -48,7 +48,7 @@ TEST(JacobianD, XyzMatchesThePapersQ1ToQ21) {
   for (int n = 0; n < 500; ++n) {
     const Manipulator m = n < 250 ? paperManipulator() : randomManipulator();
     const Vec3 t = radians(randomAnglesDeg());
-    const Mat3 d = jacobianD(m, orientation(*findConvention("xyz"), t));
+    const Mat3 d = jacobianD(m, orientation(*findParametrisation("xyz"), t));
     EXPECT_MATRIX_NEAR(d, papersD(m, t), 1e-9 * papersD(m, t).cwiseAbs().maxCoeff());
   }
 }
@@ -67,7 +67,7 @@ TEST(JacobianD, MatchesCentralDifferencesOfTheLengths) {
   const double h = 1e-5;  // rad; truncation h²/6·|L'''| ~ 1e-8 mm, rounding ~ 1e-16·L/h ~ 1e-8
   double worstRelative = 0;
   int checked = 0;
-  for (const Convention& c : conventions())
+  for (const Parametrisation& c : parametrisations())
     for (int n = 0; n < 400; ++n) {
       const Manipulator m = n < 200 ? paperManipulator() : randomManipulator();
       const Vec3 t = radians(randomAnglesDeg());
@@ -101,7 +101,7 @@ TEST(JacobianDOmega, MatchesCentralDifferencesAlongAnAngularVelocity) {
   const double h = 1e-5;
   for (int n = 0; n < 300; ++n) {
     const Manipulator m = n < 100 ? paperManipulator() : randomManipulator();
-    const Mat3 r = orientation(defaultConvention(), radians(randomAnglesDeg())).rotation;
+    const Mat3 r = orientation(defaultParametrisation(), radians(randomAnglesDeg())).rotation;
     const Vec3 lengths = actuatorLengths(m, r);
     if (lengths.minCoeff() < 1.0) continue;
     const Vec3 omega = Vec3::Random().normalized();
@@ -115,7 +115,7 @@ TEST(JacobianDOmega, MatchesCentralDifferencesAlongAnAngularVelocity) {
 }
 
 TEST(JacobianDOmega, ComposedWithETimesGivesD) {
-  for (const Convention& c : conventions())
+  for (const Parametrisation& c : parametrisations())
     for (int n = 0; n < 200; ++n) {
       const Manipulator m = randomManipulator();
       const Orientation o = orientation(c, radians(randomAnglesDeg()));
@@ -125,10 +125,25 @@ TEST(JacobianDOmega, ComposedWithETimesGivesD) {
     }
 }
 
-// SPEC, "Representation singularities": det D = cos θ2 · det D_ω for xyz and zyx.
-TEST(JacobianDOmega, DetDIsCosTheta2TimesDetDOmega) {
-  for (const Convention& c : conventions())
+// det D = det E · det D_ω for every parametrisation (D = D_ω E), and det E = cos θ2 for xyz and
+// zyx (README, "Representation singularities"); checked here with cos θ2 written out.
+TEST(JacobianDOmega, DetDIsDetETimesDetDOmega) {
+  for (const Parametrisation& c : parametrisations())
+    for (int n = 0; n < 300; ++n) {
+      const Manipulator m = n < 100 ? paperManipulator() : randomManipulator();
+      const Orientation o = orientation(c, radians(randomAnglesDeg()));
+      const Mat3 dOmega = jacobianDOmega(m, o.rotation);
+      const double scale = dOmega.row(0).norm() * dOmega.row(1).norm() * dOmega.row(2).norm();
+      EXPECT_NEAR(jacobianD(m, o).determinant(),
+                  angularVelocityMap(o).determinant() * dOmega.determinant(), 1e-12 * scale)
+          << c.name;
+    }
+}
+
+TEST(JacobianDOmega, DetDIsCosTheta2TimesDetDOmegaForXyzAndZyx) {
+  for (const char* name : {"xyz", "zyx"})
     for (int n = 0; n < 1000; ++n) {
+      const Parametrisation& c = *findParametrisation(name);
       const Manipulator m = n < 300 ? paperManipulator() : randomManipulator();
       const Vec3 t = radians(randomAnglesDeg());
       const Orientation o = orientation(c, t);
@@ -145,10 +160,10 @@ TEST(JacobianDOmega, DetDIsCosTheta2TimesDetDOmega) {
 // value, while det D differs by the ratio of the conventions' cos θ2.
 TEST(JacobianDOmega, DoesNotDependOnTheConvention) {
   const Manipulator m = paperManipulator();
-  const Mat3 r = orientation(*findConvention("xyz"), radians(Vec3(30, 130, 230))).rotation;
+  const Mat3 r = orientation(*findParametrisation("xyz"), radians(Vec3(30, 130, 230))).rotation;
   // zyx angles of r: R = Rz(θ3) Ry(θ2) Rx(θ1) → θ2 = −asin r20, θ1 = atan2(r21, r22), ...
   const Vec3 zyx(std::atan2(r(2, 1), r(2, 2)), -std::asin(r(2, 0)), std::atan2(r(1, 0), r(0, 0)));
-  const Orientation other = orientation(*findConvention("zyx"), zyx);
+  const Orientation other = orientation(*findParametrisation("zyx"), zyx);
   EXPECT_MATRIX_NEAR(other.rotation, r, 1e-14);
   EXPECT_NEAR(jacobianDOmega(m, other.rotation).determinant(), jacobianDOmega(m, r).determinant(),
               1e-12 * std::abs(jacobianDOmega(m, r).determinant()));

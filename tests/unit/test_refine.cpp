@@ -35,7 +35,7 @@ Vec2 bisect(const LevelCurve& curve, Vec2 a, Vec2 b) {
 TEST(Refine, ReachesTheToleranceOnADeterminantCurve) {
   const Manipulator m = paperManipulator();
   const Plane plane = fig02Plane();
-  const LevelCurve curve{m, defaultConvention(), plane, Field::DetDOmega, 0.0};
+  const LevelCurve curve{m, defaultParametrisation(), plane, Field::DetDOmega, 0.0};
   // Walk along v at u = 200; wherever the residual changes sign within a 1° cell, start from
   // the cell's linear interpolation and refine.
   int found = 0;
@@ -60,7 +60,7 @@ TEST(Refine, ReachesTheToleranceOnALengthCurve) {
   Plane plane;
   plane.fixedAxis = 0;
   plane.fixedDeg = 30;
-  const LevelCurve curve{m, defaultConvention(), plane, Field::L1, 400.1622};
+  const LevelCurve curve{m, defaultParametrisation(), plane, Field::L1, 400.1622};
   // (130, 230) is on the curve to the 4 decimals of the level: start 0.7° away.
   Vec2 uv(130.5, 230.5);
   const double r = refineOntoLevel(curve, uv, 1e-9, 1.0);
@@ -71,7 +71,7 @@ TEST(Refine, ReachesTheToleranceOnALengthCurve) {
 TEST(Refine, StepsAreBoundedAndTheBestPointIsKept) {
   const Manipulator m = paperManipulator();
   const Plane plane = fig02Plane();
-  const LevelCurve curve{m, defaultConvention(), plane, Field::L2, 1e6};  // unreachable level
+  const LevelCurve curve{m, defaultParametrisation(), plane, Field::L2, 1e6};  // unreachable level
   Vec2 uv(100, 100);
   const double before = std::abs(curve.residual(uv));
   const double after = refineOntoLevel(curve, uv, 1e-9, 1.0, 5);

@@ -4,8 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
-#include "kinematics/convention.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "kinematics/rotation.hpp"
 #include "test_support.hpp"
 
@@ -14,26 +15,46 @@ namespace {
 
 using test::randomAnglesDeg;
 
-TEST(Convention, KnownNamesAreFoundAndOthersAreNot) {
-  ASSERT_NE(findConvention("xyz"), nullptr);
-  ASSERT_NE(findConvention("zyx"), nullptr);
-  EXPECT_EQ(findConvention("xyz")->name, "xyz");
-  EXPECT_EQ(findConvention("XYZ"), nullptr);
-  EXPECT_EQ(findConvention(""), nullptr);
-  EXPECT_EQ(&defaultConvention(), findConvention("xyz"));
+TEST(Parametrisation, KnownNamesAreFoundAndOthersAreNot) {
+  ASSERT_NE(findParametrisation("xyz"), nullptr);
+  ASSERT_NE(findParametrisation("zyx"), nullptr);
+  EXPECT_EQ(findParametrisation("xyz")->name, "xyz");
+  EXPECT_EQ(findParametrisation("XYZ"), nullptr);
+  EXPECT_EQ(findParametrisation(""), nullptr);
+  EXPECT_EQ(&defaultParametrisation(), findParametrisation("xyz"));
 }
 
-TEST(Convention, EveryAngleDrivesExactlyOneFactor) {
-  for (const Convention& c : conventions())
+TEST(Parametrisation, EveryAngleOfAnAxisProductDrivesExactlyOneFactor) {
+  int products = 0;
+  for (const Parametrisation& c : parametrisations()) {
+    const std::array<RotationFactor, 3>* factors = c.axisFactors();
+    if (factors == nullptr) continue;
+    ++products;
     for (int j = 0; j < 3; ++j) {
       int used = 0;
-      for (const RotationFactor& f : c.factors) used += f.weights[j] != 0;
+      for (const RotationFactor& f : *factors) used += f.weights[j] != 0;
       EXPECT_EQ(used, 1) << c.name << " θ" << j + 1;
     }
+  }
+  EXPECT_GE(products, 2);
+  EXPECT_EQ(findParametrisation("rotvec")->axisFactors(), nullptr);
+}
+
+TEST(Parametrisation, EveryOneHasANameAFormulaAndThreeCoordinates) {
+  for (const Parametrisation& c : parametrisations()) {
+    EXPECT_EQ(findParametrisation(c.name), &c);
+    EXPECT_FALSE(c.formula.empty()) << c.name;
+    for (const Coordinate& q : c.coordinates) {
+      EXPECT_FALSE(q.key.empty()) << c.name;
+      EXPECT_FALSE(q.label.empty()) << c.name;
+      EXPECT_LT(q.defaultRangeDeg[0], q.defaultRangeDeg[1]) << c.name;
+    }
+  }
+  EXPECT_EQ(parametrisationNames(), "xyz, zyx, rotvec");
 }
 
 // The paper's printed matrix (eq. 4), entry by entry.
-TEST(Convention, XyzIsThePapersEquation4) {
+TEST(Parametrisation, XyzIsThePapersEquation4) {
   for (int n = 0; n < 50; ++n) {
     const Vec3 t = radians(randomAnglesDeg());
     const double c1 = std::cos(t[0]), s1 = std::sin(t[0]), c2 = std::cos(t[1]), s2 = std::sin(t[1]),
@@ -42,12 +63,12 @@ TEST(Convention, XyzIsThePapersEquation4) {
     paper << c2 * c3, -c2 * s3, s2,                                 //
         s1 * s2 * c3 + c1 * s3, -s1 * s2 * s3 + c1 * c3, -s1 * c2,  //
         -c1 * s2 * c3 + s1 * s3, c1 * s2 * s3 + s1 * c3, c1 * c2;
-    EXPECT_MATRIX_NEAR(orientation(*findConvention("xyz"), t).rotation, paper, 1e-15);
+    EXPECT_MATRIX_NEAR(orientation(*findParametrisation("xyz"), t).rotation, paper, 1e-15);
   }
 }
 
 // The paper's printed roll-pitch-yaw matrix (section 5), entry by entry.
-TEST(Convention, ZyxIsThePapersRollPitchYaw) {
+TEST(Parametrisation, ZyxIsThePapersRollPitchYaw) {
   for (int n = 0; n < 50; ++n) {
     const Vec3 t = radians(randomAnglesDeg());
     const double c1 = std::cos(t[0]), s1 = std::sin(t[0]), c2 = std::cos(t[1]), s2 = std::sin(t[1]),
@@ -56,12 +77,12 @@ TEST(Convention, ZyxIsThePapersRollPitchYaw) {
     paper << c2 * c3, s1 * s2 * c3 - c1 * s3, c1 * s2 * c3 + s1 * s3,  //
         c2 * s3, s1 * s2 * s3 + c1 * c3, c1 * s2 * s3 - s1 * c3,       //
         -s2, s1 * c2, c1 * c2;
-    EXPECT_MATRIX_NEAR(orientation(*findConvention("zyx"), t).rotation, paper, 1e-15);
+    EXPECT_MATRIX_NEAR(orientation(*findParametrisation("zyx"), t).rotation, paper, 1e-15);
   }
 }
 
 TEST(Rotation, IsOrthonormalWithDeterminantOne) {
-  for (const Convention& c : conventions())
+  for (const Parametrisation& c : parametrisations())
     for (int n = 0; n < 200; ++n) {
       const Mat3 r = orientation(c, radians(randomAnglesDeg())).rotation;
       EXPECT_MATRIX_NEAR(r.transpose() * r, Mat3::Identity(), 1e-14) << c.name;
@@ -84,7 +105,7 @@ TEST(Rotation, BasicDerivativesMatchCentralDifferences) {
 TEST(Rotation, PartialDerivativesMatchCentralDifferences) {
   const double h = 1e-6;
   double worst = 0;
-  for (const Convention& c : conventions())
+  for (const Parametrisation& c : parametrisations())
     for (int n = 0; n < 200; ++n) {
       const Vec3 t = radians(randomAnglesDeg());
       const Orientation o = orientation(c, t);
@@ -103,7 +124,7 @@ TEST(Rotation, PartialDerivativesMatchCentralDifferences) {
 // ω = E θ̇ against the angular velocity of a finite-difference Ṙ: [ω]× = Ṙ Rᵀ.
 TEST(AngularVelocityMap, MatchesFiniteDifferenceOfTheRotation) {
   const double h = 1e-6;
-  for (const Convention& c : conventions())
+  for (const Parametrisation& c : parametrisations())
     for (int n = 0; n < 100; ++n) {
       const Vec3 t = radians(randomAnglesDeg());
       const Vec3 rate = Vec3::Random();
@@ -115,13 +136,65 @@ TEST(AngularVelocityMap, MatchesFiniteDifferenceOfTheRotation) {
     }
 }
 
-TEST(AngularVelocityMap, DeterminantIsCosTheta2) {
-  for (const Convention& c : conventions())
+// det E = cos θ2 holds for the paper's two conventions (not for every parametrisation).
+TEST(AngularVelocityMap, DeterminantIsCosTheta2ForXyzAndZyx) {
+  for (const char* name : {"xyz", "zyx"})
     for (int n = 0; n < 200; ++n) {
+      const Parametrisation& c = *findParametrisation(name);
       const Vec3 t = radians(randomAnglesDeg());
       EXPECT_NEAR(angularVelocityMap(orientation(c, t)).determinant(), std::cos(t[1]), 1e-14)
           << c.name;
     }
+}
+
+// Rodrigues' formula against Eigen's angle-axis rotation, an independent implementation.
+TEST(RotationVector, IsTheRotationAboutRByItsLength) {
+  const Parametrisation& c = *findParametrisation("rotvec");
+  for (int n = 0; n < 200; ++n) {
+    const Vec3 r = radians(randomAnglesDeg());
+    const Mat3 expected = Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix();
+    EXPECT_MATRIX_NEAR(orientation(c, r).rotation, expected, 1e-14);
+  }
+  EXPECT_MATRIX_NEAR(orientation(c, Vec3::Zero()).rotation, Mat3::Identity(), 0.0);
+  // A half turn about z: diag(−1, −1, 1).
+  EXPECT_MATRIX_NEAR(orientation(c, Vec3(0, 0, std::numbers::pi)).rotation,
+                     Vec3(-1, -1, 1).asDiagonal().toDenseMatrix(), 1e-15);
+}
+
+// det E for the rotation vector is that of the left Jacobian of SO(3), 2 (1 − cos θ) / θ²;
+// it tends to 1 at r = 0 and vanishes at |r| = 360°, where the chart folds.
+TEST(RotationVector, DeterminantOfEIsThatOfTheLeftJacobian) {
+  const Parametrisation& c = *findParametrisation("rotvec");
+  for (int n = 0; n < 200; ++n) {
+    const Vec3 r = radians(randomAnglesDeg());
+    const double theta = r.norm();
+    EXPECT_NEAR(angularVelocityMap(orientation(c, r)).determinant(),
+                2 * (1 - std::cos(theta)) / (theta * theta), 1e-13);
+  }
+  EXPECT_NEAR(angularVelocityMap(orientation(c, Vec3::Zero())).determinant(), 1.0, 1e-15);
+  EXPECT_NEAR(angularVelocityMap(orientation(c, Vec3(0, 2 * std::numbers::pi, 0))).determinant(),
+              0.0, 1e-15);
+}
+
+// The series used near r = 0 (θ < 1e-4 rad) and Rodrigues' formula past it: both against
+// Eigen's angle-axis rotation and against each other across the threshold.
+TEST(RotationVector, IsSmoothThroughTheSmallAngleSeries) {
+  const Parametrisation& c = *findParametrisation("rotvec");
+  const Vec3 axis = Vec3(0.3, -0.5, 0.8).normalized();
+  for (double theta : {1e-9, 1e-6, 0.9999e-4, 1.0001e-4, 1e-3}) {
+    const Mat3 expected = Eigen::AngleAxisd(theta, axis).toRotationMatrix();
+    EXPECT_MATRIX_NEAR(orientation(c, theta * axis).rotation, expected, 2e-16) << theta;
+  }
+  const Orientation below = orientation(c, 0.99999e-4 * axis);
+  const Orientation above = orientation(c, 1.00001e-4 * axis);
+  // The true change over Δθ = 2e-9 is at most about Δθ; rounding in the closed form ε/θ ~ 1e-12.
+  for (int j = 0; j < 3; ++j) EXPECT_MATRIX_NEAR(below.derivative[j], above.derivative[j], 4e-9);
+  // At r = 0, ∂R/∂r_j = [e_j]×.
+  const Orientation zero = orientation(c, Vec3::Zero());
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i)
+      EXPECT_MATRIX_NEAR(zero.derivative[j] * Vec3::Unit(i), Vec3::Unit(j).cross(Vec3::Unit(i)),
+                         0.0);
 }
 
 }  // namespace

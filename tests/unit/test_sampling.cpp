@@ -42,7 +42,7 @@ TEST(Plane, OneDegreeOverAFullTurnIs361By361) {
 // Each sample equals the per-pose functions (an independent path through kinematics/pose.cpp)
 // to 1e-12 relative.
 TEST(Sampling, AgreesWithThePerPoseFunctions) {
-  for (const Convention& c : conventions())
+  for (const Parametrisation& c : parametrisations())
     for (int fixed = 0; fixed < 3; ++fixed) {
       Plane p;
       p.fixedAxis = fixed;
@@ -66,7 +66,7 @@ TEST(Sampling, AgreesWithThePerPoseFunctions) {
 }
 
 TEST(Sampling, TheCubeAgreesWithThePerPoseFunctions) {
-  for (const Convention& c : conventions()) {
+  for (const Parametrisation& c : parametrisations()) {
     const std::vector<double> cube = sampleDetDCube(paperManipulator(), c, 30);
     ASSERT_EQ(cube.size(), 13u * 13u * 13u);
     for (int k = 0; k < 13; ++k)
@@ -85,9 +85,10 @@ TEST(Sampling, TheCubeAgreesWithThePerPoseFunctions) {
 // A convention whose factors turn by combinations of angles (tilt-and-torsion's shape,
 // Rz(θ1) Ry(θ2) Rz(θ3 − θ1)) takes the sampler's general path: it must agree too.
 TEST(Sampling, AConventionOfCombinedAnglesAgreesWithThePerPoseFunctions) {
-  const Convention tiltTorsion{
+  const AxisProduct tiltTorsion{
       "tilt-torsion",
       "R = Rz(θ1) Ry(θ2) Rz(θ3 − θ1)",
+      parametrisations()[0].get().coordinates,
       {{{Axis::Z, {1, 0, 0}}, {Axis::Y, {0, 1, 0}}, {Axis::Z, {-1, 0, 1}}}}};
   Plane p;
   p.fixedAxis = 1;

@@ -14,7 +14,7 @@ namespace loci {
 namespace {
 
 double detDOmegaAt(const Manipulator& m, const Vec3& anglesDeg) {
-  return analysePose(m, defaultConvention(), anglesDeg).detDOmega;
+  return analysePose(m, defaultParametrisation(), anglesDeg).detDOmega;
 }
 
 /// A zero of det D_ω on the segment θ3 ∈ [lo, hi] at fixed θ1, θ2, by bisection (degrees).
@@ -42,7 +42,8 @@ TEST(Singularity, NamesAreThePapersTypes) {
 }
 
 TEST(Singularity, ThePapersCheckPoseIsRegular) {
-  const PoseAnalysis p = analysePose(paperManipulator(), defaultConvention(), Vec3(30, 130, 230));
+  const PoseAnalysis p =
+      analysePose(paperManipulator(), defaultParametrisation(), Vec3(30, 130, 230));
   EXPECT_EQ(p.singularity, Singularity::None);
   EXPECT_FALSE(p.representationSingular);
   EXPECT_GT(std::abs(normalizedDetDOmega(paperManipulator(), p.detDOmega)), 1e-3);
@@ -55,9 +56,9 @@ TEST(Singularity, ThePapersCheckPoseIsRegular) {
 TEST(Singularity, ZeroLengthIsTypeIII) {
   Manipulator m = paperManipulator();
   const Vec3 angles(10, 20, 30);
-  const Mat3 r = orientation(defaultConvention(), radians(angles)).rotation;
+  const Mat3 r = orientation(defaultParametrisation(), radians(angles)).rotation;
   m.platform[2] = r.transpose() * m.base[2];
-  const PoseAnalysis p = analysePose(m, defaultConvention(), angles);
+  const PoseAnalysis p = analysePose(m, defaultParametrisation(), angles);
   EXPECT_NEAR(p.lengths[2], 0.0, 1e-12);
   EXPECT_NEAR(p.detC, 0.0, 1e-6);
   EXPECT_EQ(p.singularity, Singularity::TypeIII);
@@ -65,7 +66,7 @@ TEST(Singularity, ZeroLengthIsTypeIII) {
 
 TEST(Singularity, TypeIWhenOnlyTheLengthIsWithinTolerance) {
   const Manipulator m = paperManipulator();
-  const PoseAnalysis p = analysePose(m, defaultConvention(), Vec3(30, 130, 230));
+  const PoseAnalysis p = analysePose(m, defaultParametrisation(), Vec3(30, 130, 230));
   // min L_i / (|A_i| + |B_i|) = 0.3177 here: within 0.5, outside 0.3.
   EXPECT_EQ(classifySingularity(m, p.lengths, p.detDOmega, {.length = 0.5, .determinant = 0}),
             Singularity::TypeI);
@@ -80,18 +81,19 @@ TEST(Singularity, OnTheLocusIsTypeIIAndAwayFromItIsNot) {
   while (detDOmegaAt(m, Vec3(60, 45, lo)) * detDOmegaAt(m, Vec3(60, 45, lo + 1)) > 0) lo += 1;
   ASSERT_LT(lo, 360);
   const Vec3 onLocus = typeIIPose(m, 60, 45, lo, lo + 1);
-  const PoseAnalysis p = analysePose(m, defaultConvention(), onLocus);
+  const PoseAnalysis p = analysePose(m, defaultParametrisation(), onLocus);
   EXPECT_EQ(p.singularity, Singularity::TypeII);
   EXPECT_LT(std::abs(normalizedDetDOmega(m, p.detDOmega)), 1e-12);
   EXPECT_GT(p.conditionNumber, 1e9);
 
-  const PoseAnalysis off = analysePose(m, defaultConvention(), onLocus + Vec3(0, 0, 0.5));
+  const PoseAnalysis off = analysePose(m, defaultParametrisation(), onLocus + Vec3(0, 0, 0.5));
   EXPECT_EQ(off.singularity, Singularity::None);
 }
 
 // θ2 = 90°: det D = 0 because det E = cos θ2 = 0; the manipulator itself is regular there.
 TEST(Singularity, Theta2At90IsARepresentationSingularityOnly) {
-  for (const Convention& c : conventions()) {
+  for (const char* name : {"xyz", "zyx"}) {
+    const Parametrisation& c = *findParametrisation(name);
     const PoseAnalysis p = analysePose(paperManipulator(), c, Vec3(60, 90, 100));
     EXPECT_TRUE(p.representationSingular) << c.name;
     EXPECT_EQ(p.singularity, Singularity::None) << c.name;

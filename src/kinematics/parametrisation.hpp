@@ -1,0 +1,120 @@
+/// @file parametrisation.hpp
+/// @brief Rotation parametrisations: how three coordinates q = (q1, q2, q3) give the rotation R.
+///
+/// Every parametrisation gives R(q) and its partial derivatives ∂R/∂q_j; from those,
+/// angularVelocityMap() gives E(q) with ω = E q̇, for any of them. Two families implement the
+/// interface: products of three basic rotations (every Euler sequence; the paper's `xyz` and
+/// `zyx`), and charts that are not products (the rotation vector). Coordinates are degrees at
+/// every interface and radians inside.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "kinematics/rotation.hpp"
+#include "kinematics/types.hpp"
+
+namespace loci {
+
+/// R and its partial derivatives ∂R/∂q_j at one orientation.
+struct Orientation {
+  Mat3 rotation;                   ///< R: frame B relative to frame A
+  std::array<Mat3, 3> derivative;  ///< ∂R/∂q_j, j = 1, 2, 3 (per radian)
+};
+
+/// One coordinate of a parametrisation, as scene files and figures name it.
+struct Coordinate {
+  std::string_view key;                   ///< in scene files: `theta1`, `r1`, ...
+  std::string_view label;                 ///< in figures: θ₁, r₁, ...
+  std::array<double, 2> defaultRangeDeg;  ///< the range a plane spans when the scene gives none
+};
+
+/// One factor of a product of basic rotations: Rot(axis, weights · q).
+/// Euler sequences use unit weights; weights such as (−1, 0, 1) express the torsion factor of
+/// tilt-and-torsion angles, Rz(σ − φ).
+struct RotationFactor {
+  Axis axis;
+  std::array<double, 3> weights;
+};
+
+/// A rotation parametrisation. Adding one is one entry in parametrisations()
+/// (parametrisation.cpp).
+class Parametrisation {
+ public:
+  std::string_view name;     ///< `xyz`, `zyx`, `rotvec`
+  std::string_view formula;  ///< for help texts and figure titles
+  std::array<Coordinate, 3> coordinates;
+
+  virtual ~Parametrisation() = default;
+
+  /// R(q) and ∂R/∂q_j for coordinates q in radians.
+  virtual Orientation orientation(const Vec3& qRad) const = 0;
+
+  /// R = Rot(factor 0) · Rot(factor 1) · Rot(factor 2), when R is such a product (the fast
+  /// sampler builds R from the factors); nullptr otherwise.
+  virtual const std::array<RotationFactor, 3>* axisFactors() const { return nullptr; }
+
+ protected:
+  Parametrisation(std::string_view name, std::string_view formula,
+                  std::array<Coordinate, 3> coordinates)
+      : name(name), formula(formula), coordinates(coordinates) {}
+};
+
+/// A product of three basic rotations, R = Rot(a0, w0 · q) Rot(a1, w1 · q) Rot(a2, w2 · q).
+class AxisProduct final : public Parametrisation {
+ public:
+  AxisProduct(std::string_view name, std::string_view formula,
+              std::array<Coordinate, 3> coordinates, std::array<RotationFactor, 3> factors)
+      : Parametrisation(name, formula, coordinates), factors_(factors) {}
+
+  /// R by the product; ∂R/∂q_j = Σ_k w_kj · F0 ⋯ F'_k ⋯ F2 (product rule).
+  Orientation orientation(const Vec3& qRad) const override;
+  const std::array<RotationFactor, 3>* axisFactors() const override { return &factors_; }
+
+ private:
+  std::array<RotationFactor, 3> factors_;
+};
+
+/// The rotation vector r (Euler's axis times angle): R = exp([r]×), by Rodrigues' formula
+/// R = I + (sin θ / θ) [r]× + ((1 − cos θ) / θ²) [r]×², θ = |r|. Not a product of basic
+/// rotations; E is the left Jacobian of SO(3), det E = 2 (1 − cos θ) / θ².
+class RotationVector final : public Parametrisation {
+ public:
+  RotationVector(std::string_view name, std::string_view formula,
+                 std::array<Coordinate, 3> coordinates)
+      : Parametrisation(name, formula, coordinates) {}
+
+  /// ∂R/∂r_j = (r_j [r]× + [r × (I − R) e_j]×) R / θ² (Gallego & Yezzi 2015, eq. 9); for
+  /// θ < 1e-4 rad, the exponential series.
+  Orientation orientation(const Vec3& qRad) const override;
+};
+
+/// Every parametrisation loci knows, in the order help texts list them.
+const std::vector<std::reference_wrapper<const Parametrisation>>& parametrisations();
+
+/// The parametrisation called `name`, or nullptr.
+const Parametrisation* findParametrisation(std::string_view name);
+
+/// The default parametrisation, `xyz` (paper eq. 4).
+const Parametrisation& defaultParametrisation();
+
+/// The names of every parametrisation, comma-separated, for messages.
+std::string parametrisationNames();
+
+/// R(q) and ∂R/∂q_j for coordinates q in radians.
+inline Orientation orientation(const Parametrisation& p, const Vec3& qRad) {
+  return p.orientation(qRad);
+}
+
+/// E(q) with ω = E q̇, ω the platform's angular velocity in frame A: column j is
+/// vee(∂R/∂q_j · Rᵀ), since [ω]× = Ṙ Rᵀ. det E = cos θ2 for `xyz` and `zyx`.
+inline Mat3 angularVelocityMap(const Orientation& o) {
+  Mat3 e;
+  for (int j = 0; j < 3; ++j) e.col(j) = vee(o.derivative[j] * o.rotation.transpose());
+  return e;
+}
+
+}  // namespace loci

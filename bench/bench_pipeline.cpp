@@ -42,8 +42,10 @@ void BM_SampleDetDCube(benchmark::State& state) {
   const Manipulator m = paperManipulator();
   std::vector<double> out(static_cast<std::size_t>(state.range(0)) * state.range(0) *
                           state.range(0));  // allocated once: the sampling is measured
+  Volume cube;
+  cube.stepDeg = step;
   for (auto _ : state) {
-    sampleDetDCube(m, defaultParametrisation(), step, out);
+    sampleVolume(m, defaultParametrisation(), cube, Field::DetD, out);
     benchmark::DoNotOptimize(out.data());
   }
   state.SetItemsProcessed(state.iterations() * state.range(0) * state.range(0) * state.range(0));

@@ -1,63 +1,94 @@
 /// @file field.cpp
+/// @brief The field descriptor table.
 #include "fields/field.hpp"
+
+#include <string>
 
 #include "kinematics/inverse_position.hpp"
 #include "kinematics/jacobians.hpp"
+#include "kinematics/singularity.hpp"
 
 namespace loci {
+namespace {
 
-std::string_view fieldName(Field f) {
-  switch (f) {
-    case Field::DetD:
-      return "det_D";
-    case Field::DetDOmega:
-      return "det_D_omega";
-    case Field::DetE:
-      return "det_E";
-    case Field::L1:
-      return "L1";
-    case Field::L2:
-      return "L2";
-    case Field::L3:
-      return "L3";
-  }
-  return "";
+// Determinants are refined to 1e-12 of their largest magnitude (the figures' target is 1e-9),
+// lengths to 1e-9 mm (the target is 1e-6 mm).
+constexpr LevelResidual kDeterminantResidual{true, 1e-12};
+constexpr LevelResidual kLengthResidual{false, 1e-9};
+
+constexpr std::array kFieldTable{
+    FieldDescriptor{Field::DetD, "det_D", "det[D]", "mm⁶",
+                    "det D (eq. 9): zero where the manipulator or the parametrisation is "
+                    "singular; det D = det E · det D_ω.",
+                    true, false, [](const SampleQuantities& q) { return q.detE * q.detDOmega; },
+                    kDeterminantResidual, std::array{Field::DetDOmega, Field::DetE}},
+    FieldDescriptor{Field::DetDOmega, "det_D_omega", "det[D_ω]", "mm⁶",
+                    "det D_ω, the manipulator's own: zero exactly where it is singular (type II), "
+                    "the same in every parametrisation.",
+                    true, false, [](const SampleQuantities& q) { return q.detDOmega; },
+                    kDeterminantResidual, std::nullopt},
+    FieldDescriptor{Field::DetE, "det_E", "det E", "",
+                    "det E, the parametrisation's own (ω = E q̇): cos θ2 for xyz and zyx.", true,
+                    false, [](const SampleQuantities& q) { return q.detE; }, kDeterminantResidual,
+                    std::nullopt},
+    FieldDescriptor{Field::L1, "L1", "L₁", "mm", "The length of actuator 1 (eq. 1–5).", false, true,
+                    [](const SampleQuantities& q) { return q.lengths[0]; }, kLengthResidual,
+                    std::nullopt},
+    FieldDescriptor{Field::L2, "L2", "L₂", "mm", "The length of actuator 2 (eq. 1–5).", false, true,
+                    [](const SampleQuantities& q) { return q.lengths[1]; }, kLengthResidual,
+                    std::nullopt},
+    FieldDescriptor{Field::L3, "L3", "L₃", "mm", "The length of actuator 3 (eq. 1–5).", false, true,
+                    [](const SampleQuantities& q) { return q.lengths[2]; }, kLengthResidual,
+                    std::nullopt},
+    FieldDescriptor{Field::DetDOmegaNormalised, "det_D_omega_normalised", "det[D_ω] / Π 2|Aᵢ||Bᵢ|",
+                    "",
+                    "det D_ω / Π 2|A_i||B_i|, within [−1, 1] by Hadamard's inequality: designs of "
+                    "any size on one scale.",
+                    true, false,
+                    [](const SampleQuantities& q) {
+                      return q.detDOmegaScale > 0 ? q.detDOmega / q.detDOmegaScale : 0.0;
+                    },
+                    kDeterminantResidual, std::nullopt},
+};
+
+constexpr bool tableIsInEnumOrder() {
+  for (std::size_t k = 0; k < kFieldTable.size(); ++k)
+    if (static_cast<std::size_t>(kFieldTable[k].id) != k || kFieldTable[k].value == nullptr)
+      return false;
+  return kFieldTable.size() == kAllFields.size();
+}
+static_assert(tableIsInEnumOrder(),
+              "kFieldTable: one row per Field, in the enum's order, each with a value function");
+
+}  // namespace
+
+std::span<const FieldDescriptor> fieldDescriptors() {
+  return kFieldTable;
 }
 
 std::optional<Field> fieldFromName(std::string_view name) {
-  for (Field f : kAllFields)
-    if (fieldName(f) == name) return f;
+  for (const FieldDescriptor& d : kFieldTable)
+    if (d.name == name) return d.id;
   return std::nullopt;
 }
 
-double evaluateField(Field field, const Manipulator& m, const Parametrisation& c,
-                     const Vec3& anglesDeg) {
-  const Orientation o = orientation(c, radians(anglesDeg));
-  switch (field) {
-    case Field::DetD:
-      return jacobianD(m, o).determinant();
-    case Field::DetDOmega:
-      return jacobianDOmega(m, o.rotation).determinant();
-    case Field::DetE:
-      return angularVelocityMap(o).determinant();
-    case Field::L1:
-    case Field::L2:
-    case Field::L3:
-      return actuatorVector(m, o.rotation, legOf(field)).norm();
-  }
-  return 0;
+std::string fieldNames() {
+  std::string names;
+  for (const FieldDescriptor& d : kFieldTable)
+    names += (names.empty() ? "" : ", ") + std::string(d.name);
+  return names;
 }
 
-std::array<double, kAllFields.size()> evaluateAllFields(const Manipulator& m, const Parametrisation& c,
-                                                        const Vec3& anglesDeg) {
-  const Orientation o = orientation(c, radians(anglesDeg));
-  const Vec3 lengths = actuatorLengths(m, o.rotation);
-  return {jacobianD(m, o).determinant(),
-          jacobianDOmega(m, o.rotation).determinant(),
-          angularVelocityMap(o).determinant(),
-          lengths[0],
-          lengths[1],
-          lengths[2]};
+SampleQuantities poseQuantities(const Manipulator& m, const Parametrisation& c,
+                                const Vec3& coordinatesDeg) {
+  const Orientation o = orientation(c, radians(coordinatesDeg));
+  return {jacobianDOmega(m, o.rotation).determinant(), angularVelocityMap(o).determinant(),
+          actuatorLengths(m, o.rotation), detDOmegaBound(m)};
+}
+
+double evaluateField(Field field, const Manipulator& m, const Parametrisation& c,
+                     const Vec3& coordinatesDeg) {
+  return describe(field).value(poseQuantities(m, c, coordinatesDeg));
 }
 
 }  // namespace loci

@@ -1,44 +1,88 @@
 /// @file field.hpp
-/// @brief The scalar fields loci samples over planes of orientation angles.
+/// @brief The scalar fields loci samples over domains of orientation coordinates, in one
+/// descriptor table: id, name, label, unit, how each is evaluated, and how exactly its level
+/// sets are refined. The scene schema, the figures' labels, the sampler, the .vti array names and
+/// the messages all read it.
 #pragma once
 
 #include <array>
 #include <optional>
+#include <span>
 #include <string_view>
 
-#include "kinematics/parametrisation.hpp"
 #include "kinematics/manipulator.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "kinematics/types.hpp"
 
 namespace loci {
 
-/// det D (eq. 9, mm⁶); its factors det D_ω (mm⁶, the manipulator's own, the same in every
-/// convention) and det E (dimensionless, the angles' own: cos θ2 for xyz and zyx), with
-/// det D = det E · det D_ω; or an actuator length L_i (eq. 1–5, mm).
-enum class Field { DetD, DetDOmega, DetE, L1, L2, L3 };
+/// The fields, in the order of the descriptor table (their index is the `field` id in .vtp
+/// files; new fields go last).
+enum class Field { DetD, DetDOmega, DetE, L1, L2, L3, DetDOmegaNormalised };
 
-inline constexpr std::array kAllFields{Field::DetD, Field::DetDOmega, Field::DetE,
-                                       Field::L1,   Field::L2,        Field::L3};
+/// What every sample computes, once; each field is a function of it. The fast sampler and the
+/// per-pose path (evaluateField) both fill every member.
+struct SampleQuantities {
+  double detDOmega = 0;         ///< det D_ω (mm⁶), the manipulator's own
+  double detE = 0;              ///< det E, the parametrisation's own
+  Vec3 lengths = Vec3::Zero();  ///< L_i (mm), filled only when a wanted field uses them
+  double detDOmegaScale = 1;    ///< detDOmegaBound(m), Hadamard's bound on |det D_ω| (mm⁶)
+};
 
-/// "det_D", "det_D_omega", "det_E", "L1", "L2", "L3": the names in scene and data files.
-std::string_view fieldName(Field f);
+/// How exactly the vertices of a level set are refined: |f − level| ≤ tolerance, with the
+/// tolerance either relative to max |f| over the domain, or absolute in the field's unit.
+struct LevelResidual {
+  bool relativeToMax;
+  double tolerance;
+};
+
+struct FieldDescriptor {
+  Field id;
+  std::string_view name;     ///< in scene and data files: `det_D_omega`
+  std::string_view label;    ///< in figures and messages: det D_ω, L₁
+  std::string_view unit;     ///< mm⁶, mm, or "" for pure numbers
+  std::string_view meaning;  ///< one sentence, for the schema
+  bool signedAboutZero;      ///< a determinant: zero is where something is singular
+  bool usesLengths;          ///< needs SampleQuantities::lengths
+  double (*value)(const SampleQuantities&);
+  LevelResidual residual;
+  /// For det D: its zero set is the union of these factors' zero sets (det D = det E · det D_ω);
+  /// drawn as the two, each a smooth curve family, exact where they cross.
+  std::optional<std::array<Field, 2>> zeroSetFactors;
+};
+
+/// The descriptor table, indexed by Field.
+std::span<const FieldDescriptor> fieldDescriptors();
+
+inline const FieldDescriptor& describe(Field f) {
+  return fieldDescriptors()[static_cast<std::size_t>(f)];
+}
+
+/// Every field, in table order.
+inline constexpr std::array kAllFields{
+    Field::DetD, Field::DetDOmega,          Field::DetE, Field::L1, Field::L2,
+    Field::L3,   Field::DetDOmegaNormalised};
+
+inline std::string_view fieldName(Field f) {
+  return describe(f).name;
+}
 std::optional<Field> fieldFromName(std::string_view name);
 
-/// True for L1, L2, L3 (mm); false for the determinants (mm⁶).
-inline bool isLength(Field f) {
-  return f == Field::L1 || f == Field::L2 || f == Field::L3;
+/// Every field name, comma-separated, for messages.
+std::string fieldNames();
+
+/// The quantities of every field at coordinates q (degrees), by the per-pose kinematics.
+SampleQuantities poseQuantities(const Manipulator& m, const Parametrisation& c,
+                                const Vec3& coordinatesDeg);
+
+/// The value of `field` at coordinates q (degrees), by the per-pose kinematics.
+double evaluateField(Field field, const Manipulator& m, const Parametrisation& c,
+                     const Vec3& coordinatesDeg);
+
+/// The refinement tolerance of `field`'s level sets, given max |f| over the domain.
+inline double levelTolerance(Field field, double maxAbs) {
+  const LevelResidual& r = describe(field).residual;
+  return r.relativeToMax ? r.tolerance * maxAbs : r.tolerance;
 }
-
-/// Which leg a length field is (0, 1, 2).
-inline int legOf(Field f) {
-  return static_cast<int>(f) - static_cast<int>(Field::L1);
-}
-
-/// The value of `field` at angles θ (degrees).
-double evaluateField(Field field, const Manipulator& m, const Parametrisation& c, const Vec3& anglesDeg);
-
-/// The value of every field at angles θ (degrees), indexed by Field, sharing R and ∂R.
-std::array<double, kAllFields.size()> evaluateAllFields(const Manipulator& m, const Parametrisation& c,
-                                                        const Vec3& anglesDeg);
 
 }  // namespace loci

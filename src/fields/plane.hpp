@@ -11,6 +11,13 @@
 
 namespace loci {
 
+/// Grid points over `range` at about `stepDeg`: the range divided into whole steps, ends
+/// included, at least two. The spacing is then range / (count − 1), which is `stepDeg` when the
+/// step divides the range and the nearest spacing that does otherwise.
+inline int samplesAlong(const std::array<double, 2>& range, double stepDeg) {
+  return 1 + std::max(1, static_cast<int>(std::lround((range[1] - range[0]) / stepDeg)));
+}
+
 /// One angle θ_fixed held at `fixedDeg`; the free angles (u, v) are the other two in
 /// increasing index order (θ1 fixed → u = θ2, v = θ3). Degrees throughout.
 struct Plane {
@@ -46,9 +53,7 @@ struct Plane {
   }
 
  private:
-  int count(const std::array<double, 2>& r) const {
-    return 1 + std::max(1, static_cast<int>(std::lround((r[1] - r[0]) / stepDeg)));
-  }
+  int count(const std::array<double, 2>& r) const { return samplesAlong(r, stepDeg); }
 };
 
 }  // namespace loci

@@ -7,12 +7,34 @@
 
 #include "kinematics/inverse_position.hpp"
 #include "kinematics/rotation.hpp"
+#include "kinematics/singularity.hpp"
 
 namespace loci {
 namespace {
 
 /// Which fields a kernel writes, and where: out[f] is null for a field not wanted.
 using Outputs = std::array<double*, kAllFields.size()>;
+
+/// The wanted fields of `out`, with their value functions, for the inner loop.
+struct Writer {
+  struct Target {
+    double (*value)(const SampleQuantities&);
+    double* destination;
+  };
+  std::vector<Target> targets;
+  bool usesLengths = false;
+
+  explicit Writer(const Outputs& out) {
+    for (const FieldDescriptor& d : fieldDescriptors())
+      if (double* q = out[static_cast<std::size_t>(d.id)]) {
+        targets.push_back({d.value, q});
+        usesLengths = usesLengths || d.usesLengths;
+      }
+  }
+  void write(std::size_t at, const SampleQuantities& q) const {
+    for (const Target& t : targets) t.destination[at] = t.value(q);
+  }
+};
 
 /// The parametrisation's factors, if it is a product of rotations by one coordinate each with
 /// weight 1 (every Euler sequence); the fast kernel needs that, others go through the per-pose
@@ -88,20 +110,18 @@ double permutationSign(const std::array<int, 3>& angle) {
 void sampleRows(const Manipulator& m, const Parametrisation& c, const Plane& plane, int rowBegin,
                 int rowEnd, const Outputs& out) {
   const int nu = plane.uCount();
+  const Writer writer(out);
+  const double scale = detDOmegaBound(m);
   const SingleAngleFactors f = singleAngleFactors(c);
-  if (!f.ok) {  // general conventions: the per-pose functions
+  if (!f.ok) {  // general parametrisations: the per-pose functions
     for (int j = rowBegin; j < rowEnd; ++j)
-      for (int i = 0; i < nu; ++i) {
-        const auto all = evaluateAllFields(m, c, plane.angles(plane.u(i), plane.v(j)));
-        for (std::size_t field = 0; field < all.size(); ++field)
-          if (out[field]) out[field][static_cast<std::size_t>(j) * nu + i] = all[field];
-      }
+      for (int i = 0; i < nu; ++i)
+        writer.write(static_cast<std::size_t>(j) * nu + i,
+                     poseQuantities(m, c, plane.angles(plane.u(i), plane.v(j))));
     return;
   }
   int p = 0;  // the factor that turns with u
   while (f.angle[p] != plane.uAxis()) ++p;
-  const bool wantLengths = out[static_cast<int>(Field::L1)] || out[static_cast<int>(Field::L2)] ||
-                           out[static_cast<int>(Field::L3)];
   const TrigTable u(nu, plane.uRange[0], plane.uSpacing());
   const double fc = std::cos(radians(plane.fixedDeg)), fs = std::sin(radians(plane.fixedDeg));
   const double sign = permutationSign(f.angle);
@@ -133,24 +153,14 @@ void sampleRows(const Manipulator& m, const Parametrisation& c, const Plane& pla
     for (int i = 0; i < nu; ++i) {
       const double cu = u.c[i], su = u.s[i];
       const Vec3 r0 = rows[0].at(cu, su), r1 = rows[1].at(cu, su), r2 = rows[2].at(cu, su);
-      const double detDOmega = r0.dot(r1.cross(r2));  // det D_ω by its rows
-      Vec3 lengths = Vec3::Zero();
-      if (wantLengths)
+      SampleQuantities q;
+      q.detDOmega = r0.dot(r1.cross(r2));  // det D_ω by its rows
+      q.detE = p == 1 ? detE(middle.at(cu, su)) : rowDetE;
+      q.detDOmegaScale = scale;
+      if (writer.usesLengths)
         for (int leg = 0; leg < 3; ++leg)
-          lengths[leg] = (legs[leg].at(cu, su) - m.base[leg]).norm();
-      const double e = p == 1 ? detE(middle.at(cu, su)) : rowDetE;
-      const std::size_t at = static_cast<std::size_t>(j) * nu + i;
-      const auto put = [&](Field field, double value) {
-        if (double* q = out[static_cast<int>(field)]) q[at] = value;
-      };
-      put(Field::DetD, e * detDOmega);
-      put(Field::DetDOmega, detDOmega);
-      put(Field::DetE, e);
-      if (wantLengths) {
-        put(Field::L1, lengths[0]);
-        put(Field::L2, lengths[1]);
-        put(Field::L3, lengths[2]);
-      }
+          q.lengths[leg] = (legs[leg].at(cu, su) - m.base[leg]).norm();
+      writer.write(static_cast<std::size_t>(j) * nu + i, q);
     }
   }
 }
@@ -184,36 +194,44 @@ SampledPlane samplePlane(const Manipulator& m, const Parametrisation& c, const P
   return s;
 }
 
-int cubeSide(double stepDeg) {
-  Plane slice;
-  slice.stepDeg = stepDeg;
-  return slice.uCount();
-}
+namespace {
 
-void sampleDetDCube(const Manipulator& m, const Parametrisation& c, double stepDeg,
-                    std::span<double> out) {
-  const int n = cubeSide(stepDeg);
-  const std::size_t perSlice = static_cast<std::size_t>(n) * n;
-  if (out.size() != perSlice * n) throw std::invalid_argument("sampleDetDCube: wrong buffer size");
-  // Slice k is the plane θ3 = k·spacing (u = θ1, v = θ2), a contiguous block of the result.
-  inParallel(n, [&](int begin, int end) {
+/// Slices [0, count(2)) of the volume into out[f] + slice · count(0) · count(1).
+void sampleSlices(const Manipulator& m, const Parametrisation& c, const Volume& volume,
+                  const Outputs& out) {
+  const std::size_t perSlice = static_cast<std::size_t>(volume.count(0)) * volume.count(1);
+  inParallel(volume.count(2), [&](int begin, int end) {
     for (int k = begin; k < end; ++k) {
-      Plane p;
-      p.fixedAxis = 2;
-      p.stepDeg = stepDeg;
-      p.fixedDeg = p.u(k);
       Outputs slice{};
-      slice[static_cast<int>(Field::DetD)] = out.data() + perSlice * k;
+      for (std::size_t f = 0; f < out.size(); ++f)
+        if (out[f]) slice[f] = out[f] + perSlice * k;
+      const Plane p = volume.slice(k);
       sampleRows(m, c, p, 0, p.vCount(), slice);
     }
   });
 }
 
-std::vector<double> sampleDetDCube(const Manipulator& m, const Parametrisation& c, double stepDeg) {
-  const std::size_t n = static_cast<std::size_t>(cubeSide(stepDeg));
-  std::vector<double> values(n * n * n);
-  sampleDetDCube(m, c, stepDeg, values);
-  return values;
+}  // namespace
+
+SampledVolume sampleVolume(const Manipulator& m, const Parametrisation& c, const Volume& volume,
+                           std::span<const Field> fields) {
+  SampledVolume s{volume, {}};
+  Outputs out{};
+  for (Field f : fields) {
+    std::vector<double>& values = s.values[static_cast<std::size_t>(f)];
+    values.resize(volume.size());
+    out[static_cast<std::size_t>(f)] = values.data();
+  }
+  sampleSlices(m, c, volume, out);
+  return s;
+}
+
+void sampleVolume(const Manipulator& m, const Parametrisation& c, const Volume& volume, Field field,
+                  std::span<double> out) {
+  if (out.size() != volume.size()) throw std::invalid_argument("sampleVolume: wrong buffer size");
+  Outputs outputs{};
+  outputs[static_cast<std::size_t>(field)] = out.data();
+  sampleSlices(m, c, volume, outputs);
 }
 
 }  // namespace loci

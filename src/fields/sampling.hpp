@@ -1,5 +1,5 @@
 /// @file sampling.hpp
-/// @brief Sampling fields on a plane's grid, or det D on a cube of angles, fast.
+/// @brief Sampling fields on the grid of a plane or a volume of coordinates, fast.
 ///
 /// The fields equal the per-pose functions (field.hpp, kinematics/) to rounding: the sampler
 /// builds R = F0 F1 F2 from tables of sines and cosines of the grid's angles (one factor per
@@ -15,6 +15,7 @@
 
 #include "fields/field.hpp"
 #include "fields/plane.hpp"
+#include "fields/volume.hpp"
 
 namespace loci {
 
@@ -26,20 +27,27 @@ struct SampledPlane {
   const std::vector<double>& operator[](Field f) const { return values[static_cast<int>(f)]; }
 };
 
-/// Samples every field (kAllFields) at every grid point of `plane`.
+/// Samples every field (kAllFields) at every grid point of `plane`. Every field of the
+/// descriptor table is filled, by its value function.
 SampledPlane samplePlane(const Manipulator& m, const Parametrisation& c, const Plane& plane);
 
-/// det D at every point of the cube [0, 360]³ at `stepDeg`: index i + n·(j + n·k) for
-/// (θ1, θ2, θ3) = (i, j, k)·spacing, n = 1 + round(360 / stepDeg).
-std::vector<double> sampleDetDCube(const Manipulator& m, const Parametrisation& c, double stepDeg);
+/// Fields sampled on a volume's grid: values[field][i + n1·(j + n2·k)], empty for fields not
+/// asked for.
+struct SampledVolume {
+  Volume volume;
+  std::array<std::vector<double>, kAllFields.size()> values;
 
-/// The same into `out`, which must hold n³ values (reused buffers spare the allocation, which
-/// at 361³ costs more than the sampling).
-void sampleDetDCube(const Manipulator& m, const Parametrisation& c, double stepDeg,
-                    std::span<double> out);
+  const std::vector<double>& operator[](Field f) const { return values[static_cast<int>(f)]; }
+};
 
-/// n = 1 + round(360 / stepDeg), the cube's samples along an axis.
-int cubeSide(double stepDeg);
+/// Samples `fields` at every grid point of `volume`.
+SampledVolume sampleVolume(const Manipulator& m, const Parametrisation& c, const Volume& volume,
+                           std::span<const Field> fields);
+
+/// One field into `out`, which must hold volume.size() values (a reused buffer spares the
+/// allocation, which at 361³ costs more than the sampling).
+void sampleVolume(const Manipulator& m, const Parametrisation& c, const Volume& volume, Field field,
+                  std::span<double> out);
 
 /// Threads used for sampling: the machine's cores.
 int samplingThreads();

@@ -9,8 +9,8 @@
 
 #include "fields/field.hpp"
 #include "fields/plane.hpp"
-#include "kinematics/parametrisation.hpp"
 #include "kinematics/manipulator.hpp"
+#include "kinematics/parametrisation.hpp"
 
 namespace loci {
 

@@ -238,7 +238,8 @@ void readPanel(const toml::table& t, const std::string& path, Panel& panel, Toml
         d.error(a[k].source(), path + ".fields[" + std::to_string(k) + "]: unknown field '" + name +
                                    "' (known: " + knownFields() + ")");
     }
-    const bool allLengths = std::all_of(panel.fields.begin(), panel.fields.end(), isLength);
+    const bool allLengths = std::none_of(panel.fields.begin(), panel.fields.end(),
+                                         [](Field f) { return describe(f).signedAboutZero; });
     if (panel.fields.size() != a.size()) {
       // already reported
     } else if (panel.fields.empty()) {

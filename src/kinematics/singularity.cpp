@@ -29,9 +29,14 @@ double normalizedMinLength(const Manipulator& m, const Vec3& lengths) {
   return smallest;
 }
 
-double normalizedDetDOmega(const Manipulator& m, double detDOmega) {
+double detDOmegaBound(const Manipulator& m) {
   double bound = 1.0;
   for (int i = 0; i < 3; ++i) bound *= 2.0 * m.base[i].norm() * m.platform[i].norm();
+  return bound;
+}
+
+double normalizedDetDOmega(const Manipulator& m, double detDOmega) {
+  const double bound = detDOmegaBound(m);
   return bound > 0 ? detDOmega / bound : 0.0;
 }
 

@@ -31,7 +31,12 @@ struct SingularityTolerance {
 /// min_i L_i / (|A_i| + |B_i|): 0 at a type I singularity, at most 1.
 double normalizedMinLength(const Manipulator& m, const Vec3& lengths);
 
-/// det D_ω / Π_i 2 |A_i| |B_i|: 0 at a type II singularity, within [−1, 1].
+/// Π_i 2 |A_i| |B_i| (mm⁶): by Hadamard's inequality |det D_ω| never exceeds it (row i of D_ω
+/// is 2 A_i × R B_i, of length at most 2 |A_i| |B_i|).
+double detDOmegaBound(const Manipulator& m);
+
+/// det D_ω / Π_i 2 |A_i| |B_i|: 0 at a type II singularity, within [−1, 1] (0 when a point is at
+/// the joint, where det D_ω ≡ 0).
 double normalizedDetDOmega(const Manipulator& m, double detDOmega);
 
 Singularity classifySingularity(const Manipulator& m, const Vec3& lengths, double detDOmega,

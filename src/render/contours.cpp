@@ -17,8 +17,8 @@
 #include <cmath>
 
 #include "fields/refine.hpp"
-#include "kinematics/parametrisation.hpp"
 #include "kinematics/inverse_position.hpp"
+#include "kinematics/parametrisation.hpp"
 
 namespace loci {
 namespace {
@@ -78,13 +78,9 @@ vtkSmartPointer<vtkImageData> toImageData(const SampledPlane& sampled) {
   return image;
 }
 
-double refinementTolerance(Field field, double maxAbs) {
-  return isLength(field) ? 1e-9 : 1e-12 * maxAbs;
-}
-
 vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageData* image,
-                                         const Manipulator& m, const Parametrisation& c, Field field,
-                                         const std::vector<double>& levels) {
+                                         const Manipulator& m, const Parametrisation& c,
+                                         Field field, const std::vector<double>& levels) {
   const Plane& plane = sampled.plane;
   const double cell = std::max(plane.uSpacing(), plane.vSpacing());
 
@@ -102,10 +98,11 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
   for (double level : levels) {
     // The curve families to trace: det D = 0 as its two factors' zero sets (see the header).
     std::vector<Field> traced{field};
-    if (field == Field::DetD && level == 0) traced = {Field::DetDOmega, Field::DetE};
+    if (const auto& factors = describe(field).zeroSetFactors; factors && level == 0)
+      traced = {(*factors)[0], (*factors)[1]};
     for (Field piece : traced) {
       const LevelCurve curve{m, c, plane, piece, level};
-      const double tolerance = refinementTolerance(piece, maxAbsOf(sampled[piece]));
+      const double tolerance = levelTolerance(piece, maxAbsOf(sampled[piece]));
       for (const std::vector<Vec2>& polyline : gridContours(image, piece, level)) {
         vtkNew<vtkIdList> ids;
         for (Vec2 uv : polyline) {
@@ -118,7 +115,7 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
         lines->InsertNextCell(ids);
         fieldIds->InsertNextValue(static_cast<int>(field));
         levelValues->InsertNextValue(level);
-        representation->InsertNextValue(piece == Field::DetE ? 1 : 0);
+        representation->InsertNextValue(piece == Field::DetE ? 1 : 0);  // the angles' own factor
       }
     }
   }

@@ -17,7 +17,7 @@ class vtkPolyData;
 namespace loci {
 
 /// The sampled fields as a vtkImageData over (u, v) in degrees, one named point array per
-/// field (det_D, det_D_omega, L1, L2, L3).
+/// field, named as in the field table.
 vtkSmartPointer<vtkImageData> toImageData(const SampledPlane& sampled);
 
 /// The curves f = level for each level, as polylines of points (u, v, 0) in degrees (double
@@ -33,11 +33,7 @@ vtkSmartPointer<vtkImageData> toImageData(const SampledPlane& sampled);
 /// L1, L2, L3: the actuator lengths at each vertex by inverse position (the curve in joint
 /// space).
 vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageData* image,
-                                         const Manipulator& m, const Parametrisation& c, Field field,
-                                         const std::vector<double>& levels);
-
-/// The refinement tolerance on |f − level|: 1e-12 · max |f| for determinants (the target is
-/// 1e-9), 1e-9 mm for lengths (the target is 1e-6 mm).
-double refinementTolerance(Field field, double maxAbs);
+                                         const Manipulator& m, const Parametrisation& c,
+                                         Field field, const std::vector<double>& levels);
 
 }  // namespace loci

@@ -75,19 +75,9 @@ void styleText(vtkTextProperty* t, int size, bool bold = false) {
 // Labels
 
 const char* const kThetaLabels[3] = {"θ₁", "θ₂", "θ₃"};
-const char* const kSubscriptDigits[3] = {"₁", "₂", "₃"};
 
 std::string fieldLabel(Field f) {
-  switch (f) {
-    case Field::DetD:
-      return "det[D]";
-    case Field::DetDOmega:
-      return "det[D_ω]";
-    case Field::DetE:
-      return "det E";
-    default:
-      return std::string("L") + kSubscriptDigits[legOf(f)];
-  }
+  return std::string(describe(f).label);
 }
 
 /// A number for a label, with a true minus sign (U+2212) rather than a hyphen.
@@ -404,7 +394,7 @@ void surfacePanel(vtkRenderer* r, const Panel& panel, const Figure& fig, ColourM
   const Plane& p = s.plane;
   const double span = std::max(p.uRange[1] - p.uRange[0], p.vRange[1] - p.vRange[0]);
 
-  if (panel.fields.size() == 1 && !isLength(panel.fields[0])) {
+  if (panel.fields.size() == 1 && describe(panel.fields[0]).signedAboutZero) {
     // A determinant: symmetric diverging colours about zero, the zero level on the surface.
     const Field f = panel.fields[0];
     double maxAbs = 0;
@@ -570,7 +560,7 @@ void contourPanel(vtkRenderer* r, const Panel& panel, const Figure& fig, double 
   r->AddActor2D(vTitle);
 
   std::string heading;
-  if (isLength(f)) {
+  if (!describe(f).signedAboutZero) {
     for (double level : panel.levels)
       heading += (heading.empty() ? "" : ", ") + fieldLabel(f) + " = " +
                  formatNumber(level, "%.4f") + " mm";
@@ -615,7 +605,7 @@ std::string defaultTitle(const Scene& scene) {
   std::string what;
   bool lengths = true;
   for (const Panel& panel : scene.panels)
-    for (Field f : panel.fields) lengths = lengths && isLength(f);
+    for (Field f : panel.fields) lengths = lengths && !describe(f).signedAboutZero;
   if (lengths) {
     bool contours = false;
     for (const Panel& panel : scene.panels) contours = contours || panel.kind == PanelKind::Contour;
@@ -661,7 +651,7 @@ Figure computeFigure(const Scene& scene) {
   for (const Panel& panel : scene.panels) {
     if (panel.kind == PanelKind::Contour)
       for (double level : panel.levels) want(panel.fields[0], level);
-    else if (panel.fields.size() == 1 && !isLength(panel.fields[0]))
+    else if (panel.fields.size() == 1 && describe(panel.fields[0]).signedAboutZero)
       want(panel.fields[0], 0.0);
   }
   vtkNew<vtkAppendPolyData> append;

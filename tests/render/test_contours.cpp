@@ -53,7 +53,7 @@ TEST_P(PaperFigureCurves, EveryVertexIsOnItsCurve) {
   for (lines->InitTraversal(); lines->GetNextCell(ids); ++cell) {
     const Field f = static_cast<Field>(fields->GetValue(cell));
     const double level = levels->GetValue(cell);
-    const double scale = isLength(f) ? 1.0 : maxAbs(figure_.sampled[f]);
+    const double scale = describe(f).usesLengths ? 1.0 : maxAbs(figure_.sampled[f]);
     for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
       double x[3];
       curves->GetPoint(ids->GetId(k), x);
@@ -62,7 +62,8 @@ TEST_P(PaperFigureCurves, EveryVertexIsOnItsCurve) {
       const double r =
           std::abs(evaluateField(f, scene_.manipulator, *scene_.convention, angles) - level) /
           scale;
-      (isLength(f) ? worstLength : worstDet) = std::max(isLength(f) ? worstLength : worstDet, r);
+      (describe(f).usesLengths ? worstLength : worstDet) =
+          std::max(describe(f).usesLengths ? worstLength : worstDet, r);
       // The joint-space arrays are the lengths at the vertex.
       const Vec3 l = actuatorLengths(scene_.manipulator,
                                      orientation(*scene_.convention, radians(angles)).rotation);

@@ -6,6 +6,7 @@
 
 #include "fields/sampling.hpp"
 #include "kinematics/pose.hpp"
+#include "kinematics/singularity.hpp"
 
 namespace loci {
 namespace {
@@ -67,8 +68,11 @@ TEST(Sampling, AgreesWithThePerPoseFunctions) {
 
 TEST(Sampling, TheCubeAgreesWithThePerPoseFunctions) {
   for (const Parametrisation& c : parametrisations()) {
-    const std::vector<double> cube = sampleDetDCube(paperManipulator(), c, 30);
-    ASSERT_EQ(cube.size(), 13u * 13u * 13u);
+    Volume cube;
+    cube.stepDeg = 30;
+    std::vector<double> values(cube.size());
+    sampleVolume(paperManipulator(), c, cube, Field::DetD, values);
+    ASSERT_EQ(values.size(), 13u * 13u * 13u);
     for (int k = 0; k < 13; ++k)
       for (int j = 0; j < 13; ++j)
         for (int i = 0; i < 13; ++i) {
@@ -76,8 +80,35 @@ TEST(Sampling, TheCubeAgreesWithThePerPoseFunctions) {
               analysePose(paperManipulator(), c, Vec3(30.0 * i, 30.0 * j, 30.0 * k));
           const double scale =
               pose.dOmega.row(0).norm() * pose.dOmega.row(1).norm() * pose.dOmega.row(2).norm();
-          EXPECT_NEAR(cube[i + 13 * (j + 13 * k)], pose.detD, 1e-12 * scale)
+          EXPECT_NEAR(values[i + 13 * (j + 13 * k)], pose.detD, 1e-12 * scale)
               << c.name << " at " << 30 * i << ", " << 30 * j << ", " << 30 * k;
+        }
+  }
+}
+
+// A volume of unequal ranges samples every field asked for, at (q1_i, q2_j, q3_k), index
+// i + n1 (j + n2 k), and leaves the others empty.
+TEST(Sampling, AVolumeSamplesTheFieldsAskedForAtItsGridPoints) {
+  Volume v;
+  v.ranges = {{{-30, 30}, {100, 160}, {200, 350}}};
+  v.stepDeg = 10;
+  ASSERT_EQ(v.count(0), 7);
+  ASSERT_EQ(v.count(2), 16);
+  const std::array fields{Field::L2, Field::DetDOmegaNormalised};
+  for (const Parametrisation& c : parametrisations()) {
+    const SampledVolume s = sampleVolume(paperManipulator(), c, v, fields);
+    EXPECT_TRUE(s[Field::DetD].empty());
+    ASSERT_EQ(s[Field::L2].size(), v.size());
+    for (int k = 0; k < v.count(2); k += 5)
+      for (int j = 0; j < v.count(1); j += 2)
+        for (int i = 0; i < v.count(0); i += 3) {
+          const Vec3 q(v.coordinate(0, i), v.coordinate(1, j), v.coordinate(2, k));
+          const PoseAnalysis pose = analysePose(paperManipulator(), c, q);
+          const std::size_t at = i + v.count(0) * (j + v.count(1) * static_cast<std::size_t>(k));
+          EXPECT_NEAR(s[Field::L2][at], pose.lengths[1], 1e-12 * pose.lengths[1]) << c.name;
+          EXPECT_NEAR(s[Field::DetDOmegaNormalised][at],
+                      normalizedDetDOmega(paperManipulator(), pose.detDOmega), 1e-12)
+              << c.name;
         }
   }
 }
@@ -107,11 +138,85 @@ TEST(Sampling, AConventionOfCombinedAnglesAgreesWithThePerPoseFunctions) {
     }
 }
 
-TEST(Field, NamesRoundTrip) {
-  for (Field f : kAllFields) EXPECT_EQ(fieldFromName(fieldName(f)), f);
+TEST(Field, NamesRoundTripAndTheTableIsInEnumOrder) {
+  for (Field f : kAllFields) {
+    EXPECT_EQ(fieldFromName(fieldName(f)), f);
+    EXPECT_EQ(describe(f).id, f);
+    EXPECT_FALSE(describe(f).label.empty());
+    EXPECT_FALSE(describe(f).meaning.empty());
+  }
+  EXPECT_EQ(fieldDescriptors().size(), kAllFields.size());
   EXPECT_FALSE(fieldFromName("det_d").has_value());
-  EXPECT_TRUE(isLength(Field::L2));
-  EXPECT_FALSE(isLength(Field::DetE));
+  EXPECT_EQ(fieldNames(), "det_D, det_D_omega, det_E, L1, L2, L3, det_D_omega_normalised");
+}
+
+// The per-pose value of each field against the kinematics of kinematics/pose.hpp, written out
+// field by field here: a new field without a case here fails.
+double expectedValue(Field f, const Manipulator& m, const PoseAnalysis& p) {
+  switch (f) {
+    case Field::DetD:
+      return p.detD;
+    case Field::DetDOmega:
+      return p.detDOmega;
+    case Field::DetE:
+      return p.detE;
+    case Field::L1:
+    case Field::L2:
+    case Field::L3:
+      return p.lengths[static_cast<int>(f) - static_cast<int>(Field::L1)];
+    case Field::DetDOmegaNormalised:
+      return normalizedDetDOmega(m, p.detDOmega);
+  }
+  ADD_FAILURE() << "no expected value for field " << fieldName(f);
+  return std::nan("");
+}
+
+// Every field of the table, sampled on a plane (fast kernel for axis products, the per-pose
+// path for the rotation vector), against the kinematics: no field is left unfilled.
+TEST(Sampling, EveryFieldOfTheTableIsFilledWithItsValue) {
+  const Manipulator m = paperManipulator();
+  for (const Parametrisation& c : parametrisations()) {
+    Plane p;
+    p.fixedAxis = 1;
+    p.fixedDeg = 77;
+    p.stepDeg = 40;
+    const SampledPlane s = samplePlane(m, c, p);
+    for (Field f : kAllFields) {
+      ASSERT_EQ(s[f].size(), p.size()) << fieldName(f);
+      double maxAbs = 0;
+      for (int j = 0; j < p.vCount(); ++j)
+        for (int i = 0; i < p.uCount(); ++i) {
+          const PoseAnalysis pose = analysePose(m, c, p.angles(p.u(i), p.v(j)));
+          const double expected = expectedValue(f, m, pose);
+          const double sampled = s[f][static_cast<std::size_t>(j) * p.uCount() + i];
+          maxAbs = std::max(maxAbs, std::abs(sampled));
+          const double scale = describe(f).usesLengths ? expected
+                               : f == Field::DetDOmegaNormalised || f == Field::DetE
+                                   ? 1.0
+                                   : detDOmegaBound(m);
+          EXPECT_NEAR(sampled, expected, 1e-12 * std::abs(scale)) << c.name << " " << fieldName(f);
+          EXPECT_NEAR(evaluateField(f, m, c, p.angles(p.u(i), p.v(j))), expected,
+                      1e-12 * std::abs(scale))
+              << c.name << " " << fieldName(f);
+        }
+      EXPECT_GT(maxAbs, 0) << c.name << " " << fieldName(f) << " sampled as zero everywhere";
+    }
+  }
+}
+
+// Hadamard's inequality: the normalised determinant stays within [−1, 1], for any design.
+TEST(Field, TheNormalisedDeterminantIsWithinMinusOneAndOne) {
+  for (int n = 0; n < 50; ++n) {
+    Manipulator m = paperManipulator();
+    for (int i = 0; i < 3; ++i) {
+      m.base[i] = 500 * Vec3::Random();
+      m.platform[i] = 500 * Vec3::Random();
+    }
+    const SampledPlane s = samplePlane(m, defaultParametrisation(), Plane{.stepDeg = 20});
+    for (double x : s[Field::DetDOmegaNormalised]) {
+      EXPECT_LE(std::abs(x), 1.0);
+    }
+  }
 }
 
 }  // namespace

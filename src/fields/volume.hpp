@@ -1,0 +1,36 @@
+/// @file volume.hpp
+/// @brief A volume of orientation coordinates: all three sampled on a grid.
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "fields/plane.hpp"
+
+namespace loci {
+
+/// Coordinates (q1, q2, q3) on a grid over three ranges at one step, degrees throughout.
+/// Sample (i, j, k) is at index i + n1·(j + n2·k).
+struct Volume {
+  std::array<std::array<double, 2>, 3> ranges{{{0, 360}, {0, 360}, {0, 360}}};
+  double stepDeg = 4;
+
+  int count(int axis) const { return samplesAlong(ranges[axis], stepDeg); }
+  double spacing(int axis) const { return (ranges[axis][1] - ranges[axis][0]) / (count(axis) - 1); }
+  double coordinate(int axis, int i) const { return ranges[axis][0] + i * spacing(axis); }
+  std::size_t size() const { return static_cast<std::size_t>(count(0)) * count(1) * count(2); }
+
+  /// The plane q3 = coordinate(2, k): u = q1, v = q2, the same grid; a contiguous block of
+  /// count(0)·count(1) samples of the volume.
+  Plane slice(int k) const {
+    Plane p;
+    p.fixedAxis = 2;
+    p.fixedDeg = coordinate(2, k);
+    p.uRange = ranges[0];
+    p.vRange = ranges[1];
+    p.stepDeg = stepDeg;
+    return p;
+  }
+};
+
+}  // namespace loci

@@ -13,26 +13,28 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include "batch/figure_order.hpp"
 #include "fields/sampling.hpp"
 #include "io/scene_file.hpp"
 #include "render/contours.hpp"
 #include "render/encode.hpp"
 #include "render/figure.hpp"
 #include "render/offscreen_window.hpp"
+#include "render/panel_kinds.hpp"
 
 namespace loci {
 namespace {
 
 Scene paperScene(const char* name) {
-  return loadSceneFile(std::string(LOCI_SCENES) + "/" + name + ".toml");
+  return loadSceneFile(std::string(LOCI_SCENES) + "/" + name + ".toml", panelKinds()).scene;
 }
 
 // All fields (det D, det D_ω, det E, L1–L3) on fig02's plane, 361 × 361 at 1°.
 void BM_SamplePlane(benchmark::State& state) {
   const Scene scene = paperScene("fig02");
   for (auto _ : state)
-    benchmark::DoNotOptimize(samplePlane(scene.manipulator, *scene.convention, scene.plane));
-  state.SetItemsProcessed(state.iterations() * static_cast<long>(scene.plane.size()));
+    benchmark::DoNotOptimize(samplePlane(scene.manipulator, *scene.parametrisation, scene.plane()));
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(scene.plane().size()));
 }
 BENCHMARK(BM_SamplePlane)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -82,10 +84,10 @@ void BM_ContourAndRefine(benchmark::State& state, const char* name) {
   const Scene scene = paperScene(name);
   const Figure figure = computeFigure(scene);
   const Field field = scene.panels.back().fields[0];
-  const std::vector<double> levels = scene.panels.back().levels;
+  const std::vector<double> levels = scene.panels.back().numbers("levels", {0.0});
   for (auto _ : state)
-    benchmark::DoNotOptimize(levelCurves(figure.sampled, figure.fields, scene.manipulator,
-                                         *scene.convention, field, levels));
+    benchmark::DoNotOptimize(levelCurves(figure.plane(), figure.fields, scene.manipulator,
+                                         *scene.parametrisation, field, levels));
 }
 BENCHMARK_CAPTURE(BM_ContourAndRefine, fig02, "fig02")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ContourAndRefine, fig08_L3, "fig08")->Unit(benchmark::kMillisecond);
@@ -112,10 +114,9 @@ void BM_RenderTwelveWarm(benchmark::State& state) {
     std::snprintf(name, sizeof name, "fig%02d", n);
     scenes.push_back(paperScene(name));
   }
-  std::stable_sort(scenes.begin(), scenes.end(), [](const Scene& a, const Scene& b) {
-    const auto area = [](const Scene& s) { return 1.0 * s.size[0] * s.size[1]; };
-    return area(a) != area(b) ? area(a) > area(b) : a.size > b.size;  // as renderAll
-  });
+  std::vector<Scene> ordered;
+  for (std::size_t k : figureOrder(scenes)) ordered.push_back(scenes[k]);
+  scenes = ordered;
   std::vector<Figure> figures;
   for (const Scene& scene : scenes) figures.push_back(computeFigure(scene));
   OffscreenWindow window;

@@ -1,8 +1,10 @@
 # Layers, each its own target, each depending only on the ones before it:
-#   loci_kinematics (Eigen only) <- loci_fields (sampling, refinement) <- loci_io (TOML files)
+#   loci_kinematics (Eigen only) <- loci_fields (sampling, refinement) <- loci_figure (scenes,
+#   panels, titles, ticks: the figure description) <- loci_io (TOML files)
 #   loci_compare (image metric, no dependencies)
 #   loci_fields, loci_compare, loci_io <- loci_render (VTK, OSMesa)
-#   loci_io, loci_render <- loci (the command line)
+#   loci_render <- loci_batch (batches: order, -j workers, signals, stale temporaries)
+#   loci_io, loci_batch <- loci (the command line)
 
 add_library(loci_kinematics STATIC
   kinematics/parametrisation.cpp
@@ -24,12 +26,20 @@ target_link_libraries(loci_fields PUBLIC loci_kinematics Threads::Threads)
 add_library(loci_compare STATIC compare/image_metric.cpp)
 target_include_directories(loci_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The figure description: scenes, panels, the panel-kind interface, titles and tick arithmetic.
+# Neither numbers nor pixels: no VTK, no TOML.
+add_library(loci_figure STATIC
+  figure/scene_key.cpp
+  figure/ticks.cpp
+  figure/titles.cpp)
+target_link_libraries(loci_figure PUBLIC loci_fields)
+
 add_library(loci_io STATIC
   io/atomic_file.cpp
   io/manipulator_file.cpp
   io/scene_file.cpp
   io/toml_diagnostics.cpp)
-target_link_libraries(loci_io PUBLIC loci_fields tomlplusplus::tomlplusplus)
+target_link_libraries(loci_io PUBLIC loci_figure tomlplusplus::tomlplusplus)
 
 # The VTK modules loci draws with; autoinit registers their object factories (without it the
 # OpenGL classes are missing and images come out black).
@@ -39,11 +49,16 @@ set(LOCI_VTK_MODULES
   VTK::RenderingFreeType VTK::RenderingAnnotation)
 
 add_library(loci_render STATIC
+  render/contour_panel.cpp
   render/contours.cpp
+  render/draining_mapper.cpp
+  render/drawing.cpp
   render/encode.cpp
   render/figure.cpp
   render/offscreen_window_osmesa.cpp
-  render/png_image.cpp)
+  render/panel_kinds.cpp
+  render/png_image.cpp
+  render/surface_panel.cpp)
 # libOSMesa first, so that GL 1.1 symbols bind to it rather than to libGL (offscreen_window_osmesa.cpp).
 target_link_libraries(loci_render PUBLIC loci_fields loci_compare loci_io ${OSMESA_LIBRARY} ${LOCI_VTK_MODULES} ${CMAKE_DL_LIBS})
 target_include_directories(loci_render PRIVATE ${OSMESA_INCLUDE_DIR})
@@ -54,14 +69,22 @@ target_link_options(loci_render INTERFACE
   -Wl,--export-dynamic-symbol=glXGetProcAddress
   -Wl,--export-dynamic-symbol=glXGetProcAddressARB)
 
+# Batches of figures: their order, the worker processes of -j, stopping on signals, and the
+# temporaries a killed run leaves. Shared by `loci render` and the benchmarks.
+add_library(loci_batch STATIC
+  batch/figure_order.cpp
+  batch/stale_temporaries.cpp
+  batch/stop_signals.cpp
+  batch/worker_pool.cpp)
+target_link_libraries(loci_batch PUBLIC loci_render)
+
 add_executable(loci
   app/arguments.cpp
   app/cli.cpp
   app/compare_command.cpp
   app/main.cpp
   app/pose_command.cpp
-  app/render_command.cpp
-  app/stop_signals.cpp)
+  app/render_command.cpp)
 target_compile_definitions(loci PRIVATE LOCI_VERSION="${PROJECT_VERSION}")
-target_link_libraries(loci PRIVATE loci_io loci_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(loci PRIVATE loci_io loci_batch CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(loci PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

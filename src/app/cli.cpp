@@ -9,9 +9,10 @@
 #include "app/compare_command.hpp"
 #include "app/pose_command.hpp"
 #include "app/render_command.hpp"
-#include "app/stop_signals.hpp"
+#include "batch/stop_signals.hpp"
 #include "io/input_error.hpp"
 #include "io/scene_file.hpp"
+#include "render/panel_kinds.hpp"
 
 namespace loci {
 
@@ -64,7 +65,7 @@ int runCli(int argc, char** argv) {
   try {
     int status = kExitSuccess;
     if (poseCommand.parsed()) runPose(pose, std::cout);
-    if (schemaCommand.parsed()) std::cout << sceneSchemaMarkdown();
+    if (schemaCommand.parsed()) std::cout << sceneSchemaMarkdown(panelKinds());
     if (renderCommand.parsed()) status = runRender(render);
     if (compareCommand.parsed()) status = runCompare(compare);
     std::cout.flush();

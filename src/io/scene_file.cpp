@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <optional>
 
 #include "io/input_error.hpp"
@@ -16,10 +18,12 @@ namespace {
 
 constexpr std::array kSchema{
     SceneKey{"", "title", KeyType::String, "\"\"",
-             "Figure title; empty: made from the fields, the plane and the convention."},
+             "Figure title; empty: made from every panel's fields, the domain and the "
+             "parametrisation."},
     SceneKey{"", "convention", KeyType::String, "\"xyz\"",
-             "Orientation convention: `xyz` (R = Rx(θ1) Ry(θ2) Rz(θ3), paper eq. 4) or `zyx` "
-             "(R = Rz(θ3) Ry(θ2) Rx(θ1), roll-pitch-yaw)."},
+             "Rotation parametrisation: `xyz` (R = Rx(θ1) Ry(θ2) Rz(θ3), paper eq. 4), `zyx` "
+             "(R = Rz(θ3) Ry(θ2) Rx(θ1), roll-pitch-yaw) or `rotvec` (R = exp([r]×), the "
+             "rotation vector in degrees; coordinates `r1`, `r2`, `r3`)."},
     SceneKey{"", "manipulator", KeyType::String, "\"\"",
              "Manipulator file (TOML: `base`, `platform`), relative to the scene file; empty: "
              "the paper's geometry."},
@@ -28,33 +32,46 @@ constexpr std::array kSchema{
     SceneKey{"", "colormap", KeyType::String, "\"cool-warm\"",
              "Colours of determinant surfaces, diverging about zero and colour-blind-safe: "
              "`cool-warm` (Moreland's blue–white–red) or `purple-orange` (ColorBrewer PuOr)."},
-    SceneKey{"", "plane", KeyType::Table, "required", "The plane of angles sampled."},
+    SceneKey{"", "plane", KeyType::Table, "(plane or volume)",
+             "A plane of coordinates: one fixed, the other two sampled. A scene has a `[plane]` "
+             "or a `[volume]`, as its panels' kinds need."},
+    SceneKey{"", "volume", KeyType::Table, "(plane or volume)",
+             "A volume of coordinates: all three sampled."},
     SceneKey{"", "panels", KeyType::TableArray, "required",
-             "The panels, top to bottom, one `[[panels]]` table each."},
+             "The panels, top to bottom, one `[[panels]]` table each; 1 to 6."},
     SceneKey{"plane", "fixed", KeyType::String, "required",
-             "The fixed angle: `theta1`, `theta2` or `theta3`. The free angles (u, v) are the "
-             "other two, in increasing index order."},
-    SceneKey{"plane", "value", KeyType::Number, "required", "The fixed angle's value (degrees)."},
+             "The fixed coordinate: `theta1`, `theta2` or `theta3` (`r1`, `r2`, `r3` for "
+             "`rotvec`). The free coordinates (u, v) are the other two, in increasing index "
+             "order."},
+    SceneKey{"plane", "value", KeyType::Number, "required",
+             "The fixed coordinate's value (degrees)."},
     SceneKey{"plane", "u", KeyType::NumberPair, "[0, 360]",
-             "Range of the first free angle (degrees), increasing."},
+             "Range of the first free coordinate (degrees), increasing; `rotvec`: [−180, 180]."},
     SceneKey{"plane", "v", KeyType::NumberPair, "[0, 360]",
-             "Range of the second free angle (degrees), increasing."},
+             "Range of the second free coordinate (degrees), increasing; `rotvec`: [−180, 180]."},
     SceneKey{"plane", "step", KeyType::Number, "1",
-             "Sampling step (degrees), > 0; at most 4001 samples along an axis."},
+             "Sampling step (degrees), > 0; at most 4001 samples along an axis. A step that does "
+             "not divide a range is reported (stderr), and the range sampled at the nearest "
+             "spacing that does."},
+    SceneKey{"volume", "q1", KeyType::NumberPair, "[0, 360]",
+             "Range of the first coordinate (degrees), increasing; `rotvec`: [−180, 180]."},
+    SceneKey{"volume", "q2", KeyType::NumberPair, "[0, 360]",
+             "Range of the second coordinate (degrees), increasing; `rotvec`: [−180, 180]."},
+    SceneKey{"volume", "q3", KeyType::NumberPair, "[0, 360]",
+             "Range of the third coordinate (degrees), increasing; `rotvec`: [−180, 180]."},
+    SceneKey{"volume", "step", KeyType::Number, "4",
+             "Sampling step (degrees), > 0; at most 721 samples along an axis; reported as for "
+             "planes when it does not divide a range."},
     SceneKey{"panels", "kind", KeyType::String, "required",
-             "`surface`: the fields as surfaces in a 3D plot (a determinant colour-mapped, with "
-             "its zero level; lengths one colour each, with a legend). `contour`: the level "
-             "curves of one field."},
-    SceneKey{
-        "panels", "fields", KeyType::StringList, "required",
-        "Fields: `det_D`, `det_D_omega` (mm⁶), `det_E` (= cos θ2 for xyz and zyx), `L1`, `L2`, "
-        "`L3` (mm). A surface panel takes one determinant or one to three lengths; a contour "
-        "panel exactly one field. `det_D` = `det_E` · `det_D_omega`."},
-    SceneKey{"panels", "levels", KeyType::NumberList, "[0]",
-             "Contour panels: the levels drawn, in the field's unit (mm⁶ or mm)."},
+             "The panel's kind (below: each kind's own keys and what it draws)."},
+    SceneKey{"panels", "fields", KeyType::StringList, "required",
+             "The fields drawn, by name (below: the fields)."},
     SceneKey{"panels", "height", KeyType::Number, "1",
              "The panel's share of the figure's height, relative to the other panels; > 0."},
 };
+
+constexpr int kMaxPlaneSamples = 4001;
+constexpr int kMaxVolumeSamples = 721;
 
 /// A number for a message, as short as it reads ("0.001", "360").
 std::string shortNumber(double x) {
@@ -63,34 +80,11 @@ std::string shortNumber(double x) {
   return buffer;
 }
 
-std::string knownFields() {
-  std::string known;
-  for (Field f : kAllFields) known += (known.empty() ? "" : ", ") + std::string(fieldName(f));
-  return known;
-}
-
-std::string_view typeText(KeyType t) {
-  switch (t) {
-    case KeyType::String:
-      return "string";
-    case KeyType::Number:
-      return "number";
-    case KeyType::Integer:
-      return "integer";
-    case KeyType::NumberPair:
-      return "[number, number]";
-    case KeyType::IntegerPair:
-      return "[integer, integer]";
-    case KeyType::StringList:
-      return "[string, ...]";
-    case KeyType::NumberList:
-      return "[number, ...]";
-    case KeyType::Table:
-      return "table";
-    case KeyType::TableArray:
-      return "array of tables";
-  }
-  return "";
+std::string orList(const std::vector<std::string>& names) {
+  std::string s;
+  for (std::size_t k = 0; k < names.size(); ++k)
+    s += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + names[k];
+  return s;
 }
 
 bool hasType(const toml::node& n, KeyType t) {
@@ -113,10 +107,14 @@ bool hasType(const toml::node& n, KeyType t) {
       return allOf(isNumber, 2);
     case KeyType::IntegerPair:
       return allOf(isInteger, 2);
+    case KeyType::NumberTriple:
+      return allOf(isNumber, 3);
     case KeyType::StringList:
       return allOf(isString, std::nullopt);
     case KeyType::NumberList:
       return allOf(isNumber, std::nullopt);
+    case KeyType::Boolean:
+      return n.is_boolean();
     case KeyType::Table:
       return n.is_table();
     case KeyType::TableArray:  // an empty array too: the reader says it has no tables
@@ -125,45 +123,54 @@ bool hasType(const toml::node& n, KeyType t) {
   return false;
 }
 
-/// Checks one table's keys against the schema: unknown keys, wrong types, non-finite numbers,
+std::vector<SceneKey> commonKeys(std::string_view table) {
+  std::vector<SceneKey> keys;
+  for (const SceneKey& k : kSchema)
+    if (k.table == table) keys.push_back(k);
+  return keys;
+}
+
+/// Checks one table's keys against `allowed`: unknown keys, wrong types, non-finite numbers,
 /// missing required keys. `path` is the table's path in messages ("plane", "panels[1]").
-void checkKeys(const toml::table& table, std::string_view schemaTable, const std::string& path,
-               const toml::source_region& where, TomlDiagnostics& d) {
+/// `elsewhere(key)` may say where an unknown key belongs instead.
+void checkKeys(const toml::table& table, std::span<const SceneKey> allowed, const std::string& path,
+               const toml::source_region& where, TomlDiagnostics& d,
+               const std::function<std::string(std::string_view)>& elsewhere = {}) {
   const auto fullName = [&](std::string_view key) {
     return path.empty() ? std::string(key) : path + "." + std::string(key);
   };
   for (const auto& [key, value] : table) {
     const std::string_view name = key.str();
-    const auto spec = std::find_if(kSchema.begin(), kSchema.end(), [&](const SceneKey& k) {
-      return k.table == schemaTable && k.key == name;
-    });
-    if (spec == kSchema.end()) {
+    const auto spec = std::find_if(allowed.begin(), allowed.end(),
+                                   [&](const SceneKey& k) { return k.key == name; });
+    if (spec == allowed.end()) {
+      if (const std::string instead = elsewhere ? elsewhere(name) : ""; !instead.empty()) {
+        d.error(key.source(), fullName(name) + ": " + instead);
+        continue;
+      }
       std::string known;
-      for (const SceneKey& k : kSchema)
-        if (k.table == schemaTable) known += (known.empty() ? "" : ", ") + std::string(k.key);
-      d.error(key.source(),
-              "unknown key '" + fullName(key.str()) + "' (known here: " + known + ")");
+      for (const SceneKey& k : allowed) known += (known.empty() ? "" : ", ") + std::string(k.key);
+      d.error(key.source(), "unknown key '" + fullName(name) + "' (known here: " + known + ")");
       continue;
     }
     if (!hasType(value, spec->type)) {
-      d.error(value.source(), fullName(key.str()) + ": expected " +
-                                  std::string(typeText(spec->type)) + ", got " +
-                                  std::string(typeName(value)));
+      d.error(value.source(), fullName(name) + ": expected " + std::string(typeText(spec->type)) +
+                                  ", got " + std::string(typeName(value)));
       continue;
     }
-    const auto checkFinite = [&](const toml::node& n, const std::string& name) {
+    const auto checkFinite = [&](const toml::node& n, const std::string& what) {
       if (const auto x = n.value<double>(); n.is_floating_point() && x && !std::isfinite(*x))
-        d.error(n.source(), name + ": must be finite");
+        d.error(n.source(), what + ": must be finite");
     };
     if (const toml::array* a = value.as_array(); a && spec->type != KeyType::TableArray) {
       for (std::size_t k = 0; k < a->size(); ++k)
-        checkFinite(*a->get(k), fullName(key.str()) + "[" + std::to_string(k) + "]");
+        checkFinite(*a->get(k), fullName(name) + "[" + std::to_string(k) + "]");
     } else {
-      checkFinite(value, fullName(key.str()));
+      checkFinite(value, fullName(name));
     }
   }
-  for (const SceneKey& k : kSchema)
-    if (k.table == schemaTable && k.defaultValue == "required" && !table.contains(k.key))
+  for (const SceneKey& k : allowed)
+    if (k.defaultValue == "required" && !table.contains(k.key))
       d.error(where, "missing key '" + fullName(k.key) + "' (" + std::string(k.meaning) + ")");
 }
 
@@ -177,57 +184,145 @@ std::array<double, 2> pair(const toml::node* n, std::array<double, 2> fallback) 
   return {a[0].value<double>().value_or(fallback[0]), a[1].value<double>().value_or(fallback[1])};
 }
 
-void readPlane(const toml::table& t, Plane& plane, TomlDiagnostics& d) {
-  if (const toml::node* fixed = t.get("fixed"); fixed && fixed->is_string()) {
-    const std::string name = fixed->value<std::string>().value_or("");
-    const std::array<std::string_view, 3> names{"theta1", "theta2", "theta3"};
-    const auto it = std::find(names.begin(), names.end(), name);
-    if (it == names.end())
-      d.error(fixed->source(),
-              "plane.fixed: expected theta1, theta2 or theta3, got '" + name + "'");
-    else
-      plane.fixedAxis = static_cast<int>(it - names.begin());
+SourcePosition positionOf(const toml::source_region& r) {
+  return {static_cast<int>(r.begin.line), static_cast<int>(r.begin.column)};
+}
+
+/// Checks a range `r` of table key `name` ("plane.u") and its grid at `step`: increasing, at
+/// most `maxSamples` samples; notes a step that does not divide it.
+void checkRange(const toml::table& t, const std::string& table, const char* key,
+                const std::array<double, 2>& r, double step, int maxSamples, TomlDiagnostics& d,
+                std::vector<std::string>& notes) {
+  const std::string name = table + "." + key;
+  const toml::node* rangeNode = t.get(key);
+  if (rangeNode && std::isfinite(r[0]) && std::isfinite(r[1]) && !(r[1] > r[0])) {
+    d.error(rangeNode->source(), name + ": the range must increase, got [" + shortNumber(r[0]) +
+                                     ", " + shortNumber(r[1]) + "]");
+    return;
   }
-  plane.fixedDeg = number(t.get("value"), 0);
-  plane.uRange = pair(t.get("u"), plane.uRange);
-  plane.vRange = pair(t.get("v"), plane.vRange);
-  plane.stepDeg = number(t.get("step"), 1);
-  for (const char* axis : {"u", "v"}) {
-    const auto& r = axis[0] == 'u' ? plane.uRange : plane.vRange;
-    if (const toml::node* n = t.get(axis);
-        n && std::isfinite(r[0]) && std::isfinite(r[1]) && !(r[1] > r[0]))
-      d.error(n->source(), std::string("plane.") + axis + ": the range must increase, got [" +
-                               shortNumber(r[0]) + ", " + shortNumber(r[1]) + "]");
-  }
-  // The grid's size, checked whether or not `step` is written: at most 4001 samples an axis.
+  if (!(step > 0) || !(r[1] > r[0])) return;
+  const double samples = std::round((r[1] - r[0]) / step) + 1;  // as samplesAlong counts them
   const toml::node* stepNode = t.get("step");
-  const double step = plane.stepDeg;
-  if (stepNode && stepNode->is_number() && !(step > 0)) {
-    d.error(stepNode->source(), "plane.step: must be > 0 degrees, got " + shortNumber(step));
-  } else if (step > 0) {
-    for (const char* axis : {"u", "v"}) {
-      const auto& r = axis[0] == 'u' ? plane.uRange : plane.vRange;
-      const double samples = std::round((r[1] - r[0]) / step) + 1;  // as Plane counts them
-      if (samples <= 4001) continue;                                // false for nan and inf too
-      const toml::node* at = stepNode ? stepNode : t.get(axis);
-      d.error(at ? at->source() : t.source(),
-              std::string("plane.") + axis + " at a step of " + shortNumber(step) + "° gives " +
-                  (samples < 1e15 ? shortNumber(samples) : std::string("more than 1e15")) +
-                  " samples; at most 4001 along an axis");
-    }
+  if (!(samples <= maxSamples)) {  // true for nan and inf too
+    const toml::node* at = stepNode ? stepNode : rangeNode;
+    d.error(at ? at->source() : t.source(),
+            name + " at a step of " + shortNumber(step) + "° gives " +
+                (samples < 1e15 ? shortNumber(samples) : std::string("more than 1e15")) +
+                " samples; at most " + std::to_string(maxSamples) + " along an axis");
+    return;
+  }
+  const int count = samplesAlong(r, step);
+  const double spacing = (r[1] - r[0]) / (count - 1);
+  if (std::abs(spacing - step) > 1e-9 * step) {
+    char note[256];
+    std::snprintf(note, sizeof note,
+                  "%s: %d samples at %.6g°, as %g° is not a multiple of the step %g°", name.c_str(),
+                  count, spacing, r[1] - r[0], step);
+    notes.push_back(note);
   }
 }
 
-void readPanel(const toml::table& t, const std::string& path, Panel& panel, TomlDiagnostics& d) {
-  if (const toml::node* kind = t.get("kind"); kind && kind->is_string()) {
-    const std::string k = kind->value<std::string>().value_or("");
-    if (k == "surface")
-      panel.kind = PanelKind::Surface;
-    else if (k == "contour")
-      panel.kind = PanelKind::Contour;
+void readPlane(const toml::table& t, const Parametrisation& c, Plane& plane, TomlDiagnostics& d,
+               std::vector<std::string>& notes) {
+  if (const toml::node* fixed = t.get("fixed"); fixed && fixed->is_string()) {
+    const std::string name = fixed->value<std::string>().value_or("");
+    std::vector<std::string> keys;
+    for (const Coordinate& q : c.coordinates) keys.emplace_back(q.key);
+    const auto it = std::find(keys.begin(), keys.end(), name);
+    if (it == keys.end())
+      d.error(fixed->source(), "plane.fixed: expected " + orList(keys) + ", got '" + name + "'" +
+                                   (c.name == defaultParametrisation().name
+                                        ? ""
+                                        : " (convention " + std::string(c.name) + ")"));
     else
-      d.error(kind->source(), path + ".kind: expected surface or contour, got '" + k + "'");
+      plane.fixedAxis = static_cast<int>(it - keys.begin());
   }
+  plane.fixedDeg = number(t.get("value"), 0);
+  plane.uRange = pair(t.get("u"), c.coordinates[plane.uAxis()].defaultRangeDeg);
+  plane.vRange = pair(t.get("v"), c.coordinates[plane.vAxis()].defaultRangeDeg);
+  plane.stepDeg = number(t.get("step"), 1);
+  if (const toml::node* stepNode = t.get("step");
+      stepNode && stepNode->is_number() && !(plane.stepDeg > 0)) {
+    d.error(stepNode->source(),
+            "plane.step: must be > 0 degrees, got " + shortNumber(plane.stepDeg));
+    return;
+  }
+  checkRange(t, "plane", "u", plane.uRange, plane.stepDeg, kMaxPlaneSamples, d, notes);
+  checkRange(t, "plane", "v", plane.vRange, plane.stepDeg, kMaxPlaneSamples, d, notes);
+}
+
+void readVolume(const toml::table& t, const Parametrisation& c, Volume& volume, TomlDiagnostics& d,
+                std::vector<std::string>& notes) {
+  const char* const keys[3] = {"q1", "q2", "q3"};
+  for (int k = 0; k < 3; ++k)
+    volume.ranges[k] = pair(t.get(keys[k]), c.coordinates[k].defaultRangeDeg);
+  volume.stepDeg = number(t.get("step"), 4);
+  if (const toml::node* stepNode = t.get("step");
+      stepNode && stepNode->is_number() && !(volume.stepDeg > 0)) {
+    d.error(stepNode->source(),
+            "volume.step: must be > 0 degrees, got " + shortNumber(volume.stepDeg));
+    return;
+  }
+  for (int k = 0; k < 3; ++k)
+    checkRange(t, "volume", keys[k], volume.ranges[k], volume.stepDeg, kMaxVolumeSamples, d, notes);
+}
+
+/// The value of a kind's own key, as the Panel keeps it.
+PanelValue panelValue(const toml::node& n, KeyType type) {
+  PanelValue v;
+  v.at = positionOf(n.source());
+  switch (type) {
+    case KeyType::String:
+      v.value = n.value<std::string>().value_or("");
+      break;
+    case KeyType::Boolean:
+      v.value = n.value<bool>().value_or(false);
+      break;
+    case KeyType::NumberPair:
+    case KeyType::NumberTriple:
+    case KeyType::NumberList: {
+      std::vector<double> numbers;
+      for (const toml::node& e : *n.as_array()) numbers.push_back(e.value<double>().value_or(0));
+      v.value = numbers;
+      break;
+    }
+    default:
+      v.value = n.value<double>().value_or(0);
+      break;
+  }
+  return v;
+}
+
+void readPanel(const toml::table& t, const std::string& path, PanelKinds kinds, Panel& panel,
+               TomlDiagnostics& d) {
+  panel.at = positionOf(t.source());
+  const toml::node* kindNode = t.get("kind");
+  if (kindNode && kindNode->is_string()) {
+    const std::string k = kindNode->value<std::string>().value_or("");
+    std::vector<std::string> names;
+    for (const PanelKind* kind : kinds) {
+      names.emplace_back(kind->name());
+      if (kind->name() == k) panel.kind = kind;
+    }
+    if (panel.kind == nullptr)
+      d.error(kindNode->source(), path + ".kind: expected " + orList(names) + ", got '" + k + "'");
+  }
+  // The keys allowed here: the common ones and, once the kind is known, its own.
+  std::vector<SceneKey> allowed = commonKeys("panels");
+  if (panel.kind)
+    for (const SceneKey& k : panel.kind->keys()) allowed.push_back(k);
+  const auto elsewhere = [&](std::string_view key) -> std::string {
+    if (panel.kind == nullptr) return "";
+    for (const PanelKind* other : kinds)
+      for (const SceneKey& k : other->keys())
+        if (k.key == key)
+          return "only " + std::string(other->name()) + " panels have " + std::string(key) +
+                 " (this is a " + std::string(panel.kind->name()) + " panel)";
+    return "";
+  };
+  checkKeys(t, allowed, path, t.source(), d, elsewhere);
+
+  bool fieldsRead = false;
   if (const toml::node* fields = t.get("fields"); fields && hasType(*fields, KeyType::StringList)) {
     const toml::array& a = *fields->as_array();
     for (std::size_t k = 0; k < a.size(); ++k) {
@@ -236,52 +331,46 @@ void readPanel(const toml::table& t, const std::string& path, Panel& panel, Toml
         panel.fields.push_back(*f);
       else
         d.error(a[k].source(), path + ".fields[" + std::to_string(k) + "]: unknown field '" + name +
-                                   "' (known: " + knownFields() + ")");
+                                   "' (known: " + fieldNames() + ")");
     }
-    const bool allLengths = std::none_of(panel.fields.begin(), panel.fields.end(),
-                                         [](Field f) { return describe(f).signedAboutZero; });
-    if (panel.fields.size() != a.size()) {
-      // already reported
-    } else if (panel.fields.empty()) {
+    if (panel.fields.size() == a.size() && a.empty())
       d.error(fields->source(), path + ".fields: at least one field");
-    } else if (panel.kind == PanelKind::Contour && panel.fields.size() != 1) {
-      d.error(fields->source(), path + ".fields: a contour panel draws exactly one field");
-    } else if (panel.kind == PanelKind::Surface && !allLengths && panel.fields.size() != 1) {
-      d.error(fields->source(),
-              path + ".fields: a surface panel draws one determinant, or one to three lengths");
-    } else if (panel.fields.size() > 3) {
-      d.error(fields->source(), path + ".fields: at most three lengths in one panel");
-    }
-  }
-  if (const toml::node* levels = t.get("levels"); levels && hasType(*levels, KeyType::NumberList)) {
-    for (const toml::node& level : *levels->as_array())
-      panel.levels.push_back(level.value<double>().value_or(0));
-    if (panel.kind != PanelKind::Contour)
-      d.error(levels->source(), path + ".levels: only contour panels have levels");
-    else if (panel.levels.empty())
-      d.error(levels->source(), path + ".levels: at least one level");
-    else if (panel.levels.size() > 16)
-      d.error(levels->source(), path + ".levels: at most 16 levels");
-  } else if (panel.kind == PanelKind::Contour) {
-    panel.levels = {0.0};
+    fieldsRead = panel.fields.size() == a.size() && !a.empty();
   }
   panel.height = number(t.get("height"), 1);
   if (const toml::node* n = t.get("height"); n && n->is_number() && !(panel.height > 0))
     d.error(n->source(), path + ".height: must be > 0");
+  if (panel.kind == nullptr) return;
+  bool optionsRead = true;
+  for (const SceneKey& k : panel.kind->keys())
+    if (const toml::node* n = t.get(k.key)) {
+      if (hasType(*n, k.type))
+        panel.options.emplace(std::string(k.key), panelValue(*n, k.type));
+      else
+        optionsRead = false;
+    }
+  if (!fieldsRead || !optionsRead) return;  // already reported
+  panel.kind->check(panel, [&](std::string_view key, const std::string& message) {
+    const toml::node* n = key.empty() ? nullptr : t.get(key);
+    d.error(n ? n->source() : t.source(),
+            path + (key.empty() ? "" : "." + std::string(key)) + ": " + message);
+  });
 }
 
-Scene readScene(const toml::table& root, const std::filesystem::path& file, TomlDiagnostics& d) {
-  checkKeys(root, "", "", toml::source_region{}, d);
+LoadedScene readScene(const toml::table& root, const std::filesystem::path& file, PanelKinds kinds,
+                      TomlDiagnostics& d) {
+  checkKeys(root, commonKeys(""), "", toml::source_region{}, d);
 
-  Scene scene;
+  LoadedScene loaded;
+  Scene& scene = loaded.scene;
   scene.file = file.string();
   scene.name = file.stem().string();
   scene.title = root["title"].value<std::string>().value_or("");
 
   if (const toml::node* c = root.get("convention"); c && c->is_string()) {
     const std::string name = c->value<std::string>().value_or("");
-    if (const Parametrisation* convention = findParametrisation(name))
-      scene.convention = convention;
+    if (const Parametrisation* parametrisation = findParametrisation(name))
+      scene.parametrisation = parametrisation;
     else
       d.error(c->source(), "convention: unknown convention '" + name +
                                "' (known: " + parametrisationNames() + ")");
@@ -310,9 +399,23 @@ Scene readScene(const toml::table& root, const std::filesystem::path& file, Toml
     }
   }
 
-  if (const toml::table* plane = root["plane"].as_table()) {
-    checkKeys(*plane, "plane", "plane", plane->source(), d);
-    readPlane(*plane, scene.plane, d);
+  // The domain: a [plane] or a [volume].
+  const toml::table* plane = root["plane"].as_table();
+  const toml::table* volume = root["volume"].as_table();
+  if (plane && volume) {
+    d.error(volume->source(), "volume: a scene has a [plane] or a [volume], not both");
+  } else if (plane) {
+    checkKeys(*plane, commonKeys("plane"), "plane", plane->source(), d);
+    Plane p;
+    readPlane(*plane, *scene.parametrisation, p, d, loaded.notes);
+    scene.domain = p;
+  } else if (volume) {
+    checkKeys(*volume, commonKeys("volume"), "volume", volume->source(), d);
+    Volume v;
+    readVolume(*volume, *scene.parametrisation, v, d, loaded.notes);
+    scene.domain = v;
+  } else if (!root.contains("plane") && !root.contains("volume")) {
+    d.error(toml::source_region{}, "missing key 'plane' (a [plane] of coordinates, or a [volume])");
   }
 
   if (const toml::array* panels = root["panels"].as_array();
@@ -322,9 +425,14 @@ Scene readScene(const toml::table& root, const std::filesystem::path& file, Toml
     for (std::size_t k = 0; k < panels->size(); ++k) {
       const toml::table& t = *panels->get(k)->as_table();
       const std::string path = "panels[" + std::to_string(k) + "]";
-      checkKeys(t, "panels", path, t.source(), d);
       Panel panel;
-      readPanel(t, path, panel, d);
+      readPanel(t, path, kinds, panel, d);
+      if (panel.kind && (plane || volume) && panel.kind->domain() != kindOf(scene.domain)) {
+        const bool wantsPlane = panel.kind->domain() == DomainKind::Plane;
+        d.error(t.source(), path + ": a " + std::string(panel.kind->name()) +
+                                " panel is drawn over a " + (wantsPlane ? "[plane]" : "[volume]") +
+                                "; this scene has a " + (wantsPlane ? "[volume]" : "[plane]"));
+      }
       scene.panels.push_back(panel);
     }
   }
@@ -343,7 +451,8 @@ Scene readScene(const toml::table& root, const std::filesystem::path& file, Toml
     }
   }
   d.throwIfAny();
-  return scene;
+  for (std::string& note : loaded.notes) note = file.string() + ": " + note;
+  return loaded;
 }
 
 }  // namespace
@@ -352,28 +461,57 @@ std::span<const SceneKey> sceneSchema() {
   return kSchema;
 }
 
-std::string sceneSchemaMarkdown() {
+std::string sceneSchemaMarkdown(PanelKinds kinds) {
+  const auto row = [](const SceneKey& k, std::string_view table) {
+    return "| " + std::string(table) + " | `" + std::string(k.key) + "` | " +
+           std::string(typeText(k.type)) + " | " +
+           (k.defaultValue.front() != '"' && k.defaultValue.front() != '[' &&
+                    !std::isdigit(static_cast<unsigned char>(k.defaultValue.front()))
+                ? std::string(k.defaultValue)
+                : "`" + std::string(k.defaultValue) + "`") +
+           " | " + std::string(k.meaning) + " |\n";
+  };
   std::string md = "| table | key | type | default | meaning |\n|---|---|---|---|---|\n";
   for (const SceneKey& k : kSchema) {
     const std::string table = k.table.empty()       ? "(top level)"
                               : k.table == "panels" ? "[[panels]]"
                                                     : "[" + std::string(k.table) + "]";
-    md += "| " + table + " | `" + std::string(k.key) + "` | " + std::string(typeText(k.type)) +
-          " | " +
-          (k.defaultValue == "required" ? "required" : "`" + std::string(k.defaultValue) + "`") +
-          " | " + std::string(k.meaning) + " |\n";
+    md += row(k, table);
   }
+  md +=
+      "\nPanel kinds (`kind`), and the keys of each besides `kind`, `fields` and `height`:\n\n"
+      "| kind | over | draws | its own keys |\n|---|---|---|---|\n";
+  for (const PanelKind* kind : kinds) {
+    std::string own;
+    for (const SceneKey& k : kind->keys())
+      own += (own.empty() ? "`" : ", `") + std::string(k.key) + "`";
+    md += "| `" + std::string(kind->name()) + "` | " +
+          (kind->domain() == DomainKind::Plane ? "[plane]" : "[volume]") + " | " +
+          std::string(kind->meaning()) + " | " + (own.empty() ? "none" : own) + " |\n";
+  }
+  bool anyOwn = false;
+  for (const PanelKind* kind : kinds) anyOwn = anyOwn || !kind->keys().empty();
+  if (anyOwn) {
+    md += "\n| kind | key | type | default | meaning |\n|---|---|---|---|---|\n";
+    for (const PanelKind* kind : kinds)
+      for (const SceneKey& k : kind->keys()) md += row(k, "`" + std::string(kind->name()) + "`");
+  }
+  md += "\nFields (`fields`):\n\n| field | label | unit | meaning |\n|---|---|---|---|\n";
+  for (const FieldDescriptor& f : fieldDescriptors())
+    md += "| `" + std::string(f.name) + "` | " + std::string(f.label) + " | " +
+          (f.unit.empty() ? "—" : std::string(f.unit)) + " | " + std::string(f.meaning) + " |\n";
   return md;
 }
 
-Scene loadSceneFile(const std::filesystem::path& file) {
+LoadedScene loadSceneFile(const std::filesystem::path& file, PanelKinds kinds) {
   TomlDiagnostics d(file);
-  return readScene(d.parse(), file, d);
+  return readScene(d.parse(), file, kinds, d);
 }
 
-Scene parseSceneText(std::string_view text, const std::filesystem::path& file) {
+LoadedScene parseSceneText(std::string_view text, const std::filesystem::path& file,
+                           PanelKinds kinds) {
   TomlDiagnostics d(file);
-  return readScene(d.parseText(text), file, d);
+  return readScene(d.parseText(text), file, kinds, d);
 }
 
 }  // namespace loci

@@ -1,50 +1,42 @@
 /// @file scene_file.hpp
-/// @brief Scene files: TOML declaring one figure. The schema is declared once, in
-/// sceneSchema(); the parser, `loci schema` and scenes/README.md all come from it.
+/// @brief Scene files: TOML declaring one figure. The schema is declared once: the keys common
+/// to every scene in sceneSchema(), and each panel kind's own keys in its kind (PanelKind::keys);
+/// the parser, `loci schema` and scenes/README.md all come from them.
 #pragma once
 
 #include <filesystem>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
-#include "fields/scene.hpp"
+#include "figure/panel_kind.hpp"
+#include "figure/scene.hpp"
+#include "figure/scene_key.hpp"
 
 namespace loci {
 
-/// The TOML type a key must have.
-enum class KeyType {
-  String,
-  Number,
-  Integer,
-  NumberPair,
-  IntegerPair,
-  StringList,
-  NumberList,
-  Table,
-  TableArray
-};
-
-/// One key of the schema: where it lives, its type, its default and its meaning.
-struct SceneKey {
-  std::string_view table;  ///< "" for the top level, "plane", or "panels" (each [[panels]])
-  std::string_view key;
-  KeyType type;
-  std::string_view defaultValue;  ///< as written in TOML; "required" when there is none
-  std::string_view meaning;
-};
-
+/// The keys common to every scene: the top level, [plane], [volume], and the keys of every
+/// [[panels]] table whatever its kind.
 std::span<const SceneKey> sceneSchema();
 
-/// The schema as the Markdown table of scenes/README.md.
-std::string sceneSchemaMarkdown();
+/// The schema as the Markdown table of scenes/README.md: the common keys, then each kind's.
+std::string sceneSchemaMarkdown(PanelKinds kinds);
 
-/// Reads and validates a scene file. Throws InputError listing every problem, each with
-/// file:line:column and the key's path.
-Scene loadSceneFile(const std::filesystem::path& file);
+/// A scene as read, and what the reader noticed without refusing it (a step that does not
+/// divide its range), one sentence each, naming the file.
+struct LoadedScene {
+  Scene scene;
+  std::vector<std::string> notes;
+};
+
+/// Reads and validates a scene file whose panels are of `kinds`. Throws InputError listing
+/// every problem, each with file:line:column and the key's path.
+LoadedScene loadSceneFile(const std::filesystem::path& file, PanelKinds kinds);
 
 /// The same for the contents `text` of a file called `file` (its `manipulator` key, if any, is
 /// still read from disk, relative to `file`).
-Scene parseSceneText(std::string_view text, const std::filesystem::path& file);
+LoadedScene parseSceneText(std::string_view text, const std::filesystem::path& file,
+                           PanelKinds kinds);
 
 }  // namespace loci

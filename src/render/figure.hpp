@@ -1,11 +1,15 @@
 /// @file figure.hpp
-/// @brief One figure of a scene: its sampled fields, its curves, and its image.
+/// @brief One figure of a scene: its sampled domain, its curves, and its image; and the
+/// pipeline that makes them (sample, contour and refine, then draw each panel by its kind).
 #pragma once
 
 #include <vtkSmartPointer.h>
 
+#include <string>
+#include <variant>
+
 #include "fields/sampling.hpp"
-#include "fields/scene.hpp"
+#include "figure/scene.hpp"
 #include "render/contours.hpp"
 
 class vtkImageData;
@@ -17,10 +21,13 @@ class OffscreenWindow;
 
 /// Everything one scene produces.
 struct Figure {
-  SampledPlane sampled;                  ///< the fields on the plane's grid
-  vtkSmartPointer<vtkImageData> fields;  ///< the same as vtkImageData (named arrays)
-  vtkSmartPointer<vtkPolyData> curves;   ///< every curve drawn in the figure, refined
-  vtkSmartPointer<vtkImageData> image;   ///< the rendered picture (RGB)
+  std::variant<SampledPlane, SampledVolume> sampled;  ///< the fields on the domain's grid
+  vtkSmartPointer<vtkImageData> fields;               ///< the same as vtkImageData (named arrays)
+  vtkSmartPointer<vtkPolyData> curves;                ///< every curve drawn in the figure, refined
+  vtkSmartPointer<vtkImageData> image;                ///< the rendered picture (RGB)
+
+  const SampledPlane& plane() const { return std::get<SampledPlane>(sampled); }
+  const SampledVolume& volume() const { return std::get<SampledVolume>(sampled); }
 };
 
 /// Samples, contours and refines; no rendering.
@@ -29,13 +36,9 @@ Figure computeFigure(const Scene& scene);
 /// Draws the figure's panels into `window` and renders it into figure.image.
 void renderFigure(const Scene& scene, Figure& figure, OffscreenWindow& window);
 
-/// An estimate of the memory (bytes) that drawing the scene takes, from the sampled grid, the
-/// surfaces drawn and the image size; it errs on the high side (the paper's figures peak at
-/// 259–290 MiB and are estimated at 397–424 MiB; fig05 at 0.5° peaks at 587–616 MiB, estimated
-/// at 704 MiB).
+/// An estimate of the memory (bytes) that drawing the scene takes, from the sampled grid, what
+/// each panel draws and the image size; it errs on the high side (BENCHMARKS.md has the
+/// measurements it was calibrated on).
 double estimateFigureBytes(const Scene& scene);
-
-/// The title shown when the scene gives none: the field(s), the plane and the convention.
-std::string defaultTitle(const Scene& scene);
 
 }  // namespace loci

@@ -1,6 +1,6 @@
 # The libFuzzer target (clang only: the `fuzz` preset builds it with ASan and UBSan).
 add_executable(fuzz_parsers fuzz_parsers.cpp)
-target_link_libraries(fuzz_parsers PRIVATE loci_io)
+target_link_libraries(fuzz_parsers PRIVATE loci_io loci_render)  # scene files: the panel kinds
 target_compile_definitions(fuzz_parsers PRIVATE LOCI_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_options(fuzz_parsers PRIVATE -fsanitize=fuzzer)
 

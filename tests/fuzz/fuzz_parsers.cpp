@@ -9,6 +9,7 @@
 #include "io/input_error.hpp"
 #include "io/manipulator_file.hpp"
 #include "io/scene_file.hpp"
+#include "render/panel_kinds.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
@@ -16,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     // A file name in the tests' directory, so that a `manipulator` key names files near it.
     if (data[0] % 2 == 0)
-      loci::parseSceneText(text, LOCI_FUZZ_DIR "/input.toml");
+      loci::parseSceneText(text, LOCI_FUZZ_DIR "/input.toml", loci::panelKinds());
     else
       loci::parseManipulatorText(text, LOCI_FUZZ_DIR "/input.toml");
   } catch (const loci::InputError&) {

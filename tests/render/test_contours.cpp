@@ -19,6 +19,7 @@
 #include "io/scene_file.hpp"
 #include "kinematics/inverse_position.hpp"
 #include "render/figure.hpp"
+#include "render/panel_kinds.hpp"
 
 namespace loci {
 namespace {
@@ -26,7 +27,8 @@ namespace {
 class PaperFigureCurves : public ::testing::TestWithParam<const char*> {
  protected:
   void SetUp() override {
-    scene_ = loadSceneFile(std::string(LOCI_SCENES) + "/" + GetParam() + ".toml");
+    scene_ =
+        loadSceneFile(std::string(LOCI_SCENES) + "/" + GetParam() + ".toml", panelKinds()).scene;
     figure_ = computeFigure(scene_);
   }
   Scene scene_;
@@ -53,20 +55,20 @@ TEST_P(PaperFigureCurves, EveryVertexIsOnItsCurve) {
   for (lines->InitTraversal(); lines->GetNextCell(ids); ++cell) {
     const Field f = static_cast<Field>(fields->GetValue(cell));
     const double level = levels->GetValue(cell);
-    const double scale = describe(f).usesLengths ? 1.0 : maxAbs(figure_.sampled[f]);
+    const double scale = describe(f).usesLengths ? 1.0 : maxAbs(figure_.plane()[f]);
     for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
       double x[3];
       curves->GetPoint(ids->GetId(k), x);
       EXPECT_EQ(x[2], 0.0);
-      const Vec3 angles = scene_.plane.angles(x[0], x[1]);
+      const Vec3 angles = scene_.plane().angles(x[0], x[1]);
       const double r =
-          std::abs(evaluateField(f, scene_.manipulator, *scene_.convention, angles) - level) /
+          std::abs(evaluateField(f, scene_.manipulator, *scene_.parametrisation, angles) - level) /
           scale;
       (describe(f).usesLengths ? worstLength : worstDet) =
           std::max(describe(f).usesLengths ? worstLength : worstDet, r);
       // The joint-space arrays are the lengths at the vertex.
-      const Vec3 l = actuatorLengths(scene_.manipulator,
-                                     orientation(*scene_.convention, radians(angles)).rotation);
+      const Vec3 l = actuatorLengths(
+          scene_.manipulator, orientation(*scene_.parametrisation, radians(angles)).rotation);
       for (int i = 0; i < 3; ++i)
         EXPECT_DOUBLE_EQ(curves->GetPointData()
                              ->GetArray(("L" + std::to_string(i + 1)).c_str())
@@ -83,7 +85,7 @@ TEST_P(PaperFigureCurves, EveryVertexIsOnItsCurve) {
 // Wherever the field crosses its level between two neighbouring samples, a curve passes
 // within one cell of that grid edge: no branch is missing.
 TEST_P(PaperFigureCurves, NoBranchIsMissing) {
-  const Plane& p = scene_.plane;
+  const Plane& p = scene_.plane();
   vtkPolyData* curves = figure_.curves;
   auto* fields = vtkIntArray::SafeDownCast(curves->GetCellData()->GetArray("field"));
   auto* levels = vtkDoubleArray::SafeDownCast(curves->GetCellData()->GetArray("level"));
@@ -116,7 +118,7 @@ TEST_P(PaperFigureCurves, NoBranchIsMissing) {
           }
       }
     }
-    const std::vector<double>& f = figure_.sampled[field];
+    const std::vector<double>& f = figure_.plane()[field];
     int crossings = 0, missed = 0;
     for (int j = 0; j < nv; ++j)
       for (int i = 0; i + 1 < nu; ++i) {
@@ -137,7 +139,7 @@ TEST_P(PaperFigureCurves, NoBranchIsMissing) {
 // Consecutive vertices of a polyline are neighbours: at most about one cell diagonal apart.
 TEST_P(PaperFigureCurves, PolylinesHaveNoJumps) {
   vtkPolyData* curves = figure_.curves;
-  const double cell = std::max(scene_.plane.uSpacing(), scene_.plane.vSpacing());
+  const double cell = std::max(scene_.plane().uSpacing(), scene_.plane().vSpacing());
   vtkNew<vtkIdList> ids;
   vtkCellArray* lines = curves->GetLines();
   double longest = 0;
@@ -158,13 +160,13 @@ INSTANTIATE_TEST_SUITE_P(Scenes, PaperFigureCurves,
 
 TEST(ImageData, HoldsEveryFieldAsANamedPointArray) {
   Scene scene;
-  scene.plane.stepDeg = 30;
+  scene.domain = Plane{.stepDeg = 30};
   const Figure figure = computeFigure(scene);
   for (Field f : kAllFields) {
     vtkDataArray* a = figure.fields->GetPointData()->GetArray(std::string(fieldName(f)).c_str());
     ASSERT_NE(a, nullptr) << fieldName(f);
     EXPECT_EQ(a->GetNumberOfTuples(), 13 * 13);
-    EXPECT_EQ(a->GetComponent(13 * 2 + 3, 0), figure.sampled[f][13 * 2 + 3]);
+    EXPECT_EQ(a->GetComponent(13 * 2 + 3, 0), figure.plane()[f][13 * 2 + 3]);
   }
   double origin[3], spacing[3];
   figure.fields->GetOrigin(origin);

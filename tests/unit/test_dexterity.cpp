@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "kinematics/parametrisation.hpp"
 #include "kinematics/dexterity.hpp"
 #include "kinematics/inverse_position.hpp"
 #include "kinematics/jacobians.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "test_support.hpp"
 
 namespace loci {

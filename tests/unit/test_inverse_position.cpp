@@ -2,8 +2,8 @@
 /// @brief The actuator lengths (eq. 1–5) against the paper's printed values and eq. (5).
 #include <gtest/gtest.h>
 
-#include "kinematics/parametrisation.hpp"
 #include "kinematics/inverse_position.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "test_support.hpp"
 
 namespace loci {

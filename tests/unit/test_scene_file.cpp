@@ -1,7 +1,7 @@
 /// @file test_scene_file.cpp
-/// @brief Scene files: the paper's twelve parse to what SPEC's table says; defaults;
-/// scenes/README.md documents the schema in code. (Each file of tests/bad/scenes is a CTest
-/// case, labelled `bad`.)
+/// @brief Scene files: the paper's twelve parse to the table of the paper's figures (README);
+/// defaults; domains; panel kinds' own keys; scenes/README.md documents the schema in code. (Each
+/// file of tests/bad/scenes is a CTest case, labelled `bad`.)
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,6 +11,7 @@
 
 #include "io/input_error.hpp"
 #include "io/scene_file.hpp"
+#include "render/panel_kinds.hpp"
 
 namespace loci {
 namespace {
@@ -18,70 +19,88 @@ namespace {
 const std::string kScenes = LOCI_SCENES;
 const std::string kData = LOCI_TEST_DATA "/scenes/";
 
+Scene load(const std::string& file) {
+  return loadSceneFile(file, panelKinds()).scene;
+}
+
+LoadedScene parse(std::string_view text) {
+  return parseSceneText(text, "test.toml", panelKinds());
+}
+
+/// The message of the InputError that parsing `text` throws, or "" if it parses.
+std::string parseError(std::string_view text) {
+  try {
+    parse(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 struct PaperFigure {
   const char* name;
   const char* convention;
   int fixedAxis;
   double fixedDeg;
-  PanelKind firstPanel;
+  const char* firstPanel;
   std::size_t panels;
   friend void PrintTo(const PaperFigure& f, std::ostream* os) { *os << f.name; }
 };
 
 class PaperScene : public ::testing::TestWithParam<PaperFigure> {};
 
-// SPEC, "The paper's figures".
-TEST_P(PaperScene, MatchesSpecsTable) {
+// The table of the paper's figures (README, "The figures").
+TEST_P(PaperScene, MatchesThePapersTable) {
   const PaperFigure& expected = GetParam();
-  const Scene s = loadSceneFile(kScenes + "/" + expected.name + ".toml");
+  const Scene s = load(kScenes + "/" + expected.name + ".toml");
   EXPECT_EQ(s.name, expected.name);
-  EXPECT_EQ(s.convention->name, expected.convention);
-  EXPECT_EQ(s.plane.fixedAxis, expected.fixedAxis);
-  EXPECT_EQ(s.plane.fixedDeg, expected.fixedDeg);
-  EXPECT_EQ(s.plane.uRange, (std::array<double, 2>{0, 360}));
-  EXPECT_EQ(s.plane.vRange, (std::array<double, 2>{0, 360}));
-  EXPECT_EQ(s.plane.stepDeg, 1.0);
+  EXPECT_EQ(s.parametrisation->name, expected.convention);
+  EXPECT_EQ(s.plane().fixedAxis, expected.fixedAxis);
+  EXPECT_EQ(s.plane().fixedDeg, expected.fixedDeg);
+  EXPECT_EQ(s.plane().uRange, (std::array<double, 2>{0, 360}));
+  EXPECT_EQ(s.plane().vRange, (std::array<double, 2>{0, 360}));
+  EXPECT_EQ(s.plane().stepDeg, 1.0);
   ASSERT_EQ(s.panels.size(), expected.panels);
-  EXPECT_EQ(s.panels[0].kind, expected.firstPanel);
+  EXPECT_EQ(s.panels[0].kind->name(), expected.firstPanel);
   EXPECT_FALSE(s.title.empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Paper, PaperScene,
-    ::testing::Values(PaperFigure{"fig02", "xyz", 0, 60, PanelKind::Surface, 2},
-                      PaperFigure{"fig03", "xyz", 1, 120, PanelKind::Surface, 2},
-                      PaperFigure{"fig04", "xyz", 2, 180, PanelKind::Surface, 2},
-                      PaperFigure{"fig05", "xyz", 0, 30, PanelKind::Surface, 1},
-                      PaperFigure{"fig06", "xyz", 1, 130, PanelKind::Surface, 1},
-                      PaperFigure{"fig07", "xyz", 2, 230, PanelKind::Surface, 1},
-                      PaperFigure{"fig08", "xyz", 0, 30, PanelKind::Contour, 3},
-                      PaperFigure{"fig09", "xyz", 1, 130, PanelKind::Contour, 3},
-                      PaperFigure{"fig10", "xyz", 2, 230, PanelKind::Contour, 3},
-                      PaperFigure{"fig11", "zyx", 0, 60, PanelKind::Surface, 2},
-                      PaperFigure{"fig12", "zyx", 1, 120, PanelKind::Surface, 2},
-                      PaperFigure{"fig13", "zyx", 2, 180, PanelKind::Surface, 2}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Paper, PaperScene,
+                         ::testing::Values(PaperFigure{"fig02", "xyz", 0, 60, "surface", 2},
+                                           PaperFigure{"fig03", "xyz", 1, 120, "surface", 2},
+                                           PaperFigure{"fig04", "xyz", 2, 180, "surface", 2},
+                                           PaperFigure{"fig05", "xyz", 0, 30, "surface", 1},
+                                           PaperFigure{"fig06", "xyz", 1, 130, "surface", 1},
+                                           PaperFigure{"fig07", "xyz", 2, 230, "surface", 1},
+                                           PaperFigure{"fig08", "xyz", 0, 30, "contour", 3},
+                                           PaperFigure{"fig09", "xyz", 1, 130, "contour", 3},
+                                           PaperFigure{"fig10", "xyz", 2, 230, "contour", 3},
+                                           PaperFigure{"fig11", "zyx", 0, 60, "surface", 2},
+                                           PaperFigure{"fig12", "zyx", 1, 120, "surface", 2},
+                                           PaperFigure{"fig13", "zyx", 2, 180, "surface", 2}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 TEST(SceneFile, LevelScenesUseThePapersLengths) {
-  const Scene s = loadSceneFile(kScenes + "/fig09.toml");
+  const Scene s = load(kScenes + "/fig09.toml");
   ASSERT_EQ(s.panels.size(), 3u);
   const double levels[3] = {400.1622, 233.9549, 667.0713};
   const Field fields[3] = {Field::L1, Field::L2, Field::L3};
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(s.panels[k].fields, std::vector<Field>{fields[k]});
-    EXPECT_EQ(s.panels[k].levels, std::vector<double>{levels[k]});
+    EXPECT_EQ(s.panels[k].numbers("levels", {}), std::vector<double>{levels[k]});
   }
 }
 
 TEST(SceneFile, DefaultsAndARelativeManipulatorFile) {
-  const Scene s = loadSceneFile(kData + "good_small.toml");
+  const Scene s = load(kData + "good_small.toml");
   EXPECT_EQ(s.name, "good_small");
   EXPECT_EQ(s.size, (std::array<int, 2>{400, 600}));
-  EXPECT_EQ(s.convention->name, "xyz");
-  EXPECT_EQ(s.plane.stepDeg, 5.0);
-  EXPECT_EQ(s.plane.uCount(), 73);
+  EXPECT_EQ(s.parametrisation->name, "xyz");
+  EXPECT_EQ(s.plane().stepDeg, 5.0);
+  EXPECT_EQ(s.plane().uCount(), 73);
   ASSERT_EQ(s.panels.size(), 2u);
-  EXPECT_EQ(s.panels[1].levels, std::vector<double>{0.0});  // a contour's default level
+  EXPECT_FALSE(s.panels[1].options.contains("levels"));  // the kind's default, [0]
+  EXPECT_EQ(s.panels[1].kind->curves(s.panels[1]), (std::vector<CurveRequest>{{Field::DetD, 0.0}}));
   EXPECT_EQ(s.panels[0].height, 1.0);
   EXPECT_EQ(s.manipulator.base[0], paperManipulator().base[0]);
 }
@@ -94,10 +113,139 @@ TEST(SceneSchema, ScenesReadmeDocumentsEveryKey) {
   ASSERT_TRUE(in) << "scenes/README.md is missing";
   std::stringstream text;
   text << in.rdbuf();
-  EXPECT_NE(text.str().find(sceneSchemaMarkdown()), std::string::npos)
+  EXPECT_NE(text.str().find(sceneSchemaMarkdown(panelKinds())), std::string::npos)
       << "scenes/README.md is out of date; paste the output of `loci schema`:\n"
-      << sceneSchemaMarkdown();
+      << sceneSchemaMarkdown(panelKinds());
   for (const SceneKey& k : sceneSchema()) EXPECT_FALSE(k.meaning.empty()) << k.key;
+  for (const PanelKind* kind : panelKinds()) {
+    EXPECT_NE(text.str().find("| `" + std::string(kind->name()) + "` |"), std::string::npos);
+    for (const SceneKey& k : kind->keys()) EXPECT_FALSE(k.meaning.empty()) << k.key;
+  }
+  for (const FieldDescriptor& f : fieldDescriptors())
+    EXPECT_NE(text.str().find("| `" + std::string(f.name) + "` |"), std::string::npos) << f.name;
+}
+
+constexpr std::string_view kPlaneScene = R"(
+[plane]
+fixed = "theta2"
+value = 10
+u = [0, 100]
+step = 3
+[[panels]]
+kind = "contour"
+fields = ["det_D_omega_normalised"]
+)";
+
+// A step that does not divide its range is reported, not silently changed.
+TEST(SceneFile, AStepThatDoesNotDivideItsRangeIsReported) {
+  const LoadedScene loaded = parse(kPlaneScene);
+  ASSERT_EQ(loaded.notes.size(), 1u);
+  EXPECT_EQ(loaded.notes[0],
+            "test.toml: plane.u: 34 samples at 3.0303°, as 100° is not a multiple of the step 3°");
+  EXPECT_EQ(loaded.scene.plane().uCount(), 34);
+  EXPECT_EQ(loaded.scene.plane().vCount(), 121);  // 360 / 3: no note
+  EXPECT_EQ(loaded.scene.panels[0].fields, std::vector<Field>{Field::DetDOmegaNormalised});
+}
+
+/// A panel kind drawn over a volume, for the reader's tests: it reads and checks like any
+/// kind, and is never drawn.
+class VolumeProbe final : public PanelKind {
+ public:
+  std::string_view name() const override { return "probe"; }
+  std::string_view meaning() const override { return "A test kind over a volume."; }
+  DomainKind domain() const override { return DomainKind::Volume; }
+  std::span<const SceneKey> keys() const override { return {}; }
+  void check(const Panel& panel, const PanelProblem& problem) const override {
+    if (panel.fields.size() != 1) problem("fields", "exactly one field");
+  }
+  std::vector<CurveRequest> curves(const Panel&) const override { return {}; }
+  double estimateBytes(const Panel&, double) const override { return 0; }
+  std::string titlePhrase(const Panel&) const override { return "probe"; }
+  void draw(vtkRenderer*, const Panel&, const Scene&, const Figure&,
+            const PanelFrame&) const override {}
+};
+
+TEST(SceneFile, AVolumeTakesThreeRangesAndAStep) {
+  const VolumeProbe probe;
+  const std::array<const PanelKind*, 1> kinds{&probe};
+  const LoadedScene loaded = parseSceneText(R"(
+convention = "rotvec"
+[volume]
+q1 = [-90, 90]
+step = 10
+[[panels]]
+kind = "probe"
+fields = ["det_D"]
+)",
+                                            "test.toml", kinds);
+  ASSERT_TRUE(std::holds_alternative<Volume>(loaded.scene.domain));
+  const Volume& v = std::get<Volume>(loaded.scene.domain);
+  EXPECT_EQ(v.ranges[0], (std::array<double, 2>{-90, 90}));
+  EXPECT_EQ(v.ranges[1], (std::array<double, 2>{-180, 180}));  // rotvec's default
+  EXPECT_EQ(v.count(2), 37);
+  EXPECT_EQ(loaded.scene.panels[0].kind, &probe);
+  EXPECT_TRUE(loaded.notes.empty());
+}
+
+TEST(SceneFile, PanelsMustMatchTheDomain) {
+  const std::string message = parseError(R"(
+[volume]
+[[panels]]
+kind = "contour"
+fields = ["det_D"]
+)");
+  EXPECT_NE(message.find("test.toml:3:1: panels[0]: a contour panel is drawn over a [plane]; "
+                         "this scene has a [volume]"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(parseError("[plane]\nfixed = \"theta1\"\nvalue = 0\n[volume]\n[[panels]]\n"
+                       "kind = \"surface\"\nfields = [\"L1\"]\n")
+                .find("a scene has a [plane] or a [volume], not both"),
+            std::string::npos);
+}
+
+// The rotation vector's coordinates are r1, r2, r3, over [−180°, 180°] by default.
+TEST(SceneFile, CoordinatesAreTheParametrisations) {
+  const LoadedScene loaded = parse(R"(
+convention = "rotvec"
+[plane]
+fixed = "r3"
+value = 20
+[[panels]]
+kind = "contour"
+fields = ["det_D_omega"]
+)");
+  EXPECT_EQ(loaded.scene.plane().fixedAxis, 2);
+  EXPECT_EQ(loaded.scene.plane().uRange, (std::array<double, 2>{-180, 180}));
+  const std::string message = parseError(R"(
+convention = "rotvec"
+[plane]
+fixed = "theta3"
+value = 20
+[[panels]]
+kind = "contour"
+fields = ["det_D_omega"]
+)");
+  EXPECT_NE(message.find("plane.fixed: expected r1, r2 or r3, got 'theta3' (convention rotvec)"),
+            std::string::npos)
+      << message;
+}
+
+// A key of one kind written in a panel of another is named for what it is.
+TEST(SceneFile, AKeyOfAnotherKindIsNamedAsSuch) {
+  const std::string message = parseError(R"(
+[plane]
+fixed = "theta1"
+value = 0
+[[panels]]
+kind = "surface"
+fields = ["det_D"]
+levels = [0]
+)");
+  EXPECT_NE(message.find("test.toml:8:1: panels[0].levels: only contour panels have levels (this "
+                         "is a surface panel)"),
+            std::string::npos)
+      << message;
 }
 
 }  // namespace

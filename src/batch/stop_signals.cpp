@@ -1,5 +1,5 @@
 /// @file stop_signals.cpp
-#include "app/stop_signals.hpp"
+#include "batch/stop_signals.hpp"
 
 #include <signal.h>
 

@@ -1,0 +1,40 @@
+/// @file worker_pool.hpp
+/// @brief Rendering a batch of scenes: in this process, or in N forked worker processes, each
+/// with its own OpenGL context; each figure's files written on a second thread while the next
+/// one draws.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "figure/scene.hpp"
+
+namespace loci {
+
+/// Where a batch writes: DIR/NAME.png, and with a data directory DIR2/NAME.vti and .vtp.
+struct BatchOutputs {
+  std::string outputDir = "figures";
+  std::optional<std::string> dataDir;
+};
+
+/// The outcome of one scene, as a worker reports it.
+struct SceneOutcome {
+  std::size_t index = 0;  ///< in the scenes given
+  bool ok = false;
+  double seconds = 0;
+  std::string message;  ///< the error, one line
+};
+
+using OutcomeReport = std::function<void(const SceneOutcome&)>;
+
+/// Renders `scenes` in figureOrder() in `jobs` forked processes (in this one for jobs = 1),
+/// calling `report` once for each scene as its outcome arrives. A worker that dies reports its
+/// unfinished scenes as failed, saying how it ended. Throws only when a worker cannot be
+/// started (after stopping the ones that were).
+void renderScenes(const std::vector<Scene>& scenes, const BatchOutputs& outputs, int jobs,
+                  const OutcomeReport& report);
+
+}  // namespace loci

@@ -1,0 +1,48 @@
+/// @file scene.hpp
+/// @brief What one figure shows: the manipulator, the parametrisation, the domain sampled and
+/// the panels. Plain data, read from a scene file (io/scene_file.hpp) and drawn by
+/// render/figure.hpp.
+#pragma once
+
+#include <array>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "fields/plane.hpp"
+#include "fields/volume.hpp"
+#include "figure/panel.hpp"
+#include "kinematics/manipulator.hpp"
+#include "kinematics/parametrisation.hpp"
+
+namespace loci {
+
+/// A plane (two free coordinates, one fixed) or a volume (three free coordinates).
+enum class DomainKind { Plane, Volume };
+using Domain = std::variant<Plane, Volume>;
+
+inline DomainKind kindOf(const Domain& d) {
+  return std::holds_alternative<Plane>(d) ? DomainKind::Plane : DomainKind::Volume;
+}
+
+/// Diverging colour maps for determinant surfaces, both legible with colour blindness:
+/// Moreland's cool-warm (blue–white–red, VTK's diverging colour space) and ColorBrewer's
+/// purple–orange (PuOr).
+enum class ColourMap { CoolWarm, PurpleOrange };
+
+struct Scene {
+  std::string file;   ///< the scene file, as given
+  std::string name;   ///< the file's stem: NAME.toml → NAME.png
+  std::string title;  ///< empty: made from the panels, the domain and the parametrisation
+  Manipulator manipulator = paperManipulator();
+  std::string manipulatorFile;  ///< where it was read from; empty for the paper's
+  const Parametrisation* parametrisation = &defaultParametrisation();
+  Domain domain = Plane{};
+  std::vector<Panel> panels;
+  std::array<int, 2> size{1000, 1400};  ///< image width, height in pixels
+  ColourMap colourMap = ColourMap::CoolWarm;
+
+  const Plane& plane() const { return std::get<Plane>(domain); }
+};
+
+}  // namespace loci

@@ -1,0 +1,118 @@
+/// @file drawing.cpp
+#include "render/drawing.hpp"
+
+#include <vtkActor.h>
+#include <vtkCellData.h>
+#include <vtkCoordinate.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+namespace loci {
+namespace {
+
+constexpr const char* kFontFile = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+}  // namespace
+
+void styleText(vtkTextProperty* t, int size, bool bold) {
+  t->SetFontFamily(VTK_FONT_FILE);
+  t->SetFontFile(kFontFile);
+  t->SetFontSize(size);
+  t->SetColor(kBlack[0], kBlack[1], kBlack[2]);
+  t->SetBold(bold);
+  t->SetItalic(false);
+  t->SetShadow(false);
+  t->SetFrame(false);
+  t->SetBackgroundOpacity(0);
+}
+
+vtkSmartPointer<vtkTextActor> screenText(const std::string& text, int size, double x, double y,
+                                         int justification, bool bold) {
+  auto actor = vtkSmartPointer<vtkTextActor>::New();
+  actor->SetInput(text.c_str());
+  styleText(actor->GetTextProperty(), size, bold);
+  actor->GetTextProperty()->SetJustification(justification);
+  actor->GetTextProperty()->SetVerticalJustificationToCentered();
+  actor->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  actor->SetPosition(x, y);
+  return actor;
+}
+
+vtkSmartPointer<vtkTextActor> worldText(const std::string& text, int size, double x, double y,
+                                        int justification, int verticalJustification) {
+  auto actor = vtkSmartPointer<vtkTextActor>::New();
+  actor->SetInput(text.c_str());
+  styleText(actor->GetTextProperty(), size);
+  actor->GetTextProperty()->SetJustification(justification);
+  actor->GetTextProperty()->SetVerticalJustification(verticalJustification);
+  actor->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+  actor->GetPositionCoordinate()->SetValue(x, y, 0);
+  return actor;
+}
+
+vtkSmartPointer<vtkTextActor> label3D(const std::string& text, int size, const Vec3& at,
+                                      int justification, int verticalJustification) {
+  auto actor = worldText(text, size, at[0], at[1], justification, verticalJustification);
+  actor->GetPositionCoordinate()->SetValue(at[0], at[1], at[2]);
+  return actor;
+}
+
+void Lines::add(const Vec3& a, const Vec3& b) {
+  const vtkIdType ids[2] = {points_->InsertNextPoint(a.data()), points_->InsertNextPoint(b.data())};
+  cells_->InsertNextCell(2, ids);
+}
+
+vtkSmartPointer<vtkActor> Lines::actor(const double colour[3], double width) const {
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points_);
+  data->SetLines(cells_);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(data);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+  actor->GetProperty()->SetLineWidth(width);
+  actor->GetProperty()->LightingOff();
+  return actor;
+}
+
+vtkSmartPointer<vtkPolyData> selectCurves(vtkPolyData* curves, Field field, double level,
+                                          int representation) {
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(curves->GetPoints());
+  vtkNew<vtkCellArray> lines;
+  auto* fieldIds = vtkIntArray::SafeDownCast(curves->GetCellData()->GetArray("field"));
+  auto* levels = vtkDoubleArray::SafeDownCast(curves->GetCellData()->GetArray("level"));
+  auto* kinds = vtkIntArray::SafeDownCast(curves->GetCellData()->GetArray("representation"));
+  vtkCellArray* all = curves->GetLines();
+  vtkNew<vtkIdList> ids;
+  vtkIdType cell = 0;
+  for (all->InitTraversal(); all->GetNextCell(ids); ++cell)
+    if (fieldIds->GetValue(cell) == static_cast<int>(field) && levels->GetValue(cell) == level &&
+        (representation < 0 || kinds->GetValue(cell) == representation))
+      lines->InsertNextCell(ids);
+  out->SetLines(lines);
+  return out;
+}
+
+vtkSmartPointer<vtkActor> curveActor(vtkPolyData* data, const double colour[3], double width,
+                                     double zLift) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(data);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+  actor->GetProperty()->SetLineWidth(width);
+  actor->GetProperty()->LightingOff();
+  actor->SetPosition(0, 0, zLift);
+  return actor;
+}
+
+}  // namespace loci

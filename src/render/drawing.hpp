@@ -1,0 +1,70 @@
+/// @file drawing.hpp
+/// @brief What every panel draws with: the palette, text actors in DejaVu Sans, line actors,
+/// and the selection of a figure's curves.
+#pragma once
+
+#include <vtkCellArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+#include "fields/field.hpp"
+#include "kinematics/types.hpp"
+
+class vtkActor;
+class vtkPolyData;
+class vtkTextActor;
+class vtkTextProperty;
+
+namespace loci {
+
+/// Okabe & Ito's colour-blind-safe palette: blue, vermillion, bluish green; black and greys.
+inline constexpr double kBlue[3] = {0.0, 0.447, 0.698};
+inline constexpr double kVermillion[3] = {0.835, 0.369, 0.0};
+inline constexpr double kGreen[3] = {0.0, 0.620, 0.451};
+inline constexpr double kBlack[3] = {0.0, 0.0, 0.0};
+inline constexpr double kGrey[3] = {0.55, 0.55, 0.55};
+inline constexpr double kLightGrey[3] = {0.8, 0.8, 0.8};  // grid lines: opaque, no translucency
+inline const double* const kSeriesColours[3] = {kBlue, kVermillion, kGreen};
+
+/// Black DejaVu Sans (it has the Greek letters and sub- and superscript digits of the labels) at
+/// `size` points, no shadow, frame or background.
+void styleText(vtkTextProperty* t, int size, bool bold = false);
+
+/// A text at normalised viewport coordinates (x, y), centred vertically.
+vtkSmartPointer<vtkTextActor> screenText(const std::string& text, int size, double x, double y,
+                                         int justification, bool bold = false);
+
+/// A text anchored at a world point: its justification says which side of the point it is.
+vtkSmartPointer<vtkTextActor> worldText(const std::string& text, int size, double x, double y,
+                                        int justification, int verticalJustification);
+
+/// A label anchored at a 3D world point and drawn as a 2D overlay: always legible, never hidden
+/// by a surface, and no translucent geometry (which would cost VTK 9.1 an order-independent
+/// translucency pass per renderer).
+vtkSmartPointer<vtkTextActor> label3D(const std::string& text, int size, const Vec3& at,
+                                      int justification, int verticalJustification);
+
+/// Line segments as one actor.
+class Lines {
+ public:
+  void add(const Vec3& a, const Vec3& b);
+  vtkSmartPointer<vtkActor> actor(const double colour[3], double width) const;
+
+ private:
+  vtkNew<vtkPoints> points_;
+  vtkNew<vtkCellArray> cells_;
+};
+
+/// The curves of `curves` (levelCurves' output) whose cell arrays say (field, level[,
+/// representation]).
+vtkSmartPointer<vtkPolyData> selectCurves(vtkPolyData* curves, Field field, double level,
+                                          int representation = -1);
+
+/// Polylines in one colour and width, unlit, lifted by `zLift` in world z.
+vtkSmartPointer<vtkActor> curveActor(vtkPolyData* data, const double colour[3], double width,
+                                     double zLift = 0);
+
+}  // namespace loci

@@ -4,7 +4,8 @@
 
 namespace loci {
 
-/// Exit statuses (SPEC): success, a failure while doing valid work, bad input or usage.
+/// Exit statuses (README, "Exit statuses"): success, a failure while doing valid work, bad input or
+/// usage.
 enum ExitStatus : int { kExitSuccess = 0, kExitFailure = 1, kExitBadInput = 2 };
 
 /// Runs loci with the process's arguments; every error goes to stderr.

@@ -1,5 +1,6 @@
 /// @file main.cpp
-/// @brief The loci executable: parse, run, map errors to exit statuses (SPEC: 0, 1, 2).
+/// @brief The loci executable: parse, run, map errors to exit statuses (0, 1, 2: README, "Exit
+/// statuses").
 #include <limits.h>
 #include <sys/auxv.h>
 #include <unistd.h>

@@ -29,8 +29,12 @@ std::vector<double> angleTicks(const std::array<double, 2>& range) {
 
 std::string formatNumber(double x, const char* format) {
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, std::abs(x) < 1e-300 ? 0.0 : std::abs(x));
-  return (x < 0 ? "−" : "") + std::string(buffer);
+  std::snprintf(buffer, sizeof buffer, format, std::abs(x));
+  // A number that prints as zero ("0", "0.0", "0e+00") has no sign.
+  const std::string text(buffer);
+  const bool zero = text.find_first_of("123456789") == std::string::npos ||
+                    text.find_first_of("123456789") > text.find_first_of("eE");
+  return (x < 0 && !zero ? "−" : "") + text;
 }
 
 std::string superscript(int n) {

@@ -126,7 +126,7 @@ TEST(JacobianDOmega, ComposedWithETimesGivesD) {
 }
 
 // det D = det E · det D_ω for every parametrisation (D = D_ω E), and det E = cos θ2 for xyz and
-// zyx (README, "Representation singularities"); checked here with cos θ2 written out.
+// zyx (docs/MATHEMATICS.md, "Jacobians"); checked here with cos θ2 written out.
 TEST(JacobianDOmega, DetDIsDetETimesDetDOmega) {
   for (const Parametrisation& c : parametrisations())
     for (int n = 0; n < 300; ++n) {

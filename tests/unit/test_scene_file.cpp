@@ -49,7 +49,7 @@ struct PaperFigure {
 
 class PaperScene : public ::testing::TestWithParam<PaperFigure> {};
 
-// The table of the paper's figures (README, "The figures").
+// The table of the paper's figures (docs/MATHEMATICS.md, "What each figure shows").
 TEST_P(PaperScene, MatchesThePapersTable) {
   const PaperFigure& expected = GetParam();
   const Scene s = load(kScenes + "/" + expected.name + ".toml");

@@ -9,6 +9,7 @@
 #include "app/arguments.hpp"
 #include "io/input_error.hpp"
 #include "kinematics/pose.hpp"
+#include "kinematics/singularity.hpp"
 
 namespace loci {
 namespace {
@@ -28,7 +29,8 @@ nlohmann::json numberJson(double x) {
   return std::isfinite(x) ? nlohmann::json(x) : nullptr;
 }
 
-nlohmann::json poseJson(const PoseAnalysis& p, const Parametrisation& convention) {
+nlohmann::json poseJson(const PoseAnalysis& p, const Parametrisation& convention,
+                        const Manipulator& m) {
   return {
       {"angles_deg", vectorJson(p.anglesDeg)},
       {"convention", convention.name},
@@ -39,6 +41,7 @@ nlohmann::json poseJson(const PoseAnalysis& p, const Parametrisation& convention
       {"det_D", p.detD},
       {"D_omega", matrixJson(p.dOmega)},
       {"det_D_omega", p.detDOmega},
+      {"det_D_omega_normalised", normalizedDetDOmega(m, p.detDOmega)},
       {"E", matrixJson(p.e)},
       {"det_E", p.detE},
       {"rotation", matrixJson(p.orientation.rotation)},
@@ -62,7 +65,7 @@ std::string scientific(double x) {
 
 void printMatrix(std::ostream& out, const char* name, const Mat3& m) {
   for (int i = 0; i < 3; ++i) {
-    out << (i == 0 ? name : "         ");
+    out << (i == 0 ? name : "        ");
     for (int j = 0; j < 3; ++j) {
       char buffer[32];
       std::snprintf(buffer, sizeof buffer, " %14.6e", m(i, j));
@@ -72,25 +75,29 @@ void printMatrix(std::ostream& out, const char* name, const Mat3& m) {
   }
 }
 
-void printHuman(std::ostream& out, const PoseAnalysis& p, const Parametrisation& convention) {
-  out << "pose          θ = (" << fixed(p.anglesDeg[0], 6) << ", " << fixed(p.anglesDeg[1], 6)
-      << ", " << fixed(p.anglesDeg[2], 6) << ") deg, convention " << convention.name << ": "
+void printHuman(std::ostream& out, const PoseAnalysis& p, const Parametrisation& convention,
+                const Manipulator& m) {
+  out << "pose          (" << convention.coordinates[0].label << ", "
+      << convention.coordinates[1].label << ", " << convention.coordinates[2].label << ") = ("
+      << fixed(p.anglesDeg[0], 6) << ", " << fixed(p.anglesDeg[1], 6) << ", "
+      << fixed(p.anglesDeg[2], 6) << ") deg, convention " << convention.name << ": "
       << convention.formula << "\n";
   out << "lengths       L = (" << fixed(p.lengths[0], 4) << ", " << fixed(p.lengths[1], 4) << ", "
       << fixed(p.lengths[2], 4) << ") mm\n";
-  out << "det C         " << scientific(p.detC) << " mm^3\n";
-  out << "det D         " << scientific(p.detD) << " mm^6/rad^3\n";
-  out << "det D_omega   " << scientific(p.detDOmega)
-      << " mm^6/rad^3  (det D = det E · det D_omega, "
+  out << "det C         " << scientific(p.detC) << " mm³\n";
+  out << "det D         " << scientific(p.detD) << " mm⁶\n";
+  out << "det D_ω       " << scientific(p.detDOmega) << " mm⁶  (det D = det E · det D_ω, "
       << "det E = " << fixed(p.detE, 6) << ")\n";
+  out << "normalised    " << fixed(normalizedDetDOmega(m, p.detDOmega), 6)
+      << "  (det D_ω / Π 2|Aᵢ||Bᵢ|, within [−1, 1])\n";
   out << "condition     "
       << (std::isfinite(p.conditionNumber) ? fixed(p.conditionNumber, 4) : "inf")
-      << "  (of J = C^-1 D_omega)\n";
+      << "  (of J = C⁻¹ D_ω)\n";
   out << "singularity   " << toString(p.singularity)
       << (p.representationSingular ? "; the angles are singular here (det E = 0)" : "") << "\n";
   printMatrix(out, "C       ", p.c);
   printMatrix(out, "D       ", p.d);
-  printMatrix(out, "D_omega ", p.dOmega);
+  printMatrix(out, "D_ω     ", p.dOmega);
 }
 
 }  // namespace
@@ -129,9 +136,9 @@ void runPose(const PoseOptions& options, std::ostream& out) {
       analysePose(manipulator, convention, angles,
                   {.length = options.tolerance, .determinant = options.tolerance});
   if (options.json)
-    out << poseJson(p, convention).dump() << '\n';
+    out << poseJson(p, convention, manipulator).dump() << '\n';
   else
-    printHuman(out, p, convention);
+    printHuman(out, p, convention, manipulator);
 }
 
 }  // namespace loci

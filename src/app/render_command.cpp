@@ -3,9 +3,13 @@
 
 #include <unistd.h>
 
+#include <stdlib.h>
 #include <CLI/CLI.hpp>
+
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -32,12 +36,32 @@ std::string gridText(const Domain& domain) {
          std::to_string(v.count(2));
 }
 
-void makeDirectory(const std::string& dir, const char* option) {
+/// Makes the output directory `dir` of `option`, or says why it cannot be written to: checked
+/// before any scene is read or sampled.
+void prepareOutputDirectory(const std::string& dir, const char* option) {
+  const std::string culprit = std::string(option) + " '" + dir + "'";
+  // A name like fig.png is a file the user meant to write; loci writes DIR/NAME.png.
+  const std::string extension = fs::path(dir).extension().string();
+  for (const char* image :
+       {".png", ".pdf", ".svg", ".eps", ".jpg", ".jpeg", ".tif", ".tiff", ".vti", ".vtp"})
+    if (extension == image && !fs::is_directory(dir))
+      throw InputError(culprit + ": names a " + extension.substr(1) + " file, but " + option +
+                       " takes a directory: each NAME.toml is written to " +
+                       (std::string(option) == "-o" ? "DIR/NAME.png" : "DIR/NAME.vti and .vtp"));
   std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError(culprit + ": is a file, not a directory");
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
-    throw InputError(std::string(option) + " '" + dir + "': cannot create the directory: " +
-                     (ec ? ec.message() : "a file is in the way"));
+    throw InputError(
+        culprit + ": cannot create the directory: " + (ec ? ec.message() : "a file is in the way"));
+  // Write access as the kernel will judge it (root passes access(2) on read-only mounts).
+  std::string probe = (fs::path(dir) / ".loci-write-test-XXXXXX").string();
+  const int fd = mkstemp(probe.data());
+  if (fd < 0)
+    throw InputError(culprit + ": cannot write into the directory: " + std::strerror(errno));
+  close(fd);
+  unlink(probe.c_str());
 }
 
 }  // namespace
@@ -59,8 +83,8 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options) {
 }
 
 int runRender(const RenderOptions& options) {
-  makeDirectory(options.outputDir, "-o");
-  if (options.dataDir) makeDirectory(*options.dataDir, "--data");
+  prepareOutputDirectory(options.outputDir, "-o");
+  if (options.dataDir) prepareOutputDirectory(*options.dataDir, "--data");
 
   // Every scene is read first: bad ones are reported and skipped, the others rendered.
   std::vector<Scene> scenes;

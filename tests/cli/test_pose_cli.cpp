@@ -3,6 +3,8 @@
 /// version. (Its bad inputs are in tests/bad/.)
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -28,8 +30,9 @@ nlohmann::json poseJson(const std::vector<std::string>& args) {
 
 TEST(PoseCli, JsonHasThePapersLengthsAndEveryKey) {
   const nlohmann::json j = poseJson({"30", "130", "230"});
-  for (const char* key : {"angles_deg", "convention", "lengths", "C", "D", "det_C", "det_D",
-                          "D_omega", "det_D_omega", "condition_number", "singularity"})
+  for (const char* key :
+       {"angles_deg", "convention", "lengths", "C", "D", "det_C", "det_D", "D_omega", "det_D_omega",
+        "det_D_omega_normalised", "condition_number", "singularity"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["convention"], "xyz");
   EXPECT_EQ(j["angles_deg"], nlohmann::json({30.0, 130.0, 230.0}));
@@ -50,7 +53,8 @@ TEST(PoseCli, JsonNumbersRoundTripExactly) {
     const Vec3 angles(12.345678901234567, 271.5, -33.25);
     const nlohmann::json j =
         poseJson({"12.345678901234567", "271.5", "-33.25", "--convention", convention});
-    const PoseAnalysis p = analysePose(paperManipulator(), *findParametrisation(convention), angles);
+    const PoseAnalysis p =
+        analysePose(paperManipulator(), *findParametrisation(convention), angles);
     EXPECT_EQ(j["convention"], convention);
     for (int i = 0; i < 3; ++i) {
       EXPECT_EQ(j["lengths"][i].get<double>(), p.lengths[i]);
@@ -94,11 +98,29 @@ TEST(PoseCli, RepresentationSingularityIsReported) {
   EXPECT_EQ(j["singularity"], "none");
 }
 
+// The normalised determinant: det D_ω over Hadamard's bound Π 2 |A_i| |B_i|, written out here
+// with the paper's numbers (|A_1| = √(30² + 240² + 360²), ...).
+TEST(PoseCli, JsonHasTheNormalisedDeterminant) {
+  const nlohmann::json j = poseJson({"30", "130", "230"});
+  const Manipulator m = paperManipulator();
+  double bound = 1;
+  for (int i = 0; i < 3; ++i) bound *= 2 * m.base[i].norm() * m.platform[i].norm();
+  EXPECT_DOUBLE_EQ(j["det_D_omega_normalised"].get<double>(),
+                   j["det_D_omega"].get<double>() / bound);
+  EXPECT_NEAR(j["det_D_omega_normalised"].get<double>(), 0.0290296, 1e-7);
+  const nlohmann::json r = poseJson({"10", "20", "30", "--convention", "rotvec"});
+  EXPECT_EQ(r["convention"], "rotvec");
+  EXPECT_LE(std::abs(r["det_D_omega_normalised"].get<double>()), 1.0);
+}
+
 TEST(PoseCli, HumanReadableOutputShowsTheLengths) {
   const test::RunResult r = runLoci({"pose", "30", "130", "230"});
   EXPECT_EQ(r.exitStatus, 0) << r.err;
   EXPECT_NE(r.out.find("L = (400.1622, 233.9549, 667.0713) mm"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("singularity   none"), std::string::npos) << r.out;
+  // The units the figures and the schema use.
+  EXPECT_NE(r.out.find("6.382846e+14 mm⁶"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("mm^"), std::string::npos) << r.out;
 }
 
 TEST(PoseCli, HelpAndVersionExitZero) {

@@ -26,9 +26,10 @@ struct LevelCurve {
 
 /// Newton steps along the gradient within the plane, x ← x − r ∇r / |∇r|² with a central-
 /// difference gradient (the residual itself is always the analytic field), each step at most
-/// `maxStep` degrees, until |r| ≤ tolerance. Returns the final |r|; `uv` is left at the best
-/// point found.
+/// `maxStep` degrees, until |r| ≤ tolerance. With `heldAxis` 0 or 1, u or v is held fixed and
+/// the steps run along the other alone (a vertex on the plane's boundary stays on it). Returns
+/// the final |r|; `uv` is left at the best point found.
 double refineOntoLevel(const LevelCurve& curve, Vec2& uv, double tolerance, double maxStep,
-                       int maxIterations = 12);
+                       int maxIterations = 12, int heldAxis = -1);
 
 }  // namespace loci

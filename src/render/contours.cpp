@@ -58,6 +58,54 @@ std::vector<std::vector<Vec2>> gridContours(vtkImageData* image, Field field, do
   return polylines;
 }
 
+/// A polyline of marching squares, joined with the others it shares an end with.
+struct GridCurve {
+  std::vector<Vec2> points;
+  bool closed = false;  ///< the last point joins the first (not repeated in `points`)
+};
+
+/// Joins polylines that share an endpoint (marching squares' points are exact, so shared ends
+/// are equal), so that every curve is one polyline, and marks the ones that close on themselves.
+std::vector<GridCurve> wholeCurves(std::vector<std::vector<Vec2>> pieces) {
+  for (bool joined = true; joined;) {
+    joined = false;
+    for (std::size_t a = 0; a < pieces.size() && !joined; ++a)
+      for (std::size_t b = a + 1; b < pieces.size() && !joined; ++b) {
+        std::vector<Vec2>& p = pieces[a];
+        std::vector<Vec2>& q = pieces[b];
+        if (p.empty() || q.empty() || p.front() == p.back()) continue;
+        if (p.back() == q.back() || p.front() == q.front()) std::reverse(q.begin(), q.end());
+        if (p.back() == q.front()) {
+          p.insert(p.end(), q.begin() + 1, q.end());
+        } else if (p.front() == q.back()) {
+          q.insert(q.end(), p.begin() + 1, p.end());
+          p.swap(q);
+        } else {
+          continue;
+        }
+        q.clear();
+        joined = true;
+      }
+  }
+  std::vector<GridCurve> curves;
+  for (std::vector<Vec2>& piece : pieces) {
+    if (piece.size() < 2) continue;
+    GridCurve c;
+    c.closed = piece.size() > 2 && piece.front() == piece.back();
+    if (c.closed) piece.pop_back();
+    c.points = std::move(piece);
+    curves.push_back(std::move(c));
+  }
+  return curves;
+}
+
+/// Which coordinate a vertex on the plane's boundary must keep (0 for u, 1 for v), or −1.
+int boundaryAxis(const Plane& p, const Vec2& uv) {
+  if (uv[0] == p.uRange[0] || uv[0] == p.uRange[1]) return 0;
+  if (uv[1] == p.vRange[0] || uv[1] == p.vRange[1]) return 1;
+  return -1;
+}
+
 }  // namespace
 
 vtkSmartPointer<vtkImageData> toImageData(const SampledPlane& sampled) {
@@ -103,15 +151,23 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
     for (Field piece : traced) {
       const LevelCurve curve{m, c, plane, piece, level};
       const double tolerance = levelTolerance(piece, maxAbsOf(sampled[piece]));
-      for (const std::vector<Vec2>& polyline : gridContours(image, piece, level)) {
+      for (const GridCurve& polyline : wholeCurves(gridContours(image, piece, level))) {
         vtkNew<vtkIdList> ids;
-        for (Vec2 uv : polyline) {
-          refineOntoLevel(curve, uv, tolerance, cell);
+        for (Vec2 uv : polyline.points) {
+          refineOntoLevel(curve, uv, tolerance, cell, 12, boundaryAxis(plane, uv));
+          // Inside the range: a vertex refined past the boundary is moved back onto it.
+          const Vec2 inside(std::clamp(uv[0], plane.uRange[0], plane.uRange[1]),
+                            std::clamp(uv[1], plane.vRange[0], plane.vRange[1]));
+          if (inside != uv) {
+            uv = inside;
+            refineOntoLevel(curve, uv, tolerance, cell, 12, boundaryAxis(plane, uv));
+          }
           ids->InsertNextId(points->InsertNextPoint(uv[0], uv[1], 0.0));
           const Vec3 l =
               actuatorLengths(m, orientation(c, radians(plane.angles(uv[0], uv[1]))).rotation);
           for (int i = 0; i < 3; ++i) lengths[i]->InsertNextValue(l[i]);
         }
+        if (polyline.closed) ids->InsertNextId(ids->GetId(0));
         lines->InsertNextCell(ids);
         fieldIds->InsertNextValue(static_cast<int>(field));
         levelValues->InsertNextValue(level);

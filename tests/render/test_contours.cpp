@@ -153,6 +153,41 @@ TEST_P(PaperFigureCurves, PolylinesHaveNoJumps) {
   EXPECT_LE(longest, 1.5 * cell);
 }
 
+// Whole curves: every polyline either closes on itself (its last point is its first) or ends,
+// at both ends, on the plane's boundary; and every vertex lies inside the plane's range.
+TEST_P(PaperFigureCurves, EveryCurveIsWholeAndInsideThePlane) {
+  const Plane& p = scene_.plane();
+  vtkPolyData* curves = figure_.curves;
+  const auto onBoundary = [&](const double x[3]) {
+    return x[0] == p.uRange[0] || x[0] == p.uRange[1] || x[1] == p.vRange[0] || x[1] == p.vRange[1];
+  };
+  vtkNew<vtkIdList> ids;
+  vtkCellArray* lines = curves->GetLines();
+  int closed = 0, open = 0, outside = 0;
+  for (lines->InitTraversal(); lines->GetNextCell(ids);) {
+    ASSERT_GE(ids->GetNumberOfIds(), 2);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
+      double x[3];
+      curves->GetPoint(ids->GetId(k), x);
+      outside +=
+          x[0] < p.uRange[0] || x[0] > p.uRange[1] || x[1] < p.vRange[0] || x[1] > p.vRange[1];
+    }
+    double first[3], last[3];
+    curves->GetPoint(ids->GetId(0), first);
+    curves->GetPoint(ids->GetId(ids->GetNumberOfIds() - 1), last);
+    if (ids->GetId(0) == ids->GetId(ids->GetNumberOfIds() - 1)) {
+      ++closed;
+    } else {
+      ++open;
+      EXPECT_TRUE(onBoundary(first) && onBoundary(last))
+          << "a polyline ends inside the plane, at (" << first[0] << ", " << first[1] << ") or ("
+          << last[0] << ", " << last[1] << ")";
+    }
+  }
+  EXPECT_EQ(outside, 0) << "vertices outside the plane's range";
+  std::printf("%s: %d closed curves, %d ending on the boundary\n", GetParam(), closed, open);
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenes, PaperFigureCurves,
                          ::testing::Values("fig02", "fig03", "fig04", "fig08", "fig09", "fig10",
                                            "fig11", "fig12", "fig13"),

@@ -29,6 +29,8 @@ target_include_directories(loci_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The figure description: scenes, panels, the panel-kind interface, titles and tick arithmetic.
 # Neither numbers nor pixels: no VTK, no TOML.
 add_library(loci_figure STATIC
+  figure/layout.cpp
+  figure/markup.cpp
   figure/scene_key.cpp
   figure/ticks.cpp
   figure/titles.cpp)
@@ -49,6 +51,7 @@ set(LOCI_VTK_MODULES
   VTK::RenderingFreeType VTK::RenderingAnnotation)
 
 add_library(loci_render STATIC
+  render/colour_bar.cpp
   render/contour_panel.cpp
   render/contours.cpp
   render/draining_mapper.cpp
@@ -56,9 +59,11 @@ add_library(loci_render STATIC
   render/encode.cpp
   render/figure.cpp
   render/offscreen_window_osmesa.cpp
+  render/panel_canvas.cpp
   render/panel_kinds.cpp
   render/png_image.cpp
-  render/surface_panel.cpp)
+  render/surface_panel.cpp
+  render/text.cpp)
 # libOSMesa first, so that GL 1.1 symbols bind to it rather than to libGL (offscreen_window_osmesa.cpp).
 target_link_libraries(loci_render PUBLIC loci_fields loci_compare loci_io ${OSMESA_LIBRARY} ${LOCI_VTK_MODULES} ${CMAKE_DL_LIBS})
 target_include_directories(loci_render PRIVATE ${OSMESA_INCLUDE_DIR})

@@ -18,7 +18,7 @@ target_link_libraries(fields_tests PRIVATE loci_fields GTest::gtest_main)
 gtest_discover_tests(fields_tests PROPERTIES LABELS unit)
 
 # Unit tests of the figure description: tick and label arithmetic (no VTK).
-add_executable(figure_tests unit/test_ticks.cpp)
+add_executable(figure_tests unit/test_markup.cpp unit/test_ticks.cpp)
 target_link_libraries(figure_tests PRIVATE loci_figure GTest::gtest_main)
 gtest_discover_tests(figure_tests PROPERTIES LABELS unit)
 

@@ -134,6 +134,8 @@ int runRender(const RenderOptions& options) {
   renderScenes(scenes, BatchOutputs{options.outputDir, options.dataDir}, options.jobs,
                [&](const SceneOutcome& o) {
                  ++done;
+                 for (const std::string& note : o.notes)
+                   std::cerr << "loci: " << scenes[o.index].name << ": " << note << "\n";
                  if (!o.ok) {
                    ++failed;
                    std::cerr << "loci: " << scenes[o.index].name << ": " << o.message << "\n";

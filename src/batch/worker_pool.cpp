@@ -90,6 +90,7 @@ void renderSequence(const std::vector<Scene>& scenes, const std::vector<std::siz
       figure->fields = nullptr;
       figure->curves = nullptr;
     }
+    outcome.notes = figure->notes;
     pending = outcome;
     pendingStart = start;
     written = std::async(std::launch::async, [&scene = scenes[k], figure, &options] {
@@ -104,14 +105,21 @@ void renderSequence(const std::vector<Scene>& scenes, const std::vector<std::siz
   settle();
 }
 
-/// One line per outcome, over a pipe: index, ok, seconds, message (newlines flattened).
+/// Text for one field of a line over the pipe: newlines, tabs and unit separators flattened.
+std::string flattened(std::string text) {
+  for (char& ch : text)
+    if (ch == '\n' || ch == '\t' || ch == '\x1f') ch = ' ';
+  return text;
+}
+
+/// One line per outcome, over a pipe: index, ok, seconds, message, then the notes, each after
+/// a unit separator (0x1F).
 std::string serialise(const SceneOutcome& o) {
-  std::string message = o.message;
-  for (char& ch : message)
-    if (ch == '\n' || ch == '\t') ch = ' ';
   std::ostringstream s;
   s.precision(17);
-  s << o.index << '\t' << o.ok << '\t' << o.seconds << '\t' << message << '\n';
+  s << o.index << '\t' << o.ok << '\t' << o.seconds << '\t' << flattened(o.message);
+  for (const std::string& note : o.notes) s << '\x1f' << flattened(note);
+  s << '\n';
   return s.str();
 }
 
@@ -120,7 +128,15 @@ std::optional<SceneOutcome> deserialise(const std::string& line) {
   SceneOutcome o;
   if (!(s >> o.index >> o.ok >> o.seconds)) return std::nullopt;
   s.get();
-  std::getline(s, o.message);
+  std::string rest;
+  std::getline(s, rest);
+  std::size_t at = rest.find('\x1f');
+  o.message = rest.substr(0, at);
+  while (at != std::string::npos) {
+    const std::size_t next = rest.find('\x1f', at + 1);
+    o.notes.push_back(rest.substr(at + 1, next == std::string::npos ? next : next - at - 1));
+    at = next;
+  }
   return o;
 }
 

@@ -25,7 +25,8 @@ struct SceneOutcome {
   std::size_t index = 0;  ///< in the scenes given
   bool ok = false;
   double seconds = 0;
-  std::string message;  ///< the error, one line
+  std::string message;             ///< the error, one line
+  std::vector<std::string> notes;  ///< what the figure says in words (Figure::notes)
 };
 
 using OutcomeReport = std::function<void(const SceneOutcome&)>;

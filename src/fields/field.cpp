@@ -17,12 +17,12 @@ constexpr LevelResidual kDeterminantResidual{true, 1e-12};
 constexpr LevelResidual kLengthResidual{false, 1e-9};
 
 constexpr std::array kFieldTable{
-    FieldDescriptor{Field::DetD, "det_D", "det[D]", "mm⁶",
+    FieldDescriptor{Field::DetD, "det_D", "det D", "mm⁶",
                     "det D (eq. 9): zero where the manipulator or the parametrisation is "
                     "singular; det D = det E · det D_ω.",
                     true, false, [](const SampleQuantities& q) { return q.detE * q.detDOmega; },
                     kDeterminantResidual, std::array{Field::DetDOmega, Field::DetE}},
-    FieldDescriptor{Field::DetDOmega, "det_D_omega", "det[D_ω]", "mm⁶",
+    FieldDescriptor{Field::DetDOmega, "det_D_omega", "det D_{ω}", "mm⁶",
                     "det D_ω, the manipulator's own: zero exactly where it is singular (type II), "
                     "the same in every parametrisation.",
                     true, false, [](const SampleQuantities& q) { return q.detDOmega; },
@@ -31,16 +31,16 @@ constexpr std::array kFieldTable{
                     "det E, the parametrisation's own (ω = E q̇): cos θ2 for xyz and zyx.", true,
                     false, [](const SampleQuantities& q) { return q.detE; }, kDeterminantResidual,
                     std::nullopt},
-    FieldDescriptor{Field::L1, "L1", "L₁", "mm", "The length of actuator 1 (eq. 1–5).", false, true,
+    FieldDescriptor{Field::L1, "L1", "L_{1}", "mm", "The length of actuator 1 (eq. 1–5).", false, true,
                     [](const SampleQuantities& q) { return q.lengths[0]; }, kLengthResidual,
                     std::nullopt},
-    FieldDescriptor{Field::L2, "L2", "L₂", "mm", "The length of actuator 2 (eq. 1–5).", false, true,
+    FieldDescriptor{Field::L2, "L2", "L_{2}", "mm", "The length of actuator 2 (eq. 1–5).", false, true,
                     [](const SampleQuantities& q) { return q.lengths[1]; }, kLengthResidual,
                     std::nullopt},
-    FieldDescriptor{Field::L3, "L3", "L₃", "mm", "The length of actuator 3 (eq. 1–5).", false, true,
+    FieldDescriptor{Field::L3, "L3", "L_{3}", "mm", "The length of actuator 3 (eq. 1–5).", false, true,
                     [](const SampleQuantities& q) { return q.lengths[2]; }, kLengthResidual,
                     std::nullopt},
-    FieldDescriptor{Field::DetDOmegaNormalised, "det_D_omega_normalised", "det[D_ω] / Π 2|Aᵢ||Bᵢ|",
+    FieldDescriptor{Field::DetDOmegaNormalised, "det_D_omega_normalised", "det D_{ω} / Π 2|A_{i}||B_{i}|",
                     "",
                     "det D_ω / Π 2|A_i||B_i|, within [−1, 1] by Hadamard's inequality: designs of "
                     "any size on one scale.",

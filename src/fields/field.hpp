@@ -39,7 +39,7 @@ struct LevelResidual {
 struct FieldDescriptor {
   Field id;
   std::string_view name;     ///< in scene and data files: `det_D_omega`
-  std::string_view label;    ///< in figures and messages: det D_ω, L₁
+  std::string_view label;    ///< in figures (markup, figure/markup.hpp): det D_{ω}, L_{1}
   std::string_view unit;     ///< mm⁶, mm, or "" for pure numbers
   std::string_view meaning;  ///< one sentence, for the schema
   bool signedAboutZero;      ///< a determinant: zero is where something is singular

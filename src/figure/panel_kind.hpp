@@ -17,26 +17,16 @@
 #include "figure/scene.hpp"
 #include "figure/scene_key.hpp"
 
-class vtkRenderer;
-
 namespace loci {
 
 struct Figure;
+class PanelCanvas;
 
 /// One level set a panel draws: field = level.
 struct CurveRequest {
   Field field;
   double level;
   bool operator==(const CurveRequest&) const = default;
-};
-
-/// Where a panel is drawn: its viewport in pixels, and the figure's scale (1 for a figure of
-/// the reference size; text, lines and margins are multiplied by it).
-struct PanelFrame {
-  double widthPixels = 0;
-  double heightPixels = 0;
-  double scale = 1;
-  double aspect() const { return widthPixels / heightPixels; }
 };
 
 /// Reports a problem with one key of a panel ("" for the panel as a whole).
@@ -65,12 +55,21 @@ class PanelKind {
   /// sampled fields themselves; an estimate that errs on the high side.
   virtual double estimateBytes(const Panel& panel, double samples) const = 0;
 
-  /// A short phrase for the figure's default title: "det D", "level curves of L₁".
+  /// A short phrase (markup) for the figure's default title: "det D", "level curves of L_{1}".
   virtual std::string titlePhrase(const Panel& panel) const = 0;
 
-  /// Draws the panel into `renderer`, whose viewport is `frame`.
-  virtual void draw(vtkRenderer* renderer, const Panel& panel, const Scene& scene,
-                    const Figure& figure, const PanelFrame& frame) const = 0;
+  /// What the panel must say in words, because its picture alone would mislead (a level the
+  /// field never reaches, a design singular everywhere): markup, one sentence each. Drawn
+  /// inside the panel by draw() and printed on stderr.
+  virtual std::vector<std::string> statements(const Panel& panel, const Scene& scene,
+                                              const Figure& figure) const {
+    (void)panel, (void)scene, (void)figure;
+    return {};
+  }
+
+  /// Draws the panel onto `canvas`, its part of the figure.
+  virtual void draw(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
+                    const Figure& figure) const = 0;
 };
 
 /// The panel kinds a scene may use (render/panel_kinds.cpp has loci's own).

@@ -41,6 +41,7 @@ struct Scene {
   std::vector<Panel> panels;
   std::array<int, 2> size{1000, 1400};  ///< image width, height in pixels
   ColourMap colourMap = ColourMap::CoolWarm;
+  bool equalAspect = true;  ///< contour panels: one degree the same length on both axes
 
   const Plane& plane() const { return std::get<Plane>(domain); }
 };

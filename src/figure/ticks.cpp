@@ -1,6 +1,7 @@
 /// @file ticks.cpp
 #include "figure/ticks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -25,6 +26,60 @@ std::vector<double> angleTicks(const std::array<double, 2>& range) {
   const double span = range[1] - range[0];
   const double step = span > 180 ? 60 : span > 90 ? 30 : niceStep(span, 6);
   return ticks(range[0], range[1], step);
+}
+
+int decimalsFor(double step) {
+  for (int d = 0; d < 12; ++d) {
+    const double scaled = step * std::pow(10.0, d);
+    if (std::abs(scaled - std::round(scaled)) <= 1e-9 * scaled) return d;
+  }
+  return 12;
+}
+
+namespace {
+
+/// Candidate steps for a range, ascending.
+std::vector<double> candidateSteps(double span, bool angles) {
+  std::vector<double> steps;
+  if (angles && span >= 1) {
+    for (double s : {1.0, 2.0, 5.0, 10.0, 15.0, 30.0, 45.0, 60.0, 90.0, 180.0}) steps.push_back(s);
+    for (double s = 360; s <= 2 * span + 360; s *= 2) steps.push_back(s);
+    return steps;
+  }
+  const double top = std::pow(10.0, std::ceil(std::log10(span)) + 1);
+  for (double magnitude = top / 1e4; magnitude <= top; magnitude *= 10)
+    for (double m : {1.0, 2.0, 2.5, 5.0}) steps.push_back(m * magnitude);
+  return steps;
+}
+
+AxisTicks ticksAt(double lo, double hi, double step) {
+  AxisTicks t;
+  t.step = step;
+  t.values = ticks(lo, hi, step);
+  char format[16];
+  std::snprintf(format, sizeof format, "%%.%df", decimalsFor(step));
+  for (double x : t.values) t.labels.push_back(formatNumber(x, format));
+  return t;
+}
+
+}  // namespace
+
+AxisTicks chooseTicks(double lo, double hi, double lengthPixels, bool angles,
+                      const std::function<double(const std::string&)>& extent, double gapPixels,
+                      int maxTicks) {
+  const double span = hi - lo;
+  AxisTicks fallback;
+  for (double step : candidateSteps(span, angles)) {
+    AxisTicks t = ticksAt(lo, hi, step);
+    if (t.values.empty()) break;
+    fallback = t;
+    if (static_cast<int>(t.values.size()) > maxTicks) continue;
+    const double spacing = lengthPixels * step / span;
+    double widest = 0;
+    for (const std::string& label : t.labels) widest = std::max(widest, extent(label));
+    if (spacing >= widest + gapPixels) return t;
+  }
+  return fallback;
 }
 
 std::string formatNumber(double x, const char* format) {

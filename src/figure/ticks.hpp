@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,25 @@ std::vector<double> ticks(double lo, double hi, double step);
 /// Ticks of an angle axis: every 60° over a range wider than 180°, every 30° over one wider than
 /// 90°, otherwise a nice step.
 std::vector<double> angleTicks(const std::array<double, 2>& range);
+
+/// The decimals that write every multiple of `step` exactly: 60 → 0, 2.5 → 1, 0.25 → 2.
+int decimalsFor(double step);
+
+/// An axis's ticks and their labels, all in one number format.
+struct AxisTicks {
+  double step = 1;
+  std::vector<double> values;
+  std::vector<std::string> labels;  ///< formatNumber with decimalsFor(step) decimals
+};
+
+/// The ticks of an axis over [lo, hi] drawn `lengthPixels` long: the smallest step, among nice
+/// steps (1, 2, 2.5, 5 × 10^k; for angles 1, 2, 5, 10, 15, 30, 45, 60, 90, 180, 360, then
+/// multiples of 360), that gives at most `maxTicks` ticks and leaves `gapPixels` between
+/// neighbouring labels, each `extent(label)` pixels long along the axis. When no step leaves
+/// room, the largest step with a tick in the range.
+AxisTicks chooseTicks(double lo, double hi, double lengthPixels, bool angles,
+                      const std::function<double(const std::string&)>& extent, double gapPixels,
+                      int maxTicks = 7);
 
 /// A number for a label, printf `format`, with a true minus sign (U+2212) rather than a hyphen.
 std::string formatNumber(double x, const char* format = "%g");

@@ -2,6 +2,8 @@
 #include "figure/titles.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "figure/panel_kind.hpp"
 #include "figure/ticks.hpp"
@@ -16,6 +18,29 @@ std::string planeLabel(const Plane& p, const Parametrisation& c) {
 
 std::string coordinateAxisLabel(const Parametrisation& c, int axis) {
   return std::string(c.coordinates[axis].label) + " (deg)";
+}
+
+ValuesText valuesText(Field field, const std::vector<double>& values, int significant) {
+  double largest = 0;
+  for (double x : values) largest = std::max(largest, std::abs(x));
+  const int exponent = largest == 0 || (largest >= 1e-3 && largest < 1e5)
+                           ? 0
+                           : static_cast<int>(std::floor(std::log10(largest)));
+  ValuesText t;
+  char format[16];
+  std::snprintf(format, sizeof format, "%%.%dg", exponent == 0 ? significant : 4);
+  for (double x : values) t.values.push_back(formatNumber(x / std::pow(10.0, exponent), format));
+  if (exponent != 0) t.suffix = " ×10^{" + formatNumber(exponent) + "}";
+  if (const std::string_view unit = describe(field).unit; !unit.empty())
+    t.suffix += " " + std::string(unit);
+  return t;
+}
+
+std::string levelsText(Field field, const std::vector<double>& levels) {
+  const ValuesText t = valuesText(field, levels);
+  std::string text = std::string(describe(field).label) + " = ";
+  for (std::size_t k = 0; k < t.values.size(); ++k) text += (k == 0 ? "" : ", ") + t.values[k];
+  return text + t.suffix;
 }
 
 std::string defaultTitle(const Scene& scene) {

@@ -3,6 +3,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include "fields/field.hpp"
 
 #include "figure/scene.hpp"
 
@@ -13,6 +16,17 @@ std::string planeLabel(const Plane& plane, const Parametrisation& parametrisatio
 
 /// The label of a coordinate axis of the plane with its unit: "θ₂ (deg)".
 std::string coordinateAxisLabel(const Parametrisation& parametrisation, int axis);
+
+/// Values of a field written in one format, sharing a power of ten when they are large or
+/// small: {"−1", "0", "1"} with suffix " ×10^{15} mm⁶", or {"400.1622"} with " mm".
+struct ValuesText {
+  std::vector<std::string> values;
+  std::string suffix;  ///< the common power of ten and the unit, with a leading space; markup
+};
+ValuesText valuesText(Field field, const std::vector<double>& values, int significant = 7);
+
+/// The levels of a panel, listed once with their unit: "L_{1} = 400.1622, 500 mm" (markup).
+std::string levelsText(Field field, const std::vector<double>& levels);
 
 /// The title shown when the scene gives none: every panel's fields, the domain and the
 /// parametrisation.

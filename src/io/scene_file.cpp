@@ -9,6 +9,8 @@
 #include <functional>
 #include <optional>
 
+#include "figure/layout.hpp"
+#include "figure/markup.hpp"
 #include "io/input_error.hpp"
 #include "io/manipulator_file.hpp"
 #include "io/toml_diagnostics.hpp"
@@ -28,7 +30,12 @@ constexpr std::array kSchema{
              "Manipulator file (TOML: `base`, `platform`), relative to the scene file; empty: "
              "the paper's geometry."},
     SceneKey{"", "size", KeyType::IntegerPair, "[1000, 1400]",
-             "Image width and height in pixels, each 200 to 8000."},
+             "Image width and height in pixels, each 200 to 8000. Text, lines and margins scale "
+             "with the width over 1000 pixels (less when the height leaves a panel under 300 "
+             "pixels at that scale); a size that would make labels under 8 pixels is refused."},
+    SceneKey{"", "aspect", KeyType::String, "\"equal\"",
+             "Contour panels: `equal`, one degree the same length on both axes, or `free`, the "
+             "plot filling its panel."},
     SceneKey{"", "colormap", KeyType::String, "\"cool-warm\"",
              "Colours of determinant surfaces, diverging about zero and colour-blind-safe: "
              "`cool-warm` (Moreland's blue–white–red) or `purple-orange` (ColorBrewer PuOr)."},
@@ -387,6 +394,14 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
               "colormap: unknown colour map '" + name + "' (known: cool-warm, purple-orange)");
   }
 
+  if (const toml::node* a = root.get("aspect"); a && a->is_string()) {
+    const std::string name = a->value<std::string>().value_or("");
+    if (name == "equal" || name == "free")
+      scene.equalAspect = name == "equal";
+    else
+      d.error(a->source(), "aspect: expected equal or free, got '" + name + "'");
+  }
+
   if (const toml::node* n = root.get("size"); n && hasType(*n, KeyType::IntegerPair)) {
     const toml::array& a = *n->as_array();
     for (int k = 0; k < 2; ++k) {
@@ -435,6 +450,19 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
       }
       scene.panels.push_back(panel);
     }
+  }
+
+  // Room for the panels' text: labels at least 8 pixels high.
+  if (const double scale = figureScale(scene); !scene.panels.empty() && scale < kSmallestScale) {
+    const toml::node* n = root.get("size");
+    const int needed = static_cast<int>(std::ceil(
+        kSmallestScale * (static_cast<double>(scene.panels.size()) * kPanelHeight + kTitleHeight)));
+    d.error(n ? n->source() : toml::source_region{},
+            "size: " + std::to_string(scene.size[0]) + " x " + std::to_string(scene.size[1]) +
+                " pixels is too small for " + std::to_string(scene.panels.size()) +
+                " panel(s): their labels would be under 8 pixels; give at least " +
+                std::to_string(static_cast<int>(kSmallestScale * kReferenceWidth)) +
+                " pixels of width and " + std::to_string(needed) + " of height");
   }
 
   // Read last, so that the scene's own problems are reported even if this file is bad too.
@@ -498,7 +526,7 @@ std::string sceneSchemaMarkdown(PanelKinds kinds) {
   }
   md += "\nFields (`fields`):\n\n| field | label | unit | meaning |\n|---|---|---|---|\n";
   for (const FieldDescriptor& f : fieldDescriptors())
-    md += "| `" + std::string(f.name) + "` | " + std::string(f.label) + " | " +
+    md += "| `" + std::string(f.name) + "` | " + plainText(f.label) + " | " +
           (f.unit.empty() ? "—" : std::string(f.unit)) + " | " + std::string(f.meaning) + " |\n";
   return md;
 }

@@ -5,11 +5,23 @@
 #include <cmath>
 #include <cstdio>
 
-#include "kinematics/parametrisation.hpp"
 #include "kinematics/jacobians.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "kinematics/singularity.hpp"
 
 namespace loci {
+
+bool isArchitecturallySingular(const Manipulator& m) {
+  // det D_ω at a spread of orientations: all zero means an architectural singularity.
+  double largest = 0;
+  for (int k = 0; k < 64; ++k) {
+    const Vec3 angles(radians(37.0 * k + 11), radians(53.0 * k + 7), radians(71.0 * k + 3));
+    const Mat3 r = orientation(defaultParametrisation(), angles).rotation;
+    largest =
+        std::max(largest, std::abs(normalizedDetDOmega(m, jacobianDOmega(m, r).determinant())));
+  }
+  return largest <= 1e-12;
+}
 
 std::vector<std::string> geometryWarnings(const Manipulator& m) {
   std::vector<std::string> warnings;
@@ -29,19 +41,10 @@ std::vector<std::string> geometryWarnings(const Manipulator& m) {
         warnings.emplace_back(text);
         zeroVector = true;
       }
-  if (!zeroVector) {
-    // det D_ω at a spread of orientations: all zero means an architectural singularity.
-    double largest = 0;
-    for (int k = 0; k < 64; ++k) {
-      const Vec3 angles(radians(37.0 * k + 11), radians(53.0 * k + 7), radians(71.0 * k + 3));
-      const Mat3 r = orientation(defaultParametrisation(), angles).rotation;
-      largest =
-          std::max(largest, std::abs(normalizedDetDOmega(m, jacobianDOmega(m, r).determinant())));
-    }
-    if (largest <= 1e-12)
-      warnings.emplace_back(
-          "det D_omega is zero at every orientation tried: the design is architecturally "
-          "singular (the platform can always move with the actuators locked)");
+  if (!zeroVector && isArchitecturallySingular(m)) {
+    warnings.emplace_back(
+        "det D_omega is zero at every orientation tried: the design is architecturally "
+        "singular (the platform can always move with the actuators locked)");
   }
   for (int i = 0; i < 3; ++i) {
     const double a = m.base[i].norm(), b = m.platform[i].norm();

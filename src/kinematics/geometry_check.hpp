@@ -16,4 +16,8 @@ namespace loci {
 /// Relative tolerance 1e-9 of the geometry's size.
 std::vector<std::string> geometryWarnings(const Manipulator& m);
 
+/// det D_ω / Π 2|A_i||B_i| is at most 1e-12 at 64 orientations spread over SO(3): the design is
+/// singular at every pose (a point at the joint, or base points on a line through O).
+bool isArchitecturallySingular(const Manipulator& m);
+
 }  // namespace loci

@@ -1,113 +1,278 @@
 /// @file contour_panel.cpp
 /// @brief The `contour` panel kind: the level curves of one field in the plane, refined onto
-/// the exact curves, with 2D axes at equal aspect. det D = 0 is drawn as its factors' zero sets:
-/// the manipulator's (det D_ω = 0, blue) and the parametrisation's (det E = 0, grey).
+/// the exact curves, in a frame at equal aspect (or free) with margins measured for its labels.
+/// det D = 0 is drawn as its factors' zero sets: the manipulator's (det D_ω = 0, blue) and the
+/// parametrisation's (det E = 0, grey). Several levels get in-line labels, in colours apart from
+/// those of the actuator lengths. A level the field never reaches is said in the panel.
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkIdList.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
-#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <optional>
 
+#include "fields/refine.hpp"
 #include "figure/panel_kind.hpp"
 #include "figure/ticks.hpp"
 #include "figure/titles.hpp"
+#include "kinematics/geometry_check.hpp"
+#include "kinematics/singularity.hpp"
 #include "render/drawing.hpp"
 #include "render/figure.hpp"
+#include "render/panel_canvas.hpp"
+#include "render/text.hpp"
 
 namespace loci {
 namespace {
 
 constexpr std::array kContourKeys{
     SceneKey{"panels", "levels", KeyType::NumberList, "[0]",
-             "Contour panels: the levels drawn, in the field's unit (mm⁶ or mm); 1 to 16."},
+             "Contour panels: the levels drawn, in the field's unit (mm⁶, mm); 1 to 16. Several "
+             "levels are labelled on their curves."},
 };
 
-void drawLevelCurves(vtkRenderer* r, const Panel& panel, const Scene& scene, const Figure& fig,
-                     double viewportAspect) {
+const std::vector<double> kDefaultLevels{0.0};
+
+/// Several levels: a ramp from dark purple to reddish purple, away from the blue, vermillion
+/// and green of the actuator lengths and from the grey of the parametrisation's lines.
+void levelColour(std::size_t k, std::size_t count, double rgb[3]) {
+  constexpr double dark[3] = {0.22, 0.0, 0.33}, light[3] = {0.85, 0.37, 0.63};
+  const double t = count <= 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(count - 1);
+  for (int c = 0; c < 3; ++c) rgb[c] = dark[c] + t * (light[c] - dark[c]);
+}
+
+double minOf(const std::vector<double>& v) {
+  return *std::min_element(v.begin(), v.end());
+}
+double maxOf(const std::vector<double>& v) {
+  return *std::max_element(v.begin(), v.end());
+}
+
+/// The plane's field `f` equals zero everywhere (to 1e-12 of its scale).
+bool zeroEverywhere(const Scene& scene, const SampledPlane& s, Field f) {
+  double largest = 0;
+  for (double x : s[f]) largest = std::max(largest, std::abs(x));
+  const double scale =
+      describe(f).usesLengths || f == Field::DetE || f == Field::DetDOmegaNormalised
+          ? 1.0
+          : detDOmegaBound(scene.manipulator);
+  return largest <= 1e-12 * scale;
+}
+
+/// The sentences a contour panel says, in markup.
+std::vector<std::string> contourStatements(const Panel& panel, const Scene& scene,
+                                           const Figure& fig) {
+  std::vector<std::string> said;
+  const Field f = panel.fields[0];
+  const FieldDescriptor& d = describe(f);
+  const SampledPlane& s = fig.plane();
+  for (double level : panel.numbers("levels", kDefaultLevels)) {
+    if (d.zeroSetFactors && level == 0) {
+      const Field own = (*d.zeroSetFactors)[0];
+      if (zeroEverywhere(scene, s, own))
+        said.push_back(std::string(describe(own).label) + " = 0 everywhere: the design is " +
+                       (isArchitecturallySingular(scene.manipulator)
+                            ? "architecturally singular"
+                            : "singular at every pose of this plane"));
+      continue;
+    }
+    if (d.signedAboutZero && level == 0 && zeroEverywhere(scene, s, f)) {
+      said.push_back(std::string(d.label) + " = 0 everywhere: the design is " +
+                     (isArchitecturallySingular(scene.manipulator)
+                          ? "architecturally singular"
+                          : "singular at every pose of this plane"));
+      continue;
+    }
+    const double lo = minOf(s[f]), hi = maxOf(s[f]);
+    if (level >= lo && level <= hi) continue;
+    const ValuesText at = valuesText(f, {level});
+    const ValuesText range = valuesText(f, {lo, hi}, 4);
+    said.push_back(std::string(d.label) + " = " + at.values[0] + at.suffix +
+                   " is not reached: " + std::string(d.label) + " spans " + range.values[0] + "–" +
+                   range.values[1] + range.suffix);
+  }
+  return said;
+}
+
+/// The vertex in the middle of the longest polyline of `curves`, or nothing if it has none.
+std::optional<Vec2> labelPoint(vtkPolyData* curves) {
+  vtkNew<vtkIdList> ids, longest;
+  vtkCellArray* lines = curves->GetLines();
+  for (lines->InitTraversal(); lines->GetNextCell(ids);)
+    if (ids->GetNumberOfIds() > longest->GetNumberOfIds()) longest->DeepCopy(ids);
+  if (longest->GetNumberOfIds() < 2) return std::nullopt;
+  double x[3];
+  curves->GetPoint(longest->GetId(longest->GetNumberOfIds() / 2), x);
+  return Vec2(x[0], x[1]);
+}
+
+void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
+                     const Figure& fig) {
+  const FigureStyle& style = canvas.style();
   const Plane& p = fig.plane().plane;
   const Parametrisation& c = *scene.parametrisation;
-  const std::vector<double> levels = panel.numbers("levels", {0.0});
-  const double u0 = p.uRange[0], u1 = p.uRange[1], v0 = p.vRange[0], v1 = p.vRange[1];
-  const double span = std::max(u1 - u0, v1 - v0);
-  const double tick = 0.015 * span;
-
+  const std::vector<double> levels = panel.numbers("levels", kDefaultLevels);
   const Field f = panel.fields[0];
-  bool representationLines = false;
-  for (std::size_t k = 0; k < levels.size(); ++k) {
-    const double* colour = levels.size() == 1 ? kBlue : kSeriesColours[k % 3];
-    r->AddActor(curveActor(selectCurves(fig.curves, f, levels[k], 0), colour, 2.0));
-    vtkSmartPointer<vtkPolyData> angles = selectCurves(fig.curves, f, levels[k], 1);
-    representationLines = representationLines || angles->GetNumberOfLines() > 0;
-    r->AddActor(curveActor(angles, kGrey, 2.0));
+  const FieldDescriptor& d = describe(f);
+  const double u0 = p.uRange[0], u1 = p.uRange[1], v0 = p.vRange[0], v1 = p.vRange[1];
+  const TextStyle label{style.labelFont()}, heading{style.headingFont()};
+  const double labelHeight = measureText("0", label)[1];
+  const double headingHeight = measureText("0", heading)[1];
+  const double gap = style.gap();
+
+  // The curves, by level: the manipulator's (representation 0) and the parametrisation's (1).
+  struct LevelCurves {
+    vtkSmartPointer<vtkPolyData> own, angles;
+  };
+  std::vector<LevelCurves> curves;
+  bool anyOwn = false, anyAngles = false;
+  for (double level : levels) {
+    curves.push_back(
+        {selectCurves(fig.curves, f, level, 0), selectCurves(fig.curves, f, level, 1)});
+    anyOwn = anyOwn || curves.back().own->GetNumberOfLines() > 0;
+    anyAngles = anyAngles || curves.back().angles->GetNumberOfLines() > 0;
+  }
+  const bool factored = d.zeroSetFactors && levels.size() == 1 && levels[0] == 0;
+
+  // The heading, and a key of the curve families drawn (only those drawn).
+  const std::string headingText =
+      factored ? "Singularity loci, " + std::string(d.label) + " = 0" : levelsText(f, levels);
+  std::vector<std::pair<std::string, const double*>> key;
+  if (factored && anyAngles) {
+    if (anyOwn)
+      key.emplace_back(
+          "━ " + std::string(describe((*d.zeroSetFactors)[0]).label) + " = 0: the manipulator",
+          kBlue);
+    key.emplace_back("━ " + std::string(describe((*d.zeroSetFactors)[1]).label) +
+                         " = 0: the parametrisation only",
+                     kGrey);
   }
 
+  // Margins in pixels, measured for the labels: heading and key above, tick labels and axis
+  // titles below and to the left.
+  const double top = gap + headingHeight + 0.5 * gap +
+                     static_cast<double>(key.size()) * 1.1 * labelHeight + 2 * gap;
+  const std::string uTitle = coordinateAxisLabel(c, p.uAxis());
+  const std::string vTitle = coordinateAxisLabel(c, p.vAxis());
+  const double bottom = gap + labelHeight + 2 * gap + headingHeight + 2 * gap;
+  const double W = canvas.width(), H = canvas.height();
+  const auto width = [&](const std::string& s) { return measureText(s, label)[0]; };
+  const auto height = [&](const std::string&) { return labelHeight; };
+  AxisTicks uTicks, vTicks;
+  double left = 0, right = 0, bx0 = 0, by0 = 0, bw = 0, bh = 0;
+  double vLabelWidth = width(formatNumber(v1, "%.0f"));
+  for (int pass = 0; pass < 2; ++pass) {
+    left = 2 * gap + headingHeight + 2 * gap + vLabelWidth + gap;
+    right = 0.5 * width(formatNumber(u1, "%.0f")) + 2 * gap;
+    const double aw = std::max(W - left - right, 10.0), ah = std::max(H - top - bottom, 10.0);
+    if (scene.equalAspect) {
+      const double k = std::max((u1 - u0) / aw, (v1 - v0) / ah);
+      bw = (u1 - u0) / k;
+      bh = (v1 - v0) / k;
+    } else {
+      bw = aw;
+      bh = ah;
+    }
+    bx0 = left + 0.5 * (aw - bw);
+    by0 = bottom + 0.5 * (ah - bh);
+    uTicks = chooseTicks(u0, u1, bw, true, width, 2 * gap);
+    vTicks = chooseTicks(v0, v1, bh, true, height, labelHeight);
+    vLabelWidth = 0;
+    for (const std::string& s : vTicks.labels) vLabelWidth = std::max(vLabelWidth, width(s));
+  }
+
+  // World: x = u, y = v · sy (sy = 1 at equal aspect), k degrees of u per pixel.
+  const double k = (u1 - u0) / bw;
+  const double sy = bh * k / (v1 - v0);
+  const auto at = [&](double u, double v) { return Vec3(u, v * sy, 0); };
+
+  vtkRenderer* r = canvas.addRenderer(0, 0, W, H);
+  for (std::size_t n = 0; n < levels.size(); ++n) {
+    double colour[3] = {kBlue[0], kBlue[1], kBlue[2]};
+    if (levels.size() > 1) levelColour(n, levels.size(), colour);
+    for (const auto& [data, rgb] : {std::pair{curves[n].own, static_cast<const double*>(colour)},
+                                    {curves[n].angles, kGrey}}) {
+      auto actor = curveActor(data, rgb, style.line());
+      actor->SetScale(1, sy, 1);
+      r->AddActor(actor);
+    }
+  }
+
+  // The frame, inward ticks, tick labels and axis titles.
+  const double tick = style.tick() * k;
   Lines frame;
-  frame.add({u0, v0, 0}, {u1, v0, 0});
-  frame.add({u1, v0, 0}, {u1, v1, 0});
-  frame.add({u1, v1, 0}, {u0, v1, 0});
-  frame.add({u0, v1, 0}, {u0, v0, 0});
-  const int labelSize = 15, titleSize = 17;
-  for (double u : angleTicks(p.uRange)) {
-    frame.add({u, v0, 0}, {u, v0 + tick, 0});
-    frame.add({u, v1, 0}, {u, v1 - tick, 0});
-    r->AddActor2D(
-        worldText(formatNumber(u), labelSize, u, v0 - tick, VTK_TEXT_CENTERED, VTK_TEXT_TOP));
+  frame.add(at(u0, v0), at(u1, v0));
+  frame.add(at(u1, v0), at(u1, v1));
+  frame.add(at(u1, v1), at(u0, v1));
+  frame.add(at(u0, v1), at(u0, v0));
+  for (std::size_t n = 0; n < uTicks.values.size(); ++n) {
+    const double u = uTicks.values[n];
+    frame.add(at(u, v0), at(u, v0) + Vec3(0, tick, 0));
+    frame.add(at(u, v1), at(u, v1) - Vec3(0, tick, 0));
+    addText(r, uTicks.labels[n], label, Anchor::inWorld(at(u, v0)), VTK_TEXT_CENTERED, VTK_TEXT_TOP,
+            0, -gap);
   }
-  for (double v : angleTicks(p.vRange)) {
-    frame.add({u0, v, 0}, {u0 + tick, v, 0});
-    frame.add({u1, v, 0}, {u1 - tick, v, 0});
-    r->AddActor2D(
-        worldText(formatNumber(v), labelSize, u0 - tick, v, VTK_TEXT_RIGHT, VTK_TEXT_CENTERED));
+  for (std::size_t n = 0; n < vTicks.values.size(); ++n) {
+    const double v = vTicks.values[n];
+    frame.add(at(u0, v), at(u0, v) + Vec3(tick, 0, 0));
+    frame.add(at(u1, v), at(u1, v) - Vec3(tick, 0, 0));
+    addText(r, vTicks.labels[n], label, Anchor::inWorld(at(u0, v)), VTK_TEXT_RIGHT,
+            VTK_TEXT_CENTERED, -gap, 0);
   }
-  r->AddActor(frame.actor(kBlack, 1.5));
-  r->AddActor2D(worldText(coordinateAxisLabel(c, p.uAxis()), titleSize, 0.5 * (u0 + u1),
-                          v0 - 0.1 * span, VTK_TEXT_CENTERED, VTK_TEXT_TOP));
-  auto vTitle = worldText(coordinateAxisLabel(c, p.vAxis()), titleSize, u0 - 0.12 * span,
-                          0.5 * (v0 + v1), VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM);
-  vTitle->GetTextProperty()->SetOrientation(90);
-  r->AddActor2D(vTitle);
+  r->AddActor(frame.actor(kBlack, style.frame()));
+  addText(r, uTitle, heading, Anchor::inWorld(at(0.5 * (u0 + u1), v0)), VTK_TEXT_CENTERED,
+          VTK_TEXT_TOP, 0, -(3 * gap + labelHeight));
+  addText(r, vTitle, heading, Anchor::inWorld(at(u0, 0.5 * (v0 + v1))), VTK_TEXT_CENTERED,
+          VTK_TEXT_BOTTOM, -(3 * gap + vLabelWidth), 0, 90);
 
-  std::string heading;
-  if (!describe(f).signedAboutZero) {
-    for (double level : levels)
-      heading += (heading.empty() ? "" : ", ") + std::string(describe(f).label) + " = " +
-                 formatNumber(level, "%.4f") + " mm";
-  } else {
-    heading =
-        "Singularity loci, " + std::string(describe(f).label) + " = " + formatNumber(levels[0]);
-  }
-  if (!representationLines) {
-    r->AddActor2D(worldText(heading, titleSize, 0.5 * (u0 + u1), v1 + 0.03 * span,
-                            VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM));
-  } else {
-    // Which zero lines belong to the manipulator and which to the angles (det E = cos θ2).
-    r->AddActor2D(
-        worldText(heading, titleSize, u0, v1 + 0.03 * span, VTK_TEXT_LEFT, VTK_TEXT_BOTTOM));
-    auto own = worldText("━ det[D_ω] = 0: the manipulator", labelSize, u1, v1 + 0.075 * span,
-                         VTK_TEXT_RIGHT, VTK_TEXT_BOTTOM);
-    own->GetTextProperty()->SetColor(kBlue[0], kBlue[1], kBlue[2]);
-    r->AddActor2D(own);
-    auto angles = worldText("━ det E = 0: the angles only", labelSize, u1, v1 + 0.025 * span,
-                            VTK_TEXT_RIGHT, VTK_TEXT_BOTTOM);
-    angles->GetTextProperty()->SetColor(kGrey[0], kGrey[1], kGrey[2]);
-    r->AddActor2D(angles);
+  // Heading and key, centred over the frame.
+  const double centre = (bx0 + 0.5 * bw) / W;
+  addText(r, headingText, heading, Anchor::inViewport(centre, 1), VTK_TEXT_CENTERED, VTK_TEXT_TOP,
+          0, -gap);
+  for (std::size_t n = 0; n < key.size(); ++n) {
+    const TextStyle entry{style.labelFont(), false, key[n].second};
+    addText(r, key[n].first, entry, Anchor::inViewport(centre, 1), VTK_TEXT_CENTERED, VTK_TEXT_TOP,
+            0, -(gap + headingHeight + 0.5 * gap + 1.1 * labelHeight * n));
   }
 
-  // Parallel projection framing the square plus margins for labels; equal aspect.
+  // Several levels: each labelled on its longest curve, in its colour.
+  if (levels.size() > 1) {
+    const ValuesText values = valuesText(f, levels);
+    for (std::size_t n = 0; n < levels.size(); ++n)
+      if (const auto point = labelPoint(curves[n].own)) {
+        double colour[3];
+        levelColour(n, levels.size(), colour);
+        TextStyle inLine{style.labelFont(), false, colour, true};
+        addText(r, values.values[n], inLine, Anchor::inWorld(at((*point)[0], (*point)[1])),
+                VTK_TEXT_CENTERED, VTK_TEXT_CENTERED);
+      }
+  }
+
+  // What the picture alone cannot say, in the middle of the frame.
+  std::string said;
+  for (const std::string& s : contourStatements(panel, scene, fig))
+    said += (said.empty() ? "" : "\n") + wrapText(s, label, bw - 4 * gap);
+  if (!said.empty())
+    addText(r, said, TextStyle{style.labelFont(), false, kBlack, true},
+            Anchor::inWorld(at(0.5 * (u0 + u1), 0.5 * (v0 + v1))), VTK_TEXT_CENTERED,
+            VTK_TEXT_CENTERED);
+
+  // Parallel projection: the frame at its pixel box.
   vtkCamera* camera = r->GetActiveCamera();
   camera->ParallelProjectionOn();
-  const double cu = 0.5 * (u0 + u1) - 0.035 * span, cv = 0.5 * (v0 + v1) - 0.02 * span;
-  camera->SetFocalPoint(cu, cv, 0);
-  camera->SetPosition(cu, cv, 10 * span);
+  const double fx = u0 + (0.5 * W - bx0) * k, fy = v0 * sy + (0.5 * H - by0) * k;
+  const double span = std::max(u1 - u0, (v1 - v0) * sy);
+  camera->SetFocalPoint(fx, fy, 0);
+  camera->SetPosition(fx, fy, 10 * span);
   camera->SetViewUp(0, 1, 0);
-  const double halfHeight = 0.5 * 1.32 * (v1 - v0);
-  const double halfWidth = 0.5 * 1.32 * (u1 - u0);
-  camera->SetParallelScale(std::max(halfHeight, halfWidth / viewportAspect));
-  r->ResetCameraClippingRange(u0 - span, u1 + span, v0 - span, v1 + span, -span, span);
+  camera->SetParallelScale(0.5 * H * k);
+  r->ResetCameraClippingRange(fx - W * k, fx + W * k, fy - H * k, fy + H * k, -span, span);
 }
 
 class ContourPanel final : public PanelKind {
@@ -122,7 +287,7 @@ class ContourPanel final : public PanelKind {
 
   void check(const Panel& panel, const PanelProblem& problem) const override {
     if (panel.fields.size() != 1) problem("fields", "a contour panel draws exactly one field");
-    const std::vector<double> levels = panel.numbers("levels", {0.0});
+    const std::vector<double> levels = panel.numbers("levels", kDefaultLevels);
     if (levels.empty())
       problem("levels", "at least one level");
     else if (levels.size() > 16)
@@ -131,19 +296,29 @@ class ContourPanel final : public PanelKind {
 
   std::vector<CurveRequest> curves(const Panel& panel) const override {
     std::vector<CurveRequest> wanted;
-    for (double level : panel.numbers("levels", {0.0})) wanted.push_back({panel.fields[0], level});
+    for (double level : panel.numbers("levels", kDefaultLevels))
+      wanted.push_back({panel.fields[0], level});
     return wanted;
   }
 
   double estimateBytes(const Panel&, double) const override { return 0; }
 
   std::string titlePhrase(const Panel& panel) const override {
-    return "level curves of " + std::string(describe(panel.fields[0]).label);
+    const Field f = panel.fields[0];
+    const std::vector<double> levels = panel.numbers("levels", kDefaultLevels);
+    if (describe(f).zeroSetFactors && levels.size() == 1 && levels[0] == 0)
+      return "the singularity loci " + std::string(describe(f).label) + " = 0";
+    return "level curves " + levelsText(f, levels);
   }
 
-  void draw(vtkRenderer* renderer, const Panel& panel, const Scene& scene, const Figure& figure,
-            const PanelFrame& frame) const override {
-    drawLevelCurves(renderer, panel, scene, figure, frame.aspect());
+  std::vector<std::string> statements(const Panel& panel, const Scene& scene,
+                                      const Figure& figure) const override {
+    return contourStatements(panel, scene, figure);
+  }
+
+  void draw(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
+            const Figure& figure) const override {
+    drawLevelCurves(canvas, panel, scene, figure);
   }
 };
 

@@ -1,6 +1,6 @@
 /// @file figure.cpp
 /// @brief The figure pipeline: sample the domain, contour and refine every curve the panels ask
-/// for, then stack the panels' viewports under a title band and let each kind draw its own.
+/// for, then stack the panels under a title band and let each kind draw its own.
 #include "render/figure.hpp"
 
 #include <vtkAppendPolyData.h>
@@ -9,15 +9,17 @@
 #include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include <algorithm>
 
+#include "figure/layout.hpp"
+#include "figure/markup.hpp"
 #include "figure/panel_kind.hpp"
 #include "figure/titles.hpp"
-#include "render/drawing.hpp"
 #include "render/offscreen_window.hpp"
+#include "render/panel_canvas.hpp"
+#include "render/text.hpp"
 
 namespace loci {
 
@@ -58,46 +60,53 @@ Figure computeFigure(const Scene& scene) {
       if (std::find(it->second.begin(), it->second.end(), request.level) == it->second.end())
         it->second.push_back(request.level);
     }
-  if (!std::holds_alternative<SampledPlane>(fig.sampled)) return fig;
-  vtkNew<vtkAppendPolyData> append;
-  for (const auto& [field, levels] : wanted)
-    append->AddInputData(levelCurves(fig.plane(), fig.fields, scene.manipulator,
-                                     *scene.parametrisation, field, levels));
-  if (wanted.empty()) {
-    fig.curves = levelCurves(fig.plane(), fig.fields, scene.manipulator, *scene.parametrisation,
-                             Field::DetD, {});
-  } else {
-    append->Update();
-    fig.curves = append->GetOutput();
+  if (std::holds_alternative<SampledPlane>(fig.sampled)) {
+    vtkNew<vtkAppendPolyData> append;
+    for (const auto& [field, levels] : wanted)
+      append->AddInputData(levelCurves(fig.plane(), fig.fields, scene.manipulator,
+                                       *scene.parametrisation, field, levels));
+    if (wanted.empty()) {
+      fig.curves = levelCurves(fig.plane(), fig.fields, scene.manipulator, *scene.parametrisation,
+                               Field::DetD, {});
+    } else {
+      append->Update();
+      fig.curves = append->GetOutput();
+    }
   }
+
+  // What the panels must say in words, for stderr as well.
+  for (std::size_t k = 0; k < scene.panels.size(); ++k)
+    for (const std::string& s : scene.panels[k].kind->statements(scene.panels[k], scene, fig))
+      fig.notes.push_back("panels[" + std::to_string(k) + "]: " + plainText(s));
   return fig;
 }
 
 void renderFigure(const Scene& scene, Figure& fig, OffscreenWindow& window) {
-  const int width = scene.size[0], height = scene.size[1];
+  const double width = scene.size[0], height = scene.size[1];
+  const FigureStyle style{figureScale(scene)};
   window.clear();
-  window.resize(width, height);
+  window.resize(scene.size[0], scene.size[1]);
   vtkRenderWindow* w = window.window();
 
-  // The title band on top, then the panels stacked by their height shares.
-  const double titleBand = std::min(0.08, 70.0 / height);
+  // The title band on top, as high as its lines, then the panels stacked by their shares.
+  const TextStyle titleStyle{style.titleFont(), true};
+  const std::string title = wrapText(scene.title.empty() ? defaultTitle(scene) : scene.title,
+                                     titleStyle, width - 8 * style.gap());
+  const double band = measureText(title, titleStyle)[1] + 5 * style.gap();
   vtkNew<vtkRenderer> titleRenderer;
-  titleRenderer->SetViewport(0, 1 - titleBand, 1, 1);
+  titleRenderer->SetViewport(0, 1 - band / height, 1, 1);
   titleRenderer->SetBackground(1, 1, 1);
-  const std::string title = scene.title.empty() ? defaultTitle(scene) : scene.title;
-  titleRenderer->AddActor2D(screenText(title, 20, 0.5, 0.5, VTK_TEXT_CENTERED, true));
+  addText(titleRenderer, title, titleStyle, Anchor::inViewport(0.5, 0.5), VTK_TEXT_CENTERED,
+          VTK_TEXT_CENTERED);
   w->AddRenderer(titleRenderer);
 
   double total = 0;
   for (const Panel& panel : scene.panels) total += panel.height;
-  double top = 1 - titleBand;
+  double top = 1 - band / height;
   for (const Panel& panel : scene.panels) {
-    const double share = (1 - titleBand) * panel.height / total;
-    vtkNew<vtkRenderer> r;
-    r->SetViewport(0, top - share, 1, top);
-    r->SetBackground(1, 1, 1);
-    w->AddRenderer(r);
-    panel.kind->draw(r, panel, scene, fig, PanelFrame{1.0 * width, share * height, 1.0});
+    const double share = (1 - band / height) * panel.height / total;
+    PanelCanvas canvas(w, {0, top - share, 1, top}, width, height, style);
+    panel.kind->draw(canvas, panel, scene, fig);
     top -= share;
   }
   fig.image = window.render();

@@ -7,6 +7,7 @@
 
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "fields/sampling.hpp"
 #include "figure/scene.hpp"
@@ -25,6 +26,7 @@ struct Figure {
   vtkSmartPointer<vtkImageData> fields;               ///< the same as vtkImageData (named arrays)
   vtkSmartPointer<vtkPolyData> curves;                ///< every curve drawn in the figure, refined
   vtkSmartPointer<vtkImageData> image;                ///< the rendered picture (RGB)
+  std::vector<std::string> notes;  ///< what the panels say in words, for stderr: "panels[1]: …"
 
   const SampledPlane& plane() const { return std::get<SampledPlane>(sampled); }
   const SampledVolume& volume() const { return std::get<SampledVolume>(sampled); }

@@ -10,7 +10,6 @@
 #include <vtkCoordinate.h>
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
-#include <vtkLegendBoxActor.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -18,7 +17,6 @@
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
@@ -29,27 +27,46 @@
 #include "figure/panel_kind.hpp"
 #include "figure/ticks.hpp"
 #include "figure/titles.hpp"
+#include "kinematics/geometry_check.hpp"
+#include "kinematics/singularity.hpp"
+#include "render/colour_bar.hpp"
 #include "render/draining_mapper.hpp"
 #include "render/drawing.hpp"
 #include "render/figure.hpp"
+#include "render/panel_canvas.hpp"
+#include "render/text.hpp"
 
 namespace loci {
 namespace {
 
-struct ZAxis {
-  double offset = 0, scale = 1;  // world z = (value − offset) · scale
+/// World coordinates of the 3D plot: the plane's (u, v) square whatever its ranges, 360 world
+/// units a side, so that a plot of 100° by 1440° is as legible as one of 360° by 360°; and z =
+/// (value − offset) · scale.
+struct World {
+  double u0, v0, su, sv;
+  double offset = 0, scale = 1;  // z = (value − offset) · scale
   double unit = 1;               // tick labels show value / unit
-  std::string title;
+  std::string title;             // of the z axis, markup
+  Vec3 at(double u, double v, double value) const {
+    return Vec3((u - u0) * su, (v - v0) * sv, (value - offset) * scale);
+  }
 };
 
-/// A surface over the grid: points (u, v, world z), colour scalars = value / unit, and point
-/// normals of the height field by central differences (one-sided at the edges).
-vtkSmartPointer<vtkPolyData> surfaceData(const SampledPlane& s, Field f, const ZAxis& z) {
+constexpr double kSide = 360;  // world units of the plot's square
+
+World worldOf(const Plane& p) {
+  return World{p.uRange[0], p.vRange[0], kSide / (p.uRange[1] - p.uRange[0]),
+               kSide / (p.vRange[1] - p.vRange[0])};
+}
+
+/// A surface over the grid: points at world (u, v, value), colour scalars = value / unit, and
+/// point normals of the height field by central differences (one-sided at the edges).
+vtkSmartPointer<vtkPolyData> surfaceData(const SampledPlane& s, Field f, const World& world) {
   const Plane& p = s.plane;
   const int nu = p.uCount(), nv = p.vCount();
   const std::vector<double>& values = s[f];
-  const auto height = [&](int i, int j) {
-    return (values[static_cast<std::size_t>(j) * nu + i] - z.offset) * z.scale;
+  const auto point = [&](int i, int j) {
+    return world.at(p.u(i), p.v(j), values[static_cast<std::size_t>(j) * nu + i]);
   };
   vtkNew<vtkPoints> points;
   points->SetNumberOfPoints(static_cast<vtkIdType>(values.size()));
@@ -62,13 +79,12 @@ vtkSmartPointer<vtkPolyData> surfaceData(const SampledPlane& s, Field f, const Z
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
       const vtkIdType k = static_cast<vtkIdType>(j) * nu + i;
-      points->SetPoint(k, p.u(i), p.v(j), height(i, j));
-      scalars->SetValue(k, values[k] / z.unit);
+      points->SetPoint(k, point(i, j).data());
+      scalars->SetValue(k, values[k] / world.unit);
       const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, nu - 1);
       const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, nv - 1);
-      const Vec3 n = Vec3(-(height(i1, j) - height(i0, j)) / (p.u(i1) - p.u(i0)),
-                          -(height(i, j1) - height(i, j0)) / (p.v(j1) - p.v(j0)), 1.0)
-                         .normalized();
+      const Vec3 du = point(i1, j) - point(i0, j), dv = point(i, j1) - point(i, j0);
+      const Vec3 n = Vec3(-du[2] / du[0], -dv[2] / dv[1], 1.0).normalized();
       normals->SetTuple3(k, n[0], n[1], n[2]);
     }
   vtkNew<vtkCellArray> quads;
@@ -87,68 +103,82 @@ vtkSmartPointer<vtkPolyData> surfaceData(const SampledPlane& s, Field f, const Z
   return surface;
 }
 
-/// A box with labelled ticks on three edges: u along the front, v along the right side, z up
-/// the front-left corner, for a camera looking from (+u, −v, +z).
-/// Returns the bounds of the box and its label anchors, for framing the camera (the labels are
-/// 2D overlays, which VTK leaves out of a renderer's bounds).
-std::array<double, 6> addAxes3D(vtkRenderer* r, const Plane& p, const Parametrisation& c,
-                                const ZAxis& z, double zLo, double zHi) {
-  const double u0 = p.uRange[0], u1 = p.uRange[1], v0 = p.vRange[0], v1 = p.vRange[1];
-  const double w0 = (zLo - z.offset) * z.scale, w1 = (zHi - z.offset) * z.scale;
-  const double tick = 0.02 * std::max(u1 - u0, v1 - v0);
-  Lines box, grid;
-  // Floor and the two back walls.
-  box.add({u0, v0, w0}, {u1, v0, w0});
-  box.add({u1, v0, w0}, {u1, v1, w0});
-  box.add({u1, v1, w0}, {u0, v1, w0});
-  box.add({u0, v1, w0}, {u0, v0, w0});
-  box.add({u0, v0, w0}, {u0, v0, w1});
-  box.add({u0, v1, w0}, {u0, v1, w1});
-  box.add({u1, v1, w0}, {u1, v1, w1});
-  box.add({u0, v1, w1}, {u1, v1, w1});
-  box.add({u0, v0, w1}, {u0, v1, w1});
-  const int labelSize = 15, titleSize = 17;
-  for (double u : angleTicks(p.uRange)) {
-    box.add({u, v0, w0}, {u, v0 - tick, w0});
-    grid.add({u, v1, w0}, {u, v1, w1});
-    grid.add({u, v0, w0}, {u, v1, w0});
-    r->AddActor2D(label3D(formatNumber(u), labelSize, {u, v0 - 2.5 * tick, w0}, VTK_TEXT_CENTERED,
-                          VTK_TEXT_TOP));
-  }
-  for (double v : angleTicks(p.vRange)) {
-    box.add({u1, v, w0}, {u1 + tick, v, w0});
-    grid.add({u0, v, w0}, {u0, v, w1});
-    grid.add({u0, v, w0}, {u1, v, w0});
-    r->AddActor2D(
-        label3D(formatNumber(v), labelSize, {u1 + 2.5 * tick, v, w0}, VTK_TEXT_LEFT, VTK_TEXT_TOP));
-  }
-  for (double value : ticks(zLo, zHi, niceStep((zHi - zLo) / z.unit, 6) * z.unit)) {
-    const double w = (value - z.offset) * z.scale;
-    box.add({u0, v0, w}, {u0 - tick, v0, w});
-    grid.add({u0, v0, w}, {u0, v1, w});
-    grid.add({u0, v1, w}, {u1, v1, w});
-    r->AddActor2D(label3D(formatNumber(value / z.unit), labelSize, {u0 - 2 * tick, v0, w},
-                          VTK_TEXT_RIGHT, VTK_TEXT_CENTERED));
-  }
-  r->AddActor2D(label3D(coordinateAxisLabel(c, p.uAxis()), titleSize,
-                        {0.5 * (u0 + u1), v0 - 9 * tick, w0}, VTK_TEXT_CENTERED, VTK_TEXT_TOP));
-  r->AddActor2D(label3D(coordinateAxisLabel(c, p.vAxis()), titleSize,
-                        {u1 + 9 * tick, 0.5 * (v0 + v1), w0}, VTK_TEXT_LEFT, VTK_TEXT_TOP));
-  r->AddActor2D(
-      label3D(z.title, titleSize, {u0, v0, w1 + 6 * tick}, VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM));
-  r->AddActor(box.actor(kBlack, 1.5));
-  r->AddActor(grid.actor(kLightGrey, 0.8));
-  // Text hangs below and beside its anchor: leave room for it.
-  return {u0 - 4 * tick, u1 + 12 * tick, v0 - 12 * tick, v1, w0 - 4 * tick, w1 + 8 * tick};
+/// Ticks by count alone (a 3D axis's length on screen depends on the view).
+AxisTicks countTicks(double lo, double hi, bool angles) {
+  return chooseTicks(
+      lo, hi, 1, angles, [](const std::string&) { return 0.0; }, 0);
 }
 
-void cameraFor3D(vtkRenderer* r, const Plane& p, double wMid, std::array<double, 6> bounds) {
-  const Vec3 centre(0.5 * (p.uRange[0] + p.uRange[1]), 0.5 * (p.vRange[0] + p.vRange[1]), wMid);
+/// A box with labelled ticks on three edges: u along the front, v along the right side, z up
+/// the front-left corner, for a camera looking from (+u, −v, +z). Returns the bounds of the box
+/// and its label anchors, for framing the camera (the labels are 2D overlays, which VTK leaves
+/// out of a renderer's bounds).
+std::array<double, 6> addAxes3D(vtkRenderer* r, const Plane& p, const Parametrisation& c,
+                                const World& world, const AxisTicks& zTicks, double zLo, double zHi,
+                                const FigureStyle& style) {
+  const double u0 = p.uRange[0], u1 = p.uRange[1], v0 = p.vRange[0], v1 = p.vRange[1];
+  const double tick = 0.02 * kSide;
+  const auto at = [&](double u, double v, double value) { return world.at(u, v, value); };
+  Lines box, grid;
+  // Floor and the two back walls.
+  box.add(at(u0, v0, zLo), at(u1, v0, zLo));
+  box.add(at(u1, v0, zLo), at(u1, v1, zLo));
+  box.add(at(u1, v1, zLo), at(u0, v1, zLo));
+  box.add(at(u0, v1, zLo), at(u0, v0, zLo));
+  box.add(at(u0, v0, zLo), at(u0, v0, zHi));
+  box.add(at(u0, v1, zLo), at(u0, v1, zHi));
+  box.add(at(u1, v1, zLo), at(u1, v1, zHi));
+  box.add(at(u0, v1, zHi), at(u1, v1, zHi));
+  box.add(at(u0, v0, zHi), at(u0, v1, zHi));
+  const TextStyle label{style.labelFont()}, title{style.headingFont()};
+  const AxisTicks uTicks = countTicks(u0, u1, true), vTicks = countTicks(v0, v1, true);
+  for (std::size_t n = 0; n < uTicks.values.size(); ++n) {
+    const double u = uTicks.values[n];
+    box.add(at(u, v0, zLo), at(u, v0, zLo) - Vec3(0, tick, 0));
+    grid.add(at(u, v1, zLo), at(u, v1, zHi));
+    grid.add(at(u, v0, zLo), at(u, v1, zLo));
+    addText(r, uTicks.labels[n], label, Anchor::inWorld(at(u, v0, zLo) - Vec3(0, 2.5 * tick, 0)),
+            VTK_TEXT_CENTERED, VTK_TEXT_TOP);
+  }
+  for (std::size_t n = 0; n < vTicks.values.size(); ++n) {
+    const double v = vTicks.values[n];
+    box.add(at(u1, v, zLo), at(u1, v, zLo) + Vec3(tick, 0, 0));
+    grid.add(at(u0, v, zLo), at(u0, v, zHi));
+    grid.add(at(u0, v, zLo), at(u1, v, zLo));
+    addText(r, vTicks.labels[n], label, Anchor::inWorld(at(u1, v, zLo) + Vec3(2.5 * tick, 0, 0)),
+            VTK_TEXT_LEFT, VTK_TEXT_TOP);
+  }
+  for (std::size_t n = 0; n < zTicks.values.size(); ++n) {
+    const double value = zTicks.values[n] * world.unit;
+    box.add(at(u0, v0, value), at(u0, v0, value) - Vec3(tick, 0, 0));
+    grid.add(at(u0, v0, value), at(u0, v1, value));
+    grid.add(at(u0, v1, value), at(u1, v1, value));
+    addText(r, zTicks.labels[n], label, Anchor::inWorld(at(u0, v0, value) - Vec3(2 * tick, 0, 0)),
+            VTK_TEXT_RIGHT, VTK_TEXT_CENTERED);
+  }
+  addText(r, coordinateAxisLabel(c, p.uAxis()), title,
+          Anchor::inWorld(at(0.5 * (u0 + u1), v0, zLo) - Vec3(0, 9 * tick, 0)), VTK_TEXT_CENTERED,
+          VTK_TEXT_TOP);
+  addText(r, coordinateAxisLabel(c, p.vAxis()), title,
+          Anchor::inWorld(at(u1, 0.5 * (v0 + v1), zLo) + Vec3(9 * tick, 0, 0)), VTK_TEXT_LEFT,
+          VTK_TEXT_TOP);
+  // The z axis's title in the plot's top left corner, where no label of any length is cut off.
+  addText(r, world.title, title, Anchor::inViewport(0, 1), VTK_TEXT_LEFT, VTK_TEXT_TOP,
+          3 * style.gap(), -2 * style.gap());
+  r->AddActor(box.actor(kBlack, style.frame()));
+  r->AddActor(grid.actor(kLightGrey, style.grid()));
+  // Text hangs below and beside its anchor: leave room for it.
+  const double w0 = at(u0, v0, zLo)[2], w1 = at(u0, v0, zHi)[2];
+  return {-4 * tick, kSide + 12 * tick, -12 * tick, kSide, w0 - 4 * tick, w1 + 8 * tick};
+}
+
+void cameraFor3D(vtkRenderer* r, double wMid, std::array<double, 6> bounds) {
+  const Vec3 centre(0.5 * kSide, 0.5 * kSide, wMid);
   const double az = radians(37.5), el = radians(28.0);
   const Vec3 direction(std::cos(el) * std::sin(az), -std::cos(el) * std::cos(az), std::sin(el));
   vtkCamera* camera = r->GetActiveCamera();
   camera->SetFocalPoint(centre.data());
-  const Vec3 eye = centre + 4.0 * (p.uRange[1] - p.uRange[0]) * direction;
+  const Vec3 eye = centre + 4.0 * kSide * direction;
   camera->SetPosition(eye.data());
   camera->SetViewUp(0, 0, 1);
   camera->SetViewAngle(20);
@@ -181,45 +211,78 @@ vtkSmartPointer<vtkColorTransferFunction> divergingColours(ColourMap map, double
   return colours;
 }
 
-void drawSurfaces(vtkRenderer* r, const Panel& panel, const Scene& scene, const Figure& fig) {
+/// The sentences a surface panel says: a determinant that is zero everywhere.
+std::vector<std::string> surfaceStatements(const Panel& panel, const Scene& scene,
+                                           const Figure& fig) {
+  if (panel.fields.size() != 1 || !describe(panel.fields[0]).signedAboutZero) return {};
+  const Field f = panel.fields[0];
+  double largest = 0;
+  for (double x : fig.plane()[f]) largest = std::max(largest, std::abs(x));
+  const double scale =
+      f == Field::DetE || f == Field::DetDOmegaNormalised ? 1.0 : detDOmegaBound(scene.manipulator);
+  if (largest > 1e-12 * scale) return {};
+  return {std::string(describe(f).label) + " = 0 everywhere: the design is " +
+          (isArchitecturallySingular(scene.manipulator) ? "architecturally singular"
+                                                        : "singular at every pose of this plane")};
+}
+
+constexpr int kColourSteps = 1024;  // smooth at any size: 1/1024 of the range a step
+
+void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, const Figure& fig) {
+  const FigureStyle& style = canvas.style();
   const SampledPlane& s = fig.plane();
-  const ColourMap colourMap = scene.colourMap;
-  const Parametrisation& c = *scene.parametrisation;
   const Plane& p = s.plane;
-  const double span = std::max(p.uRange[1] - p.uRange[0], p.vRange[1] - p.vRange[0]);
+  const Parametrisation& c = *scene.parametrisation;
+  const double W = canvas.width(), H = canvas.height(), gap = style.gap();
+  const TextStyle label{style.labelFont()}, heading{style.headingFont()};
+  World world = worldOf(p);
 
   if (panel.fields.size() == 1 && describe(panel.fields[0]).signedAboutZero) {
     // A determinant: symmetric diverging colours about zero, the zero level on the surface.
     const Field f = panel.fields[0];
+    const FieldDescriptor& d = describe(f);
     double maxAbs = 0;
     for (double x : s[f]) maxAbs = std::max(maxAbs, std::abs(x));
-    if (!(maxAbs > 0)) maxAbs = 1;
-    const int exponent = static_cast<int>(std::floor(std::log10(maxAbs)));
-    ZAxis z;
-    z.unit = std::pow(10.0, exponent);
-    z.scale = 0.32 * span / maxAbs;
-    // The unit of the labels: ×10^k mm⁶ (det E is a pure number).
-    std::string unit = exponent == 0 ? "" : "×10" + superscript(exponent);
-    if (f != Field::DetE) unit += unit.empty() ? "mm⁶" : " mm⁶";
-    z.title = std::string(describe(f).label) + (unit.empty() ? "" : " (" + unit + ")");
-    const double top = std::ceil(maxAbs / z.unit / niceStep(maxAbs / z.unit, 3)) *
-                       niceStep(maxAbs / z.unit, 3) * z.unit;
+    if (!(maxAbs > 1e-300)) maxAbs = 1;
+    // A power of ten in the unit only for values far from 1 (mm⁶ determinants).
+    const int exponent =
+        maxAbs >= 1e-2 && maxAbs < 1e3 ? 0 : static_cast<int>(std::floor(std::log10(maxAbs)));
+    world.unit = std::pow(10.0, exponent);
+    world.scale = 0.32 * kSide / maxAbs;
+    // The unit of the labels: ×10^k mm⁶ (det E and the normalised determinant are numbers).
+    std::string unit = exponent == 0 ? "" : "×10^{" + formatNumber(exponent) + "}";
+    if (!d.unit.empty()) unit += (unit.empty() ? "" : " ") + std::string(d.unit);
+    world.title = std::string(d.label) + (unit.empty() ? "" : " (" + unit + ")");
+    const double step = niceStep(maxAbs / world.unit, 3);
+    const double top = std::ceil(maxAbs / world.unit / step) * step;  // in label units
+    const AxisTicks zTicks = countTicks(-top, top, false);
+
+    // The colour bar's column, then the 3D plot beside it.
+    const std::string barTitle = std::string(d.label) + (unit.empty() ? "" : "\n" + unit);
+    double labelWidth = 0;
+    for (const std::string& t : zTicks.labels)
+      labelWidth = std::max(labelWidth, measureText(t, label)[0]);
+    const double barWidth = 22 * style.scale;
+    const double column =
+        std::max(measureText(barTitle, heading)[0], barWidth + 2 * gap + labelWidth) + 6 * gap;
+    vtkRenderer* r = canvas.addRenderer(0, 0, W - column, H);
+    vtkRenderer* bar = canvas.addRenderer(W - column, 0, W, H);
 
     vtkSmartPointer<vtkColorTransferFunction> colours =
-        divergingColours(colourMap, -top / z.unit, top / z.unit);
+        divergingColours(scene.colourMap, -top, top);
     vtkNew<vtkLookupTable> table;
-    table->SetNumberOfTableValues(256);
-    table->SetRange(-top / z.unit, top / z.unit);
-    for (int k = 0; k < 256; ++k) {
+    table->SetNumberOfTableValues(kColourSteps);
+    table->SetRange(-top, top);
+    for (int k = 0; k < kColourSteps; ++k) {
       double rgb[3];
-      colours->GetColor(-top / z.unit + 2 * top / z.unit * k / 255.0, rgb);
+      colours->GetColor(-top + 2 * top * k / (kColourSteps - 1.0), rgb);
       table->SetTableValue(k, rgb[0], rgb[1], rgb[2], 1.0);
     }
 
     vtkNew<DrainingPolyDataMapper> mapper;
-    mapper->SetInputData(surfaceData(s, f, z));
+    mapper->SetInputData(surfaceData(s, f, world));
     mapper->SetLookupTable(table);
-    mapper->SetScalarRange(-top / z.unit, top / z.unit);
+    mapper->SetScalarRange(-top, top);
     mapper->SetInterpolateScalarsBeforeMapping(true);
     mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(2, 2);
     vtkNew<vtkActor> surface;
@@ -230,30 +293,34 @@ void drawSurfaces(vtkRenderer* r, const Panel& panel, const Scene& scene, const 
     r->AddActor(surface);
 
     // The zero level on the surface (z = 0 there), as in the contour panel.
-    r->AddActor(curveActor(selectCurves(fig.curves, f, 0.0), kBlack, 2.0));
+    vtkSmartPointer<vtkActor> zero =
+        curveActor(selectCurves(fig.curves, f, 0.0), kBlack, style.line());
+    zero->SetScale(world.su, world.sv, 1);
+    zero->SetPosition(-p.uRange[0] * world.su, -p.vRange[0] * world.sv, 0);
+    r->AddActor(zero);
 
-    const std::array<double, 6> bounds = addAxes3D(r, p, c, z, -top, top);
+    const std::array<double, 6> bounds =
+        addAxes3D(r, p, c, world, zTicks, -top * world.unit, top * world.unit, style);
+    cameraFor3D(r, 0, bounds);
 
-    vtkNew<vtkScalarBarActor> bar;
-    bar->SetLookupTable(table);
-    bar->SetTitle((std::string(describe(f).label) + (unit.empty() ? "" : "\n" + unit)).c_str());
-    vtkNew<vtkDoubleArray> barLabels;
-    for (double value : ticks(-top, top, niceStep(2 * top / z.unit, 6) * z.unit))
-      barLabels->InsertNextValue(value / z.unit);
-    bar->SetUseCustomLabels(true);
-    bar->SetCustomLabels(barLabels);
-    bar->SetLabelFormat("%.1f");
-    bar->SetUnconstrainedFontSize(true);
-    styleText(bar->GetTitleTextProperty(), 16);
-    styleText(bar->GetLabelTextProperty(), 15);
-    bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    bar->SetPosition(0.88, 0.12);
-    bar->SetWidth(0.1);
-    bar->SetHeight(0.72);
-    bar->SetBarRatio(0.3);
-    bar->SetTextPad(6);
-    r->AddActor2D(bar);
-    cameraFor3D(r, p, 0, bounds);
+    // The colour bar: a strip of vertex colours (smooth at any size), ticks and labels.
+    const double titleHeight = measureText(barTitle, heading)[1];
+    const double y1 = std::min(0.8 * H, H - 4 * gap - titleHeight), y0 = 0.12 * H;
+    addText(bar, barTitle, heading, Anchor::inViewport(0.5, y1 / H), VTK_TEXT_CENTERED,
+            VTK_TEXT_BOTTOM, 0, 2 * gap);
+    const double x0 = 2 * gap, x1 = x0 + barWidth;
+    addColourBar(bar, colours, -top, top, {x0, y0, x1, y1}, style);
+    for (std::size_t n = 0; n < zTicks.values.size(); ++n) {
+      const double y = y0 + (y1 - y0) * (zTicks.values[n] + top) / (2 * top);
+      addText(bar, zTicks.labels[n], label, Anchor::inViewport((x1 + gap) / column, y / H),
+              VTK_TEXT_LEFT, VTK_TEXT_CENTERED);
+    }
+    std::string said;
+    for (const std::string& line : surfaceStatements(panel, scene, fig))
+      said += (said.empty() ? "" : "\n") + wrapText(line, label, W - column - 8 * gap);
+    if (!said.empty())
+      addText(r, said, TextStyle{style.labelFont(), false, kBlack, true},
+              Anchor::inViewport(0.5, 1), VTK_TEXT_CENTERED, VTK_TEXT_TOP, 0, -gap);
     return;
   }
 
@@ -267,28 +334,24 @@ void drawSurfaces(vtkRenderer* r, const Panel& panel, const Scene& scene, const 
   const double step = niceStep(hi - lo, 6);
   lo = std::floor(lo / step) * step;
   hi = std::ceil(hi / step) * step;
-  ZAxis z;
-  z.offset = lo;
-  z.scale = 0.6 * span / (hi - lo);
-  z.title = "length (mm)";
-  vtkNew<vtkLegendBoxActor> legend;
-  legend->SetNumberOfEntries(static_cast<int>(panel.fields.size()));
-  vtkNew<vtkPolyData> square;  // the legend's colour swatch
-  {
-    vtkNew<vtkPoints> corners;
-    for (const auto& [x, y] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}})
-      corners->InsertNextPoint(x, y, 0);
-    vtkNew<vtkCellArray> polys;
-    const vtkIdType quad[4] = {0, 1, 2, 3};
-    polys->InsertNextCell(4, quad);
-    square->SetPoints(corners);
-    square->SetPolys(polys);
+  world.offset = lo;
+  world.scale = 0.6 * kSide / (hi - lo);
+  world.title = "length (mm)";
+  const double swatch = 0.8 * measureText("0", heading)[1];
+  double entryWidth = 0;
+  std::vector<std::string> entries;
+  for (Field f : panel.fields) {
+    entries.push_back(std::string(describe(f).label) + " (" + std::string(describe(f).unit) + ")");
+    entryWidth = std::max(entryWidth, measureText(entries.back(), heading)[0]);
   }
+  const double column = swatch + gap + entryWidth + 5 * gap;
+  vtkRenderer* r = canvas.addRenderer(0, 0, W - column, H);
+  vtkRenderer* legend = canvas.addRenderer(W - column, 0, W, H);
   for (std::size_t k = 0; k < panel.fields.size(); ++k) {
     const Field f = panel.fields[k];
     const double* colour = kSeriesColours[k % 3];
     vtkNew<DrainingPolyDataMapper> mapper;
-    mapper->SetInputData(surfaceData(s, f, z));
+    mapper->SetInputData(surfaceData(s, f, world));
     mapper->ScalarVisibilityOff();
     vtkNew<vtkActor> surface;
     surface->SetMapper(mapper);
@@ -296,17 +359,15 @@ void drawSurfaces(vtkRenderer* r, const Panel& panel, const Scene& scene, const 
     surface->GetProperty()->SetAmbient(0.3);
     surface->GetProperty()->SetDiffuse(0.7);
     r->AddActor(surface);
-    double rgb[3] = {colour[0], colour[1], colour[2]};
-    legend->SetEntry(static_cast<int>(k), square,
-                     (std::string(describe(f).label) + " (mm)").c_str(), rgb);
+    // The entry: a swatch and the label, in the surface's colour.
+    const double y = H - 4 * gap - (k + 0.5) * 1.6 * swatch;
+    addSwatch(legend, colour, {2 * gap, y - 0.5 * swatch, 2 * gap + swatch, y + 0.5 * swatch});
+    addText(legend, entries[k], TextStyle{style.headingFont(), false, colour},
+            Anchor::inViewport((3 * gap + swatch) / column, y / H), VTK_TEXT_LEFT,
+            VTK_TEXT_CENTERED);
   }
-  styleText(legend->GetEntryTextProperty(), 16);
-  legend->BorderOff();
-  legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  legend->GetPositionCoordinate()->SetValue(0.84, 0.72);
-  legend->GetPosition2Coordinate()->SetValue(0.14, 0.16);
-  r->AddActor2D(legend);
-  cameraFor3D(r, p, 0.5 * (hi - lo) * z.scale, addAxes3D(r, p, c, z, lo, hi));
+  const AxisTicks zTicks = countTicks(lo, hi, false);
+  cameraFor3D(r, 0.5 * (hi - lo) * world.scale, addAxes3D(r, p, c, world, zTicks, lo, hi, style));
 }
 
 class SurfacePanel final : public PanelKind {
@@ -351,9 +412,14 @@ class SurfacePanel final : public PanelKind {
     return fields;
   }
 
-  void draw(vtkRenderer* renderer, const Panel& panel, const Scene& scene, const Figure& figure,
-            const PanelFrame&) const override {
-    drawSurfaces(renderer, panel, scene, figure);
+  std::vector<std::string> statements(const Panel& panel, const Scene& scene,
+                                      const Figure& figure) const override {
+    return surfaceStatements(panel, scene, figure);
+  }
+
+  void draw(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
+            const Figure& figure) const override {
+    drawSurfaces(canvas, panel, scene, figure);
   }
 };
 

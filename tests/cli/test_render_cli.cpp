@@ -67,8 +67,8 @@ TEST_F(RenderCli, WritesAPngOfTheSceneSizeThatIsNotBlank) {
   reader->Update();
   int dims[3];
   reader->GetOutput()->GetDimensions(dims);
-  EXPECT_EQ(dims[0], 400);
-  EXPECT_EQ(dims[1], 600);
+  EXPECT_EQ(dims[0], 500);
+  EXPECT_EQ(dims[1], 700);
   vtkDataArray* pixels = reader->GetOutput()->GetPointData()->GetScalars();
   ASSERT_GE(pixels->GetNumberOfComponents(), 3);
   std::set<long> colours;

@@ -94,7 +94,7 @@ TEST(SceneFile, LevelScenesUseThePapersLengths) {
 TEST(SceneFile, DefaultsAndARelativeManipulatorFile) {
   const Scene s = load(kData + "good_small.toml");
   EXPECT_EQ(s.name, "good_small");
-  EXPECT_EQ(s.size, (std::array<int, 2>{400, 600}));
+  EXPECT_EQ(s.size, (std::array<int, 2>{500, 700}));
   EXPECT_EQ(s.parametrisation->name, "xyz");
   EXPECT_EQ(s.plane().stepDeg, 5.0);
   EXPECT_EQ(s.plane().uCount(), 73);
@@ -161,8 +161,7 @@ class VolumeProbe final : public PanelKind {
   std::vector<CurveRequest> curves(const Panel&) const override { return {}; }
   double estimateBytes(const Panel&, double) const override { return 0; }
   std::string titlePhrase(const Panel&) const override { return "probe"; }
-  void draw(vtkRenderer*, const Panel&, const Scene&, const Figure&,
-            const PanelFrame&) const override {}
+  void draw(PanelCanvas&, const Panel&, const Scene&, const Figure&) const override {}
 };
 
 TEST(SceneFile, AVolumeTakesThreeRangesAndAStep) {

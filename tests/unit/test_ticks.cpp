@@ -34,6 +34,45 @@ TEST(Ticks, AngleAxesTickEverySixtyThirtyOrANiceStep) {
   EXPECT_EQ(angleTicks({10, 40}), (std::vector<double>{10, 15, 20, 25, 30, 35, 40}));
 }
 
+TEST(Ticks, DecimalsWriteEveryMultipleOfTheStep) {
+  EXPECT_EQ(decimalsFor(60), 0);
+  EXPECT_EQ(decimalsFor(2.5), 1);
+  EXPECT_EQ(decimalsFor(0.25), 2);
+  EXPECT_EQ(decimalsFor(5e15), 0);
+  EXPECT_EQ(decimalsFor(0.001), 3);
+}
+
+// Labels 10 pixels a character, a gap of 10 pixels.
+double tenPixelsAChar(const std::string& s) {
+  int chars = 0;
+  for (unsigned char c : s) chars += (c & 0xC0) != 0x80;  // UTF-8 characters
+  return 10.0 * chars;
+}
+
+TEST(Ticks, StepsAreChosenForTheSpaceTheLabelsNeed) {
+  // 360° over 430 pixels: every 60° (7 ticks; 45° would be 9).
+  AxisTicks t = chooseTicks(0, 360, 430, true, tenPixelsAChar, 10);
+  EXPECT_EQ(t.step, 60);
+  EXPECT_EQ(t.labels.front(), "0");
+  EXPECT_EQ(t.labels.back(), "360");
+  // 100° over 40 pixels: labels of 2-3 characters need 40 pixels apart: one step of 90°.
+  t = chooseTicks(0, 100, 40, true, tenPixelsAChar, 10);
+  EXPECT_EQ(t.step, 90);
+  EXPECT_EQ(t.values, (std::vector<double>{0, 90}));
+  // 1440° over 600 pixels: 360° steps, 5 ticks; labels "1440" fit.
+  t = chooseTicks(0, 1440, 600, true, tenPixelsAChar, 10);
+  EXPECT_EQ(t.step, 360);
+  // Lengths 210-690 mm over 300 pixels: 100 mm (20 would give too many ticks; 50 too close).
+  t = chooseTicks(210, 690, 300, false, tenPixelsAChar, 10);
+  EXPECT_EQ(t.step, 100);
+  EXPECT_EQ(t.labels.front(), "300");
+  // One format per axis: every label of a 0.5 step has one decimal.
+  t = chooseTicks(-1.5, 1.5, 600, false, tenPixelsAChar, 10);
+  EXPECT_EQ(t.step, 0.5);
+  EXPECT_EQ(t.labels,
+            (std::vector<std::string>{"−1.5", "−1.0", "−0.5", "0.0", "0.5", "1.0", "1.5"}));
+}
+
 TEST(Ticks, NumbersHaveATrueMinusSign) {
   EXPECT_EQ(formatNumber(-1.5), "−1.5");
   EXPECT_EQ(formatNumber(1.5), "1.5");

@@ -1,0 +1,20 @@
+/// @file panel_canvas.cpp
+#include "render/panel_canvas.hpp"
+
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+
+namespace loci {
+
+vtkRenderer* PanelCanvas::addRenderer(double x0, double y0, double x1, double y1) {
+  vtkNew<vtkRenderer> r;
+  const double w = viewport_[2] - viewport_[0], h = viewport_[3] - viewport_[1];
+  r->SetViewport(viewport_[0] + w * x0 / width(), viewport_[1] + h * y0 / height(),
+                 viewport_[0] + w * x1 / width(), viewport_[1] + h * y1 / height());
+  r->SetBackground(1, 1, 1);
+  window_->AddRenderer(r);
+  return r;  // the window holds it
+}
+
+}  // namespace loci

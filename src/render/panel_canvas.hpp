@@ -1,0 +1,53 @@
+/// @file panel_canvas.hpp
+/// @brief A panel's part of the figure: its size in pixels, the figure's scale, and renderers
+/// over parts of it.
+#pragma once
+
+#include <array>
+
+class vtkRenderWindow;
+class vtkRenderer;
+
+namespace loci {
+
+/// Sizes of text, lines and margins for a figure of scale `scale` (1 for a figure 1000 pixels
+/// wide with room for its panels): a figure at 3× the pixels, scaled down, looks the same.
+struct FigureStyle {
+  double scale = 1;
+  double titleFont() const { return 20 * scale; }
+  double headingFont() const { return 17 * scale; }
+  double labelFont() const { return 15 * scale; }
+  double line() const { return 2 * scale; }     ///< curves
+  double frame() const { return 1.5 * scale; }  ///< axes and boxes
+  double grid() const { return 0.8 * scale; }
+  double gap() const { return 6 * scale; }
+  double tick() const { return 7 * scale; }
+};
+
+class PanelCanvas {
+ public:
+  /// The panel occupies `viewport` (normalised: x0, y0, x1, y1) of `window`, which is
+  /// `windowWidth` × `windowHeight` pixels.
+  PanelCanvas(vtkRenderWindow* window, std::array<double, 4> viewport, double windowWidth,
+              double windowHeight, FigureStyle style)
+      : window_(window),
+        viewport_(viewport),
+        windowWidth_(windowWidth),
+        windowHeight_(windowHeight),
+        style_(style) {}
+
+  double width() const { return (viewport_[2] - viewport_[0]) * windowWidth_; }
+  double height() const { return (viewport_[3] - viewport_[1]) * windowHeight_; }
+  const FigureStyle& style() const { return style_; }
+
+  /// A white renderer over [x0, x1] × [y0, y1] of the panel, in pixels from its bottom left.
+  vtkRenderer* addRenderer(double x0, double y0, double x1, double y1);
+
+ private:
+  vtkRenderWindow* window_;
+  std::array<double, 4> viewport_;
+  double windowWidth_, windowHeight_;
+  FigureStyle style_;
+};
+
+}  // namespace loci

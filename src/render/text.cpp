@@ -1,0 +1,169 @@
+/// @file text.cpp
+/// @brief One vtkTextActor per run of a label, each placed in pixels relative to the anchor
+/// (a vtkCoordinate reference), so that runs of different sizes share their baseline.
+#include "render/text.hpp"
+
+#include <vtkCoordinate.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
+#include <vtkStdString.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkTextRenderer.h>
+
+#include <cmath>
+#include <vector>
+
+#include "figure/markup.hpp"
+
+namespace loci {
+namespace {
+
+constexpr double kScriptSize = 0.7;     // sub- and superscripts, relative to the line
+constexpr double kSubscriptDrop = 0.2;  // below the baseline, in line sizes
+constexpr double kSuperscriptRise = 0.38;
+
+/// VTK's text renders at the window's DPI, 72 by default: a point is a pixel.
+constexpr int kDpi = 72;
+
+struct RunMetrics {
+  double width = 0;
+  double ascent = 0, descent = 0;  // of the font's line at the run's size, pixels
+};
+
+RunMetrics metricsOf(const std::string& text, int size, bool bold) {
+  vtkNew<vtkTextProperty> p;
+  styleText(p, size, bold);
+  p->SetJustificationToLeft();
+  p->SetVerticalJustificationToBottom();
+  vtkTextRenderer::Metrics m;
+  RunMetrics r;
+  if (vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
+      renderer && renderer->GetMetrics(p, vtkStdString(text), m, kDpi)) {
+    r.width = m.BoundingBox[1] - m.BoundingBox[0] + 1;
+    r.ascent = m.Ascent[1];
+    r.descent = -m.Descent[1];
+  }
+  return r;
+}
+
+struct PlacedRun {
+  std::string text;
+  int size;
+  double x, baseline;
+  RunMetrics metrics;
+};
+
+/// The runs of one line, placed from x = 0 on baseline 0; returns the line's width.
+double placeLine(const std::string& line, const TextStyle& style, std::vector<PlacedRun>& out) {
+  double x = 0;
+  for (const TextRun& run : parseMarkup(line)) {
+    const int size =
+        static_cast<int>(std::lround(run.shift == 0 ? style.size : kScriptSize * style.size));
+    const RunMetrics m = metricsOf(run.text, size, style.bold);
+    const double baseline = run.shift < 0   ? -kSubscriptDrop * style.size
+                            : run.shift > 0 ? kSuperscriptRise * style.size
+                                            : 0.0;
+    out.push_back({run.text, size, x, baseline, m});
+    x += m.width;
+  }
+  return x;
+}
+
+std::vector<std::string> linesOf(const std::string& markup) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  for (std::size_t nl; (nl = markup.find('\n', start)) != std::string::npos; start = nl + 1)
+    lines.push_back(markup.substr(start, nl - start));
+  lines.push_back(markup.substr(start));
+  return lines;
+}
+
+}  // namespace
+
+std::array<double, 2> measureText(const std::string& markup, const TextStyle& style) {
+  const RunMetrics line = metricsOf("Hg", static_cast<int>(std::lround(style.size)), style.bold);
+  double width = 0;
+  const std::vector<std::string> lines = linesOf(markup);
+  for (const std::string& l : lines) {
+    std::vector<PlacedRun> runs;
+    width = std::max(width, placeLine(l, style, runs));
+  }
+  return {width, (line.ascent + line.descent) * static_cast<double>(lines.size())};
+}
+
+std::string wrapText(const std::string& markup, const TextStyle& style, double maxWidth) {
+  // Words: split at spaces outside braces.
+  std::vector<std::string> words(1);
+  int depth = 0;
+  for (char ch : markup) {
+    depth += ch == '{' ? 1 : ch == '}' ? -1 : 0;
+    if (ch == ' ' && depth == 0)
+      words.emplace_back();
+    else
+      words.back() += ch;
+  }
+  std::string out, line;
+  for (const std::string& word : words) {
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && measureText(longer, style)[0] > maxWidth) {
+      out += line + "\n";
+      line = word;
+    } else {
+      line = longer;
+    }
+  }
+  return out + line;
+}
+
+void addText(vtkRenderer* renderer, const std::string& markup, const TextStyle& style,
+             const Anchor& anchor, int horizontal, int vertical, double dx, double dy,
+             double degrees) {
+  const RunMetrics line = metricsOf("Hg", static_cast<int>(std::lround(style.size)), style.bold);
+  const double lineHeight = line.ascent + line.descent;
+  const std::vector<std::string> lines = linesOf(markup);
+  const double height = lineHeight * static_cast<double>(lines.size());
+
+  // The reference point: the anchor itself.
+  vtkNew<vtkCoordinate> reference;
+  if (anchor.world)
+    reference->SetCoordinateSystemToWorld();
+  else
+    reference->SetCoordinateSystemToNormalizedViewport();
+  reference->SetValue(anchor.at[0], anchor.at[1], anchor.at[2]);
+
+  const double c = std::cos(degrees * M_PI / 180), s = std::sin(degrees * M_PI / 180);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    std::vector<PlacedRun> runs;
+    const double width = placeLine(lines[k], style, runs);
+    // The line's box in label coordinates: x from 0, the line's baseline at y.
+    const double x0 = horizontal == VTK_TEXT_LEFT       ? 0.0
+                      : horizontal == VTK_TEXT_CENTERED ? -0.5 * width
+                                                        : -width;
+    const double top = vertical == VTK_TEXT_TOP        ? 0.0
+                       : vertical == VTK_TEXT_CENTERED ? 0.5 * height
+                                                       : height;
+    const double baseline = top - line.ascent - lineHeight * static_cast<double>(k);
+    for (const PlacedRun& run : runs) {
+      // The run's bottom-left corner (bottom of its own font line), turned about the anchor.
+      const double x = x0 + run.x, y = baseline + run.baseline - run.metrics.descent;
+      auto actor = vtkSmartPointer<vtkTextActor>::New();
+      actor->SetInput(run.text.c_str());
+      styleText(actor->GetTextProperty(), run.size, style.bold);
+      actor->GetTextProperty()->SetColor(style.colour[0], style.colour[1], style.colour[2]);
+      actor->GetTextProperty()->SetJustificationToLeft();
+      actor->GetTextProperty()->SetVerticalJustificationToBottom();
+      actor->GetTextProperty()->SetOrientation(degrees);
+      if (style.background) {
+        actor->GetTextProperty()->SetBackgroundColor(1, 1, 1);
+        actor->GetTextProperty()->SetBackgroundOpacity(1);
+      }
+      actor->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+      actor->GetPositionCoordinate()->SetReferenceCoordinate(reference);
+      actor->GetPositionCoordinate()->SetValue(dx + c * x - s * y, dy + s * x + c * y);
+      renderer->AddActor2D(actor);
+    }
+  }
+}
+
+}  // namespace loci

@@ -39,14 +39,15 @@ gtest_discover_tests(io_tests PROPERTIES LABELS unit)
 add_executable(render_tests render/test_contours.cpp render/test_compare_figures.cpp)
 target_link_libraries(render_tests PRIVATE loci_render loci_io GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE
+  LOCI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LOCI_SCENES="${PROJECT_SOURCE_DIR}/scenes"
   LOCI_FIGURES="${PROJECT_SOURCE_DIR}/figures")
 gtest_discover_tests(render_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
 # Tests that run the executable, as a user would, with DISPLAY unset.
 add_executable(cli_tests cli/run_loci.cpp cli/test_pose_cli.cpp cli/test_render_cli.cpp
-  cli/test_compare_cli.cpp)
-target_link_libraries(cli_tests PRIVATE loci_kinematics nlohmann_json::nlohmann_json
+  cli/test_compare_cli.cpp cli/test_referee_cli.cpp)
+target_link_libraries(cli_tests PRIVATE loci_kinematics loci_compare nlohmann_json::nlohmann_json
   VTK::IOImage VTK::IOXML GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   LOCI_EXECUTABLE="$<TARGET_FILE:loci>"

@@ -12,10 +12,12 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
+#include "figure/titles.hpp"
 #include "io/scene_file.hpp"
 #include "kinematics/inverse_position.hpp"
 #include "render/figure.hpp"
@@ -27,8 +29,12 @@ namespace {
 class PaperFigureCurves : public ::testing::TestWithParam<const char*> {
  protected:
   void SetUp() override {
-    scene_ =
-        loadSceneFile(std::string(LOCI_SCENES) + "/" + GetParam() + ".toml", panelKinds()).scene;
+    // A paper figure by name, or a scene of tests/data/scenes by its path there.
+    const std::string name = GetParam();
+    const std::string file = name.find('/') == std::string::npos
+                                 ? std::string(LOCI_SCENES) + "/" + name + ".toml"
+                                 : std::string(LOCI_TEST_DATA) + "/scenes/" + name + ".toml";
+    scene_ = loadSceneFile(file, panelKinds()).scene;
     figure_ = computeFigure(scene_);
   }
   Scene scene_;
@@ -190,8 +196,26 @@ TEST_P(PaperFigureCurves, EveryCurveIsWholeAndInsideThePlane) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, PaperFigureCurves,
                          ::testing::Values("fig02", "fig03", "fig04", "fig08", "fig09", "fig10",
-                                           "fig11", "fig12", "fig13"),
-                         [](const auto& info) { return std::string(info.param); });
+                                           "fig11", "fig12", "fig13", "referee/several_levels",
+                                           "referee/four_panels_odd_ranges",
+                                           "referee/normalised_rotvec"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '/', '_');
+                           return name;
+                         });
+
+// The default title names every panel's fields, the plane and the parametrisation.
+TEST(DefaultTitle, NamesEveryPanelsFields) {
+  const Scene s = loadSceneFile(std::string(LOCI_TEST_DATA) + "/scenes/referee/untitled_mixed.toml",
+                                panelKinds())
+                      .scene;
+  EXPECT_EQ(defaultTitle(s),
+            "L_{1}, L_{2} and L_{3}, the singularity loci det D = 0 and level curves L_{1} = "
+            "400.1622 mm over (θ₁, θ₃) at θ₂ = 130°, xyz");
+  EXPECT_EQ(levelsText(Field::DetDOmega, {-1e15, 0, 2.5e15}),
+            "det D_{ω} = −1, 0, 2.5 ×10^{15} mm⁶");
+}
 
 TEST(ImageData, HoldsEveryFieldAsANamedPointArray) {
   Scene scene;

@@ -77,6 +77,17 @@ foreach(scene ${LOCI_SCENE_FILES})
     EXPECT match LABEL image PREFIX image.)
 endforeach()
 
+# The referee scenes (data/scenes/referee), each guarded by its own baseline in
+# data/referee-figures, but the 3000 x 4500 one (its test compares it with large_1x instead).
+file(GLOB LOCI_REFEREE_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/referee/*.toml)
+foreach(scene ${LOCI_REFEREE_SCENES})
+  get_filename_component(name ${scene} NAME_WE)
+  if(NOT name STREQUAL "large")
+    loci_add_image_test(${scene} ${CMAKE_CURRENT_SOURCE_DIR}/data/referee-figures/${name}.png
+      EXPECT match LABEL image PREFIX image.referee.)
+  endif()
+endforeach()
+
 # Tests of the tests: perturbed scenes must not pass for their unperturbed baselines.
 file(GLOB LOCI_PERTURBED_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/perturbed/*.toml)
 foreach(scene ${LOCI_PERTURBED_SCENES})

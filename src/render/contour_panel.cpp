@@ -15,7 +15,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <optional>
 
 #include "fields/refine.hpp"
 #include "figure/panel_kind.hpp"
@@ -100,16 +99,26 @@ std::vector<std::string> contourStatements(const Panel& panel, const Scene& scen
   return said;
 }
 
-/// The vertex in the middle of the longest polyline of `curves`, or nothing if it has none.
-std::optional<Vec2> labelPoint(vtkPolyData* curves) {
-  vtkNew<vtkIdList> ids, longest;
-  vtkCellArray* lines = curves->GetLines();
-  for (lines->InitTraversal(); lines->GetNextCell(ids);)
-    if (ids->GetNumberOfIds() > longest->GetNumberOfIds()) longest->DeepCopy(ids);
-  if (longest->GetNumberOfIds() < 2) return std::nullopt;
-  double x[3];
-  curves->GetPoint(longest->GetId(longest->GetNumberOfIds() / 2), x);
-  return Vec2(x[0], x[1]);
+/// Where a level's label may go: vertices along its polylines, longest polylines first, at
+/// the middle, then the quarters, then the eighths of each.
+std::vector<Vec2> labelCandidates(vtkPolyData* curves) {
+  std::vector<std::vector<vtkIdType>> lines;
+  vtkNew<vtkIdList> ids;
+  vtkCellArray* cells = curves->GetLines();
+  for (cells->InitTraversal(); cells->GetNextCell(ids);) {
+    std::vector<vtkIdType>& line = lines.emplace_back();
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) line.push_back(ids->GetId(k));
+  }
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  std::vector<Vec2> candidates;
+  for (const auto& line : lines)
+    for (double t : {0.5, 0.25, 0.75, 0.125, 0.875, 0.375, 0.625}) {
+      double x[3];
+      curves->GetPoint(line[static_cast<std::size_t>(t * static_cast<double>(line.size() - 1))], x);
+      candidates.emplace_back(x[0], x[1]);
+    }
+  return candidates;
 }
 
 void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
@@ -198,7 +207,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     if (levels.size() > 1) levelColour(n, levels.size(), colour);
     for (const auto& [data, rgb] : {std::pair{curves[n].own, static_cast<const double*>(colour)},
                                     {curves[n].angles, kGrey}}) {
-      auto actor = curveActor(data, rgb, style.line());
+      auto actor = curveActor(thinnedForDrawing(data, 1.5 * k, sy), rgb, style.line());
       actor->SetScale(1, sy, 1);
       r->AddActor(actor);
     }
@@ -241,17 +250,32 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
             0, -(gap + headingHeight + 0.5 * gap + 1.1 * labelHeight * n));
   }
 
-  // Several levels: each labelled on its longest curve, in its colour.
+  // Several levels: each labelled on one of its curves, in its colour, where the label is
+  // inside the frame and clear of the labels already placed (pixel distances).
   if (levels.size() > 1) {
     const ValuesText values = valuesText(f, levels);
-    for (std::size_t n = 0; n < levels.size(); ++n)
-      if (const auto point = labelPoint(curves[n].own)) {
+    std::vector<std::pair<Vec2, std::array<double, 2>>> placed;  // centre (px), extent
+    for (std::size_t n = 0; n < levels.size(); ++n) {
+      const std::array<double, 2> extent = measureText(values.values[n], label);
+      for (const Vec2& uv : labelCandidates(curves[n].own)) {
+        const Vec2 px(bx0 + (uv[0] - u0) / k, by0 + (uv[1] - v0) * sy / k);
+        const bool inside =
+            px[0] - 0.5 * extent[0] > bx0 + gap && px[0] + 0.5 * extent[0] < bx0 + bw - gap &&
+            px[1] - 0.5 * extent[1] > by0 + gap && px[1] + 0.5 * extent[1] < by0 + bh - gap;
+        const bool clear = std::all_of(placed.begin(), placed.end(), [&](const auto& other) {
+          return std::abs(px[0] - other.first[0]) > 0.5 * (extent[0] + other.second[0]) + gap ||
+                 std::abs(px[1] - other.first[1]) > 0.5 * (extent[1] + other.second[1]) + gap;
+        });
+        if (!inside || !clear) continue;
+        placed.push_back({px, extent});
         double colour[3];
         levelColour(n, levels.size(), colour);
-        TextStyle inLine{style.labelFont(), false, colour, true};
-        addText(r, values.values[n], inLine, Anchor::inWorld(at((*point)[0], (*point)[1])),
-                VTK_TEXT_CENTERED, VTK_TEXT_CENTERED);
+        const TextStyle inLine{style.labelFont(), false, colour, true};
+        addText(r, values.values[n], inLine, Anchor::inWorld(at(uv[0], uv[1])), VTK_TEXT_CENTERED,
+                VTK_TEXT_CENTERED);
+        break;
       }
+    }
   }
 
   // What the picture alone cannot say, in the middle of the frame.

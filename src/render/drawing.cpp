@@ -13,6 +13,9 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace loci {
 namespace {
 
@@ -97,6 +100,30 @@ vtkSmartPointer<vtkPolyData> selectCurves(vtkPolyData* curves, Field field, doub
     if (fieldIds->GetValue(cell) == static_cast<int>(field) && levels->GetValue(cell) == level &&
         (representation < 0 || kinds->GetValue(cell) == representation))
       lines->InsertNextCell(ids);
+  out->SetLines(lines);
+  return out;
+}
+
+vtkSmartPointer<vtkPolyData> thinnedForDrawing(vtkPolyData* curves, double step, double yScale) {
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(curves->GetPoints());
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIdList> ids, kept;
+  vtkCellArray* all = curves->GetLines();
+  for (all->InitTraversal(); all->GetNextCell(ids);) {
+    kept->Reset();
+    const vtkIdType n = ids->GetNumberOfIds();
+    double last[3];
+    for (vtkIdType k = 0; k < n; ++k) {
+      double x[3];
+      curves->GetPoint(ids->GetId(k), x);
+      if (k == 0 || k == n - 1 || std::hypot(x[0] - last[0], yScale * (x[1] - last[1])) >= step) {
+        kept->InsertNextId(ids->GetId(k));
+        std::copy(x, x + 3, last);
+      }
+    }
+    lines->InsertNextCell(kept);
+  }
   out->SetLines(lines);
   return out;
 }

@@ -63,6 +63,11 @@ class Lines {
 vtkSmartPointer<vtkPolyData> selectCurves(vtkPolyData* curves, Field field, double level,
                                           int representation = -1);
 
+/// `curves` for drawing: each polyline keeps its ends and only the vertices at least `step`
+/// (world units, y counted `yScale` times) from the last one kept. Lines of many sub-pixel
+/// segments come out beaded from llvmpipe; the data files keep every vertex.
+vtkSmartPointer<vtkPolyData> thinnedForDrawing(vtkPolyData* curves, double step, double yScale = 1);
+
 /// Polylines in one colour and width, unlit, lifted by `zLift` in world z.
 vtkSmartPointer<vtkActor> curveActor(vtkPolyData* data, const double colour[3], double width,
                                      double zLift = 0);

@@ -3,6 +3,7 @@
 /// over parts of it.
 #pragma once
 
+#include <algorithm>
 #include <array>
 
 class vtkRenderWindow;

@@ -103,21 +103,33 @@ vtkSmartPointer<vtkPolyData> surfaceData(const SampledPlane& s, Field f, const W
   return surface;
 }
 
-/// Ticks by count alone (a 3D axis's length on screen depends on the view).
-AxisTicks countTicks(double lo, double hi, bool angles) {
+/// About how many world units a pixel of a 3D plot in a `width` × `height` viewport spans:
+/// the box's side fills about 0.46 of the smaller dimension once the camera is reset.
+double worldPerPixelOf(double width, double height) {
+  return kSide / (0.46 * std::min(width, height));
+}
+
+/// The z axis's ticks, over [lo, hi] in label units, for a z axis `worldHeight` world units
+/// high: as many as its labels leave room for, stacked (the colour bar shares them).
+AxisTicks zAxisTicks(double lo, double hi, double worldHeight, double worldPerPixel,
+                     const FigureStyle& style) {
+  const double labelHeight = measureText("0", TextStyle{style.labelFont()})[1];
   return chooseTicks(
-      lo, hi, 1, angles, [](const std::string&) { return 0.0; }, 0);
+      lo, hi, 0.88 * worldHeight / worldPerPixel, false,
+      [&](const std::string&) { return labelHeight; }, 0.5 * labelHeight);
 }
 
 /// A box with labelled ticks on three edges: u along the front, v along the right side, z up
 /// the front-left corner, for a camera looking from (+u, −v, +z). Returns the bounds of the box
 /// and its label anchors, for framing the camera (the labels are 2D overlays, which VTK leaves
 /// out of a renderer's bounds).
+/// `worldPerPixel` says how large the plot is drawn: ticks and the offsets of labels are sized
+/// in pixels, so that a small plot keeps its labels clear of one another.
 std::array<double, 6> addAxes3D(vtkRenderer* r, const Plane& p, const Parametrisation& c,
                                 const World& world, const AxisTicks& zTicks, double zLo, double zHi,
-                                const FigureStyle& style) {
+                                const FigureStyle& style, double worldPerPixel) {
   const double u0 = p.uRange[0], u1 = p.uRange[1], v0 = p.vRange[0], v1 = p.vRange[1];
-  const double tick = 0.02 * kSide;
+  const double tick = 7.2 * style.scale * worldPerPixel;
   const auto at = [&](double u, double v, double value) { return world.at(u, v, value); };
   Lines box, grid;
   // Floor and the two back walls.
@@ -131,7 +143,11 @@ std::array<double, 6> addAxes3D(vtkRenderer* r, const Plane& p, const Parametris
   box.add(at(u0, v1, zHi), at(u1, v1, zHi));
   box.add(at(u0, v0, zHi), at(u0, v1, zHi));
   const TextStyle label{style.labelFont()}, title{style.headingFont()};
-  const AxisTicks uTicks = countTicks(u0, u1, true), vTicks = countTicks(v0, v1, true);
+  // An axis of the box is drawn about 0.7 of its side long, foreshortened.
+  const double axisPixels = 0.7 * kSide / worldPerPixel;
+  const auto width = [&](const std::string& text) { return measureText(text, label)[0]; };
+  const AxisTicks uTicks = chooseTicks(u0, u1, axisPixels, true, width, 2 * style.gap());
+  const AxisTicks vTicks = chooseTicks(v0, v1, axisPixels, true, width, 2 * style.gap());
   for (std::size_t n = 0; n < uTicks.values.size(); ++n) {
     const double u = uTicks.values[n];
     box.add(at(u, v0, zLo), at(u, v0, zLo) - Vec3(0, tick, 0));
@@ -255,7 +271,9 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     world.title = std::string(d.label) + (unit.empty() ? "" : " (" + unit + ")");
     const double step = niceStep(maxAbs / world.unit, 3);
     const double top = std::ceil(maxAbs / world.unit / step) * step;  // in label units
-    const AxisTicks zTicks = countTicks(-top, top, false);
+    // Ticks for the plot's estimated size (its width less a column of about 15 %).
+    const AxisTicks zTicks = zAxisTicks(-top, top, 2 * top * world.unit * world.scale,
+                                        worldPerPixelOf(0.85 * W, H), style);
 
     // The colour bar's column, then the 3D plot beside it.
     const std::string barTitle = std::string(d.label) + (unit.empty() ? "" : "\n" + unit);
@@ -293,14 +311,18 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     r->AddActor(surface);
 
     // The zero level on the surface (z = 0 there), as in the contour panel.
-    vtkSmartPointer<vtkActor> zero =
-        curveActor(selectCurves(fig.curves, f, 0.0), kBlack, style.line());
+    // (Thinned to vertices about 1.5 pixels apart, in the plot's u degrees.)
+    vtkSmartPointer<vtkActor> zero = curveActor(
+        thinnedForDrawing(selectCurves(fig.curves, f, 0.0),
+                          1.5 * worldPerPixelOf(W - column, H) / world.su, world.sv / world.su),
+        kBlack, style.line());
     zero->SetScale(world.su, world.sv, 1);
     zero->SetPosition(-p.uRange[0] * world.su, -p.vRange[0] * world.sv, 0);
     r->AddActor(zero);
 
     const std::array<double, 6> bounds =
-        addAxes3D(r, p, c, world, zTicks, -top * world.unit, top * world.unit, style);
+        addAxes3D(r, p, c, world, zTicks, -top * world.unit, top * world.unit, style,
+                  worldPerPixelOf(W - column, H));
     cameraFor3D(r, 0, bounds);
 
     // The colour bar: a strip of vertex colours (smooth at any size), ticks and labels.
@@ -366,8 +388,10 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
             Anchor::inViewport((3 * gap + swatch) / column, y / H), VTK_TEXT_LEFT,
             VTK_TEXT_CENTERED);
   }
-  const AxisTicks zTicks = countTicks(lo, hi, false);
-  cameraFor3D(r, 0.5 * (hi - lo) * world.scale, addAxes3D(r, p, c, world, zTicks, lo, hi, style));
+  const AxisTicks zTicks =
+      zAxisTicks(lo, hi, (hi - lo) * world.scale, worldPerPixelOf(W - column, H), style);
+  cameraFor3D(r, 0.5 * (hi - lo) * world.scale,
+              addAxes3D(r, p, c, world, zTicks, lo, hi, style, worldPerPixelOf(W - column, H)));
 }
 
 class SurfacePanel final : public PanelKind {

@@ -32,9 +32,9 @@ class RefereeScenes : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     std::vector<std::string> arguments{"render"};
-    for (const char* name :
-         {"singular_design", "untitled_mixed", "four_panels_odd_ranges", "large", "large_1x",
-          "several_levels", "unreached_level", "uneven_step", "normalised_rotvec"})
+    for (const char* name : {"singular_design", "untitled_mixed", "four_panels_odd_ranges", "large",
+                             "large_1x", "several_levels", "unreached_level", "uneven_step",
+                             "normalised_rotvec", "six_panels", "small_one_panel"})
       arguments.push_back(kReferee + name + ".toml");
     for (const char* a : {"-o", "", "-j", "2"}) arguments.emplace_back(a);
     arguments[arguments.size() - 3] = dir_.string();
@@ -144,7 +144,7 @@ TEST_F(RefereeScenes, ASingularDesignClaimsNoLoci) {
 // rows of every figure are white.
 TEST_F(RefereeScenes, NothingTouchesTheEdges) {
   for (const char* name : {"four_panels_odd_ranges", "normalised_rotvec", "untitled_mixed",
-                           "several_levels", "large"}) {
+                           "several_levels", "large", "six_panels", "small_one_panel"}) {
     const RgbImage image = read(name);
     long dark = 0;
     for (int y = 0; y < image.height; ++y)

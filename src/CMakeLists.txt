@@ -50,9 +50,11 @@ set(LOCI_VTK_MODULES
   VTK::IOImage VTK::IOXML VTK::RenderingCore VTK::RenderingOpenGL2 VTK::CommonColor
   VTK::RenderingFreeType VTK::RenderingAnnotation)
 
+# Each panel kind is one file, render/NAME_panel.cpp, found here by its name, and one row of
+# render/panel_kinds.cpp.
+file(GLOB LOCI_PANEL_KINDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_panel.cpp)
 add_library(loci_render STATIC
   render/colour_bar.cpp
-  render/contour_panel.cpp
   render/contours.cpp
   render/draining_mapper.cpp
   render/drawing.cpp
@@ -62,8 +64,8 @@ add_library(loci_render STATIC
   render/panel_canvas.cpp
   render/panel_kinds.cpp
   render/png_image.cpp
-  render/surface_panel.cpp
-  render/text.cpp)
+  render/text.cpp
+  ${LOCI_PANEL_KINDS})
 # libOSMesa first, so that GL 1.1 symbols bind to it rather than to libGL (offscreen_window_osmesa.cpp).
 target_link_libraries(loci_render PUBLIC loci_fields loci_compare loci_io ${OSMESA_LIBRARY} ${LOCI_VTK_MODULES} ${CMAKE_DL_LIBS})
 target_include_directories(loci_render PRIVATE ${OSMESA_INCLUDE_DIR})

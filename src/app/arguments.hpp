@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
-#include "kinematics/parametrisation.hpp"
 #include "kinematics/manipulator.hpp"
+#include "kinematics/parametrisation.hpp"
 
 namespace loci {
 

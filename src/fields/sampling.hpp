@@ -4,9 +4,9 @@
 /// The fields equal the per-pose functions (field.hpp, kinematics/) to rounding: the sampler
 /// builds R = F0 F1 F2 from tables of sines and cosines of the grid's angles (one factor per
 /// angle), reads det E off the factors (E's column j is the rotation axis of θ_j in frame A),
-/// and takes det D = det E · det D_ω (docs/MATHEMATICS.md), so that ∂R/∂θ is never formed. Rows of the grid
-/// are spread over the machine's cores; every sample is computed alone, so the result does not
-/// depend on the number of threads.
+/// and takes det D = det E · det D_ω (docs/MATHEMATICS.md), so that ∂R/∂θ is never formed. Rows of
+/// the grid are spread over the machine's cores; every sample is computed alone, so the result does
+/// not depend on the number of threads.
 #pragma once
 
 #include <array>

@@ -6,8 +6,8 @@
 /// writes C L̇ + D θ̇ = 0 with the same D: a sign slip; loci keeps the paper's D.)
 #pragma once
 
-#include "kinematics/parametrisation.hpp"
 #include "kinematics/manipulator.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "kinematics/types.hpp"
 
 namespace loci {

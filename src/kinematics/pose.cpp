@@ -9,8 +9,8 @@
 
 namespace loci {
 
-PoseAnalysis analysePose(const Manipulator& m, const Parametrisation& convention, const Vec3& anglesDeg,
-                         const SingularityTolerance& tolerance) {
+PoseAnalysis analysePose(const Manipulator& m, const Parametrisation& convention,
+                         const Vec3& anglesDeg, const SingularityTolerance& tolerance) {
   PoseAnalysis p;
   p.anglesDeg = anglesDeg;
   p.orientation = orientation(convention, radians(anglesDeg));

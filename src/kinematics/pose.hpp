@@ -2,8 +2,8 @@
 /// @brief Everything loci knows about one pose, computed in one call.
 #pragma once
 
-#include "kinematics/parametrisation.hpp"
 #include "kinematics/manipulator.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "kinematics/singularity.hpp"
 #include "kinematics/types.hpp"
 
@@ -27,7 +27,7 @@ struct PoseAnalysis {
   bool representationSingular;  ///< the angles are singular (|det E| ≤ tolerance)
 };
 
-PoseAnalysis analysePose(const Manipulator& m, const Parametrisation& convention, const Vec3& anglesDeg,
-                         const SingularityTolerance& tolerance = {});
+PoseAnalysis analysePose(const Manipulator& m, const Parametrisation& convention,
+                         const Vec3& anglesDeg, const SingularityTolerance& tolerance = {});
 
 }  // namespace loci

@@ -32,6 +32,7 @@ add_library(loci_figure STATIC
   figure/layout.cpp
   figure/markup.cpp
   figure/scene_key.cpp
+  figure/statements.cpp
   figure/ticks.cpp
   figure/titles.cpp)
 target_link_libraries(loci_figure PUBLIC loci_fields)

@@ -17,8 +17,8 @@ add_executable(fields_tests unit/test_sampling.cpp unit/test_refine.cpp)
 target_link_libraries(fields_tests PRIVATE loci_fields GTest::gtest_main)
 gtest_discover_tests(fields_tests PROPERTIES LABELS unit)
 
-# Unit tests of the figure description: tick and label arithmetic (no VTK).
-add_executable(figure_tests unit/test_markup.cpp unit/test_ticks.cpp)
+# Unit tests of the figure description: ticks, label markup, statements (no VTK).
+add_executable(figure_tests unit/test_markup.cpp unit/test_statements.cpp unit/test_ticks.cpp)
 target_link_libraries(figure_tests PRIVATE loci_figure GTest::gtest_main)
 gtest_discover_tests(figure_tests PROPERTIES LABELS unit)
 

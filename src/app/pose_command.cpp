@@ -106,7 +106,10 @@ CLI::App& addPoseCommand(CLI::App& app, PoseOptions& options) {
   CLI::App* pose = app.add_subcommand("pose",
                                       "Kinematics of one pose: lengths, Jacobians, "
                                       "determinants, condition number, singularity");
-  pose->add_option("angles", options.angles, "θ1 θ2 θ3 in degrees")->required()->expected(3);
+  pose->add_option("angles", options.angles,
+                   "The three coordinates in degrees: θ1 θ2 θ3 (r1 r2 r3 for rotvec)")
+      ->required()
+      ->expected(3);
   std::string conventionNames;
   for (const Parametrisation& c : parametrisations())
     conventionNames += "\n  " + std::string(c.name) + ": " + std::string(c.formula);
@@ -122,14 +125,18 @@ CLI::App& addPoseCommand(CLI::App& app, PoseOptions& options) {
 
 void runPose(const PoseOptions& options, std::ostream& out) {
   if (options.angles.size() != 3)
-    throw InputError("pose: expected three angles θ1 θ2 θ3 (degrees), got " +
+    throw InputError("pose: expected three coordinates, θ1 θ2 θ3 or r1 r2 r3 (degrees), got " +
                      std::to_string(options.angles.size()));
+  const Parametrisation& convention = conventionArgument(options.convention);
+  // Named as the parametrisation names them: "angle θ2" for Euler angles, "r2" for rotvec.
   Vec3 angles;
-  for (int j = 0; j < 3; ++j)
-    angles[j] = parseFiniteNumber(options.angles[j], "angle θ" + std::to_string(j + 1));
+  for (int j = 0; j < 3; ++j) {
+    const std::string key(convention.coordinates[j].key);
+    const std::string name = key.rfind("theta", 0) == 0 ? "angle θ" + key.substr(5) : key;
+    angles[j] = parseFiniteNumber(options.angles[j], name);
+  }
   if (!std::isfinite(options.tolerance) || options.tolerance < 0)
     throw InputError("--tolerance: must be a finite number ≥ 0");
-  const Parametrisation& convention = conventionArgument(options.convention);
   const Manipulator manipulator = manipulatorArgument(options.manipulatorFile);
 
   const PoseAnalysis p =

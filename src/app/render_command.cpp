@@ -36,9 +36,9 @@ std::string gridText(const Domain& domain) {
          std::to_string(v.count(2));
 }
 
-/// Makes the output directory `dir` of `option`, or says why it cannot be written to: checked
-/// before any scene is read or sampled.
-void prepareOutputDirectory(const std::string& dir, const char* option) {
+/// Checks the output directory `dir` of `option` before any scene is read: a file, an image's
+/// name (fig.png), or a path under a file is refused with the reason. Nothing is created.
+void checkOutputPath(const std::string& dir, const char* option) {
   const std::string culprit = std::string(option) + " '" + dir + "'";
   // A name like fig.png is a file the user meant to write; loci writes DIR/NAME.png.
   const std::string extension = fs::path(dir).extension().string();
@@ -51,6 +51,22 @@ void prepareOutputDirectory(const std::string& dir, const char* option) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw InputError(culprit + ": is a file, not a directory");
+  // The nearest part of the path that exists must be a directory to make the rest in.
+  for (fs::path p = fs::path(dir).parent_path(); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p, ec)) {
+      if (!fs::is_directory(p, ec))
+        throw InputError(culprit + ": cannot create the directory: '" + p.string() + "' is a file");
+      break;
+    }
+    if (p == p.parent_path()) break;
+  }
+}
+
+/// Makes the output directory `dir` of `option` and checks that files can be written into it,
+/// after the scenes are read and before any is sampled.
+void makeOutputDirectory(const std::string& dir, const char* option) {
+  const std::string culprit = std::string(option) + " '" + dir + "'";
+  std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
     throw InputError(
@@ -83,8 +99,8 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options) {
 }
 
 int runRender(const RenderOptions& options) {
-  prepareOutputDirectory(options.outputDir, "-o");
-  if (options.dataDir) prepareOutputDirectory(*options.dataDir, "--data");
+  checkOutputPath(options.outputDir, "-o");
+  if (options.dataDir) checkOutputPath(*options.dataDir, "--data");
 
   // Every scene is read first: bad ones are reported and skipped, the others rendered.
   std::vector<Scene> scenes;
@@ -119,6 +135,12 @@ int runRender(const RenderOptions& options) {
       if (scenes[j].name == scenes[k].name)
         throw InputError("scenes '" + scenes[j].file + "' and '" + scenes[k].file +
                          "' would both write " + scenes[k].name + ".png; rename one");
+
+  // The directories, made once the scenes are known to be worth writing.
+  if (!scenes.empty()) {
+    makeOutputDirectory(options.outputDir, "-o");
+    if (options.dataDir) makeOutputDirectory(*options.dataDir, "--data");
+  }
 
   // What a killed run left: temporaries of the files this run writes.
   for (const Scene& scene : scenes) {

@@ -15,8 +15,11 @@ inline constexpr double kTitleHeight = 100;
 /// Below this scale, labels would be under 8 pixels high: such a scene is refused.
 inline constexpr double kSmallestScale = 0.5;
 
-/// The figure's width over 1000 pixels, or less if its height leaves a panel under 300 pixels
-/// at that scale; text, lines and margins are multiplied by it.
+/// The figure's width over 1000 pixels, or less if its height leaves a panel (by its share of
+/// the height) under 300 pixels at that scale; text, lines and margins are multiplied by it.
 double figureScale(const Scene& scene);
+
+/// The height in pixels at which every panel of the scene gets 300 pixels at `scale`.
+double heightNeeded(const Scene& scene, double scale);
 
 }  // namespace loci

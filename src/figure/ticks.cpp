@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace loci {
 
 double niceStep(double range, int count) {
+  if (!(range > 0) || !std::isfinite(range)) return 1;  // nothing to divide: any step will do
   const double raw = range / count;
   const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
   for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
@@ -15,10 +17,24 @@ double niceStep(double range, int count) {
   return 10 * magnitude;
 }
 
+namespace {
+
+/// The multiples k · step within [lo, hi] (ends included to 1e-9 of a step): first and last k.
+std::pair<double, double> tickIndices(double lo, double hi, double step) {
+  return {std::ceil(lo / step - 1e-9), std::floor(hi / step + 1e-9)};
+}
+
+}  // namespace
+
 std::vector<double> ticks(double lo, double hi, double step) {
   std::vector<double> t;
-  for (double x = std::ceil(lo / step - 1e-9) * step; x <= hi + 1e-9 * step; x += step)
+  const auto [first, last] = tickIndices(lo, hi, step);
+  // A step below the numbers' resolution, or one that would give absurdly many, gives none.
+  if (!(step > 0) || !(last - first < 1e6) || lo + step == lo || hi + step == hi) return t;
+  for (double k = first; k <= last; ++k) {
+    const double x = k * step;
     t.push_back(std::abs(x) < 1e-12 * step ? 0.0 : x);
+  }
   return t;
 }
 
@@ -41,6 +57,7 @@ namespace {
 /// Candidate steps for a range, ascending.
 std::vector<double> candidateSteps(double span, bool angles) {
   std::vector<double> steps;
+  if (!(span > 0) || !std::isfinite(span)) return {1.0};
   if (angles && span >= 1) {
     for (double s : {1.0, 2.0, 5.0, 10.0, 15.0, 30.0, 45.0, 60.0, 90.0, 180.0}) steps.push_back(s);
     for (double s = 360; s <= 2 * span + 360; s *= 2) steps.push_back(s);
@@ -52,7 +69,9 @@ std::vector<double> candidateSteps(double span, bool angles) {
   return steps;
 }
 
-AxisTicks ticksAt(double lo, double hi, double step) {
+}  // namespace
+
+AxisTicks ticksWithStep(double lo, double hi, double step) {
   AxisTicks t;
   t.step = step;
   t.values = ticks(lo, hi, step);
@@ -62,16 +81,20 @@ AxisTicks ticksAt(double lo, double hi, double step) {
   return t;
 }
 
-}  // namespace
-
 AxisTicks chooseTicks(double lo, double hi, double lengthPixels, bool angles,
                       const std::function<double(const std::string&)>& extent, double gapPixels,
                       int maxTicks) {
   const double span = hi - lo;
   AxisTicks fallback;
   for (double step : candidateSteps(span, angles)) {
-    AxisTicks t = ticksAt(lo, hi, step);
-    if (t.values.empty()) break;
+    // Counted before any label is made: a fine step over a wide range is skipped at once.
+    const auto [first, last] = tickIndices(lo, hi, step);
+    if (last - first + 1 > maxTicks && step < span) continue;
+    AxisTicks t = ticksWithStep(lo, hi, step);
+    if (t.values.empty()) {
+      if (step > span) break;  // larger steps have no tick in the range either
+      continue;                // finer than the numbers can tell apart
+    }
     fallback = t;
     if (static_cast<int>(t.values.size()) > maxTicks) continue;
     const double spacing = lengthPixels * step / span;

@@ -30,6 +30,9 @@ struct AxisTicks {
   std::vector<std::string> labels;  ///< formatNumber with decimalsFor(step) decimals
 };
 
+/// The ticks of [lo, hi] at multiples of `step`, labelled in one format.
+AxisTicks ticksWithStep(double lo, double hi, double step);
+
 /// The ticks of an axis over [lo, hi] drawn `lengthPixels` long: the smallest step, among nice
 /// steps (1, 2, 2.5, 5 × 10^k; for angles 1, 2, 5, 10, 15, 30, 45, 60, 90, 180, 360, then
 /// multiples of 360), that gives at most `maxTicks` ticks and leaves `gapPixels` between

@@ -27,9 +27,19 @@ ValuesText valuesText(Field field, const std::vector<double>& values, int signif
                            ? 0
                            : static_cast<int>(std::floor(std::log10(largest)));
   ValuesText t;
-  char format[16];
-  std::snprintf(format, sizeof format, "%%.%dg", exponent == 0 ? significant : 4);
-  for (double x : values) t.values.push_back(formatNumber(x / std::pow(10.0, exponent), format));
+  // With a power of ten factored out, 4 significant digits, more if distinct values would
+  // otherwise read the same (1.2 and 1.2004).
+  for (int digits = exponent == 0 ? significant : 4; digits <= 12; ++digits) {
+    char format[16];
+    std::snprintf(format, sizeof format, "%%.%dg", digits);
+    t.values.clear();
+    for (double x : values) t.values.push_back(formatNumber(x / std::pow(10.0, exponent), format));
+    bool distinct = true;
+    for (std::size_t a = 0; a < values.size() && distinct; ++a)
+      for (std::size_t b = a + 1; b < values.size() && distinct; ++b)
+        distinct = values[a] == values[b] || t.values[a] != t.values[b];
+    if (distinct) break;
+  }
   if (exponent != 0) t.suffix = " ×10^{" + formatNumber(exponent) + "}";
   if (const std::string_view unit = describe(field).unit; !unit.empty())
     t.suffix += " " + std::string(unit);

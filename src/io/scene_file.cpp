@@ -455,14 +455,14 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
   // Room for the panels' text: labels at least 8 pixels high.
   if (const double scale = figureScale(scene); !scene.panels.empty() && scale < kSmallestScale) {
     const toml::node* n = root.get("size");
-    const int needed = static_cast<int>(std::ceil(
-        kSmallestScale * (static_cast<double>(scene.panels.size()) * kPanelHeight + kTitleHeight)));
     d.error(n ? n->source() : toml::source_region{},
             "size: " + std::to_string(scene.size[0]) + " x " + std::to_string(scene.size[1]) +
-                " pixels is too small for " + std::to_string(scene.panels.size()) +
-                " panel(s): their labels would be under 8 pixels; give at least " +
+                " pixels is too small for these " + std::to_string(scene.panels.size()) +
+                " panel(s) and their heights: labels would be under 8 pixels; give at least " +
                 std::to_string(static_cast<int>(kSmallestScale * kReferenceWidth)) +
-                " pixels of width and " + std::to_string(needed) + " of height");
+                " pixels of width and " +
+                std::to_string(static_cast<int>(std::ceil(heightNeeded(scene, kSmallestScale)))) +
+                " of height");
   }
 
   // Read last, so that the scene's own problems are reported even if this file is bad too.
@@ -490,14 +490,20 @@ std::span<const SceneKey> sceneSchema() {
 }
 
 std::string sceneSchemaMarkdown(PanelKinds kinds) {
-  const auto row = [](const SceneKey& k, std::string_view table) {
+  // A table cell: a '|' of the text would end it.
+  const auto cell = [](std::string_view text) {
+    std::string out;
+    for (char ch : text) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+    return out;
+  };
+  const auto row = [&](const SceneKey& k, std::string_view table) {
     return "| " + std::string(table) + " | `" + std::string(k.key) + "` | " +
            std::string(typeText(k.type)) + " | " +
            (k.defaultValue.front() != '"' && k.defaultValue.front() != '[' &&
                     !std::isdigit(static_cast<unsigned char>(k.defaultValue.front()))
                 ? std::string(k.defaultValue)
                 : "`" + std::string(k.defaultValue) + "`") +
-           " | " + std::string(k.meaning) + " |\n";
+           " | " + cell(k.meaning) + " |\n";
   };
   std::string md = "| table | key | type | default | meaning |\n|---|---|---|---|---|\n";
   for (const SceneKey& k : kSchema) {
@@ -515,7 +521,7 @@ std::string sceneSchemaMarkdown(PanelKinds kinds) {
       own += (own.empty() ? "`" : ", `") + std::string(k.key) + "`";
     md += "| `" + std::string(kind->name()) + "` | " +
           (kind->domain() == DomainKind::Plane ? "[plane]" : "[volume]") + " | " +
-          std::string(kind->meaning()) + " | " + (own.empty() ? "none" : own) + " |\n";
+          cell(kind->meaning()) + " | " + (own.empty() ? "none" : own) + " |\n";
   }
   bool anyOwn = false;
   for (const PanelKind* kind : kinds) anyOwn = anyOwn || !kind->keys().empty();
@@ -526,8 +532,8 @@ std::string sceneSchemaMarkdown(PanelKinds kinds) {
   }
   md += "\nFields (`fields`):\n\n| field | label | unit | meaning |\n|---|---|---|---|\n";
   for (const FieldDescriptor& f : fieldDescriptors())
-    md += "| `" + std::string(f.name) + "` | " + plainText(f.label) + " | " +
-          (f.unit.empty() ? "—" : std::string(f.unit)) + " | " + std::string(f.meaning) + " |\n";
+    md += "| `" + std::string(f.name) + "` | " + cell(plainText(f.label)) + " | " +
+          (f.unit.empty() ? "—" : std::string(f.unit)) + " | " + cell(f.meaning) + " |\n";
   return md;
 }
 

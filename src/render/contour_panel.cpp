@@ -18,10 +18,9 @@
 
 #include "fields/refine.hpp"
 #include "figure/panel_kind.hpp"
+#include "figure/statements.hpp"
 #include "figure/ticks.hpp"
 #include "figure/titles.hpp"
-#include "kinematics/geometry_check.hpp"
-#include "kinematics/singularity.hpp"
 #include "render/drawing.hpp"
 #include "render/figure.hpp"
 #include "render/panel_canvas.hpp"
@@ -46,55 +45,26 @@ void levelColour(std::size_t k, std::size_t count, double rgb[3]) {
   for (int c = 0; c < 3; ++c) rgb[c] = dark[c] + t * (light[c] - dark[c]);
 }
 
-double minOf(const std::vector<double>& v) {
-  return *std::min_element(v.begin(), v.end());
-}
-double maxOf(const std::vector<double>& v) {
-  return *std::max_element(v.begin(), v.end());
-}
-
-/// The plane's field `f` equals zero everywhere (to 1e-12 of its scale).
-bool zeroEverywhere(const Scene& scene, const SampledPlane& s, Field f) {
-  double largest = 0;
-  for (double x : s[f]) largest = std::max(largest, std::abs(x));
-  const double scale =
-      describe(f).usesLengths || f == Field::DetE || f == Field::DetDOmegaNormalised
-          ? 1.0
-          : detDOmegaBound(scene.manipulator);
-  return largest <= 1e-12 * scale;
-}
-
 /// The sentences a contour panel says, in markup.
 std::vector<std::string> contourStatements(const Panel& panel, const Scene& scene,
                                            const Figure& fig) {
   std::vector<std::string> said;
   const Field f = panel.fields[0];
-  const FieldDescriptor& d = describe(f);
-  const SampledPlane& s = fig.plane();
   for (double level : panel.numbers("levels", kDefaultLevels)) {
-    if (d.zeroSetFactors && level == 0) {
-      const Field own = (*d.zeroSetFactors)[0];
-      if (zeroEverywhere(scene, s, own))
-        said.push_back(std::string(describe(own).label) + " = 0 everywhere: the design is " +
-                       (isArchitecturallySingular(scene.manipulator)
-                            ? "architecturally singular"
-                            : "singular at every pose of this plane"));
-      continue;
+    if (level == 0) {
+      if (const auto s = zeroEverywhereStatement(f, fig.plane(), scene.manipulator)) {
+        said.push_back(*s);
+        continue;
+      }
+      // det D = 0 is drawn as its factors' zero sets: say when the manipulator's is empty
+      // because its determinant vanishes everywhere.
+      if (const auto& factors = describe(f).zeroSetFactors)
+        if (const auto s = zeroEverywhereStatement((*factors)[0], fig.plane(), scene.manipulator)) {
+          said.push_back(*s);
+          continue;
+        }
     }
-    if (d.signedAboutZero && level == 0 && zeroEverywhere(scene, s, f)) {
-      said.push_back(std::string(d.label) + " = 0 everywhere: the design is " +
-                     (isArchitecturallySingular(scene.manipulator)
-                          ? "architecturally singular"
-                          : "singular at every pose of this plane"));
-      continue;
-    }
-    const double lo = minOf(s[f]), hi = maxOf(s[f]);
-    if (level >= lo && level <= hi) continue;
-    const ValuesText at = valuesText(f, {level});
-    const ValuesText range = valuesText(f, {lo, hi}, 4);
-    said.push_back(std::string(d.label) + " = " + at.values[0] + at.suffix +
-                   " is not reached: " + std::string(d.label) + " spans " + range.values[0] + "–" +
-                   range.values[1] + range.suffix);
+    if (const auto s = unreachedLevelStatement(f, level, fig.plane())) said.push_back(*s);
   }
   return said;
 }
@@ -140,27 +110,31 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     vtkSmartPointer<vtkPolyData> own, angles;
   };
   std::vector<LevelCurves> curves;
-  bool anyOwn = false, anyAngles = false;
   for (double level : levels) {
     curves.push_back(
         {selectCurves(fig.curves, f, level, 0), selectCurves(fig.curves, f, level, 1)});
-    anyOwn = anyOwn || curves.back().own->GetNumberOfLines() > 0;
-    anyAngles = anyAngles || curves.back().angles->GetNumberOfLines() > 0;
   }
-  const bool factored = d.zeroSetFactors && levels.size() == 1 && levels[0] == 0;
+  const bool lociOnly = d.zeroSetFactors && levels.size() == 1 && levels[0] == 0;
 
   // The heading, and a key of the curve families drawn (only those drawn).
   const std::string headingText =
-      factored ? "Singularity loci, " + std::string(d.label) + " = 0" : levelsText(f, levels);
-  std::vector<std::pair<std::string, const double*>> key;
-  if (factored && anyAngles) {
-    if (anyOwn)
+      lociOnly ? "Singularity loci, " + std::string(d.label) + " = 0" : levelsText(f, levels);
+  // When level 0 of a factored field (det D) is drawn, a key of its families, in the colours
+  // they are drawn in, listing only those drawn.
+  const auto zero = std::find(levels.begin(), levels.end(), 0.0);
+  std::vector<std::pair<std::string, std::array<double, 3>>> key;
+  if (d.zeroSetFactors && zero != levels.end()) {
+    const std::size_t n = static_cast<std::size_t>(zero - levels.begin());
+    std::array<double, 3> own{kBlue[0], kBlue[1], kBlue[2]};
+    if (levels.size() > 1) levelColour(n, levels.size(), own.data());
+    if (curves[n].own->GetNumberOfLines() > 0)
       key.emplace_back(
           "━ " + std::string(describe((*d.zeroSetFactors)[0]).label) + " = 0: the manipulator",
-          kBlue);
-    key.emplace_back("━ " + std::string(describe((*d.zeroSetFactors)[1]).label) +
-                         " = 0: the parametrisation only",
-                     kGrey);
+          own);
+    if (curves[n].angles->GetNumberOfLines() > 0)
+      key.emplace_back("━ " + std::string(describe((*d.zeroSetFactors)[1]).label) +
+                           " = 0: the parametrisation only",
+                       std::array<double, 3>{kGrey[0], kGrey[1], kGrey[2]});
   }
 
   // Margins in pixels, measured for the labels: heading and key above, tick labels and axis
@@ -245,7 +219,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   addText(r, headingText, heading, Anchor::inViewport(centre, 1), VTK_TEXT_CENTERED, VTK_TEXT_TOP,
           0, -gap);
   for (std::size_t n = 0; n < key.size(); ++n) {
-    const TextStyle entry{style.labelFont(), false, key[n].second};
+    const TextStyle entry{style.labelFont(), false, key[n].second.data()};
     addText(r, key[n].first, entry, Anchor::inViewport(centre, 1), VTK_TEXT_CENTERED, VTK_TEXT_TOP,
             0, -(gap + headingHeight + 0.5 * gap + 1.1 * labelHeight * n));
   }

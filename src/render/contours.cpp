@@ -17,11 +17,25 @@
 #include <cmath>
 
 #include "fields/refine.hpp"
+#include "figure/statements.hpp"
 #include "kinematics/inverse_position.hpp"
 #include "kinematics/parametrisation.hpp"
 
 namespace loci {
 namespace {
+
+void addArrays(vtkImageData* image,
+               const std::array<std::vector<double>, kAllFields.size()>& values) {
+  for (Field f : kAllFields) {
+    const std::vector<double>& v = values[static_cast<std::size_t>(f)];
+    if (v.empty()) continue;  // a field a volume was not sampled for
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(std::string(fieldName(f)).c_str());
+    array->SetNumberOfValues(static_cast<vtkIdType>(v.size()));
+    std::copy(v.begin(), v.end(), array->GetPointer(0));
+    image->GetPointData()->AddArray(array);
+  }
+}
 
 double maxAbsOf(const std::vector<double>& values) {
   double m = 0;
@@ -99,11 +113,26 @@ std::vector<GridCurve> wholeCurves(std::vector<std::vector<Vec2>> pieces) {
   return curves;
 }
 
-/// Which coordinate a vertex on the plane's boundary must keep (0 for u, 1 for v), or −1.
-int boundaryAxis(const Plane& p, const Vec2& uv) {
-  if (uv[0] == p.uRange[0] || uv[0] == p.uRange[1]) return 0;
-  if (uv[1] == p.vRange[0] || uv[1] == p.vRange[1]) return 1;
+/// Which coordinate a vertex on the plane's boundary must keep (0 for u, 1 for v), or −1; a
+/// vertex within 1e-9 of a cell of the boundary is put exactly on it (the grid's last column,
+/// u0 + (n − 1) · spacing, can miss u1 by a rounding).
+int holdOnBoundary(const Plane& p, Vec2& uv) {
+  const auto snap = [](double& x, const std::array<double, 2>& range, double spacing) {
+    for (double edge : range)
+      if (std::abs(x - edge) <= 1e-9 * spacing) {
+        x = edge;
+        return true;
+      }
+    return false;
+  };
+  if (snap(uv[0], p.uRange, p.uSpacing())) return 0;
+  if (snap(uv[1], p.vRange, p.vSpacing())) return 1;
   return -1;
+}
+
+Vec2 clampedTo(const Plane& p, const Vec2& uv) {
+  return Vec2(std::clamp(uv[0], p.uRange[0], p.uRange[1]),
+              std::clamp(uv[1], p.vRange[0], p.vRange[1]));
 }
 
 }  // namespace
@@ -114,15 +143,18 @@ vtkSmartPointer<vtkImageData> toImageData(const SampledPlane& sampled) {
   image->SetDimensions(p.uCount(), p.vCount(), 1);
   image->SetOrigin(p.uRange[0], p.vRange[0], 0);
   image->SetSpacing(p.uSpacing(), p.vSpacing(), 1);
-  for (Field f : kAllFields) {
-    vtkNew<vtkDoubleArray> array;
-    array->SetName(std::string(fieldName(f)).c_str());
-    const std::vector<double>& values = sampled[f];
-    array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-    std::copy(values.begin(), values.end(), array->GetPointer(0));
-    image->GetPointData()->AddArray(array);
-  }
+  addArrays(image, sampled.values);
   image->GetPointData()->SetActiveScalars(std::string(fieldName(Field::DetD)).c_str());
+  return image;
+}
+
+vtkSmartPointer<vtkImageData> toImageData(const SampledVolume& sampled) {
+  const Volume& v = sampled.volume;
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(v.count(0), v.count(1), v.count(2));
+  image->SetOrigin(v.ranges[0][0], v.ranges[1][0], v.ranges[2][0]);
+  image->SetSpacing(v.spacing(0), v.spacing(1), v.spacing(2));
+  addArrays(image, sampled.values);
   return image;
 }
 
@@ -146,21 +178,26 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
   for (double level : levels) {
     // The curve families to trace: det D = 0 as its two factors' zero sets (see the header).
     std::vector<Field> traced{field};
-    if (const auto& factors = describe(field).zeroSetFactors; factors && level == 0)
-      traced = {(*factors)[0], (*factors)[1]};
+    const auto& factors = describe(field).zeroSetFactors;
+    if (factors && level == 0) traced = {(*factors)[0], (*factors)[1]};
     for (Field piece : traced) {
+      // A field zero everywhere has no level set to trace at 0: its samples are rounding, and
+      // marching squares would draw their noise (the panel says so in words instead).
+      if (level == 0 && isZeroEverywhere(piece, sampled, m)) continue;
+      // Only the parametrisation's factor of det D is drawn as its lines (representation 1).
+      const bool parametrisationsOwn = factors && level == 0 && piece == (*factors)[1];
       const LevelCurve curve{m, c, plane, piece, level};
       const double tolerance = levelTolerance(piece, maxAbsOf(sampled[piece]));
       for (const GridCurve& polyline : wholeCurves(gridContours(image, piece, level))) {
         vtkNew<vtkIdList> ids;
         for (Vec2 uv : polyline.points) {
-          refineOntoLevel(curve, uv, tolerance, cell, 12, boundaryAxis(plane, uv));
-          // Inside the range: a vertex refined past the boundary is moved back onto it.
-          const Vec2 inside(std::clamp(uv[0], plane.uRange[0], plane.uRange[1]),
-                            std::clamp(uv[1], plane.vRange[0], plane.vRange[1]));
-          if (inside != uv) {
+          refineOntoLevel(curve, uv, tolerance, cell, 12, holdOnBoundary(plane, uv));
+          // Inside the range: a vertex refined past the boundary is moved back onto it and
+          // refined along it (and, near a corner, kept inside).
+          if (const Vec2 inside = clampedTo(plane, uv); inside != uv) {
             uv = inside;
-            refineOntoLevel(curve, uv, tolerance, cell, 12, boundaryAxis(plane, uv));
+            refineOntoLevel(curve, uv, tolerance, cell, 12, holdOnBoundary(plane, uv));
+            uv = clampedTo(plane, uv);
           }
           ids->InsertNextId(points->InsertNextPoint(uv[0], uv[1], 0.0));
           const Vec3 l =
@@ -171,7 +208,7 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
         lines->InsertNextCell(ids);
         fieldIds->InsertNextValue(static_cast<int>(field));
         levelValues->InsertNextValue(level);
-        representation->InsertNextValue(piece == Field::DetE ? 1 : 0);  // the angles' own factor
+        representation->InsertNextValue(parametrisationsOwn ? 1 : 0);
       }
     }
   }

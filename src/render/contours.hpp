@@ -20,6 +20,9 @@ namespace loci {
 /// field, named as in the field table.
 vtkSmartPointer<vtkImageData> toImageData(const SampledPlane& sampled);
 
+/// The fields a volume was sampled for, over (q1, q2, q3) in degrees.
+vtkSmartPointer<vtkImageData> toImageData(const SampledVolume& sampled);
+
 /// The curves f = level for each level, as polylines of points (u, v, 0) in degrees (double
 /// precision), each vertex refined onto the analytic curve.
 ///

@@ -48,6 +48,8 @@ Figure computeFigure(const Scene& scene) {
         if (std::find(fields.begin(), fields.end(), f) == fields.end()) fields.push_back(f);
     fig.sampled = sampleVolume(scene.manipulator, *scene.parametrisation,
                                std::get<Volume>(scene.domain), fields);
+    fig.fields = toImageData(fig.volume());
+    fig.curves = vtkSmartPointer<vtkPolyData>::New();  // level curves are drawn over planes
   }
 
   // Every curve the panels draw, grouped by field in the order first asked for.

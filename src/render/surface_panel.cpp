@@ -25,10 +25,9 @@
 #include <limits>
 
 #include "figure/panel_kind.hpp"
+#include "figure/statements.hpp"
 #include "figure/ticks.hpp"
 #include "figure/titles.hpp"
-#include "kinematics/geometry_check.hpp"
-#include "kinematics/singularity.hpp"
 #include "render/colour_bar.hpp"
 #include "render/draining_mapper.hpp"
 #include "render/drawing.hpp"
@@ -61,26 +60,28 @@ World worldOf(const Plane& p) {
 
 /// A surface over the grid: points at world (u, v, value), colour scalars = value / unit, and
 /// point normals of the height field by central differences (one-sided at the edges).
-vtkSmartPointer<vtkPolyData> surfaceData(const SampledPlane& s, Field f, const World& world) {
+vtkSmartPointer<vtkPolyData> surfaceData(const SampledPlane& s, Field f, const World& world,
+                                         bool flat = false) {
   const Plane& p = s.plane;
   const int nu = p.uCount(), nv = p.vCount();
-  const std::vector<double>& values = s[f];
+  const std::vector<double>& sampled = s[f];
+  const auto value = [&](std::size_t k) { return flat ? 0.0 : sampled[k]; };
   const auto point = [&](int i, int j) {
-    return world.at(p.u(i), p.v(j), values[static_cast<std::size_t>(j) * nu + i]);
+    return world.at(p.u(i), p.v(j), value(static_cast<std::size_t>(j) * nu + i));
   };
   vtkNew<vtkPoints> points;
-  points->SetNumberOfPoints(static_cast<vtkIdType>(values.size()));
+  points->SetNumberOfPoints(static_cast<vtkIdType>(sampled.size()));
   vtkNew<vtkFloatArray> normals;
   normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  normals->SetNumberOfTuples(static_cast<vtkIdType>(sampled.size()));
   vtkNew<vtkDoubleArray> scalars;
   scalars->SetName("value");
-  scalars->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  scalars->SetNumberOfValues(static_cast<vtkIdType>(sampled.size()));
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
       const vtkIdType k = static_cast<vtkIdType>(j) * nu + i;
       points->SetPoint(k, point(i, j).data());
-      scalars->SetValue(k, values[k] / world.unit);
+      scalars->SetValue(k, value(static_cast<std::size_t>(k)) / world.unit);
       const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, nu - 1);
       const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, nv - 1);
       const Vec3 du = point(i1, j) - point(i0, j), dv = point(i, j1) - point(i, j0);
@@ -227,19 +228,13 @@ vtkSmartPointer<vtkColorTransferFunction> divergingColours(ColourMap map, double
   return colours;
 }
 
-/// The sentences a surface panel says: a determinant that is zero everywhere.
+/// The sentences a surface panel says: a determinant that is zero everywhere, and why.
 std::vector<std::string> surfaceStatements(const Panel& panel, const Scene& scene,
                                            const Figure& fig) {
-  if (panel.fields.size() != 1 || !describe(panel.fields[0]).signedAboutZero) return {};
-  const Field f = panel.fields[0];
-  double largest = 0;
-  for (double x : fig.plane()[f]) largest = std::max(largest, std::abs(x));
-  const double scale =
-      f == Field::DetE || f == Field::DetDOmegaNormalised ? 1.0 : detDOmegaBound(scene.manipulator);
-  if (largest > 1e-12 * scale) return {};
-  return {std::string(describe(f).label) + " = 0 everywhere: the design is " +
-          (isArchitecturallySingular(scene.manipulator) ? "architecturally singular"
-                                                        : "singular at every pose of this plane")};
+  if (panel.fields.size() != 1) return {};
+  if (const auto s = zeroEverywhereStatement(panel.fields[0], fig.plane(), scene.manipulator))
+    return {*s};
+  return {};
 }
 
 constexpr int kColourSteps = 1024;  // smooth at any size: 1/1024 of the range a step
@@ -257,8 +252,13 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     // A determinant: symmetric diverging colours about zero, the zero level on the surface.
     const Field f = panel.fields[0];
     const FieldDescriptor& d = describe(f);
+    // A field zero everywhere (its statement says why) is drawn flat at zero: its samples are
+    // rounding, whose pattern would mean nothing.
+    const std::vector<std::string> said = surfaceStatements(panel, scene, fig);
+    const bool flat = !said.empty();
     double maxAbs = 0;
-    for (double x : s[f]) maxAbs = std::max(maxAbs, std::abs(x));
+    if (!flat)
+      for (double x : s[f]) maxAbs = std::max(maxAbs, std::abs(x));
     if (!(maxAbs > 1e-300)) maxAbs = 1;
     // A power of ten in the unit only for values far from 1 (mm⁶ determinants).
     const int exponent =
@@ -269,11 +269,12 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     std::string unit = exponent == 0 ? "" : "×10^{" + formatNumber(exponent) + "}";
     if (!d.unit.empty()) unit += (unit.empty() ? "" : " ") + std::string(d.unit);
     world.title = std::string(d.label) + (unit.empty() ? "" : " (" + unit + ")");
-    const double step = niceStep(maxAbs / world.unit, 3);
-    const double top = std::ceil(maxAbs / world.unit / step) * step;  // in label units
-    // Ticks for the plot's estimated size (its width less a column of about 15 %).
-    const AxisTicks zTicks = zAxisTicks(-top, top, 2 * top * world.unit * world.scale,
-                                        worldPerPixelOf(0.85 * W, H), style);
+    // Ticks for the plot's estimated size (its width less a column of about 15 %), and the
+    // range out to the next tick, so that the box and the colour bar end on a labelled value.
+    const double m = maxAbs / world.unit;  // in label units
+    const double step = zAxisTicks(-m, m, 0.64 * kSide, worldPerPixelOf(0.85 * W, H), style).step;
+    const double top = std::ceil(m / step - 1e-9) * step;
+    const AxisTicks zTicks = ticksWithStep(-top, top, step);
 
     // The colour bar's column, then the 3D plot beside it.
     const std::string barTitle = std::string(d.label) + (unit.empty() ? "" : "\n" + unit);
@@ -298,7 +299,7 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     }
 
     vtkNew<DrainingPolyDataMapper> mapper;
-    mapper->SetInputData(surfaceData(s, f, world));
+    mapper->SetInputData(surfaceData(s, f, world, flat));
     mapper->SetLookupTable(table);
     mapper->SetScalarRange(-top, top);
     mapper->SetInterpolateScalarsBeforeMapping(true);
@@ -337,12 +338,14 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
       addText(bar, zTicks.labels[n], label, Anchor::inViewport((x1 + gap) / column, y / H),
               VTK_TEXT_LEFT, VTK_TEXT_CENTERED);
     }
-    std::string said;
-    for (const std::string& line : surfaceStatements(panel, scene, fig))
-      said += (said.empty() ? "" : "\n") + wrapText(line, label, W - column - 8 * gap);
-    if (!said.empty())
-      addText(r, said, TextStyle{style.labelFont(), false, kBlack, true},
-              Anchor::inViewport(0.5, 1), VTK_TEXT_CENTERED, VTK_TEXT_TOP, 0, -gap);
+    // The statements, under the z axis's title.
+    std::string text;
+    for (const std::string& line : said)
+      text += (text.empty() ? "" : "\n") + wrapText(line, label, W - column - 8 * gap);
+    if (!text.empty())
+      addText(r, text, TextStyle{style.labelFont(), false, kBlack, true},
+              Anchor::inViewport(0.5, 1), VTK_TEXT_CENTERED, VTK_TEXT_TOP, 0,
+              -(3 * gap + measureText("0", heading)[1]));
     return;
   }
 
@@ -353,6 +356,10 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
       lo = std::min(lo, x);
       hi = std::max(hi, x);
     }
+  if (!(hi - lo > 1e-9 * std::max(1.0, std::abs(hi)))) {  // a constant length: a range about it
+    lo -= 1;
+    hi += 1;
+  }
   const double step = niceStep(hi - lo, 6);
   lo = std::floor(lo / step) * step;
   hi = std::ceil(hi / step) * step;

@@ -22,6 +22,7 @@ namespace {
 constexpr double kScriptSize = 0.7;     // sub- and superscripts, relative to the line
 constexpr double kSubscriptDrop = 0.2;  // below the baseline, in line sizes
 constexpr double kSuperscriptRise = 0.38;
+constexpr double kLinePitch = 1.3;  // baseline to baseline, in line heights: room for scripts
 
 /// VTK's text renders at the window's DPI, 72 by default: a point is a pixel.
 constexpr int kDpi = 72;
@@ -89,7 +90,8 @@ std::array<double, 2> measureText(const std::string& markup, const TextStyle& st
     std::vector<PlacedRun> runs;
     width = std::max(width, placeLine(l, style, runs));
   }
-  return {width, (line.ascent + line.descent) * static_cast<double>(lines.size())};
+  const double lineHeight = line.ascent + line.descent;
+  return {width, lineHeight + kLinePitch * lineHeight * static_cast<double>(lines.size() - 1)};
 }
 
 std::string wrapText(const std::string& markup, const TextStyle& style, double maxWidth) {
@@ -122,7 +124,8 @@ void addText(vtkRenderer* renderer, const std::string& markup, const TextStyle& 
   const RunMetrics line = metricsOf("Hg", static_cast<int>(std::lround(style.size)), style.bold);
   const double lineHeight = line.ascent + line.descent;
   const std::vector<std::string> lines = linesOf(markup);
-  const double height = lineHeight * static_cast<double>(lines.size());
+  const double height =
+      lineHeight + kLinePitch * lineHeight * static_cast<double>(lines.size() - 1);
 
   // The reference point: the anchor itself.
   vtkNew<vtkCoordinate> reference;
@@ -143,7 +146,7 @@ void addText(vtkRenderer* renderer, const std::string& markup, const TextStyle& 
     const double top = vertical == VTK_TEXT_TOP        ? 0.0
                        : vertical == VTK_TEXT_CENTERED ? 0.5 * height
                                                        : height;
-    const double baseline = top - line.ascent - lineHeight * static_cast<double>(k);
+    const double baseline = top - line.ascent - kLinePitch * lineHeight * static_cast<double>(k);
     for (const PlacedRun& run : runs) {
       // The run's bottom-left corner (bottom of its own font line), turned about the anchor.
       const double x = x0 + run.x, y = baseline + run.baseline - run.metrics.descent;

@@ -32,9 +32,10 @@ class RefereeScenes : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     std::vector<std::string> arguments{"render"};
-    for (const char* name : {"singular_design", "untitled_mixed", "four_panels_odd_ranges", "large",
-                             "large_1x", "several_levels", "unreached_level", "uneven_step",
-                             "normalised_rotvec", "six_panels", "small_one_panel"})
+    for (const char* name :
+         {"singular_design", "untitled_mixed", "four_panels_odd_ranges", "large", "large_1x",
+          "several_levels", "unreached_level", "uneven_step", "normalised_rotvec", "six_panels",
+          "small_one_panel", "gimbal_lock_plane"})
       arguments.push_back(kReferee + name + ".toml");
     for (const char* a : {"-o", "", "-j", "2"}) arguments.emplace_back(a);
     arguments[arguments.size() - 3] = dir_.string();
@@ -91,6 +92,12 @@ TEST_F(RefereeScenes, AllRenderAndSayWhatThePictureCannot) {
       << result_.err;
   EXPECT_NE(result_.err.find("loci: singular_design: panels[1]: det D_ω = 0 everywhere: the "
                              "design is architecturally singular"),
+            std::string::npos)
+      << result_.err;
+  // Only the parametrisation is singular on all of θ2 = 90°: said so, not blamed on the design.
+  EXPECT_NE(result_.err.find("loci: gimbal_lock_plane: panels[1]: det D = 0 everywhere on this "
+                             "plane, as det E = 0: the parametrisation is singular at every pose "
+                             "shown"),
             std::string::npos)
       << result_.err;
   // Item 7: the step that does not divide its range.

@@ -215,6 +215,8 @@ TEST(DefaultTitle, NamesEveryPanelsFields) {
             "400.1622 mm over (θ₁, θ₃) at θ₂ = 130°, xyz");
   EXPECT_EQ(levelsText(Field::DetDOmega, {-1e15, 0, 2.5e15}),
             "det D_{ω} = −1, 0, 2.5 ×10^{15} mm⁶");
+  // Distinct levels never read the same.
+  EXPECT_EQ(levelsText(Field::DetD, {1.2e15, 1.2004e15}), "det D = 1.2, 1.2004 ×10^{15} mm⁶");
 }
 
 TEST(ImageData, HoldsEveryFieldAsANamedPointArray) {

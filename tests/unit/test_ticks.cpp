@@ -73,6 +73,19 @@ TEST(Ticks, StepsAreChosenForTheSpaceTheLabelsNeed) {
             (std::vector<std::string>{"−1.5", "−1.0", "−0.5", "0.0", "0.5", "1.0", "1.5"}));
 }
 
+// Ranges no plane of the paper has, but a scene may: none hangs or asks for millions of labels.
+TEST(Ticks, OddRangesGiveAFewTicksQuickly) {
+  AxisTicks t = chooseTicks(1e17, 1.00000000000004e17, 400, true, tenPixelsAChar, 10);
+  EXPECT_LE(t.values.size(), 7u);
+  EXPECT_GE(t.values.size(), 1u);
+  t = chooseTicks(0, 1e9, 400, true, tenPixelsAChar, 10);
+  EXPECT_LE(t.values.size(), 7u);
+  t = chooseTicks(5, 5, 400, false, tenPixelsAChar, 10);  // a constant: one tick
+  EXPECT_EQ(t.values, std::vector<double>{5});
+  EXPECT_DOUBLE_EQ(niceStep(0, 6), 1);
+  EXPECT_TRUE(ticks(1e17, 1e17 + 1, 1).empty());  // below the numbers' resolution
+}
+
 TEST(Ticks, NumbersHaveATrueMinusSign) {
   EXPECT_EQ(formatNumber(-1.5), "−1.5");
   EXPECT_EQ(formatNumber(1.5), "1.5");

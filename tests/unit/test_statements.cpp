@@ -1,0 +1,63 @@
+/// @file test_statements.cpp
+/// @brief What a panel says in words: a field zero everywhere and why, a level not reached.
+#include <gtest/gtest.h>
+
+#include "figure/statements.hpp"
+
+namespace loci {
+namespace {
+
+SampledPlane plane(const Manipulator& m, int fixedAxis, double fixedDeg) {
+  Plane p;
+  p.fixedAxis = fixedAxis;
+  p.fixedDeg = fixedDeg;
+  p.stepDeg = 10;
+  return samplePlane(m, defaultParametrisation(), p);
+}
+
+TEST(Statements, NothingToSayForAnOrdinaryPlane) {
+  const SampledPlane s = plane(paperManipulator(), 0, 60);
+  for (Field f : kAllFields)
+    EXPECT_FALSE(zeroEverywhereStatement(f, s, paperManipulator())) << fieldName(f);
+  EXPECT_FALSE(unreachedLevelStatement(Field::L1, 400.1622, s));
+  EXPECT_FALSE(unreachedLevelStatement(Field::DetD, 0, s));
+}
+
+// θ2 = 90° for xyz: det E = cos θ2 vanishes on the whole plane, and det D with it; the
+// manipulator is not to blame.
+TEST(Statements, APlaneWhereOnlyTheParametrisationIsSingular) {
+  const SampledPlane s = plane(paperManipulator(), 1, 90);
+  EXPECT_EQ(zeroEverywhereStatement(Field::DetE, s, paperManipulator()),
+            "det E = 0 everywhere on this plane: the parametrisation is singular at every pose "
+            "shown");
+  EXPECT_EQ(zeroEverywhereStatement(Field::DetD, s, paperManipulator()),
+            "det D = 0 everywhere on this plane, as det E = 0: the parametrisation is singular "
+            "at every pose shown");
+  EXPECT_FALSE(zeroEverywhereStatement(Field::DetDOmega, s, paperManipulator()));
+}
+
+// Base points on one line through O: det D_ω ≡ 0 at every orientation.
+TEST(Statements, AnArchitecturallySingularDesign) {
+  Manipulator m = paperManipulator();
+  m.base = {Vec3(100, 0, 0), Vec3(-200, 0, 0), Vec3(300, 0, 0)};
+  const SampledPlane s = plane(m, 0, 20);
+  const std::string expected = "det D_{ω} = 0 everywhere: the design is architecturally singular";
+  EXPECT_EQ(zeroEverywhereStatement(Field::DetDOmega, s, m), expected);
+  EXPECT_EQ(zeroEverywhereStatement(Field::DetD, s, m), expected);
+  EXPECT_EQ(zeroEverywhereStatement(Field::DetDOmegaNormalised, s, m),
+            "det D_{ω} / Π 2|A_{i}||B_{i}| = 0 everywhere: the design is architecturally singular");
+  EXPECT_FALSE(zeroEverywhereStatement(Field::L1, s, m));
+}
+
+TEST(Statements, ALevelNotReachedSaysTheRange) {
+  const SampledPlane s = plane(paperManipulator(), 0, 30);
+  const auto said = unreachedLevelStatement(Field::L1, 10000, s);
+  ASSERT_TRUE(said);
+  EXPECT_EQ(said->rfind("L_{1} = 10000 mm is not reached: L_{1} spans ", 0), 0u) << *said;
+  const auto big = unreachedLevelStatement(Field::DetDOmega, 1e18, s);
+  ASSERT_TRUE(big);
+  EXPECT_NE(big->find("×10^{"), std::string::npos) << *big;
+}
+
+}  // namespace
+}  // namespace loci

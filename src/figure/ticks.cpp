@@ -38,12 +38,6 @@ std::vector<double> ticks(double lo, double hi, double step) {
   return t;
 }
 
-std::vector<double> angleTicks(const std::array<double, 2>& range) {
-  const double span = range[1] - range[0];
-  const double step = span > 180 ? 60 : span > 90 ? 30 : niceStep(span, 6);
-  return ticks(range[0], range[1], step);
-}
-
 int decimalsFor(double step) {
   for (int d = 0; d < 12; ++d) {
     const double scaled = step * std::pow(10.0, d);
@@ -113,13 +107,6 @@ std::string formatNumber(double x, const char* format) {
   const bool zero = text.find_first_of("123456789") == std::string::npos ||
                     text.find_first_of("123456789") > text.find_first_of("eE");
   return (x < 0 && !zero ? "−" : "") + text;
-}
-
-std::string superscript(int n) {
-  static const char* const digits[10] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
-  std::string s = n < 0 ? "⁻" : "";
-  for (char ch : std::to_string(std::abs(n))) s += digits[ch - '0'];
-  return s;
 }
 
 }  // namespace loci

@@ -16,10 +16,6 @@ double niceStep(double range, int count);
 /// The multiples of `step` within [lo, hi] (ends included to 1e-9 of a step), −0 written 0.
 std::vector<double> ticks(double lo, double hi, double step);
 
-/// Ticks of an angle axis: every 60° over a range wider than 180°, every 30° over one wider than
-/// 90°, otherwise a nice step.
-std::vector<double> angleTicks(const std::array<double, 2>& range);
-
 /// The decimals that write every multiple of `step` exactly: 60 → 0, 2.5 → 1, 0.25 → 2.
 int decimalsFor(double step);
 
@@ -44,8 +40,5 @@ AxisTicks chooseTicks(double lo, double hi, double lengthPixels, bool angles,
 
 /// A number for a label, printf `format`, with a true minus sign (U+2212) rather than a hyphen.
 std::string formatNumber(double x, const char* format = "%g");
-
-/// n in superscript digits: −3 → "⁻³".
-std::string superscript(int n);
 
 }  // namespace loci

@@ -3,14 +3,12 @@
 
 #include <vtkActor.h>
 #include <vtkCellData.h>
-#include <vtkCoordinate.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
-#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include <algorithm>
@@ -33,37 +31,6 @@ void styleText(vtkTextProperty* t, int size, bool bold) {
   t->SetShadow(false);
   t->SetFrame(false);
   t->SetBackgroundOpacity(0);
-}
-
-vtkSmartPointer<vtkTextActor> screenText(const std::string& text, int size, double x, double y,
-                                         int justification, bool bold) {
-  auto actor = vtkSmartPointer<vtkTextActor>::New();
-  actor->SetInput(text.c_str());
-  styleText(actor->GetTextProperty(), size, bold);
-  actor->GetTextProperty()->SetJustification(justification);
-  actor->GetTextProperty()->SetVerticalJustificationToCentered();
-  actor->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  actor->SetPosition(x, y);
-  return actor;
-}
-
-vtkSmartPointer<vtkTextActor> worldText(const std::string& text, int size, double x, double y,
-                                        int justification, int verticalJustification) {
-  auto actor = vtkSmartPointer<vtkTextActor>::New();
-  actor->SetInput(text.c_str());
-  styleText(actor->GetTextProperty(), size);
-  actor->GetTextProperty()->SetJustification(justification);
-  actor->GetTextProperty()->SetVerticalJustification(verticalJustification);
-  actor->GetPositionCoordinate()->SetCoordinateSystemToWorld();
-  actor->GetPositionCoordinate()->SetValue(x, y, 0);
-  return actor;
-}
-
-vtkSmartPointer<vtkTextActor> label3D(const std::string& text, int size, const Vec3& at,
-                                      int justification, int verticalJustification) {
-  auto actor = worldText(text, size, at[0], at[1], justification, verticalJustification);
-  actor->GetPositionCoordinate()->SetValue(at[0], at[1], at[2]);
-  return actor;
 }
 
 void Lines::add(const Vec3& a, const Vec3& b) {

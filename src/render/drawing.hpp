@@ -15,7 +15,6 @@
 
 class vtkActor;
 class vtkPolyData;
-class vtkTextActor;
 class vtkTextProperty;
 
 namespace loci {
@@ -32,20 +31,6 @@ inline const double* const kSeriesColours[3] = {kBlue, kVermillion, kGreen};
 /// Black DejaVu Sans (it has the Greek letters and sub- and superscript digits of the labels) at
 /// `size` points, no shadow, frame or background.
 void styleText(vtkTextProperty* t, int size, bool bold = false);
-
-/// A text at normalised viewport coordinates (x, y), centred vertically.
-vtkSmartPointer<vtkTextActor> screenText(const std::string& text, int size, double x, double y,
-                                         int justification, bool bold = false);
-
-/// A text anchored at a world point: its justification says which side of the point it is.
-vtkSmartPointer<vtkTextActor> worldText(const std::string& text, int size, double x, double y,
-                                        int justification, int verticalJustification);
-
-/// A label anchored at a 3D world point and drawn as a 2D overlay: always legible, never hidden
-/// by a surface, and no translucent geometry (which would cost VTK 9.1 an order-independent
-/// translucency pass per renderer).
-vtkSmartPointer<vtkTextActor> label3D(const std::string& text, int size, const Vec3& at,
-                                      int justification, int verticalJustification);
 
 /// Line segments as one actor.
 class Lines {

@@ -28,12 +28,6 @@ TEST(Ticks, AreTheMultiplesOfTheStepInTheRange) {
   EXPECT_FALSE(std::signbit(t[3]));
 }
 
-TEST(Ticks, AngleAxesTickEverySixtyThirtyOrANiceStep) {
-  EXPECT_EQ(angleTicks({0, 360}).size(), 7u);
-  EXPECT_EQ(angleTicks({0, 120}), (std::vector<double>{0, 30, 60, 90, 120}));
-  EXPECT_EQ(angleTicks({10, 40}), (std::vector<double>{10, 15, 20, 25, 30, 35, 40}));
-}
-
 TEST(Ticks, DecimalsWriteEveryMultipleOfTheStep) {
   EXPECT_EQ(decimalsFor(60), 0);
   EXPECT_EQ(decimalsFor(2.5), 1);
@@ -94,12 +88,6 @@ TEST(Ticks, NumbersHaveATrueMinusSign) {
   EXPECT_EQ(formatNumber(-400.16221, "%.4f"), "−400.1622");
   EXPECT_EQ(formatNumber(-0.01, "%.1f"), "0.0");  // what prints as zero has no sign
   EXPECT_EQ(formatNumber(-2e-5, "%.0e"), "−2e-05");
-}
-
-TEST(Ticks, SuperscriptsAreUnicodeDigits) {
-  EXPECT_EQ(superscript(16), "¹⁶");
-  EXPECT_EQ(superscript(-3), "⁻³");
-  EXPECT_EQ(superscript(0), "⁰");
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include "app/pose_command.hpp"
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -29,6 +30,14 @@ nlohmann::json numberJson(double x) {
   return std::isfinite(x) ? nlohmann::json(x) : nullptr;
 }
 
+/// R as a unit quaternion [w, x, y, z], w ≥ 0 (of q and −q, the one with w ≥ 0).
+Eigen::Quaterniond unitQuaternion(const Mat3& rotation) {
+  Eigen::Quaterniond q(rotation);
+  q.normalize();
+  if (q.w() < 0) q.coeffs() *= -1;
+  return q;
+}
+
 nlohmann::json poseJson(const PoseAnalysis& p, const Parametrisation& convention,
                         const Manipulator& m) {
   return {
@@ -45,6 +54,11 @@ nlohmann::json poseJson(const PoseAnalysis& p, const Parametrisation& convention
       {"E", matrixJson(p.e)},
       {"det_E", p.detE},
       {"rotation", matrixJson(p.orientation.rotation)},
+      {"quaternion",
+       [&] {
+         const Eigen::Quaterniond q = unitQuaternion(p.orientation.rotation);
+         return nlohmann::json{q.w(), q.x(), q.y(), q.z()};
+       }()},
       {"condition_number", numberJson(p.conditionNumber)},
       {"singularity", toString(p.singularity)},
       {"representation_singular", p.representationSingular},
@@ -82,6 +96,9 @@ void printHuman(std::ostream& out, const PoseAnalysis& p, const Parametrisation&
       << fixed(p.anglesDeg[0], 6) << ", " << fixed(p.anglesDeg[1], 6) << ", "
       << fixed(p.anglesDeg[2], 6) << ") deg, convention " << convention.name << ": "
       << convention.formula << "\n";
+  const Eigen::Quaterniond q = unitQuaternion(p.orientation.rotation);
+  out << "quaternion    (w, x, y, z) = (" << fixed(q.w(), 9) << ", " << fixed(q.x(), 9) << ", "
+      << fixed(q.y(), 9) << ", " << fixed(q.z(), 9) << ")\n";
   out << "lengths       L = (" << fixed(p.lengths[0], 4) << ", " << fixed(p.lengths[1], 4) << ", "
       << fixed(p.lengths[2], 4) << ") mm\n";
   out << "det C         " << scientific(p.detC) << " mm³\n";

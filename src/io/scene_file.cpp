@@ -24,8 +24,11 @@ constexpr std::array kSchema{
              "parametrisation."},
     SceneKey{"", "convention", KeyType::String, "\"xyz\"",
              "Rotation parametrisation: `xyz` (R = Rx(θ1) Ry(θ2) Rz(θ3), paper eq. 4), `zyx` "
-             "(R = Rz(θ3) Ry(θ2) Rx(θ1), roll-pitch-yaw) or `rotvec` (R = exp([r]×), the "
-             "rotation vector in degrees; coordinates `r1`, `r2`, `r3`)."},
+             "(R = Rz(θ3) Ry(θ2) Rx(θ1), roll-pitch-yaw), `intrinsic-abc` (R = R_a(θ1) R_b(θ2) "
+             "R_c(θ3)) or `extrinsic-abc` (R = R_c(θ3) R_b(θ2) R_a(θ1)) for the twelve axis "
+             "sequences abc (`xyz` = `intrinsic-xyz`, `zyx` = `extrinsic-xyz`), `tilt-torsion` "
+             "(R = Rz(φ) Ry(θ) Rz(σ − φ); coordinates `phi`, `theta`, `sigma`) or `rotvec` "
+             "(R = exp([r]×), the rotation vector in degrees; coordinates `r1`, `r2`, `r3`)."},
     SceneKey{"", "manipulator", KeyType::String, "\"\"",
              "Manipulator file (TOML: `base`, `platform`), relative to the scene file; empty: "
              "the paper's geometry."},
@@ -47,9 +50,9 @@ constexpr std::array kSchema{
     SceneKey{"", "panels", KeyType::TableArray, "required",
              "The panels, top to bottom, one `[[panels]]` table each; 1 to 6."},
     SceneKey{"plane", "fixed", KeyType::String, "required",
-             "The fixed coordinate: `theta1`, `theta2` or `theta3` (`r1`, `r2`, `r3` for "
-             "`rotvec`). The free coordinates (u, v) are the other two, in increasing index "
-             "order."},
+             "The fixed coordinate: `theta1`, `theta2` or `theta3` (`phi`, `theta`, `sigma` for "
+             "`tilt-torsion`; `r1`, `r2`, `r3` for `rotvec`). The free coordinates (u, v) are the "
+             "other two, in increasing index order."},
     SceneKey{"plane", "value", KeyType::Number, "required",
              "The fixed coordinate's value (degrees)."},
     SceneKey{"plane", "u", KeyType::NumberPair, "[0, 360]",

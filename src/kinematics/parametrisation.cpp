@@ -3,6 +3,8 @@
 #include "kinematics/parametrisation.hpp"
 
 #include <cmath>
+#include <string>
+#include <utility>
 
 namespace loci {
 namespace {
@@ -29,6 +31,67 @@ const AxisProduct kZyx{"zyx",
                        {{{Axis::Z, kQ3}, {Axis::Y, kQ2}, {Axis::X, kQ1}}}};
 const RotationVector kRotvec{"rotvec", "R = exp([r]×)  (the rotation vector r, degrees)",
                              kRotationVector};
+
+// Bonev & Gosselin's tilt-and-torsion angles: azimuth φ, tilt θ, torsion σ.
+constexpr std::array<Coordinate, 3> kTiltTorsionAngles{
+    {{"phi", "φ", kFullTurn}, {"theta", "θ", kFullTurn}, {"sigma", "σ", kFullTurn}}};
+const AxisProduct kTiltTorsion{"tilt-torsion",
+                               "R = Rz(φ) Ry(θ) Rz(σ − φ)  (azimuth, tilt, torsion)",
+                               kTiltTorsionAngles,
+                               {{{Axis::Z, kQ1}, {Axis::Y, kQ2}, {Axis::Z, {-1, 0, 1}}}}};
+
+/// The twelve axis sequences abc: six Tait–Bryan (three different axes) and six proper Euler
+/// (the first axis again last).
+constexpr std::array<const char*, 12> kSequences{"xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
+                                                 "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
+
+Axis axisOf(char c) {
+  return c == 'x' ? Axis::X : c == 'y' ? Axis::Y : Axis::Z;
+}
+
+/// `intrinsic-abc`, R = R_a(θ1) R_b(θ2) R_c(θ3) (about the moving axes), and `extrinsic-abc`,
+/// R = R_c(θ3) R_b(θ2) R_a(θ1) (about the fixed axes, a first), for every sequence but the two
+/// the paper names (intrinsic-xyz is `xyz`, extrinsic-xyz is `zyx`: aliases).
+struct AxisSequences {
+  std::vector<std::string> names, formulas;  // storage for the string_views
+  std::vector<AxisProduct> products;
+
+  AxisSequences() {
+    names.reserve(2 * kSequences.size());
+    formulas.reserve(2 * kSequences.size());
+    for (bool intrinsic : {true, false})
+      for (const char* abc : kSequences) {
+        if (std::string(abc) == "xyz") continue;  // the paper's own: xyz and zyx
+        const auto rot = [](char axis, int angle) {
+          return std::string("R") + axis + "(θ" + std::to_string(angle) + ")";
+        };
+        names.push_back(std::string(intrinsic ? "intrinsic-" : "extrinsic-") + abc);
+        formulas.push_back("R = " +
+                           (intrinsic
+                                ? rot(abc[0], 1) + " " + rot(abc[1], 2) + " " + rot(abc[2], 3)
+                                : rot(abc[2], 3) + " " + rot(abc[1], 2) + " " + rot(abc[0], 1)) +
+                           (intrinsic ? "  (about the moving axes)" : "  (about the fixed axes)"));
+      }
+    std::size_t k = 0;
+    for (bool intrinsic : {true, false})
+      for (const char* abc : kSequences) {
+        if (std::string(abc) == "xyz") continue;
+        const RotationFactor a{axisOf(abc[0]), kQ1}, b{axisOf(abc[1]), kQ2}, c{axisOf(abc[2]), kQ3};
+        products.emplace_back(names[k], formulas[k], kEulerAngles,
+                              intrinsic ? std::array{a, b, c} : std::array{c, b, a});
+        ++k;
+      }
+  }
+};
+
+const AxisSequences& axisSequences() {
+  static const AxisSequences sequences;
+  return sequences;
+}
+
+/// Other names of the paper's two conventions.
+constexpr std::array<std::pair<std::string_view, std::string_view>, 2> kAliases{
+    {{"intrinsic-xyz", "xyz"}, {"extrinsic-xyz", "zyx"}}};
 
 Mat3 skew(const Vec3& v) {
   Mat3 s;
@@ -87,11 +150,19 @@ Orientation RotationVector::orientation(const Vec3& r) const {
 }
 
 const std::vector<std::reference_wrapper<const Parametrisation>>& parametrisations() {
-  static const std::vector<std::reference_wrapper<const Parametrisation>> all{kXyz, kZyx, kRotvec};
+  static const std::vector<std::reference_wrapper<const Parametrisation>> all = [] {
+    std::vector<std::reference_wrapper<const Parametrisation>> list{kXyz, kZyx};
+    for (const AxisProduct& p : axisSequences().products) list.emplace_back(p);
+    list.emplace_back(kTiltTorsion);
+    list.emplace_back(kRotvec);
+    return list;
+  }();
   return all;
 }
 
 const Parametrisation* findParametrisation(std::string_view name) {
+  for (const auto& [alias, paperName] : kAliases)
+    if (name == alias) name = paperName;
   for (const Parametrisation& p : parametrisations())
     if (p.name == name) return &p;
   return nullptr;
@@ -102,10 +173,11 @@ const Parametrisation& defaultParametrisation() {
 }
 
 std::string parametrisationNames() {
-  std::string names;
-  for (const Parametrisation& p : parametrisations())
-    names += (names.empty() ? "" : ", ") + std::string(p.name);
-  return names;
+  std::string sequences;
+  for (const char* abc : kSequences)
+    sequences += (sequences.empty() ? "" : ", ") + std::string(abc);
+  return "xyz, zyx, tilt-torsion, rotvec, and intrinsic-abc or extrinsic-abc for abc one of " +
+         sequences;
 }
 
 }  // namespace loci

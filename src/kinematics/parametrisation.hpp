@@ -95,13 +95,15 @@ class RotationVector final : public Parametrisation {
 /// Every parametrisation loci knows, in the order help texts list them.
 const std::vector<std::reference_wrapper<const Parametrisation>>& parametrisations();
 
-/// The parametrisation called `name`, or nullptr.
+/// The parametrisation called `name` (`intrinsic-xyz` and `extrinsic-xyz` are the paper's `xyz`
+/// and `zyx`), or nullptr.
 const Parametrisation* findParametrisation(std::string_view name);
 
 /// The default parametrisation, `xyz` (paper eq. 4).
 const Parametrisation& defaultParametrisation();
 
-/// The names of every parametrisation, comma-separated, for messages.
+/// The names of every parametrisation, for messages (the 22 axis sequences beyond the paper's two
+/// in one phrase).
 std::string parametrisationNames();
 
 /// R(q) and ∂R/∂q_j for coordinates q in radians.

@@ -214,14 +214,16 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   addText(r, vTitle, heading, Anchor::inWorld(at(u0, 0.5 * (v0 + v1))), VTK_TEXT_CENTERED,
           VTK_TEXT_BOTTOM, -(3 * gap + vLabelWidth), 0, 90);
 
-  // Heading and key, centred over the frame.
-  const double centre = (bx0 + 0.5 * bw) / W;
-  addText(r, headingText, heading, Anchor::inViewport(centre, 1), VTK_TEXT_CENTERED, VTK_TEXT_TOP,
-          0, -gap);
+  // Heading and key, centred over the frame and standing on it (the frame may sit lower than
+  // the panel's top when equal aspect leaves room).
+  const Vec3 frameTop = at(0.5 * (u0 + u1), v1);
+  const double keyHeight = static_cast<double>(key.size()) * 1.1 * labelHeight;
+  addText(r, headingText, heading, Anchor::inWorld(frameTop), VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM, 0,
+          2 * gap + keyHeight + 0.5 * gap);
   for (std::size_t n = 0; n < key.size(); ++n) {
     const TextStyle entry{style.labelFont(), false, key[n].second.data()};
-    addText(r, key[n].first, entry, Anchor::inViewport(centre, 1), VTK_TEXT_CENTERED, VTK_TEXT_TOP,
-            0, -(gap + headingHeight + 0.5 * gap + 1.1 * labelHeight * n));
+    addText(r, key[n].first, entry, Anchor::inWorld(frameTop), VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM,
+            0, 2 * gap + 1.1 * labelHeight * static_cast<double>(key.size() - 1 - n));
   }
 
   // Several levels: each labelled on one of its curves, in its colour, where the label is

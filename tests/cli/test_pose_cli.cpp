@@ -113,6 +113,37 @@ TEST(PoseCli, JsonHasTheNormalisedDeterminant) {
   EXPECT_LE(std::abs(r["det_D_omega_normalised"].get<double>()), 1.0);
 }
 
+// The quaternion [w, x, y, z] is unit, has w ≥ 0, and turns vectors as the rotation matrix does
+// (R v written out from q: v + 2w (u × v) + 2 u × (u × v), u = (x, y, z)).
+TEST(PoseCli, JsonHasTheRotationAsAUnitQuaternion) {
+  for (const char* convention : {"xyz", "extrinsic-zxz", "tilt-torsion", "rotvec"}) {
+    const nlohmann::json j = poseJson({"30", "130", "230", "--convention", convention});
+    ASSERT_TRUE(j.contains("quaternion")) << convention;
+    const double w = j["quaternion"][0], x = j["quaternion"][1], y = j["quaternion"][2],
+                 z = j["quaternion"][3];
+    EXPECT_NEAR(w * w + x * x + y * y + z * z, 1.0, 1e-15) << convention;
+    EXPECT_GE(w, 0.0);
+    const Vec3 u(x, y, z);
+    for (const Vec3& v : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0.3, -0.2, 0.9)}) {
+      const Vec3 turned = v + 2 * w * u.cross(v) + 2 * u.cross(u.cross(v));
+      Vec3 byMatrix;
+      for (int i = 0; i < 3; ++i)
+        byMatrix[i] = j["rotation"][i][0].get<double>() * v[0] +
+                      j["rotation"][i][1].get<double>() * v[1] +
+                      j["rotation"][i][2].get<double>() * v[2];
+      EXPECT_NEAR((turned - byMatrix).norm(), 0.0, 1e-14) << convention;
+    }
+  }
+}
+
+// Every parametrisation is taken by --convention.
+TEST(PoseCli, EveryParametrisationIsTaken) {
+  for (const Parametrisation& p : parametrisations())
+    EXPECT_EQ(poseJson({"10", "20", "30", "--convention", std::string(p.name)})["convention"],
+              p.name);
+  EXPECT_EQ(poseJson({"10", "20", "30", "--convention", "intrinsic-xyz"})["convention"], "xyz");
+}
+
 TEST(PoseCli, HumanReadableOutputShowsTheLengths) {
   const test::RunResult r = runLoci({"pose", "30", "130", "230"});
   EXPECT_EQ(r.exitStatus, 0) << r.err;

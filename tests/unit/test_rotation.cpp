@@ -30,13 +30,14 @@ TEST(Parametrisation, EveryAngleOfAnAxisProductDrivesExactlyOneFactor) {
     const std::array<RotationFactor, 3>* factors = c.axisFactors();
     if (factors == nullptr) continue;
     ++products;
+    if (c.name == "tilt-torsion") continue;  // φ turns two factors: Rz(φ) and Rz(σ − φ)
     for (int j = 0; j < 3; ++j) {
       int used = 0;
       for (const RotationFactor& f : *factors) used += f.weights[j] != 0;
       EXPECT_EQ(used, 1) << c.name << " θ" << j + 1;
     }
   }
-  EXPECT_GE(products, 2);
+  EXPECT_EQ(products, 25);  // all but the rotation vector
   EXPECT_EQ(findParametrisation("rotvec")->axisFactors(), nullptr);
 }
 
@@ -50,7 +51,60 @@ TEST(Parametrisation, EveryOneHasANameAFormulaAndThreeCoordinates) {
       EXPECT_LT(q.defaultRangeDeg[0], q.defaultRangeDeg[1]) << c.name;
     }
   }
-  EXPECT_EQ(parametrisationNames(), "xyz, zyx, rotvec");
+  EXPECT_EQ(parametrisations().size(), 26u);  // xyz, zyx, 22 more sequences, tilt-torsion, rotvec
+  EXPECT_NE(parametrisationNames().find("tilt-torsion, rotvec, and intrinsic-abc or extrinsic-abc"),
+            std::string::npos);
+}
+
+// The paper's names stay: xyz is intrinsic-xyz, zyx is extrinsic-xyz.
+TEST(Parametrisation, ThePapersNamesAreAliasesOfTheirSequences) {
+  EXPECT_EQ(findParametrisation("intrinsic-xyz"), findParametrisation("xyz"));
+  EXPECT_EQ(findParametrisation("extrinsic-xyz"), findParametrisation("zyx"));
+  EXPECT_EQ(findParametrisation("yxz"), nullptr);  // other sequences only by their full name
+}
+
+/// R_axis(angle) by Eigen's angle-axis rotation: an independent product.
+Mat3 turn(char axis, double angle) {
+  const Vec3 a = axis == 'x' ? Vec3::UnitX() : axis == 'y' ? Vec3::UnitY() : Vec3::UnitZ();
+  return Eigen::AngleAxisd(angle, a).toRotationMatrix();
+}
+
+// All twelve sequences, both ways, against the products written out with angle-axis rotations:
+// intrinsic-abc = R_a(θ1) R_b(θ2) R_c(θ3), extrinsic-abc = R_c(θ3) R_b(θ2) R_a(θ1).
+TEST(Parametrisation, EverySequenceIsItsProductBothWays) {
+  int checked = 0;
+  for (const char* abc :
+       {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"})
+    for (const char* way : {"intrinsic-", "extrinsic-"}) {
+      const Parametrisation* p = findParametrisation(std::string(way) + abc);
+      ASSERT_NE(p, nullptr) << way << abc;
+      for (int n = 0; n < 20; ++n) {
+        const Vec3 t = radians(randomAnglesDeg());
+        const Mat3 expected =
+            way[0] == 'i' ? Mat3(turn(abc[0], t[0]) * turn(abc[1], t[1]) * turn(abc[2], t[2]))
+                          : Mat3(turn(abc[2], t[2]) * turn(abc[1], t[1]) * turn(abc[0], t[0]));
+        EXPECT_MATRIX_NEAR(orientation(*p, t).rotation, expected, 1e-14) << p->name;
+        ++checked;
+      }
+    }
+  EXPECT_EQ(checked, 480);
+}
+
+// Tilt and torsion (Bonev & Gosselin): R = Rz(φ) Ry(θ) Rz(σ − φ); at zero tilt the azimuth is
+// lost (R = Rz(σ)), so det E = 0 there.
+TEST(Parametrisation, TiltAndTorsionIsTheProductOfBonevAndGosselin) {
+  const Parametrisation& p = *findParametrisation("tilt-torsion");
+  EXPECT_EQ(p.coordinates[0].key, "phi");
+  EXPECT_EQ(p.coordinates[2].label, "σ");
+  for (int n = 0; n < 50; ++n) {
+    const Vec3 t = radians(randomAnglesDeg());
+    EXPECT_MATRIX_NEAR(orientation(p, t).rotation,
+                       Mat3(turn('z', t[0]) * turn('y', t[1]) * turn('z', t[2] - t[0])), 1e-14);
+  }
+  EXPECT_NEAR(angularVelocityMap(orientation(p, radians(Vec3(40, 0, 70)))).determinant(), 0.0,
+              1e-15);
+  EXPECT_GT(std::abs(angularVelocityMap(orientation(p, radians(Vec3(40, 30, 70)))).determinant()),
+            0.1);
 }
 
 // The paper's printed matrix (eq. 4), entry by entry.

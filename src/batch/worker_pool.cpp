@@ -68,7 +68,7 @@ void renderSequence(const std::vector<Scene>& scenes, const std::vector<std::siz
   };
   for (std::size_t k : indices) {
     const auto start = std::chrono::steady_clock::now();
-    SceneOutcome outcome{k, false, 0, ""};
+    SceneOutcome outcome{k, false, 0, "", {}};
     std::shared_ptr<Figure> figure;
     try {
       figure = std::make_shared<Figure>(computeFigure(scenes[k]));
@@ -240,7 +240,7 @@ void renderScenes(const std::vector<Scene>& scenes, const BatchOutputs& options,
              strsignal(WTERMSIG(status)) + ")";
     else if (WIFEXITED(status))
       how += " (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
-    report(SceneOutcome{order[n], false, 0, how});
+    report(SceneOutcome{order[n], false, 0, how, {}});
   }
 }
 

@@ -11,10 +11,6 @@
 namespace loci {
 namespace {
 
-bool zeroOnThePlane(Field f, const SampledPlane& s, const Manipulator& m) {
-  return isZeroEverywhere(f, s, m);
-}
-
 std::string designStatement(Field f, const Manipulator& m) {
   return std::string(describe(f).label) + " = 0 everywhere: the design is " +
          (isArchitecturallySingular(m) ? "architecturally singular"
@@ -34,12 +30,12 @@ bool isZeroEverywhere(Field f, const SampledPlane& s, const Manipulator& m) {
 
 std::optional<std::string> zeroEverywhereStatement(Field f, const SampledPlane& s,
                                                    const Manipulator& m) {
-  if (!describe(f).signedAboutZero || !zeroOnThePlane(f, s, m)) return std::nullopt;
+  if (!describe(f).signedAboutZero || !isZeroEverywhere(f, s, m)) return std::nullopt;
   const std::string label(describe(f).label);
   const std::string parametrisation = "the parametrisation is singular at every pose shown";
   if (f == Field::DetE) return label + " = 0 everywhere on this plane: " + parametrisation;
   if (const auto& factors = describe(f).zeroSetFactors) {
-    if (zeroOnThePlane((*factors)[0], s, m)) return designStatement((*factors)[0], m);
+    if (isZeroEverywhere((*factors)[0], s, m)) return designStatement((*factors)[0], m);
     return label + " = 0 everywhere on this plane, as " +
            std::string(describe((*factors)[1]).label) + " = 0: " + parametrisation;
   }

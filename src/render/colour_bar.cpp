@@ -15,6 +15,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <cmath>
+#include <utility>
 
 #include "render/drawing.hpp"
 
@@ -33,6 +34,15 @@ vtkSmartPointer<vtkActor2D> pixelActor(vtkPolyData* data) {
   auto actor = vtkSmartPointer<vtkActor2D>::New();
   actor->SetMapper(mapper);
   return actor;
+}
+
+/// The corners of `rect` (x0, y0, x1, y1), counter-clockwise from the bottom left.
+vtkSmartPointer<vtkPoints> corners(const std::array<double, 4>& rect) {
+  const auto [x0, y0, x1, y1] = rect;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  for (const auto& [x, y] : {std::pair{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}})
+    points->InsertNextPoint(x, y, 0);
+  return points;
 }
 
 }  // namespace
@@ -66,14 +76,11 @@ void addColourBar(vtkRenderer* renderer, vtkColorTransferFunction* colours, doub
   strip->GetPointData()->SetScalars(rgb);
   renderer->AddActor2D(pixelActor(strip));
 
-  vtkNew<vtkPoints> corners;
-  for (const auto& [x, y] : {std::pair{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}})
-    corners->InsertNextPoint(x, y, 0);
   vtkNew<vtkCellArray> outline;
-  const vtkIdType ids[5] = {0, 1, 2, 3, 4};
+  const vtkIdType ids[5] = {0, 1, 2, 3, 0};
   outline->InsertNextCell(5, ids);
   vtkNew<vtkPolyData> frame;
-  frame->SetPoints(corners);
+  frame->SetPoints(corners(rect));
   frame->SetLines(outline);
   auto frameActor = pixelActor(frame);
   frameActor->GetProperty()->SetColor(kBlack[0], kBlack[1], kBlack[2]);
@@ -82,15 +89,11 @@ void addColourBar(vtkRenderer* renderer, vtkColorTransferFunction* colours, doub
 }
 
 void addSwatch(vtkRenderer* renderer, const double colour[3], std::array<double, 4> rect) {
-  const auto [x0, y0, x1, y1] = rect;
-  vtkNew<vtkPoints> corners;
-  for (const auto& [x, y] : {std::pair{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}})
-    corners->InsertNextPoint(x, y, 0);
   vtkNew<vtkCellArray> polys;
   const vtkIdType quad[4] = {0, 1, 2, 3};
   polys->InsertNextCell(4, quad);
   vtkNew<vtkPolyData> square;
-  square->SetPoints(corners);
+  square->SetPoints(corners(rect));
   square->SetPolys(polys);
   auto actor = pixelActor(square);
   actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);

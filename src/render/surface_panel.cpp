@@ -42,7 +42,7 @@ namespace {
 /// units a side, so that a plot of 100° by 1440° is as legible as one of 360° by 360°; and z =
 /// (value − offset) · scale.
 struct World {
-  double u0, v0, su, sv;
+  double u0 = 0, v0 = 0, su = 1, sv = 1;
   double offset = 0, scale = 1;  // z = (value − offset) · scale
   double unit = 1;               // tick labels show value / unit
   std::string title;             // of the z axis, markup
@@ -54,8 +54,12 @@ struct World {
 constexpr double kSide = 360;  // world units of the plot's square
 
 World worldOf(const Plane& p) {
-  return World{p.uRange[0], p.vRange[0], kSide / (p.uRange[1] - p.uRange[0]),
-               kSide / (p.vRange[1] - p.vRange[0])};
+  World world;
+  world.u0 = p.uRange[0];
+  world.v0 = p.vRange[0];
+  world.su = kSide / (p.uRange[1] - p.uRange[0]);
+  world.sv = kSide / (p.vRange[1] - p.vRange[0]);
+  return world;
 }
 
 /// A surface over the grid: points at world (u, v, value), colour scalars = value / unit, and

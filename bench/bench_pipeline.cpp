@@ -45,7 +45,7 @@ void BM_SampleDetDCube(benchmark::State& state) {
   std::vector<double> out(static_cast<std::size_t>(state.range(0)) * state.range(0) *
                           state.range(0));  // allocated once: the sampling is measured
   Volume cube;
-  cube.stepDeg = step;
+  cube.stepDeg.fill(step);
   for (auto _ : state) {
     sampleVolume(m, defaultParametrisation(), cube, Field::DetD, out);
     benchmark::DoNotOptimize(out.data());

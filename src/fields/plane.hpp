@@ -25,18 +25,19 @@ struct Plane {
   double fixedDeg = 0;
   std::array<double, 2> uRange{0, 360};
   std::array<double, 2> vRange{0, 360};
-  double stepDeg = 1;
+  double stepDeg = 1;   ///< the grid's step along u, and along v unless vStepDeg is set
+  double vStepDeg = 0;  ///< v's own step, where it differs (a slice of a volume); 0: stepDeg
 
   /// The index (0, 1, 2) of the angle u, resp. v, stands for.
   int uAxis() const { return fixedAxis == 0 ? 1 : 0; }
   int vAxis() const { return fixedAxis == 2 ? 1 : 2; }
 
   /// Grid points along u and v: the range divided into whole steps, ends included.
-  int uCount() const { return count(uRange); }
-  int vCount() const { return count(vRange); }
+  int uCount() const { return samplesAlong(uRange, stepDeg); }
+  int vCount() const { return samplesAlong(vRange, vStepDeg > 0 ? vStepDeg : stepDeg); }
   std::size_t size() const { return static_cast<std::size_t>(uCount()) * vCount(); }
 
-  /// Grid spacing: the range split evenly into (count − 1) steps, as close to stepDeg as fits.
+  /// Grid spacing: the range split evenly into (count − 1) steps, as close to the step as fits.
   double uSpacing() const { return (uRange[1] - uRange[0]) / (uCount() - 1); }
   double vSpacing() const { return (vRange[1] - vRange[0]) / (vCount() - 1); }
 
@@ -51,9 +52,6 @@ struct Plane {
     t[vAxis()] = v;
     return t;
   }
-
- private:
-  int count(const std::array<double, 2>& r) const { return samplesAlong(r, stepDeg); }
 };
 
 }  // namespace loci

@@ -9,16 +9,26 @@
 
 namespace loci {
 
-/// Coordinates (q1, q2, q3) on a grid over three ranges at one step, degrees throughout.
-/// Sample (i, j, k) is at index i + n1·(j + n2·k).
+/// Coordinates (q1, q2, q3) on a grid over three ranges, each at its own step, degrees
+/// throughout. Sample (i, j, k) is at index i + n1·(j + n2·k).
+///
+/// With `ballRadiusDeg` > 0 the domain is the part of the grid's box inside the ball
+/// |q| ≤ ballRadiusDeg (the rotation vector's ball |r| ≤ 180°): samples outside it are sampled
+/// all the same (their rotations are those of points inside), but lie outside the domain.
 struct Volume {
   std::array<std::array<double, 2>, 3> ranges{{{0, 360}, {0, 360}, {0, 360}}};
-  double stepDeg = 4;
+  std::array<double, 3> stepDeg{4, 4, 4};
+  double ballRadiusDeg = 0;  ///< 0: the whole box
 
-  int count(int axis) const { return samplesAlong(ranges[axis], stepDeg); }
+  int count(int axis) const { return samplesAlong(ranges[axis], stepDeg[axis]); }
   double spacing(int axis) const { return (ranges[axis][1] - ranges[axis][0]) / (count(axis) - 1); }
   double coordinate(int axis, int i) const { return ranges[axis][0] + i * spacing(axis); }
   std::size_t size() const { return static_cast<std::size_t>(count(0)) * count(1) * count(2); }
+
+  /// Whether coordinates q (degrees) lie in the domain (the ball's boundary is in it).
+  bool contains(const Vec3& q) const {
+    return ballRadiusDeg <= 0 || q.squaredNorm() <= ballRadiusDeg * ballRadiusDeg;
+  }
 
   /// The plane q3 = coordinate(2, k): u = q1, v = q2, the same grid; a contiguous block of
   /// count(0)·count(1) samples of the volume.
@@ -28,7 +38,8 @@ struct Volume {
     p.fixedDeg = coordinate(2, k);
     p.uRange = ranges[0];
     p.vRange = ranges[1];
-    p.stepDeg = stepDeg;
+    p.stepDeg = stepDeg[0];
+    p.vStepDeg = stepDeg[1];
     return p;
   }
 };

@@ -16,6 +16,7 @@ enum class KeyType {
   NumberPair,
   IntegerPair,
   NumberTriple,
+  NumberOrTriple,  ///< one number for all three, or three
   StringList,
   NumberList,
   Boolean,

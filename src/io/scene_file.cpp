@@ -56,22 +56,29 @@ constexpr std::array kSchema{
     SceneKey{"plane", "value", KeyType::Number, "required",
              "The fixed coordinate's value (degrees)."},
     SceneKey{"plane", "u", KeyType::NumberPair, "[0, 360]",
-             "Range of the first free coordinate (degrees), increasing; `rotvec`: [−180, 180]."},
+             "Range of the first free coordinate (degrees), increasing; `rotvec`: [−180, 180], "
+             "and within it."},
     SceneKey{"plane", "v", KeyType::NumberPair, "[0, 360]",
-             "Range of the second free coordinate (degrees), increasing; `rotvec`: [−180, 180]."},
+             "Range of the second free coordinate (degrees), increasing; `rotvec`: [−180, 180], "
+             "and within it."},
     SceneKey{"plane", "step", KeyType::Number, "1",
              "Sampling step (degrees), > 0; at most 4001 samples along an axis. A step that does "
              "not divide a range is reported (stderr), and the range sampled at the nearest "
              "spacing that does."},
     SceneKey{"volume", "q1", KeyType::NumberPair, "[0, 360]",
-             "Range of the first coordinate (degrees), increasing; `rotvec`: [−180, 180]."},
+             "Range of the first coordinate (degrees), increasing; `rotvec`: [−180, 180], and "
+             "within it."},
     SceneKey{"volume", "q2", KeyType::NumberPair, "[0, 360]",
-             "Range of the second coordinate (degrees), increasing; `rotvec`: [−180, 180]."},
+             "Range of the second coordinate (degrees), increasing; `rotvec`: [−180, 180], and "
+             "within it."},
     SceneKey{"volume", "q3", KeyType::NumberPair, "[0, 360]",
-             "Range of the third coordinate (degrees), increasing; `rotvec`: [−180, 180]."},
-    SceneKey{"volume", "step", KeyType::Number, "4",
-             "Sampling step (degrees), > 0; at most 721 samples along an axis; reported as for "
-             "planes when it does not divide a range."},
+             "Range of the third coordinate (degrees), increasing; `rotvec`: [−180, 180], and "
+             "within it."},
+    SceneKey{"volume", "step", KeyType::NumberOrTriple, "4",
+             "Sampling step (degrees), > 0: one for all three coordinates, or one each; at most "
+             "721 samples along an axis; reported as for planes when it does not divide a range. "
+             "`rotvec`: the domain is the ball |r| ≤ 180° inside the box; samples outside it are "
+             "outside the domain (NaN in `--data`'s .vti)."},
     SceneKey{"panels", "kind", KeyType::String, "required",
              "The panel's kind (below: each kind's own keys and what it draws)."},
     SceneKey{"panels", "fields", KeyType::StringList, "required",
@@ -119,6 +126,8 @@ bool hasType(const toml::node& n, KeyType t) {
       return allOf(isInteger, 2);
     case KeyType::NumberTriple:
       return allOf(isNumber, 3);
+    case KeyType::NumberOrTriple:
+      return n.is_number() || allOf(isNumber, 3);
     case KeyType::StringList:
       return allOf(isString, std::nullopt);
     case KeyType::NumberList:
@@ -200,14 +209,22 @@ SourcePosition positionOf(const toml::source_region& r) {
 
 /// Checks a range `r` of table key `name` ("plane.u") and its grid at `step`: increasing, at
 /// most `maxSamples` samples; notes a step that does not divide it.
+/// A parametrisation confined to a ball (`rotvec`) takes ranges within ±its radius.
 void checkRange(const toml::table& t, const std::string& table, const char* key,
-                const std::array<double, 2>& r, double step, int maxSamples, TomlDiagnostics& d,
-                std::vector<std::string>& notes) {
+                const std::array<double, 2>& r, double step, int maxSamples,
+                const Parametrisation& c, TomlDiagnostics& d, std::vector<std::string>& notes) {
   const std::string name = table + "." + key;
   const toml::node* rangeNode = t.get(key);
+  const std::string given = "[" + shortNumber(r[0]) + ", " + shortNumber(r[1]) + "]";
   if (rangeNode && std::isfinite(r[0]) && std::isfinite(r[1]) && !(r[1] > r[0])) {
-    d.error(rangeNode->source(), name + ": the range must increase, got [" + shortNumber(r[0]) +
-                                     ", " + shortNumber(r[1]) + "]");
+    d.error(rangeNode->source(), name + ": the range must increase, got " + given);
+    return;
+  }
+  if (const double radius = c.ballRadiusDeg();
+      rangeNode && radius > 0 && (r[0] < -radius || r[1] > radius)) {
+    d.error(rangeNode->source(), name + ": " + std::string(c.name) + " coordinates lie within [" +
+                                     shortNumber(-radius) + ", " + shortNumber(radius) +
+                                     "] (|r| ≤ " + shortNumber(radius) + "°), got " + given);
     return;
   }
   if (!(step > 0) || !(r[1] > r[0])) return;
@@ -257,8 +274,8 @@ void readPlane(const toml::table& t, const Parametrisation& c, Plane& plane, Tom
             "plane.step: must be > 0 degrees, got " + shortNumber(plane.stepDeg));
     return;
   }
-  checkRange(t, "plane", "u", plane.uRange, plane.stepDeg, kMaxPlaneSamples, d, notes);
-  checkRange(t, "plane", "v", plane.vRange, plane.stepDeg, kMaxPlaneSamples, d, notes);
+  checkRange(t, "plane", "u", plane.uRange, plane.stepDeg, kMaxPlaneSamples, c, d, notes);
+  checkRange(t, "plane", "v", plane.vRange, plane.stepDeg, kMaxPlaneSamples, c, d, notes);
 }
 
 void readVolume(const toml::table& t, const Parametrisation& c, Volume& volume, TomlDiagnostics& d,
@@ -266,15 +283,29 @@ void readVolume(const toml::table& t, const Parametrisation& c, Volume& volume, 
   const char* const keys[3] = {"q1", "q2", "q3"};
   for (int k = 0; k < 3; ++k)
     volume.ranges[k] = pair(t.get(keys[k]), c.coordinates[k].defaultRangeDeg);
-  volume.stepDeg = number(t.get("step"), 4);
-  if (const toml::node* stepNode = t.get("step");
-      stepNode && stepNode->is_number() && !(volume.stepDeg > 0)) {
-    d.error(stepNode->source(),
-            "volume.step: must be > 0 degrees, got " + shortNumber(volume.stepDeg));
-    return;
+  volume.ballRadiusDeg = c.ballRadiusDeg();
+  // One step for all three, or one each.
+  const toml::node* stepNode = t.get("step");
+  if (const toml::array* steps = stepNode ? stepNode->as_array() : nullptr) {
+    if (steps->size() == 3)
+      for (int k = 0; k < 3; ++k) volume.stepDeg[k] = steps->get(k)->value<double>().value_or(4);
+  } else {
+    volume.stepDeg.fill(number(stepNode, 4));
+  }
+  if (stepNode && hasType(*stepNode, KeyType::NumberOrTriple)) {
+    bool positive = true;
+    for (int k = 0; k < 3; ++k) positive = positive && volume.stepDeg[k] > 0;
+    if (!positive) {
+      std::string given = stepNode->is_number() ? shortNumber(volume.stepDeg[0]) : "[";
+      if (!stepNode->is_number())
+        for (int k = 0; k < 3; ++k) given += shortNumber(volume.stepDeg[k]) + (k < 2 ? ", " : "]");
+      d.error(stepNode->source(), "volume.step: must be > 0 degrees, got " + given);
+      return;
+    }
   }
   for (int k = 0; k < 3; ++k)
-    checkRange(t, "volume", keys[k], volume.ranges[k], volume.stepDeg, kMaxVolumeSamples, d, notes);
+    checkRange(t, "volume", keys[k], volume.ranges[k], volume.stepDeg[k], kMaxVolumeSamples, c, d,
+               notes);
 }
 
 /// The value of a kind's own key, as the Panel keeps it.

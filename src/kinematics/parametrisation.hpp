@@ -57,6 +57,10 @@ class Parametrisation {
   /// sampler builds R from the factors); nullptr otherwise.
   virtual const std::array<RotationFactor, 3>* axisFactors() const { return nullptr; }
 
+  /// The radius (degrees) of the ball |q| ≤ radius that the coordinates are confined to, for a
+  /// chart whose domain is a ball (the rotation vector's, 180°); 0 when they are not confined.
+  virtual double ballRadiusDeg() const { return 0; }
+
  protected:
   Parametrisation(std::string_view name, std::string_view formula,
                   std::array<Coordinate, 3> coordinates)
@@ -90,6 +94,8 @@ class RotationVector final : public Parametrisation {
   /// ∂R/∂r_j = (r_j [r]× + [r × (I − R) e_j]×) R / θ² (Gallego & Yezzi 2015, eq. 9); for
   /// θ < 1e-4 rad, the exponential series.
   Orientation orientation(const Vec3& qRad) const override;
+  /// |r| ≤ 180°: every rotation once, but for the half-turns (r and −r on the sphere).
+  double ballRadiusDeg() const override { return 180; }
 };
 
 /// Every parametrisation loci knows, in the order help texts list them.

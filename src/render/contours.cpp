@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fields/refine.hpp"
 #include "figure/statements.hpp"
@@ -155,6 +156,17 @@ vtkSmartPointer<vtkImageData> toImageData(const SampledVolume& sampled) {
   image->SetOrigin(v.ranges[0][0], v.ranges[1][0], v.ranges[2][0]);
   image->SetSpacing(v.spacing(0), v.spacing(1), v.spacing(2));
   addArrays(image, sampled.values);
+  if (v.ballRadiusDeg > 0) {  // samples outside the ball are outside the domain: NaN
+    const int n0 = v.count(0), n1 = v.count(1), n2 = v.count(2);
+    vtkPointData* arrays = image->GetPointData();
+    for (int k = 0; k < n2; ++k)
+      for (int j = 0; j < n1; ++j)
+        for (int i = 0; i < n0; ++i)
+          if (!v.contains(Vec3(v.coordinate(0, i), v.coordinate(1, j), v.coordinate(2, k))))
+            for (int a = 0; a < arrays->GetNumberOfArrays(); ++a)
+              arrays->GetArray(a)->SetComponent(i + n0 * (j + static_cast<vtkIdType>(n1) * k), 0,
+                                                std::numeric_limits<double>::quiet_NaN());
+  }
   return image;
 }
 

@@ -69,7 +69,7 @@ TEST(Sampling, AgreesWithThePerPoseFunctions) {
 TEST(Sampling, TheCubeAgreesWithThePerPoseFunctions) {
   for (const Parametrisation& c : parametrisations()) {
     Volume cube;
-    cube.stepDeg = 30;
+    cube.stepDeg.fill(30);
     std::vector<double> values(cube.size());
     sampleVolume(paperManipulator(), c, cube, Field::DetD, values);
     ASSERT_EQ(values.size(), 13u * 13u * 13u);
@@ -86,13 +86,14 @@ TEST(Sampling, TheCubeAgreesWithThePerPoseFunctions) {
   }
 }
 
-// A volume of unequal ranges samples every field asked for, at (q1_i, q2_j, q3_k), index
+// A volume of unequal ranges and steps samples every field asked for, at (q1_i, q2_j, q3_k), index
 // i + n1 (j + n2 k), and leaves the others empty.
 TEST(Sampling, AVolumeSamplesTheFieldsAskedForAtItsGridPoints) {
   Volume v;
   v.ranges = {{{-30, 30}, {100, 160}, {200, 350}}};
-  v.stepDeg = 10;
+  v.stepDeg = {10, 15, 10};  // q2 at its own step: 5 samples
   ASSERT_EQ(v.count(0), 7);
+  ASSERT_EQ(v.count(1), 5);
   ASSERT_EQ(v.count(2), 16);
   const std::array fields{Field::L2, Field::DetDOmegaNormalised};
   for (const Parametrisation& c : parametrisations()) {

@@ -28,9 +28,9 @@ LoadedScene parse(std::string_view text) {
 }
 
 /// The message of the InputError that parsing `text` throws, or "" if it parses.
-std::string parseError(std::string_view text) {
+std::string parseError(std::string_view text, PanelKinds kinds = panelKinds()) {
   try {
-    parse(text);
+    parseSceneText(text, "test.toml", kinds);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -184,6 +184,74 @@ fields = ["det_D"]
   EXPECT_EQ(v.count(2), 37);
   EXPECT_EQ(loaded.scene.panels[0].kind, &probe);
   EXPECT_TRUE(loaded.notes.empty());
+}
+
+TEST(SceneFile, AVolumeTakesAStepForEachCoordinate) {
+  const VolumeProbe probe;
+  const std::array<const PanelKind*, 1> kinds{&probe};
+  const LoadedScene loaded = parseSceneText(R"(
+[volume]
+q2 = [-90, 90]
+step = [4, 2, 7]
+[[panels]]
+kind = "probe"
+fields = ["det_D_omega"]
+)",
+                                            "test.toml", kinds);
+  const Volume& v = std::get<Volume>(loaded.scene.domain);
+  EXPECT_EQ(v.count(0), 91);
+  EXPECT_EQ(v.count(1), 91);
+  EXPECT_EQ(v.count(2), 52);  // 360 / 7 is not whole: 51 steps of 7.0588°
+  EXPECT_NEAR(v.spacing(2), 360.0 / 51, 1e-12);
+  EXPECT_EQ(v.ballRadiusDeg, 0.0);  // Euler angles fill the box
+  ASSERT_EQ(loaded.notes.size(), 1u);
+  EXPECT_NE(loaded.notes[0].find("volume.q3: 52 samples at 7.05882°"), std::string::npos)
+      << loaded.notes[0];
+}
+
+TEST(SceneFile, TheRotationVectorsVolumeIsTheBallWithinPlusOrMinus180) {
+  const VolumeProbe probe;
+  const std::array<const PanelKind*, 1> kinds{&probe};
+  const LoadedScene loaded = parseSceneText(
+      "convention = \"rotvec\"\n[volume]\n[[panels]]\nkind = \"probe\"\nfields = "
+      "[\"det_D_omega\"]\n",
+      "test.toml", kinds);
+  const Volume& v = std::get<Volume>(loaded.scene.domain);
+  EXPECT_EQ(v.ballRadiusDeg, 180.0);
+  EXPECT_TRUE(v.contains(Vec3(180, 0, 0)));
+  EXPECT_TRUE(v.contains(Vec3(100, -100, 100)));  // |r| = 173.2°
+  EXPECT_FALSE(v.contains(Vec3(180, 4, 0)));
+  EXPECT_FALSE(v.contains(Vec3(-180, -180, -180)));
+
+  const std::string panel = "\n[[panels]]\nfields = [\"det_D_omega\"]\nkind = ";
+  for (const std::string& message :
+       {parseError("convention = \"rotvec\"\n[volume]\nq2 = [-200, 0]" + panel + "\"probe\"",
+                   kinds),
+        parseError("convention = \"rotvec\"\n[plane]\nfixed = \"r1\"\nvalue = 0\nv = [0, 181]" +
+                   panel + "\"contour\"")})
+    EXPECT_NE(message.find("rotvec coordinates lie within [-180, 180] (|r| ≤ 180°), got ["),
+              std::string::npos)
+        << message;
+}
+
+TEST(SceneFile, AVolumeStepMustBePositive) {
+  const VolumeProbe probe;
+  const std::array<const PanelKind*, 1> kinds{&probe};
+  for (const char* step : {"0", "[4, -1, 4]"}) {
+    const std::string message =
+        parseError(std::string("[volume]\nstep = ") + step +
+                       "\n[[panels]]\nkind = \"probe\"\nfields = [\"det_D_omega\"]\n",
+                   kinds);
+    EXPECT_NE(
+        message.find("test.toml:2:8: volume.step: must be > 0 degrees, got " + std::string(step)),
+        std::string::npos)
+        << message;
+  }
+  EXPECT_NE(parseError("[volume]\nstep = [4, 4]\n[[panels]]\nkind = \"probe\"\nfields = "
+                       "[\"det_D_omega\"]\n",
+                       kinds)
+                .find("volume.step: expected number or [number, number, number], got array"),
+            std::string::npos);
 }
 
 TEST(SceneFile, PanelsMustMatchTheDomain) {

@@ -61,6 +61,7 @@ add_library(loci_render STATIC
   render/drawing.cpp
   render/encode.cpp
   render/figure.cpp
+  render/level_surface.cpp
   render/offscreen_window_osmesa.cpp
   render/panel_canvas.cpp
   render/panel_kinds.cpp

@@ -30,14 +30,6 @@ nlohmann::json numberJson(double x) {
   return std::isfinite(x) ? nlohmann::json(x) : nullptr;
 }
 
-/// R as a unit quaternion [w, x, y, z], w ≥ 0 (of q and −q, the one with w ≥ 0).
-Eigen::Quaterniond unitQuaternion(const Mat3& rotation) {
-  Eigen::Quaterniond q(rotation);
-  q.normalize();
-  if (q.w() < 0) q.coeffs() *= -1;
-  return q;
-}
-
 nlohmann::json poseJson(const PoseAnalysis& p, const Parametrisation& convention,
                         const Manipulator& m) {
   return {

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "kinematics/singularity.hpp"
+
 namespace loci {
 
 double refineOntoLevel(const LevelCurve& curve, Vec2& uv, double tolerance, double maxStep,
@@ -28,6 +30,57 @@ double refineOntoLevel(const LevelCurve& curve, Vec2& uv, double tolerance, doub
     r = rNext;
   }
   return std::abs(r);
+}
+
+namespace {
+
+constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180;
+
+RefinedVertex detDOmegaAt(const Manipulator& m, const Parametrisation& c, double level,
+                          const Vec3& qDeg) {
+  const DetDOmegaAndGradient d = detDOmegaAndGradient(m, orientation(c, qDeg * kRadiansPerDegree));
+  return {d.value - level, d.gradient * kRadiansPerDegree};
+}
+
+/// What of a gradient the constraint lets a step follow.
+Vec3 freePart(Vec3 g, const Vec3& q, const SurfaceConstraint& constraint) {
+  for (int a = 0; a < 3; ++a)
+    if (constraint.held[a]) g[a] = 0;
+  if (constraint.sphereRadiusDeg > 0) {
+    const Vec3 n = q.normalized();
+    g -= g.dot(n) * n;
+  }
+  return g;
+}
+
+}  // namespace
+
+RefinedVertex refineOntoSurface(const Manipulator& m, const Parametrisation& c, double level,
+                                Vec3& qDeg, const SurfaceConstraint& constraint, double tolerance,
+                                double maxStep, int maxIterations) {
+  if (constraint.sphereRadiusDeg > 0) qDeg *= constraint.sphereRadiusDeg / qDeg.norm();
+  RefinedVertex at = detDOmegaAt(m, c, level, qDeg);
+  for (int k = 0; k < maxIterations && std::abs(at.residual) > tolerance; ++k) {
+    const Vec3 g = freePart(at.gradient, qDeg, constraint);
+    const double g2 = g.squaredNorm();
+    if (!(g2 > 0)) break;
+    Vec3 step = -at.residual * g / g2;
+    if (step.norm() > maxStep) step *= maxStep / step.norm();
+    // The Newton step, halved while it makes no progress (far from a simple zero).
+    bool progress = false;
+    for (int halving = 0; halving < 10 && !progress; ++halving, step *= 0.5) {
+      Vec3 next = qDeg + step;
+      if (constraint.sphereRadiusDeg > 0) next *= constraint.sphereRadiusDeg / next.norm();
+      const RefinedVertex there = detDOmegaAt(m, c, level, next);
+      if (std::abs(there.residual) < std::abs(at.residual)) {
+        qDeg = next;
+        at = there;
+        progress = true;
+      }
+    }
+    if (!progress) break;  // keep the best point found
+  }
+  return at;
 }
 
 }  // namespace loci

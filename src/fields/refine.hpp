@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 
 #include "fields/field.hpp"
 #include "fields/plane.hpp"
@@ -31,5 +32,27 @@ struct LevelCurve {
 /// the final |r|; `uv` is left at the best point found.
 double refineOntoLevel(const LevelCurve& curve, Vec2& uv, double tolerance, double maxStep,
                        int maxIterations = 12, int heldAxis = -1);
+
+/// Where a vertex of a level surface stays while it is refined: on the faces of the domain's box
+/// it lies on (those coordinates held), and on the sphere |q| = sphereRadiusDeg (the boundary of
+/// the rotation vector's ball) when that is > 0.
+struct SurfaceConstraint {
+  std::array<bool, 3> held{};
+  double sphereRadiusDeg = 0;
+};
+
+/// A vertex refined onto det D_ω = level, the surface's value and gradient there.
+struct RefinedVertex {
+  double residual;  ///< det D_ω − level at the final point (mm⁶)
+  Vec3 gradient;    ///< ∂ det D_ω / ∂q (mm⁶ per degree), analytic
+};
+
+/// Newton steps q ← q − r g / |g|² on r = det D_ω − level with its analytic gradient g
+/// (kinematics/singularity.hpp), g projected onto what `constraint` leaves free (and the point
+/// put back on the sphere after each step), each step at most `maxStep` degrees and halved while
+/// it does not lower |r|, until |r| ≤ tolerance. `qDeg` is left at the best point found.
+RefinedVertex refineOntoSurface(const Manipulator& m, const Parametrisation& c, double level,
+                                Vec3& qDeg, const SurfaceConstraint& constraint, double tolerance,
+                                double maxStep, int maxIterations = 20);
 
 }  // namespace loci

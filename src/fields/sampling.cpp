@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "fields/parallel.hpp"
 #include "kinematics/inverse_position.hpp"
 #include "kinematics/rotation.hpp"
 #include "kinematics/singularity.hpp"
@@ -163,17 +164,6 @@ void sampleRows(const Manipulator& m, const Parametrisation& c, const Plane& pla
       writer.write(static_cast<std::size_t>(j) * nu + i, q);
     }
   }
-}
-
-/// Runs work(begin, end) over [0, count) split into one contiguous block per thread.
-template <typename Work>
-void inParallel(int count, Work work) {
-  const int threads = std::min(samplingThreads(), std::max(1, count));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t)
-    pool.emplace_back(work, count * t / threads, count * (t + 1) / threads);
-  work(0, count / threads);
-  for (std::thread& th : pool) th.join();
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fields/field.hpp"
+#include "fields/parallel.hpp"
 #include "fields/plane.hpp"
 #include "fields/volume.hpp"
 
@@ -48,8 +49,5 @@ SampledVolume sampleVolume(const Manipulator& m, const Parametrisation& c, const
 /// allocation, which at 361³ costs more than the sampling).
 void sampleVolume(const Manipulator& m, const Parametrisation& c, const Volume& volume, Field field,
                   std::span<double> out);
-
-/// Threads used for sampling: the machine's cores.
-int samplingThreads();
 
 }  // namespace loci

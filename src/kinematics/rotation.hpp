@@ -2,6 +2,7 @@
 /// @brief Basic right-handed rotations about the coordinate axes and their derivatives.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "kinematics/types.hpp"
@@ -59,6 +60,14 @@ inline Mat3 rotZ(double angle) {
 /// The vector ω of a skew-symmetric matrix [ω]×.
 inline Vec3 vee(const Mat3& skew) {
   return Vec3(skew(2, 1), skew(0, 2), skew(1, 0));
+}
+
+/// R as a unit quaternion [w, x, y, z], w ≥ 0 (of q and −q, the one with w ≥ 0).
+inline Eigen::Quaterniond unitQuaternion(const Mat3& rotation) {
+  Eigen::Quaterniond q(rotation);
+  q.normalize();
+  if (q.w() < 0) q.coeffs() *= -1;
+  return q;
 }
 
 }  // namespace loci

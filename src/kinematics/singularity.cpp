@@ -2,6 +2,7 @@
 #include "kinematics/singularity.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace loci {
@@ -38,6 +39,19 @@ double detDOmegaBound(const Manipulator& m) {
 double normalizedDetDOmega(const Manipulator& m, double detDOmega) {
   const double bound = detDOmegaBound(m);
   return bound > 0 ? detDOmega / bound : 0.0;
+}
+
+DetDOmegaAndGradient detDOmegaAndGradient(const Manipulator& m, const Orientation& o) {
+  std::array<Vec3, 3> row;
+  for (int i = 0; i < 3; ++i) row[i] = 2.0 * m.base[i].cross(o.rotation * m.platform[i]);
+  DetDOmegaAndGradient d{row[0].dot(row[1].cross(row[2])), Vec3::Zero()};
+  for (int j = 0; j < 3; ++j) {
+    std::array<Vec3, 3> dRow;
+    for (int i = 0; i < 3; ++i) dRow[i] = 2.0 * m.base[i].cross(o.derivative[j] * m.platform[i]);
+    d.gradient[j] = dRow[0].dot(row[1].cross(row[2])) + row[0].dot(dRow[1].cross(row[2])) +
+                    row[0].dot(row[1].cross(dRow[2]));
+  }
+  return d;
 }
 
 Singularity classifySingularity(const Manipulator& m, const Vec3& lengths, double detDOmega,

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "kinematics/manipulator.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "kinematics/types.hpp"
 
 namespace loci {
@@ -38,6 +39,18 @@ double detDOmegaBound(const Manipulator& m);
 /// det D_ω / Π_i 2 |A_i| |B_i|: 0 at a type II singularity, within [−1, 1] (0 when a point is at
 /// the joint, where det D_ω ≡ 0).
 double normalizedDetDOmega(const Manipulator& m, double detDOmega);
+
+/// det D_ω and its gradient in the coordinates q of a parametrisation.
+struct DetDOmegaAndGradient {
+  double value;   ///< det D_ω (mm⁶)
+  Vec3 gradient;  ///< ∂ det D_ω / ∂q_j (mm⁶ per radian)
+};
+
+/// det D_ω = r_0 · (r_1 × r_2) for the rows r_i = 2 A_i × R B_i of D_ω, and, since
+/// ∂r_i/∂q_j = 2 A_i × (∂R/∂q_j) B_i,
+///   ∂ det D_ω / ∂q_j = ∂r_0 · (r_1 × r_2) + r_0 · (∂r_1 × r_2) + r_0 · (r_1 × ∂r_2),
+/// exact where D_ω is singular too (no inverse of D_ω is formed).
+DetDOmegaAndGradient detDOmegaAndGradient(const Manipulator& m, const Orientation& o);
 
 Singularity classifySingularity(const Manipulator& m, const Vec3& lengths, double detDOmega,
                                 const SingularityTolerance& tolerance = {});

@@ -3,11 +3,14 @@
 /// singularity of the Euler angles.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "kinematics/inverse_position.hpp"
 #include "kinematics/jacobians.hpp"
 #include "kinematics/pose.hpp"
+#include "kinematics/singularity.hpp"
 #include "test_support.hpp"
 
 namespace loci {
@@ -99,6 +102,33 @@ TEST(Singularity, Theta2At90IsARepresentationSingularityOnly) {
     EXPECT_EQ(p.singularity, Singularity::None) << c.name;
     EXPECT_LT(std::abs(p.detD), 1e-12 * std::abs(p.detDOmega)) << c.name;
   }
+}
+
+// The analytic gradient of det D_ω against central differences of det D_ω itself (step 1e-5
+// rad), for every parametrisation, random geometries and random poses; and its value is det D_ω.
+TEST(Singularity, TheGradientOfDetDOmegaIsItsCentralDifference) {
+  double worst = 0;
+  for (const Parametrisation& c : parametrisations())
+    for (int trial = 0; trial < 40; ++trial) {
+      const Manipulator m = trial % 2 ? paperManipulator() : test::randomManipulator();
+      Vec3 q = test::randomAnglesDeg() * (3.14159265358979323846 / 180);
+      if (c.ballRadiusDeg() > 0) q = (q.array() - 3.14159265358979323846).matrix() * 0.55;
+      const DetDOmegaAndGradient d = detDOmegaAndGradient(m, orientation(c, q));
+      const double scale = detDOmegaBound(m);
+      EXPECT_NEAR(d.value, jacobianDOmega(m, orientation(c, q).rotation).determinant(),
+                  1e-12 * scale);
+      const double h = 1e-5;
+      for (int j = 0; j < 3; ++j) {
+        const Vec3 dq = Vec3::Unit(j) * h;
+        const double difference = (jacobianDOmega(m, orientation(c, q + dq).rotation).determinant() -
+                                   jacobianDOmega(m, orientation(c, q - dq).rotation).determinant()) /
+                                  (2 * h);
+        worst = std::max(worst, std::abs(d.gradient[j] - difference) / scale);
+        EXPECT_NEAR(d.gradient[j], difference, 1e-7 * scale) << c.name << " q_" << j + 1;
+      }
+    }
+  std::printf("worst |analytic − central difference| of ∇ det D_ω = %.3g of Hadamard's bound\n",
+              worst);
 }
 
 }  // namespace

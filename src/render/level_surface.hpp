@@ -1,0 +1,39 @@
+/// @file level_surface.hpp
+/// @brief The level surface det D_ω = level of a sampled volume: marching cubes on the grid
+/// (vtkFlyingEdges3D), cut to the domain (the rotation vector's ball), then every vertex moved
+/// onto the exact surface of the analytic field.
+#pragma once
+
+#include <vtkSmartPointer.h>
+
+#include "fields/sampling.hpp"
+
+class vtkPolyData;
+
+namespace loci {
+
+/// What the refinement reached, over every vertex.
+struct LevelSurfaceReport {
+  double tolerance = 0;      ///< asked: |det D_ω − level| ≤ this (mm⁶)
+  double worstResidual = 0;  ///< reached: the largest |det D_ω − level| (mm⁶)
+  int unconverged = 0;       ///< vertices above the tolerance
+};
+
+/// The surface det D_ω = level over the volume, as triangles whose points are the coordinates
+/// (q1, q2, q3) in degrees (double precision), each vertex refined to |det D_ω − level| ≤
+/// 1e-10 · max |det D_ω| over the volume's samples. A vertex on a face of the volume's box stays
+/// on it, one on the ball's sphere stays on the sphere, so the surface ends exactly on the
+/// domain's boundary. Each triangle turns its front (counter-clockwise) side towards det D_ω >
+/// level.
+///
+/// Point arrays: `det_D_omega` (the value at the vertex, mm⁶), `gradient` (∂ det D_ω / ∂q, mm⁶
+/// per degree, analytic), `quaternion` (w, x, y, z with w ≥ 0: the vertex's rotation) and
+/// `lengths` (L1, L2, L3 in mm, by inverse position). Cell arrays `field` (det D_ω's index in
+/// kAllFields) and `level`, as for level curves.
+///
+/// `sampled` must hold det D_ω.
+vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Manipulator& m,
+                                          const Parametrisation& c, double level,
+                                          LevelSurfaceReport* report = nullptr);
+
+}  // namespace loci

@@ -1,0 +1,203 @@
+/// @file test_level_surface.cpp
+/// @brief The surface det D_ω = 0 of a sampled volume: every vertex on the exact surface by the
+/// per-pose functions, its normals the analytic gradient, its front towards det D_ω > 0, its
+/// boundary on the domain's box faces and the rotation vector's sphere, and the same
+/// singular rotations whatever the parametrisation.
+#include <gtest/gtest.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "fields/sampling.hpp"
+#include "kinematics/inverse_position.hpp"
+#include "kinematics/jacobians.hpp"
+#include "kinematics/singularity.hpp"
+#include "render/level_surface.hpp"
+
+namespace loci {
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180;
+
+Vec3 pointOf(vtkPolyData* s, vtkIdType k) {
+  Vec3 q;
+  s->GetPoint(k, q.data());
+  return q;
+}
+
+double detDOmegaAt(const Parametrisation& c, const Vec3& qDeg) {
+  return jacobianDOmega(paperManipulator(), orientation(c, qDeg * kDegree).rotation).determinant();
+}
+
+/// The largest |det D_ω| over the volume's samples in its domain.
+double maxAbsOf(const SampledVolume& s) {
+  const Volume& v = s.volume;
+  double m = 0;
+  for (int k = 0; k < v.count(2); ++k)
+    for (int j = 0; j < v.count(1); ++j)
+      for (int i = 0; i < v.count(0); ++i) {
+        const Vec3 q(v.coordinate(0, i), v.coordinate(1, j), v.coordinate(2, k));
+        if (v.contains(q))
+          m = std::max(m, std::abs(s[Field::DetDOmega][i + v.count(0) * (j + v.count(1) * k)]));
+      }
+  return m;
+}
+
+struct Surface {
+  SampledVolume sampled;
+  vtkSmartPointer<vtkPolyData> polys;
+  LevelSurfaceReport report;
+};
+
+Surface surfaceOf(const Parametrisation& c, const Volume& v) {
+  const std::array fields{Field::DetDOmega};
+  Surface s{sampleVolume(paperManipulator(), c, v, fields), nullptr, {}};
+  s.polys = levelSurface(s.sampled, paperManipulator(), c, 0.0, &s.report);
+  return s;
+}
+
+// The angle cube of the paper's design at 6°: every vertex within 1e-9 of max |det D_ω| by the
+// per-pose functions (not the sampler), its gradient array the analytic gradient, its
+// quaternion its rotation, its lengths its inverse position.
+TEST(LevelSurface, EveryVertexIsOnTheExactSurface) {
+  Volume cube;
+  cube.stepDeg.fill(6);
+  const Parametrisation& xyz = defaultParametrisation();
+  const Surface s = surfaceOf(xyz, cube);
+  const vtkIdType n = s.polys->GetNumberOfPoints();
+  ASSERT_GT(n, 10000);
+  ASSERT_GT(s.polys->GetNumberOfPolys(), 1.8 * n);  // a surface: about 2 triangles a point
+  const double maxAbs = maxAbsOf(s.sampled);
+  EXPECT_EQ(s.report.tolerance, 1e-10 * maxAbs);
+  EXPECT_EQ(s.report.unconverged, 0);
+  double worst = 0;
+  vtkDataArray* gradient = s.polys->GetPointData()->GetArray("gradient");
+  vtkDataArray* quaternion = s.polys->GetPointData()->GetArray("quaternion");
+  vtkDataArray* lengths = s.polys->GetPointData()->GetArray("lengths");
+  ASSERT_TRUE(gradient && quaternion && lengths);
+  for (vtkIdType k = 0; k < n; ++k) {
+    const Vec3 q = pointOf(s.polys, k);
+    worst = std::max(worst, std::abs(detDOmegaAt(xyz, q)) / maxAbs);
+    if (k % 97) continue;
+    const double h = 1e-4;  // degrees
+    for (int j = 0; j < 3; ++j) {
+      const Vec3 dq = Vec3::Unit(j) * h;
+      EXPECT_NEAR(gradient->GetComponent(k, j),
+                  (detDOmegaAt(xyz, q + dq) - detDOmegaAt(xyz, q - dq)) / (2 * h), 1e-6 * maxAbs);
+    }
+    const Mat3 r = orientation(xyz, q * kDegree).rotation;
+    const Eigen::Quaterniond w(quaternion->GetComponent(k, 0), quaternion->GetComponent(k, 1),
+                               quaternion->GetComponent(k, 2), quaternion->GetComponent(k, 3));
+    EXPECT_GE(w.w(), 0);
+    EXPECT_LT((w.toRotationMatrix() - r).norm(), 1e-12);
+    const Vec3 l = actuatorLengths(paperManipulator(), r);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(lengths->GetComponent(k, i), l[i], 1e-9);
+  }
+  std::printf("%lld vertices, worst |det D_ω| = %.3g of its max over the cube\n",
+              static_cast<long long>(n), worst);
+  EXPECT_LE(worst, 1e-9);
+}
+
+// Each triangle's front (counter-clockwise) side faces det D_ω > 0: a small step off each of its
+// vertices (on the exact surface) along its normal finds det D_ω > 0, the step back < 0.
+TEST(LevelSurface, TrianglesFaceThePositiveSide) {
+  Volume cube;
+  cube.stepDeg.fill(8);
+  const Surface s = surfaceOf(defaultParametrisation(), cube);
+  vtkCellArray* polys = s.polys->GetPolys();
+  vtkIdType n = 0;
+  int wrong = 0, tested = 0;
+  const vtkIdType* ids = nullptr;
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);) {
+    const Vec3 a = pointOf(s.polys, ids[0]), b = pointOf(s.polys, ids[1]),
+               c = pointOf(s.polys, ids[2]);
+    const Vec3 normal = (b - a).cross(c - a);
+    if (normal.norm() < 1e-6) continue;  // a sliver: no direction to test
+    const Vec3 off = 1e-3 * normal.normalized();
+    for (const Vec3& p : {a, b, c}) {
+      ++tested;
+      wrong += !(detDOmegaAt(defaultParametrisation(), p + off) > 0 &&
+                 detDOmegaAt(defaultParametrisation(), p - off) < 0);
+    }
+  }
+  EXPECT_GT(tested, 10000);
+  // Unoriented, half would be wrong; oriented, only where an 8° triangle's normal is far from the
+  // surface's (where sheets come close or curve hard): 0.12 % measured.
+  EXPECT_LE(wrong, tested / 200) << wrong << " of " << tested;
+}
+
+// A volume narrower than the angles' turn: the surface ends on its box's faces, exactly.
+TEST(LevelSurface, TheSurfaceEndsOnTheBoxFaces) {
+  Volume box;
+  box.ranges = {{{20, 140}, {-60, 60}, {0, 360}}};
+  box.stepDeg = {4, 3, 6};
+  const Surface s = surfaceOf(defaultParametrisation(), box);
+  int onFaces = 0;
+  for (vtkIdType k = 0; k < s.polys->GetNumberOfPoints(); ++k) {
+    const Vec3 q = pointOf(s.polys, k);
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_GE(q[a], box.ranges[a][0]);
+      EXPECT_LE(q[a], box.ranges[a][1]);
+      onFaces += q[a] == box.ranges[a][0] || q[a] == box.ranges[a][1];
+    }
+  }
+  EXPECT_GT(onFaces, 100);
+  EXPECT_EQ(s.report.unconverged, 0);
+}
+
+// The rotation vector's ball: no vertex outside |r| ≤ 180°, and the surface's edge on the sphere.
+TEST(LevelSurface, TheRotationVectorsSurfaceEndsOnItsSphere) {
+  Volume ball;
+  ball.ranges = {{{-180, 180}, {-180, 180}, {-180, 180}}};
+  ball.stepDeg.fill(8);
+  ball.ballRadiusDeg = 180;
+  const Parametrisation& rotvec = *findParametrisation("rotvec");
+  const Surface s = surfaceOf(rotvec, ball);
+  int onSphere = 0;
+  for (vtkIdType k = 0; k < s.polys->GetNumberOfPoints(); ++k) {
+    const double r = pointOf(s.polys, k).norm();
+    EXPECT_LE(r, 180 + 1e-9);
+    onSphere += std::abs(r - 180) <= 1e-9;
+  }
+  EXPECT_GT(onSphere, 100);
+  EXPECT_EQ(s.report.unconverged, 0);
+  EXPECT_LE(s.report.worstResidual, 1e-10 * maxAbsOf(s.sampled));
+}
+
+// det D_ω is the manipulator's, whatever the coordinates: the rotations of every parametrisation's
+// surface vertices are singular.
+TEST(LevelSurface, VertexRotationsAreSingularWhateverTheParametrisation) {
+  const double bound = detDOmegaBound(paperManipulator());
+  for (const Parametrisation& c : parametrisations()) {
+    Volume v;
+    v.stepDeg.fill(15);
+    if (c.ballRadiusDeg() > 0) {
+      v.ranges = {{{-180, 180}, {-180, 180}, {-180, 180}}};
+      v.ballRadiusDeg = 180;
+    }
+    const Surface s = surfaceOf(c, v);
+    ASSERT_GT(s.polys->GetNumberOfPoints(), 100) << c.name;
+    vtkDataArray* quaternion = s.polys->GetPointData()->GetArray("quaternion");
+    double worst = 0;
+    for (vtkIdType k = 0; k < s.polys->GetNumberOfPoints(); ++k) {
+      const Eigen::Quaterniond w(quaternion->GetComponent(k, 0), quaternion->GetComponent(k, 1),
+                                 quaternion->GetComponent(k, 2), quaternion->GetComponent(k, 3));
+      worst = std::max(worst, std::abs(jacobianDOmega(paperManipulator(), w.toRotationMatrix())
+                                           .determinant()) /
+                                  bound);
+    }
+    EXPECT_LE(worst, 1e-9) << c.name << ": " << s.report.unconverged << " unconverged of "
+                           << s.polys->GetNumberOfPoints() << ", worst residual "
+                           << s.report.worstResidual / bound;
+  }
+}
+
+}  // namespace
+}  // namespace loci

@@ -34,12 +34,10 @@ double refineOntoLevel(const LevelCurve& curve, Vec2& uv, double tolerance, doub
 
 namespace {
 
-constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180;
-
 RefinedVertex detDOmegaAt(const Manipulator& m, const Parametrisation& c, double level,
                           const Vec3& qDeg) {
-  const DetDOmegaAndGradient d = detDOmegaAndGradient(m, orientation(c, qDeg * kRadiansPerDegree));
-  return {d.value - level, d.gradient * kRadiansPerDegree};
+  const DetDOmegaAndGradient d = detDOmegaAndGradient(m, orientation(c, radians(qDeg)));
+  return {d.value - level, d.gradient * radians(1.0)};
 }
 
 /// What of a gradient the constraint lets a step follow.

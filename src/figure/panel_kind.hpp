@@ -29,6 +29,10 @@ struct CurveRequest {
   bool operator==(const CurveRequest&) const = default;
 };
 
+/// Where a panel draws the level sets it asks for: in the domain's coordinates (degrees), or at
+/// the actuator lengths (L1, L2, L3) of their poses, in mm (joint space).
+enum class LevelSetSpace { Coordinates, Lengths };
+
 /// Reports a problem with one key of a panel ("" for the panel as a whole).
 using PanelProblem = std::function<void(std::string_view key, const std::string& message)>;
 
@@ -48,8 +52,16 @@ class PanelKind {
   /// Checks a panel read from a scene file: its fields and its own keys' values.
   virtual void check(const Panel& panel, const PanelProblem& problem) const = 0;
 
-  /// The level sets it draws, contoured and refined before drawing.
+  /// The level sets it draws, contoured and refined before drawing: curves over a plane,
+  /// surfaces over a volume.
   virtual std::vector<CurveRequest> curves(const Panel& panel) const = 0;
+
+  /// Where it draws them. The figure holds its level sets where its panels draw them (and
+  /// `--data` writes them so), so a scene's panels must agree.
+  virtual LevelSetSpace levelSetSpace(const Panel& panel) const {
+    (void)panel;
+    return LevelSetSpace::Coordinates;
+  }
 
   /// The memory (bytes) drawing it takes for a domain of `samples` samples, beyond the
   /// sampled fields themselves; an estimate that errs on the high side.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "figure/ticks.hpp"
 #include "figure/titles.hpp"
 #include "kinematics/geometry_check.hpp"
 #include "kinematics/singularity.hpp"
@@ -11,21 +12,25 @@
 namespace loci {
 namespace {
 
-std::string designStatement(Field f, const Manipulator& m) {
+std::string designStatement(Field f, const Manipulator& m, const char* domain) {
   return std::string(describe(f).label) + " = 0 everywhere: the design is " +
-         (isArchitecturallySingular(m) ? "architecturally singular"
-                                       : "singular at every pose of this plane");
+         (isArchitecturallySingular(m) ? std::string("architecturally singular")
+                                       : std::string("singular at every pose of this ") + domain);
+}
+
+bool zeroEverywhere(Field f, const std::vector<double>& values, const Manipulator& m) {
+  if (!describe(f).signedAboutZero || values.empty()) return false;
+  double largest = 0;
+  for (double x : values) largest = std::max(largest, std::abs(x));
+  // det D and det D_ω in mm⁶ against Hadamard's bound; det E and the normalised one are pure.
+  const double scale = f == Field::DetD || f == Field::DetDOmega ? detDOmegaBound(m) : 1.0;
+  return largest <= 1e-12 * scale;
 }
 
 }  // namespace
 
 bool isZeroEverywhere(Field f, const SampledPlane& s, const Manipulator& m) {
-  if (!describe(f).signedAboutZero || s[f].empty()) return false;
-  double largest = 0;
-  for (double x : s[f]) largest = std::max(largest, std::abs(x));
-  // det D and det D_ω in mm⁶ against Hadamard's bound; det E and the normalised one are pure.
-  const double scale = f == Field::DetD || f == Field::DetDOmega ? detDOmegaBound(m) : 1.0;
-  return largest <= 1e-12 * scale;
+  return zeroEverywhere(f, s[f], m);
 }
 
 std::optional<std::string> zeroEverywhereStatement(Field f, const SampledPlane& s,
@@ -35,11 +40,39 @@ std::optional<std::string> zeroEverywhereStatement(Field f, const SampledPlane& 
   const std::string parametrisation = "the parametrisation is singular at every pose shown";
   if (f == Field::DetE) return label + " = 0 everywhere on this plane: " + parametrisation;
   if (const auto& factors = describe(f).zeroSetFactors) {
-    if (isZeroEverywhere((*factors)[0], s, m)) return designStatement((*factors)[0], m);
+    if (isZeroEverywhere((*factors)[0], s, m)) return designStatement((*factors)[0], m, "plane");
     return label + " = 0 everywhere on this plane, as " +
            std::string(describe((*factors)[1]).label) + " = 0: " + parametrisation;
   }
-  return designStatement(f, m);
+  return designStatement(f, m, "plane");
+}
+
+std::optional<std::string> zeroEverywhereStatement(Field f, const SampledVolume& s,
+                                                   const Manipulator& m) {
+  if (f != Field::DetDOmega || !zeroEverywhere(f, s[f], m)) return std::nullopt;
+  return designStatement(f, m, "volume");
+}
+
+std::optional<std::string> noCrossingStatement(Field f, double level, const SampledVolume& s) {
+  const Volume& v = s.volume;
+  double lo = 0, hi = 0;
+  bool any = false;
+  for (int k = 0; k < v.count(2); ++k)
+    for (int j = 0; j < v.count(1); ++j)
+      for (int i = 0; i < v.count(0); ++i) {
+        if (!v.contains(Vec3(v.coordinate(0, i), v.coordinate(1, j), v.coordinate(2, k))))
+          continue;
+        const double x = s[f][i + v.count(0) * (j + static_cast<std::size_t>(v.count(1)) * k)];
+        lo = any ? std::min(lo, x) : x;
+        hi = any ? std::max(hi, x) : x;
+        any = true;
+      }
+  if (!any || (lo <= level && level <= hi)) return std::nullopt;
+  const std::string label(describe(f).label);
+  const ValuesText range = valuesText(f, {lo, hi}, 4);
+  return label + (lo > level ? " > " : " < ") + formatNumber(level) +
+         " at every sample of this volume (" + range.values[0] + " to " + range.values[1] +
+         range.suffix + "): no " + label + " = " + formatNumber(level) + " at this sampling";
 }
 
 std::optional<std::string> unreachedLevelStatement(Field f, double level, const SampledPlane& s) {

@@ -21,6 +21,17 @@ bool isZeroEverywhere(Field field, const SampledPlane& sampled, const Manipulato
 std::optional<std::string> zeroEverywhereStatement(Field field, const SampledPlane& sampled,
                                                    const Manipulator& manipulator);
 
+/// Over a volume: when det D_ω is zero at every sample, the design's statement; nothing for other
+/// fields.
+std::optional<std::string> zeroEverywhereStatement(Field field, const SampledVolume& sampled,
+                                                   const Manipulator& manipulator);
+
+/// When `field` stays on one side of `level` at every sample of the volume's domain, so that it
+/// has no level surface there: "det D_{ω} > 0 at every sample of this volume (1.2 to 3.4
+/// ×10^{5} mm⁶): no det D_{ω} = 0 at this sampling".
+std::optional<std::string> noCrossingStatement(Field field, double level,
+                                               const SampledVolume& sampled);
+
 /// When `level` lies outside the range the field takes on the plane: "L_{1} = 10000 mm is not
 /// reached: L_{1} spans 231.1–754.6 mm".
 std::optional<std::string> unreachedLevelStatement(Field field, double level,

@@ -482,6 +482,17 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
                                 " panel is drawn over a " + (wantsPlane ? "[plane]" : "[volume]") +
                                 "; this scene has a " + (wantsPlane ? "[volume]" : "[plane]"));
       }
+      if (panel.kind && !scene.panels.empty() && scene.panels[0].kind &&
+          panel.kind->levelSetSpace(panel) != scene.panels[0].kind->levelSetSpace(scene.panels[0]))
+        d.error(
+            t.source(),
+            path + ": draws its level sets in " +
+                (panel.kind->levelSetSpace(panel) == LevelSetSpace::Lengths ? "actuator lengths"
+                                                                            : "the coordinates") +
+                ", panels[0] in " +
+                (panel.kind->levelSetSpace(panel) == LevelSetSpace::Lengths ? "the coordinates"
+                                                                            : "actuator lengths") +
+                "; the panels of one scene draw them in one space");
       scene.panels.push_back(panel);
     }
   }

@@ -1,6 +1,9 @@
 /// @file singularity.cpp
 #include "kinematics/singularity.hpp"
 
+#include "kinematics/inverse_position.hpp"
+#include "kinematics/jacobians.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -52,6 +55,32 @@ DetDOmegaAndGradient detDOmegaAndGradient(const Manipulator& m, const Orientatio
                     row[0].dot(row[1].cross(dRow[2]));
   }
   return d;
+}
+
+namespace {
+
+/// The largest of a, b, c.
+Vec3 longestOf(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3& ab = a.squaredNorm() >= b.squaredNorm() ? a : b;
+  return ab.squaredNorm() >= c.squaredNorm() ? ab : c;
+}
+
+}  // namespace
+
+Vec3 singularLengthsNormal(const Manipulator& m, const Parametrisation& c, const Vec3& qRad) {
+  const Orientation o = orientation(c, qRad);
+  const Vec3 lengths = actuatorLengths(m, o.rotation);
+  const Mat3 j = jacobianC(lengths).inverse() * jacobianD(m, o);  // ∂L/∂q, eq. 8–9
+  const Vec3 normal =
+      longestOf(j.col(1).cross(j.col(2)), j.col(2).cross(j.col(0)), j.col(0).cross(j.col(1)));
+  const Vec3 null =
+      longestOf(j.row(1).cross(j.row(2)), j.row(2).cross(j.row(0)), j.row(0).cross(j.row(1)));
+  if (!(normal.norm() > 0) || !(null.norm() > 0)) return Vec3::Zero();
+  const double h = 1e-3;  // radians along the null direction
+  const Vec3 k = null.normalized() * h;
+  const Vec3 bend = actuatorLengths(m, orientation(c, qRad + k).rotation) +
+                    actuatorLengths(m, orientation(c, qRad - k).rotation) - 2 * lengths;
+  return (normal.dot(bend) < 0 ? -1.0 : 1.0) * normal.normalized();
 }
 
 Singularity classifySingularity(const Manipulator& m, const Vec3& lengths, double detDOmega,

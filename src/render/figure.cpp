@@ -4,19 +4,28 @@
 #include "render/figure.hpp"
 
 #include <vtkAppendPolyData.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkTextProperty.h>
 
 #include <algorithm>
+#include <utility>
+#include <cstdio>
+#include <stdexcept>
 
 #include "figure/layout.hpp"
 #include "figure/markup.hpp"
 #include "figure/panel_kind.hpp"
 #include "figure/titles.hpp"
+#include "kinematics/singularity.hpp"
+#include "render/level_surface.hpp"
 #include "render/offscreen_window.hpp"
 #include "render/panel_canvas.hpp"
 #include "render/text.hpp"
@@ -36,6 +45,63 @@ double estimateFigureBytes(const Scene& scene) {
   return bytes;
 }
 
+namespace {
+
+/// Moves the level surfaces' points to the actuator lengths of their poses (their `lengths`
+/// array, mm), keeping the coordinates (degrees) as the point array `coordinates`; gives each
+/// point the surface's normal in joint space (`normal`, towards the side where the two assembly
+/// modes that meet there exist) and turns each triangle's front to that side.
+void placeAtLengths(vtkPolyData* surfaces, const Manipulator& m, const Parametrisation& c) {
+  vtkPoints* points = surfaces->GetPoints();
+  vtkDataArray* lengths = surfaces->GetPointData()->GetArray("lengths");
+  if (points == nullptr || lengths == nullptr) return;  // nothing drawn
+  const vtkIdType n = points->GetNumberOfPoints();
+  vtkNew<vtkDoubleArray> coordinates, normals;
+  coordinates->SetName("coordinates");
+  normals->SetName("normal");
+  for (vtkDoubleArray* a : {coordinates.Get(), normals.Get()}) {
+    a->SetNumberOfComponents(3);
+    a->SetNumberOfTuples(n);
+  }
+  vtkNew<vtkPoints> atLengths;
+  atLengths->SetDataTypeToDouble();
+  atLengths->SetNumberOfPoints(n);
+  for (vtkIdType k = 0; k < n; ++k) {
+    coordinates->SetTuple(k, points->GetPoint(k));
+    atLengths->SetPoint(k, lengths->GetTuple3(k));
+  }
+  inParallel(static_cast<int>(n), [&](int begin, int end) {
+    for (int k = begin; k < end; ++k) {
+      Vec3 q;
+      coordinates->GetTypedTuple(k, q.data());
+      normals->SetTypedTuple(k, singularLengthsNormal(m, c, radians(q)).data());
+    }
+  });
+  vtkCellArray* polys = surfaces->GetPolys();
+  vtkNew<vtkCellArray> turned;
+  turned->AllocateExact(polys->GetNumberOfCells(), polys->GetNumberOfConnectivityIds());
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids);) {
+    vtkIdType t[3] = {ids[0], ids[1], ids[2]};
+    Vec3 a, b, d, n0, n1, n2;
+    atLengths->GetPoint(t[0], a.data());
+    atLengths->GetPoint(t[1], b.data());
+    atLengths->GetPoint(t[2], d.data());
+    normals->GetTypedTuple(t[0], n0.data());
+    normals->GetTypedTuple(t[1], n1.data());
+    normals->GetTypedTuple(t[2], n2.data());
+    if ((b - a).cross(d - a).dot(n0 + n1 + n2) < 0) std::swap(t[1], t[2]);
+    turned->InsertNextCell(3, t);
+  }
+  surfaces->SetPolys(turned);
+  surfaces->SetPoints(atLengths);
+  surfaces->GetPointData()->AddArray(coordinates);
+  surfaces->GetPointData()->AddArray(normals);
+}
+
+}  // namespace
+
 Figure computeFigure(const Scene& scene) {
   Figure fig;
   if (const Plane* plane = std::get_if<Plane>(&scene.domain)) {
@@ -49,7 +115,6 @@ Figure computeFigure(const Scene& scene) {
     fig.sampled = sampleVolume(scene.manipulator, *scene.parametrisation,
                                std::get<Volume>(scene.domain), fields);
     fig.fields = toImageData(fig.volume());
-    fig.curves = vtkSmartPointer<vtkPolyData>::New();  // level curves are drawn over planes
   }
 
   // Every curve the panels draw, grouped by field in the order first asked for.
@@ -74,7 +139,37 @@ Figure computeFigure(const Scene& scene) {
       append->Update();
       fig.curves = append->GetOutput();
     }
+  } else {
+    vtkNew<vtkAppendPolyData> append;
+    for (const auto& [field, levels] : wanted) {
+      if (field != Field::DetDOmega)
+        throw std::logic_error("level surfaces are of det D_ω; a panel kind asked for " +
+                               std::string(fieldName(field)));
+      for (double level : levels) {
+        LevelSurfaceReport report;
+        append->AddInputData(
+            levelSurface(fig.volume(), scene.manipulator, *scene.parametrisation, level, &report));
+        if (report.unconverged > 0 && report.tolerance > 0) {  // met in no test or scene
+          char note[200];
+          std::snprintf(note, sizeof note,
+                        "%d vertices of det D_ω = %g stop short of the refinement's tolerance: "
+                        "|det D_ω| up to %.2g of its largest value",
+                        report.unconverged, level, 1e-10 * report.worstResidual / report.tolerance);
+          fig.notes.push_back(note);
+        }
+      }
+    }
+    fig.curves = vtkSmartPointer<vtkPolyData>::New();
+    if (!wanted.empty()) {
+      append->Update();
+      fig.curves = append->GetOutput();
+    }
   }
+
+  // Level surfaces drawn in joint space: at the actuator lengths of their poses.
+  if (!scene.panels.empty() &&
+      scene.panels[0].kind->levelSetSpace(scene.panels[0]) == LevelSetSpace::Lengths)
+    placeAtLengths(fig.curves, scene.manipulator, *scene.parametrisation);
 
   // What the panels must say in words, for stderr as well.
   for (std::size_t k = 0; k < scene.panels.size(); ++k)

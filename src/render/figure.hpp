@@ -24,7 +24,9 @@ class OffscreenWindow;
 struct Figure {
   std::variant<SampledPlane, SampledVolume> sampled;  ///< the fields on the domain's grid
   vtkSmartPointer<vtkImageData> fields;               ///< the same as vtkImageData (named arrays)
-  vtkSmartPointer<vtkPolyData> curves;                ///< every curve drawn in the figure, refined
+  /// Every level set the panels draw, refined: curves over a plane, surfaces over a volume; in
+  /// the coordinates, or at the actuator lengths where the panels draw them there.
+  vtkSmartPointer<vtkPolyData> curves;
   vtkSmartPointer<vtkImageData> image;                ///< the rendered picture (RGB)
   std::vector<std::string> notes;  ///< what the panels say in words, for stderr: "panels[1]: …"
 

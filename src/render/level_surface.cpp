@@ -159,8 +159,8 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Ma
       for (int i = 0; i < v.count(0); ++i)
         if (v.contains(Vec3(v.coordinate(0, i), v.coordinate(1, j), v.coordinate(2, k))))
           maxAbs = std::max(
-              maxAbs, std::abs(values[i + v.count(0) * (j + static_cast<std::size_t>(v.count(1)) *
-                                                                k)]));
+              maxAbs,
+              std::abs(values[i + v.count(0) * (j + static_cast<std::size_t>(v.count(1)) * k)]));
   const double tolerance = 1e-10 * maxAbs;
   const double maxStep = std::max({v.spacing(0), v.spacing(1), v.spacing(2)});
 
@@ -214,7 +214,7 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Ma
     points->SetPoint(k, q.data());
     value->SetValue(k, refined[k].residual + level);
     gradient->SetTuple(k, refined[k].gradient.data());
-    const Mat3 rotation = orientation(c, q * (3.14159265358979323846 / 180)).rotation;
+    const Mat3 rotation = orientation(c, radians(q)).rotation;
     const Eigen::Quaterniond r = unitQuaternion(rotation);
     quaternion->SetTuple4(k, r.w(), r.x(), r.y(), r.z());
     lengths->SetTuple(k, actuatorLengths(m, rotation).data());

@@ -189,9 +189,9 @@ TEST(LevelSurface, VertexRotationsAreSingularWhateverTheParametrisation) {
     for (vtkIdType k = 0; k < s.polys->GetNumberOfPoints(); ++k) {
       const Eigen::Quaterniond w(quaternion->GetComponent(k, 0), quaternion->GetComponent(k, 1),
                                  quaternion->GetComponent(k, 2), quaternion->GetComponent(k, 3));
-      worst = std::max(worst, std::abs(jacobianDOmega(paperManipulator(), w.toRotationMatrix())
-                                           .determinant()) /
-                                  bound);
+      worst = std::max(
+          worst,
+          std::abs(jacobianDOmega(paperManipulator(), w.toRotationMatrix()).determinant()) / bound);
     }
     EXPECT_LE(worst, 1e-9) << c.name << ": " << s.report.unconverged << " unconverged of "
                            << s.polys->GetNumberOfPoints() << ", worst residual "

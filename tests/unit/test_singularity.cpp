@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <utility>
 #include "kinematics/inverse_position.hpp"
 #include "kinematics/jacobians.hpp"
 #include "kinematics/pose.hpp"
@@ -120,15 +121,69 @@ TEST(Singularity, TheGradientOfDetDOmegaIsItsCentralDifference) {
       const double h = 1e-5;
       for (int j = 0; j < 3; ++j) {
         const Vec3 dq = Vec3::Unit(j) * h;
-        const double difference = (jacobianDOmega(m, orientation(c, q + dq).rotation).determinant() -
-                                   jacobianDOmega(m, orientation(c, q - dq).rotation).determinant()) /
-                                  (2 * h);
+        const double difference =
+            (jacobianDOmega(m, orientation(c, q + dq).rotation).determinant() -
+             jacobianDOmega(m, orientation(c, q - dq).rotation).determinant()) /
+            (2 * h);
         worst = std::max(worst, std::abs(d.gradient[j] - difference) / scale);
         EXPECT_NEAR(d.gradient[j], difference, 1e-7 * scale) << c.name << " q_" << j + 1;
       }
     }
   std::printf("worst |analytic − central difference| of ∇ det D_ω = %.3g of Hadamard's bound\n",
               worst);
+}
+
+/// The smallest |L(q) − target| that Levenberg–Marquardt reaches from `q` (radians) without
+/// leaving the ball of 0.03 rad about `centre`.
+double closestLengths(const Manipulator& m, const Vec3& target, Vec3 q, const Vec3& centre) {
+  const Parametrisation& c = defaultParametrisation();
+  for (int k = 0; k < 200; ++k) {
+    const Orientation o = orientation(c, q);
+    const Vec3 l = actuatorLengths(m, o.rotation);
+    const Mat3 j = jacobianC(l).inverse() * jacobianD(m, o);
+    const Vec3 step =
+        -(j.transpose() * j + 1e-10 * Mat3::Identity()).ldlt().solve(j.transpose() * (l - target));
+    q += step;
+    if ((q - centre).norm() > 0.03) q = centre + 0.03 * (q - centre).normalized();
+  }
+  return (actuatorLengths(m, orientation(c, q).rotation) - target).norm();
+}
+
+// At singular poses, lengths a little off the singular lengths along the normal are reached by
+// poses nearby (the two assembly modes that meet there), and a little off against it are not:
+// checked by inverse position alone, a least-squares search from the pose.
+TEST(Singularity, TheSingularLengthsNormalPointsToTheAssemblyModes) {
+  const Manipulator m = paperManipulator();
+  const Parametrisation& c = defaultParametrisation();
+  int checked = 0;
+  for (const auto& [theta1, theta2] :
+       {std::pair{60.0, 30.0}, {60.0, 130.0}, {200.0, 50.0}, {10.0, 300.0}}) {
+    for (double lo = 0; lo < 360; lo += 10) {
+      const Vec3 a(theta1, theta2, lo), b(theta1, theta2, lo + 10);
+      if (detDOmegaAt(m, a) * detDOmegaAt(m, b) >= 0) continue;
+      const Vec3 pose = typeIIPose(m, theta1, theta2, lo, lo + 10) * (3.14159265358979323846 / 180);
+      const Vec3 n = singularLengthsNormal(m, c, pose);
+      ASSERT_NEAR(n.norm(), 1, 1e-12);
+      const Orientation o = orientation(c, pose);
+      const Vec3 l = actuatorLengths(m, o.rotation);
+      const Mat3 j = jacobianC(l).inverse() * jacobianD(m, o);
+      EXPECT_LT((n.transpose() * j).norm(), 1e-6 * j.norm());  // normal to every direction of J
+      const double epsilon = 1e-4;                            // mm
+      // Started a little off the pose both ways along J's null direction, as the modes are.
+      Vec3 null = j.row(1).cross(j.row(2)).normalized();
+      double reached = 1e9, unreached = 1e9;
+      for (double side : {-1.0, 1.0}) {
+        reached =
+            std::min(reached, closestLengths(m, l + epsilon * n, pose + side * 0.005 * null, pose));
+        unreached = std::min(unreached,
+                             closestLengths(m, l - epsilon * n, pose + side * 0.005 * null, pose));
+      }
+      EXPECT_LT(reached, 1e-6 * epsilon) << "at " << pose.transpose();
+      EXPECT_GT(unreached, 0.5 * epsilon) << "at " << pose.transpose();
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 6);
 }
 
 }  // namespace

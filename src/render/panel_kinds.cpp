@@ -8,13 +8,15 @@
 namespace loci {
 
 // Each defined in the file named after it.
-const PanelKind& surfacePanelKind();  // surface_panel.cpp
-const PanelKind& contourPanelKind();  // contour_panel.cpp
+const PanelKind& surfacePanelKind();     // surface_panel.cpp
+const PanelKind& contourPanelKind();     // contour_panel.cpp
+const PanelKind& isosurfacePanelKind();  // isosurface_panel.cpp
 
 PanelKinds panelKinds() {
   static const std::array kinds{
       &surfacePanelKind(),
       &contourPanelKind(),
+      &isosurfacePanelKind(),
   };
   return kinds;
 }

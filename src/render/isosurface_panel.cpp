@@ -1,0 +1,464 @@
+/// @file isosurface_panel.cpp
+/// @brief The `isosurface` panel kind: the singularity surface det D_ω = 0 over a volume of
+/// coordinates, in a labelled 3D box, its two sides in the two colours of the colour map (the
+/// side facing det D_ω > 0 warm, the other cool); or the same surface mapped to the actuator
+/// lengths (L1, L2, L3) of its poses, joint space, its sides told apart by where the assembly
+/// modes that meet on it exist. The camera turns by azimuth and elevation; a plane can cut the
+/// surface open.
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkColorSeries.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkNew.h>
+#include <vtkPlane.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "figure/panel_kind.hpp"
+#include "figure/statements.hpp"
+#include "figure/ticks.hpp"
+#include "figure/titles.hpp"
+#include "render/colour_bar.hpp"
+#include "render/draining_mapper.hpp"
+#include "render/drawing.hpp"
+#include "render/figure.hpp"
+#include "render/panel_canvas.hpp"
+#include "render/text.hpp"
+
+namespace loci {
+namespace {
+
+constexpr std::array kKeys{
+    SceneKey{"panels", "space", KeyType::String, "\"coordinates\"",
+             "Isosurface panels: `coordinates`, the surface over the volume's coordinates "
+             "(degrees), or `lengths`, the same surface at the actuator lengths (L1, L2, L3) of "
+             "its poses, in mm (joint space)."},
+    SceneKey{"panels", "azimuth", KeyType::Number, "37.5",
+             "Isosurface panels: the camera's azimuth (degrees) about the third axis, from the "
+             "side of the second axis's low end towards the first axis's high end."},
+    SceneKey{"panels", "elevation", KeyType::Number, "28",
+             "Isosurface panels: the camera's elevation (degrees) above the plane of the first "
+             "two axes; −85 to 85."},
+    SceneKey{"panels", "cut_point", KeyType::NumberTriple, "(no cut)",
+             "Isosurface panels: a point of a plane that cuts the surface open, in the drawn "
+             "space's coordinates (degrees, or mm for `lengths`); with `cut_normal`."},
+    SceneKey{"panels", "cut_normal", KeyType::NumberTriple, "(no cut)",
+             "Isosurface panels: the cutting plane's normal; the part of the surface on the side "
+             "it points to is cut away, showing the inside."},
+};
+
+constexpr double kSide = 360;  // world units of the box's longest side
+
+std::string text(const Panel& panel, std::string_view key, std::string fallback) {
+  const auto it = panel.options.find(key);
+  return it == panel.options.end() ? fallback : std::get<std::string>(it->second.value);
+}
+
+bool inLengths(const Panel& panel) {
+  return text(panel, "space", "coordinates") == "lengths";
+}
+
+/// The box drawn: a range per axis, its title and whether its ticks are angles; world =
+/// (x − lo) · scale per axis.
+struct Box {
+  std::array<std::array<double, 2>, 3> range;
+  std::array<double, 3> scale;
+  std::array<std::string, 3> title;
+  bool angles = true;
+  Vec3 world(const Vec3& x) const {
+    Vec3 w;
+    for (int a = 0; a < 3; ++a) w[a] = (x[a] - range[a][0]) * scale[a];
+    return w;
+  }
+  double side(int a) const { return (range[a][1] - range[a][0]) * scale[a]; }
+};
+
+/// Sides of one length per unit when the aspect is equal (the longest kSide), else a cube.
+void scaleBox(Box& box, bool equalAspect) {
+  double longest = 0;
+  for (int a = 0; a < 3; ++a) longest = std::max(longest, box.range[a][1] - box.range[a][0]);
+  for (int a = 0; a < 3; ++a)
+    box.scale[a] = kSide / (equalAspect ? longest : box.range[a][1] - box.range[a][0]);
+}
+
+/// The volume's box, over its coordinates.
+Box coordinateBox(const Volume& v, const Parametrisation& c, bool equalAspect) {
+  Box box;
+  for (int a = 0; a < 3; ++a) {
+    box.range[a] = v.ranges[a];
+    box.title[a] = coordinateAxisLabel(c, a);
+  }
+  scaleBox(box, equalAspect);
+  return box;
+}
+
+/// The box of the surface's points (actuator lengths, mm), out to round numbers.
+Box lengthsBox(vtkPolyData* surface, bool equalAspect) {
+  Box box;
+  box.angles = false;
+  double bounds[6] = {0, 1, 0, 1, 0, 1};
+  if (surface->GetNumberOfPoints() > 0) surface->GetBounds(bounds);
+  for (int a = 0; a < 3; ++a) {
+    double lo = bounds[2 * a], hi = bounds[2 * a + 1];
+    if (!(hi - lo > 1e-6)) lo -= 1, hi += 1;
+    const double step = niceStep(hi - lo, 5);
+    box.range[a] = {std::floor(lo / step) * step, std::ceil(hi / step) * step};
+    box.title[a] = "L_{" + std::to_string(a + 1) + "} (mm)";
+  }
+  scaleBox(box, equalAspect);
+  return box;
+}
+
+/// The unit vector from the box's centre towards the camera.
+Vec3 viewDirection(double azimuthDeg, double elevationDeg) {
+  const double az = radians(azimuthDeg), el = radians(elevationDeg);
+  return Vec3(std::cos(el) * std::sin(az), -std::cos(el) * std::cos(az), std::sin(el));
+}
+
+/// How a label hangs from its anchor so that it reads away from the box, for an outward
+/// direction `out` seen from `view`.
+int horizontalJustification(const Vec3& out, const Vec3& view) {
+  const Vec3 right = Vec3::UnitZ().cross(view).normalized();  // the screen's x, in world
+  const double x = out.normalized().dot(right);
+  return x > 0.35 ? VTK_TEXT_LEFT : x < -0.35 ? VTK_TEXT_RIGHT : VTK_TEXT_CENTERED;
+}
+
+/// The box's far walls and floor with light grid lines at the ticks, ticks and labels on the
+/// three edges nearest the viewer (the first axis along the front, the second along the side,
+/// the third up a corner), and the axes' titles. Returns the world bounds of it all with room
+/// for the labels, for framing the camera.
+std::array<double, 6> addBox(vtkRenderer* r, const Box& box, const Vec3& view,
+                             const FigureStyle& style, double worldPerPixel) {
+  const double tick = 7.2 * style.scale * worldPerPixel;
+  // Per axis: the end towards the viewer (near) and away from it (far), in box coordinates.
+  std::array<double, 3> nearEnd, farEnd;
+  for (int a = 0; a < 3; ++a) {
+    const bool high = view[a] >= 0;
+    nearEnd[a] = box.range[a][high ? 1 : 0];
+    farEnd[a] = box.range[a][high ? 0 : 1];
+  }
+  const double bottom = farEnd[2], top = nearEnd[2];  // seen from above, the floor is far
+  const auto at = [&](double x, double y, double z) { return box.world(Vec3(x, y, z)); };
+  Lines edges, grid;
+  const double x0 = box.range[0][0], x1 = box.range[0][1], y0 = box.range[1][0],
+               y1 = box.range[1][1];
+  // The floor, the far walls' edges, and the verticals but the one nearest the viewer.
+  edges.add(at(x0, y0, bottom), at(x1, y0, bottom));
+  edges.add(at(x1, y0, bottom), at(x1, y1, bottom));
+  edges.add(at(x1, y1, bottom), at(x0, y1, bottom));
+  edges.add(at(x0, y1, bottom), at(x0, y0, bottom));
+  for (double x : {x0, x1})
+    for (double y : {y0, y1})
+      if (x != nearEnd[0] || y != nearEnd[1]) edges.add(at(x, y, bottom), at(x, y, top));
+  edges.add(at(x0, farEnd[1], top), at(x1, farEnd[1], top));
+  edges.add(at(farEnd[0], y0, top), at(farEnd[0], y1, top));
+
+  const TextStyle label{style.labelFont()}, heading{style.headingFont()};
+  const auto width = [&](const std::string& t) { return measureText(t, label)[0]; };
+  const auto height = [&](const std::string&) { return measureText("0", label)[1]; };
+  const int below = view[2] >= 0 ? VTK_TEXT_TOP : VTK_TEXT_BOTTOM;
+  const double down = view[2] >= 0 ? -1 : 1;  // world z towards the labels' side of the floor
+
+  // The first axis along the floor's edge nearest the viewer, its labels outward in y.
+  {
+    const Vec3 out(0, view[1] >= 0 ? 1 : -1, 0);
+    const AxisTicks t =
+        chooseTicks(box.range[0][0], box.range[0][1], 0.7 * box.side(0) / worldPerPixel, box.angles,
+                    width, 2 * style.gap());
+    const int h = horizontalJustification(out, view);
+    for (std::size_t n = 0; n < t.values.size(); ++n) {
+      const Vec3 p = at(t.values[n], nearEnd[1], bottom);
+      edges.add(p, p + tick * out);
+      grid.add(at(t.values[n], farEnd[1], bottom), at(t.values[n], farEnd[1], top));
+      grid.add(at(t.values[n], y0, bottom), at(t.values[n], y1, bottom));
+      addText(r, t.labels[n], label, Anchor::inWorld(p + 2.5 * tick * out), h, below);
+    }
+    addText(r, box.title[0], heading,
+            Anchor::inWorld(at(0.5 * (x0 + x1), nearEnd[1], bottom) + 9 * tick * out +
+                            Vec3(0, 0, down * 2 * tick)),
+            h, below);
+  }
+  // The second along the floor's other edge nearest the viewer, outward in x.
+  {
+    const Vec3 out(view[0] >= 0 ? 1 : -1, 0, 0);
+    const AxisTicks t =
+        chooseTicks(box.range[1][0], box.range[1][1], 0.7 * box.side(1) / worldPerPixel, box.angles,
+                    width, 2 * style.gap());
+    const int h = horizontalJustification(out, view);
+    for (std::size_t n = 0; n < t.values.size(); ++n) {
+      const Vec3 p = at(nearEnd[0], t.values[n], bottom);
+      edges.add(p, p + tick * out);
+      grid.add(at(farEnd[0], t.values[n], bottom), at(farEnd[0], t.values[n], top));
+      grid.add(at(x0, t.values[n], bottom), at(x1, t.values[n], bottom));
+      addText(r, t.labels[n], label, Anchor::inWorld(p + 2.5 * tick * out), h, below);
+    }
+    addText(r, box.title[1], heading,
+            Anchor::inWorld(at(nearEnd[0], 0.5 * (y0 + y1), bottom) + 9 * tick * out +
+                            Vec3(0, 0, down * 2 * tick)),
+            h, below);
+  }
+  // The third up the vertical edge at the far end of the first axis and the near end of the
+  // second (the box's left edge in the default view), outward in x.
+  {
+    const Vec3 out(farEnd[0] == x0 ? -1 : 1, 0, 0);
+    const AxisTicks t =
+        chooseTicks(box.range[2][0], box.range[2][1], 0.8 * box.side(2) / worldPerPixel, box.angles,
+                    height, 0.5 * measureText("0", label)[1]);
+    const int h = horizontalJustification(out, view);
+    for (std::size_t n = 0; n < t.values.size(); ++n) {
+      const Vec3 p = at(farEnd[0], nearEnd[1], t.values[n]);
+      edges.add(p, p + tick * out);
+      grid.add(at(farEnd[0], y0, t.values[n]), at(farEnd[0], y1, t.values[n]));
+      grid.add(at(x0, farEnd[1], t.values[n]), at(x1, farEnd[1], t.values[n]));
+      addText(r, t.labels[n], label, Anchor::inWorld(p + 2 * tick * out), h, VTK_TEXT_CENTERED);
+    }
+    addText(r, box.title[2], heading,
+            Anchor::inWorld(at(farEnd[0], nearEnd[1], box.range[2][1]) + Vec3(0, 0, 3 * tick)),
+            VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM);
+  }
+  r->AddActor(edges.actor(kBlack, style.frame()));
+  r->AddActor(grid.actor(kLightGrey, style.grid()));
+  const double margin = 12 * tick;
+  return {-margin, box.side(0) + margin, -margin, box.side(1) + margin,
+          -margin, box.side(2) + margin};
+}
+
+void frameCamera(vtkRenderer* r, const Box& box, const Vec3& view, std::array<double, 6> bounds) {
+  const Vec3 centre(0.5 * box.side(0), 0.5 * box.side(1), 0.5 * box.side(2));
+  vtkCamera* camera = r->GetActiveCamera();
+  camera->SetFocalPoint(centre.data());
+  const Vec3 eye = centre + 4.0 * kSide * view;
+  camera->SetPosition(eye.data());
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(20);
+  r->ResetCamera(bounds.data());
+  camera->Zoom(1.25);
+  r->ResetCameraClippingRange();
+}
+
+/// The two sides' colours: the colour map's ends, a little lighter, so that shading reads.
+std::array<std::array<double, 3>, 2> sideColours(ColourMap map) {
+  vtkNew<vtkColorTransferFunction> colours;
+  if (map == ColourMap::CoolWarm) {
+    colours->SetColorSpaceToDiverging();
+    colours->AddRGBPoint(-1, 0.230, 0.299, 0.754);
+    colours->AddRGBPoint(1, 0.706, 0.016, 0.150);
+  } else {
+    vtkNew<vtkColorSeries> series;
+    series->SetColorScheme(vtkColorSeries::BREWER_DIVERGING_PURPLE_ORANGE_11);
+    const vtkColor3ub purple = series->GetColor(series->GetNumberOfColors() - 2),
+                      orange = series->GetColor(1);
+    colours->AddRGBPoint(-1, purple[0] / 255.0, purple[1] / 255.0, purple[2] / 255.0);
+    colours->AddRGBPoint(1, orange[0] / 255.0, orange[1] / 255.0, orange[2] / 255.0);
+  }
+  std::array<std::array<double, 3>, 2> sides;  // [0]: the front, positive side
+  colours->GetColor(0.8, sides[0].data());
+  colours->GetColor(-0.8, sides[1].data());
+  return sides;
+}
+
+/// The surface in world coordinates with unit normals there: the analytic gradient of det D_ω
+/// carried into the box's scaling (normals transform by the inverse scaling), or the normals of
+/// the surface of singular lengths.
+vtkSmartPointer<vtkPolyData> worldSurface(vtkPolyData* surface, const Box& box, bool lengths) {
+  const vtkIdType n = surface->GetNumberOfPoints();
+  vtkNew<vtkPoints> points;
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(n);
+  vtkDataArray* direction = surface->GetPointData()->GetArray(lengths ? "normal" : "gradient");
+  for (vtkIdType k = 0; k < n; ++k) {
+    Vec3 x, g;
+    surface->GetPoint(k, x.data());
+    points->SetPoint(k, box.world(x).data());
+    direction->GetTuple(k, g.data());
+    for (int a = 0; a < 3; ++a) g[a] /= box.scale[a];
+    const double length = g.norm();
+    if (length > 0) g /= length;
+    normals->SetTuple3(k, g[0], g[1], g[2]);
+  }
+  auto world = vtkSmartPointer<vtkPolyData>::New();
+  world->SetPoints(points);
+  world->SetPolys(surface->GetPolys());
+  world->GetPointData()->SetNormals(normals);
+  return world;
+}
+
+std::vector<std::string> isosurfaceStatements(const Panel& panel, const Scene& scene,
+                                              const Figure& fig) {
+  (void)panel;
+  const SampledVolume& s = fig.volume();
+  if (const auto z = zeroEverywhereStatement(Field::DetDOmega, s, scene.manipulator)) return {*z};
+  if (const auto none = noCrossingStatement(Field::DetDOmega, 0, s)) return {*none};
+  return {};
+}
+
+void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
+                    const Figure& fig) {
+  const FigureStyle& style = canvas.style();
+  const double W = canvas.width(), H = canvas.height(), gap = style.gap();
+  const bool lengths = inLengths(panel);
+  const Box box =
+      lengths ? lengthsBox(fig.curves, scene.equalAspect)
+              : coordinateBox(fig.volume().volume, *scene.parametrisation, scene.equalAspect);
+  const Vec3 view = viewDirection(panel.number("azimuth", 37.5), panel.number("elevation", 28));
+  const std::vector<std::string> said = isosurfaceStatements(panel, scene, fig);
+
+  // The legend's column: a swatch and a line per side.
+  const TextStyle label{style.labelFont()}, heading{style.headingFont()};
+  const std::string name(describe(Field::DetDOmega).label);
+  const std::array<std::string, 2> entries =
+      lengths ? std::array<std::string, 2>{"side where the two modes exist", "side without them"}
+              : std::array<std::string, 2>{"side facing " + name + " > 0",
+                                           "side facing " + name + " < 0"};
+  const std::string legendTitle =
+      lengths ? name + " = 0 at the lengths of its\nposes: two assembly modes meet" : name + " = 0";
+  const double swatch = 0.8 * measureText("0", heading)[1];
+  double entryWidth = measureText(legendTitle, heading)[0] - swatch - gap;
+  for (const std::string& e : entries) entryWidth = std::max(entryWidth, measureText(e, label)[0]);
+  const double column = swatch + gap + entryWidth + 5 * gap;
+  vtkRenderer* r = canvas.addRenderer(0, 0, W - column, H);
+  vtkRenderer* legend = canvas.addRenderer(W - column, 0, W, H);
+  const double worldPerPixel = kSide / (0.5 * std::min(W - column, H));
+
+  const std::array<std::array<double, 3>, 2> colours = sideColours(scene.colourMap);
+  if (fig.curves->GetNumberOfPoints() > 0) {
+    vtkNew<DrainingPolyDataMapper> mapper;
+    mapper->SetInputData(worldSurface(fig.curves, box, lengths));
+    mapper->ScalarVisibilityOff();
+    // The cut: the part on the side the normal points to goes (an OpenGL clip plane keeps the
+    // side its normal points to; normals transform by the inverse scaling).
+    const auto point = panel.options.find("cut_point");
+    const auto normal = panel.options.find("cut_normal");
+    if (point != panel.options.end() && normal != panel.options.end()) {
+      const std::vector<double>& p = std::get<std::vector<double>>(point->second.value);
+      const std::vector<double>& n = std::get<std::vector<double>>(normal->second.value);
+      vtkNew<vtkPlane> plane;
+      plane->SetOrigin(box.world(Vec3(p[0], p[1], p[2])).data());
+      plane->SetNormal(-n[0] / box.scale[0], -n[1] / box.scale[1], -n[2] / box.scale[2]);
+      mapper->AddClippingPlane(plane);
+    }
+    vtkNew<vtkActor> surface;
+    surface->SetMapper(mapper);
+    vtkNew<vtkProperty> back;
+    for (vtkProperty* p : {surface->GetProperty(), back.Get()}) {
+      p->SetAmbient(0.3);
+      p->SetDiffuse(0.7);
+      p->SetSpecular(0.1);
+      p->SetSpecularPower(20);
+    }
+    surface->GetProperty()->SetColor(colours[0][0], colours[0][1], colours[0][2]);
+    back->SetColor(colours[1][0], colours[1][1], colours[1][2]);
+    surface->SetBackfaceProperty(back);
+    r->AddActor(surface);
+  }
+  frameCamera(r, box, view, addBox(r, box, view, style, worldPerPixel));
+
+  // The legend: its title, then a swatch and a label per side.
+  double y = H - 4 * gap;
+  addText(legend, legendTitle, heading, Anchor::inViewport(2 * gap / column, y / H), VTK_TEXT_LEFT,
+          VTK_TEXT_TOP);
+  y -= measureText(legendTitle, heading)[1] + 2 * gap;
+  for (int k = 0; k < 2; ++k) {
+    const double mid = y - 0.5 * swatch;
+    addSwatch(legend, colours[k].data(),
+              {2 * gap, mid - 0.5 * swatch, 2 * gap + swatch, mid + 0.5 * swatch});
+    addText(legend, entries[k], label, Anchor::inViewport((3 * gap + swatch) / column, mid / H),
+            VTK_TEXT_LEFT, VTK_TEXT_CENTERED);
+    y -= 1.6 * swatch;
+  }
+  // What the panel must say in words, on top of the plot.
+  std::string statement;
+  for (const std::string& line : said)
+    statement += (statement.empty() ? "" : "\n") + wrapText(line, label, W - column - 8 * gap);
+  if (!statement.empty())
+    addText(r, statement, TextStyle{style.labelFont(), false, kBlack, true},
+            Anchor::inViewport(0.5, 1), VTK_TEXT_CENTERED, VTK_TEXT_TOP, 0, -3 * gap);
+}
+
+class IsosurfacePanel final : public PanelKind {
+ public:
+  std::string_view name() const override { return "isosurface"; }
+  std::string_view meaning() const override {
+    return "The singularity surface det D_ω = 0 over a volume, every vertex refined onto it, in "
+           "a labelled 3D box: its side facing det D_ω > 0 in the colour map's warm colour, the "
+           "other in its cool one; or, with `space = \"lengths\"`, the same surface at the "
+           "actuator lengths of its poses, its sides told apart by where the two assembly modes "
+           "that meet on it exist.";
+  }
+  DomainKind domain() const override { return DomainKind::Volume; }
+  std::span<const SceneKey> keys() const override { return kKeys; }
+
+  void check(const Panel& panel, const PanelProblem& problem) const override {
+    if (panel.fields.size() != 1 || panel.fields[0] != Field::DetDOmega)
+      problem("fields",
+              "an isosurface panel draws [\"det_D_omega\"], the manipulator's own "
+              "singularities");
+    if (const std::string space = text(panel, "space", "coordinates");
+        space != "coordinates" && space != "lengths")
+      problem("space", "expected coordinates or lengths, got '" + space + "'");
+    if (const double e = panel.number("elevation", 28); !(e >= -85 && e <= 85))
+      problem("elevation", "must be −85 to 85 degrees, got " + formatNumber(e));
+    const bool point = panel.options.contains("cut_point"),
+               normal = panel.options.contains("cut_normal");
+    if (point != normal)
+      problem(point ? "cut_point" : "cut_normal", "a cut takes both cut_point and cut_normal");
+    if (normal) {
+      const std::vector<double> n = panel.numbers("cut_normal", {});
+      if (!(std::abs(n[0]) + std::abs(n[1]) + std::abs(n[2]) > 0))
+        problem("cut_normal", "must not be zero");
+    }
+  }
+
+  std::vector<CurveRequest> curves(const Panel&) const override {
+    return {{Field::DetDOmega, 0.0}};
+  }
+
+  LevelSetSpace levelSetSpace(const Panel& panel) const override {
+    return inLengths(panel) ? LevelSetSpace::Lengths : LevelSetSpace::Coordinates;
+  }
+
+  // The surface's vertices grow as the samples to the power 2/3; each costs its refinement's
+  // arrays, its triangles and their GPU copies: measured (BENCHMARKS.md), about 1 kB a vertex
+  // with some 60 vertices per n^{2/3} for the paper's design.
+  double estimateBytes(const Panel&, double samples) const override {
+    return 1000.0 * 60.0 * std::pow(samples, 2.0 / 3.0);
+  }
+
+  std::string titlePhrase(const Panel& panel) const override {
+    return "the singularity surface " + std::string(describe(Field::DetDOmega).label) + " = 0" +
+           (inLengths(panel) ? " in actuator lengths" : "");
+  }
+
+  std::vector<std::string> statements(const Panel& panel, const Scene& scene,
+                                      const Figure& figure) const override {
+    return isosurfaceStatements(panel, scene, figure);
+  }
+
+  void draw(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
+            const Figure& figure) const override {
+    drawIsosurface(canvas, panel, scene, figure);
+  }
+};
+
+}  // namespace
+
+const PanelKind& isosurfacePanelKind() {
+  static const IsosurfacePanel kind;
+  return kind;
+}
+
+}  // namespace loci

@@ -83,10 +83,11 @@ void renderSequence(const std::vector<Scene>& scenes, const std::vector<std::siz
       report(outcome);
       continue;
     }
-    // The writing thread holds only what writeOutputs needs: the figure's sampled grid, and
-    // without --data its fields and curves, are let go of now.
-    figure->sampled = {};
+    // The writing thread holds only what writeOutputs needs: without --data, the figure's
+    // sampled grid, fields and curves are let go of now (with it, the fields' arrays read the
+    // sampled grid in place).
     if (!options.dataDir) {
+      figure->sampled = {};
       figure->fields = nullptr;
       figure->curves = nullptr;
     }

@@ -60,8 +60,7 @@ std::optional<std::string> noCrossingStatement(Field f, double level, const Samp
   for (int k = 0; k < v.count(2); ++k)
     for (int j = 0; j < v.count(1); ++j)
       for (int i = 0; i < v.count(0); ++i) {
-        if (!v.contains(Vec3(v.coordinate(0, i), v.coordinate(1, j), v.coordinate(2, k))))
-          continue;
+        if (!v.contains(Vec3(v.coordinate(0, i), v.coordinate(1, j), v.coordinate(2, k)))) continue;
         const double x = s[f][i + v.count(0) * (j + static_cast<std::size_t>(v.count(1)) * k)];
         lo = any ? std::min(lo, x) : x;
         hi = any ? std::max(hi, x) : x;

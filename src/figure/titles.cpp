@@ -16,6 +16,27 @@ std::string planeLabel(const Plane& p, const Parametrisation& c) {
          " = " + formatNumber(p.fixedDeg) + "°";
 }
 
+std::string volumeLabel(const Volume& v, const Parametrisation& c) {
+  const auto range = [&](int axis) {
+    // No-break spaces: a title wraps between ranges, never inside one.
+    return "[" + formatNumber(v.ranges[axis][0]) + "°,\u00a0" + formatNumber(v.ranges[axis][1]) +
+           "°]";
+  };
+  const bool wholeBall = v.ballRadiusDeg > 0 && v.ranges[0] == v.ranges[1] &&
+                         v.ranges[1] == v.ranges[2] && v.ranges[0][0] <= -v.ballRadiusDeg &&
+                         v.ranges[0][1] >= v.ballRadiusDeg;
+  if (wholeBall) return "over the ball |r| ≤ " + formatNumber(v.ballRadiusDeg) + "°";
+  std::string text = "over (" + std::string(c.coordinates[0].label) + ", " +
+                     std::string(c.coordinates[1].label) + ", " +
+                     std::string(c.coordinates[2].label) + ") in ";
+  if (v.ranges[0] == v.ranges[1] && v.ranges[1] == v.ranges[2])
+    text += range(0) + "³";
+  else
+    text += range(0) + "\u00a0× " + range(1) + "\u00a0× " + range(2);
+  if (v.ballRadiusDeg > 0) text += " within |r| ≤ " + formatNumber(v.ballRadiusDeg) + "°";
+  return text;
+}
+
 std::string coordinateAxisLabel(const Parametrisation& c, int axis) {
   return std::string(c.coordinates[axis].label) + " (deg)";
 }
@@ -64,9 +85,10 @@ std::string defaultTitle(const Scene& scene) {
   std::string what;
   for (std::size_t k = 0; k < phrases.size(); ++k)
     what += (k == 0 ? "" : k + 1 == phrases.size() ? " and " : ", ") + phrases[k];
-  const std::string where = std::holds_alternative<Plane>(scene.domain)
-                                ? planeLabel(scene.plane(), *scene.parametrisation)
-                                : "over the volume of coordinates";
+  const std::string where =
+      std::holds_alternative<Plane>(scene.domain)
+          ? planeLabel(scene.plane(), *scene.parametrisation)
+          : volumeLabel(std::get<Volume>(scene.domain), *scene.parametrisation);
   return what + " " + where + ", " + std::string(scene.parametrisation->name);
 }
 

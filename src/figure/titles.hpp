@@ -14,6 +14,10 @@ namespace loci {
 /// "over (θ₂, θ₃) at θ₁ = 60°", in the parametrisation's coordinate labels.
 std::string planeLabel(const Plane& plane, const Parametrisation& parametrisation);
 
+/// "over (θ₁, θ₂, θ₃) in [0°, 360°]³", "over (φ, θ, σ) in [−180°, 180°] × [0°, 180°] ×
+/// [−180°, 180°]", "over the ball |r| ≤ 180°".
+std::string volumeLabel(const Volume& volume, const Parametrisation& parametrisation);
+
 /// The label of a coordinate axis of the plane with its unit: "θ₂ (deg)".
 std::string coordinateAxisLabel(const Parametrisation& parametrisation, int axis);
 

@@ -478,7 +478,9 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
       readPanel(t, path, kinds, panel, d);
       if (panel.kind && (plane || volume) && panel.kind->domain() != kindOf(scene.domain)) {
         const bool wantsPlane = panel.kind->domain() == DomainKind::Plane;
-        d.error(t.source(), path + ": a " + std::string(panel.kind->name()) +
+        const std::string kind(panel.kind->name());
+        const bool vowel = std::string_view("aeiou").find(kind[0]) != std::string_view::npos;
+        d.error(t.source(), path + (vowel ? ": an " : ": a ") + kind +
                                 " panel is drawn over a " + (wantsPlane ? "[plane]" : "[volume]") +
                                 "; this scene has a " + (wantsPlane ? "[volume]" : "[plane]"));
       }

@@ -25,15 +25,22 @@
 namespace loci {
 namespace {
 
+/// The fields as named point arrays of `image`, read in place (no copy: the arrays point into
+/// the sampled values, which the Figure keeps beside the image); with `copy`, copied.
 void addArrays(vtkImageData* image,
-               const std::array<std::vector<double>, kAllFields.size()>& values) {
+               const std::array<std::vector<double>, kAllFields.size()>& values,
+               bool copy = false) {
   for (Field f : kAllFields) {
     const std::vector<double>& v = values[static_cast<std::size_t>(f)];
     if (v.empty()) continue;  // a field a volume was not sampled for
     vtkNew<vtkDoubleArray> array;
     array->SetName(std::string(fieldName(f)).c_str());
-    array->SetNumberOfValues(static_cast<vtkIdType>(v.size()));
-    std::copy(v.begin(), v.end(), array->GetPointer(0));
+    if (copy) {
+      array->SetNumberOfValues(static_cast<vtkIdType>(v.size()));
+      std::copy(v.begin(), v.end(), array->GetPointer(0));
+    } else {
+      array->SetArray(const_cast<double*>(v.data()), static_cast<vtkIdType>(v.size()), 1);
+    }
     image->GetPointData()->AddArray(array);
   }
 }
@@ -155,7 +162,7 @@ vtkSmartPointer<vtkImageData> toImageData(const SampledVolume& sampled) {
   image->SetDimensions(v.count(0), v.count(1), v.count(2));
   image->SetOrigin(v.ranges[0][0], v.ranges[1][0], v.ranges[2][0]);
   image->SetSpacing(v.spacing(0), v.spacing(1), v.spacing(2));
-  addArrays(image, sampled.values);
+  addArrays(image, sampled.values, v.ballRadiusDeg > 0);
   if (v.ballRadiusDeg > 0) {  // samples outside the ball are outside the domain: NaN
     const int n0 = v.count(0), n1 = v.count(1), n2 = v.count(2);
     vtkPointData* arrays = image->GetPointData();

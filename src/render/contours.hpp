@@ -17,10 +17,12 @@ class vtkPolyData;
 namespace loci {
 
 /// The sampled fields as a vtkImageData over (u, v) in degrees, one named point array per
-/// field, named as in the field table.
+/// field, named as in the field table. The arrays read the sampled values in place: `sampled`
+/// must outlive the image (a Figure holds both).
 vtkSmartPointer<vtkImageData> toImageData(const SampledPlane& sampled);
 
-/// The fields a volume was sampled for, over (q1, q2, q3) in degrees.
+/// The fields a volume was sampled for, over (q1, q2, q3) in degrees, read in place as for
+/// planes; for the rotation vector's ball, copies, NaN outside the ball.
 vtkSmartPointer<vtkImageData> toImageData(const SampledVolume& sampled);
 
 /// The curves f = level for each level, as polylines of points (u, v, 0) in degrees (double

@@ -16,9 +16,9 @@
 #include <vtkTextProperty.h>
 
 #include <algorithm>
-#include <utility>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include "figure/layout.hpp"
 #include "figure/markup.hpp"
@@ -108,7 +108,8 @@ Figure computeFigure(const Scene& scene) {
     fig.sampled = samplePlane(scene.manipulator, *scene.parametrisation, *plane);
     fig.fields = toImageData(fig.plane());
   } else {
-    std::vector<Field> fields;
+    // det D_ω and the lengths always (--data's .vti holds them), and what the panels draw.
+    std::vector<Field> fields{Field::DetDOmega, Field::L1, Field::L2, Field::L3};
     for (const Panel& panel : scene.panels)
       for (Field f : panel.fields)
         if (std::find(fields.begin(), fields.end(), f) == fields.end()) fields.push_back(f);

@@ -27,8 +27,14 @@ struct Figure {
   /// Every level set the panels draw, refined: curves over a plane, surfaces over a volume; in
   /// the coordinates, or at the actuator lengths where the panels draw them there.
   vtkSmartPointer<vtkPolyData> curves;
-  vtkSmartPointer<vtkImageData> image;                ///< the rendered picture (RGB)
+  vtkSmartPointer<vtkImageData> image;  ///< the rendered picture (RGB)
   std::vector<std::string> notes;  ///< what the panels say in words, for stderr: "panels[1]: …"
+
+  Figure() = default;
+  Figure(Figure&&) = default;  // moves keep the sampled values where `fields` reads them
+  Figure& operator=(Figure&&) = default;
+  Figure(const Figure&) = delete;  // a copy's `fields` would read the original's values
+  Figure& operator=(const Figure&) = delete;
 
   const SampledPlane& plane() const { return std::get<SampledPlane>(sampled); }
   const SampledVolume& volume() const { return std::get<SampledVolume>(sampled); }

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "figure/panel_kind.hpp"
@@ -297,6 +298,27 @@ vtkSmartPointer<vtkPolyData> worldSurface(vtkPolyData* surface, const Box& box, 
   return world;
 }
 
+/// The cut, as the legend says it: "cut away: 0.6 r_{1} − 0.8 r_{2} + 0.5 r_{3} > 0"; "" for
+/// none.
+std::string cutText(const Panel& panel, const Box& box) {
+  if (!panel.options.contains("cut_point") || !panel.options.contains("cut_normal")) return "";
+  const std::vector<double> p = panel.numbers("cut_point", {}), n = panel.numbers("cut_normal", {});
+  std::string sum;
+  for (int a = 0; a < 3; ++a) {
+    if (n[a] == 0) continue;
+    // The coordinate's name alone: the axis title less its unit.
+    const std::string name = box.title[a].substr(0, box.title[a].rfind(" ("));
+    const double size = std::abs(n[a]);
+    sum += (sum.empty() ? (n[a] < 0 ? "−" : "") : (n[a] < 0 ? " − " : " + ")) +
+           (size == 1 ? "" : formatNumber(size) + " ") + name;
+  }
+  const double offset = n[0] * p[0] + n[1] * p[1] + n[2] * p[2];
+  return "cut away: " + sum + " > " + formatNumber(offset, "%.4g") +
+         (offset == 0  ? ""
+          : box.angles ? "°"
+                       : " mm");
+}
+
 std::vector<std::string> isosurfaceStatements(const Panel& panel, const Scene& scene,
                                               const Figure& fig) {
   (void)panel;
@@ -326,14 +348,16 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
                                            "side facing " + name + " < 0"};
   const std::string legendTitle =
       lengths ? name + " = 0 at the lengths of its\nposes: two assembly modes meet" : name + " = 0";
+  const std::string cut = cutText(panel, box);
   const double swatch = 0.8 * measureText("0", heading)[1];
   double entryWidth = measureText(legendTitle, heading)[0] - swatch - gap;
   for (const std::string& e : entries) entryWidth = std::max(entryWidth, measureText(e, label)[0]);
+  entryWidth = std::max(entryWidth, measureText(cut, label)[0] - swatch - gap);
   const double column = swatch + gap + entryWidth + 5 * gap;
-  vtkRenderer* r = canvas.addRenderer(0, 0, W - column, H);
-  vtkRenderer* legend = canvas.addRenderer(W - column, 0, W, H);
-  const double worldPerPixel = kSide / (0.5 * std::min(W - column, H));
-
+  // The plot has the whole panel; the legend stands in its top right corner, which the box
+  // leaves empty from every camera above it.
+  vtkRenderer* r = canvas.addRenderer(0, 0, W, H);
+  const double worldPerPixel = kSide / (0.5 * std::min(W - 0.5 * column, H));
   const std::array<std::array<double, 3>, 2> colours = sideColours(scene.colourMap);
   if (fig.curves->GetNumberOfPoints() > 0) {
     vtkNew<DrainingPolyDataMapper> mapper;
@@ -365,25 +389,44 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
     surface->SetBackfaceProperty(back);
     r->AddActor(surface);
   }
+  // The rotation vector's ball: its three great circles in the coordinate planes, in grey.
+  if (const double radius = fig.volume().volume.ballRadiusDeg; radius > 0 && !lengths) {
+    Lines circles;
+    constexpr int kArcs = 180;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int k = 0; k < kArcs; ++k) {
+        const auto at = [&](int n) {
+          const double a = 2 * std::numbers::pi * n / kArcs;
+          Vec3 q = Vec3::Zero();
+          q[(axis + 1) % 3] = radius * std::cos(a);
+          q[(axis + 2) % 3] = radius * std::sin(a);
+          return box.world(q);
+        };
+        circles.add(at(k), at(k + 1));
+      }
+    r->AddActor(circles.actor(kGrey, style.grid()));
+  }
   frameCamera(r, box, view, addBox(r, box, view, style, worldPerPixel));
 
   // The legend: its title, then a swatch and a label per side.
+  const double x0 = W - column + 2 * gap;
   double y = H - 4 * gap;
-  addText(legend, legendTitle, heading, Anchor::inViewport(2 * gap / column, y / H), VTK_TEXT_LEFT,
-          VTK_TEXT_TOP);
+  addText(r, legendTitle, heading, Anchor::inViewport(x0 / W, y / H), VTK_TEXT_LEFT, VTK_TEXT_TOP);
   y -= measureText(legendTitle, heading)[1] + 2 * gap;
   for (int k = 0; k < 2; ++k) {
     const double mid = y - 0.5 * swatch;
-    addSwatch(legend, colours[k].data(),
-              {2 * gap, mid - 0.5 * swatch, 2 * gap + swatch, mid + 0.5 * swatch});
-    addText(legend, entries[k], label, Anchor::inViewport((3 * gap + swatch) / column, mid / H),
+    addSwatch(r, colours[k].data(), {x0, mid - 0.5 * swatch, x0 + swatch, mid + 0.5 * swatch});
+    addText(r, entries[k], label, Anchor::inViewport((x0 + swatch + gap) / W, mid / H),
             VTK_TEXT_LEFT, VTK_TEXT_CENTERED);
     y -= 1.6 * swatch;
   }
+  if (!cut.empty())
+    addText(r, cut, label, Anchor::inViewport(x0 / W, (y - 0.2 * swatch) / H), VTK_TEXT_LEFT,
+            VTK_TEXT_TOP);
   // What the panel must say in words, on top of the plot.
   std::string statement;
   for (const std::string& line : said)
-    statement += (statement.empty() ? "" : "\n") + wrapText(line, label, W - column - 8 * gap);
+    statement += (statement.empty() ? "" : "\n") + wrapText(line, label, W - 2 * column - 8 * gap);
   if (!statement.empty())
     addText(r, statement, TextStyle{style.labelFont(), false, kBlack, true},
             Anchor::inViewport(0.5, 1), VTK_TEXT_CENTERED, VTK_TEXT_TOP, 0, -3 * gap);

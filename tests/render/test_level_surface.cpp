@@ -24,7 +24,7 @@
 namespace loci {
 namespace {
 
-constexpr double kDegree = 3.14159265358979323846 / 180;
+constexpr double kDegree = radians(1.0);
 
 Vec3 pointOf(vtkPolyData* s, vtkIdType k) {
   Vec3 q;

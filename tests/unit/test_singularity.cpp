@@ -112,8 +112,8 @@ TEST(Singularity, TheGradientOfDetDOmegaIsItsCentralDifference) {
   for (const Parametrisation& c : parametrisations())
     for (int trial = 0; trial < 40; ++trial) {
       const Manipulator m = trial % 2 ? paperManipulator() : test::randomManipulator();
-      Vec3 q = test::randomAnglesDeg() * (3.14159265358979323846 / 180);
-      if (c.ballRadiusDeg() > 0) q = (q.array() - 3.14159265358979323846).matrix() * 0.55;
+      Vec3 q = radians(test::randomAnglesDeg());
+      if (c.ballRadiusDeg() > 0) q = (q.array() - std::numbers::pi).matrix() * 0.55;
       const DetDOmegaAndGradient d = detDOmegaAndGradient(m, orientation(c, q));
       const double scale = detDOmegaBound(m);
       EXPECT_NEAR(d.value, jacobianDOmega(m, orientation(c, q).rotation).determinant(),
@@ -161,7 +161,7 @@ TEST(Singularity, TheSingularLengthsNormalPointsToTheAssemblyModes) {
     for (double lo = 0; lo < 360; lo += 10) {
       const Vec3 a(theta1, theta2, lo), b(theta1, theta2, lo + 10);
       if (detDOmegaAt(m, a) * detDOmegaAt(m, b) >= 0) continue;
-      const Vec3 pose = typeIIPose(m, theta1, theta2, lo, lo + 10) * (3.14159265358979323846 / 180);
+      const Vec3 pose = radians(typeIIPose(m, theta1, theta2, lo, lo + 10));
       const Vec3 n = singularLengthsNormal(m, c, pose);
       ASSERT_NEAR(n.norm(), 1, 1e-12);
       const Orientation o = orientation(c, pose);

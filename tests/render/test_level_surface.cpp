@@ -14,12 +14,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "fields/sampling.hpp"
+#include "io/scene_file.hpp"
 #include "kinematics/inverse_position.hpp"
 #include "kinematics/jacobians.hpp"
 #include "kinematics/singularity.hpp"
+#include "render/figure.hpp"
 #include "render/level_surface.hpp"
+#include "render/panel_kinds.hpp"
 
 namespace loci {
 namespace {
@@ -197,6 +203,87 @@ TEST(LevelSurface, VertexRotationsAreSingularWhateverTheParametrisation) {
                            << s.polys->GetNumberOfPoints() << ", worst residual "
                            << s.report.worstResidual / bound;
   }
+}
+
+using Vec2 = Eigen::Vector2d;
+using Segment = std::pair<Vec2, Vec2>;
+
+double distanceTo(const Vec2& p, const Segment& s) {
+  const Vec2 d = s.second - s.first;
+  const double t =
+      d.squaredNorm() > 0 ? std::clamp((p - s.first).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (s.first + t * d - p).norm();
+}
+
+double distanceTo(const Vec2& p, const std::vector<Segment>& segments) {
+  double d = 1e300;
+  for (const Segment& s : segments) d = std::min(d, distanceTo(p, s));
+  return d;
+}
+
+// A plane's loci are the surface cut by that plane: fig02's curves of det D_ω = 0 (θ₁ = 60°,
+// sampled at 1° and refined in the plane) and the section of the volume-xyz scene's surface
+// (sampled at 4° over the cube and refined in 3D) by the plane θ₁ = 60°. Every vertex of fig02's
+// curves is on the volume's surface to its refinement tolerance (1e-9 of the volume's max
+// |det D_ω|); the two drawings are within the 4° mesh's chord of each other, both ways (0.32°
+// and 0.27° measured).
+TEST(LevelSurface, APlanesLociAreTheSurfaceCutByThePlane) {
+  const Scene plane = loadSceneFile(std::string(LOCI_SCENES) + "/fig02.toml", panelKinds()).scene;
+  const Scene volume =
+      loadSceneFile(std::string(LOCI_SCENES) + "/volume-xyz.toml", panelKinds()).scene;
+  const Figure curves = computeFigure(plane), surface = computeFigure(volume);
+  const double maxAbs = maxAbsOf(surface.volume());
+  const Parametrisation& xyz = *volume.parametrisation;
+
+  // fig02's curves of det D_ω (representation 0: the manipulator's own), as segments in (θ₂, θ₃).
+  std::vector<Segment> loci;
+  std::vector<Vec2> lociPoints;
+  vtkDataArray* representation = curves.curves->GetCellData()->GetArray("representation");
+  vtkCellArray* lines = curves.curves->GetLines();
+  vtkIdType n = 0, cell = 0;
+  const vtkIdType* ids = nullptr;
+  double worstResidual = 0;
+  for (lines->InitTraversal(); lines->GetNextCell(n, ids); ++cell) {
+    if (representation->GetComponent(cell, 0) != 0) continue;
+    for (vtkIdType k = 0; k < n; ++k) {
+      double p[3];
+      curves.curves->GetPoint(ids[k], p);
+      lociPoints.emplace_back(p[0], p[1]);
+      worstResidual =
+          std::max(worstResidual, std::abs(detDOmegaAt(xyz, Vec3(60, p[0], p[1]))) / maxAbs);
+      if (k > 0) loci.emplace_back(lociPoints[lociPoints.size() - 2], lociPoints.back());
+    }
+  }
+  ASSERT_GT(lociPoints.size(), 500u);
+  EXPECT_LE(worstResidual, 1e-9);
+
+  // The section of the surface's triangles by θ₁ = 60°.
+  std::vector<Segment> section;
+  vtkCellArray* polys = surface.curves->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);) {
+    std::vector<Vec2> crossing;
+    for (int e = 0; e < 3; ++e) {
+      const Vec3 a = pointOf(surface.curves, ids[e]), b = pointOf(surface.curves, ids[(e + 1) % 3]);
+      if ((a[0] - 60) * (b[0] - 60) < 0 || (a[0] == 60 && b[0] != 60)) {
+        const double t = (60 - a[0]) / (b[0] - a[0]);
+        crossing.emplace_back(a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]));
+      }
+    }
+    if (crossing.size() == 2) section.emplace_back(crossing[0], crossing[1]);
+  }
+  ASSERT_GT(section.size(), 200u);
+
+  double lociToSection = 0, sectionToLoci = 0;
+  for (const Vec2& p : lociPoints) lociToSection = std::max(lociToSection, distanceTo(p, section));
+  for (const Segment& s : section)
+    for (const Vec2& p : {s.first, s.second})
+      sectionToLoci = std::max(sectionToLoci, distanceTo(p, loci));
+  std::printf(
+      "fig02's loci to the section of volume-xyz's surface: %.3g°; back: %.3g°; fig02's "
+      "vertices on the surface to %.2g of max |det D_ω|\n",
+      lociToSection, sectionToLoci, worstResidual);
+  EXPECT_LT(lociToSection, 0.5);
+  EXPECT_LT(sectionToLoci, 0.5);
 }
 
 }  // namespace

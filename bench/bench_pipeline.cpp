@@ -5,11 +5,13 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <vector>
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
@@ -19,6 +21,7 @@
 #include "render/contours.hpp"
 #include "render/encode.hpp"
 #include "render/figure.hpp"
+#include "render/level_surface.hpp"
 #include "render/offscreen_window.hpp"
 #include "render/panel_kinds.hpp"
 
@@ -53,6 +56,39 @@ void BM_SampleDetDCube(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0) * state.range(0) * state.range(0));
 }
 BENCHMARK(BM_SampleDetDCube)->Arg(181)->Arg(361)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// det D_ω alone over the cube (the isosurface's field), 181³ at 2°, all cores.
+void BM_SampleDetDOmegaCube(benchmark::State& state) {
+  const double step = 360.0 / static_cast<double>(state.range(0) - 1);
+  std::vector<double> out(static_cast<std::size_t>(state.range(0)) * state.range(0) *
+                          state.range(0));
+  Volume cube;
+  cube.stepDeg.fill(step);
+  for (auto _ : state) {
+    sampleVolume(paperManipulator(), defaultParametrisation(), cube, Field::DetDOmega, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0) * state.range(0) * state.range(0));
+}
+BENCHMARK(BM_SampleDetDOmegaCube)->Arg(181)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The surface det D_ω = 0 of the cube at 2° (181³): marching cubes, then every vertex refined
+// onto the exact surface, with its quaternion and lengths.
+void BM_LevelSurfaceCube(benchmark::State& state) {
+  Volume cube;
+  cube.stepDeg.fill(360.0 / static_cast<double>(state.range(0) - 1));
+  const std::array fields{Field::DetDOmega};
+  const SampledVolume sampled =
+      sampleVolume(paperManipulator(), defaultParametrisation(), cube, fields);
+  vtkIdType vertices = 0;
+  for (auto _ : state) {
+    vtkSmartPointer<vtkPolyData> surface =
+        levelSurface(sampled, paperManipulator(), defaultParametrisation(), 0.0);
+    vertices = surface->GetNumberOfPoints();
+  }
+  state.counters["vertices"] = static_cast<double>(vertices);
+}
+BENCHMARK(BM_LevelSurfaceCube)->Arg(91)->Arg(181)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The same through the per-pose functions on one core, for comparison.
 void BM_PerPoseDetD(benchmark::State& state) {

@@ -36,8 +36,9 @@ namespace {
 
 RefinedVertex detDOmegaAt(const Manipulator& m, const Parametrisation& c, double level,
                           const Vec3& qDeg) {
-  const DetDOmegaAndGradient d = detDOmegaAndGradient(m, orientation(c, radians(qDeg)));
-  return {d.value - level, d.gradient * radians(1.0)};
+  const Orientation o = orientation(c, radians(qDeg));
+  const DetDOmegaAndGradient d = detDOmegaAndGradient(m, o);
+  return {d.value - level, d.gradient * radians(1.0), o.rotation};
 }
 
 /// What of a gradient the constraint lets a step follow.

@@ -45,6 +45,7 @@ struct SurfaceConstraint {
 struct RefinedVertex {
   double residual;  ///< det D_ω − level at the final point (mm⁶)
   Vec3 gradient;    ///< ∂ det D_ω / ∂q (mm⁶ per degree), analytic
+  Mat3 rotation;    ///< R at the final point
 };
 
 /// Newton steps q ← q − r g / |g|² on r = det D_ω − level with its analytic gradient g

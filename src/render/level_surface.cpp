@@ -4,6 +4,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
 #include <vtkFlyingEdges3D.h>
 #include <vtkImageData.h>
 #include <vtkIntArray.h>
@@ -11,6 +12,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkTypeInt64Array.h>
 
 #include <algorithm>
 #include <array>
@@ -26,13 +28,22 @@
 namespace loci {
 namespace {
 
-using Triangle = std::array<vtkIdType, 3>;
+using Triangle = std::array<vtkTypeInt64, 3>;
 
 /// A triangle mesh in coordinates (degrees), and which of its points lie on the ball's sphere.
+/// The triangles are marching cubes' own connectivity array (three ids a triangle), kept and
+/// turned in place.
 struct Mesh {
   std::vector<Vec3> points;
-  std::vector<Triangle> triangles;
+  vtkSmartPointer<vtkTypeInt64Array> triangles;
   std::vector<char> onSphere;
+
+  std::size_t triangleCount() const {
+    return static_cast<std::size_t>(triangles->GetNumberOfValues() / 3);
+  }
+  vtkTypeInt64* triangle(std::size_t k) {
+    return triangles->GetPointer(3 * static_cast<vtkIdType>(k));
+  }
 };
 
 /// Marching cubes on det D_ω's samples, read in place (no copy of the volume).
@@ -60,16 +71,19 @@ Mesh gridSurface(const SampledVolume& sampled, double level) {
   marching->Update();
   vtkPolyData* out = marching->GetOutput();
 
+  // Read out through the arrays' memory: per-point and per-cell calls cost as much as the
+  // marching. Its points are single precision, its cells triangles only (three ids each).
   Mesh mesh;
-  mesh.points.resize(static_cast<std::size_t>(out->GetNumberOfPoints()));
-  for (vtkIdType k = 0; k < out->GetNumberOfPoints(); ++k) out->GetPoint(k, mesh.points[k].data());
+  vtkFloatArray* points = vtkFloatArray::SafeDownCast(out->GetPoints()->GetData());
+  vtkTypeInt64Array* ids = vtkTypeInt64Array::SafeDownCast(out->GetPolys()->GetConnectivityArray());
+  if (points == nullptr || ids == nullptr)
+    throw std::logic_error("vtkFlyingEdges3D: unexpected types of points or cells");
+  mesh.points.resize(static_cast<std::size_t>(points->GetNumberOfTuples()));
   mesh.onSphere.assign(mesh.points.size(), 0);
-  vtkCellArray* polys = out->GetPolys();
-  mesh.triangles.reserve(static_cast<std::size_t>(polys->GetNumberOfCells()));
-  vtkIdType n = 0;
-  const vtkIdType* ids = nullptr;
-  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
-    if (n == 3) mesh.triangles.push_back({ids[0], ids[1], ids[2]});
+  const float* xyz = points->GetPointer(0);
+  for (std::size_t k = 0; k < mesh.points.size(); ++k)
+    mesh.points[k] = Vec3(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]);
+  mesh.triangles = ids;
   return mesh;
 }
 
@@ -81,9 +95,9 @@ void cutToBall(Mesh& mesh, double radius) {
   std::vector<char> inside(mesh.points.size());
   for (std::size_t k = 0; k < mesh.points.size(); ++k)
     inside[k] = mesh.points[k].squaredNorm() <= r2;
-  std::map<std::pair<vtkIdType, vtkIdType>, vtkIdType> cuts;
+  std::map<std::pair<vtkTypeInt64, vtkTypeInt64>, vtkTypeInt64> cuts;
   // The point where edge (in, out) crosses the sphere: |a + t (b − a)| = radius, t in (0, 1].
-  const auto cut = [&](vtkIdType in, vtkIdType out) {
+  const auto cut = [&](vtkTypeInt64 in, vtkTypeInt64 out) {
     const auto key = std::minmax(in, out);
     if (const auto it = cuts.find(key); it != cuts.end()) return it->second;
     const Vec3 a = mesh.points[in], d = mesh.points[out] - a;
@@ -91,13 +105,15 @@ void cutToBall(Mesh& mesh, double radius) {
     const double t = (-B + std::sqrt(std::max(0.0, B * B - A * C))) / A;
     mesh.points.push_back(a + std::clamp(t, 0.0, 1.0) * d);
     mesh.onSphere.push_back(1);
-    const vtkIdType id = static_cast<vtkIdType>(mesh.points.size()) - 1;
+    const vtkTypeInt64 id = static_cast<vtkTypeInt64>(mesh.points.size()) - 1;
     cuts.emplace(key, id);
     return id;
   };
   std::vector<Triangle> kept;
-  kept.reserve(mesh.triangles.size());
-  for (Triangle t : mesh.triangles) {
+  kept.reserve(mesh.triangleCount());
+  for (std::size_t k = 0; k < mesh.triangleCount(); ++k) {
+    const vtkTypeInt64* ids = mesh.triangle(k);
+    Triangle t{ids[0], ids[1], ids[2]};
     const int in = inside[t[0]] + inside[t[1]] + inside[t[2]];
     if (in == 0) continue;
     if (in == 3) {
@@ -110,28 +126,29 @@ void cutToBall(Mesh& mesh, double radius) {
     if (lone) {  // t[0] inside: one triangle
       kept.push_back({t[0], cut(t[0], t[1]), cut(t[0], t[2])});
     } else {  // t[0] outside: a quadrilateral, two triangles
-      const vtkIdType p1 = cut(t[1], t[0]), p2 = cut(t[2], t[0]);
+      const vtkTypeInt64 p1 = cut(t[1], t[0]), p2 = cut(t[2], t[0]);
       kept.push_back({p1, t[1], t[2]});
       kept.push_back({p1, t[2], p2});
     }
   }
-  mesh.triangles = std::move(kept);
 
   // Drop the points no triangle uses.
-  std::vector<vtkIdType> renumbered(mesh.points.size(), -1);
-  for (const Triangle& t : mesh.triangles)
-    for (vtkIdType id : t) renumbered[id] = 0;
+  std::vector<vtkTypeInt64> renumbered(mesh.points.size(), -1);
+  for (const Triangle& t : kept)
+    for (vtkTypeInt64 id : t) renumbered[id] = 0;
   Mesh compact;
   for (std::size_t k = 0; k < mesh.points.size(); ++k)
     if (renumbered[k] == 0) {
-      renumbered[k] = static_cast<vtkIdType>(compact.points.size());
+      renumbered[k] = static_cast<vtkTypeInt64>(compact.points.size());
       compact.points.push_back(mesh.points[k]);
       compact.onSphere.push_back(mesh.onSphere[k]);
     }
-  for (Triangle& t : mesh.triangles)
-    for (vtkIdType& id : t) id = renumbered[id];
   mesh.points = std::move(compact.points);
   mesh.onSphere = std::move(compact.onSphere);
+  mesh.triangles = vtkSmartPointer<vtkTypeInt64Array>::New();
+  mesh.triangles->SetNumberOfValues(3 * static_cast<vtkIdType>(kept.size()));
+  for (std::size_t k = 0; k < kept.size(); ++k)
+    for (int v = 0; v < 3; ++v) mesh.triangle(k)[v] = renumbered[kept[k][v]];
 }
 
 vtkSmartPointer<vtkDoubleArray> pointArray(const char* name, int components, vtkIdType count) {
@@ -154,20 +171,28 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Ma
   // The tolerance, relative to the largest |det D_ω| in the domain.
   const std::vector<double>& values = sampled[Field::DetDOmega];
   double maxAbs = 0;
-  for (int k = 0; k < v.count(2); ++k)
-    for (int j = 0; j < v.count(1); ++j)
-      for (int i = 0; i < v.count(0); ++i)
-        if (v.contains(Vec3(v.coordinate(0, i), v.coordinate(1, j), v.coordinate(2, k))))
-          maxAbs = std::max(
-              maxAbs,
-              std::abs(values[i + v.count(0) * (j + static_cast<std::size_t>(v.count(1)) * k)]));
+  if (v.ballRadiusDeg > 0) {
+    const std::size_t n0 = v.count(0), n1 = v.count(1);
+    for (int k = 0; k < v.count(2); ++k)
+      for (int j = 0; j < v.count(1); ++j)
+        for (int i = 0; i < v.count(0); ++i)
+          if (v.contains(Vec3(v.coordinate(0, i), v.coordinate(1, j), v.coordinate(2, k))))
+            maxAbs = std::max(maxAbs, std::abs(values[i + n0 * (j + n1 * k)]));
+  } else {
+    for (double x : values) maxAbs = std::max(maxAbs, std::abs(x));
+  }
   const double tolerance = 1e-10 * maxAbs;
   const double maxStep = std::max({v.spacing(0), v.spacing(1), v.spacing(2)});
 
   // Each vertex onto the exact surface, in parallel; on the box's faces and the ball's sphere
-  // it stays on them.
+  // it stays on them. Then its rotation's quaternion and lengths, written in place.
   const vtkIdType count = static_cast<vtkIdType>(mesh.points.size());
-  std::vector<RefinedVertex> refined(mesh.points.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(count);
+  auto value = pointArray("det_D_omega", 1, count), gradient = pointArray("gradient", 3, count),
+       quaternion = pointArray("quaternion", 4, count), lengths = pointArray("lengths", 3, count);
+  double* const xyz = vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0);
   inParallel(static_cast<int>(count), [&](int begin, int end) {
     for (int k = begin; k < end; ++k) {
       Vec3& q = mesh.points[k];
@@ -181,7 +206,7 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Ma
             constraint.held[a] = true;
           }
       }
-      refined[k] = refineOntoSurface(m, c, level, q, constraint, tolerance, maxStep);
+      RefinedVertex refined = refineOntoSurface(m, c, level, q, constraint, tolerance, maxStep);
       // A vertex near the boundary that Newton carried out of the domain: back onto the
       // boundary it crossed, and refined on it.
       bool outside = false;
@@ -191,49 +216,49 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Ma
           constraint.held[a] = outside = true;
         }
       if (!v.contains(q)) constraint.sphereRadiusDeg = v.ballRadiusDeg, outside = true;
-      if (outside) refined[k] = refineOntoSurface(m, c, level, q, constraint, tolerance, maxStep);
+      if (outside) refined = refineOntoSurface(m, c, level, q, constraint, tolerance, maxStep);
+
+      const Mat3& rotation = refined.rotation;
+      const Eigen::Quaterniond r = unitQuaternion(rotation);
+      const Vec3 l = actuatorLengths(m, rotation);
+      std::copy(q.data(), q.data() + 3, xyz + 3 * k);
+      value->GetPointer(0)[k] = refined.residual + level;
+      std::copy(refined.gradient.data(), refined.gradient.data() + 3, gradient->GetPointer(3 * k));
+      double* w = quaternion->GetPointer(4 * k);
+      w[0] = r.w(), w[1] = r.x(), w[2] = r.y(), w[3] = r.z();
+      std::copy(l.data(), l.data() + 3, lengths->GetPointer(3 * k));
     }
   });
-
-  // Each triangle's front towards det D_ω > level: its normal along the gradient.
-  for (Triangle& t : mesh.triangles) {
-    const Vec3 normal =
-        (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
-    const Vec3 gradient = refined[t[0]].gradient + refined[t[1]].gradient + refined[t[2]].gradient;
-    if (normal.dot(gradient) < 0) std::swap(t[1], t[2]);
-  }
-
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(count);
-  auto value = pointArray("det_D_omega", 1, count), gradient = pointArray("gradient", 3, count),
-       quaternion = pointArray("quaternion", 4, count), lengths = pointArray("lengths", 3, count);
   LevelSurfaceReport reached{tolerance, 0, 0};
   for (vtkIdType k = 0; k < count; ++k) {
-    const Vec3& q = mesh.points[k];
-    points->SetPoint(k, q.data());
-    value->SetValue(k, refined[k].residual + level);
-    gradient->SetTuple(k, refined[k].gradient.data());
-    const Mat3 rotation = orientation(c, radians(q)).rotation;
-    const Eigen::Quaterniond r = unitQuaternion(rotation);
-    quaternion->SetTuple4(k, r.w(), r.x(), r.y(), r.z());
-    lengths->SetTuple(k, actuatorLengths(m, rotation).data());
-    reached.worstResidual = std::max(reached.worstResidual, std::abs(refined[k].residual));
-    reached.unconverged += std::abs(refined[k].residual) > tolerance;
+    const double residual = std::abs(value->GetValue(k) - level);
+    reached.worstResidual = std::max(reached.worstResidual, residual);
+    reached.unconverged += residual > tolerance;
   }
   if (report) *report = reached;
 
+  // Each triangle's front towards det D_ω > level: its normal along the gradient.
+  const std::size_t triangleCount = mesh.triangleCount();
+  const double* const gradients = gradient->GetPointer(0);
+  const auto gradientAt = [&](vtkTypeInt64 k) { return Vec3(gradients + 3 * k); };
+  inParallel(static_cast<int>(triangleCount), [&](int begin, int end) {
+    for (int k = begin; k < end; ++k) {
+      vtkTypeInt64* t = mesh.triangle(k);
+      const Vec3 normal =
+          (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+      const Vec3 g = gradientAt(t[0]) + gradientAt(t[1]) + gradientAt(t[2]);
+      if (normal.dot(g) < 0) std::swap(t[1], t[2]);
+    }
+  });
   vtkNew<vtkCellArray> triangles;
-  triangles->AllocateExact(static_cast<vtkIdType>(mesh.triangles.size()),
-                           3 * static_cast<vtkIdType>(mesh.triangles.size()));
-  for (const Triangle& t : mesh.triangles) triangles->InsertNextCell(3, t.data());
+  triangles->SetData(3, mesh.triangles);
   vtkNew<vtkIntArray> fieldIds;
   fieldIds->SetName("field");
-  fieldIds->SetNumberOfValues(static_cast<vtkIdType>(mesh.triangles.size()));
+  fieldIds->SetNumberOfValues(static_cast<vtkIdType>(triangleCount));
   fieldIds->FillValue(static_cast<int>(Field::DetDOmega));
   vtkNew<vtkDoubleArray> levels;
   levels->SetName("level");
-  levels->SetNumberOfValues(static_cast<vtkIdType>(mesh.triangles.size()));
+  levels->SetNumberOfValues(static_cast<vtkIdType>(triangleCount));
   levels->FillValue(level);
 
   auto surface = vtkSmartPointer<vtkPolyData>::New();

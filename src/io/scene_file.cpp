@@ -78,7 +78,7 @@ constexpr std::array kSchema{
              "Sampling step (degrees), > 0: one for all three coordinates, or one each; at most "
              "721 samples along an axis; reported as for planes when it does not divide a range. "
              "`rotvec`: the domain is the ball |r| ≤ 180° inside the box; samples outside it are "
-             "outside the domain (NaN in `--data`'s .vti)."},
+             "outside the domain (hidden points in `--data`'s .vti: `vtkGhostType`)."},
     SceneKey{"panels", "kind", KeyType::String, "required",
              "The panel's kind (below: each kind's own keys and what it draws)."},
     SceneKey{"panels", "fields", KeyType::StringList, "required",

@@ -12,10 +12,10 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStripper.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "fields/refine.hpp"
 #include "figure/statements.hpp"
@@ -26,21 +26,15 @@ namespace loci {
 namespace {
 
 /// The fields as named point arrays of `image`, read in place (no copy: the arrays point into
-/// the sampled values, which the Figure keeps beside the image); with `copy`, copied.
+/// the sampled values, which the Figure keeps beside the image).
 void addArrays(vtkImageData* image,
-               const std::array<std::vector<double>, kAllFields.size()>& values,
-               bool copy = false) {
+               const std::array<std::vector<double>, kAllFields.size()>& values) {
   for (Field f : kAllFields) {
     const std::vector<double>& v = values[static_cast<std::size_t>(f)];
     if (v.empty()) continue;  // a field a volume was not sampled for
     vtkNew<vtkDoubleArray> array;
     array->SetName(std::string(fieldName(f)).c_str());
-    if (copy) {
-      array->SetNumberOfValues(static_cast<vtkIdType>(v.size()));
-      std::copy(v.begin(), v.end(), array->GetPointer(0));
-    } else {
-      array->SetArray(const_cast<double*>(v.data()), static_cast<vtkIdType>(v.size()), 1);
-    }
+    array->SetArray(const_cast<double*>(v.data()), static_cast<vtkIdType>(v.size()), 1);
     image->GetPointData()->AddArray(array);
   }
 }
@@ -162,17 +156,23 @@ vtkSmartPointer<vtkImageData> toImageData(const SampledVolume& sampled) {
   image->SetDimensions(v.count(0), v.count(1), v.count(2));
   image->SetOrigin(v.ranges[0][0], v.ranges[1][0], v.ranges[2][0]);
   image->SetSpacing(v.spacing(0), v.spacing(1), v.spacing(2));
-  addArrays(image, sampled.values, v.ballRadiusDeg > 0);
-  if (v.ballRadiusDeg > 0) {  // samples outside the ball are outside the domain: NaN
+  addArrays(image, sampled.values);
+  if (v.ballRadiusDeg > 0) {
+    // Samples outside the ball are outside the domain: hidden points (VTK's blanking, which
+    // ParaView and VTK's filters honour), their values those of the same rotations inside.
     const int n0 = v.count(0), n1 = v.count(1), n2 = v.count(2);
-    vtkPointData* arrays = image->GetPointData();
+    vtkNew<vtkUnsignedCharArray> ghosts;
+    ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+    ghosts->SetNumberOfValues(static_cast<vtkIdType>(v.size()));
     for (int k = 0; k < n2; ++k)
       for (int j = 0; j < n1; ++j)
         for (int i = 0; i < n0; ++i)
-          if (!v.contains(Vec3(v.coordinate(0, i), v.coordinate(1, j), v.coordinate(2, k))))
-            for (int a = 0; a < arrays->GetNumberOfArrays(); ++a)
-              arrays->GetArray(a)->SetComponent(i + n0 * (j + static_cast<vtkIdType>(n1) * k), 0,
-                                                std::numeric_limits<double>::quiet_NaN());
+          ghosts->SetValue(i + n0 * (j + static_cast<vtkIdType>(n1) * k),
+                           v.contains(Vec3(v.coordinate(0, i), v.coordinate(1, j),
+                                           v.coordinate(2, k)))
+                               ? 0
+                               : vtkDataSetAttributes::HIDDENPOINT);
+    image->GetPointData()->AddArray(ghosts);
   }
   return image;
 }

@@ -22,7 +22,8 @@ namespace loci {
 vtkSmartPointer<vtkImageData> toImageData(const SampledPlane& sampled);
 
 /// The fields a volume was sampled for, over (q1, q2, q3) in degrees, read in place as for
-/// planes; for the rotation vector's ball, copies, NaN outside the ball.
+/// planes; for the rotation vector's ball, with VTK's ghost array (`vtkGhostType`) marking the
+/// samples outside the ball hidden.
 vtkSmartPointer<vtkImageData> toImageData(const SampledVolume& sampled);
 
 /// The curves f = level for each level, as polylines of points (u, v, 0) in degrees (double

@@ -32,15 +32,32 @@
 
 namespace loci {
 
+namespace {
+
+/// The fields a volume is sampled for: det D_ω and the lengths always (--data's .vti holds
+/// them), and what the panels draw.
+std::vector<Field> volumeFields(const Scene& scene) {
+  std::vector<Field> fields{Field::DetDOmega, Field::L1, Field::L2, Field::L3};
+  for (const Panel& panel : scene.panels)
+    for (Field f : panel.fields)
+      if (std::find(fields.begin(), fields.end(), f) == fields.end()) fields.push_back(f);
+  return fields;
+}
+
+}  // namespace
+
 double estimateFigureBytes(const Scene& scene) {
   constexpr double kFixed = 300e6;  // VTK, Mesa's llvmpipe and their caches, measured
-  constexpr double kPerValue = 16;  // a sampled value, and its vtkImageData copy
+  constexpr double kPerValue = 16;  // a sampled value, and its vtkImageData copy (planes)
   constexpr double kPerPixel = 50;  // 4× multisampled colour and depth, resolve, read-back
   const double samples =
       static_cast<double>(std::visit([](const auto& d) { return d.size(); }, scene.domain));
   const double pixels = static_cast<double>(scene.size[0]) * scene.size[1];
-  double bytes =
-      kFixed + samples * kPerValue * static_cast<double>(kAllFields.size()) + pixels * kPerPixel;
+  // A volume's fields are read in place, and marching cubes keeps a few bytes a sample.
+  const double perSample = std::holds_alternative<Plane>(scene.domain)
+                               ? kPerValue * static_cast<double>(kAllFields.size())
+                               : 8.0 * static_cast<double>(volumeFields(scene).size()) + 8;
+  double bytes = kFixed + samples * perSample + pixels * kPerPixel;
   for (const Panel& panel : scene.panels) bytes += panel.kind->estimateBytes(panel, samples);
   return bytes;
 }
@@ -108,11 +125,7 @@ Figure computeFigure(const Scene& scene) {
     fig.sampled = samplePlane(scene.manipulator, *scene.parametrisation, *plane);
     fig.fields = toImageData(fig.plane());
   } else {
-    // det D_ω and the lengths always (--data's .vti holds them), and what the panels draw.
-    std::vector<Field> fields{Field::DetDOmega, Field::L1, Field::L2, Field::L3};
-    for (const Panel& panel : scene.panels)
-      for (Field f : panel.fields)
-        if (std::find(fields.begin(), fields.end(), f) == fields.end()) fields.push_back(f);
+    const std::vector<Field> fields = volumeFields(scene);
     fig.sampled = sampleVolume(scene.manipulator, *scene.parametrisation,
                                std::get<Volume>(scene.domain), fields);
     fig.fields = toImageData(fig.volume());

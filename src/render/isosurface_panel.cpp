@@ -474,11 +474,11 @@ class IsosurfacePanel final : public PanelKind {
     return inLengths(panel) ? LevelSetSpace::Lengths : LevelSetSpace::Coordinates;
   }
 
-  // The surface's vertices grow as the samples to the power 2/3; each costs its refinement's
-  // arrays, its triangles and their GPU copies: measured (BENCHMARKS.md), about 1 kB a vertex
-  // with some 60 vertices per n^{2/3} for the paper's design.
+  // The surface's vertices grow as the samples to the power 2/3 (the paper's design: 9.2 per
+  // n^{2/3} over the angle cube), each with its double-precision arrays, its two triangles and
+  // their drawn copies, some 300 bytes: measured (BENCHMARKS.md), 3 kB per n^{2/3} errs high.
   double estimateBytes(const Panel&, double samples) const override {
-    return 1000.0 * 60.0 * std::pow(samples, 2.0 / 3.0);
+    return 3000.0 * std::pow(samples, 2.0 / 3.0);
   }
 
   std::string titlePhrase(const Panel& panel) const override {

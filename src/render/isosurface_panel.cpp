@@ -225,9 +225,13 @@ std::array<double, 6> addBox(vtkRenderer* r, const Box& box, const Vec3& view,
       grid.add(at(x0, farEnd[1], t.values[n]), at(x1, farEnd[1], t.values[n]));
       addText(r, t.labels[n], label, Anchor::inWorld(p + 2 * tick * out), h, VTK_TEXT_CENTERED);
     }
-    addText(r, box.title[2], heading,
-            Anchor::inWorld(at(farEnd[0], nearEnd[1], box.range[2][1]) + Vec3(0, 0, 3 * tick)),
-            VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM);
+    // Its title beyond the edge's end away from the floor, clear of the other axes' labels.
+    const bool floorLow = bottom == box.range[2][0];
+    addText(
+        r, box.title[2], heading,
+        Anchor::inWorld(at(farEnd[0], nearEnd[1], floorLow ? box.range[2][1] : box.range[2][0]) +
+                        Vec3(0, 0, (floorLow ? 3 : -3) * tick)),
+        VTK_TEXT_CENTERED, floorLow ? VTK_TEXT_BOTTOM : VTK_TEXT_TOP);
   }
   r->AddActor(edges.actor(kBlack, style.frame()));
   r->AddActor(grid.actor(kLightGrey, style.grid()));

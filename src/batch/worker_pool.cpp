@@ -87,9 +87,9 @@ void renderSequence(const std::vector<Scene>& scenes, const std::vector<std::siz
     // sampled grid, fields and curves are let go of now (with it, the fields' arrays read the
     // sampled grid in place).
     if (!options.dataDir) {
-      figure->sampled = {};
-      figure->fields = nullptr;
+      figure->fields = nullptr;  // first: its arrays read the sampled grid
       figure->curves = nullptr;
+      figure->sampled = {};
     }
     outcome.notes = figure->notes;
     pending = outcome;

@@ -1,6 +1,8 @@
 /// @file refine.cpp
 #include "fields/refine.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "kinematics/singularity.hpp"
@@ -41,15 +43,32 @@ RefinedVertex detDOmegaAt(const Manipulator& m, const Parametrisation& c, double
   return {d.value - level, d.gradient * radians(1.0), o.rotation};
 }
 
-/// What of a gradient the constraint lets a step follow.
+/// What of a gradient the constraint lets a step follow: its part orthogonal to every held
+/// axis and to the sphere's normal (Gram–Schmidt over the constraints' normals).
 Vec3 freePart(Vec3 g, const Vec3& q, const SurfaceConstraint& constraint) {
+  std::array<Vec3, 4> normals;
+  int count = 0;
   for (int a = 0; a < 3; ++a)
-    if (constraint.held[a]) g[a] = 0;
+    if (constraint.held[a]) normals[count++] = Vec3::Unit(a);
   if (constraint.sphereRadiusDeg > 0) {
-    const Vec3 n = q.normalized();
-    g -= g.dot(n) * n;
+    Vec3 n = q.normalized();
+    for (int k = 0; k < count; ++k) n -= n.dot(normals[k]) * normals[k];
+    if (n.norm() > 1e-12) normals[count++] = n.normalized();
   }
+  for (int k = 0; k < count; ++k) g -= g.dot(normals[k]) * normals[k];
   return g;
+}
+
+/// Puts q back on the sphere, moving only its coordinates that are not held.
+void ontoSphere(Vec3& q, const SurfaceConstraint& constraint) {
+  const double r = constraint.sphereRadiusDeg;
+  if (!(r > 0)) return;
+  double heldSquares = 0, freeSquares = 0;
+  for (int a = 0; a < 3; ++a) (constraint.held[a] ? heldSquares : freeSquares) += q[a] * q[a];
+  if (!(freeSquares > 0)) return;  // nothing left free to move
+  const double scale = std::sqrt(std::max(0.0, r * r - heldSquares) / freeSquares);
+  for (int a = 0; a < 3; ++a)
+    if (!constraint.held[a]) q[a] *= scale;
 }
 
 }  // namespace
@@ -57,7 +76,7 @@ Vec3 freePart(Vec3 g, const Vec3& q, const SurfaceConstraint& constraint) {
 RefinedVertex refineOntoSurface(const Manipulator& m, const Parametrisation& c, double level,
                                 Vec3& qDeg, const SurfaceConstraint& constraint, double tolerance,
                                 double maxStep, int maxIterations) {
-  if (constraint.sphereRadiusDeg > 0) qDeg *= constraint.sphereRadiusDeg / qDeg.norm();
+  ontoSphere(qDeg, constraint);
   RefinedVertex at = detDOmegaAt(m, c, level, qDeg);
   for (int k = 0; k < maxIterations && std::abs(at.residual) > tolerance; ++k) {
     const Vec3 g = freePart(at.gradient, qDeg, constraint);
@@ -69,7 +88,7 @@ RefinedVertex refineOntoSurface(const Manipulator& m, const Parametrisation& c, 
     bool progress = false;
     for (int halving = 0; halving < 10 && !progress; ++halving, step *= 0.5) {
       Vec3 next = qDeg + step;
-      if (constraint.sphereRadiusDeg > 0) next *= constraint.sphereRadiusDeg / next.norm();
+      ontoSphere(next, constraint);
       const RefinedVertex there = detDOmegaAt(m, c, level, next);
       if (std::abs(there.residual) < std::abs(at.residual)) {
         qDeg = next;

@@ -1,5 +1,6 @@
 /// @file refine.hpp
-/// @brief Moving a point of a sampled contour onto the exact level curve of the analytic field.
+/// @brief Moving a point of a sampled level set onto the exact level set of the analytic field: a
+/// contour's vertices onto their curve, a surface's onto det D_ω = level.
 #pragma once
 
 #include <Eigen/Core>
@@ -49,9 +50,10 @@ struct RefinedVertex {
 };
 
 /// Newton steps q ← q − r g / |g|² on r = det D_ω − level with its analytic gradient g
-/// (kinematics/singularity.hpp), g projected onto what `constraint` leaves free (and the point
-/// put back on the sphere after each step), each step at most `maxStep` degrees and halved while
-/// it does not lower |r|, until |r| ≤ tolerance. `qDeg` is left at the best point found.
+/// (kinematics/singularity.hpp), g projected onto what `constraint` leaves free (orthogonal to
+/// the held axes and the sphere's normal; the point put back on the sphere after each step by
+/// its coordinates that are not held), each step at most `maxStep` degrees and halved while it
+/// does not lower |r|, until |r| ≤ tolerance. `qDeg` is left at the best point found.
 RefinedVertex refineOntoSurface(const Manipulator& m, const Parametrisation& c, double level,
                                 Vec3& qDeg, const SurfaceConstraint& constraint, double tolerance,
                                 double maxStep, int maxIterations = 20);

@@ -30,6 +30,18 @@ struct Volume {
     return ballRadiusDeg <= 0 || q.squaredNorm() <= ballRadiusDeg * ballRadiusDeg;
   }
 
+  /// Calls f(index, q) for every sample in the domain (inside the ball, when there is one), in
+  /// index order.
+  template <typename F>
+  void forEachSampleInDomain(F f) const {
+    const std::size_t n0 = count(0), n1 = count(1);
+    for (int k = 0; k < count(2); ++k)
+      for (int j = 0; j < count(1); ++j)
+        for (int i = 0; i < count(0); ++i)
+          if (const Vec3 q(coordinate(0, i), coordinate(1, j), coordinate(2, k)); contains(q))
+            f(i + n0 * (j + n1 * k), q);
+  }
+
   /// The plane q3 = coordinate(2, k): u = q1, v = q2, the same grid; a contiguous block of
   /// count(0)·count(1) samples of the volume.
   Plane slice(int k) const {

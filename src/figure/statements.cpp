@@ -54,24 +54,21 @@ std::optional<std::string> zeroEverywhereStatement(Field f, const SampledVolume&
 }
 
 std::optional<std::string> noCrossingStatement(Field f, double level, const SampledVolume& s) {
-  const Volume& v = s.volume;
   double lo = 0, hi = 0;
   bool any = false;
-  for (int k = 0; k < v.count(2); ++k)
-    for (int j = 0; j < v.count(1); ++j)
-      for (int i = 0; i < v.count(0); ++i) {
-        if (!v.contains(Vec3(v.coordinate(0, i), v.coordinate(1, j), v.coordinate(2, k)))) continue;
-        const double x = s[f][i + v.count(0) * (j + static_cast<std::size_t>(v.count(1)) * k)];
-        lo = any ? std::min(lo, x) : x;
-        hi = any ? std::max(hi, x) : x;
-        any = true;
-      }
+  s.volume.forEachSampleInDomain([&](std::size_t index, const Vec3&) {
+    const double x = s[f][index];
+    lo = any ? std::min(lo, x) : x;
+    hi = any ? std::max(hi, x) : x;
+    any = true;
+  });
   if (!any || (lo <= level && level <= hi)) return std::nullopt;
   const std::string label(describe(f).label);
   const ValuesText range = valuesText(f, {lo, hi}, 4);
-  return label + (lo > level ? " > " : " < ") + formatNumber(level) +
-         " at every sample of this volume (" + range.values[0] + " to " + range.values[1] +
-         range.suffix + "): no " + label + " = " + formatNumber(level) + " at this sampling";
+  return label + (lo > level ? " > " : " < ") + formatNumber(level) + " at every sample " +
+         (s.volume.ballRadiusDeg > 0 ? "in the ball" : "of this volume") + " (" + range.values[0] +
+         " to " + range.values[1] + range.suffix + "): no " + label + " = " + formatNumber(level) +
+         " at this sampling";
 }
 
 std::optional<std::string> unreachedLevelStatement(Field f, double level, const SampledPlane& s) {

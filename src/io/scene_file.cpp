@@ -54,7 +54,7 @@ constexpr std::array kSchema{
              "`tilt-torsion`; `r1`, `r2`, `r3` for `rotvec`). The free coordinates (u, v) are the "
              "other two, in increasing index order."},
     SceneKey{"plane", "value", KeyType::Number, "required",
-             "The fixed coordinate's value (degrees)."},
+             "The fixed coordinate's value (degrees); `rotvec`: within [−180, 180]."},
     SceneKey{"plane", "u", KeyType::NumberPair, "[0, 360]",
              "Range of the first free coordinate (degrees), increasing; `rotvec`: [−180, 180], "
              "and within it."},
@@ -265,6 +265,12 @@ void readPlane(const toml::table& t, const Parametrisation& c, Plane& plane, Tom
       plane.fixedAxis = static_cast<int>(it - keys.begin());
   }
   plane.fixedDeg = number(t.get("value"), 0);
+  if (const toml::node* value = t.get("value"); value && value->is_number()) {
+    if (const double radius = c.ballRadiusDeg(); radius > 0 && std::abs(plane.fixedDeg) > radius)
+      d.error(value->source(), "plane.value: " + std::string(c.name) + " coordinates lie within [" +
+                                   shortNumber(-radius) + ", " + shortNumber(radius) + "] (|r| ≤ " +
+                                   shortNumber(radius) + "°), got " + shortNumber(plane.fixedDeg));
+  }
   plane.uRange = pair(t.get("u"), c.coordinates[plane.uAxis()].defaultRangeDeg);
   plane.vRange = pair(t.get("v"), c.coordinates[plane.vAxis()].defaultRangeDeg);
   plane.stepDeg = number(t.get("step"), 1);
@@ -480,9 +486,9 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
         const bool wantsPlane = panel.kind->domain() == DomainKind::Plane;
         const std::string kind(panel.kind->name());
         const bool vowel = std::string_view("aeiou").find(kind[0]) != std::string_view::npos;
-        d.error(t.source(), path + (vowel ? ": an " : ": a ") + kind +
-                                " panel is drawn over a " + (wantsPlane ? "[plane]" : "[volume]") +
-                                "; this scene has a " + (wantsPlane ? "[volume]" : "[plane]"));
+        d.error(t.source(), path + (vowel ? ": an " : ": a ") + kind + " panel is drawn over a " +
+                                (wantsPlane ? "[plane]" : "[volume]") + "; this scene has a " +
+                                (wantsPlane ? "[volume]" : "[plane]"));
       }
       if (panel.kind && !scene.panels.empty() && scene.panels[0].kind &&
           panel.kind->levelSetSpace(panel) != scene.panels[0].kind->levelSetSpace(scene.panels[0]))

@@ -67,19 +67,19 @@ Vec3 longestOf(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 }  // namespace
 
-Vec3 singularLengthsNormal(const Manipulator& m, const Parametrisation& c, const Vec3& qRad) {
-  const Orientation o = orientation(c, qRad);
-  const Vec3 lengths = actuatorLengths(m, o.rotation);
-  const Mat3 j = jacobianC(lengths).inverse() * jacobianD(m, o);  // ∂L/∂q, eq. 8–9
+Vec3 singularLengthsNormal(const Manipulator& m, const Mat3& rotation) {
+  const Vec3 lengths = actuatorLengths(m, rotation);
+  const Mat3 j = jacobianC(lengths).inverse() * jacobianDOmega(m, rotation);  // L̇ = J ω
   const Vec3 normal =
       longestOf(j.col(1).cross(j.col(2)), j.col(2).cross(j.col(0)), j.col(0).cross(j.col(1)));
   const Vec3 null =
       longestOf(j.row(1).cross(j.row(2)), j.row(2).cross(j.row(0)), j.row(0).cross(j.row(1)));
-  if (!(normal.norm() > 0) || !(null.norm() > 0)) return Vec3::Zero();
-  const double h = 1e-3;  // radians along the null direction
-  const Vec3 k = null.normalized() * h;
-  const Vec3 bend = actuatorLengths(m, orientation(c, qRad + k).rotation) +
-                    actuatorLengths(m, orientation(c, qRad - k).rotation) - 2 * lengths;
+  const double rank2 = 1e-12 * j.squaredNorm();
+  if (!(normal.norm() > rank2) || !(null.norm() > rank2)) return Vec3::Zero();
+  const double h = 1e-3;  // radians about the null direction
+  const Eigen::AngleAxisd turn(h, null.normalized());
+  const Vec3 bend = actuatorLengths(m, turn.toRotationMatrix() * rotation) +
+                    actuatorLengths(m, turn.inverse().toRotationMatrix() * rotation) - 2 * lengths;
   return (normal.dot(bend) < 0 ? -1.0 : 1.0) * normal.normalized();
 }
 

@@ -52,13 +52,15 @@ struct DetDOmegaAndGradient {
 /// exact where D_ω is singular too (no inverse of D_ω is formed).
 DetDOmegaAndGradient detDOmegaAndGradient(const Manipulator& m, const Orientation& o);
 
-/// At a pose q (radians) on det D_ω = 0, the unit normal, in joint space (L1, L2, L3), of the
-/// surface of singular lengths at L(q): J = ∂L/∂q = C⁻¹ D has rank 2 there, and the rows of
-/// adj(J), the cross products of J's columns, span its left null space, the normal. It points
-/// to the side where the lengths of nearby poses lie, the side on which the two assembly modes
-/// that meet at q exist: the sign of n · ∂²L/∂k² along J's null direction k (a fold, by a
-/// central second difference). Zero where J's rank is below 2.
-Vec3 singularLengthsNormal(const Manipulator& m, const Parametrisation& c, const Vec3& qRad);
+/// At an orientation R on det D_ω = 0, the unit normal, in joint space (L1, L2, L3), of the
+/// surface of singular lengths at L(R): J = C⁻¹ D_ω (L̇ = J ω, eq. 8–9 with ω for θ̇) has rank 2
+/// there, and the rows of adj(J), the cross products of J's columns, span its left null space,
+/// the normal. It points to the side where the lengths of nearby orientations lie, the side on
+/// which the two assembly modes that meet at R exist: the sign of n · ∂²L/∂s² along
+/// R(s) = exp(s [k]×) R, k J's null direction (a fold; a central second difference). Intrinsic:
+/// no parametrisation, so no blind spot where one is singular. Zero where J's rank is below 2
+/// (to 1e-12 of |J|²).
+Vec3 singularLengthsNormal(const Manipulator& m, const Mat3& rotation);
 
 Singularity classifySingularity(const Manipulator& m, const Vec3& lengths, double detDOmega,
                                 const SingularityTolerance& tolerance = {});

@@ -160,18 +160,13 @@ vtkSmartPointer<vtkImageData> toImageData(const SampledVolume& sampled) {
   if (v.ballRadiusDeg > 0) {
     // Samples outside the ball are outside the domain: hidden points (VTK's blanking, which
     // ParaView and VTK's filters honour), their values those of the same rotations inside.
-    const int n0 = v.count(0), n1 = v.count(1), n2 = v.count(2);
     vtkNew<vtkUnsignedCharArray> ghosts;
     ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
     ghosts->SetNumberOfValues(static_cast<vtkIdType>(v.size()));
-    for (int k = 0; k < n2; ++k)
-      for (int j = 0; j < n1; ++j)
-        for (int i = 0; i < n0; ++i)
-          ghosts->SetValue(i + n0 * (j + static_cast<vtkIdType>(n1) * k),
-                           v.contains(Vec3(v.coordinate(0, i), v.coordinate(1, j),
-                                           v.coordinate(2, k)))
-                               ? 0
-                               : vtkDataSetAttributes::HIDDENPOINT);
+    ghosts->FillValue(vtkDataSetAttributes::HIDDENPOINT);
+    v.forEachSampleInDomain([&](std::size_t index, const Vec3&) {
+      ghosts->SetValue(static_cast<vtkIdType>(index), 0);
+    });
     image->GetPointData()->AddArray(ghosts);
   }
   return image;

@@ -20,11 +20,13 @@ namespace loci {
 /// field, named as in the field table. The arrays read the sampled values in place: `sampled`
 /// must outlive the image (a Figure holds both).
 vtkSmartPointer<vtkImageData> toImageData(const SampledPlane& sampled);
+vtkSmartPointer<vtkImageData> toImageData(SampledPlane&&) = delete;  // it would outlive them
 
 /// The fields a volume was sampled for, over (q1, q2, q3) in degrees, read in place as for
 /// planes; for the rotation vector's ball, with VTK's ghost array (`vtkGhostType`) marking the
 /// samples outside the ball hidden.
 vtkSmartPointer<vtkImageData> toImageData(const SampledVolume& sampled);
+vtkSmartPointer<vtkImageData> toImageData(SampledVolume&&) = delete;
 
 /// The curves f = level for each level, as polylines of points (u, v, 0) in degrees (double
 /// precision), each vertex refined onto the analytic curve.

@@ -48,7 +48,8 @@ std::vector<Field> volumeFields(const Scene& scene) {
 
 double estimateFigureBytes(const Scene& scene) {
   constexpr double kFixed = 300e6;  // VTK, Mesa's llvmpipe and their caches, measured
-  constexpr double kPerValue = 16;  // a sampled value, and its vtkImageData copy (planes)
+  constexpr double kPerValue = 16;  // a plane's sampled value, as calibrated when the image
+                                    // data copied it (8 since: the estimate errs high)
   constexpr double kPerPixel = 50;  // 4× multisampled colour and depth, resolve, read-back
   const double samples =
       static_cast<double>(std::visit([](const auto& d) { return d.size(); }, scene.domain));
@@ -68,7 +69,7 @@ namespace {
 /// array, mm), keeping the coordinates (degrees) as the point array `coordinates`; gives each
 /// point the surface's normal in joint space (`normal`, towards the side where the two assembly
 /// modes that meet there exist) and turns each triangle's front to that side.
-void placeAtLengths(vtkPolyData* surfaces, const Manipulator& m, const Parametrisation& c) {
+void placeAtLengths(vtkPolyData* surfaces, const Manipulator& m) {
   vtkPoints* points = surfaces->GetPoints();
   vtkDataArray* lengths = surfaces->GetPointData()->GetArray("lengths");
   if (points == nullptr || lengths == nullptr) return;  // nothing drawn
@@ -87,34 +88,19 @@ void placeAtLengths(vtkPolyData* surfaces, const Manipulator& m, const Parametri
     coordinates->SetTuple(k, points->GetPoint(k));
     atLengths->SetPoint(k, lengths->GetTuple3(k));
   }
+  vtkDataArray* quaternions = surfaces->GetPointData()->GetArray("quaternion");
   inParallel(static_cast<int>(n), [&](int begin, int end) {
     for (int k = begin; k < end; ++k) {
-      Vec3 q;
-      coordinates->GetTypedTuple(k, q.data());
-      normals->SetTypedTuple(k, singularLengthsNormal(m, c, radians(q)).data());
+      double w[4];
+      quaternions->GetTuple(k, w);
+      const Mat3 rotation = Eigen::Quaterniond(w[0], w[1], w[2], w[3]).toRotationMatrix();
+      normals->SetTypedTuple(k, singularLengthsNormal(m, rotation).data());
     }
   });
-  vtkCellArray* polys = surfaces->GetPolys();
-  vtkNew<vtkCellArray> turned;
-  turned->AllocateExact(polys->GetNumberOfCells(), polys->GetNumberOfConnectivityIds());
-  vtkIdType count = 0;
-  const vtkIdType* ids = nullptr;
-  for (polys->InitTraversal(); polys->GetNextCell(count, ids);) {
-    vtkIdType t[3] = {ids[0], ids[1], ids[2]};
-    Vec3 a, b, d, n0, n1, n2;
-    atLengths->GetPoint(t[0], a.data());
-    atLengths->GetPoint(t[1], b.data());
-    atLengths->GetPoint(t[2], d.data());
-    normals->GetTypedTuple(t[0], n0.data());
-    normals->GetTypedTuple(t[1], n1.data());
-    normals->GetTypedTuple(t[2], n2.data());
-    if ((b - a).cross(d - a).dot(n0 + n1 + n2) < 0) std::swap(t[1], t[2]);
-    turned->InsertNextCell(3, t);
-  }
-  surfaces->SetPolys(turned);
   surfaces->SetPoints(atLengths);
   surfaces->GetPointData()->AddArray(coordinates);
   surfaces->GetPointData()->AddArray(normals);
+  turnTriangles(surfaces, normals);
 }
 
 }  // namespace
@@ -168,7 +154,7 @@ Figure computeFigure(const Scene& scene) {
           std::snprintf(note, sizeof note,
                         "%d vertices of det D_ω = %g stop short of the refinement's tolerance: "
                         "|det D_ω| up to %.2g of its largest value",
-                        report.unconverged, level, 1e-10 * report.worstResidual / report.tolerance);
+                        report.unconverged, level, report.worstResidual / report.maxAbs);
           fig.notes.push_back(note);
         }
       }
@@ -183,7 +169,7 @@ Figure computeFigure(const Scene& scene) {
   // Level surfaces drawn in joint space: at the actuator lengths of their poses.
   if (!scene.panels.empty() &&
       scene.panels[0].kind->levelSetSpace(scene.panels[0]) == LevelSetSpace::Lengths)
-    placeAtLengths(fig.curves, scene.manipulator, *scene.parametrisation);
+    placeAtLengths(fig.curves, scene.manipulator);
 
   // What the panels must say in words, for stderr as well.
   for (std::size_t k = 0; k < scene.panels.size(); ++k)

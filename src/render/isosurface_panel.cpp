@@ -26,6 +26,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "figure/panel_kind.hpp"
 #include "figure/statements.hpp"
@@ -328,7 +329,10 @@ std::vector<std::string> isosurfaceStatements(const Panel& panel, const Scene& s
   (void)panel;
   const SampledVolume& s = fig.volume();
   if (const auto z = zeroEverywhereStatement(Field::DetDOmega, s, scene.manipulator)) return {*z};
-  if (const auto none = noCrossingStatement(Field::DetDOmega, 0, s)) return {*none};
+  // Said only when nothing is drawn: across the ball's sphere a sliver of surface can come from
+  // a grid edge to a sample outside the domain.
+  if (fig.curves && fig.curves->GetNumberOfPolys() == 0)
+    if (const auto none = noCrossingStatement(Field::DetDOmega, 0, s)) return {*none};
   return {};
 }
 
@@ -347,16 +351,22 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
   const TextStyle label{style.labelFont()}, heading{style.headingFont()};
   const std::string name(describe(Field::DetDOmega).label);
   const std::array<std::string, 2> entries =
-      lengths ? std::array<std::string, 2>{"side where the two modes exist", "side without them"}
-              : std::array<std::string, 2>{"side facing " + name + " > 0",
-                                           "side facing " + name + " < 0"};
+      lengths
+          ? std::array<std::string, 2>{"side where the two modes exist", "side without these two"}
+          : std::array<std::string, 2>{"side facing " + name + " > 0",
+                                       "side facing " + name + " < 0"};
   const std::string legendTitle =
       lengths ? name + " = 0 at the lengths of its\nposes: two assembly modes meet" : name + " = 0";
-  const std::string cut = cutText(panel, box);
+  // Below the entries: the ball's circles, and the cut.
+  std::vector<std::string> notes;
+  if (const double radius = fig.volume().volume.ballRadiusDeg; radius > 0 && !lengths)
+    notes.push_back("grey circles: the ball |r| = " + formatNumber(radius) + "°");
+  if (const std::string cut = cutText(panel, box); !cut.empty()) notes.push_back(cut);
   const double swatch = 0.8 * measureText("0", heading)[1];
   double entryWidth = measureText(legendTitle, heading)[0] - swatch - gap;
   for (const std::string& e : entries) entryWidth = std::max(entryWidth, measureText(e, label)[0]);
-  entryWidth = std::max(entryWidth, measureText(cut, label)[0] - swatch - gap);
+  for (const std::string& note : notes)
+    entryWidth = std::max(entryWidth, measureText(note, label)[0] - swatch - gap);
   const double column = swatch + gap + entryWidth + 5 * gap;
   // The plot has the whole panel; the legend stands in its top right corner, which the box
   // leaves empty from every camera above it.
@@ -424,9 +434,11 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
             VTK_TEXT_LEFT, VTK_TEXT_CENTERED);
     y -= 1.6 * swatch;
   }
-  if (!cut.empty())
-    addText(r, cut, label, Anchor::inViewport(x0 / W, (y - 0.2 * swatch) / H), VTK_TEXT_LEFT,
+  for (const std::string& note : notes) {
+    addText(r, note, label, Anchor::inViewport(x0 / W, (y - 0.2 * swatch) / H), VTK_TEXT_LEFT,
             VTK_TEXT_TOP);
+    y -= 1.4 * swatch;
+  }
   // What the panel must say in words, on top of the plot.
   std::string statement;
   for (const std::string& line : said)

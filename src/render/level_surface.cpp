@@ -30,12 +30,12 @@ namespace {
 
 using Triangle = std::array<vtkTypeInt64, 3>;
 
-/// A triangle mesh in coordinates (degrees), and which of its points lie on the ball's sphere.
-/// The triangles are marching cubes' own connectivity array (three ids a triangle), kept and
-/// turned in place.
+/// A triangle mesh in coordinates (degrees), and which of its points lie on the box's faces (bit
+/// a: a face of axis a) and on the ball's sphere. The triangles are three ids each.
 struct Mesh {
   std::vector<Vec3> points;
   vtkSmartPointer<vtkTypeInt64Array> triangles;
+  std::vector<unsigned char> faces;
   std::vector<char> onSphere;
 
   std::size_t triangleCount() const {
@@ -46,15 +46,15 @@ struct Mesh {
   }
 };
 
-/// Marching cubes on det D_ω's samples, read in place (no copy of the volume).
+/// Marching cubes on det D_ω's samples, read in place (no copy of the volume), over the grid's
+/// indices: its single-precision points are then exact on the box's faces (whole numbers), and
+/// are carried into degrees in double precision.
 Mesh gridSurface(const SampledVolume& sampled, double level) {
   const Volume& v = sampled.volume;
   const std::vector<double>& values = sampled[Field::DetDOmega];
   if (values.size() != v.size()) throw std::invalid_argument("levelSurface: det D_ω not sampled");
   vtkNew<vtkImageData> image;
   image->SetDimensions(v.count(0), v.count(1), v.count(2));
-  image->SetOrigin(v.ranges[0][0], v.ranges[1][0], v.ranges[2][0]);
-  image->SetSpacing(v.spacing(0), v.spacing(1), v.spacing(2));
   vtkNew<vtkDoubleArray> scalars;
   scalars->SetName("det_D_omega");
   scalars->SetArray(const_cast<double*>(values.data()), static_cast<vtkIdType>(values.size()),
@@ -71,19 +71,38 @@ Mesh gridSurface(const SampledVolume& sampled, double level) {
   marching->Update();
   vtkPolyData* out = marching->GetOutput();
 
-  // Read out through the arrays' memory: per-point and per-cell calls cost as much as the
-  // marching. Its points are single precision, its cells triangles only (three ids each).
+  // Read out through the arrays' memory (per-point and per-cell calls cost as much as the
+  // marching); VTK 9.1 makes single-precision points and 64-bit ids, other types are read
+  // through the generic interface. Its cells are triangles only.
   Mesh mesh;
-  vtkFloatArray* points = vtkFloatArray::SafeDownCast(out->GetPoints()->GetData());
-  vtkTypeInt64Array* ids = vtkTypeInt64Array::SafeDownCast(out->GetPolys()->GetConnectivityArray());
-  if (points == nullptr || ids == nullptr)
-    throw std::logic_error("vtkFlyingEdges3D: unexpected types of points or cells");
-  mesh.points.resize(static_cast<std::size_t>(points->GetNumberOfTuples()));
-  mesh.onSphere.assign(mesh.points.size(), 0);
-  const float* xyz = points->GetPointer(0);
-  for (std::size_t k = 0; k < mesh.points.size(); ++k)
-    mesh.points[k] = Vec3(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]);
-  mesh.triangles = ids;
+  vtkDataArray* points = out->GetPoints() ? out->GetPoints()->GetData() : nullptr;
+  const std::size_t n = points ? static_cast<std::size_t>(points->GetNumberOfTuples()) : 0;
+  mesh.points.resize(n);
+  mesh.faces.assign(n, 0);
+  mesh.onSphere.assign(n, 0);
+  vtkFloatArray* floats = vtkFloatArray::SafeDownCast(points);
+  for (std::size_t k = 0; k < n; ++k) {
+    double index[3];
+    if (floats)
+      for (int a = 0; a < 3; ++a) index[a] = floats->GetPointer(0)[3 * k + a];
+    else
+      points->GetTuple(static_cast<vtkIdType>(k), index);
+    for (int a = 0; a < 3; ++a) {
+      const bool low = index[a] == 0, high = index[a] == v.count(a) - 1;
+      mesh.points[k][a] = low    ? v.ranges[a][0]
+                          : high ? v.ranges[a][1]
+                                 : v.ranges[a][0] + index[a] * v.spacing(a);
+      mesh.faces[k] |= (low || high) << a;
+    }
+  }
+  vtkDataArray* connectivity = out->GetPolys()->GetConnectivityArray();
+  mesh.triangles = vtkTypeInt64Array::SafeDownCast(connectivity);
+  if (mesh.triangles == nullptr) {
+    mesh.triangles = vtkSmartPointer<vtkTypeInt64Array>::New();
+    mesh.triangles->SetNumberOfValues(connectivity->GetNumberOfValues());
+    for (vtkIdType k = 0; k < connectivity->GetNumberOfValues(); ++k)
+      mesh.triangles->SetValue(k, static_cast<vtkTypeInt64>(connectivity->GetComponent(k, 0)));
+  }
   return mesh;
 }
 
@@ -104,6 +123,7 @@ void cutToBall(Mesh& mesh, double radius) {
     const double A = d.squaredNorm(), B = a.dot(d), C = a.squaredNorm() - r2;  // C ≤ 0
     const double t = (-B + std::sqrt(std::max(0.0, B * B - A * C))) / A;
     mesh.points.push_back(a + std::clamp(t, 0.0, 1.0) * d);
+    mesh.faces.push_back(mesh.faces[in] & mesh.faces[out]);  // an edge in a face stays in it
     mesh.onSphere.push_back(1);
     const vtkTypeInt64 id = static_cast<vtkTypeInt64>(mesh.points.size()) - 1;
     cuts.emplace(key, id);
@@ -141,9 +161,11 @@ void cutToBall(Mesh& mesh, double radius) {
     if (renumbered[k] == 0) {
       renumbered[k] = static_cast<vtkTypeInt64>(compact.points.size());
       compact.points.push_back(mesh.points[k]);
+      compact.faces.push_back(mesh.faces[k]);
       compact.onSphere.push_back(mesh.onSphere[k]);
     }
   mesh.points = std::move(compact.points);
+  mesh.faces = std::move(compact.faces);
   mesh.onSphere = std::move(compact.onSphere);
   mesh.triangles = vtkSmartPointer<vtkTypeInt64Array>::New();
   mesh.triangles->SetNumberOfValues(3 * static_cast<vtkIdType>(kept.size()));
@@ -171,16 +193,12 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Ma
   // The tolerance, relative to the largest |det D_ω| in the domain.
   const std::vector<double>& values = sampled[Field::DetDOmega];
   double maxAbs = 0;
-  if (v.ballRadiusDeg > 0) {
-    const std::size_t n0 = v.count(0), n1 = v.count(1);
-    for (int k = 0; k < v.count(2); ++k)
-      for (int j = 0; j < v.count(1); ++j)
-        for (int i = 0; i < v.count(0); ++i)
-          if (v.contains(Vec3(v.coordinate(0, i), v.coordinate(1, j), v.coordinate(2, k))))
-            maxAbs = std::max(maxAbs, std::abs(values[i + n0 * (j + n1 * k)]));
-  } else {
+  if (v.ballRadiusDeg > 0)
+    v.forEachSampleInDomain([&](std::size_t index, const Vec3&) {
+      maxAbs = std::max(maxAbs, std::abs(values[index]));
+    });
+  else
     for (double x : values) maxAbs = std::max(maxAbs, std::abs(x));
-  }
   const double tolerance = 1e-10 * maxAbs;
   const double maxStep = std::max({v.spacing(0), v.spacing(1), v.spacing(2)});
 
@@ -198,14 +216,7 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Ma
       Vec3& q = mesh.points[k];
       SurfaceConstraint constraint;
       if (mesh.onSphere[k]) constraint.sphereRadiusDeg = v.ballRadiusDeg;
-      for (int a = 0; a < 3; ++a) {
-        const double near = 1e-6 * (v.ranges[a][1] - v.ranges[a][0]);
-        for (double end : v.ranges[a])
-          if (std::abs(q[a] - end) <= near) {
-            q[a] = end;  // marching cubes' points are single precision: exactly on the face
-            constraint.held[a] = true;
-          }
-      }
+      for (int a = 0; a < 3; ++a) constraint.held[a] = mesh.faces[k] >> a & 1;
       RefinedVertex refined = refineOntoSurface(m, c, level, q, constraint, tolerance, maxStep);
       // A vertex near the boundary that Newton carried out of the domain: back onto the
       // boundary it crossed, and refined on it.
@@ -229,7 +240,7 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Ma
       std::copy(l.data(), l.data() + 3, lengths->GetPointer(3 * k));
     }
   });
-  LevelSurfaceReport reached{tolerance, 0, 0};
+  LevelSurfaceReport reached{tolerance, maxAbs, 0, 0};
   for (vtkIdType k = 0; k < count; ++k) {
     const double residual = std::abs(value->GetValue(k) - level);
     reached.worstResidual = std::max(reached.worstResidual, residual);
@@ -237,28 +248,16 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Ma
   }
   if (report) *report = reached;
 
-  // Each triangle's front towards det D_ω > level: its normal along the gradient.
-  const std::size_t triangleCount = mesh.triangleCount();
-  const double* const gradients = gradient->GetPointer(0);
-  const auto gradientAt = [&](vtkTypeInt64 k) { return Vec3(gradients + 3 * k); };
-  inParallel(static_cast<int>(triangleCount), [&](int begin, int end) {
-    for (int k = begin; k < end; ++k) {
-      vtkTypeInt64* t = mesh.triangle(k);
-      const Vec3 normal =
-          (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
-      const Vec3 g = gradientAt(t[0]) + gradientAt(t[1]) + gradientAt(t[2]);
-      if (normal.dot(g) < 0) std::swap(t[1], t[2]);
-    }
-  });
   vtkNew<vtkCellArray> triangles;
   triangles->SetData(3, mesh.triangles);
+  const vtkIdType triangleCount = static_cast<vtkIdType>(mesh.triangleCount());
   vtkNew<vtkIntArray> fieldIds;
   fieldIds->SetName("field");
-  fieldIds->SetNumberOfValues(static_cast<vtkIdType>(triangleCount));
+  fieldIds->SetNumberOfValues(triangleCount);
   fieldIds->FillValue(static_cast<int>(Field::DetDOmega));
   vtkNew<vtkDoubleArray> levels;
   levels->SetName("level");
-  levels->SetNumberOfValues(static_cast<vtkIdType>(triangleCount));
+  levels->SetNumberOfValues(triangleCount);
   levels->FillValue(level);
 
   auto surface = vtkSmartPointer<vtkPolyData>::New();
@@ -268,7 +267,44 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Ma
     surface->GetPointData()->AddArray(a);
   surface->GetCellData()->AddArray(fieldIds);
   surface->GetCellData()->AddArray(levels);
+  // Each triangle's front towards det D_ω > level.
+  turnTriangles(surface, gradient);
   return surface;
+}
+
+void turnTriangles(vtkPolyData* surface, vtkDataArray* towards) {
+  vtkDataArray* ids = surface->GetPolys()->GetConnectivityArray();
+  vtkDoubleArray* points = vtkDoubleArray::SafeDownCast(surface->GetPoints()->GetData());
+  vtkDoubleArray* directions = vtkDoubleArray::SafeDownCast(towards);
+  if (!points || !directions)
+    throw std::invalid_argument("turnTriangles: double points and directions only");
+  const double* xyz = points->GetPointer(0);
+  const double* d = directions->GetPointer(0);
+  const auto point = [&](vtkIdType k) { return Vec3(xyz + 3 * k); };
+  const auto direction = [&](vtkIdType k) { return Vec3(d + 3 * k); };
+  // 64-bit ids (VTK 9.1's) in place, in parallel; any other type through its generic interface.
+  vtkTypeInt64Array* ids64 = vtkTypeInt64Array::SafeDownCast(ids);
+  const auto turn = [&](vtkIdType k) {
+    vtkIdType t[3];
+    for (int v = 0; v < 3; ++v)
+      t[v] = ids64 ? ids64->GetPointer(0)[3 * k + v]
+                   : static_cast<vtkIdType>(ids->GetComponent(3 * k + v, 0));
+    const Vec3 normal = (point(t[1]) - point(t[0])).cross(point(t[2]) - point(t[0]));
+    if (normal.dot(direction(t[0]) + direction(t[1]) + direction(t[2])) >= 0) return;
+    if (ids64) {
+      std::swap(ids64->GetPointer(0)[3 * k + 1], ids64->GetPointer(0)[3 * k + 2]);
+    } else {
+      ids->SetComponent(3 * k + 1, 0, static_cast<double>(t[2]));
+      ids->SetComponent(3 * k + 2, 0, static_cast<double>(t[1]));
+    }
+  };
+  const vtkIdType count = ids->GetNumberOfValues() / 3;
+  if (ids64)
+    inParallel(static_cast<int>(count), [&](int begin, int end) {
+      for (int k = begin; k < end; ++k) turn(k);
+    });
+  else
+    for (vtkIdType k = 0; k < count; ++k) turn(k);
 }
 
 }  // namespace loci

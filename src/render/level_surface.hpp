@@ -8,13 +8,15 @@
 
 #include "fields/sampling.hpp"
 
+class vtkDataArray;
 class vtkPolyData;
 
 namespace loci {
 
 /// What the refinement reached, over every vertex.
 struct LevelSurfaceReport {
-  double tolerance = 0;      ///< asked: |det D_ω − level| ≤ this (mm⁶)
+  double tolerance = 0;      ///< asked: |det D_ω − level| ≤ this (mm⁶), 1e-10 of maxAbs
+  double maxAbs = 0;         ///< the largest |det D_ω| over the volume's samples (mm⁶)
   double worstResidual = 0;  ///< reached: the largest |det D_ω − level| (mm⁶)
   int unconverged = 0;       ///< vertices above the tolerance
 };
@@ -35,5 +37,10 @@ struct LevelSurfaceReport {
 vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Manipulator& m,
                                           const Parametrisation& c, double level,
                                           LevelSurfaceReport* report = nullptr);
+
+/// Turns each triangle of `surface` (its vertex order) so that its front, the counter-clockwise
+/// side, faces the sum of the 3-vectors `towards` at its vertices. The surface's points and
+/// `towards` must be doubles, as levelSurface makes them.
+void turnTriangles(vtkPolyData* surface, vtkDataArray* towards);
 
 }  // namespace loci

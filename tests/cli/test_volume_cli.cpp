@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <ostream>
 #include <string>
 
 #include "kinematics/inverse_position.hpp"
@@ -40,6 +41,10 @@ struct VolumeScene {
   double step;
   bool lengths;  ///< the surface drawn at the actuator lengths
 };
+
+void PrintTo(const VolumeScene& scene, std::ostream* out) {
+  *out << scene.name;
+}
 
 class VolumeData : public ::testing::TestWithParam<VolumeScene> {
  protected:
@@ -154,6 +159,27 @@ TEST_P(VolumeData, HoldTheFieldsAndTheSurface) {
     }
   }
   EXPECT_LE(worst, 1e-9) << scene.name;
+
+  // In joint space: each vertex's unit normal, and each triangle's front towards it.
+  if (scene.lengths) {
+    vtkDataArray* normal = surface->GetPointData()->GetArray("normal");
+    ASSERT_NE(normal, nullptr);
+    vtkCellArray* polys = surface->GetPolys();
+    vtkIdType n = 0, against = 0;
+    const vtkIdType* ids = nullptr;
+    for (polys->InitTraversal(); polys->GetNextCell(n, ids);) {
+      Vec3 p[3], sum = Vec3::Zero();
+      for (int v = 0; v < 3; ++v) {
+        surface->GetPoint(ids[v], p[v].data());
+        Vec3 nv;
+        normal->GetTuple(ids[v], nv.data());
+        EXPECT_NEAR(nv.norm(), 1, 1e-12);
+        sum += nv;
+      }
+      against += (p[1] - p[0]).cross(p[2] - p[0]).dot(sum) < 0;
+    }
+    EXPECT_EQ(against, 0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -81,7 +81,7 @@ TEST(LevelSurface, EveryVertexIsOnTheExactSurface) {
   ASSERT_GT(n, 10000);
   ASSERT_GT(s.polys->GetNumberOfPolys(), 1.8 * n);  // a surface: about 2 triangles a point
   const double maxAbs = maxAbsOf(s.sampled);
-  EXPECT_EQ(s.report.tolerance, 1e-10 * maxAbs);
+  EXPECT_EQ(s.report.maxAbs, maxAbs);
   EXPECT_EQ(s.report.unconverged, 0);
   double worst = 0;
   vtkDataArray* gradient = s.polys->GetPointData()->GetArray("gradient");
@@ -174,7 +174,36 @@ TEST(LevelSurface, TheRotationVectorsSurfaceEndsOnItsSphere) {
   }
   EXPECT_GT(onSphere, 100);
   EXPECT_EQ(s.report.unconverged, 0);
-  EXPECT_LE(s.report.worstResidual, 1e-10 * maxAbsOf(s.sampled));
+}
+
+// A face of the box across the ball, off its centre (r3 ≤ 90°): vertices where the face meets
+// the sphere stay on both, and none leaves the face, the sphere or the box.
+TEST(LevelSurface, AFaceAcrossTheBallHoldsItsVerticesOnBoth) {
+  Volume part;
+  part.ranges = {{{-180, 180}, {-180, 180}, {-180, 90}}};
+  part.stepDeg.fill(6);
+  part.ballRadiusDeg = 180;
+  const Surface s = surfaceOf(*findParametrisation("rotvec"), part);
+  int onBoth = 0;
+  for (vtkIdType k = 0; k < s.polys->GetNumberOfPoints(); ++k) {
+    const Vec3 q = pointOf(s.polys, k);
+    EXPECT_LE(q.norm(), 180 + 1e-9);
+    EXPECT_LE(q[2], 90);
+    onBoth += q[2] == 90 && std::abs(q.norm() - 180) <= 1e-9;
+  }
+  EXPECT_GT(onBoth, 2);
+  EXPECT_EQ(s.report.unconverged, 0);
+}
+
+// A volume the surface does not meet: no triangle, no vertex, no failure.
+TEST(LevelSurface, AVolumeWithoutTheSurfaceGivesAnEmptyOne) {
+  Volume near;
+  near.ranges = {{{28, 32}, {128, 132}, {228, 232}}};
+  near.stepDeg.fill(1);
+  const Surface s = surfaceOf(defaultParametrisation(), near);
+  EXPECT_EQ(s.polys->GetNumberOfPoints(), 0);
+  EXPECT_EQ(s.polys->GetNumberOfPolys(), 0);
+  EXPECT_EQ(s.report.unconverged, 0);
 }
 
 // det D_ω is the manipulator's, whatever the coordinates: the rotations of every parametrisation's

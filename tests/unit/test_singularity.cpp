@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include <utility>
 #include "kinematics/inverse_position.hpp"
@@ -133,57 +134,69 @@ TEST(Singularity, TheGradientOfDetDOmegaIsItsCentralDifference) {
               worst);
 }
 
-/// The smallest |L(q) − target| that Levenberg–Marquardt reaches from `q` (radians) without
-/// leaving the ball of 0.03 rad about `centre`.
-double closestLengths(const Manipulator& m, const Vec3& target, Vec3 q, const Vec3& centre) {
-  const Parametrisation& c = defaultParametrisation();
-  for (int k = 0; k < 200; ++k) {
-    const Orientation o = orientation(c, q);
-    const Vec3 l = actuatorLengths(m, o.rotation);
-    const Mat3 j = jacobianC(l).inverse() * jacobianD(m, o);
-    const Vec3 step =
-        -(j.transpose() * j + 1e-10 * Mat3::Identity()).ldlt().solve(j.transpose() * (l - target));
-    q += step;
-    if ((q - centre).norm() > 0.03) q = centre + 0.03 * (q - centre).normalized();
-  }
-  return (actuatorLengths(m, orientation(c, q).rotation) - target).norm();
+/// exp([v]×), by Eigen's angle-axis rotation.
+Mat3 turnBy(const Vec3& v) {
+  return v.norm() > 0 ? Eigen::AngleAxisd(v.norm(), v.normalized()).toRotationMatrix()
+                      : Mat3::Identity();
 }
 
-// At singular poses, lengths a little off the singular lengths along the normal are reached by
-// poses nearby (the two assembly modes that meet there), and a little off against it are not:
-// checked by inverse position alone, a least-squares search from the pose.
+/// The smallest |L(R) − target| that Levenberg–Marquardt on the inverse position reaches from
+/// `start` without leaving the ball of 0.01 rad about `centre` (steps R ← exp([δ]×) R, with
+/// L̇ = C⁻¹ D_ω ω: no parametrisation, so none of its singular spots).
+double closestLengths(const Manipulator& m, const Vec3& target, Mat3 r, const Mat3& centre) {
+  for (int k = 0; k < 200; ++k) {
+    const Vec3 l = actuatorLengths(m, r);
+    const Mat3 j = jacobianC(l).inverse() * jacobianDOmega(m, r);
+    const Vec3 step =
+        -(j.transpose() * j + 1e-10 * Mat3::Identity()).ldlt().solve(j.transpose() * (l - target));
+    r = turnBy(step) * r;
+    const Eigen::AngleAxisd away(r * centre.transpose());
+    if (away.angle() > 0.01) r = turnBy(0.01 * away.axis()) * centre;
+  }
+  return (actuatorLengths(m, r) - target).norm();
+}
+
+// At singular orientations, lengths a little off the singular lengths along the normal are
+// reached by orientations nearby (the two assembly modes that meet there), and a little off
+// against it are not: checked by inverse position alone, a least-squares search about the pose.
+// Among them poses at θ2 = 90°, where the XYZ angles are singular too.
 TEST(Singularity, TheSingularLengthsNormalPointsToTheAssemblyModes) {
   const Manipulator m = paperManipulator();
   const Parametrisation& c = defaultParametrisation();
-  int checked = 0;
-  for (const auto& [theta1, theta2] :
-       {std::pair{60.0, 30.0}, {60.0, 130.0}, {200.0, 50.0}, {10.0, 300.0}}) {
+  int checked = 0, gimbalLocked = 0;
+  for (const auto& [theta1, theta2] : {std::pair{60.0, 30.0},
+                                       {60.0, 130.0},
+                                       {200.0, 50.0},
+                                       {10.0, 300.0},
+                                       {60.0, 90.0},
+                                       {250.0, 90.0}}) {
     for (double lo = 0; lo < 360; lo += 10) {
       const Vec3 a(theta1, theta2, lo), b(theta1, theta2, lo + 10);
       if (detDOmegaAt(m, a) * detDOmegaAt(m, b) >= 0) continue;
-      const Vec3 pose = radians(typeIIPose(m, theta1, theta2, lo, lo + 10));
-      const Vec3 n = singularLengthsNormal(m, c, pose);
+      const Mat3 pose =
+          orientation(c, radians(typeIIPose(m, theta1, theta2, lo, lo + 10))).rotation;
+      const Vec3 n = singularLengthsNormal(m, pose);
       ASSERT_NEAR(n.norm(), 1, 1e-12);
-      const Orientation o = orientation(c, pose);
-      const Vec3 l = actuatorLengths(m, o.rotation);
-      const Mat3 j = jacobianC(l).inverse() * jacobianD(m, o);
+      const Vec3 l = actuatorLengths(m, pose);
+      const Mat3 j = jacobianC(l).inverse() * jacobianDOmega(m, pose);
       EXPECT_LT((n.transpose() * j).norm(), 1e-6 * j.norm());  // normal to every direction of J
-      const double epsilon = 1e-4;                            // mm
-      // Started a little off the pose both ways along J's null direction, as the modes are.
-      Vec3 null = j.row(1).cross(j.row(2)).normalized();
+      const double epsilon = 1e-4;                             // mm
+      // Started a little off the pose both ways about J's null direction, as the modes are.
+      const Vec3 null = j.row(1).cross(j.row(2)).normalized();
       double reached = 1e9, unreached = 1e9;
       for (double side : {-1.0, 1.0}) {
-        reached =
-            std::min(reached, closestLengths(m, l + epsilon * n, pose + side * 0.005 * null, pose));
-        unreached = std::min(unreached,
-                             closestLengths(m, l - epsilon * n, pose + side * 0.005 * null, pose));
+        const Mat3 start = turnBy(side * 0.002 * null) * pose;
+        reached = std::min(reached, closestLengths(m, l + epsilon * n, start, pose));
+        unreached = std::min(unreached, closestLengths(m, l - epsilon * n, start, pose));
       }
-      EXPECT_LT(reached, 1e-6 * epsilon) << "at " << pose.transpose();
-      EXPECT_GT(unreached, 0.5 * epsilon) << "at " << pose.transpose();
+      EXPECT_LT(reached, 1e-6 * epsilon) << "at θ = " << theta1 << ", " << theta2;
+      EXPECT_GT(unreached, 0.5 * epsilon) << "at θ = " << theta1 << ", " << theta2;
       ++checked;
+      gimbalLocked += theta2 == 90;
     }
   }
-  EXPECT_GE(checked, 6);
+  EXPECT_GE(checked, 8);
+  EXPECT_GE(gimbalLocked, 2);
 }
 
 }  // namespace

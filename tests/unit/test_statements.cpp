@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "figure/statements.hpp"
+#include "figure/titles.hpp"
+
+#include <algorithm>
+#include <array>
 
 namespace loci {
 namespace {
@@ -57,6 +61,44 @@ TEST(Statements, ALevelNotReachedSaysTheRange) {
   const auto big = unreachedLevelStatement(Field::DetDOmega, 1e18, s);
   ASSERT_TRUE(big);
   EXPECT_NE(big->find("×10^{"), std::string::npos) << *big;
+}
+
+// Over volumes: a design singular everywhere, and a volume det D_ω does not cross (about the
+// paper's check pose, where det D_ω ≈ 7e14 mm⁶), with the range it spans, found here by a loop of
+// the per-pose function; a volume across the surface says nothing.
+TEST(Statements, OverVolumes) {
+  const std::array fields{Field::DetDOmega};
+  Manipulator singular = paperManipulator();
+  singular.base = {Vec3(100, 0, 0), Vec3(-200, 0, 0), Vec3(300, 0, 0)};
+  Volume cube;
+  cube.stepDeg.fill(30);
+  EXPECT_EQ(zeroEverywhereStatement(Field::DetDOmega,
+                                    sampleVolume(singular, defaultParametrisation(), cube, fields),
+                                    singular),
+            "det D_{ω} = 0 everywhere: the design is architecturally singular");
+  const SampledVolume across =
+      sampleVolume(paperManipulator(), defaultParametrisation(), cube, fields);
+  EXPECT_FALSE(zeroEverywhereStatement(Field::DetDOmega, across, paperManipulator()));
+  EXPECT_FALSE(noCrossingStatement(Field::DetDOmega, 0, across));
+
+  Volume near;
+  near.ranges = {{{28, 32}, {128, 132}, {228, 232}}};
+  near.stepDeg.fill(1);
+  const SampledVolume s = sampleVolume(paperManipulator(), defaultParametrisation(), near, fields);
+  double lo = 1e300, hi = -1e300;
+  for (double a = 28; a <= 32; ++a)
+    for (double b = 128; b <= 132; ++b)
+      for (double c = 228; c <= 232; ++c) {
+        const double x = evaluateField(Field::DetDOmega, paperManipulator(),
+                                       defaultParametrisation(), Vec3(a, b, c));
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+  ASSERT_GT(lo, 0);
+  const ValuesText range = valuesText(Field::DetDOmega, {lo, hi}, 4);
+  EXPECT_EQ(noCrossingStatement(Field::DetDOmega, 0, s),
+            "det D_{ω} > 0 at every sample of this volume (" + range.values[0] + " to " +
+                range.values[1] + range.suffix + "): no det D_{ω} = 0 at this sampling");
 }
 
 }  // namespace

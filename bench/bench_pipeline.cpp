@@ -114,6 +114,8 @@ void BM_ComputeFigure(benchmark::State& state, const char* name) {
 }
 BENCHMARK_CAPTURE(BM_ComputeFigure, fig02, "fig02")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ComputeFigure, fig08, "fig08")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ComputeFigure, volume_xyz, "volume-xyz")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ComputeFigure, volume_rotvec, "volume-rotvec")->Unit(benchmark::kMillisecond);
 
 // Contouring with refinement alone, on sampled fields.
 void BM_ContourAndRefine(benchmark::State& state, const char* name) {
@@ -139,6 +141,8 @@ void BM_RenderFigure(benchmark::State& state, const char* name) {
 BENCHMARK_CAPTURE(BM_RenderFigure, fig02, "fig02")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RenderFigure, fig05, "fig05")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RenderFigure, fig08, "fig08")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RenderFigure, volume_xyz, "volume-xyz")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RenderFigure, volume_rotvec, "volume-rotvec")->Unit(benchmark::kMillisecond);
 
 // The twelve paper figures drawn one after another in one window, in `loci render`'s order (largest
 // first), with their fields computed and their shaders compiled beforehand: the drawing alone,

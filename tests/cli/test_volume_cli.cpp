@@ -186,7 +186,7 @@ INSTANTIATE_TEST_SUITE_P(
     Scenes, VolumeData,
     ::testing::Values(
         VolumeScene{"volume-xyz", "xyz", {{{0, 360}, {0, 360}, {0, 360}}}, 4, false},
-        VolumeScene{"volume-rotvec", "rotvec", {{{-180, 180}, {-180, 180}, {-180, 180}}}, 4, false},
+        VolumeScene{"volume-rotvec", "rotvec", {{{-180, 180}, {-180, 180}, {-180, 180}}}, 5, false},
         VolumeScene{"volume-tilt-torsion",
                     "tilt-torsion",
                     {{{-180, 180}, {0, 180}, {-180, 180}}},

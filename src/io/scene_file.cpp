@@ -404,6 +404,13 @@ void readPanel(const toml::table& t, const std::string& path, PanelKinds kinds, 
   });
 }
 
+/// The height a scene needs, for a message: sizes above 8000 pixels are not allowed.
+std::string heightText(double needed) {
+  if (!(needed <= 8000))  // nan too
+    return "more than the 8000 pixels of height allowed (the panels' heights are too unequal)";
+  return std::to_string(static_cast<int>(std::ceil(needed))) + " of height";
+}
+
 LoadedScene readScene(const toml::table& root, const std::filesystem::path& file, PanelKinds kinds,
                       TomlDiagnostics& d) {
   checkKeys(root, commonKeys(""), "", toml::source_region{}, d);
@@ -505,17 +512,19 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
     }
   }
 
-  // Room for the panels' text: labels at least 8 pixels high.
-  if (const double scale = figureScale(scene); !scene.panels.empty() && scale < kSmallestScale) {
+  // Room for the panels' text: labels at least 8 pixels high (panels' heights must be good
+  // for it to mean anything: a height ≤ 0 is reported above).
+  const bool heightsGood = std::all_of(scene.panels.begin(), scene.panels.end(),
+                                       [](const Panel& p) { return p.height > 0; });
+  if (const double scale = figureScale(scene);
+      !scene.panels.empty() && heightsGood && scale < kSmallestScale) {
     const toml::node* n = root.get("size");
     d.error(n ? n->source() : toml::source_region{},
             "size: " + std::to_string(scene.size[0]) + " x " + std::to_string(scene.size[1]) +
                 " pixels is too small for these " + std::to_string(scene.panels.size()) +
                 " panel(s) and their heights: labels would be under 8 pixels; give at least " +
                 std::to_string(static_cast<int>(kSmallestScale * kReferenceWidth)) +
-                " pixels of width and " +
-                std::to_string(static_cast<int>(std::ceil(heightNeeded(scene, kSmallestScale)))) +
-                " of height");
+                " pixels of width and " + heightText(heightNeeded(scene, kSmallestScale)));
   }
 
   // Read last, so that the scene's own problems are reported even if this file is bad too.

@@ -18,6 +18,7 @@
 #include "batch/figure_order.hpp"
 #include "fields/sampling.hpp"
 #include "io/scene_file.hpp"
+#include "kinematics/forward_position.hpp"
 #include "render/contours.hpp"
 #include "render/encode.hpp"
 #include "render/figure.hpp"
@@ -106,6 +107,17 @@ void BM_PerPoseDetD(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * n * n * n);
 }
 BENCHMARK(BM_PerPoseDetD)->Arg(61)->Unit(benchmark::kMillisecond);
+
+// Forward position of the paper's check lengths (six modes), one core.
+void BM_ForwardPosition(benchmark::State& state) {
+  const Manipulator m = paperManipulator();
+  const Vec3 lengths(400.1622, 233.9549, 667.0713);
+  std::size_t modes = 0;
+  for (auto _ : state) modes = forwardPosition(m, lengths).size();
+  state.counters["modes"] = static_cast<double>(modes);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ForwardPosition)->Unit(benchmark::kMicrosecond);
 
 // Sampling, marching squares and refinement of every curve of one figure.
 void BM_ComputeFigure(benchmark::State& state, const char* name) {

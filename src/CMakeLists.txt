@@ -9,6 +9,7 @@
 add_library(loci_kinematics STATIC
   kinematics/parametrisation.cpp
   kinematics/dexterity.cpp
+  kinematics/forward_position.cpp
   kinematics/geometry_check.cpp
   kinematics/pose.cpp
   kinematics/singularity.cpp)
@@ -91,6 +92,7 @@ add_executable(loci
   app/arguments.cpp
   app/cli.cpp
   app/compare_command.cpp
+  app/fk_command.cpp
   app/main.cpp
   app/pose_command.cpp
   app/render_command.cpp)

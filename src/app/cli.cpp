@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/compare_command.hpp"
+#include "app/fk_command.hpp"
 #include "app/pose_command.hpp"
 #include "app/render_command.hpp"
 #include "batch/stop_signals.hpp"
@@ -25,6 +26,8 @@ int runCli(int argc, char** argv) {
 
   PoseOptions pose;
   CLI::App& poseCommand = addPoseCommand(app, pose);
+  FkOptions fk;
+  CLI::App& fkCommand = addFkCommand(app, fk);
   CompareOptions compare;
   CLI::App& compareCommand = addCompareCommand(app, compare);
   RenderOptions render;
@@ -65,6 +68,7 @@ int runCli(int argc, char** argv) {
   try {
     int status = kExitSuccess;
     if (poseCommand.parsed()) runPose(pose, std::cout);
+    if (fkCommand.parsed()) runFk(fk, std::cout);
     if (schemaCommand.parsed()) std::cout << sceneSchemaMarkdown(panelKinds());
     if (renderCommand.parsed()) status = runRender(render);
     if (compareCommand.parsed()) status = runCompare(compare);

@@ -8,27 +8,13 @@
 #include <nlohmann/json.hpp>
 
 #include "app/arguments.hpp"
+#include "app/json_output.hpp"
 #include "io/input_error.hpp"
 #include "kinematics/pose.hpp"
 #include "kinematics/singularity.hpp"
 
 namespace loci {
 namespace {
-
-nlohmann::json matrixJson(const Mat3& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int i = 0; i < 3; ++i) rows.push_back({m(i, 0), m(i, 1), m(i, 2)});
-  return rows;
-}
-
-nlohmann::json vectorJson(const Vec3& v) {
-  return {v[0], v[1], v[2]};
-}
-
-/// Non-finite numbers have no JSON form: +∞ (a singular condition number) becomes null.
-nlohmann::json numberJson(double x) {
-  return std::isfinite(x) ? nlohmann::json(x) : nullptr;
-}
 
 nlohmann::json poseJson(const PoseAnalysis& p, const Parametrisation& convention,
                         const Manipulator& m) {
@@ -46,11 +32,7 @@ nlohmann::json poseJson(const PoseAnalysis& p, const Parametrisation& convention
       {"E", matrixJson(p.e)},
       {"det_E", p.detE},
       {"rotation", matrixJson(p.orientation.rotation)},
-      {"quaternion",
-       [&] {
-         const Eigen::Quaterniond q = unitQuaternion(p.orientation.rotation);
-         return nlohmann::json{q.w(), q.x(), q.y(), q.z()};
-       }()},
+      {"quaternion", quaternionJson(p.orientation.rotation)},
       {"condition_number", numberJson(p.conditionNumber)},
       {"singularity", toString(p.singularity)},
       {"representation_singular", p.representationSingular},

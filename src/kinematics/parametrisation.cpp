@@ -3,6 +3,7 @@
 #include "kinematics/parametrisation.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <utility>
 
@@ -123,6 +124,29 @@ Orientation AxisProduct::orientation(const Vec3& qRad) const {
         o.derivative[j] += w * withDerivativeAt[k];
   }
   return o;
+}
+
+Vec3 AxisProduct::coordinatesOf(const Mat3& rotation) const {
+  const Vec3 alpha =
+      rotation.eulerAngles(static_cast<int>(factors_[0].axis), static_cast<int>(factors_[1].axis),
+                           static_cast<int>(factors_[2].axis));
+  Mat3 weights;
+  for (int k = 0; k < 3; ++k)
+    weights.row(k) =
+        Eigen::RowVector3d(factors_[k].weights[0], factors_[k].weights[1], factors_[k].weights[2]);
+  // Each coordinate in [0, 2π), as the figures' axes run: a whole turn of one coordinate turns
+  // every factor by whole turns (the weights are whole numbers), so R is unchanged.
+  Vec3 q = weights.inverse() * alpha;
+  for (int j = 0; j < 3; ++j) {
+    q[j] = std::fmod(q[j], 2 * std::numbers::pi);
+    if (q[j] < 0) q[j] += 2 * std::numbers::pi;
+  }
+  return q;
+}
+
+Vec3 RotationVector::coordinatesOf(const Mat3& rotation) const {
+  const Eigen::AngleAxisd turn(rotation);
+  return turn.angle() * turn.axis();
 }
 
 Orientation RotationVector::orientation(const Vec3& r) const {

@@ -53,6 +53,10 @@ class Parametrisation {
   /// R(q) and ∂R/∂q_j for coordinates q in radians.
   virtual Orientation orientation(const Vec3& qRad) const = 0;
 
+  /// Coordinates q (radians) of a rotation: R(q) = rotation. One of the coordinates that give
+  /// it, where several do (every parametrisation covers some rotations more than once).
+  virtual Vec3 coordinatesOf(const Mat3& rotation) const = 0;
+
   /// R = Rot(factor 0) · Rot(factor 1) · Rot(factor 2), when R is such a product (the fast
   /// sampler builds R from the factors); nullptr otherwise.
   virtual const std::array<RotationFactor, 3>* axisFactors() const { return nullptr; }
@@ -76,6 +80,9 @@ class AxisProduct final : public Parametrisation {
 
   /// R by the product; ∂R/∂q_j = Σ_k w_kj · F0 ⋯ F'_k ⋯ F2 (product rule).
   Orientation orientation(const Vec3& qRad) const override;
+  /// The factors' angles α by Eigen's Euler-angle extraction for the factors' axes, then
+  /// q = W⁻¹ α for the factors' weights W, each coordinate in [0, 2π).
+  Vec3 coordinatesOf(const Mat3& rotation) const override;
   const std::array<RotationFactor, 3>* axisFactors() const override { return &factors_; }
 
  private:
@@ -94,6 +101,8 @@ class RotationVector final : public Parametrisation {
   /// ∂R/∂r_j = (r_j [r]× + [r × (I − R) e_j]×) R / θ² (Gallego & Yezzi 2015, eq. 9); for
   /// θ < 1e-4 rad, the exponential series.
   Orientation orientation(const Vec3& qRad) const override;
+  /// The axis times the angle, the angle in [0, π] (Eigen's angle-axis conversion).
+  Vec3 coordinatesOf(const Mat3& rotation) const override;
   /// |r| ≤ 180°: every rotation once, but for the half-turns (r and −r on the sphere).
   double ballRadiusDeg() const override { return 180; }
 };

@@ -23,5 +23,8 @@ constexpr double degrees(double radians) {
 inline Vec3 radians(const Vec3& degrees) {
   return degrees * (std::numbers::pi / 180.0);
 }
+inline Vec3 degrees(const Vec3& radians) {
+  return radians * (180.0 / std::numbers::pi);
+}
 
 }  // namespace loci

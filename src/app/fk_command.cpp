@@ -1,0 +1,114 @@
+/// @file fk_command.cpp
+#include "app/fk_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "app/arguments.hpp"
+#include "app/json_output.hpp"
+#include "io/input_error.hpp"
+#include "kinematics/forward_position.hpp"
+#include "kinematics/pose.hpp"
+
+namespace loci {
+namespace {
+
+/// One mode, analysed at its coordinates in the convention.
+struct Mode {
+  AssemblyMode mode;
+  PoseAnalysis pose;
+};
+
+std::string fixed(double x, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, x);
+  return buffer;
+}
+
+void printHuman(std::ostream& out, const Vec3& lengths, const std::vector<Mode>& modes,
+                const Parametrisation& c) {
+  out << "lengths       L = (" << fixed(lengths[0], 4) << ", " << fixed(lengths[1], 4) << ", "
+      << fixed(lengths[2], 4) << ") mm: ";
+  if (modes.empty()) {
+    out << "no orientation has these lengths (0 assembly modes)\n";
+    return;
+  }
+  out << modes.size() << " assembly mode" << (modes.size() == 1 ? "" : "s")
+      << ", nearest the identity first; convention " << c.name << ": " << c.formula << "\n";
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    const PoseAnalysis& p = modes[k].pose;
+    const Eigen::Quaterniond q = unitQuaternion(p.orientation.rotation);
+    char det[32];
+    std::snprintf(det, sizeof det, "%.6e", p.detDOmega);
+    out << "mode " << k + 1 << "        (" << c.coordinates[0].label << ", "
+        << c.coordinates[1].label << ", " << c.coordinates[2].label << ") = ("
+        << fixed(p.anglesDeg[0], 6) << ", " << fixed(p.anglesDeg[1], 6) << ", "
+        << fixed(p.anglesDeg[2], 6) << ") deg; quaternion (" << fixed(q.w(), 9) << ", "
+        << fixed(q.x(), 9) << ", " << fixed(q.y(), 9) << ", " << fixed(q.z(), 9) << "); det D_ω "
+        << det << " mm⁶; singularity " << toString(p.singularity) << "; condition "
+        << (std::isfinite(p.conditionNumber) ? fixed(p.conditionNumber, 4) : "inf")
+        << (modes[k].mode.merged ? "; two modes meet here" : "") << "\n";
+  }
+}
+
+nlohmann::json modesJson(const Vec3& lengths, const std::vector<Mode>& modes,
+                         const Parametrisation& c) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Mode& m : modes)
+    list.push_back({
+        {"angles_deg", vectorJson(m.pose.anglesDeg)},
+        {"quaternion", quaternionJson(m.mode.rotation)},
+        {"rotation", matrixJson(m.mode.rotation)},
+        {"residual_mm", m.mode.residual},
+        {"det_D_omega", m.pose.detDOmega},
+        {"singularity", toString(m.pose.singularity)},
+        {"condition_number", numberJson(m.pose.conditionNumber)},
+        {"merged", m.mode.merged},
+    });
+  return {{"lengths", vectorJson(lengths)}, {"convention", c.name}, {"modes", list}};
+}
+
+}  // namespace
+
+CLI::App& addFkCommand(CLI::App& app, FkOptions& options) {
+  CLI::App* fk = app.add_subcommand(
+      "fk", "Forward position: every orientation (assembly mode) with the given actuator lengths");
+  fk->add_option("lengths", options.lengths, "The three actuator lengths in mm: L1 L2 L3")
+      ->required()
+      ->expected(3);
+  fk->add_option("--convention", options.convention,
+                 "The coordinates the modes are given in (default xyz; as for pose)");
+  fk->add_option("--manipulator", options.manipulatorFile,
+                 "Manipulator TOML file (base, platform; mm); default: the paper's geometry");
+  fk->add_flag("--json", options.json, "Print one JSON object");
+  return *fk;
+}
+
+void runFk(const FkOptions& options, std::ostream& out) {
+  if (options.lengths.size() != 3)
+    throw InputError("fk: expected three lengths, L1 L2 L3 (mm), got " +
+                     std::to_string(options.lengths.size()));
+  Vec3 lengths;
+  for (int i = 0; i < 3; ++i) {
+    lengths[i] = parseFiniteNumber(options.lengths[i], "length L" + std::to_string(i + 1));
+    if (!(lengths[i] > 0))
+      throw InputError("length L" + std::to_string(i + 1) + ": must be > 0 mm, got " +
+                       options.lengths[i]);
+  }
+  const Parametrisation& convention = conventionArgument(options.convention);
+  const Manipulator manipulator = manipulatorArgument(options.manipulatorFile);
+
+  std::vector<Mode> modes;
+  for (const AssemblyMode& mode : forwardPosition(manipulator, lengths))
+    modes.push_back({mode, analysePose(manipulator, convention,
+                                       degrees(convention.coordinatesOf(mode.rotation)))});
+  if (options.json)
+    out << modesJson(lengths, modes, convention).dump() << '\n';
+  else
+    printHuman(out, lengths, modes, convention);
+}
+
+}  // namespace loci

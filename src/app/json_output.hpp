@@ -1,0 +1,36 @@
+/// @file json_output.hpp
+/// @brief How the subcommands write matrices, vectors, rotations and numbers in JSON.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "kinematics/rotation.hpp"
+#include "kinematics/types.hpp"
+
+namespace loci {
+
+/// Row-major nested arrays.
+inline nlohmann::json matrixJson(const Mat3& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) rows.push_back({m(i, 0), m(i, 1), m(i, 2)});
+  return rows;
+}
+
+inline nlohmann::json vectorJson(const Vec3& v) {
+  return {v[0], v[1], v[2]};
+}
+
+/// Non-finite numbers have no JSON form: +∞ (a singular condition number) becomes null.
+inline nlohmann::json numberJson(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nullptr;
+}
+
+/// The rotation as a unit quaternion [w, x, y, z], w ≥ 0.
+inline nlohmann::json quaternionJson(const Mat3& rotation) {
+  const Eigen::Quaterniond q = unitQuaternion(rotation);
+  return {q.w(), q.x(), q.y(), q.z()};
+}
+
+}  // namespace loci

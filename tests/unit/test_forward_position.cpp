@@ -1,0 +1,176 @@
+/// @file test_forward_position.cpp
+/// @brief Forward position against independent computations: the inverse position of random
+/// rotations given back among the modes, every mode reproducing its lengths, an even count, and
+/// no mode missed by a dense search of Levenberg–Marquardt from many seeds; and the inverse of
+/// every parametrisation.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <utility>
+#include <vector>
+
+#include "kinematics/forward_position.hpp"
+#include "kinematics/inverse_position.hpp"
+#include "kinematics/jacobians.hpp"
+#include "kinematics/parametrisation.hpp"
+#include "kinematics/singularity.hpp"
+#include "test_support.hpp"
+
+namespace loci {
+namespace {
+
+Mat3 randomRotation() {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::Quaterniond q(u(test::rng()), u(test::rng()), u(test::rng()), u(test::rng()));
+  return q.normalized().toRotationMatrix();
+}
+
+double angleBetween(const Mat3& a, const Mat3& b) {
+  return Eigen::AngleAxisd(a.transpose() * b).angle();
+}
+
+double residualOf(const Manipulator& m, const Mat3& r, const Vec3& lengths) {
+  return (actuatorLengths(m, r) - lengths).cwiseAbs().maxCoeff();
+}
+
+/// The distinct solutions that Levenberg–Marquardt on the inverse position reaches from `seeds`
+/// random rotations (a lower bound on the modes, independent of the eigenvalue method).
+std::vector<Mat3> denseSearch(const Manipulator& m, const Vec3& lengths, int seeds) {
+  std::vector<Mat3> found;
+  for (int s = 0; s < seeds; ++s) {
+    Mat3 r = randomRotation();
+    for (int k = 0; k < 100; ++k) {
+      const Vec3 l = actuatorLengths(m, r);
+      const Mat3 j = jacobianC(l).inverse() * jacobianDOmega(m, r);
+      const double mu = 1e-3 * j.squaredNorm();
+      const Vec3 step =
+          -(j.transpose() * j + mu * Mat3::Identity()).ldlt().solve(j.transpose() * (l - lengths));
+      if (step.norm() > 0) r = Eigen::AngleAxisd(step.norm(), step.normalized()) * r;
+    }
+    if (residualOf(m, r, lengths) > 1e-7) continue;
+    if (std::none_of(found.begin(), found.end(),
+                     [&](const Mat3& f) { return angleBetween(f, r) < 1e-5; }))
+      found.push_back(r);
+  }
+  return found;
+}
+
+// Random rotations and random designs: the lengths of R* give back R* among the modes, every mode
+// reproduces the lengths to 1e-9 mm, and the modes come in an even number (complex solutions in
+// conjugate pairs) away from singularities.
+TEST(ForwardPosition, GivesBackTheRotationAmongEvenlyManyModes) {
+  int trials = 0, total = 0;
+  std::array<int, 9> counts{};
+  for (int k = 0; k < 300; ++k) {
+    const Manipulator m = k % 3 ? test::randomManipulator() : paperManipulator();
+    const Mat3 truth = randomRotation();
+    const Vec3 lengths = actuatorLengths(m, truth);
+    if (lengths.minCoeff() < 1) continue;  // an actuator at zero length: type I
+    const std::vector<AssemblyMode> modes = forwardPosition(m, lengths);
+    double nearest = 1e9;
+    for (const AssemblyMode& mode : modes) {
+      EXPECT_LE(residualOf(m, mode.rotation, lengths), 1e-9);
+      EXPECT_LE(mode.residual, 1e-9);
+      EXPECT_NEAR((mode.rotation.transpose() * mode.rotation - Mat3::Identity()).norm(), 0, 1e-12);
+      nearest = std::min(nearest, angleBetween(mode.rotation, truth));
+    }
+    EXPECT_LT(nearest, 1e-9) << "trial " << k;
+    const bool singular =
+        std::abs(normalizedDetDOmega(m, jacobianDOmega(m, truth).determinant())) < 1e-6;
+    if (!singular) {
+      EXPECT_EQ(modes.size() % 2, 0u) << "trial " << k;
+      ++counts[std::min<std::size_t>(modes.size(), 8)];
+    }
+    EXPECT_LE(modes.size(), 8u);
+    ++trials;
+    total += static_cast<int>(modes.size());
+  }
+  EXPECT_GT(trials, 250);
+  std::printf("%d trials, %d modes; trials by number of modes (0 to 8):", trials, total);
+  for (int c : counts) std::printf(" %d", c);
+  std::printf("\n");
+}
+
+// No mode missed: every solution a dense search of Levenberg–Marquardt finds from 3000 seeds is
+// among the modes, for the paper's check pose and for random designs.
+TEST(ForwardPosition, MissesNoSolutionADenseSearchFinds) {
+  const Manipulator paper = paperManipulator();
+  const Vec3 check(400.1622, 233.9549, 667.0713);  // the paper's lengths at (30°, 130°, 230°)
+  std::vector<std::pair<Manipulator, Vec3>> cases{
+      {paper,
+       actuatorLengths(
+           paper, orientation(defaultParametrisation(), radians(Vec3(30, 130, 230))).rotation)}};
+  for (int k = 0; k < 4; ++k) {
+    const Manipulator m = test::randomManipulator();
+    cases.emplace_back(m, actuatorLengths(m, randomRotation()));
+  }
+  for (const auto& [m, lengths] : cases) {
+    const std::vector<AssemblyMode> modes = forwardPosition(m, lengths);
+    const std::vector<Mat3> found = denseSearch(m, lengths, 3000);
+    EXPECT_GE(modes.size(), found.size());
+    for (const Mat3& f : found) {
+      double nearest = 1e9;
+      for (const AssemblyMode& mode : modes)
+        nearest = std::min(nearest, angleBetween(mode.rotation, f));
+      EXPECT_LT(nearest, 1e-6);
+    }
+    std::printf("%zu modes; the dense search found %zu\n", modes.size(), found.size());
+  }
+  // The check pose's lengths as the paper prints them (4 decimals): its pose among the modes.
+  const std::vector<AssemblyMode> modes = forwardPosition(paper, check);
+  const Mat3 pose = orientation(defaultParametrisation(), radians(Vec3(30, 130, 230))).rotation;
+  double nearest = 1e9;
+  for (const AssemblyMode& mode : modes)
+    nearest = std::min(nearest, angleBetween(mode.rotation, pose));
+  EXPECT_LT(nearest, 1e-5);  // the printed lengths are rounded to 5e-5 mm
+}
+
+// Lengths no orientation has: no mode, and no failure.
+TEST(ForwardPosition, UnreachableLengthsHaveNoMode) {
+  const Manipulator m = paperManipulator();
+  EXPECT_TRUE(forwardPosition(m, Vec3(10, 10, 10)).empty());
+  EXPECT_TRUE(forwardPosition(m, Vec3(2000, 2000, 2000)).empty());
+}
+
+// At a singular orientation two modes meet: given once, and flagged.
+TEST(ForwardPosition, ModesThatMeetAreGivenOnceAndFlagged) {
+  const Manipulator m = paperManipulator();
+  const Parametrisation& xyz = defaultParametrisation();
+  // A zero of det D_ω along θ3 at θ1 = 60°, θ2 = 30°, by bisection.
+  const auto det = [&](double t3) {
+    return jacobianDOmega(m, orientation(xyz, radians(Vec3(60, 30, t3))).rotation).determinant();
+  };
+  double lo = 0, hi = 10;
+  while (det(lo) * det(hi) > 0) lo += 10, hi += 10;
+  for (int k = 0; k < 200 && hi - lo > 1e-14; ++k)
+    ((det(lo) < 0) == (det(0.5 * (lo + hi)) < 0) ? lo : hi) = 0.5 * (lo + hi);
+  const Mat3 singular = orientation(xyz, radians(Vec3(60, 30, 0.5 * (lo + hi)))).rotation;
+  const std::vector<AssemblyMode> modes = forwardPosition(m, actuatorLengths(m, singular));
+  int near = 0;
+  for (const AssemblyMode& mode : modes)
+    if (angleBetween(mode.rotation, singular) < 1e-4) {
+      ++near;
+      EXPECT_TRUE(mode.merged);
+    }
+  EXPECT_EQ(near, 1);
+}
+
+// The inverse of every parametrisation: R(coordinatesOf(R)) = R for random rotations.
+TEST(Parametrisations, CoordinatesOfARotationGiveItBack) {
+  for (const Parametrisation& c : parametrisations())
+    for (int k = 0; k < 200; ++k) {
+      const Mat3 r = randomRotation();
+      const Vec3 q = c.coordinatesOf(r);
+      EXPECT_LT((orientation(c, q).rotation - r).norm(), 1e-12) << c.name;
+      if (c.ballRadiusDeg() > 0) {
+        EXPECT_LE(q.norm(), std::numbers::pi + 1e-12);
+      }
+    }
+}
+
+}  // namespace
+}  // namespace loci

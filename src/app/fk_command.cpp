@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "app/arguments.hpp"
 #include "app/json_output.hpp"
@@ -40,7 +41,7 @@ void printHuman(std::ostream& out, const Vec3& lengths, const std::vector<Mode>&
       << ", nearest the identity first; convention " << c.name << ": " << c.formula << "\n";
   for (std::size_t k = 0; k < modes.size(); ++k) {
     const PoseAnalysis& p = modes[k].pose;
-    const Eigen::Quaterniond q = unitQuaternion(p.orientation.rotation);
+    const Eigen::Quaterniond q = unitQuaternion(modes[k].mode.rotation);
     char det[32];
     std::snprintf(det, sizeof det, "%.6e", p.detDOmega);
     out << "mode " << k + 1 << "        (" << c.coordinates[0].label << ", "
@@ -101,8 +102,14 @@ void runFk(const FkOptions& options, std::ostream& out) {
   const Parametrisation& convention = conventionArgument(options.convention);
   const Manipulator manipulator = manipulatorArgument(options.manipulatorFile);
 
+  std::vector<AssemblyMode> found;
+  try {
+    found = forwardPosition(manipulator, lengths);
+  } catch (const std::runtime_error& e) {  // a design (or lengths) of no isolated modes
+    throw InputError("fk: " + std::string(e.what()));
+  }
   std::vector<Mode> modes;
-  for (const AssemblyMode& mode : forwardPosition(manipulator, lengths))
+  for (const AssemblyMode& mode : found)
     modes.push_back({mode, analysePose(manipulator, convention,
                                        degrees(convention.coordinatesOf(mode.rotation)))});
   if (options.json)

@@ -12,6 +12,8 @@
 
 #include "kinematics/inverse_position.hpp"
 #include "kinematics/jacobians.hpp"
+#include "kinematics/rotation.hpp"
+#include "kinematics/singularity.hpp"
 
 namespace loci {
 namespace {
@@ -71,18 +73,26 @@ double angleOf(const Mat3& r) {
 }
 
 /// Newton's method on SO(3), R ← exp([δ]×) R with C⁻¹ D_ω δ = −(L(R) − L) (L̇ = C⁻¹ D_ω ω),
-/// damped a little so that it passes where D_ω is singular. Returns max_i |L_i(R) − L_i|.
+/// damped a little so that it passes where D_ω is singular, each step halved while it does not
+/// lower the residual. Returns max_i |L_i(R) − L_i|.
 double polish(const Manipulator& m, const Vec3& lengths, Mat3& r) {
   double residual = (actuatorLengths(m, r) - lengths).cwiseAbs().maxCoeff();
-  for (int k = 0; k < 40 && residual > 1e-13 * lengths.maxCoeff(); ++k) {
+  for (int k = 0; k < 60 && residual > 0; ++k) {
     const Vec3 l = actuatorLengths(m, r);
     const Mat3 j = jacobianC(l).inverse() * jacobianDOmega(m, r);
     const Mat3 normal = j.transpose() * j + 1e-14 * j.squaredNorm() * Mat3::Identity();
-    const Mat3 next = turnBy(-normal.ldlt().solve(j.transpose() * (l - lengths))) * r;
-    const double nextResidual = (actuatorLengths(m, next) - lengths).cwiseAbs().maxCoeff();
-    if (!(nextResidual < residual)) break;
-    r = next;
-    residual = nextResidual;
+    Vec3 step = -normal.ldlt().solve(j.transpose() * (l - lengths));
+    bool progress = false;
+    for (int halving = 0; halving < 8 && !progress; ++halving, step *= 0.5) {
+      const Mat3 next = turnBy(step) * r;
+      const double nextResidual = (actuatorLengths(m, next) - lengths).cwiseAbs().maxCoeff();
+      if (nextResidual < residual) {
+        r = next;
+        residual = nextResidual;
+        progress = true;
+      }
+    }
+    if (!progress) break;  // at rounding
   }
   return residual;
 }
@@ -123,8 +133,10 @@ std::optional<std::vector<Mat3>> solveInChart(const Manipulator& m, const Vec3& 
       }
   }
 
-  // Its null space: eight columns, one per solution's monomials (in some basis), when the
-  // solutions are eight, finite and simple — otherwise this chart is no good.
+  // Its null space: eight columns (the three quadrics' syzygies take the rank to 27 whenever the
+  // solutions are isolated points), one per solution's monomials when they are finite and
+  // simple; a solution at the chart's blind spot or a multiple one shows in the basis's
+  // conditioning and in the solutions' values below, and another turn is tried.
   Eigen::ColPivHouseholderQR<Eigen::Matrix<double, Monomials::kCount, 30>> qr(macaulay.transpose());
   qr.setThreshold(1e-10);
   if (Monomials::kCount - qr.rank() != 8) return std::nullopt;
@@ -148,7 +160,7 @@ std::optional<std::vector<Mat3>> solveInChart(const Manipulator& m, const Vec3& 
     }
   }
   const Eigen::FullPivLU<Eigen::Matrix<double, 8, 8>> lu(nb);
-  if (!lu.isInvertible() || lu.rcond() < 1e-13) return std::nullopt;
+  if (!lu.isInvertible() || lu.rcond() < 1e-10) return std::nullopt;  // another turn
   const Eigen::Matrix<double, 8, 8> inverse = lu.inverse();
   const Eigen::EigenSolver<Eigen::Matrix<double, 8, 8>> eigen(nh * inverse);
   if (eigen.info() != Eigen::Success) return std::nullopt;
@@ -160,8 +172,8 @@ std::optional<std::vector<Mat3>> solveInChart(const Manipulator& m, const Vec3& 
   std::vector<Mat3> solutions;
   for (int k = 0; k < 8; ++k) {
     const std::complex<double> one = values(mono.index(0, 0, 0), k);
-    if (!(std::abs(one) > 1e-12 * values.col(k).cwiseAbs().maxCoeff()))
-      return std::nullopt;  // a solution at the chart's blind spot: another turn
+    if (!(std::abs(one) > 1e-8 * values.col(k).cwiseAbs().maxCoeff()))
+      return std::nullopt;  // a solution near the chart's blind spot: another turn
     Eigen::Vector4d quaternion(1, 0, 0, 0);
     double imaginary = 0;
     for (int a = 0; a < 3; ++a) {
@@ -171,10 +183,10 @@ std::optional<std::vector<Mat3>> solveInChart(const Manipulator& m, const Vec3& 
       quaternion[1 + a] = v.real();
       imaginary = std::max(imaginary, std::abs(v.imag()));
     }
-    // Complex solutions come in conjugate pairs; a real one has a (nearly) real value. Where
-    // two real ones meet, rounding may split them into a pair with a tiny imaginary part: kept,
-    // and polishing shows which are real.
-    if (imaginary > 1e-4 * (1 + quaternion.tail<3>().norm())) continue;
+    // Complex solutions come in conjugate pairs; a real one has a (nearly) real value, its
+    // error growing with the conditioning. Every one nearly real is polished, and polishing
+    // shows which are real (the others do not reach the lengths).
+    if (imaginary > 1e-2 * (1 + quaternion.tail<3>().norm())) continue;
     solutions.push_back(rotationOf(quaternion) * turn);
   }
   return solutions;
@@ -199,23 +211,32 @@ std::vector<AssemblyMode> forwardPosition(const Manipulator& m, const Vec3& leng
         "forward position: the system is degenerate (a continuum of orientations, or lengths "
         "the method cannot separate)");
 
+  // A real mode reaches the lengths to 1e-9 mm (and to 1e-13 of the design's size for designs
+  // above 10⁴ mm, whose lengths' rounding alone is more).
+  double size = 0;
+  for (int i = 0; i < 3; ++i) size = std::max(size, m.base[i].norm() + m.platform[i].norm());
+  const double tolerance = std::max(1e-9, 1e-13 * size);
   std::vector<AssemblyMode> modes;
   for (Mat3 r : *candidates) {
     const double residual = polish(m, lengths, r);
-    if (!(residual <= 1e-9)) continue;  // not a real solution after all
-    // Solutions that meet are one mode, merged.
-    const auto same = std::find_if(modes.begin(), modes.end(), [&](const AssemblyMode& mode) {
-      return angleOf(mode.rotation.transpose() * r) < 1e-6;
-    });
-    if (same != modes.end()) {
-      same->merged = true;
+    if (!(residual <= tolerance)) continue;  // not a real solution after all
+    // Candidates that polish to one rotation are one mode.
+    if (std::any_of(modes.begin(), modes.end(), [&](const AssemblyMode& mode) {
+          return angleOf(mode.rotation.transpose() * r) < 1e-5;
+        }))
       continue;
-    }
-    modes.push_back({r, residual, false});
+    // Two modes meet where D_ω is singular (type II, the singularity tolerance's 1e-6).
+    const bool merged =
+        std::abs(normalizedDetDOmega(m, jacobianDOmega(m, r).determinant())) <= 1e-6;
+    modes.push_back({r, residual, merged});
   }
-  std::sort(modes.begin(), modes.end(), [](const AssemblyMode& a, const AssemblyMode& b) {
-    return angleOf(a.rotation) < angleOf(b.rotation);
-  });
+  // Nearest the identity first; ties (symmetric designs) by the quaternion.
+  const auto key = [](const AssemblyMode& mode) {
+    const Eigen::Quaterniond q = unitQuaternion(mode.rotation);
+    return std::array{angleOf(mode.rotation), q.x(), q.y(), q.z()};
+  };
+  std::sort(modes.begin(), modes.end(),
+            [&](const AssemblyMode& a, const AssemblyMode& b) { return key(a) < key(b); });
   return modes;
 }
 

@@ -24,13 +24,15 @@ namespace loci {
 struct AssemblyMode {
   Mat3 rotation;    ///< R, frame B relative to frame A
   double residual;  ///< max_i |L_i(R) − L_i| (mm), at most 1e-9 mm
-  bool merged;      ///< two solutions meet here: a singularity (det D_ω = 0) of the mode
+  bool merged;      ///< two modes meet here: R is type II singular (|det D_ω| normalised ≤ 1e-6)
 };
 
 /// Every real orientation whose actuator lengths are `lengths` (mm), nearest the identity first
 /// (by the angle of R): none when no orientation has them, at most eight. Solutions that meet
-/// (at a singularity) are given once, `merged`. Throws std::runtime_error when the system is
-/// degenerate (a continuum of orientations, as for an architecturally singular design).
+/// (at a singularity) are given once, `merged`. Each reproduces the lengths to 1e-9 mm (to
+/// 1e-13 of max_i (|A_i| + |B_i|) for designs above 10⁴ mm). Throws std::runtime_error
+/// when the system is degenerate (a continuum of orientations, as for an architecturally
+/// singular design).
 std::vector<AssemblyMode> forwardPosition(const Manipulator& m, const Vec3& lengths);
 
 }  // namespace loci

@@ -140,6 +140,8 @@ Vec3 AxisProduct::coordinatesOf(const Mat3& rotation) const {
   for (int j = 0; j < 3; ++j) {
     q[j] = std::fmod(q[j], 2 * std::numbers::pi);
     if (q[j] < 0) q[j] += 2 * std::numbers::pi;
+    if (q[j] >= 2 * std::numbers::pi) q[j] = 0;  // −1e-17 + 2π rounds to 2π
+    q[j] += 0.0;                                 // −0 → +0
   }
   return q;
 }

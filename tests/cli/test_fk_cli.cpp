@@ -34,6 +34,7 @@ TEST(FkCli, EveryModeReproducesTheLengthsInEveryConvention) {
     EXPECT_EQ(r.err, "");
     const nlohmann::json j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["convention"], convention);
+    EXPECT_EQ(j["lengths"], nlohmann::json({400.1622, 233.9549, 667.0713}));
     ASSERT_EQ(j["modes"].size(), 6u);  // as the library's dense-search test finds
     const Parametrisation& c = *findParametrisation(convention);
     bool checkPose = false;
@@ -60,6 +61,15 @@ TEST(FkCli, EveryModeReproducesTheLengthsInEveryConvention) {
     }
     EXPECT_TRUE(checkPose) << convention;
   }
+}
+
+TEST(FkCli, HumanReadableOutputListsTheModesNearestTheIdentityFirst) {
+  const test::RunResult r = runLoci({"fk", "400.1622", "233.9549", "667.0713"});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  EXPECT_NE(r.out.find("6 assembly modes, nearest the identity first"), std::string::npos) << r.out;
+  // The check pose is the nearest the identity of the six (rotation angle 134.7°).
+  EXPECT_NE(r.out.find("mode 1        (θ₁, θ₂, θ₃) = (29.99999"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("mode 6 "), std::string::npos);
 }
 
 TEST(FkCli, LengthsNothingReachesGiveNoModeAndSaySo) {

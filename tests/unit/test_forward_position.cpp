@@ -159,6 +159,27 @@ TEST(ForwardPosition, ModesThatMeetAreGivenOnceAndFlagged) {
   EXPECT_EQ(near, 1);
 }
 
+// The inverse of every parametrisation at random rotations and at the awkward ones — the
+// identity, half-turns about each axis, the XYZ angles' gimbal lock — and, for angle triples,
+// every coordinate in [0, 2π) (no −0, no 2π).
+TEST(Parametrisations, CoordinatesOfAwkwardRotationsGiveThemBack) {
+  std::vector<Mat3> awkward{Mat3::Identity()};
+  for (int a = 0; a < 3; ++a)
+    awkward.push_back(Eigen::AngleAxisd(std::numbers::pi, Vec3::Unit(a)).toRotationMatrix());
+  awkward.push_back(orientation(defaultParametrisation(), radians(Vec3(20, 90, 40))).rotation);
+  awkward.push_back(orientation(defaultParametrisation(), radians(Vec3(20, -90, 40))).rotation);
+  for (const Parametrisation& c : parametrisations())
+    for (const Mat3& r : awkward) {
+      const Vec3 q = c.coordinatesOf(r);
+      EXPECT_LT((orientation(c, q).rotation - r).norm(), 1e-12) << c.name;
+      if (c.ballRadiusDeg() == 0)
+        for (int j = 0; j < 3; ++j) {
+          EXPECT_FALSE(std::signbit(q[j])) << c.name;
+          EXPECT_LT(q[j], 2 * std::numbers::pi) << c.name;
+        }
+    }
+}
+
 // The inverse of every parametrisation: R(coordinatesOf(R)) = R for random rotations.
 TEST(Parametrisations, CoordinatesOfARotationGiveItBack) {
   for (const Parametrisation& c : parametrisations())

@@ -40,6 +40,10 @@ struct Panel {
     const auto it = options.find(key);
     return it == options.end() ? fallback : std::get<double>(it->second.value);
   }
+  std::string text(std::string_view key, std::string fallback) const {
+    const auto it = options.find(key);
+    return it == options.end() ? fallback : std::get<std::string>(it->second.value);
+  }
   std::vector<double> numbers(std::string_view key, std::vector<double> fallback) const {
     const auto it = options.find(key);
     return it == options.end() ? fallback : std::get<std::vector<double>>(it->second.value);

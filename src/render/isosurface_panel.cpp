@@ -63,13 +63,8 @@ constexpr std::array kKeys{
 
 constexpr double kSide = 360;  // world units of the box's longest side
 
-std::string text(const Panel& panel, std::string_view key, std::string fallback) {
-  const auto it = panel.options.find(key);
-  return it == panel.options.end() ? fallback : std::get<std::string>(it->second.value);
-}
-
 bool inLengths(const Panel& panel) {
-  return text(panel, "space", "coordinates") == "lengths";
+  return panel.text("space", "coordinates") == "lengths";
 }
 
 /// The box drawn: a range per axis, its title and whether its ticks are angles; world =
@@ -466,7 +461,7 @@ class IsosurfacePanel final : public PanelKind {
       problem("fields",
               "an isosurface panel draws [\"det_D_omega\"], the manipulator's own "
               "singularities");
-    if (const std::string space = text(panel, "space", "coordinates");
+    if (const std::string space = panel.text("space", "coordinates");
         space != "coordinates" && space != "lengths")
       problem("space", "expected coordinates or lengths, got '" + space + "'");
     if (const double e = panel.number("elevation", 28); !(e >= -85 && e <= 85))

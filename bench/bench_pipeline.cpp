@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <random>
 #include <vector>
 
 #include <vtkImageData.h>
@@ -18,6 +19,7 @@
 #include "batch/figure_order.hpp"
 #include "fields/sampling.hpp"
 #include "io/scene_file.hpp"
+#include "kinematics/clearance.hpp"
 #include "kinematics/forward_position.hpp"
 #include "render/contours.hpp"
 #include "render/encode.hpp"
@@ -118,6 +120,27 @@ void BM_ForwardPosition(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_ForwardPosition)->Unit(benchmark::kMicrosecond);
+
+// The clearance of 64 fixed random orientations of the paper's design (certified to 1e-9 rad),
+// one core; items are clearances.
+void BM_Clearance(benchmark::State& state) {
+  const Manipulator m = paperManipulator();
+  std::vector<Mat3> poses;
+  std::mt19937 random(2004);
+  std::normal_distribution<double> normal;
+  for (int k = 0; k < 64; ++k)
+    poses.push_back(
+        Eigen::Quaterniond(normal(random), normal(random), normal(random), normal(random))
+            .normalized()
+            .toRotationMatrix());
+  long cells = 0;
+  for (auto _ : state)
+    for (const Mat3& r : poses) cells += singularityClearance(m, r).cellsVisited;
+  state.counters["cells"] =
+      benchmark::Counter(static_cast<double>(cells) / 64, benchmark::Counter::kAvgIterations);
+  state.SetItemsProcessed(state.iterations() * 64);
+}
+BENCHMARK(BM_Clearance)->Unit(benchmark::kMillisecond);
 
 // Sampling, marching squares and refinement of every curve of one figure.
 void BM_ComputeFigure(benchmark::State& state, const char* name) {

@@ -7,8 +7,9 @@
 #   loci_io, loci_batch <- loci (the command line)
 
 add_library(loci_kinematics STATIC
-  kinematics/parametrisation.cpp
+  kinematics/clearance.cpp
   kinematics/dexterity.cpp
+  kinematics/parametrisation.cpp
   kinematics/forward_position.cpp
   kinematics/geometry_check.cpp
   kinematics/pose.cpp
@@ -90,6 +91,7 @@ target_link_libraries(loci_batch PUBLIC loci_render)
 
 add_executable(loci
   app/arguments.cpp
+  app/clearance_command.cpp
   app/cli.cpp
   app/compare_command.cpp
   app/fk_command.cpp

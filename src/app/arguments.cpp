@@ -29,6 +29,21 @@ const Parametrisation& conventionArgument(std::string_view name) {
                    "': unknown convention (known: " + parametrisationNames() + ")");
 }
 
+Vec3 coordinatesArgument(const std::vector<std::string>& typed, const Parametrisation& c,
+                         std::string_view command) {
+  if (typed.size() != 3)
+    throw InputError(std::string(command) +
+                     ": expected three coordinates, θ1 θ2 θ3 or r1 r2 r3 (degrees), got " +
+                     std::to_string(typed.size()));
+  Vec3 coordinates;
+  for (int j = 0; j < 3; ++j) {
+    const std::string key(c.coordinates[j].key);
+    const std::string name = key.rfind("theta", 0) == 0 ? "angle θ" + key.substr(5) : key;
+    coordinates[j] = parseFiniteNumber(typed[j], name);
+  }
+  return coordinates;
+}
+
 Manipulator manipulatorArgument(const std::optional<std::string>& file) {
   if (!file) return paperManipulator();
   const Manipulator m = loadManipulatorFile(*file);

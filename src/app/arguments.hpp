@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "kinematics/manipulator.hpp"
 #include "kinematics/parametrisation.hpp"
@@ -16,6 +17,11 @@ double parseFiniteNumber(std::string_view text, std::string_view what);
 
 /// The convention called `name`; InputError listing the known ones otherwise.
 const Parametrisation& conventionArgument(std::string_view name);
+
+/// Three coordinates in degrees as typed, each named as the parametrisation names it
+/// ("angle θ2" for Euler angles, "r2" for the rotation vector) in an InputError.
+Vec3 coordinatesArgument(const std::vector<std::string>& typed, const Parametrisation& c,
+                         std::string_view command);
 
 /// The manipulator of `--manipulator FILE`, or the paper's when there is none; what is
 /// degenerate about it goes to stderr as warnings naming the file.

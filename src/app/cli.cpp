@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "app/clearance_command.hpp"
 #include "app/compare_command.hpp"
 #include "app/fk_command.hpp"
 #include "app/pose_command.hpp"
@@ -28,6 +29,8 @@ int runCli(int argc, char** argv) {
   CLI::App& poseCommand = addPoseCommand(app, pose);
   FkOptions fk;
   CLI::App& fkCommand = addFkCommand(app, fk);
+  ClearanceCommandOptions clearance;
+  CLI::App& clearanceCommand = addClearanceCommand(app, clearance);
   CompareOptions compare;
   CLI::App& compareCommand = addCompareCommand(app, compare);
   RenderOptions render;
@@ -69,6 +72,7 @@ int runCli(int argc, char** argv) {
     int status = kExitSuccess;
     if (poseCommand.parsed()) runPose(pose, std::cout);
     if (fkCommand.parsed()) runFk(fk, std::cout);
+    if (clearanceCommand.parsed()) runClearance(clearance, std::cout);
     if (schemaCommand.parsed()) std::cout << sceneSchemaMarkdown(panelKinds());
     if (renderCommand.parsed()) status = runRender(render);
     if (compareCommand.parsed()) status = runCompare(compare);

@@ -10,7 +10,9 @@
 
 #include "app/arguments.hpp"
 #include "app/json_output.hpp"
+#include "app/text_output.hpp"
 #include "io/input_error.hpp"
+#include "kinematics/clearance.hpp"
 #include "kinematics/forward_position.hpp"
 #include "kinematics/pose.hpp"
 
@@ -21,13 +23,8 @@ namespace {
 struct Mode {
   AssemblyMode mode;
   PoseAnalysis pose;
+  Clearance clearance;
 };
-
-std::string fixed(double x, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, x);
-  return buffer;
-}
 
 void printHuman(std::ostream& out, const Vec3& lengths, const std::vector<Mode>& modes,
                 const Parametrisation& c) {
@@ -41,16 +38,11 @@ void printHuman(std::ostream& out, const Vec3& lengths, const std::vector<Mode>&
       << ", nearest the identity first; convention " << c.name << ": " << c.formula << "\n";
   for (std::size_t k = 0; k < modes.size(); ++k) {
     const PoseAnalysis& p = modes[k].pose;
-    const Eigen::Quaterniond q = unitQuaternion(modes[k].mode.rotation);
-    char det[32];
-    std::snprintf(det, sizeof det, "%.6e", p.detDOmega);
-    out << "mode " << k + 1 << "        (" << c.coordinates[0].label << ", "
-        << c.coordinates[1].label << ", " << c.coordinates[2].label << ") = ("
-        << fixed(p.anglesDeg[0], 6) << ", " << fixed(p.anglesDeg[1], 6) << ", "
-        << fixed(p.anglesDeg[2], 6) << ") deg; quaternion (" << fixed(q.w(), 9) << ", "
-        << fixed(q.x(), 9) << ", " << fixed(q.y(), 9) << ", " << fixed(q.z(), 9) << "); det D_ω "
-        << det << " mm⁶; singularity " << toString(p.singularity) << "; condition "
+    out << "mode " << k + 1 << "        " << coordinatesText(c, p.anglesDeg) << "; quaternion "
+        << quaternionText(modes[k].mode.rotation) << "; det D_ω " << scientific(p.detDOmega)
+        << " mm⁶; singularity " << toString(p.singularity) << "; condition "
         << (std::isfinite(p.conditionNumber) ? fixed(p.conditionNumber, 4) : "inf")
+        << "; clearance " << clearanceText(modes[k].clearance)
         << (modes[k].mode.merged ? "; two modes meet here" : "") << "\n";
   }
 }
@@ -67,6 +59,7 @@ nlohmann::json modesJson(const Vec3& lengths, const std::vector<Mode>& modes,
         {"det_D_omega", m.pose.detDOmega},
         {"singularity", toString(m.pose.singularity)},
         {"condition_number", numberJson(m.pose.conditionNumber)},
+        {"clearance_deg", clearanceJson(m.clearance)},
         {"merged", m.mode.merged},
     });
   return {{"lengths", vectorJson(lengths)}, {"convention", c.name}, {"modes", list}};
@@ -110,8 +103,10 @@ void runFk(const FkOptions& options, std::ostream& out) {
   }
   std::vector<Mode> modes;
   for (const AssemblyMode& mode : found)
-    modes.push_back({mode, analysePose(manipulator, convention,
-                                       degrees(convention.coordinatesOf(mode.rotation)))});
+    modes.push_back(
+        {mode,
+         analysePose(manipulator, convention, degrees(convention.coordinatesOf(mode.rotation))),
+         singularityClearance(manipulator, mode.rotation)});
   if (options.json)
     out << modesJson(lengths, modes, convention).dump() << '\n';
   else

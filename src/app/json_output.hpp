@@ -6,6 +6,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "kinematics/clearance.hpp"
 #include "kinematics/rotation.hpp"
 #include "kinematics/types.hpp"
 
@@ -31,6 +32,11 @@ inline nlohmann::json numberJson(double x) {
 inline nlohmann::json quaternionJson(const Mat3& rotation) {
   const Eigen::Quaterniond q = unitQuaternion(rotation);
   return {q.w(), q.x(), q.y(), q.z()};
+}
+
+/// The clearance in degrees; null when no orientation is singular.
+inline nlohmann::json clearanceJson(const Clearance& c) {
+  return c.found ? nlohmann::json(degrees(c.angle)) : nullptr;
 }
 
 }  // namespace loci

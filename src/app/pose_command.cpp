@@ -9,6 +9,7 @@
 
 #include "app/arguments.hpp"
 #include "app/json_output.hpp"
+#include "app/text_output.hpp"
 #include "io/input_error.hpp"
 #include "kinematics/pose.hpp"
 #include "kinematics/singularity.hpp"
@@ -39,18 +40,6 @@ nlohmann::json poseJson(const PoseAnalysis& p, const Parametrisation& convention
   };
 }
 
-std::string fixed(double x, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, x);
-  return buffer;
-}
-
-std::string scientific(double x) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.6e", x);
-  return buffer;
-}
-
 void printMatrix(std::ostream& out, const char* name, const Mat3& m) {
   for (int i = 0; i < 3; ++i) {
     out << (i == 0 ? name : "        ");
@@ -65,14 +54,9 @@ void printMatrix(std::ostream& out, const char* name, const Mat3& m) {
 
 void printHuman(std::ostream& out, const PoseAnalysis& p, const Parametrisation& convention,
                 const Manipulator& m) {
-  out << "pose          (" << convention.coordinates[0].label << ", "
-      << convention.coordinates[1].label << ", " << convention.coordinates[2].label << ") = ("
-      << fixed(p.anglesDeg[0], 6) << ", " << fixed(p.anglesDeg[1], 6) << ", "
-      << fixed(p.anglesDeg[2], 6) << ") deg, convention " << convention.name << ": "
-      << convention.formula << "\n";
-  const Eigen::Quaterniond q = unitQuaternion(p.orientation.rotation);
-  out << "quaternion    (w, x, y, z) = (" << fixed(q.w(), 9) << ", " << fixed(q.x(), 9) << ", "
-      << fixed(q.y(), 9) << ", " << fixed(q.z(), 9) << ")\n";
+  out << "pose          " << coordinatesText(convention, p.anglesDeg) << ", convention "
+      << convention.name << ": " << convention.formula << "\n";
+  out << "quaternion    (w, x, y, z) = " << quaternionText(p.orientation.rotation) << "\n";
   out << "lengths       L = (" << fixed(p.lengths[0], 4) << ", " << fixed(p.lengths[1], 4) << ", "
       << fixed(p.lengths[2], 4) << ") mm\n";
   out << "det C         " << scientific(p.detC) << " mm³\n";
@@ -115,17 +99,8 @@ CLI::App& addPoseCommand(CLI::App& app, PoseOptions& options) {
 }
 
 void runPose(const PoseOptions& options, std::ostream& out) {
-  if (options.angles.size() != 3)
-    throw InputError("pose: expected three coordinates, θ1 θ2 θ3 or r1 r2 r3 (degrees), got " +
-                     std::to_string(options.angles.size()));
   const Parametrisation& convention = conventionArgument(options.convention);
-  // Named as the parametrisation names them: "angle θ2" for Euler angles, "r2" for rotvec.
-  Vec3 angles;
-  for (int j = 0; j < 3; ++j) {
-    const std::string key(convention.coordinates[j].key);
-    const std::string name = key.rfind("theta", 0) == 0 ? "angle θ" + key.substr(5) : key;
-    angles[j] = parseFiniteNumber(options.angles[j], name);
-  }
+  const Vec3 angles = coordinatesArgument(options.angles, convention, "pose");
   if (!std::isfinite(options.tolerance) || options.tolerance < 0)
     throw InputError("--tolerance: must be a finite number ≥ 0");
   const Manipulator manipulator = manipulatorArgument(options.manipulatorFile);

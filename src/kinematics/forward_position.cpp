@@ -62,12 +62,6 @@ Mat3 rotationOf(const Eigen::Vector4d& q) {
   return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
 }
 
-/// exp([v]×).
-Mat3 turnBy(const Vec3& v) {
-  const double angle = v.norm();
-  return angle > 0 ? Eigen::AngleAxisd(angle, v / angle).toRotationMatrix() : Mat3::Identity();
-}
-
 double angleOf(const Mat3& r) {
   return std::acos(std::clamp(0.5 * (r.trace() - 1), -1.0, 1.0));
 }
@@ -84,7 +78,7 @@ double polish(const Manipulator& m, const Vec3& lengths, Mat3& r) {
     Vec3 step = -normal.ldlt().solve(j.transpose() * (l - lengths));
     bool progress = false;
     for (int halving = 0; halving < 8 && !progress; ++halving, step *= 0.5) {
-      const Mat3 next = turnBy(step) * r;
+      const Mat3 next = rotationExp(step) * r;
       const double nextResidual = (actuatorLengths(m, next) - lengths).cwiseAbs().maxCoeff();
       if (nextResidual < residual) {
         r = next;
@@ -198,10 +192,10 @@ std::vector<AssemblyMode> forwardPosition(const Manipulator& m, const Vec3& leng
   // Generic turns of the platform frame, fixed (so results are reproducible): the first that
   // leaves every solution clear of the chart's blind spot is used.
   static const std::array<Mat3, 4> kTurns{
-      turnBy(Vec3(0.3, -0.5, 0.81).normalized() * 0.9375),
-      turnBy(Vec3(-0.7, 0.2, 0.6).normalized() * 2.1),
-      turnBy(Vec3(0.1, 0.9, -0.4).normalized() * 1.3),
-      turnBy(Vec3(0.8, 0.5, 0.3).normalized() * 2.7),
+      rotationExp(Vec3(0.3, -0.5, 0.81).normalized() * 0.9375),
+      rotationExp(Vec3(-0.7, 0.2, 0.6).normalized() * 2.1),
+      rotationExp(Vec3(0.1, 0.9, -0.4).normalized() * 1.3),
+      rotationExp(Vec3(0.8, 0.5, 0.3).normalized() * 2.7),
   };
   std::optional<std::vector<Mat3>> candidates;
   for (const Mat3& turn : kTurns)

@@ -62,6 +62,12 @@ inline Vec3 vee(const Mat3& skew) {
   return Vec3(skew(2, 1), skew(0, 2), skew(1, 0));
 }
 
+/// exp([r]×): the rotation by |r| radians about r.
+inline Mat3 rotationExp(const Vec3& r) {
+  const double angle = r.norm();
+  return angle > 0 ? Eigen::AngleAxisd(angle, r / angle).toRotationMatrix() : Mat3::Identity();
+}
+
 /// R as a unit quaternion [w, x, y, z], w ≥ 0 (of q and −q, the one with w ≥ 0).
 inline Eigen::Quaterniond unitQuaternion(const Mat3& rotation) {
   Eigen::Quaterniond q(rotation);

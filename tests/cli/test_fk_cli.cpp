@@ -40,7 +40,7 @@ TEST(FkCli, EveryModeReproducesTheLengthsInEveryConvention) {
     bool checkPose = false;
     for (const nlohmann::json& mode : j["modes"]) {
       for (const char* key : {"angles_deg", "quaternion", "rotation", "det_D_omega", "singularity",
-                              "condition_number", "merged"})
+                              "condition_number", "clearance_deg", "merged"})
         EXPECT_TRUE(mode.contains(key)) << key;
       const Mat3 r3 = matrixOf(mode["rotation"]);
       const Vec3 l = actuatorLengths(paperManipulator(), r3);

@@ -23,16 +23,6 @@
 namespace loci {
 namespace {
 
-Mat3 randomRotation() {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::Quaterniond q(u(test::rng()), u(test::rng()), u(test::rng()), u(test::rng()));
-  return q.normalized().toRotationMatrix();
-}
-
-double angleBetween(const Mat3& a, const Mat3& b) {
-  return Eigen::AngleAxisd(a.transpose() * b).angle();
-}
-
 double residualOf(const Manipulator& m, const Mat3& r, const Vec3& lengths) {
   return (actuatorLengths(m, r) - lengths).cwiseAbs().maxCoeff();
 }
@@ -42,7 +32,7 @@ double residualOf(const Manipulator& m, const Mat3& r, const Vec3& lengths) {
 std::vector<Mat3> denseSearch(const Manipulator& m, const Vec3& lengths, int seeds) {
   std::vector<Mat3> found;
   for (int s = 0; s < seeds; ++s) {
-    Mat3 r = randomRotation();
+    Mat3 r = test::randomRotation();
     for (int k = 0; k < 100; ++k) {
       const Vec3 l = actuatorLengths(m, r);
       const Mat3 j = jacobianC(l).inverse() * jacobianDOmega(m, r);
@@ -53,7 +43,7 @@ std::vector<Mat3> denseSearch(const Manipulator& m, const Vec3& lengths, int see
     }
     if (residualOf(m, r, lengths) > 1e-7) continue;
     if (std::none_of(found.begin(), found.end(),
-                     [&](const Mat3& f) { return angleBetween(f, r) < 1e-5; }))
+                     [&](const Mat3& f) { return test::angleBetween(f, r) < 1e-5; }))
       found.push_back(r);
   }
   return found;
@@ -67,7 +57,7 @@ TEST(ForwardPosition, GivesBackTheRotationAmongEvenlyManyModes) {
   std::array<int, 9> counts{};
   for (int k = 0; k < 300; ++k) {
     const Manipulator m = k % 3 ? test::randomManipulator() : paperManipulator();
-    const Mat3 truth = randomRotation();
+    const Mat3 truth = test::randomRotation();
     const Vec3 lengths = actuatorLengths(m, truth);
     if (lengths.minCoeff() < 1) continue;  // an actuator at zero length: type I
     const std::vector<AssemblyMode> modes = forwardPosition(m, lengths);
@@ -76,7 +66,7 @@ TEST(ForwardPosition, GivesBackTheRotationAmongEvenlyManyModes) {
       EXPECT_LE(residualOf(m, mode.rotation, lengths), 1e-9);
       EXPECT_LE(mode.residual, 1e-9);
       EXPECT_NEAR((mode.rotation.transpose() * mode.rotation - Mat3::Identity()).norm(), 0, 1e-12);
-      nearest = std::min(nearest, angleBetween(mode.rotation, truth));
+      nearest = std::min(nearest, test::angleBetween(mode.rotation, truth));
     }
     EXPECT_LT(nearest, 1e-9) << "trial " << k;
     const bool singular =
@@ -106,7 +96,7 @@ TEST(ForwardPosition, MissesNoSolutionADenseSearchFinds) {
            paper, orientation(defaultParametrisation(), radians(Vec3(30, 130, 230))).rotation)}};
   for (int k = 0; k < 4; ++k) {
     const Manipulator m = test::randomManipulator();
-    cases.emplace_back(m, actuatorLengths(m, randomRotation()));
+    cases.emplace_back(m, actuatorLengths(m, test::randomRotation()));
   }
   for (const auto& [m, lengths] : cases) {
     const std::vector<AssemblyMode> modes = forwardPosition(m, lengths);
@@ -115,7 +105,7 @@ TEST(ForwardPosition, MissesNoSolutionADenseSearchFinds) {
     for (const Mat3& f : found) {
       double nearest = 1e9;
       for (const AssemblyMode& mode : modes)
-        nearest = std::min(nearest, angleBetween(mode.rotation, f));
+        nearest = std::min(nearest, test::angleBetween(mode.rotation, f));
       EXPECT_LT(nearest, 1e-6);
     }
     std::printf("%zu modes; the dense search found %zu\n", modes.size(), found.size());
@@ -125,7 +115,7 @@ TEST(ForwardPosition, MissesNoSolutionADenseSearchFinds) {
   const Mat3 pose = orientation(defaultParametrisation(), radians(Vec3(30, 130, 230))).rotation;
   double nearest = 1e9;
   for (const AssemblyMode& mode : modes)
-    nearest = std::min(nearest, angleBetween(mode.rotation, pose));
+    nearest = std::min(nearest, test::angleBetween(mode.rotation, pose));
   EXPECT_LT(nearest, 1e-5);  // the printed lengths are rounded to 5e-5 mm
 }
 
@@ -152,7 +142,7 @@ TEST(ForwardPosition, ModesThatMeetAreGivenOnceAndFlagged) {
   const std::vector<AssemblyMode> modes = forwardPosition(m, actuatorLengths(m, singular));
   int near = 0;
   for (const AssemblyMode& mode : modes)
-    if (angleBetween(mode.rotation, singular) < 1e-4) {
+    if (test::angleBetween(mode.rotation, singular) < 1e-4) {
       ++near;
       EXPECT_TRUE(mode.merged);
     }
@@ -184,7 +174,7 @@ TEST(Parametrisations, CoordinatesOfAwkwardRotationsGiveThemBack) {
 TEST(Parametrisations, CoordinatesOfARotationGiveItBack) {
   for (const Parametrisation& c : parametrisations())
     for (int k = 0; k < 200; ++k) {
-      const Mat3 r = randomRotation();
+      const Mat3 r = test::randomRotation();
       const Vec3 q = c.coordinatesOf(r);
       EXPECT_LT((orientation(c, q).rotation - r).norm(), 1e-12) << c.name;
       if (c.ballRadiusDeg() > 0) {

@@ -36,6 +36,18 @@ inline Manipulator randomManipulator() {
   return m;
 }
 
+/// A rotation from a random quaternion (not uniform on SO(3), which no test needs).
+inline Mat3 randomRotation() {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::Quaterniond q(u(rng()), u(rng()), u(rng()), u(rng()));
+  return q.normalized().toRotationMatrix();
+}
+
+/// The geodesic angle between two rotations (radians).
+inline double angleBetween(const Mat3& a, const Mat3& b) {
+  return Eigen::AngleAxisd(a.transpose() * b).angle();
+}
+
 /// Passes when ‖a − b‖_max ≤ tolerance; prints both matrices and the difference otherwise.
 template <typename A, typename B>
 ::testing::AssertionResult matricesNear(const char* aExpr, const char* bExpr, const char*,

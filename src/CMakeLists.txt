@@ -10,6 +10,7 @@ add_library(loci_kinematics STATIC
   kinematics/clearance.cpp
   kinematics/dexterity.cpp
   kinematics/parametrisation.cpp
+  kinematics/path.cpp
   kinematics/forward_position.cpp
   kinematics/geometry_check.cpp
   kinematics/pose.cpp
@@ -42,6 +43,7 @@ target_link_libraries(loci_figure PUBLIC loci_fields)
 add_library(loci_io STATIC
   io/atomic_file.cpp
   io/manipulator_file.cpp
+  io/path_csv.cpp
   io/scene_file.cpp
   io/toml_diagnostics.cpp)
 target_link_libraries(loci_io PUBLIC loci_figure tomlplusplus::tomlplusplus)
@@ -96,6 +98,7 @@ add_executable(loci
   app/compare_command.cpp
   app/fk_command.cpp
   app/main.cpp
+  app/path_command.cpp
   app/pose_command.cpp
   app/render_command.cpp)
 target_compile_definitions(loci PRIVATE LOCI_VERSION="${PROJECT_VERSION}")

@@ -9,6 +9,7 @@
 #include "app/clearance_command.hpp"
 #include "app/compare_command.hpp"
 #include "app/fk_command.hpp"
+#include "app/path_command.hpp"
 #include "app/pose_command.hpp"
 #include "app/render_command.hpp"
 #include "batch/stop_signals.hpp"
@@ -31,6 +32,8 @@ int runCli(int argc, char** argv) {
   CLI::App& fkCommand = addFkCommand(app, fk);
   ClearanceCommandOptions clearance;
   CLI::App& clearanceCommand = addClearanceCommand(app, clearance);
+  PathOptions path;
+  CLI::App& pathCommand = addPathCommand(app, path);
   CompareOptions compare;
   CLI::App& compareCommand = addCompareCommand(app, compare);
   RenderOptions render;
@@ -73,6 +76,7 @@ int runCli(int argc, char** argv) {
     if (poseCommand.parsed()) runPose(pose, std::cout);
     if (fkCommand.parsed()) runFk(fk, std::cout);
     if (clearanceCommand.parsed()) runClearance(clearance, std::cout);
+    if (pathCommand.parsed()) status = runPath(path, std::cout);
     if (schemaCommand.parsed()) std::cout << sceneSchemaMarkdown(panelKinds());
     if (renderCommand.parsed()) status = runRender(render);
     if (compareCommand.parsed()) status = runCompare(compare);

@@ -183,7 +183,7 @@ bool mayHoldNearerZero(const TurnedDesign& d, const Evaluation& e, const Vec3& c
   const Vec3 gradient = leftJacobian(centre).transpose() * e.gradient;
   const double far = centre.norm() + s;
   const double acceleration =
-      far < 1e-4 ? 0.5 + far / 3 : ((far - 1) * std::exp(far) + 1) / (far * far);
+      far < 1e-4 ? 0.5 + far : ((far - 1) * std::exp(far) + 1) / (far * far);  // 1/2 + θ/3 + …
   const double remainder = 0.5 * d.hadamard * (3 * acceleration + 9) * s * s;
   const double radius = centre.norm();
   double cut = s;  // the largest radial Δ allowed

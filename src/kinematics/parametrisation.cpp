@@ -151,6 +151,20 @@ Vec3 RotationVector::coordinatesOf(const Mat3& rotation) const {
   return turn.angle() * turn.axis();
 }
 
+Parametrisation::TurnBounds AxisProduct::turnBounds(const Vec3& qDot, double) const {
+  double rate = 0;
+  for (const RotationFactor& f : factors_)
+    rate += std::abs(f.weights[0] * qDot[0] + f.weights[1] * qDot[1] + f.weights[2] * qDot[2]);
+  return {rate, rate * rate};
+}
+
+Parametrisation::TurnBounds RotationVector::turnBounds(const Vec3& qDot, double qNorm) const {
+  const double rate = qDot.norm();
+  const double growth = qNorm < 1e-4 ? 0.5 + qNorm  // the series 1/2 + θ/3 + θ²/8 + …
+                                     : ((qNorm - 1) * std::exp(qNorm) + 1) / (qNorm * qNorm);
+  return {rate, growth * rate * rate};
+}
+
 Orientation RotationVector::orientation(const Vec3& r) const {
   const double theta2 = r.squaredNorm(), theta = std::sqrt(theta2);
   const Mat3 k = skew(r);

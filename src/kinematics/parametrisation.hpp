@@ -61,6 +61,14 @@ class Parametrisation {
   /// sampler builds R from the factors); nullptr otherwise.
   virtual const std::array<RotationFactor, 3>* axisFactors() const { return nullptr; }
 
+  /// How fast R(q(t)) can turn along the line q(t) = q0 + t q̇ (radians, q̇ per unit t) while
+  /// |q(t)| ≤ qNorm: |ω| ≤ rate and |dω/dt| ≤ acceleration, ω the angular velocity (E q̇).
+  struct TurnBounds {
+    double rate;
+    double acceleration;
+  };
+  virtual TurnBounds turnBounds(const Vec3& qDot, double qNorm) const = 0;
+
   /// The radius (degrees) of the ball |q| ≤ radius that the coordinates are confined to, for a
   /// chart whose domain is a ball (the rotation vector's, 180°); 0 when they are not confined.
   virtual double ballRadiusDeg() const { return 0; }
@@ -84,6 +92,9 @@ class AxisProduct final : public Parametrisation {
   /// q = W⁻¹ α for the factors' weights W, each coordinate in [0, 2π).
   Vec3 coordinatesOf(const Mat3& rotation) const override;
   const std::array<RotationFactor, 3>* axisFactors() const override { return &factors_; }
+  /// ω = Σ_k (w_k · q̇) a_k with a_k factor k's axis turned by the factors before it, so
+  /// |ω| ≤ Σ_k |w_k · q̇| = S, and ȧ_k = ω_(<k) × a_k gives |dω/dt| ≤ S².
+  TurnBounds turnBounds(const Vec3& qDot, double qNorm) const override;
 
  private:
   std::array<RotationFactor, 3> factors_;
@@ -103,6 +114,9 @@ class RotationVector final : public Parametrisation {
   Orientation orientation(const Vec3& qRad) const override;
   /// The axis times the angle, the angle in [0, π] (Eigen's angle-axis conversion).
   Vec3 coordinatesOf(const Mat3& rotation) const override;
+  /// ω = J_l(r) ṙ with J_l's singular values at most 1, so |ω| ≤ |ṙ|; and
+  /// |dJ_l/dt| ≤ Σ_k k |r|^(k−1) / (k + 1)! · |ṙ| = ((|r| − 1) e^|r| + 1) / |r|² · |ṙ|.
+  TurnBounds turnBounds(const Vec3& qDot, double qNorm) const override;
   /// |r| ≤ 180°: every rotation once, but for the half-turns (r and −r on the sphere).
   double ballRadiusDeg() const override { return 180; }
 };

@@ -1,0 +1,182 @@
+/// @file path_command.cpp
+#include "app/path_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <stdexcept>
+
+#include "app/arguments.hpp"
+#include "app/cli.hpp"
+#include "app/json_output.hpp"
+#include "app/text_output.hpp"
+#include "io/input_error.hpp"
+#include "io/path_csv.hpp"
+#include "kinematics/forward_position.hpp"
+#include "kinematics/jacobians.hpp"
+
+namespace loci {
+namespace {
+
+std::string timeText(double t) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.9f", t);
+  return buffer;
+}
+
+std::string_view eventName(ModeEvent::Kind kind) {
+  return kind == ModeEvent::Kind::Lost ? "lost" : "singular";
+}
+
+int reportAngles(const PathFile& path, const std::string& name, const Parametrisation& c,
+                 const Manipulator& m, double margin, bool json, std::ostream& out) {
+  const AnglePathReport r = analyseAnglePath(m, c, path.rows, margin);
+  const bool clear = r.crossings.empty() && r.nearMisses.empty() && r.minClearance >= margin;
+  if (json) {
+    nlohmann::json crossings = nlohmann::json::array(), nearMisses = nlohmann::json::array();
+    for (const PathCrossing& x : r.crossings)
+      crossings.push_back(
+          {{"t", x.t}, {"angles_deg", vectorJson(x.anglesDeg)}, {"touch", x.touch}});
+    for (const PathNearMiss& n : r.nearMisses)
+      nearMisses.push_back({{"t", n.t},
+                            {"angles_deg", vectorJson(n.anglesDeg)},
+                            {"clearance_deg", degrees(n.clearance)}});
+    out << nlohmann::json{{"file", name},
+                          {"rows", path.rows.size()},
+                          {"convention", c.name},
+                          {"margin_deg", degrees(margin)},
+                          {"min_clearance_deg", degrees(r.minClearance)},
+                          {"min_clearance_t", r.minClearanceT},
+                          {"crossings", crossings},
+                          {"near_misses", nearMisses},
+                          {"clear", clear}}
+               .dump()
+        << '\n';
+    return clear ? kExitSuccess : kExitFailure;
+  }
+  out << "path          " << name << ": " << path.rows.size() << " rows of coordinates, t from "
+      << path.rows.front().t << " to " << path.rows.back().t << ", convention " << c.name << ": "
+      << c.formula << "\n";
+  out << "clearance     least " << fixed(degrees(r.minClearance), 6)
+      << "° at t = " << timeText(r.minClearanceT) << "\n";
+  out << "crossings     " << r.crossings.size() << " of det D_ω = 0\n";
+  for (const PathCrossing& x : r.crossings)
+    out << "  t = " << timeText(x.t) << "  " << coordinatesText(c, x.anglesDeg)
+        << (x.touch ? "  (touches: det D_ω does not change sign)" : "") << "\n";
+  out << "near misses   " << r.nearMisses.size() << " below the margin of "
+      << fixed(degrees(margin), 6) << "°\n";
+  for (const PathNearMiss& n : r.nearMisses)
+    out << "  t = " << timeText(n.t) << "  " << coordinatesText(c, n.anglesDeg) << "  clearance "
+        << fixed(degrees(n.clearance), 6) << "°\n";
+  out << (clear
+              ? "clear         the path keeps clear of the singularity loci by the margin\n"
+              : "not clear     the path crosses the singularity loci or comes within the margin\n");
+  return clear ? kExitSuccess : kExitFailure;
+}
+
+int reportLengths(const PathFile& path, const std::string& name, const Parametrisation& c,
+                  const Manipulator& m, double margin, int mode, bool json, std::ostream& out) {
+  LengthPathReport r;
+  try {
+    r = followModeAlongPath(m, path.rows, mode);
+  } catch (const std::out_of_range&) {
+    throw InputError("--mode " + std::to_string(mode + 1) + ": the first row of " + name + " has " +
+                     std::to_string(forwardPosition(m, path.rows.front().values).size()) +
+                     " assembly modes");
+  } catch (const std::runtime_error& e) {
+    throw InputError(name + ": " + e.what());
+  }
+  const bool clear = r.events.empty() && r.minClearance >= margin;
+  const auto anglesOf = [&](const Mat3& rotation) { return degrees(c.coordinatesOf(rotation)); };
+  if (json) {
+    nlohmann::json events = nlohmann::json::array();
+    for (const ModeEvent& e : r.events)
+      events.push_back({{"t", e.t},
+                        {"event", eventName(e.kind)},
+                        {"angles_deg", vectorJson(anglesOf(e.rotation))},
+                        {"quaternion", quaternionJson(e.rotation)},
+                        {"det_D_omega", jacobianDOmega(m, e.rotation).determinant()}});
+    out << nlohmann::json{{"file", name},
+                          {"rows", path.rows.size()},
+                          {"convention", c.name},
+                          {"margin_deg", degrees(margin)},
+                          {"mode", mode + 1},
+                          {"modes_at_start", r.modesAtStart},
+                          {"rows_followed", r.rotations.size()},
+                          {"min_clearance_deg", degrees(r.minClearance)},
+                          {"min_clearance_t", r.minClearanceT},
+                          {"mode_events", events},
+                          {"clear", clear}}
+               .dump()
+        << '\n';
+    return clear ? kExitSuccess : kExitFailure;
+  }
+  out << "path          " << name << ": " << path.rows.size() << " rows of lengths, t from "
+      << path.rows.front().t << " to " << path.rows.back().t << "\n";
+  out << "mode          " << mode + 1 << " of the " << r.modesAtStart
+      << " assembly modes at the first row, followed through " << r.rotations.size()
+      << " rows; convention " << c.name << "\n";
+  out << "clearance     least " << fixed(degrees(r.minClearance), 6)
+      << "° at t = " << timeText(r.minClearanceT)
+      << (r.events.empty() ? " (over the rows)\n" : " (an event)\n");
+  out << "events        " << r.events.size() << "\n";
+  for (const ModeEvent& e : r.events)
+    out << "  t = " << timeText(e.t) << "  "
+        << (e.kind == ModeEvent::Kind::Lost
+                ? "the mode is lost: it meets another at a fold and no orientation continues it"
+                : "the mode passes a singularity (det D_ω = 0)")
+        << "  " << coordinatesText(c, anglesOf(e.rotation)) << "\n";
+  out << (clear ? "clear         the mode keeps clear of the singularity loci by the margin\n"
+                : "not clear     the mode meets the singularity loci or comes within the margin\n");
+  return clear ? kExitSuccess : kExitFailure;
+}
+
+}  // namespace
+
+CLI::App& addPathCommand(CLI::App& app, PathOptions& options) {
+  CLI::App* path = app.add_subcommand(
+      "path",
+      "Check a path (CSV: t,theta1,theta2,theta3 or t,L1,L2,L3) against the singularity "
+      "loci: crossings, clearance, near misses, the assembly mode followed");
+  path->add_option("file", options.file, "The path, a CSV file with a header")->required();
+  path->add_option("--convention", options.convention,
+                   "The coordinates of the path and of the output (default xyz; as for pose)");
+  path->add_option("--manipulator", options.manipulatorFile,
+                   "Manipulator TOML file (base, platform; mm); default: the paper's geometry");
+  path->add_option("--margin", options.margin,
+                   "Clearance (degrees) below which the path counts as a near miss (default 1)");
+  path->add_option("--mode", options.mode,
+                   "For a path of lengths: the assembly mode at the first row to follow, as "
+                   "`loci fk` numbers them (default 1, the one nearest the identity)");
+  path->add_flag("--json", options.json, "Print one JSON object");
+  return *path;
+}
+
+int runPath(const PathOptions& options, std::ostream& out) {
+  const Parametrisation& convention = conventionArgument(options.convention);
+  const double marginDeg = parseFiniteNumber(options.margin, "--margin");
+  if (marginDeg < 0 || marginDeg > 180)
+    throw InputError("--margin '" + options.margin + "': must be within 0 to 180 degrees");
+  int mode = 0;
+  if (options.mode) {
+    const double k = parseFiniteNumber(*options.mode, "--mode");
+    if (k < 1 || k > 8 || k != std::floor(k))
+      throw InputError("--mode '" + *options.mode + "': must be a whole number from 1 to 8");
+    mode = static_cast<int>(k) - 1;
+  }
+  const Manipulator manipulator = manipulatorArgument(options.manipulatorFile);
+  const PathFile path = readPathCsv(options.file, convention);
+  if (path.columns == PathColumns::Coordinates) {
+    if (options.mode)
+      throw InputError("--mode: only for a path of lengths (t,L1,L2,L3); " + options.file +
+                       " has coordinates");
+    return reportAngles(path, options.file, convention, manipulator, radians(marginDeg),
+                        options.json, out);
+  }
+  return reportLengths(path, options.file, convention, manipulator, radians(marginDeg), mode,
+                       options.json, out);
+}
+
+}  // namespace loci

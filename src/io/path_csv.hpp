@@ -1,0 +1,39 @@
+/// @file path_csv.hpp
+/// @brief Paths as CSV files: a header, then one row a line — `t,theta1,theta2,theta3` (the
+/// coordinates of a convention, in degrees) or `t,L1,L2,L3` (actuator lengths, mm).
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <istream>
+#include <string>
+#include <vector>
+
+#include "kinematics/parametrisation.hpp"
+#include "kinematics/path.hpp"
+
+namespace loci {
+
+enum class PathColumns { Coordinates, Lengths };
+
+struct PathFile {
+  PathColumns columns;
+  std::vector<PathRow> rows;
+};
+
+/// loci reads at most this many rows (memory stays bounded: 32 bytes a row), and lines of at most
+/// kMaxPathLine characters.
+inline constexpr std::size_t kMaxPathRows = 10'000'000;
+inline constexpr std::size_t kMaxPathLine = 4096;
+
+/// Reads a path. The header is `t` and the keys of the convention's coordinates (`theta1`,
+/// `theta2`, `theta3`; `r1`, … for rotvec; `phi`, `theta`, `sigma` for tilt-torsion), or `t`,
+/// `L1`, `L2`, `L3`; fields are separated by commas, spaces around them ignored, blank lines
+/// skipped, CRLF line ends accepted. Every value a finite number, lengths > 0, t increasing,
+/// two rows at least. Throws InputError naming `name` and the line otherwise.
+PathFile parsePathCsv(std::istream& in, const std::string& name, const Parametrisation& c);
+
+/// parsePathCsv of a file; InputError when it cannot be read.
+PathFile readPathCsv(const std::filesystem::path& file, const Parametrisation& c);
+
+}  // namespace loci

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "io/scene_file.hpp"
 #include "kinematics/clearance.hpp"
 #include "kinematics/forward_position.hpp"
+#include "kinematics/path.hpp"
 #include "render/contours.hpp"
 #include "render/encode.hpp"
 #include "render/figure.hpp"
@@ -141,6 +143,23 @@ void BM_Clearance(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 64);
 }
 BENCHMARK(BM_Clearance)->Unit(benchmark::kMillisecond);
+
+// A path of 10,000 rows over t in [0, 10]: θ1 = 30 + 20 sin t, θ2 = 130 + 40 t, θ3 = 230 − 10 t
+// (xyz), which turns about 400° and crosses det D_ω = 0 four times: crossings, least clearance
+// and near misses (margin 1°), one core.
+void BM_AnglePath(benchmark::State& state) {
+  std::vector<PathRow> rows;
+  for (int k = 0; k < 10000; ++k) {
+    const double t = k / 9999.0 * 10;
+    rows.push_back({t, Vec3(30 + 20 * std::sin(t), 130 + 40 * t, 230 - 10 * t)});
+  }
+  const Parametrisation& xyz = *findParametrisation("xyz");
+  AnglePathReport report;
+  for (auto _ : state) report = analyseAnglePath(paperManipulator(), xyz, rows, radians(1.0));
+  state.counters["crossings"] = static_cast<double>(report.crossings.size());
+  state.counters["clearances"] = static_cast<double>(report.clearancesComputed);
+}
+BENCHMARK(BM_AnglePath)->Unit(benchmark::kMillisecond);
 
 // Sampling, marching squares and refinement of every curve of one figure.
 void BM_ComputeFigure(benchmark::State& state, const char* name) {

@@ -31,7 +31,8 @@ target_link_libraries(compare_tests PRIVATE loci_compare GTest::gtest_main)
 gtest_discover_tests(compare_tests PROPERTIES LABELS unit)
 
 # Unit tests of the file readers (scene files are read with the panel kinds of loci_render).
-add_executable(io_tests unit/test_manipulator_file.cpp unit/test_scene_file.cpp)
+add_executable(io_tests unit/test_manipulator_file.cpp unit/test_scene_file.cpp
+  unit/test_path_csv.cpp)
 target_link_libraries(io_tests PRIVATE loci_io loci_render GTest::gtest_main)  # the panel kinds
 target_compile_definitions(io_tests PRIVATE
   LOCI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -51,7 +52,7 @@ gtest_discover_tests(render_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 # Tests that run the executable, as a user would, with DISPLAY unset.
 add_executable(cli_tests cli/run_loci.cpp cli/test_pose_cli.cpp cli/test_render_cli.cpp
   cli/test_compare_cli.cpp cli/test_referee_cli.cpp cli/test_volume_cli.cpp
-  cli/test_fk_cli.cpp cli/test_clearance_cli.cpp)
+  cli/test_fk_cli.cpp cli/test_clearance_cli.cpp cli/test_path_cli.cpp)
 target_link_libraries(cli_tests PRIVATE loci_kinematics loci_compare nlohmann_json::nlohmann_json
   VTK::IOImage VTK::IOXML GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
@@ -101,11 +102,12 @@ foreach(scene ${LOCI_PERTURBED_SCENES})
     EXPECT differ LABEL perturbation PREFIX perturbed.)
 endforeach()
 
-# The bad-input corpus: one test per file of bad/scenes, bad/manipulators and bad/args, each
+# The bad-input corpus: one test per file of bad/scenes, bad/manipulators, bad/paths and bad/args, each
 # with its expected exit status and a fragment of the expected message (bad/run_case.cmake).
 file(GLOB LOCI_BAD_CASES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/bad/scenes/*.toml
   ${CMAKE_CURRENT_SOURCE_DIR}/bad/manipulators/*.toml
+  ${CMAKE_CURRENT_SOURCE_DIR}/bad/paths/*.csv
   ${CMAKE_CURRENT_SOURCE_DIR}/bad/args/*.args)
 foreach(case ${LOCI_BAD_CASES})
   get_filename_component(kind ${case} DIRECTORY)

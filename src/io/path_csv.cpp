@@ -60,7 +60,7 @@ PathFile parsePathCsv(std::istream& in, const std::string& name, const Parametri
     if (raw.find('\0') != std::string_view::npos)
       throw InputError(where + "a NUL byte: not a text file");
     const std::string_view text = trimmed(raw);
-    if (text.empty()) {
+    if (text.empty() || text.front() == '#') {
       if (in.eof()) break;
       continue;
     }
@@ -84,7 +84,7 @@ PathFile parsePathCsv(std::istream& in, const std::string& name, const Parametri
                        std::to_string(header.size()));
     if (file.rows.size() == kMaxPathRows)
       throw InputError(where + "more than " + std::to_string(kMaxPathRows) +
-                       " rows: loci path reads at most ten million (split the path)");
+                       " rows: loci path reads at most a million (split the path)");
     std::array<double, 4> values{};
     for (std::size_t j = 0; j < 4; ++j) {
       const std::string field(fields[j]);
@@ -96,12 +96,22 @@ PathFile parsePathCsv(std::istream& in, const std::string& name, const Parametri
       if (!std::isfinite(values[j])) throw InputError(culprit + ": must be a finite number");
       if (file.columns == PathColumns::Lengths && j > 0 && !(values[j] > 0))
         throw InputError(culprit + ": a length must be > 0 mm");
+      if (file.columns == PathColumns::Lengths && j > 0 && values[j] > kMaxPathLength)
+        throw InputError(culprit + ": beyond 1e9 mm");
+      if (file.columns == PathColumns::Coordinates && j > 0 && std::abs(values[j]) > kMaxPathAngle)
+        throw InputError(culprit + ": beyond ±36000° (a hundred turns)");
     }
     if (!file.rows.empty() && !(values[0] > file.rows.back().t))
       throw InputError(where + "t = " + std::string(fields[0]) +
                        " does not follow t = " + previousT + " of line " +
                        std::to_string(previousLine) + ": t must increase");
-    file.rows.push_back({values[0], Vec3(values[1], values[2], values[3])});
+    const Vec3 row(values[1], values[2], values[3]);
+    if (!file.rows.empty() &&
+        !((row - file.rows.back().values) / (values[0] - file.rows.back().t)).allFinite())
+      throw InputError(where + "t = " + std::string(fields[0]) + " is too close to t = " +
+                       previousT + " of line " + std::to_string(previousLine) +
+                       ": the path's rate of change is beyond a double");
+    file.rows.push_back({values[0], row});
     previousLine = line;
     previousT = std::string(fields[0]);
     if (in.eof()) break;

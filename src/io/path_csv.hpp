@@ -21,16 +21,20 @@ struct PathFile {
   std::vector<PathRow> rows;
 };
 
-/// loci reads at most this many rows (memory stays bounded: 32 bytes a row), and lines of at most
+/// loci reads at most this many rows (memory stays bounded: 32 MB), and lines of at most
 /// kMaxPathLine characters.
-inline constexpr std::size_t kMaxPathRows = 10'000'000;
+inline constexpr std::size_t kMaxPathRows = 1'000'000;
 inline constexpr std::size_t kMaxPathLine = 4096;
+/// Coordinates are at most a hundred turns in magnitude (degrees), lengths at most 1e9 mm.
+inline constexpr double kMaxPathAngle = 36000;
+inline constexpr double kMaxPathLength = 1e9;
 
 /// Reads a path. The header is `t` and the keys of the convention's coordinates (`theta1`,
 /// `theta2`, `theta3`; `r1`, … for rotvec; `phi`, `theta`, `sigma` for tilt-torsion), or `t`,
-/// `L1`, `L2`, `L3`; fields are separated by commas, spaces around them ignored, blank lines
-/// skipped, CRLF line ends accepted. Every value a finite number, lengths > 0, t increasing,
-/// two rows at least. Throws InputError naming `name` and the line otherwise.
+/// `L1`, `L2`, `L3`; fields are separated by commas, spaces around them ignored, blank lines and
+/// lines starting with `#` skipped, CRLF line ends accepted. Every value a finite number within
+/// ±kMaxPathAngle or kMaxPathLength, lengths > 0, t increasing, two rows at least. Throws
+/// InputError naming `name` and the line otherwise.
 PathFile parsePathCsv(std::istream& in, const std::string& name, const Parametrisation& c);
 
 /// parsePathCsv of a file; InputError when it cannot be read.

@@ -6,7 +6,8 @@
 #   # expect-message: a fragment of stderr
 #   # args: pose 30 130 nan          (args/*.args only; {scenes} {figures} {bad} {out} expand)
 # A scene file is run as `loci render CASE -o OUT`, a manipulator file as
-# `loci pose 30 130 230 --manipulator CASE`; for both, stderr must also name the file. Bad
+# `loci pose 30 130 230 --manipulator CASE`, a path file as `loci path CASE`; for all three,
+# stderr must also name the file. Bad
 # input never writes to stdout or to the output directory.
 cmake_minimum_required(VERSION 3.25)
 file(STRINGS "${CASE}" lines REGEX "^# (expect-status|expect-message|args):")
@@ -42,11 +43,14 @@ if(have_args)
 elseif(kind STREQUAL "scenes")
   set(argv render "${CASE}" -o "${OUT}")
   set(named "${CASE}")
+elseif(kind STREQUAL "paths")
+  set(argv path "${CASE}")
+  set(named "${CASE}")
 elseif(kind STREQUAL "manipulators")
   set(argv pose 30 130 230 --manipulator "${CASE}")
   set(named "${CASE}")
 else()
-  message(FATAL_ERROR "${CASE}: not in scenes/, manipulators/ or args/")
+  message(FATAL_ERROR "${CASE}: not in scenes/, manipulators/, paths/ or args/")
 endif()
 
 unset(ENV{DISPLAY})

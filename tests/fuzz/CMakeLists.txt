@@ -12,5 +12,6 @@ add_test(NAME fuzz.parsers
   COMMAND fuzz_parsers -max_total_time=${LOCI_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
     -max_len=4096 -print_final_stats=1 ${LOCI_FUZZ_CORPUS}
     ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/../bad/scenes
-    ${CMAKE_CURRENT_SOURCE_DIR}/../bad/manipulators ${CMAKE_CURRENT_SOURCE_DIR}/../data)
+    ${CMAKE_CURRENT_SOURCE_DIR}/../bad/manipulators ${CMAKE_CURRENT_SOURCE_DIR}/../bad/paths
+    ${CMAKE_CURRENT_SOURCE_DIR}/../data)
 set_tests_properties(fuzz.parsers PROPERTIES LABELS fuzz TIMEOUT 600)

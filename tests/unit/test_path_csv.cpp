@@ -1,0 +1,50 @@
+/// @file test_path_csv.cpp
+/// @brief Path CSV files as people write them: spaces, CRLF line ends, comments and blank lines,
+/// the headers of other conventions and of lengths, the values read exactly. (The refusals are
+/// in tests/bad/paths/, with their messages.)
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "io/input_error.hpp"
+#include "io/path_csv.hpp"
+
+namespace loci {
+namespace {
+
+PathFile parse(const std::string& text, const char* convention = "xyz") {
+  std::istringstream in(text);
+  return parsePathCsv(in, "path.csv", *findParametrisation(convention));
+}
+
+TEST(PathCsv, ReadsCoordinatesWithSpacesCommentsBlankLinesAndCrlf) {
+  const PathFile f = parse(
+      "# a planned motion\r\n t , theta1,theta2 ,theta3\r\n\r\n0, 30, 130, 230\r\n# halfway\r\n"
+      "0.5,31.25,131,-1e1\r\n  \r\n2,1e2,0,370");
+  EXPECT_EQ(f.columns, PathColumns::Coordinates);
+  ASSERT_EQ(f.rows.size(), 3u);
+  EXPECT_EQ(f.rows[1].t, 0.5);
+  EXPECT_EQ(f.rows[1].values, Vec3(31.25, 131, -10));
+  EXPECT_EQ(f.rows[2].t, 2.0);
+  EXPECT_EQ(f.rows[2].values, Vec3(100, 0, 370));
+}
+
+TEST(PathCsv, ReadsLengthsAndTheHeadersOfOtherConventions) {
+  EXPECT_EQ(parse("t,L1,L2,L3\n0,400,233,667\n1,401,234,668\n").columns, PathColumns::Lengths);
+  EXPECT_EQ(parse("t,r1,r2,r3\n0,1,2,3\n1,2,3,4\n", "rotvec").rows.size(), 2u);
+  EXPECT_EQ(parse("t,phi,theta,sigma\n0,1,2,3\n1,2,3,4\n", "tilt-torsion").rows.size(), 2u);
+  // A header is that of the convention given, not of another.
+  EXPECT_THROW(parse("t,r1,r2,r3\n0,1,2,3\n1,2,3,4\n", "xyz"), InputError);
+}
+
+TEST(PathCsv, NamesTheFileAndLineOfWhatItRefuses) {
+  try {
+    parse("t,theta1,theta2,theta3\n\n# note\n0,1,2,3\n1,2,x,4\n");
+    FAIL() << "accepted a text value";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "path.csv:5: theta2 'x': not a number");
+  }
+}
+
+}  // namespace
+}  // namespace loci

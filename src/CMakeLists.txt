@@ -45,6 +45,7 @@ add_library(loci_io STATIC
   io/manipulator_file.cpp
   io/path_csv.cpp
   io/scene_file.cpp
+  io/text_lines.cpp
   io/toml_diagnostics.cpp)
 target_link_libraries(loci_io PUBLIC loci_figure tomlplusplus::tomlplusplus)
 
@@ -100,6 +101,7 @@ add_executable(loci
   app/main.cpp
   app/path_command.cpp
   app/pose_command.cpp
+  app/pose_stream.cpp
   app/render_command.cpp)
 target_compile_definitions(loci PRIVATE LOCI_VERSION="${PROJECT_VERSION}")
 target_link_libraries(loci PRIVATE loci_io loci_batch CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -23,6 +23,14 @@ double parseFiniteNumber(std::string_view text, std::string_view what) {
   return value;
 }
 
+std::optional<double> parseNumberArgument(std::string_view text) {
+  const std::string s(text);
+  char* end = nullptr;
+  const double value = s.empty() ? 0.0 : std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size()) return std::nullopt;
+  return value;
+}
+
 const Parametrisation& conventionArgument(std::string_view name) {
   if (const Parametrisation* c = findParametrisation(name)) return *c;
   throw InputError("--convention '" + std::string(name) +

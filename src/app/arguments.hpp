@@ -15,6 +15,10 @@ namespace loci {
 /// `text` as a finite double; InputError naming `what` (e.g. "angle θ2") otherwise.
 double parseFiniteNumber(std::string_view text, std::string_view what);
 
+/// `text` as a number, whatever its value (nan and inf too); nullopt when it is not one — a file
+/// name, or `-`.
+std::optional<double> parseNumberArgument(std::string_view text);
+
 /// The convention called `name`; InputError listing the known ones otherwise.
 const Parametrisation& conventionArgument(std::string_view name);
 

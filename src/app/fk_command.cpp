@@ -10,6 +10,7 @@
 
 #include "app/arguments.hpp"
 #include "app/json_output.hpp"
+#include "app/pose_stream.hpp"
 #include "app/text_output.hpp"
 #include "io/input_error.hpp"
 #include "kinematics/clearance.hpp"
@@ -19,14 +20,7 @@
 namespace loci {
 namespace {
 
-/// One mode, analysed at its coordinates in the convention.
-struct Mode {
-  AssemblyMode mode;
-  PoseAnalysis pose;
-  Clearance clearance;
-};
-
-void printHuman(std::ostream& out, const Vec3& lengths, const std::vector<Mode>& modes,
+void printHuman(std::ostream& out, const Vec3& lengths, const std::vector<FkMode>& modes,
                 const Parametrisation& c) {
   out << "lengths       L = (" << fixed(lengths[0], 4) << ", " << fixed(lengths[1], 4) << ", "
       << fixed(lengths[2], 4) << ") mm: ";
@@ -47,10 +41,12 @@ void printHuman(std::ostream& out, const Vec3& lengths, const std::vector<Mode>&
   }
 }
 
-nlohmann::json modesJson(const Vec3& lengths, const std::vector<Mode>& modes,
+}  // namespace
+
+nlohmann::json modesJson(const Vec3& lengths, const std::vector<FkMode>& modes,
                          const Parametrisation& c) {
   nlohmann::json list = nlohmann::json::array();
-  for (const Mode& m : modes)
+  for (const FkMode& m : modes)
     list.push_back({
         {"angles_deg", vectorJson(m.pose.anglesDeg)},
         {"quaternion", quaternionJson(m.mode.rotation)},
@@ -65,23 +61,45 @@ nlohmann::json modesJson(const Vec3& lengths, const std::vector<Mode>& modes,
   return {{"lengths", vectorJson(lengths)}, {"convention", c.name}, {"modes", list}};
 }
 
-}  // namespace
+std::vector<FkMode> analyseModes(const Manipulator& m, const Parametrisation& c,
+                                 const Vec3& lengths) {
+  std::vector<AssemblyMode> found;
+  try {
+    found = forwardPosition(m, lengths);
+  } catch (const std::runtime_error& e) {  // a design (or lengths) of no isolated modes
+    throw InputError("fk: " + std::string(e.what()));
+  }
+  std::vector<FkMode> modes;
+  for (const AssemblyMode& mode : found)
+    modes.push_back({mode, analysePose(m, c, degrees(c.coordinatesOf(mode.rotation))),
+                     singularityClearance(m, mode.rotation)});
+  return modes;
+}
 
 CLI::App& addFkCommand(CLI::App& app, FkOptions& options) {
   CLI::App* fk = app.add_subcommand(
       "fk", "Forward position: every orientation (assembly mode) with the given actuator lengths");
-  fk->add_option("lengths", options.lengths, "The three actuator lengths in mm: L1 L2 L3")
+  fk->add_option("lengths", options.lengths,
+                 "The three actuator lengths in mm: L1 L2 L3; or, for lengths a line, - "
+                 "(standard input) or a file of lines L1,L2,L3")
       ->required()
-      ->expected(3);
+      ->expected(1, 3);
   fk->add_option("--convention", options.convention,
                  "The coordinates the modes are given in (default xyz; as for pose)");
   fk->add_option("--manipulator", options.manipulatorFile,
                  "Manipulator TOML file (base, platform; mm); default: the paper's geometry");
-  fk->add_flag("--json", options.json, "Print one JSON object");
+  fk->add_flag("--json", options.json,
+               "Print one JSON object (with - or a file: JSON Lines, one object a line)");
   return *fk;
 }
 
 void runFk(const FkOptions& options, std::ostream& out) {
+  if (options.lengths.size() == 1 && !parseNumberArgument(options.lengths[0])) {
+    const Parametrisation& convention = conventionArgument(options.convention);
+    streamForwardPositions({options.lengths[0], options.json},
+                           manipulatorArgument(options.manipulatorFile), convention, out);
+    return;
+  }
   if (options.lengths.size() != 3)
     throw InputError("fk: expected three lengths, L1 L2 L3 (mm), got " +
                      std::to_string(options.lengths.size()));
@@ -95,18 +113,7 @@ void runFk(const FkOptions& options, std::ostream& out) {
   const Parametrisation& convention = conventionArgument(options.convention);
   const Manipulator manipulator = manipulatorArgument(options.manipulatorFile);
 
-  std::vector<AssemblyMode> found;
-  try {
-    found = forwardPosition(manipulator, lengths);
-  } catch (const std::runtime_error& e) {  // a design (or lengths) of no isolated modes
-    throw InputError("fk: " + std::string(e.what()));
-  }
-  std::vector<Mode> modes;
-  for (const AssemblyMode& mode : found)
-    modes.push_back(
-        {mode,
-         analysePose(manipulator, convention, degrees(convention.coordinatesOf(mode.rotation))),
-         singularityClearance(manipulator, mode.rotation)});
+  const std::vector<FkMode> modes = analyseModes(manipulator, convention, lengths);
   if (options.json)
     out << modesJson(lengths, modes, convention).dump() << '\n';
   else

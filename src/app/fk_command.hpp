@@ -3,6 +3,7 @@
 /// as JSON.
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -12,6 +13,10 @@ namespace CLI {
 class App;
 }
 
+#include "kinematics/clearance.hpp"
+#include "kinematics/forward_position.hpp"
+#include "kinematics/pose.hpp"
+
 namespace loci {
 
 struct FkOptions {
@@ -20,6 +25,21 @@ struct FkOptions {
   std::optional<std::string> manipulatorFile;
   bool json = false;
 };
+
+/// One assembly mode, analysed at its coordinates in the convention, with its clearance.
+struct FkMode {
+  AssemblyMode mode;
+  PoseAnalysis pose;
+  Clearance clearance;
+};
+
+/// Every mode of `lengths`; InputError for a degenerate system (a continuum of orientations).
+std::vector<FkMode> analyseModes(const Manipulator& m, const Parametrisation& c,
+                                 const Vec3& lengths);
+
+/// The object `loci fk --json` prints.
+nlohmann::json modesJson(const Vec3& lengths, const std::vector<FkMode>& modes,
+                         const Parametrisation& c);
 
 /// Adds the `fk` subcommand to `app`, filling `options`.
 CLI::App& addFkCommand(CLI::App& app, FkOptions& options);

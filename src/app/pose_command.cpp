@@ -9,6 +9,7 @@
 
 #include "app/arguments.hpp"
 #include "app/json_output.hpp"
+#include "app/pose_stream.hpp"
 #include "app/text_output.hpp"
 #include "io/input_error.hpp"
 #include "kinematics/pose.hpp"
@@ -82,9 +83,10 @@ CLI::App& addPoseCommand(CLI::App& app, PoseOptions& options) {
                                       "Kinematics of one pose: lengths, Jacobians, "
                                       "determinants, condition number, singularity");
   pose->add_option("angles", options.angles,
-                   "The three coordinates in degrees: θ1 θ2 θ3 (r1 r2 r3 for rotvec)")
+                   "The three coordinates in degrees: θ1 θ2 θ3 (r1 r2 r3 for rotvec); or, for "
+                   "one pose a line, - (standard input) or a file of lines θ1,θ2,θ3")
       ->required()
-      ->expected(3);
+      ->expected(1, 3);
   std::string conventionNames;
   for (const Parametrisation& c : parametrisations())
     conventionNames += "\n  " + std::string(c.name) + ": " + std::string(c.formula);
@@ -92,7 +94,8 @@ CLI::App& addPoseCommand(CLI::App& app, PoseOptions& options) {
                    "Orientation convention (default xyz):" + conventionNames);
   pose->add_option("--manipulator", options.manipulatorFile,
                    "Manipulator TOML file (base, platform; mm); default: the paper's geometry");
-  pose->add_flag("--json", options.json, "Print one JSON object");
+  pose->add_flag("--json", options.json,
+                 "Print one JSON object (with - or a file: JSON Lines, one object a line)");
   pose->add_option("--tolerance", options.tolerance,
                    "Dimensionless singularity tolerance (default 1e-6; see README)");
   return *pose;
@@ -100,9 +103,15 @@ CLI::App& addPoseCommand(CLI::App& app, PoseOptions& options) {
 
 void runPose(const PoseOptions& options, std::ostream& out) {
   const Parametrisation& convention = conventionArgument(options.convention);
-  const Vec3 angles = coordinatesArgument(options.angles, convention, "pose");
   if (!std::isfinite(options.tolerance) || options.tolerance < 0)
     throw InputError("--tolerance: must be a finite number ≥ 0");
+  if (options.angles.size() == 1 && !parseNumberArgument(options.angles[0])) {
+    const Manipulator manipulator = manipulatorArgument(options.manipulatorFile);
+    streamPoses({options.angles[0], options.json}, manipulator, convention,
+                {.length = options.tolerance, .determinant = options.tolerance}, out);
+    return;
+  }
+  const Vec3 angles = coordinatesArgument(options.angles, convention, "pose");
   const Manipulator manipulator = manipulatorArgument(options.manipulatorFile);
 
   const PoseAnalysis p =

@@ -1,5 +1,6 @@
 /// @file pose_command.hpp
-/// @brief `loci pose θ1 θ2 θ3`: the kinematics of one pose, for people or as JSON.
+/// @brief `loci pose θ1 θ2 θ3`: the kinematics of one pose, for people or as JSON; `loci pose -`
+/// (or a file): of one pose a line (pose_stream.hpp).
 #pragma once
 
 #include <optional>
@@ -14,7 +15,7 @@ class App;
 namespace loci {
 
 struct PoseOptions {
-  std::vector<std::string> angles;  ///< θ1 θ2 θ3 in degrees, as typed
+  std::vector<std::string> angles;  ///< θ1 θ2 θ3 in degrees, as typed; or one input: - or a file
   std::string convention = "xyz";
   std::optional<std::string> manipulatorFile;
   bool json = false;

@@ -3,32 +3,14 @@
 
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <string_view>
 
 #include "io/input_error.hpp"
+#include "io/text_lines.hpp"
 
 namespace loci {
 namespace {
-
-std::string_view trimmed(std::string_view s) {
-  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
-  while (!s.empty() && blank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && blank(s.back())) s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> fieldsOf(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(trimmed(line.substr(start, comma - start)));
-    if (comma == std::string_view::npos) return fields;
-    start = comma + 1;
-  }
-}
 
 std::string joined(const std::vector<std::string>& names) {
   std::string s;
@@ -44,38 +26,23 @@ PathFile parsePathCsv(std::istream& in, const std::string& name, const Parametri
 
   PathFile file{PathColumns::Coordinates, {}};
   std::vector<std::string> header;
-  std::array<char, kMaxPathLine + 2> buffer{};
+  TextLines lines(in, name);
   long previousLine = 0;
   std::string previousT;
-  for (long line = 1;; ++line) {
-    in.getline(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    if (in.bad()) throw InputError(name + ": cannot be read");
-    const std::streamsize count = in.gcount();  // the characters taken, with the '\n' if any
-    const std::string where = name + ":" + std::to_string(line) + ": ";
-    if (in.fail() && !in.eof())
-      throw InputError(where + "a line longer than " + std::to_string(kMaxPathLine) +
-                       " characters: not a path file");
-    if (count == 0 && in.eof()) break;
-    const std::string_view raw(buffer.data(), static_cast<std::size_t>(count) - !in.eof());
-    if (raw.find('\0') != std::string_view::npos)
-      throw InputError(where + "a NUL byte: not a text file");
-    const std::string_view text = trimmed(raw);
-    if (text.empty() || text.front() == '#') {
-      if (in.eof()) break;
-      continue;
-    }
-    const std::vector<std::string_view> fields = fieldsOf(text);
+  while (const std::optional<std::string_view> text = lines.next()) {
+    if (text->empty() || text->front() == '#') continue;
+    const std::string where = lines.where();
+    const std::vector<std::string_view> fields = splitFields(*text);
     if (header.empty()) {
       for (std::string_view f : fields) header.emplace_back(f);
       if (header == lengths) {
         file.columns = PathColumns::Lengths;
       } else if (header != coordinates) {
-        throw InputError(where + "the header '" + std::string(text) + "' is neither '" +
+        throw InputError(where + "the header '" + std::string(*text) + "' is neither '" +
                          joined(coordinates) + "' (coordinates of convention " +
                          std::string(c.name) + ", degrees) nor '" + joined(lengths) +
                          "' (lengths, mm)");
       }
-      if (in.eof()) break;
       continue;
     }
     if (fields.size() != header.size())
@@ -87,13 +54,11 @@ PathFile parsePathCsv(std::istream& in, const std::string& name, const Parametri
                        " rows: loci path reads at most a million (split the path)");
     std::array<double, 4> values{};
     for (std::size_t j = 0; j < 4; ++j) {
-      const std::string field(fields[j]);
-      char* end = nullptr;
-      values[j] = field.empty() ? 0.0 : std::strtod(field.c_str(), &end);
-      const std::string culprit = where + header[j] + " '" + field + "'";
-      if (field.empty() || end != field.c_str() + field.size())
-        throw InputError(culprit + ": not a number");
-      if (!std::isfinite(values[j])) throw InputError(culprit + ": must be a finite number");
+      const std::string culprit = where + header[j] + " '" + std::string(fields[j]) + "'";
+      const std::optional<double> value = parseNumber(fields[j]);
+      if (!value) throw InputError(culprit + ": not a number");
+      if (!std::isfinite(*value)) throw InputError(culprit + ": must be a finite number");
+      values[j] = *value;
       if (file.columns == PathColumns::Lengths && j > 0 && !(values[j] > 0))
         throw InputError(culprit + ": a length must be > 0 mm");
       if (file.columns == PathColumns::Lengths && j > 0 && values[j] > kMaxPathLength)
@@ -112,9 +77,8 @@ PathFile parsePathCsv(std::istream& in, const std::string& name, const Parametri
                        previousT + " of line " + std::to_string(previousLine) +
                        ": the path's rate of change is beyond a double");
     file.rows.push_back({values[0], row});
-    previousLine = line;
+    previousLine = lines.line();
     previousT = std::string(fields[0]);
-    if (in.eof()) break;
   }
   if (header.empty()) throw InputError(name + ": empty: a path file starts with its header");
   if (file.rows.size() < 2)

@@ -21,10 +21,9 @@ struct PathFile {
   std::vector<PathRow> rows;
 };
 
-/// loci reads at most this many rows (memory stays bounded: 32 MB), and lines of at most
-/// kMaxPathLine characters.
+/// loci reads at most this many rows (memory stays bounded: 32 MB), of at most
+/// TextLines::kMaxLine characters each.
 inline constexpr std::size_t kMaxPathRows = 1'000'000;
-inline constexpr std::size_t kMaxPathLine = 4096;
 /// Coordinates are at most a hundred turns in magnitude (degrees), lengths at most 1e9 mm.
 inline constexpr double kMaxPathAngle = 36000;
 inline constexpr double kMaxPathLength = 1e9;

@@ -36,7 +36,7 @@ std::vector<char*> pointers(std::vector<std::string>& strings) {
 }  // namespace
 
 RunResult runLoci(const std::vector<std::string>& arguments, int signal, int afterMs,
-                  const std::vector<std::string>& environment) {
+                  const std::vector<std::string>& environment, const std::string& input) {
   std::vector<std::string> argv{LOCI_EXECUTABLE};
   argv.insert(argv.end(), arguments.begin(), arguments.end());
   std::vector<std::string> env = environmentWithoutDisplay();
@@ -53,7 +53,7 @@ RunResult runLoci(const std::vector<std::string>& arguments, int signal, int aft
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, outPipe[1], STDOUT_FILENO);
   posix_spawn_file_actions_adddup2(&actions, errPipe[1], STDERR_FILENO);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, input.c_str(), O_RDONLY, 0);
   pid_t pid;
   const int spawned = posix_spawn(&pid, argv[0].c_str(), &actions, nullptr, pointers(argv).data(),
                                   pointers(env).data());

@@ -16,8 +16,10 @@ struct RunResult {
 
 /// Runs LOCI_EXECUTABLE with `arguments` (no shell involved). With signal > 0, sends it that
 /// signal `afterMs` milliseconds after the start. `environment` entries (NAME=VALUE) are added
-/// to this process's environment, replacing a NAME already there.
+/// to this process's environment, replacing a NAME already there. Standard input is the file
+/// `input`.
 RunResult runLoci(const std::vector<std::string>& arguments, int signal = 0, int afterMs = 0,
-                  const std::vector<std::string>& environment = {});
+                  const std::vector<std::string>& environment = {},
+                  const std::string& input = "/dev/null");
 
 }  // namespace loci::test

@@ -19,6 +19,7 @@ target_include_directories(loci_kinematics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(loci_kinematics PUBLIC Eigen3::Eigen)
 
 add_library(loci_fields STATIC
+  fields/common_points.cpp
   fields/field.cpp
   fields/refine.cpp
   fields/sampling.cpp)

@@ -15,12 +15,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
+#include "fields/common_points.hpp"
 #include "fields/refine.hpp"
 #include "figure/panel_kind.hpp"
 #include "figure/statements.hpp"
 #include "figure/ticks.hpp"
 #include "figure/titles.hpp"
+#include "kinematics/forward_position.hpp"
 #include "render/drawing.hpp"
 #include "render/figure.hpp"
 #include "render/panel_canvas.hpp"
@@ -37,6 +40,21 @@ constexpr std::array kContourKeys{
 
 const std::vector<double> kDefaultLevels{0.0};
 
+/// fields = ["L1", "L2", "L3"] with one level each: the three length level curves and where they
+/// meet, the forward-kinematics solutions in the plane.
+bool threeLengths(const Panel& panel) {
+  return panel.fields == std::vector<Field>{Field::L1, Field::L2, Field::L3};
+}
+
+/// The (field, level) pairs drawn: the one field at each level, or each length at its own.
+std::vector<CurveRequest> drawnCurves(const Panel& panel) {
+  const std::vector<double> levels = panel.numbers("levels", kDefaultLevels);
+  std::vector<CurveRequest> wanted;
+  for (std::size_t n = 0; n < levels.size(); ++n)
+    wanted.push_back({threeLengths(panel) ? panel.fields[n] : panel.fields[0], levels[n]});
+  return wanted;
+}
+
 /// Several levels: a ramp from dark purple to reddish purple, away from the blue, vermillion
 /// and green of the actuator lengths and from the grey of the parametrisation's lines.
 void levelColour(std::size_t k, std::size_t count, double rgb[3]) {
@@ -49,8 +67,7 @@ void levelColour(std::size_t k, std::size_t count, double rgb[3]) {
 std::vector<std::string> contourStatements(const Panel& panel, const Scene& scene,
                                            const Figure& fig) {
   std::vector<std::string> said;
-  const Field f = panel.fields[0];
-  for (double level : panel.numbers("levels", kDefaultLevels)) {
+  for (const auto& [f, level] : drawnCurves(panel)) {
     if (level == 0) {
       if (const auto s = zeroEverywhereStatement(f, fig.plane(), scene.manipulator)) {
         said.push_back(*s);
@@ -97,6 +114,8 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   const Plane& p = fig.plane().plane;
   const Parametrisation& c = *scene.parametrisation;
   const std::vector<double> levels = panel.numbers("levels", kDefaultLevels);
+  const std::vector<CurveRequest> drawn = drawnCurves(panel);
+  const bool lengthsMeet = threeLengths(panel);
   const Field f = panel.fields[0];
   const FieldDescriptor& d = describe(f);
   const double u0 = p.uRange[0], u1 = p.uRange[1], v0 = p.vRange[0], v1 = p.vRange[1];
@@ -110,20 +129,68 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     vtkSmartPointer<vtkPolyData> own, angles;
   };
   std::vector<LevelCurves> curves;
-  for (double level : levels) {
+  for (const auto& [field, level] : drawn)
     curves.push_back(
-        {selectCurves(fig.curves, f, level, 0), selectCurves(fig.curves, f, level, 1)});
-  }
+        {selectCurves(fig.curves, field, level, 0), selectCurves(fig.curves, field, level, 1)});
   const bool lociOnly = d.zeroSetFactors && levels.size() == 1 && levels[0] == 0;
+  // Each curve's colour: the actuators' own for the three lengths, else the ramp of levels
+  // (blue for one).
+  const auto colourOf = [&](std::size_t n, double rgb[3]) {
+    if (lengthsMeet) {
+      std::copy(kSeriesColours[n], kSeriesColours[n] + 3, rgb);
+    } else if (levels.size() > 1) {
+      levelColour(n, levels.size(), rgb);
+    } else {
+      std::copy(kBlue, kBlue + 3, rgb);
+    }
+  };
+
+  // Where the three lengths meet: each point is an orientation with all three lengths, named by
+  // its number among `loci fk`'s modes.
+  std::vector<Vec2> meet;
+  std::vector<int> modeNumbers;
+  if (lengthsMeet) {
+    const Vec3 lengths(levels[0], levels[1], levels[2]);
+    meet = lengthCommonPoints(fig.plane(), scene.manipulator, c, lengths);
+    std::vector<AssemblyMode> modes;
+    try {
+      modes = forwardPosition(scene.manipulator, lengths);
+    } catch (const std::runtime_error&) {  // a continuum: no mode numbers to give
+    }
+    for (const Vec2& uv : meet) {
+      const Mat3 r = c.orientation(radians(p.angles(uv[0], uv[1]))).rotation;
+      int number = 0;
+      for (std::size_t k = 0; k < modes.size(); ++k)
+        if (Eigen::AngleAxisd(r.transpose() * modes[k].rotation).angle() < 1e-6)
+          number = static_cast<int>(k) + 1;
+      modeNumbers.push_back(number);
+    }
+  }
 
   // The heading, and a key of the curve families drawn (only those drawn).
-  const std::string headingText =
+  std::string headingText =
       lociOnly ? "Singularity loci, " + std::string(d.label) + " = 0" : levelsText(f, levels);
+  if (lengthsMeet) {
+    headingText.clear();
+    for (const auto& [field, level] : drawn)
+      headingText += (headingText.empty() ? "" : ", ") + levelsText(field, {level});
+  }
   // When level 0 of a factored field (det D) is drawn, a key of its families, in the colours
   // they are drawn in, listing only those drawn.
   const auto zero = std::find(levels.begin(), levels.end(), 0.0);
   std::vector<std::pair<std::string, std::array<double, 3>>> key;
-  if (d.zeroSetFactors && zero != levels.end()) {
+  if (lengthsMeet) {
+    for (std::size_t n = 0; n < 3; ++n) {
+      std::array<double, 3> rgb{};
+      colourOf(n, rgb.data());
+      key.emplace_back("━ " + std::string(describe(drawn[n].field).label), rgb);
+    }
+    key.emplace_back("● where all three meet: " + std::to_string(meet.size()) +
+                         (meet.size() == 1 ? " orientation" : " orientations") +
+                         " with these lengths in the plane (loci fk's mode numbers)",
+                     std::array<double, 3>{0, 0, 0});
+  }
+  if (d.zeroSetFactors && zero != levels.end() && !lengthsMeet) {
     const std::size_t n = static_cast<std::size_t>(zero - levels.begin());
     std::array<double, 3> own{kBlue[0], kBlue[1], kBlue[2]};
     if (levels.size() > 1) levelColour(n, levels.size(), own.data());
@@ -177,8 +244,8 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
 
   vtkRenderer* r = canvas.addRenderer(0, 0, W, H);
   for (std::size_t n = 0; n < levels.size(); ++n) {
-    double colour[3] = {kBlue[0], kBlue[1], kBlue[2]};
-    if (levels.size() > 1) levelColour(n, levels.size(), colour);
+    double colour[3];
+    colourOf(n, colour);
     for (const auto& [data, rgb] : {std::pair{curves[n].own, static_cast<const double*>(colour)},
                                     {curves[n].angles, kGrey}}) {
       auto actor = curveActor(thinnedForDrawing(data, 1.5 * k, sy), rgb, style.line());
@@ -214,6 +281,20 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   addText(r, vTitle, heading, Anchor::inWorld(at(u0, 0.5 * (v0 + v1))), VTK_TEXT_CENTERED,
           VTK_TEXT_BOTTOM, -(3 * gap + vLabelWidth), 0, 90);
 
+  // The meeting points: black discs with a white rim, numbered beside them.
+  if (!meet.empty()) {
+    std::vector<Vec3> centres;
+    for (const Vec2& uv : meet) centres.push_back(at(uv[0], uv[1]));
+    const double radius = 0.6 * labelHeight;
+    r->AddActor(discsActor(centres, 1.4 * radius * k, 1.4 * radius * k, kWhite, 0.1));
+    r->AddActor(discsActor(centres, radius * k, radius * k, kBlack, 0.2));
+    for (std::size_t n = 0; n < meet.size(); ++n)
+      if (modeNumbers[n] > 0)
+        addText(r, std::to_string(modeNumbers[n]),
+                TextStyle{style.labelFont(), false, kBlack, true}, Anchor::inWorld(centres[n]),
+                VTK_TEXT_LEFT, VTK_TEXT_BOTTOM, 1.2 * radius, 1.2 * radius);
+  }
+
   // Heading and key, centred over the frame and standing on it (the frame may sit lower than
   // the panel's top when equal aspect leaves room).
   const Vec3 frameTop = at(0.5 * (u0 + u1), v1);
@@ -228,7 +309,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
 
   // Several levels: each labelled on one of its curves, in its colour, where the label is
   // inside the frame and clear of the labels already placed (pixel distances).
-  if (levels.size() > 1) {
+  if (levels.size() > 1 && !lengthsMeet) {
     const ValuesText values = valuesText(f, levels);
     std::vector<std::pair<Vec2, std::array<double, 2>>> placed;  // centre (px), extent
     for (std::size_t n = 0; n < levels.size(); ++n) {
@@ -280,32 +361,48 @@ class ContourPanel final : public PanelKind {
   std::string_view name() const override { return "contour"; }
   std::string_view meaning() const override {
     return "The level curves of one field in the plane, at the panel's `levels`, every vertex "
-           "refined onto the exact curve.";
+           "refined onto the exact curve; or, with fields = [\"L1\", \"L2\", \"L3\"] and three "
+           "levels, each length at its own and the points where all three meet (the "
+           "orientations with those lengths in the plane), numbered as `loci fk` numbers them.";
   }
   DomainKind domain() const override { return DomainKind::Plane; }
   std::span<const SceneKey> keys() const override { return kContourKeys; }
 
   void check(const Panel& panel, const PanelProblem& problem) const override {
-    if (panel.fields.size() != 1) problem("fields", "a contour panel draws exactly one field");
     const std::vector<double> levels = panel.numbers("levels", kDefaultLevels);
+    if (threeLengths(panel)) {
+      if (levels.size() != 3)
+        problem("levels",
+                "with fields = [\"L1\", \"L2\", \"L3\"], one length each: three "
+                "levels (mm), got " +
+                    std::to_string(levels.size()));
+      else if (!(levels[0] > 0 && levels[1] > 0 && levels[2] > 0))
+        problem("levels", "with fields = [\"L1\", \"L2\", \"L3\"], lengths > 0 mm");
+      return;
+    }
+    if (panel.fields.size() != 1)
+      problem("fields",
+              "a contour panel draws one field, or the three lengths [\"L1\", \"L2\", "
+              "\"L3\"] (one level each)");
     if (levels.empty())
       problem("levels", "at least one level");
     else if (levels.size() > 16)
       problem("levels", "at most 16 levels");
   }
 
-  std::vector<CurveRequest> curves(const Panel& panel) const override {
-    std::vector<CurveRequest> wanted;
-    for (double level : panel.numbers("levels", kDefaultLevels))
-      wanted.push_back({panel.fields[0], level});
-    return wanted;
-  }
+  std::vector<CurveRequest> curves(const Panel& panel) const override { return drawnCurves(panel); }
 
   double estimateBytes(const Panel&, double) const override { return 0; }
 
   std::string titlePhrase(const Panel& panel) const override {
     const Field f = panel.fields[0];
     const std::vector<double> levels = panel.numbers("levels", kDefaultLevels);
+    if (threeLengths(panel)) {
+      std::string phrase;
+      for (const auto& [field, level] : drawnCurves(panel))
+        phrase += (phrase.empty() ? "" : ", ") + levelsText(field, {level});
+      return "level curves " + phrase + " and where they meet";
+    }
     if (describe(f).zeroSetFactors && levels.size() == 1 && levels[0] == 0)
       return "the singularity loci " + std::string(describe(f).label) + " = 0";
     return "level curves " + levelsText(f, levels);

@@ -109,4 +109,31 @@ vtkSmartPointer<vtkActor> curveActor(vtkPolyData* data, const double colour[3], 
   return actor;
 }
 
+vtkSmartPointer<vtkActor> discsActor(const std::vector<Vec3>& centres, double radiusX,
+                                     double radiusY, const double colour[3], double zLift) {
+  constexpr int kSides = 24;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polygons;
+  for (const Vec3& c : centres) {
+    polygons->InsertNextCell(kSides);
+    for (int k = 0; k < kSides; ++k) {
+      const double a = 2 * 3.14159265358979323846 * k / kSides;
+      polygons->InsertCellPoint(points->InsertNextPoint(c[0] + radiusX * std::cos(a),
+                                                        c[1] + radiusY * std::sin(a), c[2]));
+    }
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetPolys(polygons);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(data);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+  actor->GetProperty()->LightingOff();
+  actor->SetPosition(0, 0, zLift);
+  return actor;
+}
+
 }  // namespace loci

@@ -9,6 +9,7 @@
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <vector>
 
 #include "fields/field.hpp"
 #include "kinematics/types.hpp"
@@ -24,6 +25,7 @@ inline constexpr double kBlue[3] = {0.0, 0.447, 0.698};
 inline constexpr double kVermillion[3] = {0.835, 0.369, 0.0};
 inline constexpr double kGreen[3] = {0.0, 0.620, 0.451};
 inline constexpr double kBlack[3] = {0.0, 0.0, 0.0};
+inline constexpr double kWhite[3] = {1.0, 1.0, 1.0};
 inline constexpr double kGrey[3] = {0.55, 0.55, 0.55};
 inline constexpr double kLightGrey[3] = {0.8, 0.8, 0.8};  // grid lines: opaque, no translucency
 inline const double* const kSeriesColours[3] = {kBlue, kVermillion, kGreen};
@@ -56,5 +58,10 @@ vtkSmartPointer<vtkPolyData> thinnedForDrawing(vtkPolyData* curves, double step,
 /// Polylines in one colour and width, unlit, lifted by `zLift` in world z.
 vtkSmartPointer<vtkActor> curveActor(vtkPolyData* data, const double colour[3], double width,
                                      double zLift = 0);
+
+/// Filled discs (24-gons) at `centres`, `radiusX` by `radiusY` world units (one pixel's worth in
+/// each, so that a stretched axis leaves them round), unlit, lifted by `zLift` in world z.
+vtkSmartPointer<vtkActor> discsActor(const std::vector<Vec3>& centres, double radiusX,
+                                     double radiusY, const double colour[3], double zLift = 0);
 
 }  // namespace loci

@@ -19,7 +19,7 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonColor CommonCore CommonDataModel FiltersCore FiltersGeneral IOImage IOXML
+  CommonColor CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersSources IOImage IOXML
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)

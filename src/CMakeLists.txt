@@ -53,7 +53,7 @@ target_link_libraries(loci_io PUBLIC loci_figure tomlplusplus::tomlplusplus)
 # The VTK modules loci draws with; autoinit registers their object factories (without it the
 # OpenGL classes are missing and images come out black).
 set(LOCI_VTK_MODULES
-  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
   VTK::IOImage VTK::IOXML VTK::RenderingCore VTK::RenderingOpenGL2 VTK::CommonColor
   VTK::RenderingFreeType VTK::RenderingAnnotation)
 
@@ -63,6 +63,7 @@ file(GLOB LOCI_PANEL_KINDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/
 add_library(loci_render STATIC
   render/colour_bar.cpp
   render/contours.cpp
+  render/overlays.cpp
   render/draining_mapper.cpp
   render/drawing.cpp
   render/encode.cpp

@@ -23,6 +23,10 @@ std::string_view typeText(KeyType t) {
       return "[string, ...]";
     case KeyType::NumberList:
       return "[number, ...]";
+    case KeyType::TripleList:
+      return "[[number, number, number], ...]";
+    case KeyType::PathFile:
+      return "string (a CSV file)";
     case KeyType::Boolean:
       return "boolean";
     case KeyType::Table:

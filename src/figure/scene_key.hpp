@@ -19,6 +19,8 @@ enum class KeyType {
   NumberOrTriple,  ///< one number for all three, or three
   StringList,
   NumberList,
+  TripleList,  ///< [[a, b, c], ...]: kept flat, three numbers a triple
+  PathFile,    ///< a path CSV file's name, relative to the scene file; kept as its rows, flat
   Boolean,
   Table,
   TableArray

@@ -13,6 +13,7 @@
 #include "figure/markup.hpp"
 #include "io/input_error.hpp"
 #include "io/manipulator_file.hpp"
+#include "io/path_csv.hpp"
 #include "io/toml_diagnostics.hpp"
 
 namespace loci {
@@ -132,6 +133,11 @@ bool hasType(const toml::node& n, KeyType t) {
       return allOf(isString, std::nullopt);
     case KeyType::NumberList:
       return allOf(isNumber, std::nullopt);
+    case KeyType::TripleList:
+      return allOf([&](const toml::node& e) { return hasType(e, KeyType::NumberTriple); },
+                   std::nullopt);
+    case KeyType::PathFile:
+      return n.is_string();
     case KeyType::Boolean:
       return n.is_boolean();
     case KeyType::Table:
@@ -333,6 +339,14 @@ PanelValue panelValue(const toml::node& n, KeyType type) {
       v.value = numbers;
       break;
     }
+    case KeyType::TripleList: {
+      std::vector<double> numbers;
+      for (const toml::node& triple : *n.as_array())
+        for (const toml::node& e : *triple.as_array())
+          numbers.push_back(e.value<double>().value_or(0));
+      v.value = numbers;
+      break;
+    }
     default:
       v.value = n.value<double>().value_or(0);
       break;
@@ -340,8 +354,91 @@ PanelValue panelValue(const toml::node& n, KeyType type) {
   return v;
 }
 
-void readPanel(const toml::table& t, const std::string& path, PanelKinds kinds, Panel& panel,
-               TomlDiagnostics& d) {
+/// A path file named by a panel's key, read with the scene's convention, relative to the scene
+/// file, and kept as its rows (t, q1, q2, q3, flat); false (reported) when it cannot be.
+bool readPathOption(const toml::node& n, const std::string& path, const Scene& scene, Panel& panel,
+                    TomlDiagnostics& d) {
+  const std::string name = n.value<std::string>().value_or("");
+  const std::filesystem::path file =
+      std::filesystem::path(scene.file).parent_path() / std::filesystem::path(name);
+  try {
+    const PathFile loaded = readPathCsv(file, *scene.parametrisation);
+    if (loaded.columns == PathColumns::Lengths) {
+      d.error(n.source(), path + ": " + file.string() +
+                              " is a path of lengths; a figure draws a path of coordinates "
+                              "(its orientations do not depend on an assembly mode)");
+      return false;
+    }
+    PanelValue v;
+    v.at = positionOf(n.source());
+    std::vector<double> rows;
+    for (const PathRow& row : loaded.rows)
+      rows.insert(rows.end(), {row.t, row.values[0], row.values[1], row.values[2]});
+    v.value = rows;
+    panel.options.emplace(path.substr(path.rfind('.') + 1), v);
+    return true;
+  } catch (const InputError& e) {
+    d.error(n.source(), path + ": " + e.what());
+    return false;
+  }
+}
+
+/// The poses of a panel's marks and paths lie in the scene's domain: in a plane, at its fixed
+/// coordinate's value (a path that left the plane would cross loci the panel does not show)
+/// and within its ranges; in a volume, within its ranges (and the rotation vector's ball).
+void checkPointsInDomain(const toml::table& t, const std::string& path, const Scene& scene,
+                         const Panel& panel, TomlDiagnostics& d) {
+  const Parametrisation& c = *scene.parametrisation;
+  for (const SceneKey& k : panel.kind->keys()) {
+    if (k.type != KeyType::TripleList && k.type != KeyType::PathFile) continue;
+    const auto it = panel.options.find(k.key);
+    if (it == panel.options.end()) continue;
+    const std::vector<double>& flat = std::get<std::vector<double>>(it->second.value);
+    const std::size_t stride = k.type == KeyType::PathFile ? 4 : 3;
+    const std::size_t offset = stride - 3;
+    const toml::node* n = t.get(k.key);
+    for (std::size_t at = 0; at + stride <= flat.size(); at += stride) {
+      const Vec3 q(flat[at + offset], flat[at + offset + 1], flat[at + offset + 2]);
+      const std::string which =
+          path + "." + std::string(k.key) +
+          (k.type == KeyType::PathFile
+               ? " (row " + std::to_string(at / stride + 1) + ", t = " + shortNumber(flat[at]) + ")"
+               : "[" + std::to_string(at / stride) + "]");
+      const std::string pose =
+          "(" + shortNumber(q[0]) + ", " + shortNumber(q[1]) + ", " + shortNumber(q[2]) + ")";
+      std::string problem;
+      const auto outside = [&](int axis, const std::array<double, 2>& range) {
+        const double slack = 1e-9 * (1 + std::abs(range[1] - range[0]));
+        if (q[axis] < range[0] - slack || q[axis] > range[1] + slack)
+          problem = std::string(c.coordinates[axis].key) + " = " + shortNumber(q[axis]) +
+                    " is outside the range " + shortNumber(range[0]) + " to " +
+                    shortNumber(range[1]);
+      };
+      if (const Plane* p = std::get_if<Plane>(&scene.domain)) {
+        if (std::abs(q[p->fixedAxis] - p->fixedDeg) > 1e-9 * (1 + std::abs(p->fixedDeg)))
+          problem = std::string(c.coordinates[p->fixedAxis].key) + " = " +
+                    shortNumber(q[p->fixedAxis]) + ", not the plane's " + shortNumber(p->fixedDeg) +
+                    (k.type == KeyType::PathFile ? ": a path drawn on a plane must lie in it "
+                                                   "(draw it on a volume)"
+                                                 : ": a mark must lie in the plane");
+        else
+          outside(p->uAxis(), p->uRange), outside(p->vAxis(), p->vRange);
+      } else if (const Volume* v = std::get_if<Volume>(&scene.domain)) {
+        for (int axis = 0; axis < 3 && problem.empty(); ++axis) outside(axis, v->ranges[axis]);
+        if (problem.empty() && v->ballRadiusDeg > 0 && q.norm() > v->ballRadiusDeg * (1 + 1e-12))
+          problem = "|r| = " + shortNumber(q.norm()) + "° is outside the ball of radius " +
+                    shortNumber(v->ballRadiusDeg) + "°";
+      }
+      if (!problem.empty()) {
+        d.error(n ? n->source() : t.source(), which + ": " + pose + ": " + problem);
+        return;
+      }
+    }
+  }
+}
+
+void readPanel(const toml::table& t, const std::string& path, const Scene& scene, PanelKinds kinds,
+               Panel& panel, TomlDiagnostics& d) {
   panel.at = positionOf(t.source());
   const toml::node* kindNode = t.get("kind");
   if (kindNode && kindNode->is_string()) {
@@ -391,10 +488,14 @@ void readPanel(const toml::table& t, const std::string& path, PanelKinds kinds, 
   bool optionsRead = true;
   for (const SceneKey& k : panel.kind->keys())
     if (const toml::node* n = t.get(k.key)) {
-      if (hasType(*n, k.type))
-        panel.options.emplace(std::string(k.key), panelValue(*n, k.type));
-      else
+      if (!hasType(*n, k.type)) {
         optionsRead = false;
+      } else if (k.type == KeyType::PathFile) {
+        optionsRead =
+            readPathOption(*n, path + "." + std::string(k.key), scene, panel, d) && optionsRead;
+      } else {
+        panel.options.emplace(std::string(k.key), panelValue(*n, k.type));
+      }
     }
   if (!fieldsRead || !optionsRead) return;  // already reported
   panel.kind->check(panel, [&](std::string_view key, const std::string& message) {
@@ -488,7 +589,7 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
       const toml::table& t = *panels->get(k)->as_table();
       const std::string path = "panels[" + std::to_string(k) + "]";
       Panel panel;
-      readPanel(t, path, kinds, panel, d);
+      readPanel(t, path, scene, kinds, panel, d);
       if (panel.kind && (plane || volume) && panel.kind->domain() != kindOf(scene.domain)) {
         const bool wantsPlane = panel.kind->domain() == DomainKind::Plane;
         const std::string kind(panel.kind->name());
@@ -508,6 +609,7 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
                 (panel.kind->levelSetSpace(panel) == LevelSetSpace::Lengths ? "the coordinates"
                                                                             : "actuator lengths") +
                 "; the panels of one scene draw them in one space");
+      if (panel.kind && (plane || volume)) checkPointsInDomain(t, path, scene, panel, d);
       scene.panels.push_back(panel);
     }
   }

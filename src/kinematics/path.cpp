@@ -186,6 +186,14 @@ Sample leastOver(TurnedLength& path, const std::vector<Sample>& samples, std::si
 
 }  // namespace
 
+std::vector<PathCrossing> pathCrossings(const Manipulator& m, const Parametrisation& p,
+                                        const std::vector<PathRow>& rows) {
+  std::vector<PathCrossing> crossings;
+  for (std::size_t k = 0; k + 1 < rows.size(); ++k)
+    findCrossings(m, p, stretchBetween(p, rows[k], rows[k + 1]), crossings);
+  return crossings;
+}
+
 AnglePathReport analyseAnglePath(const Manipulator& m, const Parametrisation& p,
                                  const std::vector<PathRow>& rows, double margin) {
   if (rows.size() < 2) throw std::invalid_argument("a path needs two rows at least");

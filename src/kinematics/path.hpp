@@ -55,6 +55,10 @@ struct AnglePathReport {
 AnglePathReport analyseAnglePath(const Manipulator& m, const Parametrisation& p,
                                  const std::vector<PathRow>& rows, double margin);
 
+/// The crossings alone (as analyseAnglePath finds them), for figures.
+std::vector<PathCrossing> pathCrossings(const Manipulator& m, const Parametrisation& p,
+                                        const std::vector<PathRow>& rows);
+
 struct ModeEvent {
   enum class Kind { Singular, Lost };
   Kind kind;

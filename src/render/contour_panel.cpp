@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "fields/common_points.hpp"
@@ -26,6 +27,7 @@
 #include "kinematics/forward_position.hpp"
 #include "render/drawing.hpp"
 #include "render/figure.hpp"
+#include "render/overlays.hpp"
 #include "render/panel_canvas.hpp"
 #include "render/text.hpp"
 
@@ -36,6 +38,8 @@ constexpr std::array kContourKeys{
     SceneKey{"panels", "levels", KeyType::NumberList, "[0]",
              "Contour panels: the levels drawn, in the field's unit (mm⁶, mm); 1 to 16. Several "
              "levels are labelled on their curves."},
+    kMarksKey,
+    kPathKey,
 };
 
 const std::vector<double> kDefaultLevels{0.0};
@@ -167,6 +171,8 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     }
   }
 
+  const PanelOverlays overlays = panelOverlays(panel, scene);
+
   // The heading, and a key of the curve families drawn (only those drawn).
   std::string headingText =
       lociOnly ? "Singularity loci, " + std::string(d.label) + " = 0" : levelsText(f, levels);
@@ -190,6 +196,19 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
                          " with these lengths in the plane (loci fk's mode numbers)",
                      std::array<double, 3>{0, 0, 0});
   }
+  if (!overlays.path.empty()) {
+    char span[96];
+    std::snprintf(span, sizeof span, "━ the path, t from %.4g to %.4g", overlays.path.front().t,
+                  overlays.path.back().t);
+    key.emplace_back(span, std::array<double, 3>{0, 0, 0});
+    key.emplace_back(overlays.crossings.empty()
+                         ? "it does not cross det D_{ω} = 0"
+                         : "● where it crosses det D_{ω} = 0: " + crossingTimes(overlays.crossings),
+                     std::array<double, 3>{0, 0, 0});
+  }
+  if (!overlays.marks.empty())
+    key.emplace_back(overlays.marks.size() == 1 ? "○ the marked pose" : "○ the marked poses",
+                     std::array<double, 3>{0, 0, 0});
   if (d.zeroSetFactors && zero != levels.end() && !lengthsMeet) {
     const std::size_t n = static_cast<std::size_t>(zero - levels.begin());
     std::array<double, 3> own{kBlue[0], kBlue[1], kBlue[2]};
@@ -293,6 +312,30 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
         addText(r, std::to_string(modeNumbers[n]),
                 TextStyle{style.labelFont(), false, kBlack, true}, Anchor::inWorld(centres[n]),
                 VTK_TEXT_LEFT, VTK_TEXT_BOTTOM, 1.2 * radius, 1.2 * radius);
+  }
+
+  // The path, its crossings (filled discs) and the marks (rings), over the curves.
+  {
+    const double radius = 0.45 * labelHeight;
+    if (!overlays.path.empty()) {
+      Lines line;
+      for (std::size_t n = 0; n + 1 < overlays.path.size(); ++n) {
+        const Vec3& a = overlays.path[n].values;
+        const Vec3& b = overlays.path[n + 1].values;
+        line.add(at(a[p.uAxis()], a[p.vAxis()]) + Vec3(0, 0, 0.3),
+                 at(b[p.uAxis()], b[p.vAxis()]) + Vec3(0, 0, 0.3));
+      }
+      r->AddActor(line.actor(kBlack, 1.3 * style.line()));
+      std::vector<Vec3> centres;
+      for (const PathCrossing& x : overlays.crossings)
+        centres.push_back(at(x.anglesDeg[p.uAxis()], x.anglesDeg[p.vAxis()]));
+      r->AddActor(discsActor(centres, 1.4 * radius * k, 1.4 * radius * k, kWhite, 0.4));
+      r->AddActor(discsActor(centres, radius * k, radius * k, kBlack, 0.5));
+    }
+    std::vector<Vec3> marks;
+    for (const Vec3& q : overlays.marks) marks.push_back(at(q[p.uAxis()], q[p.vAxis()]));
+    r->AddActor(discsActor(marks, 1.3 * radius * k, 1.3 * radius * k, kBlack, 0.6));
+    r->AddActor(discsActor(marks, 0.7 * radius * k, 0.7 * radius * k, kWhite, 0.7));
   }
 
   // Heading and key, centred over the frame and standing on it (the frame may sit lower than

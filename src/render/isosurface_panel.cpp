@@ -17,13 +17,16 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -32,10 +35,12 @@
 #include "figure/statements.hpp"
 #include "figure/ticks.hpp"
 #include "figure/titles.hpp"
+#include "kinematics/inverse_position.hpp"
 #include "render/colour_bar.hpp"
 #include "render/draining_mapper.hpp"
 #include "render/drawing.hpp"
 #include "render/figure.hpp"
+#include "render/overlays.hpp"
 #include "render/panel_canvas.hpp"
 #include "render/text.hpp"
 
@@ -59,6 +64,8 @@ constexpr std::array kKeys{
     SceneKey{"panels", "cut_normal", KeyType::NumberTriple, "(no cut)",
              "Isosurface panels: the cutting plane's normal; the part of the surface on the side "
              "it points to is cut away, showing the inside."},
+    kMarksKey,
+    kPathKey,
 };
 
 constexpr double kSide = 360;  // world units of the box's longest side
@@ -357,6 +364,20 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
   if (const double radius = fig.volume().volume.ballRadiusDeg; radius > 0 && !lengths)
     notes.push_back("grey circles: the ball |r| = " + formatNumber(radius) + "°");
   if (const std::string cut = cutText(panel, box); !cut.empty()) notes.push_back(cut);
+  const PanelOverlays overlays = panelOverlays(panel, scene);
+  if (!overlays.path.empty()) {
+    char span[96];
+    std::snprintf(span, sizeof span, "black line: the path, t from %.4g to %.4g",
+                  overlays.path.front().t, overlays.path.back().t);
+    notes.emplace_back(span);
+    notes.emplace_back("(drawn over the surface, never hidden by it)");
+    notes.push_back(overlays.crossings.empty()
+                        ? "it does not cross " + name + " = 0"
+                        : "black balls: where it crosses, " + crossingTimes(overlays.crossings));
+  }
+  if (!overlays.marks.empty())
+    notes.push_back(overlays.marks.size() == 1 ? "green ball: the marked pose"
+                                               : "green balls: the marked poses");
   const double swatch = 0.8 * measureText("0", heading)[1];
   double entryWidth = measureText(legendTitle, heading)[0] - swatch - gap;
   for (const std::string& e : entries) entryWidth = std::max(entryWidth, measureText(e, label)[0]);
@@ -416,6 +437,45 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
     r->AddActor(circles.actor(kGrey, style.grid()));
   }
   frameCamera(r, box, view, addBox(r, box, view, style, worldPerPixel));
+
+  // The path, its crossings and the marks, where the panel draws its poses (their coordinates,
+  // or their lengths), over the surface: a path inside the surface's folds would be hidden.
+  vtkRenderer* over = overlays.path.empty() && overlays.marks.empty() ? r : canvas.addOverlay(r);
+  const Parametrisation& c = *scene.parametrisation;
+  const auto placed = [&](const Vec3& q) {
+    return box.world(
+        lengths ? actuatorLengths(scene.manipulator, c.orientation(radians(q)).rotation) : q);
+  };
+  if (!overlays.path.empty()) {
+    Lines line;
+    const int pieces = lengths ? 16 : 1;  // a straight stretch of coordinates bends in lengths
+    for (std::size_t n = 0; n + 1 < overlays.path.size(); ++n)
+      for (int k = 0; k < pieces; ++k) {
+        const Vec3& a = overlays.path[n].values;
+        const Vec3 step = (overlays.path[n + 1].values - a) / pieces;
+        line.add(placed(a + k * step), placed(a + (k + 1) * step));
+      }
+    over->AddActor(line.actor(kBlack, 1.5 * style.line()));
+  }
+  const auto balls = [&](const std::vector<Vec3>& at, const double colour[3]) {
+    for (const Vec3& q : at) {
+      vtkNew<vtkSphereSource> ball;
+      ball->SetCenter(placed(q).data());
+      ball->SetRadius(5 * worldPerPixel * style.scale);
+      ball->SetThetaResolution(16);
+      ball->SetPhiResolution(12);
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(ball->GetOutputPort());
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+      over->AddActor(actor);
+    }
+  };
+  std::vector<Vec3> crossings;
+  for (const PathCrossing& x : overlays.crossings) crossings.push_back(x.anglesDeg);
+  balls(crossings, kBlack);
+  balls(overlays.marks, kGreen);
 
   // The legend: its title, then a swatch and a label per side.
   const double x0 = W - column + 2 * gap;

@@ -17,4 +17,14 @@ vtkRenderer* PanelCanvas::addRenderer(double x0, double y0, double x1, double y1
   return r;  // the window holds it
 }
 
+vtkRenderer* PanelCanvas::addOverlay(vtkRenderer* under) {
+  vtkNew<vtkRenderer> r;
+  r->SetViewport(under->GetViewport());
+  r->SetLayer(1);
+  r->SetActiveCamera(under->GetActiveCamera());
+  if (window_->GetNumberOfLayers() < 2) window_->SetNumberOfLayers(2);
+  window_->AddRenderer(r);
+  return r;
+}
+
 }  // namespace loci

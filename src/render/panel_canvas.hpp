@@ -43,6 +43,9 @@ class PanelCanvas {
 
   /// A white renderer over [x0, x1] × [y0, y1] of the panel, in pixels from its bottom left.
   vtkRenderer* addRenderer(double x0, double y0, double x1, double y1);
+  /// A renderer over `under` (the window's second layer), with its viewport and camera, that
+  /// clears the depth `under` leaves: what it draws is never hidden by what `under` draws.
+  vtkRenderer* addOverlay(vtkRenderer* under);
 
  private:
   vtkRenderWindow* window_;

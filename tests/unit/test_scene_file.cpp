@@ -10,6 +10,7 @@
 #include <string>
 
 #include "io/input_error.hpp"
+#include "io/path_csv.hpp"
 #include "io/scene_file.hpp"
 #include "render/panel_kinds.hpp"
 
@@ -313,6 +314,38 @@ levels = [0]
                          "is a surface panel)"),
             std::string::npos)
       << message;
+}
+
+}  // namespace
+}  // namespace loci
+
+namespace loci {
+namespace {
+
+TEST(SceneFile, APathAndMarksAreReadAsTheirPosesInTheDomain) {
+  const Scene plane = loadSceneFile(LOCI_SCENES "/path-example.toml", panelKinds()).scene;
+  const PathFile csv = readPathCsv(LOCI_SCENES "/path-example.csv", *plane.parametrisation);
+  const std::vector<double> rows = plane.panels[0].numbers("path", {});
+  ASSERT_EQ(rows.size(), 4 * csv.rows.size());
+  for (std::size_t k = 0; k < csv.rows.size(); ++k) {
+    EXPECT_EQ(rows[4 * k], csv.rows[k].t);
+    EXPECT_EQ(rows[4 * k + 1], 30.0);  // in the plane θ1 = 30°
+    EXPECT_EQ(rows[4 * k + 3], csv.rows[k].values[2]);
+  }
+  EXPECT_EQ(plane.panels[0].numbers("marks", {}), (std::vector<double>{30, 130, 230}));
+  const Scene volume = loadSceneFile(LOCI_SCENES "/path-volume.toml", panelKinds()).scene;
+  EXPECT_EQ(volume.panels[0].numbers("path", {}).size(), 4u * 241);
+}
+
+TEST(SceneFile, APathOrAMarkOffThePlaneIsRefused) {
+  const std::string plane =
+      "[plane]\nfixed = \"theta2\"\nvalue = 90\nstep = 5\n"
+      "[[panels]]\nkind = \"contour\"\nfields = [\"det_D\"]\n";
+  EXPECT_NO_THROW(parseSceneText(plane + "marks = [[10, 90, 20]]\n", "test.toml", panelKinds()));
+  EXPECT_THROW(parseSceneText(plane + "marks = [[10, 91, 20]]\n", "test.toml", panelKinds()),
+               InputError);
+  EXPECT_THROW(parseSceneText(plane + "marks = [[10, 90, 361]]\n", "test.toml", panelKinds()),
+               InputError);  // outside the plane's range of θ3
 }
 
 }  // namespace

@@ -17,6 +17,19 @@
 namespace loci {
 namespace {
 
+/// `data` in one colour, unlit, lifted by `zLift` in world z.
+vtkSmartPointer<vtkActor> unlitActor(vtkPolyData* data, const double colour[3], double zLift) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(data);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+  actor->GetProperty()->LightingOff();
+  actor->SetPosition(0, 0, zLift);
+  return actor;
+}
+
 constexpr const char* kFontFile = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 }  // namespace
@@ -97,15 +110,8 @@ vtkSmartPointer<vtkPolyData> thinnedForDrawing(vtkPolyData* curves, double step,
 
 vtkSmartPointer<vtkActor> curveActor(vtkPolyData* data, const double colour[3], double width,
                                      double zLift) {
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(data);
-  mapper->ScalarVisibilityOff();
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+  auto actor = unlitActor(data, colour, zLift);
   actor->GetProperty()->SetLineWidth(width);
-  actor->GetProperty()->LightingOff();
-  actor->SetPosition(0, 0, zLift);
   return actor;
 }
 
@@ -125,15 +131,7 @@ vtkSmartPointer<vtkActor> discsActor(const std::vector<Vec3>& centres, double ra
   vtkNew<vtkPolyData> data;
   data->SetPoints(points);
   data->SetPolys(polygons);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(data);
-  mapper->ScalarVisibilityOff();
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
-  actor->GetProperty()->LightingOff();
-  actor->SetPosition(0, 0, zLift);
-  return actor;
+  return unlitActor(data, colour, zLift);
 }
 
 }  // namespace loci

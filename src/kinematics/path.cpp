@@ -20,8 +20,11 @@ double timeTolerance(double t) {
   return std::max(1e-9, 4 * std::numeric_limits<double>::epsilon() * std::abs(t));
 }
 
-/// Clearances along the path are resolved to this (radians).
-constexpr double kClearanceResolution = 1e-6;
+/// Clearances along the path are bounded to this (radians): no stretch below the margin by more
+/// than half of it is missed, and the least clearance is found to it by branch and bound, then
+/// polished by golden-section search about the best sample. (Finer would cost a sample per
+/// resolution step wherever a path runs at a constant clearance.)
+constexpr double kClearanceResolution = 1e-4;
 
 /// One linear piece of a path of coordinates, in radians.
 struct Stretch {
@@ -174,13 +177,31 @@ void refineGap(TurnedLength& path, const Sample& a, const Sample& b, Sample& bes
   }
 }
 
-/// The least clearance over samples[first..last] and the gaps between them.
+/// The least clearance over samples[first..last] and the gaps between them: branch and bound to
+/// kClearanceResolution, then golden-section search within that of the best sample.
 Sample leastOver(TurnedLength& path, const std::vector<Sample>& samples, std::size_t first,
                  std::size_t last) {
   Sample best = samples[first];
   for (std::size_t k = first; k <= last; ++k)
     if (samples[k].clearance < best.clearance) best = samples[k];
   for (std::size_t k = first; k < last; ++k) refineGap(path, samples[k], samples[k + 1], best);
+  const double golden = 0.5 * (std::sqrt(5.0) - 1);
+  double a = std::max(samples[first].s, best.s - 2 * kClearanceResolution);
+  double b = std::min(samples[last].s, best.s + 2 * kClearanceResolution);
+  Sample left = path.sampleAt(b - golden * (b - a)), right = path.sampleAt(a + golden * (b - a));
+  for (int step = 0; step < 40 && b - a > 1e-12; ++step) {
+    if (left.clearance < right.clearance) {
+      b = right.s;
+      right = left;
+      left = path.sampleAt(b - golden * (b - a));
+    } else {
+      a = left.s;
+      left = right;
+      right = path.sampleAt(a + golden * (b - a));
+    }
+  }
+  for (const Sample& s : {left, right})
+    if (s.clearance < best.clearance) best = s;
   return best;
 }
 

@@ -50,8 +50,8 @@ struct AnglePathReport {
 ///
 /// The clearance along the path: computed where it matters and bounded elsewhere (it is
 /// 1-Lipschitz, and the path moves at most Σ |ω| dt), so that no stretch of the path below
-/// `margin` is missed (to 1e-6 rad). A near miss is the least clearance of a stretch below the
-/// margin that has no crossing (one per stretch; golden-section search about the least sample).
+/// `margin` by more than 5e-5 rad is missed. A near miss is the least clearance of a stretch below
+/// the margin that has no crossing (one per stretch; golden-section search about the least sample).
 AnglePathReport analyseAnglePath(const Manipulator& m, const Parametrisation& p,
                                  const std::vector<PathRow>& rows, double margin);
 

@@ -128,7 +128,8 @@ int reportLengths(const PathFile& path, const std::string& name, const Parametri
                 ? "the mode is lost: it meets another at a fold and no orientation continues it"
                 : "the mode passes a singularity (det D_ω = 0)")
         << "  " << coordinatesText(c, anglesOf(e.rotation)) << "\n";
-  out << (clear ? "clear         the mode keeps clear of the singularity loci by the margin\n"
+  out << (clear ? "clear         the mode keeps clear of the singularity loci by the margin at "
+                  "every row\n"
                 : "not clear     the mode meets the singularity loci or comes within the margin\n");
   return clear ? kExitSuccess : kExitFailure;
 }

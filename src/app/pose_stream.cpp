@@ -69,6 +69,9 @@ class Triples {
   /// Whether the next line is already there (else the writer would wait for it: flush first).
   bool buffered() const { return lines_->buffered(); }
 
+  /// "NAME:LINE: " of the line last read.
+  std::string where() const { return lines_->where(); }
+
  private:
   std::unique_ptr<std::ifstream> file_;
   std::optional<TextLines> lines_;
@@ -247,7 +250,12 @@ void streamForwardPositions(const StreamInput& input, const Manipulator& m,
   }
   Lines lines(out, header);
   while (const std::optional<Vec3> lengths = triples.next()) {
-    const std::vector<FkMode> modes = analyseModes(m, c, *lengths);
+    std::vector<FkMode> modes;
+    try {
+      modes = analyseModes(m, c, *lengths);
+    } catch (const InputError& e) {  // a continuum of orientations for these lengths
+      throw InputError(triples.where() + e.what());
+    }
     std::string& line = lines.text();
     if (input.json) {
       line += modesJson(*lengths, modes, c).dump();

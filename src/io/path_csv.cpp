@@ -71,6 +71,13 @@ PathFile parsePathCsv(std::istream& in, const std::string& name, const Parametri
                        " does not follow t = " + previousT + " of line " +
                        std::to_string(previousLine) + ": t must increase");
     const Vec3 row(values[1], values[2], values[3]);
+    // The rotation vector's bound on how fast R turns grows as e^|r|: within a turn it is
+    // useful (and every rotation has a vector within half of one).
+    if (file.columns == PathColumns::Coordinates && c.ballRadiusDeg() > 0 &&
+        row.norm() > 2 * c.ballRadiusDeg())
+      throw InputError(where + "|r| = " + std::to_string(row.norm()) + "° is beyond " +
+                       std::to_string(static_cast<int>(2 * c.ballRadiusDeg())) +
+                       "°: a rotation vector of a path is at most a turn");
     if (!file.rows.empty() &&
         !((row - file.rows.back().values) / (values[0] - file.rows.back().t)).allFinite())
       throw InputError(where + "t = " + std::string(fields[0]) + " is too close to t = " +

@@ -58,8 +58,10 @@ std::vector<std::string_view> splitFields(std::string_view line) {
 }
 
 std::optional<double> parseNumber(std::string_view text) {
+  const std::size_t typed = text.size();
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  if (text.empty() || text.front() == '+') return std::nullopt;
+  if (text.empty() || text.front() == '+' || (text.size() < typed && text.front() == '-'))
+    return std::nullopt;
   double value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (end != text.data() + text.size()) return std::nullopt;

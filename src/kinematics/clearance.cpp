@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <queue>
+#include <stdexcept>
 #include <vector>
 
 #include "kinematics/rotation.hpp"
@@ -234,6 +235,8 @@ Clearance singularityClearance(const Manipulator& m, const Mat3& rotation,
     return result;
   }
 
+  if (!(options.tolerance > 0) || !std::isfinite(options.tolerance))
+    throw std::invalid_argument("singularityClearance: the tolerance must be a number > 0");
   const double tolerance = std::max(options.tolerance, 1e-15);
   const double smallestHalf = tolerance / 8;
   // Until a singular orientation is found, cells are kept out to π itself (|r| ≤ π is all of

@@ -14,9 +14,12 @@
 /// centre: bisection on the ray and a local descent to the nearest point of the surface give a
 /// new best. Cells farther than the best less the tolerance are dropped.
 ///
-/// Guarantee: the result is a singular orientation (|det D_ω| ≤ 1e-12 H, or a sign change
-/// bracketed to 1e-15 rad) at the angle `angle`, and no orientation nearer than
-/// `lowerBound` ≥ angle − tolerance is singular. Rounding aside, this is proof, not sampling.
+/// Guarantee: no orientation nearer than `lowerBound` = angle − tolerance is singular (up to the
+/// rounding of det D_ω), and `nearest`, at `angle`, is singular: |det D_ω| ≤ 1e-13 H after the
+/// projection onto the surface, or a sign change of det D_ω bracketed on a ray to 1e-16 of its
+/// length, or — only where det D_ω touches 0 without changing sign — a cell of size tolerance / 8
+/// that could not be cleared. There is always one (an R that turns B_1 onto the line of A_1 makes
+/// a row of D_ω zero), so `found` is false only in theory. Proof by bounds, not sampling.
 #pragma once
 
 #include "kinematics/manipulator.hpp"
@@ -39,7 +42,7 @@ struct Clearance {
 
 /// The clearance of `rotation` from the type II singularities of `m` (see the file comment).
 /// Zero at a singular orientation (|det D_ω| ≤ 1e-12 H), and so for every orientation of a
-/// design with det D_ω ≡ 0.
+/// design with det D_ω ≡ 0. Throws std::invalid_argument for a tolerance that is not > 0.
 Clearance singularityClearance(const Manipulator& m, const Mat3& rotation,
                                const ClearanceOptions& options = {});
 

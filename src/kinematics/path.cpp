@@ -14,10 +14,12 @@
 namespace loci {
 namespace {
 
-/// Crossings are bracketed to 1e-9 in t, or to 4 units in the last place of t where that is
+/// Crossings are bracketed to 1e-9 in t — to 1e-9 of the stretch where it is shorter than 1, so
+/// that the tolerance scales with the path — or to 4 units in the last place of t where that is
 /// coarser.
-double timeTolerance(double t) {
-  return std::max(1e-9, 4 * std::numeric_limits<double>::epsilon() * std::abs(t));
+double timeTolerance(double t, double stretch) {
+  return std::max(1e-9 * std::min(1.0, stretch),
+                  4 * std::numeric_limits<double>::epsilon() * std::abs(t));
 }
 
 /// Clearances along the path are bounded to this (radians): no stretch below the margin by more
@@ -64,6 +66,10 @@ void findCrossings(const Manipulator& m, const Parametrisation& p, const Stretch
     double a, b;
     Value va, vb;
   };
+  const auto tolerance = [&](double t) { return timeTolerance(t, s.t1 - s.t0); };
+  // det D_ω at rounding's level: the path runs in the singular surface (or the design is
+  // singular everywhere); a piece with both ends there is one touch, not halved further.
+  const double singular = 1e-12 * h;
   std::vector<Piece> pending{{s.t0, s.t1, valueAt(m, p, s, s.t0), valueAt(m, p, s, s.t1)}};
   while (!pending.empty()) {
     const Piece piece = pending.back();
@@ -76,7 +82,7 @@ void findCrossings(const Manipulator& m, const Parametrisation& p, const Stretch
     if (monotone) {  // exactly one zero: bisect it
       double a = piece.a, b = piece.b;
       const bool atA = positive(piece.va.f);
-      while (b - a > timeTolerance(b)) {
+      while (b - a > tolerance(b)) {
         const double middle = 0.5 * (a + b);
         if (middle <= a || middle >= b) break;
         (positive(valueAt(m, p, s, middle).f) == atA ? a : b) = middle;
@@ -86,7 +92,9 @@ void findCrossings(const Manipulator& m, const Parametrisation& p, const Stretch
       continue;
     }
     const double middle = 0.5 * (piece.a + piece.b);
-    if (width <= timeTolerance(piece.b) || middle <= piece.a || middle >= piece.b) {
+    const bool alongTheSurface =
+        std::abs(piece.va.f) <= singular && std::abs(piece.vb.f) <= singular;
+    if (alongTheSurface || width <= tolerance(piece.b) || middle <= piece.a || middle >= piece.b) {
       out.push_back({middle, degrees(s.at(middle)), !change});
       continue;
     }
@@ -209,9 +217,24 @@ Sample leastOver(TurnedLength& path, const std::vector<Sample>& samples, std::si
 
 std::vector<PathCrossing> pathCrossings(const Manipulator& m, const Parametrisation& p,
                                         const std::vector<PathRow>& rows) {
-  std::vector<PathCrossing> crossings;
+  std::vector<PathCrossing> found;
   for (std::size_t k = 0; k + 1 < rows.size(); ++k)
-    findCrossings(m, p, stretchBetween(p, rows[k], rows[k + 1]), crossings);
+    findCrossings(m, p, stretchBetween(p, rows[k], rows[k + 1]), found);
+  // One place, once: a zero at a row is found by the stretches on both sides (two sign
+  // changes there are none: a touch), and touches side by side are one.
+  std::vector<PathCrossing> crossings;
+  for (const PathCrossing& c : found) {
+    if (!crossings.empty()) {
+      PathCrossing& last = crossings.back();
+      const double near = 4 * timeTolerance(c.t, 1.0);
+      if (c.t - last.t <= near && (last.touch || c.touch || c.t == last.t)) {
+        // Two sign changes make none; a sign change beside a touch is that sign change.
+        last.touch = last.touch == c.touch;
+        continue;
+      }
+    }
+    crossings.push_back(c);
+  }
   return crossings;
 }
 
@@ -220,15 +243,17 @@ AnglePathReport analyseAnglePath(const Manipulator& m, const Parametrisation& p,
   if (rows.size() < 2) throw std::invalid_argument("a path needs two rows at least");
   AnglePathReport report;
   TurnedLength path(m, p, rows);
-  for (const Stretch& s : path.stretches()) findCrossings(m, p, s, report.crossings);
+  report.crossings = pathCrossings(m, p, rows);
 
   // Samples: step by the clearance above the margin, at least by half the margin, then filled
   // in wherever the bound between two samples dips below the margin.
-  const double least = margin > 0 ? margin / 2 : radians(0.5);
+  // (At least the resolution, and a step that moves s.)
+  const double least = std::max(margin > 0 ? margin / 2 : radians(0.5), kClearanceResolution);
   std::vector<Sample> samples{path.sampleAt(0)};
   while (samples.back().s < path.total()) {
     const Sample a = samples.back();
-    const double step = std::max(a.clearance - margin, least);
+    const double step =
+        std::max({a.clearance - margin, least, 8 * std::numeric_limits<double>::epsilon() * a.s});
     walkGap(path, a, path.sampleAt(std::min(path.total(), a.s + step)), margin, samples);
   }
 
@@ -261,6 +286,15 @@ AnglePathReport analyseAnglePath(const Manipulator& m, const Parametrisation& p,
         report.minClearance = n.clearance;
         report.minClearanceT = n.t;
       }
+    // A dip below the margin too shallow for the samples to show, found by the refinement: a
+    // near miss too.
+    if (report.minClearance < margin &&
+        std::none_of(report.nearMisses.begin(), report.nearMisses.end(),
+                     [&](const PathNearMiss& n) { return n.t == report.minClearanceT; })) {
+      report.nearMisses.push_back({best.t, best.anglesDeg, best.clearance});
+      std::sort(report.nearMisses.begin(), report.nearMisses.end(),
+                [](const PathNearMiss& a, const PathNearMiss& b) { return a.t < b.t; });
+    }
   }
   report.clearancesComputed = path.computed;
   return report;
@@ -312,7 +346,7 @@ LengthPathReport followModeAlongPath(const Manipulator& m, const std::vector<Pat
         }
       }
       const bool clear = nearest < 0.5 * second && nearest <= 0.25;
-      if (!clear && target - t > timeTolerance(target)) {
+      if (!clear && target - t > timeTolerance(target, b.t - a.t)) {
         target = 0.5 * (t + target);
         continue;
       }

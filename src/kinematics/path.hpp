@@ -75,11 +75,13 @@ struct LengthPathReport {
 };
 
 /// The assembly mode `mode` (0-based, in forwardPosition's order at the first row) followed
-/// continuously along a path of lengths: at each row the forward-position mode nearest the one
-/// before, unambiguously (nearer than half the distance to any other), the step halved where it
-/// is not, to 1e-9 in t. The mode is Lost where no mode continues it (it has met another at a
-/// fold of the singular surface and both are gone), Singular where it passes det D_ω = 0 and
-/// goes on. Throws std::out_of_range when the first row has no mode `mode`.
+/// along a path of lengths: at each row the forward-position mode nearest the one before,
+/// unambiguously (nearer than half the distance to any other, and within 0.25 rad), the step
+/// halved where it is not, to 1e-9 in t. Between accepted steps the mode is taken to go on
+/// continuously: a heuristic, not a proof (two sign changes of det D_ω within one step go unseen).
+/// The mode is Lost where no mode continues it (it has met another at a fold of the singular
+/// surface and both are gone), Singular where it passes det D_ω = 0 and goes on. Throws
+/// std::out_of_range when the first row has no mode `mode`.
 LengthPathReport followModeAlongPath(const Manipulator& m, const std::vector<PathRow>& rows,
                                      int mode);
 

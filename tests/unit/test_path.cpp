@@ -161,6 +161,19 @@ TEST(Path, ANearMissOutAndBack) {
   EXPECT_NEAR(narrow.minClearance, atClose, 1e-6);
 }
 
+TEST(Path, APathAlongTheSurfaceIsOneTouchNotAnAvalanche) {
+  // B1 = −k A1: row 1 of D_ω vanishes wherever R fixes A1's axis, so rotating about x keeps
+  // det D_ω = 0 all along; and at a singular row both stretches see the same zero: once.
+  Manipulator m = paperManipulator();
+  m.base[0] = Vec3(300, 0, 0);
+  m.platform[0] = Vec3(-250, 0, 0);
+  const std::vector<PathRow> along{{0, Vec3(0, 0, 0)}, {1, Vec3(10, 0, 0)}, {2, Vec3(20, 0, 0)}};
+  const std::vector<PathCrossing> crossings = pathCrossings(m, xyz(), along);
+  ASSERT_GE(crossings.size(), 1u);
+  EXPECT_LE(crossings.size(), 2u);
+  for (const PathCrossing& c : crossings) EXPECT_TRUE(c.touch);
+}
+
 TEST(Path, FollowsTheModeOfAPathOfLengthsBackToItsRotations) {
   const Manipulator m = paperManipulator();
   std::vector<PathRow> rows;

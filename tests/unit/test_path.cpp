@@ -15,6 +15,7 @@
 #include "kinematics/jacobians.hpp"
 #include "kinematics/parametrisation.hpp"
 #include "kinematics/path.hpp"
+#include "kinematics/rotation.hpp"
 #include "kinematics/singularity.hpp"
 #include "test_support.hpp"
 
@@ -49,6 +50,38 @@ Vec3 interpolate(const std::vector<PathRow>& rows, double t) {
   while (k + 2 < rows.size() && rows[k + 1].t <= t) ++k;
   const double f = (t - rows[k].t) / (rows[k + 1].t - rows[k].t);
   return rows[k].values + f * (rows[k + 1].values - rows[k].values);
+}
+
+TEST(Path, TurnBoundsHoldAlongRandomLinesOfEveryParametrisation) {
+  // ω(t) = vee(Ṙ Rᵀ) and dω/dt by central differences along q(t) = q0 + t q̇, against the
+  // parametrisation's bounds (the crossings' certificates rest on them).
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int checked = 0;
+  for (const Parametrisation& p : parametrisations())
+    for (int line = 0; line < 20; ++line) {
+      const Vec3 q0 =
+          radians(Vec3(180 * u(test::rng()), 180 * u(test::rng()), 180 * u(test::rng())));
+      const Vec3 qDot(2 * u(test::rng()), 2 * u(test::rng()), 2 * u(test::rng()));
+      const double qNorm = std::max(q0.norm(), (q0 + qDot).norm());
+      const Parametrisation::TurnBounds bounds = p.turnBounds(qDot, qNorm);
+      const auto omega = [&](double t) {
+        constexpr double h = 1e-6;
+        const Mat3 r = p.orientation(q0 + t * qDot).rotation;
+        const Mat3 dr = (p.orientation(q0 + (t + h) * qDot).rotation -
+                         p.orientation(q0 + (t - h) * qDot).rotation) /
+                        (2 * h);
+        return vee(dr * r.transpose());
+      };
+      for (double t = 0.05; t < 1; t += 0.1) {
+        EXPECT_LE(omega(t).norm(), bounds.rate * (1 + 1e-6) + 1e-8) << p.name;
+        const double h = 1e-4;
+        EXPECT_LE(((omega(t + h) - omega(t - h)) / (2 * h)).norm(),
+                  bounds.acceleration * (1 + 1e-3) + 1e-5)
+            << p.name;
+        ++checked;
+      }
+    }
+  EXPECT_EQ(checked, 26 * 20 * 10);
 }
 
 TEST(Path, CrossesAKnownSingularPoseAtItsTime) {

@@ -16,7 +16,7 @@ target_link_libraries(kinematics_tests PRIVATE loci_kinematics GTest::gtest_main
 gtest_discover_tests(kinematics_tests PROPERTIES LABELS unit)
 
 # Unit tests of sampling and refinement: no VTK either.
-add_executable(fields_tests unit/test_sampling.cpp unit/test_refine.cpp
+add_executable(fields_tests unit/test_sampling.cpp unit/test_refine.cpp unit/test_field.cpp
   unit/test_common_points.cpp)
 target_link_libraries(fields_tests PRIVATE loci_fields GTest::gtest_main)
 gtest_discover_tests(fields_tests PROPERTIES LABELS unit)

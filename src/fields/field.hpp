@@ -29,6 +29,13 @@ struct SampleQuantities {
   double detDOmegaScale = 1;    ///< detDOmegaBound(m), Hadamard's bound on |det D_ω| (mm⁶)
 };
 
+/// The gradients, in the coordinates q (per radian), of what SampleQuantities holds.
+struct SampleGradients {
+  Vec3 detDOmega = Vec3::Zero();
+  Vec3 detE = Vec3::Zero();
+  Mat3 lengths = Mat3::Zero();  ///< row i: ∂L_i / ∂q
+};
+
 /// How exactly the vertices of a level set are refined: |f − level| ≤ tolerance, with the
 /// tolerance either relative to max |f| over the domain, or absolute in the field's unit.
 struct LevelResidual {
@@ -45,6 +52,8 @@ struct FieldDescriptor {
   bool signedAboutZero;      ///< a determinant: zero is where something is singular
   bool usesLengths;          ///< needs SampleQuantities::lengths
   double (*value)(const SampleQuantities&);
+  /// ∂ field / ∂q (per radian), by the product rule from the quantities and their gradients.
+  Vec3 (*gradient)(const SampleQuantities&, const SampleGradients&);
   LevelResidual residual;
   /// For det D: its zero set is the union of these factors' zero sets (det D = det E · det D_ω);
   /// drawn as the two, each a smooth curve family, exact where they cross.
@@ -78,6 +87,18 @@ SampleQuantities poseQuantities(const Manipulator& m, const Parametrisation& c,
 /// The value of `field` at coordinates q (degrees), by the per-pose kinematics.
 double evaluateField(Field field, const Manipulator& m, const Parametrisation& c,
                      const Vec3& coordinatesDeg);
+
+/// A field's value and its gradient ∂ field / ∂q_j (per degree), analytic.
+struct FieldValueAndGradient {
+  double value;
+  Vec3 gradient;
+};
+
+/// `field` and its analytic gradient at coordinates q (degrees), by the per-pose kinematics:
+/// det D_ω's by the product rule on its rows (kinematics/singularity.hpp), det E's in the
+/// parametrisation's closed form, ∂L_i/∂q_j = −A_iᵀ (∂R/∂q_j) B_i / L_i (from eq. 3).
+FieldValueAndGradient fieldValueAndGradient(Field field, const Manipulator& m,
+                                            const Parametrisation& c, const Vec3& coordinatesDeg);
 
 /// The refinement tolerance of `field`'s level sets, given max |f| over the domain.
 inline double levelTolerance(Field field, double maxAbs) {

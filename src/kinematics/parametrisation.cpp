@@ -158,6 +158,40 @@ Parametrisation::TurnBounds AxisProduct::turnBounds(const Vec3& qDot, double) co
   return {rate, rate * rate};
 }
 
+Parametrisation::DetEAndGradient AxisProduct::detEAndGradient(const Vec3& qRad) const {
+  Mat3 weights;
+  for (int k = 0; k < 3; ++k)
+    weights.row(k) =
+        Eigen::RowVector3d(factors_[k].weights[0], factors_[k].weights[1], factors_[k].weights[2]);
+  const Vec3 a0 = Vec3::Unit(static_cast<int>(factors_[0].axis));
+  const Vec3 a1 = Vec3::Unit(static_cast<int>(factors_[1].axis));
+  const Vec3 a2 = Vec3::Unit(static_cast<int>(factors_[2].axis));
+  const Eigen::RowVector3d w1 = weights.row(1);
+  const double angle = w1.dot(qRad), c = std::cos(angle), s = std::sin(angle);
+  const double detW = weights.determinant();
+  const Vec3 turned = basicRotation(factors_[1].axis, c, s) * a2;
+  const Vec3 turnedDerivative = basicRotationDerivative(factors_[1].axis, c, s) * a2;
+  const double value = detW * a0.dot(a1.cross(turned));
+  const double slope = detW * a0.dot(a1.cross(turnedDerivative));  // per radian of factor 1
+  return {value, slope * w1.transpose()};
+}
+
+Parametrisation::DetEAndGradient RotationVector::detEAndGradient(const Vec3& r) const {
+  const double theta = r.norm();
+  if (theta < 0.05) {
+    // The series 1 − θ²/12 + θ⁴/360 − θ⁶/20160 + θ⁸/1814400: its derivative over θ stays exact
+    // as θ → 0, where the closed form's h cos h − sin h cancels; the next terms are below 1e-21.
+    const double t2 = theta * theta;
+    return {1 + t2 * (-1.0 / 12 + t2 * (1.0 / 360 + t2 * (-1.0 / 20160 + t2 / 1814400))),
+            (-1.0 / 6 + t2 * (1.0 / 90 + t2 * (-1.0 / 3360 + t2 / 226800))) * r};
+  }
+  // 2 (1 − cos θ) / θ² = (sin h / h)², h = θ / 2, without the cancellation of 1 − cos θ.
+  const double h = theta / 2, sinc = std::sin(h) / h;
+  const double value = sinc * sinc;
+  const double slope = sinc * (h * std::cos(h) - std::sin(h)) / (h * h);  // d value / dθ
+  return {value, (slope / theta) * r};
+}
+
 Parametrisation::TurnBounds RotationVector::turnBounds(const Vec3& qDot, double qNorm) const {
   const double rate = qDot.norm();
   const double growth = qNorm < 1e-4 ? 0.5 + qNorm  // the series 1/2 + θ/3 + θ²/8 + …

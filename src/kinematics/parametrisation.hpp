@@ -69,6 +69,14 @@ class Parametrisation {
   };
   virtual TurnBounds turnBounds(const Vec3& qDot, double qNorm) const = 0;
 
+  /// det E(q) (ω = E q̇) and its gradient ∂ det E / ∂q_j (per radian), in closed form: exact
+  /// where E is singular too.
+  struct DetEAndGradient {
+    double value;
+    Vec3 gradient;
+  };
+  virtual DetEAndGradient detEAndGradient(const Vec3& qRad) const = 0;
+
   /// The radius (degrees) of the ball |q| ≤ radius that the coordinates are confined to, for a
   /// chart whose domain is a ball (the rotation vector's, 180°); 0 when they are not confined.
   virtual double ballRadiusDeg() const { return 0; }
@@ -95,6 +103,9 @@ class AxisProduct final : public Parametrisation {
   /// ω = Σ_k (w_k · q̇) a_k with a_k factor k's axis turned by the factors before it, so
   /// |ω| ≤ Σ_k |w_k · q̇| = S, and ȧ_k = ω_(<k) × a_k gives |dω/dt| ≤ S².
   TurnBounds turnBounds(const Vec3& qDot, double qNorm) const override;
+  /// E = [a_0, F_0 a_1, F_0 F_1 a_2] W (W the factors' weights, row k = w_k), so det E =
+  /// det W · a_0 · (a_1 × F_1 a_2), a function of factor 1's angle w_1 · q alone.
+  DetEAndGradient detEAndGradient(const Vec3& qRad) const override;
 
  private:
   std::array<RotationFactor, 3> factors_;
@@ -117,6 +128,8 @@ class RotationVector final : public Parametrisation {
   /// ω = J_l(r) ṙ with J_l's singular values at most 1, so |ω| ≤ |ṙ|; and
   /// |dJ_l/dt| ≤ Σ_k k |r|^(k−1) / (k + 1)! · |ṙ| = ((|r| − 1) e^|r| + 1) / |r|² · |ṙ|.
   TurnBounds turnBounds(const Vec3& qDot, double qNorm) const override;
+  /// det E = 2 (1 − cos θ) / θ², θ = |r|; its gradient is its derivative in θ times r / θ.
+  DetEAndGradient detEAndGradient(const Vec3& qRad) const override;
   /// |r| ≤ 180°: every rotation once, but for the half-turns (r and −r on the sphere).
   double ballRadiusDeg() const override { return 180; }
 };

@@ -169,5 +169,50 @@ TEST(JacobianDOmega, DoesNotDependOnTheConvention) {
               1e-12 * std::abs(jacobianDOmega(m, r).determinant()));
 }
 
+// The closed-form det E and its gradient, for every parametrisation, against det E read off
+// ∂R/∂q (angularVelocityMap) and its central differences.
+TEST(DetEAndGradient, MatchesTheAngularVelocityMapAndItsCentralDifferences) {
+  const auto detE = [](const Parametrisation& c, const Vec3& q) {
+    return angularVelocityMap(orientation(c, q)).determinant();
+  };
+  for (const Parametrisation& c : parametrisations())
+    for (int n = 0; n < 200; ++n) {
+      const Vec3 q = radians(randomAnglesDeg());
+      const Parametrisation::DetEAndGradient d = c.detEAndGradient(q);
+      EXPECT_NEAR(d.value, detE(c, q), 1e-13) << c.name << " at " << q.transpose();
+      const double h = 1e-5;
+      for (int j = 0; j < 3; ++j) {
+        const Vec3 step = h * Vec3::Unit(j);
+        const double difference = (detE(c, q + step) - detE(c, q - step)) / (2 * h);
+        EXPECT_NEAR(d.gradient[j], difference, 1e-8) << c.name << " ∂/∂q" << j + 1;
+      }
+    }
+}
+
+// The rotation vector near r = 0, where the closed form's gradient cancels: the series,
+// continuous with the closed form at the switch (θ = 0.05) and exact at 0 (det E = 1,
+// gradient 0).
+TEST(DetEAndGradient, RotationVectorIsSmoothThroughTheOrigin) {
+  const Parametrisation& c = *findParametrisation("rotvec");
+  EXPECT_EQ(c.detEAndGradient(Vec3::Zero()).value, 1.0);
+  EXPECT_EQ(c.detEAndGradient(Vec3::Zero()).gradient, Vec3::Zero());
+  const Vec3 axis = Vec3(1, -2, 2) / 3;
+  // Far from 0: the closed forms in long double, 2 (1 − cos θ) / θ² and its derivative
+  // 2 (θ sin θ − 2 (1 − cos θ)) / θ³, either side of the switch.
+  for (long double theta : {0.0499999L, 0.0500001L, 0.3L}) {
+    const Parametrisation::DetEAndGradient d = c.detEAndGradient(static_cast<double>(theta) * axis);
+    const long double value = 2 * (1 - std::cos(theta)) / (theta * theta);
+    const long double slope =
+        2 * (theta * std::sin(theta) - 2 * (1 - std::cos(theta))) / (theta * theta * theta);
+    EXPECT_NEAR(d.value, static_cast<double>(value), 1e-15);
+    EXPECT_MATRIX_NEAR(d.gradient, static_cast<double>(slope) * axis, 1e-14);
+  }
+  // Near 0, 1 − θ²/12 + θ⁴/360 − …, the next term below 1e-28 at θ = 1e-4.
+  const double theta = 1e-4, t2 = theta * theta;
+  const Parametrisation::DetEAndGradient d = c.detEAndGradient(theta * axis);
+  EXPECT_NEAR(d.value, 1 - t2 / 12 + t2 * t2 / 360, 1e-16);
+  EXPECT_MATRIX_NEAR(d.gradient, (-1.0 / 6 + t2 / 90) * theta * axis, 1e-18);
+}
+
 }  // namespace
 }  // namespace loci

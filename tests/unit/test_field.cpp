@@ -1,0 +1,57 @@
+/// @file test_field.cpp
+/// @brief Every field's analytic gradient (fieldValueAndGradient) against central differences
+/// of its per-pose value, in every parametrisation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fields/field.hpp"
+#include "kinematics/singularity.hpp"
+#include "test_support.hpp"
+
+namespace loci {
+namespace {
+
+TEST(FieldGradient, MatchesCentralDifferencesOfEveryFieldInEveryParametrisation) {
+  for (const Parametrisation& c : parametrisations())
+    for (int n = 0; n < 40; ++n) {
+      const Manipulator m = n < 10 ? paperManipulator() : test::randomManipulator();
+      const Vec3 q = test::randomAnglesDeg();
+      for (Field f : kAllFields) {
+        const FieldValueAndGradient d = fieldValueAndGradient(f, m, c, q);
+        // The scale of the field's rounding: Hadamard's bound for the determinants (det E is a
+        // number of order 1), the longest length for the lengths.
+        const double scale = describe(f).usesLengths           ? 1000.0
+                             : f == Field::DetE                ? 1.0
+                             : f == Field::DetDOmegaNormalised ? 1.0
+                                                               : detDOmegaBound(m);
+        EXPECT_NEAR(d.value, evaluateField(f, m, c, q), 1e-13 * scale) << fieldName(f);
+        const double h = 1e-4;  // degrees
+        for (int j = 0; j < 3; ++j) {
+          const Vec3 step = h * Vec3::Unit(j);
+          const double difference =
+              (evaluateField(f, m, c, q + step) - evaluateField(f, m, c, q - step)) / (2 * h);
+          EXPECT_NEAR(d.gradient[j], difference, 1e-9 * scale)
+              << c.name << ", " << fieldName(f) << ", ∂/∂q" << j + 1 << " at " << q.transpose();
+        }
+      }
+    }
+}
+
+// ∂L_i/∂q is row i of C⁻¹ D (eq. 8–9, L̇ = C⁻¹ D θ̇ with the paper's sign of D).
+TEST(FieldGradient, LengthsAreRowsOfTheJacobianOverTwiceTheLength) {
+  const Manipulator m = paperManipulator();
+  const Parametrisation& c = defaultParametrisation();
+  const Vec3 q(30, 130, 230);
+  const Orientation o = orientation(c, radians(q));
+  for (int i = 0; i < 3; ++i) {
+    const FieldValueAndGradient d = fieldValueAndGradient(kAllFields[3 + i], m, c, q);
+    for (int j = 0; j < 3; ++j) {
+      const double dij = -2.0 * m.base[i].dot(o.derivative[j] * m.platform[i]);  // eq. 9
+      EXPECT_NEAR(d.gradient[j], radians(dij / (2 * d.value)), 1e-12);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace loci

@@ -198,6 +198,45 @@ BENCHMARK_CAPTURE(BM_RenderFigure, fig08, "fig08")->Unit(benchmark::kMillisecond
 BENCHMARK_CAPTURE(BM_RenderFigure, volume_xyz, "volume-xyz")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RenderFigure, volume_rotvec, "volume-rotvec")->Unit(benchmark::kMillisecond);
 
+// One figure drawn with its surfaces from N × N vertices (the surface panels' `mesh` key), warm:
+// the drawing side of bench/mesh_tradeoff.sh's table; N = 0 leaves the default (the panel's
+// footprint).
+void BM_RenderSurfaceMesh(benchmark::State& state, const char* name) {
+  Scene scene = paperScene(name);
+  if (state.range(0) > 0)
+    for (Panel& panel : scene.panels)
+      if (panel.kind->name() == "surface")
+        panel.options["mesh"] = PanelValue{static_cast<double>(state.range(0)), {}};
+  Figure figure = computeFigure(scene);
+  OffscreenWindow window;
+  renderFigure(scene, figure, window);  // compile the shaders once
+  for (auto _ : state) renderFigure(scene, figure, window);
+}
+BENCHMARK_CAPTURE(BM_RenderSurfaceMesh, fig02, "fig02")
+    ->Arg(0)
+    ->Arg(61)
+    ->Arg(91)
+    ->Arg(121)
+    ->Arg(151)
+    ->Arg(181)
+    ->Arg(241)
+    ->Arg(301)
+    ->Arg(361)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_RenderSurfaceMesh, fig05, "fig05")
+    ->Arg(0)
+    ->Arg(61)
+    ->Arg(91)
+    ->Arg(121)
+    ->Arg(151)
+    ->Arg(181)
+    ->Arg(241)
+    ->Arg(301)
+    ->Arg(361)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // The twelve paper figures drawn one after another in one window, in `loci render`'s order (largest
 // first), with their fields computed and their shaders compiled beforehand: the drawing alone,
 // the floor under the whole batch.

@@ -73,6 +73,7 @@ add_library(loci_render STATIC
   render/panel_canvas.cpp
   render/panel_kinds.cpp
   render/png_image.cpp
+  render/surface_mesh.cpp
   render/text.cpp
   ${LOCI_PANEL_KINDS})
 # libOSMesa first, so that GL 1.1 symbols bind to it rather than to libGL (offscreen_window_osmesa.cpp).

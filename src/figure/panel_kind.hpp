@@ -63,9 +63,10 @@ class PanelKind {
     return LevelSetSpace::Coordinates;
   }
 
-  /// The memory (bytes) drawing it takes for a domain of `samples` samples, beyond the
-  /// sampled fields themselves; an estimate that errs on the high side.
-  virtual double estimateBytes(const Panel& panel, double samples) const = 0;
+  /// The memory (bytes) drawing it takes for a domain of `samples` samples in a figure of
+  /// `pixels` pixels, beyond the sampled fields themselves; an estimate that errs on the high
+  /// side.
+  virtual double estimateBytes(const Panel& panel, double samples, double pixels) const = 0;
 
   /// A short phrase (markup) for the figure's default title: "det D", "level curves of L_{1}".
   virtual std::string titlePhrase(const Panel& panel) const = 0;

@@ -435,7 +435,7 @@ class ContourPanel final : public PanelKind {
 
   std::vector<CurveRequest> curves(const Panel& panel) const override { return drawnCurves(panel); }
 
-  double estimateBytes(const Panel&, double) const override { return 0; }
+  double estimateBytes(const Panel&, double, double) const override { return 0; }
 
   std::string titlePhrase(const Panel& panel) const override {
     const Field f = panel.fields[0];

@@ -59,7 +59,8 @@ double estimateFigureBytes(const Scene& scene) {
                                ? kPerValue * static_cast<double>(kAllFields.size())
                                : 8.0 * static_cast<double>(volumeFields(scene).size()) + 8;
   double bytes = kFixed + samples * perSample + pixels * kPerPixel;
-  for (const Panel& panel : scene.panels) bytes += panel.kind->estimateBytes(panel, samples);
+  for (const Panel& panel : scene.panels)
+    bytes += panel.kind->estimateBytes(panel, samples, pixels);
   return bytes;
 }
 

@@ -33,85 +33,48 @@
 #include "render/drawing.hpp"
 #include "render/figure.hpp"
 #include "render/panel_canvas.hpp"
+#include "render/surface_mesh.hpp"
 #include "render/text.hpp"
 
 namespace loci {
 namespace {
 
-/// World coordinates of the 3D plot: the plane's (u, v) square whatever its ranges, 360 world
-/// units a side, so that a plot of 100° by 1440° is as legible as one of 360° by 360°; and z =
-/// (value − offset) · scale.
-struct World {
-  double u0 = 0, v0 = 0, su = 1, sv = 1;
-  double offset = 0, scale = 1;  // z = (value − offset) · scale
-  double unit = 1;               // tick labels show value / unit
-  std::string title;             // of the z axis, markup
-  Vec3 at(double u, double v, double value) const {
-    return Vec3((u - u0) * su, (v - v0) * sv, (value - offset) * scale);
+/// Gives curves in plane coordinates (u, v, value) points of their own in world coordinates,
+/// each vertex then `distance` world units towards `eye` along its line of sight (the points
+/// they had, which the figure's data share, are left as they are).
+void towardsEye(vtkPolyData* curves, const SurfaceWorld& world, const Vec3& eye, double distance) {
+  vtkPoints* planePoints = curves->GetPoints();
+  if (planePoints == nullptr) return;
+  vtkNew<vtkPoints> points;
+  points->SetNumberOfPoints(planePoints->GetNumberOfPoints());
+  for (vtkIdType k = 0; k < planePoints->GetNumberOfPoints(); ++k) {
+    double q[3];
+    planePoints->GetPoint(k, q);
+    const Vec3 at = world.at(q[0], q[1], q[2]);
+    const Vec3 moved = at + distance * (eye - at).normalized();
+    points->SetPoint(k, moved.data());
   }
-};
-
-constexpr double kSide = 360;  // world units of the plot's square
-
-World worldOf(const Plane& p) {
-  World world;
-  world.u0 = p.uRange[0];
-  world.v0 = p.vRange[0];
-  world.su = kSide / (p.uRange[1] - p.uRange[0]);
-  world.sv = kSide / (p.vRange[1] - p.vRange[0]);
-  return world;
+  curves->SetPoints(points);
 }
 
-/// A surface over the grid: points at world (u, v, value), colour scalars = value / unit, and
-/// point normals of the height field by central differences (one-sided at the edges).
-vtkSmartPointer<vtkPolyData> surfaceData(const SampledPlane& s, Field f, const World& world,
-                                         bool flat = false) {
-  const Plane& p = s.plane;
-  const int nu = p.uCount(), nv = p.vCount();
-  const std::vector<double>& sampled = s[f];
-  const auto value = [&](std::size_t k) { return flat ? 0.0 : sampled[k]; };
-  const auto point = [&](int i, int j) {
-    return world.at(p.u(i), p.v(j), value(static_cast<std::size_t>(j) * nu + i));
-  };
-  vtkNew<vtkPoints> points;
-  points->SetNumberOfPoints(static_cast<vtkIdType>(sampled.size()));
-  vtkNew<vtkFloatArray> normals;
-  normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(static_cast<vtkIdType>(sampled.size()));
-  vtkNew<vtkDoubleArray> scalars;
-  scalars->SetName("value");
-  scalars->SetNumberOfValues(static_cast<vtkIdType>(sampled.size()));
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      const vtkIdType k = static_cast<vtkIdType>(j) * nu + i;
-      points->SetPoint(k, point(i, j).data());
-      scalars->SetValue(k, value(static_cast<std::size_t>(k)) / world.unit);
-      const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, nu - 1);
-      const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, nv - 1);
-      const Vec3 du = point(i1, j) - point(i0, j), dv = point(i, j1) - point(i, j0);
-      const Vec3 n = Vec3(-du[2] / du[0], -dv[2] / dv[1], 1.0).normalized();
-      normals->SetTuple3(k, n[0], n[1], n[2]);
-    }
-  vtkNew<vtkCellArray> quads;
-  quads->AllocateExact((nu - 1) * (nv - 1), 4 * (nu - 1) * (nv - 1));
-  for (int j = 0; j + 1 < nv; ++j)
-    for (int i = 0; i + 1 < nu; ++i) {
-      const vtkIdType a = static_cast<vtkIdType>(j) * nu + i;
-      const vtkIdType quad[4] = {a, a + 1, a + 1 + nu, a + nu};
-      quads->InsertNextCell(4, quad);
-    }
-  auto surface = vtkSmartPointer<vtkPolyData>::New();
-  surface->SetPoints(points);
-  surface->SetPolys(quads);
-  surface->GetPointData()->SetScalars(scalars);
-  surface->GetPointData()->SetNormals(normals);
-  return surface;
+constexpr std::array kKeys{
+    SceneKey{"panels", "mesh", KeyType::Integer, "(from the panel's size)",
+             "Surface panels: vertices along each side of the drawn surface, 2 to 1001. By "
+             "default one every 3 pixels of the plot's side, and more along an axis where the "
+             "flat cells between them would stray half a pixel from the surface; the surface is "
+             "evaluated exactly at its vertices, whatever the plane's sampling (`step`), which "
+             "the level curves keep."},
+};
+
+/// The scene's `mesh`, or 0.
+int fixedVertices(const Panel& panel) {
+  return static_cast<int>(panel.number("mesh", 0));
 }
 
 /// About how many world units a pixel of a 3D plot in a `width` × `height` viewport spans:
 /// the box's side fills about 0.46 of the smaller dimension once the camera is reset.
 double worldPerPixelOf(double width, double height) {
-  return kSide / (0.46 * std::min(width, height));
+  return kPlotSide / (0.46 * std::min(width, height));
 }
 
 /// The z axis's ticks, over [lo, hi] in label units, for a z axis `worldHeight` world units
@@ -131,8 +94,8 @@ AxisTicks zAxisTicks(double lo, double hi, double worldHeight, double worldPerPi
 /// `worldPerPixel` says how large the plot is drawn: ticks and the offsets of labels are sized
 /// in pixels, so that a small plot keeps its labels clear of one another.
 std::array<double, 6> addAxes3D(vtkRenderer* r, const Plane& p, const Parametrisation& c,
-                                const World& world, const AxisTicks& zTicks, double zLo, double zHi,
-                                const FigureStyle& style, double worldPerPixel) {
+                                const SurfaceWorld& world, const AxisTicks& zTicks, double zLo,
+                                double zHi, const FigureStyle& style, double worldPerPixel) {
   const double u0 = p.uRange[0], u1 = p.uRange[1], v0 = p.vRange[0], v1 = p.vRange[1];
   const double tick = 7.2 * style.scale * worldPerPixel;
   const auto at = [&](double u, double v, double value) { return world.at(u, v, value); };
@@ -149,7 +112,7 @@ std::array<double, 6> addAxes3D(vtkRenderer* r, const Plane& p, const Parametris
   box.add(at(u0, v0, zHi), at(u0, v1, zHi));
   const TextStyle label{style.labelFont()}, title{style.headingFont()};
   // An axis of the box is drawn about 0.7 of its side long, foreshortened.
-  const double axisPixels = 0.7 * kSide / worldPerPixel;
+  const double axisPixels = 0.7 * kPlotSide / worldPerPixel;
   const auto width = [&](const std::string& text) { return measureText(text, label)[0]; };
   const AxisTicks uTicks = chooseTicks(u0, u1, axisPixels, true, width, 2 * style.gap());
   const AxisTicks vTicks = chooseTicks(v0, v1, axisPixels, true, width, 2 * style.gap());
@@ -190,16 +153,18 @@ std::array<double, 6> addAxes3D(vtkRenderer* r, const Plane& p, const Parametris
   r->AddActor(grid.actor(kLightGrey, style.grid()));
   // Text hangs below and beside its anchor: leave room for it.
   const double w0 = at(u0, v0, zLo)[2], w1 = at(u0, v0, zHi)[2];
-  return {-4 * tick, kSide + 12 * tick, -12 * tick, kSide, w0 - 4 * tick, w1 + 8 * tick};
+  return {-4 * tick, kPlotSide + 12 * tick, -12 * tick, kPlotSide, w0 - 4 * tick, w1 + 8 * tick};
 }
 
+constexpr double kElevationDeg = 28;  // the camera's, above the plane
+
 void cameraFor3D(vtkRenderer* r, double wMid, std::array<double, 6> bounds) {
-  const Vec3 centre(0.5 * kSide, 0.5 * kSide, wMid);
-  const double az = radians(37.5), el = radians(28.0);
+  const Vec3 centre(0.5 * kPlotSide, 0.5 * kPlotSide, wMid);
+  const double az = radians(37.5), el = radians(kElevationDeg);
   const Vec3 direction(std::cos(el) * std::sin(az), -std::cos(el) * std::cos(az), std::sin(el));
   vtkCamera* camera = r->GetActiveCamera();
   camera->SetFocalPoint(centre.data());
-  const Vec3 eye = centre + 4.0 * kSide * direction;
+  const Vec3 eye = centre + 4.0 * kPlotSide * direction;
   camera->SetPosition(eye.data());
   camera->SetViewUp(0, 0, 1);
   camera->SetViewAngle(20);
@@ -250,7 +215,7 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
   const Parametrisation& c = *scene.parametrisation;
   const double W = canvas.width(), H = canvas.height(), gap = style.gap();
   const TextStyle label{style.labelFont()}, heading{style.headingFont()};
-  World world = worldOf(p);
+  SurfaceWorld world = surfaceWorldOf(p);
 
   if (panel.fields.size() == 1 && describe(panel.fields[0]).signedAboutZero) {
     // A determinant: symmetric diverging colours about zero, the zero level on the surface.
@@ -268,7 +233,7 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     const int exponent =
         maxAbs >= 1e-2 && maxAbs < 1e3 ? 0 : static_cast<int>(std::floor(std::log10(maxAbs)));
     world.unit = std::pow(10.0, exponent);
-    world.scale = 0.32 * kSide / maxAbs;
+    world.scale = 0.32 * kPlotSide / maxAbs;
     // The unit of the labels: ×10^k mm⁶ (det E and the normalised determinant are numbers).
     std::string unit = exponent == 0 ? "" : "×10^{" + formatNumber(exponent) + "}";
     if (!d.unit.empty()) unit += (unit.empty() ? "" : " ") + std::string(d.unit);
@@ -276,7 +241,8 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     // Ticks for the plot's estimated size (its width less a column of about 15 %), and the
     // range out to the next tick, so that the box and the colour bar end on a labelled value.
     const double m = maxAbs / world.unit;  // in label units
-    const double step = zAxisTicks(-m, m, 0.64 * kSide, worldPerPixelOf(0.85 * W, H), style).step;
+    const double step =
+        zAxisTicks(-m, m, 0.64 * kPlotSide, worldPerPixelOf(0.85 * W, H), style).step;
     const double top = std::ceil(m / step - 1e-9) * step;
     const AxisTicks zTicks = ticksWithStep(-top, top, step);
 
@@ -302,8 +268,12 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
       table->SetTableValue(k, rgb[0], rgb[1], rgb[2], 1.0);
     }
 
+    const DisplayGrid display =
+        flat ? DisplayGrid{displayPlane(p, 2, 2), 0.0}
+             : displayGrid(scene.manipulator, c, panel.fields, p, world,
+                           worldPerPixelOf(W - column, H), fixedVertices(panel));
     vtkNew<DrainingPolyDataMapper> mapper;
-    mapper->SetInputData(surfaceData(s, f, world, flat));
+    mapper->SetInputData(surfaceData(scene.manipulator, c, f, display.plane, world, flat));
     mapper->SetLookupTable(table);
     mapper->SetScalarRange(-top, top);
     mapper->SetInterpolateScalarsBeforeMapping(true);
@@ -315,20 +285,24 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     surface->GetProperty()->SetSpecular(0.05);
     r->AddActor(surface);
 
-    // The zero level on the surface (z = 0 there), as in the contour panel.
-    // (Thinned to vertices about 1.5 pixels apart, in the plot's u degrees.)
-    vtkSmartPointer<vtkActor> zero = curveActor(
-        thinnedForDrawing(selectCurves(fig.curves, f, 0.0),
-                          1.5 * worldPerPixelOf(W - column, H) / world.su, world.sv / world.su),
-        kBlack, style.line());
-    zero->SetScale(world.su, world.sv, 1);
-    zero->SetPosition(-p.uRange[0] * world.su, -p.vRange[0] * world.sv, 0);
-    r->AddActor(zero);
-
     const std::array<double, 6> bounds =
         addAxes3D(r, p, c, world, zTicks, -top * world.unit, top * world.unit, style,
                   worldPerPixelOf(W - column, H));
     cameraFor3D(r, 0, bounds);
+
+    // The zero level on the surface (z = 0 there), as in the contour panel, thinned to vertices
+    // about 1.5 pixels apart (in the plot's u degrees). Its vertices lie on the exact surface,
+    // which the display mesh's flat cells cut below or above between their vertices: each is
+    // moved towards the eye along its own line of sight — by more than the mesh strays from the
+    // surface, seen from the camera's elevation, and a pixel — which hides none of it where
+    // the surface is seen and moves none of it on the picture.
+    const double worldPerPixel = worldPerPixelOf(W - column, H);
+    const vtkSmartPointer<vtkPolyData> zero = thinnedForDrawing(
+        selectCurves(fig.curves, f, 0.0), 1.5 * worldPerPixel / world.su, world.sv / world.su);
+    const double* eye = r->GetActiveCamera()->GetPosition();
+    towardsEye(zero, world, Vec3(eye[0], eye[1], eye[2]),
+               display.sag / std::sin(radians(kElevationDeg)) + worldPerPixel);
+    r->AddActor(curveActor(zero, kBlack, style.line()));
 
     // The colour bar: a strip of vertex colours (smooth at any size), ticks and labels.
     const double titleHeight = measureText(barTitle, heading)[1];
@@ -368,7 +342,7 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
   lo = std::floor(lo / step) * step;
   hi = std::ceil(hi / step) * step;
   world.offset = lo;
-  world.scale = 0.6 * kSide / (hi - lo);
+  world.scale = 0.6 * kPlotSide / (hi - lo);
   world.title = "length (mm)";
   const double swatch = 0.8 * measureText("0", heading)[1];
   double entryWidth = 0;
@@ -380,11 +354,13 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
   const double column = swatch + gap + entryWidth + 5 * gap;
   vtkRenderer* r = canvas.addRenderer(0, 0, W - column, H);
   vtkRenderer* legend = canvas.addRenderer(W - column, 0, W, H);
+  const DisplayGrid display = displayGrid(scene.manipulator, c, panel.fields, p, world,
+                                          worldPerPixelOf(W - column, H), fixedVertices(panel));
   for (std::size_t k = 0; k < panel.fields.size(); ++k) {
     const Field f = panel.fields[k];
     const double* colour = kSeriesColours[k % 3];
     vtkNew<DrainingPolyDataMapper> mapper;
-    mapper->SetInputData(surfaceData(s, f, world));
+    mapper->SetInputData(surfaceData(scene.manipulator, c, f, display.plane, world));
     mapper->ScalarVisibilityOff();
     vtkNew<vtkActor> surface;
     surface->SetMapper(mapper);
@@ -414,9 +390,15 @@ class SurfacePanel final : public PanelKind {
            "with a legend.";
   }
   DomainKind domain() const override { return DomainKind::Plane; }
-  std::span<const SceneKey> keys() const override { return {}; }
+  std::span<const SceneKey> keys() const override { return kKeys; }
 
   void check(const Panel& panel, const PanelProblem& problem) const override {
+    if (panel.options.contains("mesh"))
+      if (const double n = panel.number("mesh", 0);
+          !(n >= kMinDisplayVertices && n <= kMaxDisplayVertices))
+        problem("mesh", "must be " + formatNumber(kMinDisplayVertices) + " to " +
+                            formatNumber(kMaxDisplayVertices) + " vertices, got " +
+                            formatNumber(n));
     const bool anySigned = std::any_of(panel.fields.begin(), panel.fields.end(),
                                        [](Field f) { return describe(f).signedAboutZero; });
     if (anySigned && panel.fields.size() != 1)
@@ -431,10 +413,15 @@ class SurfacePanel final : public PanelKind {
     return {};
   }
 
-  // Points, normals, colours, quads and their GPU copies per sample and surface: measured, a
-  // figure of three surfaces at 0.5° (721²) peaks at 616 MiB.
-  double estimateBytes(const Panel& panel, double samples) const override {
-    return 220 * samples * static_cast<double>(panel.fields.size());
+  // Points, normals, colours, quads and their GPU copies, some 220 bytes a vertex and surface,
+  // and the grid of twice the resolution that checks the grid (seven fields, 56 bytes a vertex).
+  // The plot's box is at most 0.55 of the figure's smaller side, √pixels at most, a vertex every
+  // kPixelsPerVertex pixels of it; four times that for a refinement of both axes.
+  double estimateBytes(const Panel& panel, double, double pixels) const override {
+    const double side = 0.55 * std::sqrt(pixels) / kPixelsPerVertex + 1;
+    const double vertices =
+        std::min(4 * side * side, static_cast<double>(kMaxDisplayVertices) * kMaxDisplayVertices);
+    return vertices * (220 * static_cast<double>(panel.fields.size()) + 4 * 56);
   }
 
   std::string titlePhrase(const Panel& panel) const override {

@@ -160,7 +160,7 @@ class VolumeProbe final : public PanelKind {
     if (panel.fields.size() != 1) problem("fields", "exactly one field");
   }
   std::vector<CurveRequest> curves(const Panel&) const override { return {}; }
-  double estimateBytes(const Panel&, double) const override { return 0; }
+  double estimateBytes(const Panel&, double, double) const override { return 0; }
   std::string titlePhrase(const Panel&) const override { return "probe"; }
   void draw(PanelCanvas&, const Panel&, const Scene&, const Figure&) const override {}
 };

@@ -1,0 +1,141 @@
+/// @file surface_mesh.cpp
+#include "render/surface_mesh.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "fields/parallel.hpp"
+#include "fields/sampling.hpp"
+
+namespace loci {
+
+SurfaceWorld surfaceWorldOf(const Plane& p) {
+  SurfaceWorld world;
+  world.u0 = p.uRange[0];
+  world.v0 = p.vRange[0];
+  world.su = kPlotSide / (p.uRange[1] - p.uRange[0]);
+  world.sv = kPlotSide / (p.vRange[1] - p.vRange[0]);
+  return world;
+}
+
+Plane displayPlane(const Plane& p, int nu, int nv) {
+  Plane display = p;
+  display.stepDeg = (p.uRange[1] - p.uRange[0]) / (nu - 1);
+  display.vStepDeg = (p.vRange[1] - p.vRange[0]) / (nv - 1);
+  return display;
+}
+
+namespace {
+
+/// How far the cells of an nu × nv grid stray from the fields (field units): along u (the
+/// midpoints of the cells' u edges), along v, and at the cells' centres, read off `fine`, the
+/// fields on the grid of twice the resolution.
+struct Sag {
+  double u = 0, v = 0, centre = 0;
+};
+
+Sag sagOf(const SampledPlane& fine, std::span<const Field> fields, int nu, int nv) {
+  const int n = 2 * nu - 1;
+  Sag sag;
+  for (Field f : fields) {
+    const std::vector<double>& x = fine[f];
+    const auto at = [&](int i, int j) { return x[static_cast<std::size_t>(j) * n + i]; };
+    for (int j = 0; j < 2 * nv - 1; ++j)
+      for (int i = 0; i < n; ++i) {
+        const bool oddI = i % 2 == 1, oddJ = j % 2 == 1;
+        if (oddI && !oddJ)
+          sag.u = std::max(sag.u, std::abs(at(i, j) - 0.5 * (at(i - 1, j) + at(i + 1, j))));
+        else if (!oddI && oddJ)
+          sag.v = std::max(sag.v, std::abs(at(i, j) - 0.5 * (at(i, j - 1) + at(i, j + 1))));
+        else if (oddI && oddJ)
+          sag.centre = std::max(sag.centre,
+                                std::abs(at(i, j) - 0.25 * (at(i - 1, j - 1) + at(i + 1, j - 1) +
+                                                            at(i - 1, j + 1) + at(i + 1, j + 1))));
+      }
+  }
+  return sag;
+}
+
+}  // namespace
+
+DisplayGrid displayGrid(const Manipulator& m, const Parametrisation& c,
+                        std::span<const Field> fields, const Plane& p, const SurfaceWorld& world,
+                        double worldPerPixel, int fixedVertices) {
+  const bool fixed = fixedVertices > 0;
+  int nu = fixed
+               ? fixedVertices
+               : std::clamp(
+                     static_cast<int>(std::ceil(kPlotSide / worldPerPixel / kPixelsPerVertex)) + 1,
+                     kMinDisplayVertices, kMaxDisplayVertices);
+  int nv = nu;
+  const double largest = kLargestSagPixels * worldPerPixel / std::abs(world.scale);  // field units
+  for (;;) {
+    const Sag sag =
+        sagOf(samplePlane(m, c, displayPlane(p, 2 * nu - 1, 2 * nv - 1)), fields, nu, nv);
+    const double worst = std::max({sag.u, sag.v, sag.centre});
+    // An axis whose edges stray is refined; cells that stray only at their centres (a twist),
+    // along both.
+    const bool twist = sag.centre > largest && sag.u <= largest && sag.v <= largest;
+    const bool refineU = !fixed && (twist || sag.u > largest) && 2 * nu - 1 <= kMaxDisplayVertices;
+    const bool refineV = !fixed && (twist || sag.v > largest) && 2 * nv - 1 <= kMaxDisplayVertices;
+    if (!refineU && !refineV) return {displayPlane(p, nu, nv), worst * std::abs(world.scale)};
+    if (refineU) nu = 2 * nu - 1;
+    if (refineV) nv = 2 * nv - 1;
+  }
+}
+
+vtkSmartPointer<vtkPolyData> surfaceData(const Manipulator& m, const Parametrisation& c, Field f,
+                                         const Plane& display, const SurfaceWorld& world,
+                                         bool flat) {
+  const int nu = display.uCount(), nv = display.vCount();
+  const std::size_t count = display.size();
+  vtkNew<vtkPoints> points;
+  points->SetNumberOfPoints(static_cast<vtkIdType>(count));
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(static_cast<vtkIdType>(count));
+  vtkNew<vtkDoubleArray> scalars;
+  scalars->SetName("value");
+  scalars->SetNumberOfValues(static_cast<vtkIdType>(count));
+  const int uAxis = display.uAxis(), vAxis = display.vAxis();
+  inParallel(nv, [&](int jBegin, int jEnd) {
+    for (int j = jBegin; j < jEnd; ++j)
+      for (int i = 0; i < nu; ++i) {
+        const vtkIdType k = static_cast<vtkIdType>(j) * nu + i;
+        const double u = display.u(i), v = display.v(j);
+        const FieldValueAndGradient at = flat
+                                             ? FieldValueAndGradient{0.0, Vec3::Zero()}
+                                             : fieldValueAndGradient(f, m, c, display.angles(u, v));
+        points->SetPoint(k, world.at(u, v, at.value).data());
+        scalars->SetValue(k, at.value / world.unit);
+        // z = (f − offset) · scale over x = (u − u0) · su, y = (v − v0) · sv.
+        const Vec3 n = Vec3(-world.scale * at.gradient[uAxis] / world.su,
+                            -world.scale * at.gradient[vAxis] / world.sv, 1.0)
+                           .normalized();
+        normals->SetTuple3(k, n[0], n[1], n[2]);
+      }
+  });
+  vtkNew<vtkCellArray> quads;
+  quads->AllocateExact((nu - 1) * (nv - 1), 4 * (nu - 1) * (nv - 1));
+  for (int j = 0; j + 1 < nv; ++j)
+    for (int i = 0; i + 1 < nu; ++i) {
+      const vtkIdType a = static_cast<vtkIdType>(j) * nu + i;
+      const vtkIdType quad[4] = {a, a + 1, a + 1 + nu, a + nu};
+      quads->InsertNextCell(4, quad);
+    }
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->SetPoints(points);
+  surface->SetPolys(quads);
+  surface->GetPointData()->SetScalars(scalars);
+  surface->GetPointData()->SetNormals(normals);
+  return surface;
+}
+
+}  // namespace loci

@@ -1,0 +1,72 @@
+/// @file surface_mesh.hpp
+/// @brief The mesh a surface panel draws: a grid chosen by the plot's size in pixels (not by the
+/// plane's sampling, which the level curves keep), refined where its flat cells would stray from
+/// the field, the field and its analytic gradient evaluated exactly at every vertex.
+#pragma once
+
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <span>
+#include <string>
+
+#include "fields/field.hpp"
+#include "fields/plane.hpp"
+
+namespace loci {
+
+/// World coordinates of a 3D plot over a plane: the plane's (u, v) square whatever its ranges,
+/// kPlotSide world units a side, so that a plot of 100° by 1440° is as legible as one of 360°
+/// by 360°; and z = (value − offset) · scale.
+struct SurfaceWorld {
+  double u0 = 0, v0 = 0, su = 1, sv = 1;
+  double offset = 0, scale = 1;  ///< z = (value − offset) · scale
+  double unit = 1;               ///< tick labels show value / unit
+  std::string title;             ///< of the z axis, markup
+  Vec3 at(double u, double v, double value) const {
+    return Vec3((u - u0) * su, (v - v0) * sv, (value - offset) * scale);
+  }
+};
+
+constexpr double kPlotSide = 360;  ///< world units of the plot's square
+
+/// The plane's square in world units, z = value (scale and offset to be set).
+SurfaceWorld surfaceWorldOf(const Plane& p);
+
+/// The display grid starts at one vertex every kPixelsPerVertex pixels of the plot's side
+/// (BENCHMARKS.md, "The display mesh": the image difference against triangles drawn), and an
+/// axis is refined while its cells stray more than kLargestSagPixels from the fields.
+constexpr double kPixelsPerVertex = 3;
+constexpr double kLargestSagPixels = 0.5;
+constexpr int kMinDisplayVertices = 2, kMaxDisplayVertices = 1001;
+
+/// The plane's ranges split into nu × nv vertices.
+Plane displayPlane(const Plane& p, int nu, int nv);
+
+/// The grid a surface is drawn from, and how far (world units) its flat cells stray from the
+/// fields between their vertices.
+struct DisplayGrid {
+  Plane plane;
+  double sag = 0;
+};
+
+/// The grid for `fields` drawn in `world`, whose units are `worldPerPixel` on the screen:
+/// `fixedVertices` a side if it is not 0 (a scene's `mesh`), else one vertex every
+/// kPixelsPerVertex pixels of the plot's side, an axis then refined (its cells halved) while
+/// the fields at the midpoints of its cells' edges stray more than kLargestSagPixels from the
+/// mean of the edge's ends, and both axes while only the cells' centres do (exact values on the
+/// grid of twice the resolution): a plane of many turns, or a narrow trough, gets the vertices
+/// it needs, up to kMaxDisplayVertices.
+DisplayGrid displayGrid(const Manipulator& m, const Parametrisation& c,
+                        std::span<const Field> fields, const Plane& p, const SurfaceWorld& world,
+                        double worldPerPixel, int fixedVertices);
+
+/// A surface over the display grid: points at world (u, v, value), colour scalars `value` =
+/// value / unit, and point normals of the height field from the field's analytic gradient
+/// (fieldValueAndGradient): exact values and normals at every vertex, none interpolated from a
+/// sampling. `flat`: every value 0 (a field zero everywhere, whose samples are rounding).
+vtkSmartPointer<vtkPolyData> surfaceData(const Manipulator& m, const Parametrisation& c, Field f,
+                                         const Plane& display, const SurfaceWorld& world,
+                                         bool flat = false);
+
+}  // namespace loci

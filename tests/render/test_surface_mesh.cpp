@@ -1,0 +1,174 @@
+/// @file test_surface_mesh.cpp
+/// @brief The mesh a surface panel draws: its vertices and normals exact by the per-pose
+/// functions and central differences, its size from the plot's pixels, and its cells within
+/// half a pixel of the field, checked at points of every cell by the per-pose functions.
+#include <gtest/gtest.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "fields/field.hpp"
+#include "kinematics/singularity.hpp"
+#include "render/surface_mesh.hpp"
+
+namespace loci {
+namespace {
+
+const Parametrisation& xyz() {
+  return defaultParametrisation();
+}
+
+/// fig02's plane: θ1 = 60°, θ2 and θ3 over [0°, 360°].
+Plane paperPlane() {
+  Plane p;
+  p.fixedAxis = 0;
+  p.fixedDeg = 60;
+  return p;
+}
+
+/// A world for a field whose largest magnitude is `maxAbs`, drawn 0.32 of the plot high.
+SurfaceWorld worldFor(const Plane& p, double maxAbs) {
+  SurfaceWorld world = surfaceWorldOf(p);
+  world.scale = 0.32 * kPlotSide / maxAbs;
+  world.unit = 1e16;
+  return world;
+}
+
+TEST(SurfaceMesh, VerticesAndNormalsAreTheFieldsExactValuesAndGradient) {
+  const Manipulator m = paperManipulator();
+  Plane p = paperPlane();
+  p.vRange = {0, 180};  // v stretched twice as much as u in the plot's square
+  const SurfaceWorld world = worldFor(p, 1.5e16);
+  for (Field f : {Field::DetD, Field::L2}) {
+    const Plane display = displayPlane(p, 37, 25);
+    const vtkSmartPointer<vtkPolyData> mesh = surfaceData(m, xyz(), f, display, world);
+    ASSERT_EQ(mesh->GetNumberOfPoints(), 37 * 25);
+    ASSERT_EQ(mesh->GetNumberOfCells(), 36 * 24);
+    vtkDataArray* normals = mesh->GetPointData()->GetNormals();
+    vtkDataArray* scalars = mesh->GetPointData()->GetScalars();
+    for (int j = 0; j < 25; j += 4)
+      for (int i = 0; i < 37; i += 3) {
+        const vtkIdType k = j * 37 + i;
+        const double u = 10.0 * i, v = 7.5 * j;  // the grid's own spacing
+        const double value = evaluateField(f, m, xyz(), p.angles(u, v));
+        double at[3], n[3];
+        mesh->GetPoint(k, at);
+        // Points are single precision: 1e-4 world units, a ten-thousandth of a pixel here.
+        EXPECT_NEAR(at[0], u, 1e-4);
+        EXPECT_NEAR(at[1], 2 * v, 1e-4);
+        EXPECT_NEAR(at[2], value * world.scale, 1e-4);
+        EXPECT_NEAR(scalars->GetTuple1(k), value / world.unit, 1e-12 * std::abs(value));
+        // The normal of z(x, y) by central differences of the per-pose field.
+        const double h = 1e-4;  // degrees
+        const double dzdu = (evaluateField(f, m, xyz(), p.angles(u + h, v)) -
+                             evaluateField(f, m, xyz(), p.angles(u - h, v))) /
+                            (2 * h) * world.scale / world.su;
+        const double dzdv = (evaluateField(f, m, xyz(), p.angles(u, v + h)) -
+                             evaluateField(f, m, xyz(), p.angles(u, v - h))) /
+                            (2 * h) * world.scale / world.sv;
+        const Vec3 expected = Vec3(-dzdu, -dzdv, 1).normalized();
+        normals->GetTuple(k, n);
+        EXPECT_NEAR(Vec3(n[0], n[1], n[2]).dot(expected), 1.0, 1e-7)
+            << fieldName(f) << " at " << u << ", " << v;
+      }
+  }
+}
+
+TEST(SurfaceMesh, AFieldZeroEverywhereIsDrawnFlat) {
+  const Plane p = paperPlane();
+  const vtkSmartPointer<vtkPolyData> mesh = surfaceData(
+      paperManipulator(), xyz(), Field::DetD, displayPlane(p, 5, 5), worldFor(p, 1), true);
+  for (vtkIdType k = 0; k < mesh->GetNumberOfPoints(); ++k) {
+    double at[3];
+    mesh->GetPoint(k, at);
+    EXPECT_EQ(at[2], 0.0);
+  }
+}
+
+/// The largest distance (world units, in z) between the drawn mesh — each quad as the two
+/// triangles of its diagonal from vertex 0 to 2, or the other — and the field, at 5 × 5 points
+/// of every cell, by the per-pose functions; the least of the two diagonals, which a renderer
+/// may choose either way.
+double largestStray(const Manipulator& m, Field f, const Plane& p, const DisplayGrid& grid,
+                    const SurfaceWorld& world) {
+  const Plane& g = grid.plane;
+  const int nu = g.uCount(), nv = g.vCount();
+  std::vector<double> corner(g.size());
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i)
+      corner[static_cast<std::size_t>(j) * nu + i] =
+          evaluateField(f, m, xyz(), p.angles(g.u(i), g.v(j)));
+  double worst = 0;
+  for (int j = 0; j + 1 < nv; ++j)
+    for (int i = 0; i + 1 < nu; ++i) {
+      const std::size_t a = static_cast<std::size_t>(j) * nu + i;
+      const double f00 = corner[a], f10 = corner[a + 1], f01 = corner[a + nu],
+                   f11 = corner[a + nu + 1];
+      double strayA = 0, strayB = 0;
+      for (int s = 1; s < 6; ++s)
+        for (int t = 1; t < 6; ++t) {
+          const double x = s / 6.0, y = t / 6.0;
+          const double exact = evaluateField(
+              f, m, xyz(), p.angles(g.u(i) + x * g.uSpacing(), g.v(j) + y * g.vSpacing()));
+          // Diagonal 00–11: the triangle below it (x ≥ y) or above.
+          const double a1 = x >= y ? f00 + x * (f10 - f00) + y * (f11 - f10)
+                                   : f00 + y * (f01 - f00) + x * (f11 - f01);
+          // Diagonal 10–01.
+          const double b1 = x + y <= 1 ? f00 + x * (f10 - f00) + y * (f01 - f00)
+                                       : f11 + (1 - x) * (f01 - f11) + (1 - y) * (f10 - f11);
+          strayA = std::max(strayA, std::abs(exact - a1));
+          strayB = std::max(strayB, std::abs(exact - b1));
+        }
+      worst = std::max(worst, std::min(strayA, strayB));
+    }
+  return worst * world.scale;
+}
+
+TEST(SurfaceMesh, OneVertexEveryThreePixelsOfAPlotWhereTheFieldIsSmooth) {
+  const Manipulator m = paperManipulator();
+  const Plane p = paperPlane();
+  const SurfaceWorld world = worldFor(p, 1.5e16);
+  const std::array fields{Field::DetD};
+  const double worldPerPixel = 0.97;  // fig02's plot: its box about 371 pixels a side
+  const DisplayGrid grid = displayGrid(m, xyz(), fields, p, world, worldPerPixel, 0);
+  EXPECT_EQ(grid.plane.uCount(), 125);  // ⌈371 / 3⌉ + 1
+  EXPECT_EQ(grid.plane.vCount(), 125);
+  EXPECT_LE(grid.sag, 0.5 * worldPerPixel);
+  // Checked independently: the triangles drawn stay within a pixel of the surface (the grid's
+  // check looks at the cells' midpoints only).
+  EXPECT_LE(largestStray(m, Field::DetD, p, grid, world), worldPerPixel);
+}
+
+// Four turns of θ3 in the plot's square: the default grid's cells along v would stray by
+// pixels, so v is refined and u, along which the field is smooth, is not.
+TEST(SurfaceMesh, AnAxisOfManyTurnsIsRefinedUntilItsCellsStrayLessThanHalfAPixel) {
+  const Manipulator m = paperManipulator();
+  Plane p = paperPlane();
+  p.fixedDeg = 45;
+  p.uRange = {0, 100};
+  p.vRange = {0, 1440};
+  p.stepDeg = 2;
+  SurfaceWorld world = surfaceWorldOf(p);
+  world.offset = 0;
+  world.scale = 0.6 * kPlotSide / 800;  // lengths of 0–800 mm
+  const std::array fields{Field::L1, Field::L2};
+  const double worldPerPixel = 2.0;
+  const int start = static_cast<int>(std::ceil(kPlotSide / worldPerPixel / 3)) + 1;  // 61
+  const DisplayGrid coarse = displayGrid(m, xyz(), fields, p, world, worldPerPixel, start);
+  EXPECT_EQ(coarse.plane.uCount(), start);
+  EXPECT_EQ(coarse.plane.vCount(), start);
+  EXPECT_GT(coarse.sag, worldPerPixel);  // the grid the scene's `mesh` would fix: pixels off
+  const DisplayGrid grid = displayGrid(m, xyz(), fields, p, world, worldPerPixel, 0);
+  EXPECT_EQ(grid.plane.uCount(), start);
+  EXPECT_GT(grid.plane.vCount(), start);
+  EXPECT_LE(grid.sag, 0.5 * worldPerPixel);
+  for (Field f : fields)
+    EXPECT_LE(largestStray(m, f, p, grid, world), worldPerPixel) << fieldName(f);
+}
+
+}  // namespace
+}  // namespace loci

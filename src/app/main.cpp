@@ -2,6 +2,7 @@
 /// @brief The loci executable: parse, run, map errors to exit statuses (0, 1, 2: README, "Exit
 /// statuses").
 #include <limits.h>
+#include <malloc.h>
 #include <sys/auxv.h>
 #include <unistd.h>
 
@@ -82,8 +83,19 @@ void restartWithHugePagesForRender(int argc, char** argv, char** envp) {
 [[gnu::used, gnu::section(".preinit_array")]] void (*const restartEarly)(int, char**, char**) =
     restartWithHugePagesForRender;
 
+/// `loci render` keeps blocks of up to 32 MiB (glibc's largest mmap threshold) in malloc's heap
+/// when they are freed, instead of unmapping them: a figure's framebuffers, image and arrays,
+/// freed, are reused by the next figure without a page fault, rather than mapped afresh and
+/// zeroed by the kernel (`clear_page` was a third of the main thread's time in the 12-figure
+/// batch; with this, 1.62 → 1.45 s, five interleaved runs, peak memory the same: BENCHMARKS.md).
+/// A fixed threshold also stops glibc from raising it itself as blocks are freed.
+void keepLargeBlocksForRender(int argc, char** argv) {
+  if (argc >= 2 && std::strcmp(argv[1], "render") == 0) mallopt(M_MMAP_THRESHOLD, 32 << 20);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  keepLargeBlocksForRender(argc, argv);
   return loci::runCli(argc, argv);
 }

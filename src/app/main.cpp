@@ -3,18 +3,15 @@
 /// statuses").
 #include <limits.h>
 #include <malloc.h>
-#include <sys/auxv.h>
-#include <unistd.h>
+#include <sys/mman.h>
 
-#include <array>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <string>
-#include <vector>
 
 #include "app/cli.hpp"
 
-// Builds whose sanitizer brings its own allocator: glibc's tunables mean nothing there. GCC
+// Builds whose sanitizer brings its own allocator: glibc's malloc settings mean nothing there. GCC
 // defines __SANITIZE_ADDRESS__, clang answers __has_feature.
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define LOCI_OWN_ALLOCATOR 1
@@ -27,75 +24,53 @@
 
 namespace {
 
-/// The value of NAME in the environment `envp`, or nullptr. (In .preinit_array, `environ` is not
-/// set up yet, so getenv cannot be used.)
-const char* findInEnvironment(char** envp, const char* name) {
-  const std::size_t length = std::strlen(name);
-  for (char** entry = envp; entry != nullptr && *entry != nullptr; ++entry)
-    if (std::strncmp(*entry, name, length) == 0 && (*entry)[length] == '=')
-      return *entry + length + 1;
-  return nullptr;
-}
-
-/// `loci render` asks glibc's malloc for transparent huge pages (the tunable
-/// glibc.malloc.hugetlb=1, glibc 2.35 and later, with the kernel's THP setting `madvise` or
-/// `always`): Mesa's framebuffers and vertex buffers and VTK's arrays are allocated afresh for
-/// every figure, and with 4 KiB pages their first touch is tens of thousands of page faults a
-/// figure — 0.3 s of a one-figure run and 0.55 s of the 12-figure batch on a virtual machine,
-/// where a fault is dear (BENCHMARKS.md). glibc reads tunables only when a process starts, so
-/// loci starts itself again, once, with the tunable added to GLIBC_TUNABLES: from
-/// .preinit_array, before the libraries' constructors run: 0.07 s (0.09 s from main()).
+/// `loci render` draws from a heap of transparent huge pages that it keeps for the whole batch.
 ///
-/// Left as it is: a GLIBC_TUNABLES that already sets glibc.malloc.hugetlb (=0 turns this off),
-/// a process with a preloaded library (valgrind, heaptrack, another malloc: it is in charge,
-/// and valgrind would not follow the exec), a set-user-ID or capability-raised start (glibc
-/// drops tunables there, which would restart loci without end), a start through the dynamic
-/// loader (`ld.so loci ...`: /proc/self/exe is the loader), and builds with a sanitizer.
-/// If the exec fails, loci goes on as started.
-void restartWithHugePagesForRender(int argc, char** argv, char** envp) {
+/// Mesa's framebuffers and vertex buffers and VTK's arrays are allocated afresh for every
+/// figure; with 4 KiB pages their first touch is tens of thousands of page faults a figure,
+/// dear on a virtual machine, and glibc's malloc hands large freed blocks back to the kernel,
+/// to be mapped and zeroed again for the next figure (`clear_page` was a third of the main
+/// thread's time in the 12-figure batch). So, before anything is drawn, loci takes all of
+/// malloc's memory from the heap (no mmap'd blocks), never trims it, and grows it once by
+/// kReservedHeap of address space advised for transparent huge pages (the kernel's THP setting
+/// `madvise` or `always`), freed at once: nothing is resident until it is touched, and every
+/// block freed stays to be reused without a fault. It replaces a restart of the process with
+/// glibc's tunable glibc.malloc.hugetlb=1, which cost 0.07 s and did not keep the blocks
+/// (BENCHMARKS.md: the 12-figure batch 1.86 → 1.68 s, five interleaved runs; peak memory the
+/// same).
+///
+/// Left as it is: a GLIBC_TUNABLES that sets glibc.malloc.hugetlb (glibc is then in charge:
+/// `=0` turns huge pages off), a process with a preloaded library (valgrind, heaptrack, another
+/// malloc: the reservation would be its largest block), builds with a sanitizer, and a heap
+/// that cannot grow by kReservedHeap (the batch then runs on 4 KiB pages).
+constexpr std::size_t kReservedHeap = std::size_t{1} << 30;
+constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+
+void keepAHugePageHeapForRender(int argc, char** argv) {
 #if !defined(LOCI_OWN_ALLOCATOR)
   if (argc < 2 || std::strcmp(argv[1], "render") != 0) return;
-  if (getauxval(AT_SECURE) != 0 || getauxval(AT_BASE) == 0) return;
-  const char* preload = findInEnvironment(envp, "LD_PRELOAD");
+  const char* preload = std::getenv("LD_PRELOAD");
   if (preload != nullptr && *preload != '\0') return;
-  const char* tunables = findInEnvironment(envp, "GLIBC_TUNABLES");
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb") != nullptr) return;
-  std::string entry = "GLIBC_TUNABLES=";
-  if (tunables != nullptr && *tunables != '\0') entry += std::string(tunables) + ":";
-  entry += "glibc.malloc.hugetlb=1";
-  std::vector<char*> environment{entry.data()};
-  for (char** e = envp; e != nullptr && *e != nullptr; ++e)
-    if (std::strncmp(*e, "GLIBC_TUNABLES=", 15) != 0) environment.push_back(*e);
-  environment.push_back(nullptr);
-  // The executable's own path rather than /proc/self/exe, whose name the process would take
-  // (ps, top would show "exe").
-  std::array<char, PATH_MAX> self{};
-  if (readlink("/proc/self/exe", self.data(), self.size() - 1) > 0)
-    execve(self.data(), argv, environment.data());  // returns only on failure: go on as started
+  mallopt(M_MMAP_MAX, 0);              // every block from the heap, reused when freed
+  mallopt(M_TRIM_THRESHOLD, INT_MAX);  // and never handed back
+  void* block = std::malloc(kReservedHeap);
+  if (block == nullptr) return;
+  const auto start = reinterpret_cast<std::uintptr_t>(block);
+  const std::uintptr_t begin = (start + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t end = (start + kReservedHeap) & ~(kHugePage - 1);
+  madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  std::free(block);
 #else
   (void)argc;
   (void)argv;
-  (void)envp;
 #endif
-}
-
-// Run by the dynamic loader once every library is mapped, before any of their constructors.
-[[gnu::used, gnu::section(".preinit_array")]] void (*const restartEarly)(int, char**, char**) =
-    restartWithHugePagesForRender;
-
-/// `loci render` keeps blocks of up to 32 MiB (glibc's largest mmap threshold) in malloc's heap
-/// when they are freed, instead of unmapping them: a figure's framebuffers, image and arrays,
-/// freed, are reused by the next figure without a page fault, rather than mapped afresh and
-/// zeroed by the kernel (`clear_page` was a third of the main thread's time in the 12-figure
-/// batch; with this, 1.62 → 1.45 s, five interleaved runs, peak memory the same: BENCHMARKS.md).
-/// A fixed threshold also stops glibc from raising it itself as blocks are freed.
-void keepLargeBlocksForRender(int argc, char** argv) {
-  if (argc >= 2 && std::strcmp(argv[1], "render") == 0) mallopt(M_MMAP_THRESHOLD, 32 << 20);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  keepLargeBlocksForRender(argc, argv);
+  keepAHugePageHeapForRender(argc, argv);
   return loci::runCli(argc, argv);
 }

@@ -147,10 +147,12 @@ TEST_F(RenderCli, ParallelJobsWriteTheSameBytes) {
 // `loci render` starts itself again with glibc.malloc.hugetlb=1 added to GLIBC_TUNABLES
 // (src/app/main.cpp): with none set, with other tunables set (added to them) and with the
 // tunable turned off (no restart), the run ends as the first one and writes the same bytes.
-TEST_F(RenderCli, TheHugePageRestartKeepsArgumentsStatusAndOutput) {
+// The huge-page heap (src/app/main.cpp), glibc's own huge pages and none: the same statuses,
+// messages and bytes.
+TEST_F(RenderCli, TheHugePageHeapChangesNeitherStatusNorOutput) {
   const std::vector<std::vector<std::string>> environments{
       {"GLIBC_TUNABLES="},
-      {"GLIBC_TUNABLES=glibc.malloc.perturb=0"},
+      {"GLIBC_TUNABLES=glibc.malloc.hugetlb=1"},
       {"GLIBC_TUNABLES=glibc.malloc.hugetlb=0"}};
   std::vector<std::string> images;
   for (std::size_t k = 0; k < environments.size(); ++k) {

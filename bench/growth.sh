@@ -31,7 +31,7 @@ batch() {  # LABEL STEP SCALE: the scenes rewritten with that step and size scal
     "$(median "${cpus[@]}")" "$(median "${rsss[@]}")"
   rm -rf "$dir"
 }
-printf '| batch | step | size × | wall (s, median) | CPU (s, median) | peak RSS (MiB, median) |\n'
+printf '| batch | step | size × | wall (s, median) | CPU (s, median) | peak RSS (MB = 2^20 bytes, median) |\n'
 printf '|---|---|---|---|---|---|\n'
 batch step-2 2 1
 batch step-1 1 1

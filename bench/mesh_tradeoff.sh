@@ -11,7 +11,7 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 scenes=("$@")
 [ ${#scenes[@]} -gt 0 ] || scenes=(scenes/fig02.toml scenes/fig05.toml)
-printf '| scene | mesh | triangles | local change (max over 20 × 20 windows) | pixels changed | RMS |\n'
+printf '| scene | mesh | triangles a surface | local change (max over 20 × 20 windows) | pixels changed | RMS |\n'
 printf '|---|---|---|---|---|---|\n'
 for scene in "${scenes[@]}"; do
   name=$(basename "$scene" .toml)
@@ -27,8 +27,7 @@ for scene in "${scenes[@]}"; do
     local=$(sed -n 's/.*local change \([0-9.]*\).*/\1/p' <<<"$line")
     changed=$(sed -n 's/.*; [0-9]* pixels changed (\([0-9.]* %\)).*/\1/p' <<<"$line")
     rms=$(sed -n 's/.*RMS \([0-9.]*\).*/\1/p' <<<"$line")
-    surfaces=$(grep -c '^kind = "surface"' "$scene")
-    printf '| %s | %d² | %d | %s | %s | %s |\n' "$name" "$n" $((2 * (n - 1) * (n - 1) * surfaces)) \
+    printf '| %s | %d² | %d | %s | %s | %s |\n' "$name" "$n" $((2 * (n - 1) * (n - 1))) \
       "$local" "$changed" "$rms"
   done
 done

@@ -30,7 +30,7 @@ for ((k = 0; k < pairs; ++k)); do
   measure matplotlib "$python" bench/matplotlib_figures.py "$out/matplotlib" "${scenes[@]}"
 done
 median() { printf '%s\n' $1 | sort -g | awk '{a[NR] = $1} END {print a[int((NR + 1) / 2)]}'; }
-printf '| program | pairs | wall (s, median) | CPU (s, median) | peak RSS (MiB, median) |\n'
+printf '| program | pairs | wall (s, median) | CPU (s, median) | peak RSS (MB = 2^20 bytes, median) |\n'
 printf '|---|---|---|---|---|\n'
 for name in loci matplotlib; do
   printf '| %s | %d | %.2f | %.2f | %.0f |\n' "$name" "$pairs" "$(median "${wall[$name]}")" \

@@ -10,9 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fields/parallel.hpp"
-#include "fields/sampling.hpp"
 
 namespace loci {
 
@@ -23,6 +23,26 @@ SurfaceWorld surfaceWorldOf(const Plane& p) {
   world.su = kPlotSide / (p.uRange[1] - p.uRange[0]);
   world.sv = kPlotSide / (p.vRange[1] - p.vRange[0]);
   return world;
+}
+
+int startingVertices(double worldPerPixel) {
+  return std::clamp(static_cast<int>(std::ceil(kPlotSide / worldPerPixel / kPixelsPerVertex)) + 1,
+                    kMinDisplayVertices, kMaxDisplayVertices);
+}
+
+std::array<double, 2> drawnRange(const SampledPlane& sampled, const Manipulator& m,
+                                 const Parametrisation& c, std::span<const Field> fields,
+                                 int vertices) {
+  const SampledPlane drawn = samplePlane(m, c, displayPlane(sampled.plane, vertices, vertices));
+  std::array<double, 2> range{std::numeric_limits<double>::infinity(),
+                              -std::numeric_limits<double>::infinity()};
+  for (const SampledPlane* plane : {&sampled, &drawn})
+    for (Field f : fields)
+      for (double x : (*plane)[f]) {
+        range[0] = std::min(range[0], x);
+        range[1] = std::max(range[1], x);
+      }
+  return range;
 }
 
 Plane displayPlane(const Plane& p, int nu, int nv) {
@@ -69,11 +89,7 @@ DisplayGrid displayGrid(const Manipulator& m, const Parametrisation& c,
                         std::span<const Field> fields, const Plane& p, const SurfaceWorld& world,
                         double worldPerPixel, int fixedVertices) {
   const bool fixed = fixedVertices > 0;
-  int nu = fixed
-               ? fixedVertices
-               : std::clamp(
-                     static_cast<int>(std::ceil(kPlotSide / worldPerPixel / kPixelsPerVertex)) + 1,
-                     kMinDisplayVertices, kMaxDisplayVertices);
+  int nu = fixed ? fixedVertices : startingVertices(worldPerPixel);
   int nv = nu;
   const double largest = kLargestSagPixels * worldPerPixel / std::abs(world.scale);  // field units
   for (;;) {

@@ -7,11 +7,13 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <span>
 #include <string>
 
 #include "fields/field.hpp"
 #include "fields/plane.hpp"
+#include "fields/sampling.hpp"
 
 namespace loci {
 
@@ -39,6 +41,17 @@ SurfaceWorld surfaceWorldOf(const Plane& p);
 constexpr double kPixelsPerVertex = 3;
 constexpr double kLargestSagPixels = 0.5;
 constexpr int kMinDisplayVertices = 2, kMaxDisplayVertices = 1001;
+
+/// The display grid's vertices a side before any refinement, for a plot whose world units are
+/// `worldPerPixel` on the screen: one every kPixelsPerVertex pixels of its side.
+int startingVertices(double worldPerPixel);
+
+/// The least and the largest value of `fields` over the scene's samples and over the plane at
+/// `vertices` a side: a surface drawn finer than it is sampled shows the values between the
+/// samples, and its box and colours must hold them.
+std::array<double, 2> drawnRange(const SampledPlane& sampled, const Manipulator& m,
+                                 const Parametrisation& c, std::span<const Field> fields,
+                                 int vertices);
 
 /// The plane's ranges split into nu × nv vertices.
 Plane displayPlane(const Plane& p, int nu, int nv);

@@ -225,9 +225,10 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     // rounding, whose pattern would mean nothing.
     const std::vector<std::string> said = surfaceStatements(panel, scene, fig);
     const bool flat = !said.empty();
-    double maxAbs = 0;
-    if (!flat)
-      for (double x : s[f]) maxAbs = std::max(maxAbs, std::abs(x));
+    // The largest magnitude over the samples and between them, where the surface is drawn.
+    const std::array<double, 2> range =
+        drawnRange(s, scene.manipulator, c, panel.fields, startingVertices(worldPerPixelOf(W, H)));
+    double maxAbs = flat ? 0.0 : std::max(-range[0], range[1]);
     if (!(maxAbs > 1e-300)) maxAbs = 1;
     // A power of ten in the unit only for values far from 1 (mm⁶ determinants).
     const int exponent =
@@ -328,12 +329,9 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
   }
 
   // Lengths: one solid colour per field, a shared z axis in mm, and a legend.
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (Field f : panel.fields)
-    for (double x : s[f]) {
-      lo = std::min(lo, x);
-      hi = std::max(hi, x);
-    }
+  const std::array<double, 2> range =
+      drawnRange(s, scene.manipulator, c, panel.fields, startingVertices(worldPerPixelOf(W, H)));
+  double lo = range[0], hi = range[1];
   if (!(hi - lo > 1e-9 * std::max(1.0, std::abs(hi)))) {  // a constant length: a range about it
     lo -= 1;
     hi += 1;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fields/field.hpp"
+#include "fields/sampling.hpp"
 #include "kinematics/singularity.hpp"
 #include "render/surface_mesh.hpp"
 
@@ -168,6 +169,26 @@ TEST(SurfaceMesh, AnAxisOfManyTurnsIsRefinedUntilItsCellsStrayLessThanHalfAPixel
   EXPECT_LE(grid.sag, 0.5 * worldPerPixel);
   for (Field f : fields)
     EXPECT_LE(largestStray(m, f, p, grid, world), worldPerPixel) << fieldName(f);
+}
+
+// A plane sampled at 30° misses the peaks between its samples; the range a surface is drawn in
+// holds them (against the per-pose field on a 1° grid), so that the drawn surface stays in its box.
+TEST(SurfaceMesh, TheDrawnRangeHoldsThePeaksBetweenCoarseSamples) {
+  const Manipulator m = paperManipulator();
+  Plane p = paperPlane();
+  p.stepDeg = 30;
+  const SampledPlane sampled = samplePlane(m, xyz(), p);
+  const std::array fields{Field::DetD};
+  double sampledMax = 0, denseMax = 0;
+  for (double x : sampled[Field::DetD]) sampledMax = std::max(sampledMax, std::abs(x));
+  for (int i = 0; i <= 360; ++i)
+    for (int j = 0; j <= 360; ++j)
+      denseMax = std::max(denseMax, std::abs(evaluateField(Field::DetD, m, xyz(), p.angles(i, j))));
+  ASSERT_LT(sampledMax, 0.97 * denseMax);  // the coarse samples miss more than 3 %
+  const std::array<double, 2> range = drawnRange(sampled, m, xyz(), fields, 181);
+  const double drawnMax = std::max(-range[0], range[1]);
+  EXPECT_GE(drawnMax, sampledMax);
+  EXPECT_NEAR(drawnMax, denseMax, 0.005 * denseMax);
 }
 
 }  // namespace

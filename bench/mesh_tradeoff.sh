@@ -17,13 +17,11 @@ for scene in "${scenes[@]}"; do
   name=$(basename "$scene" .toml)
   for n in 361 61 91 121 151 181 241 301; do
     mkdir -p "$out/$n"
-    # The scene with `mesh = N` in each surface panel, beside the original (its paths resolve).
-    sed "s/^kind = \"surface\"$/kind = \"surface\"\nmesh = $n/" "$scene" >"$(dirname "$scene")/.mesh-$n-$name.toml"
-    ./build/loci render "$(dirname "$scene")/.mesh-$n-$name.toml" -o "$out/$n" >/dev/null 2>&1 ||
-      { rm -f "$(dirname "$scene")/.mesh-$n-$name.toml"; exit 1; }
-    rm -f "$(dirname "$scene")/.mesh-$n-$name.toml"
+    # The scene with `mesh = N` in each surface panel (the paper's scenes name no other file).
+    sed "s/^kind = \"surface\"$/kind = \"surface\"\nmesh = $n/" "$scene" >"$out/$n/$name.toml"
+    ./build/loci render "$out/$n/$name.toml" -o "$out/$n" >/dev/null 2>&1
     [ "$n" = 361 ] && continue
-    line=$(./build/loci compare "$out/$n/.mesh-$n-$name.png" "$out/361/.mesh-361-$name.png" || true)
+    line=$(./build/loci compare "$out/$n/$name.png" "$out/361/$name.png" || true)
     local=$(sed -n 's/.*local change \([0-9.]*\).*/\1/p' <<<"$line")
     changed=$(sed -n 's/.*; [0-9]* pixels changed (\([0-9.]* %\)).*/\1/p' <<<"$line")
     rms=$(sed -n 's/.*RMS \([0-9.]*\).*/\1/p' <<<"$line")

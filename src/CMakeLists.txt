@@ -90,6 +90,7 @@ target_link_options(loci_render INTERFACE
 # temporaries a killed run leaves. Shared by `loci render` and the benchmarks.
 add_library(loci_batch STATIC
   batch/figure_order.cpp
+  batch/huge_page_heap.cpp
   batch/stale_temporaries.cpp
   batch/stop_signals.cpp
   batch/worker_pool.cpp)

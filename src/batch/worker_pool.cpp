@@ -23,6 +23,7 @@
 #include <vtkPolyData.h>
 
 #include "batch/figure_order.hpp"
+#include "batch/huge_page_heap.hpp"
 #include "batch/stop_signals.hpp"
 #include "io/atomic_file.hpp"
 #include "render/encode.hpp"
@@ -54,6 +55,7 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 /// are written (or it failed).
 void renderSequence(const std::vector<Scene>& scenes, const std::vector<std::size_t>& indices,
                     const BatchOutputs& options, const OutcomeReport& report) {
+  keepAHugePageHeap();  // in the process that draws
   OffscreenWindow window;
   // The figure whose files are being written: its outcome, start, and the writing's result.
   SceneOutcome pending;

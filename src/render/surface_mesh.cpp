@@ -54,9 +54,11 @@ Plane displayPlane(const Plane& p, int nu, int nv) {
 
 namespace {
 
-/// How far the cells of an nu × nv grid stray from the fields (field units): along u (the
-/// midpoints of the cells' u edges), along v, and at the cells' centres, read off `fine`, the
-/// fields on the grid of twice the resolution.
+/// How far the cells of an nu × nv grid, as drawn, stray from the fields (field units): along u
+/// (the midpoints of the cells' u edges), along v, and at the cells' centres, which a quad
+/// (a, a + 1, a + 1 + nu, a + nu) drawn as the triangles (0, 1, 2) and (0, 2, 3) puts on its
+/// diagonal from (i, j) to (i + 1, j + 1); read off `fine`, the fields on the grid of twice the
+/// resolution.
 struct Sag {
   double u = 0, v = 0, centre = 0;
 };
@@ -76,8 +78,7 @@ Sag sagOf(const SampledPlane& fine, std::span<const Field> fields, int nu, int n
           sag.v = std::max(sag.v, std::abs(at(i, j) - 0.5 * (at(i, j - 1) + at(i, j + 1))));
         else if (oddI && oddJ)
           sag.centre = std::max(sag.centre,
-                                std::abs(at(i, j) - 0.25 * (at(i - 1, j - 1) + at(i + 1, j - 1) +
-                                                            at(i - 1, j + 1) + at(i + 1, j + 1))));
+                                std::abs(at(i, j) - 0.5 * (at(i - 1, j - 1) + at(i + 1, j + 1))));
       }
   }
   return sag;
@@ -91,16 +92,26 @@ DisplayGrid displayGrid(const Manipulator& m, const Parametrisation& c,
   const bool fixed = fixedVertices > 0;
   int nu = fixed ? fixedVertices : startingVertices(worldPerPixel);
   int nv = nu;
-  const double largest = kLargestSagPixels * worldPerPixel / std::abs(world.scale);  // field units
+  const long budget = static_cast<long>(kRefinementBudget) * nu * nv;
+  const auto fits = [&](int a, int b) {
+    return a <= kMaxDisplayVertices && b <= kMaxDisplayVertices &&
+           static_cast<long>(a) * b <= budget;
+  };
+  const double tolerance =
+      kLargestSagPixels * worldPerPixel / std::abs(world.scale);  // field units
   for (;;) {
     const Sag sag =
         sagOf(samplePlane(m, c, displayPlane(p, 2 * nu - 1, 2 * nv - 1)), fields, nu, nv);
     const double worst = std::max({sag.u, sag.v, sag.centre});
-    // An axis whose edges stray is refined; cells that stray only at their centres (a twist),
-    // along both.
-    const bool twist = sag.centre > largest && sag.u <= largest && sag.v <= largest;
-    const bool refineU = !fixed && (twist || sag.u > largest) && 2 * nu - 1 <= kMaxDisplayVertices;
-    const bool refineV = !fixed && (twist || sag.v > largest) && 2 * nv - 1 <= kMaxDisplayVertices;
+    // An axis whose edges stray is refined; cells that stray only across their diagonals, along
+    // both; within the budget, the axis that strays more first.
+    const bool centreOnly = sag.centre > tolerance && sag.u <= tolerance && sag.v <= tolerance;
+    bool refineU = !fixed && (centreOnly || sag.u > tolerance);
+    bool refineV = !fixed && (centreOnly || sag.v > tolerance);
+    if (refineU && refineV && !fits(2 * nu - 1, 2 * nv - 1))
+      (sag.u >= sag.v ? refineV : refineU) = false;
+    refineU = refineU && fits(2 * nu - 1, refineV ? 2 * nv - 1 : nv);
+    refineV = refineV && fits(refineU ? 2 * nu - 1 : nu, 2 * nv - 1);
     if (!refineU && !refineV) return {displayPlane(p, nu, nv), worst * std::abs(world.scale)};
     if (refineU) nu = 2 * nu - 1;
     if (refineV) nv = 2 * nv - 1;

@@ -38,8 +38,11 @@ SurfaceWorld surfaceWorldOf(const Plane& p);
 /// The display grid starts at one vertex every kPixelsPerVertex pixels of the plot's side
 /// (BENCHMARKS.md, "The display mesh": the image difference against triangles drawn), and an
 /// axis is refined while its cells stray more than kLargestSagPixels from the fields.
+/// Refinement stops when the grid would hold more than kRefinementBudget times the vertices it
+/// started with, which bounds its memory (PanelKind::estimateBytes).
 constexpr double kPixelsPerVertex = 3;
 constexpr double kLargestSagPixels = 0.5;
+constexpr int kRefinementBudget = 4;
 constexpr int kMinDisplayVertices = 2, kMaxDisplayVertices = 1001;
 
 /// The display grid's vertices a side before any refinement, for a plot whose world units are
@@ -67,9 +70,10 @@ struct DisplayGrid {
 /// `fixedVertices` a side if it is not 0 (a scene's `mesh`), else one vertex every
 /// kPixelsPerVertex pixels of the plot's side, an axis then refined (its cells halved) while
 /// the fields at the midpoints of its cells' edges stray more than kLargestSagPixels from the
-/// mean of the edge's ends, and both axes while only the cells' centres do (exact values on the
-/// grid of twice the resolution): a plane of many turns, or a narrow trough, gets the vertices
-/// it needs, up to kMaxDisplayVertices.
+/// mean of the edge's ends, and both axes while only the cells' centres stray from their drawn
+/// diagonals (exact values on the grid of twice the resolution): a plane of a few turns, or a
+/// narrow trough, gets the vertices it needs, up to kRefinementBudget times the starting
+/// grid's. `sag` says how far the grid returned strays, refined or not.
 DisplayGrid displayGrid(const Manipulator& m, const Parametrisation& c,
                         std::span<const Field> fields, const Plane& p, const SurfaceWorld& world,
                         double worldPerPixel, int fixedVertices);

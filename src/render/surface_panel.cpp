@@ -39,19 +39,38 @@
 namespace loci {
 namespace {
 
-/// Gives curves in plane coordinates (u, v, value) points of their own in world coordinates,
-/// each vertex then `distance` world units towards `eye` along its line of sight (the points
-/// they had, which the figure's data share, are left as they are).
-void towardsEye(vtkPolyData* curves, const SurfaceWorld& world, const Vec3& eye, double distance) {
+constexpr double kMaxLiftPixels = 4;  // how far a curve's vertex may be moved towards the eye
+
+/// Gives level curves of `f` in plane coordinates (u, v, value) points of their own in world
+/// coordinates, each vertex moved towards `eye` along its own line of sight until it clears a
+/// drawn mesh that lies `sag` world units above the exact surface there, and a pixel more: by
+/// (sag + a pixel) / (r · n), r the unit line of sight and n = (−∂z/∂x, −∂z/∂y, 1) the surface's
+/// upward normal from the field's analytic gradient, and at most kMaxLiftPixels pixels (where
+/// the surface is seen edge-on); not at all where it faces away. Nothing moves on the picture. The
+/// points they had, which the figure's data share, are left as they are.
+void towardsEye(vtkPolyData* curves, const Scene& scene, Field f, const Plane& p,
+                const SurfaceWorld& world, const Vec3& eye, double sag, double worldPerPixel) {
   vtkPoints* planePoints = curves->GetPoints();
   if (planePoints == nullptr) return;
   vtkNew<vtkPoints> points;
   points->SetNumberOfPoints(planePoints->GetNumberOfPoints());
+  const double most = kMaxLiftPixels * worldPerPixel;
   for (vtkIdType k = 0; k < planePoints->GetNumberOfPoints(); ++k) {
     double q[3];
     planePoints->GetPoint(k, q);
     const Vec3 at = world.at(q[0], q[1], q[2]);
-    const Vec3 moved = at + distance * (eye - at).normalized();
+    const Vec3 gradient =
+        fieldValueAndGradient(f, scene.manipulator, *scene.parametrisation, p.angles(q[0], q[1]))
+            .gradient;
+    const Vec3 normal(-world.scale * gradient[p.uAxis()] / world.su,
+                      -world.scale * gradient[p.vAxis()] / world.sv, 1.0);
+    const Vec3 sight = (eye - at).normalized();
+    const double facing = sight.dot(normal);
+    // A vertex where the surface faces away is hidden by the surface in front of it: left there.
+    const double distance = facing <= 0                           ? 0.0
+                            : facing * most > sag + worldPerPixel ? (sag + worldPerPixel) / facing
+                                                                  : most;
+    const Vec3 moved = at + distance * sight;
     points->SetPoint(k, moved.data());
   }
   curves->SetPoints(points);
@@ -61,9 +80,9 @@ constexpr std::array kKeys{
     SceneKey{"panels", "mesh", KeyType::Integer, "(from the panel's size)",
              "Surface panels: vertices along each side of the drawn surface, 2 to 1001. By "
              "default one every 3 pixels of the plot's side, and more along an axis where the "
-             "flat cells between them would stray half a pixel from the surface; the surface is "
-             "evaluated exactly at its vertices, whatever the plane's sampling (`step`), which "
-             "the level curves keep."},
+             "flat cells between them would stray half a pixel from the surface, up to four "
+             "times the vertices; the surface is evaluated exactly at its vertices, whatever the "
+             "plane's sampling (`step`), which the level curves keep."},
 };
 
 /// The scene's `mesh`, or 0.
@@ -269,10 +288,10 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
       table->SetTableValue(k, rgb[0], rgb[1], rgb[2], 1.0);
     }
 
-    const DisplayGrid display =
-        flat ? DisplayGrid{displayPlane(p, 2, 2), 0.0}
-             : displayGrid(scene.manipulator, c, panel.fields, p, world,
-                           worldPerPixelOf(W - column, H), fixedVertices(panel));
+    const double worldPerPixel = worldPerPixelOf(W - column, H);
+    const DisplayGrid display = flat ? DisplayGrid{displayPlane(p, 2, 2), 0.0}
+                                     : displayGrid(scene.manipulator, c, panel.fields, p, world,
+                                                   worldPerPixel, fixedVertices(panel));
     vtkNew<DrainingPolyDataMapper> mapper;
     mapper->SetInputData(surfaceData(scene.manipulator, c, f, display.plane, world, flat));
     mapper->SetLookupTable(table);
@@ -286,23 +305,18 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     surface->GetProperty()->SetSpecular(0.05);
     r->AddActor(surface);
 
-    const std::array<double, 6> bounds =
-        addAxes3D(r, p, c, world, zTicks, -top * world.unit, top * world.unit, style,
-                  worldPerPixelOf(W - column, H));
+    const std::array<double, 6> bounds = addAxes3D(r, p, c, world, zTicks, -top * world.unit,
+                                                   top * world.unit, style, worldPerPixel);
     cameraFor3D(r, 0, bounds);
 
     // The zero level on the surface (z = 0 there), as in the contour panel, thinned to vertices
     // about 1.5 pixels apart (in the plot's u degrees). Its vertices lie on the exact surface,
     // which the display mesh's flat cells cut below or above between their vertices: each is
-    // moved towards the eye along its own line of sight — by more than the mesh strays from the
-    // surface, seen from the camera's elevation, and a pixel — which hides none of it where
-    // the surface is seen and moves none of it on the picture.
-    const double worldPerPixel = worldPerPixelOf(W - column, H);
+    // moved towards the eye along its line of sight until it clears them (towardsEye).
     const vtkSmartPointer<vtkPolyData> zero = thinnedForDrawing(
         selectCurves(fig.curves, f, 0.0), 1.5 * worldPerPixel / world.su, world.sv / world.su);
     const double* eye = r->GetActiveCamera()->GetPosition();
-    towardsEye(zero, world, Vec3(eye[0], eye[1], eye[2]),
-               display.sag / std::sin(radians(kElevationDeg)) + worldPerPixel);
+    towardsEye(zero, scene, f, p, world, Vec3(eye[0], eye[1], eye[2]), display.sag, worldPerPixel);
     r->AddActor(curveActor(zero, kBlack, style.line()));
 
     // The colour bar: a strip of vertex colours (smooth at any size), ticks and labels.
@@ -352,8 +366,9 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
   const double column = swatch + gap + entryWidth + 5 * gap;
   vtkRenderer* r = canvas.addRenderer(0, 0, W - column, H);
   vtkRenderer* legend = canvas.addRenderer(W - column, 0, W, H);
+  const double worldPerPixel = worldPerPixelOf(W - column, H);
   const DisplayGrid display = displayGrid(scene.manipulator, c, panel.fields, p, world,
-                                          worldPerPixelOf(W - column, H), fixedVertices(panel));
+                                          worldPerPixel, fixedVertices(panel));
   for (std::size_t k = 0; k < panel.fields.size(); ++k) {
     const Field f = panel.fields[k];
     const double* colour = kSeriesColours[k % 3];
@@ -373,10 +388,9 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
             Anchor::inViewport((3 * gap + swatch) / column, y / H), VTK_TEXT_LEFT,
             VTK_TEXT_CENTERED);
   }
-  const AxisTicks zTicks =
-      zAxisTicks(lo, hi, (hi - lo) * world.scale, worldPerPixelOf(W - column, H), style);
+  const AxisTicks zTicks = zAxisTicks(lo, hi, (hi - lo) * world.scale, worldPerPixel, style);
   cameraFor3D(r, 0.5 * (hi - lo) * world.scale,
-              addAxes3D(r, p, c, world, zTicks, lo, hi, style, worldPerPixelOf(W - column, H)));
+              addAxes3D(r, p, c, world, zTicks, lo, hi, style, worldPerPixel));
 }
 
 class SurfacePanel final : public PanelKind {
@@ -412,14 +426,19 @@ class SurfacePanel final : public PanelKind {
   }
 
   // Points, normals, colours, quads and their GPU copies, some 220 bytes a vertex and surface,
-  // and the grid of twice the resolution that checks the grid (seven fields, 56 bytes a vertex).
-  // The plot's box is at most 0.55 of the figure's smaller side, √pixels at most, a vertex every
-  // kPixelsPerVertex pixels of it; four times that for a refinement of both axes.
+  // and the grid of twice the resolution that checks the grid (every field, 8 bytes a value).
+  // The grid is the scene's `mesh`, or: the plot's box is at most 0.55 of the figure's smaller
+  // side, √pixels at most, a vertex every kPixelsPerVertex pixels of it, refined to at most
+  // kRefinementBudget times that.
   double estimateBytes(const Panel& panel, double, double pixels) const override {
-    const double side = 0.55 * std::sqrt(pixels) / kPixelsPerVertex + 1;
+    const double side = panel.options.contains("mesh")
+                            ? panel.number("mesh", 0)
+                            : std::min(0.55 * std::sqrt(pixels) / kPixelsPerVertex + 1,
+                                       static_cast<double>(kMaxDisplayVertices));
     const double vertices =
-        std::min(4 * side * side, static_cast<double>(kMaxDisplayVertices) * kMaxDisplayVertices);
-    return vertices * (220 * static_cast<double>(panel.fields.size()) + 4 * 56);
+        (panel.options.contains("mesh") ? 1.0 : kRefinementBudget) * side * side;
+    const double checked = 4 * vertices * 8 * static_cast<double>(kAllFields.size());
+    return vertices * 220 * static_cast<double>(panel.fields.size()) + checked;
   }
 
   std::string titlePhrase(const Panel& panel) const override {

@@ -144,11 +144,8 @@ TEST_F(RenderCli, ParallelJobsWriteTheSameBytes) {
     EXPECT_EQ(slurp(one / name), slurp(two / name)) << name;
 }
 
-// `loci render` starts itself again with glibc.malloc.hugetlb=1 added to GLIBC_TUNABLES
-// (src/app/main.cpp): with none set, with other tunables set (added to them) and with the
-// tunable turned off (no restart), the run ends as the first one and writes the same bytes.
-// The huge-page heap (src/app/main.cpp), glibc's own huge pages and none: the same statuses,
-// messages and bytes.
+// The huge-page heap (src/batch/huge_page_heap.hpp), glibc's own huge pages and none: the same
+// statuses, messages and bytes.
 TEST_F(RenderCli, TheHugePageHeapChangesNeitherStatusNorOutput) {
   const std::vector<std::vector<std::string>> environments{
       {"GLIBC_TUNABLES="},

@@ -90,10 +90,10 @@ TEST(SurfaceMesh, AFieldZeroEverywhereIsDrawnFlat) {
   }
 }
 
-/// The largest distance (world units, in z) between the drawn mesh — each quad as the two
-/// triangles of its diagonal from vertex 0 to 2, or the other — and the field, at 5 × 5 points
-/// of every cell, by the per-pose functions; the least of the two diagonals, which a renderer
-/// may choose either way.
+/// The largest distance (world units, in z) between the drawn mesh — each quad (a, a + 1,
+/// a + 1 + nu, a + nu) as VTK draws it, the triangles (0, 1, 2) and (0, 2, 3) on its diagonal
+/// from (i, j) to (i + 1, j + 1) — and the field, at 5 × 5 points of every cell, by the
+/// per-pose functions.
 double largestStray(const Manipulator& m, Field f, const Plane& p, const DisplayGrid& grid,
                     const SurfaceWorld& world) {
   const Plane& g = grid.plane;
@@ -109,22 +109,16 @@ double largestStray(const Manipulator& m, Field f, const Plane& p, const Display
       const std::size_t a = static_cast<std::size_t>(j) * nu + i;
       const double f00 = corner[a], f10 = corner[a + 1], f01 = corner[a + nu],
                    f11 = corner[a + nu + 1];
-      double strayA = 0, strayB = 0;
       for (int s = 1; s < 6; ++s)
         for (int t = 1; t < 6; ++t) {
           const double x = s / 6.0, y = t / 6.0;
           const double exact = evaluateField(
               f, m, xyz(), p.angles(g.u(i) + x * g.uSpacing(), g.v(j) + y * g.vSpacing()));
-          // Diagonal 00–11: the triangle below it (x ≥ y) or above.
-          const double a1 = x >= y ? f00 + x * (f10 - f00) + y * (f11 - f10)
-                                   : f00 + y * (f01 - f00) + x * (f11 - f01);
-          // Diagonal 10–01.
-          const double b1 = x + y <= 1 ? f00 + x * (f10 - f00) + y * (f01 - f00)
-                                       : f11 + (1 - x) * (f01 - f11) + (1 - y) * (f10 - f11);
-          strayA = std::max(strayA, std::abs(exact - a1));
-          strayB = std::max(strayB, std::abs(exact - b1));
+          // The triangle (00, 10, 11) below the diagonal (x ≥ y), or (00, 11, 01) above it.
+          const double drawn = x >= y ? f00 + x * (f10 - f00) + y * (f11 - f10)
+                                      : f00 + y * (f01 - f00) + x * (f11 - f01);
+          worst = std::max(worst, std::abs(exact - drawn));
         }
-      worst = std::max(worst, std::min(strayA, strayB));
     }
   return worst * world.scale;
 }
@@ -139,9 +133,9 @@ TEST(SurfaceMesh, OneVertexEveryThreePixelsOfAPlotWhereTheFieldIsSmooth) {
   EXPECT_EQ(grid.plane.uCount(), 125);  // ⌈371 / 3⌉ + 1
   EXPECT_EQ(grid.plane.vCount(), 125);
   EXPECT_LE(grid.sag, 0.5 * worldPerPixel);
-  // Checked independently: the triangles drawn stay within a pixel of the surface (the grid's
-  // check looks at the cells' midpoints only).
-  EXPECT_LE(largestStray(m, Field::DetD, p, grid, world), worldPerPixel);
+  // Checked independently: the triangles drawn stay within 0.6 pixels of the surface at 25
+  // points of every cell (the grid's own check looks at its edges' midpoints and centres).
+  EXPECT_LE(largestStray(m, Field::DetD, p, grid, world), 0.6 * worldPerPixel);
 }
 
 // Four turns of θ3 in the plot's square: the default grid's cells along v would stray by
@@ -167,8 +161,9 @@ TEST(SurfaceMesh, AnAxisOfManyTurnsIsRefinedUntilItsCellsStrayLessThanHalfAPixel
   EXPECT_EQ(grid.plane.uCount(), start);
   EXPECT_GT(grid.plane.vCount(), start);
   EXPECT_LE(grid.sag, 0.5 * worldPerPixel);
+  EXPECT_LE(grid.plane.size(), 4u * start * start);  // the refinement's budget
   for (Field f : fields)
-    EXPECT_LE(largestStray(m, f, p, grid, world), worldPerPixel) << fieldName(f);
+    EXPECT_LE(largestStray(m, f, p, grid, world), 0.6 * worldPerPixel) << fieldName(f);
 }
 
 // A plane sampled at 30° misses the peaks between its samples; the range a surface is drawn in

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "fields/field.hpp"
+#include "kinematics/inverse_position.hpp"
+#include "kinematics/jacobians.hpp"
 #include "kinematics/singularity.hpp"
 #include "test_support.hpp"
 
@@ -38,17 +40,17 @@ TEST(FieldGradient, MatchesCentralDifferencesOfEveryFieldInEveryParametrisation)
     }
 }
 
-// ∂L_i/∂q is row i of C⁻¹ D (eq. 8–9, L̇ = C⁻¹ D θ̇ with the paper's sign of D).
-TEST(FieldGradient, LengthsAreRowsOfTheJacobianOverTwiceTheLength) {
+// ∂L_i/∂q is row i of C⁻¹ D (eq. 8–9, L̇ = C⁻¹ D θ̇ with the paper's sign of D): jacobianC and
+// jacobianD, themselves tested against the paper's Q1…Q21 and finite differences.
+TEST(FieldGradient, LengthsAreRowsOfCInverseD) {
   const Manipulator m = paperManipulator();
   const Parametrisation& c = defaultParametrisation();
-  const Vec3 q(30, 130, 230);
-  const Orientation o = orientation(c, radians(q));
-  for (int i = 0; i < 3; ++i) {
-    const FieldValueAndGradient d = fieldValueAndGradient(kAllFields[3 + i], m, c, q);
-    for (int j = 0; j < 3; ++j) {
-      const double dij = -2.0 * m.base[i].dot(o.derivative[j] * m.platform[i]);  // eq. 9
-      EXPECT_NEAR(d.gradient[j], radians(dij / (2 * d.value)), 1e-12);
+  for (const Vec3& q : {Vec3(30, 130, 230), Vec3(60, 10, 300), Vec3(200, 250, 45)}) {
+    const Orientation o = orientation(c, radians(q));
+    const Mat3 lengthRates = jacobianC(actuatorLengths(m, o.rotation)).inverse() * jacobianD(m, o);
+    for (int i = 0; i < 3; ++i) {
+      const FieldValueAndGradient d = fieldValueAndGradient(kAllFields[3 + i], m, c, q);
+      for (int j = 0; j < 3; ++j) EXPECT_NEAR(d.gradient[j], radians(lengthRates(i, j)), 1e-12);
     }
   }
 }

@@ -55,12 +55,13 @@ Plane displayPlane(const Plane& p, int nu, int nv) {
 namespace {
 
 /// How far the cells of an nu × nv grid, as drawn, stray from the fields (field units): along u
-/// (the midpoints of the cells' u edges), along v, and at the cells' centres, which a quad
-/// (a, a + 1, a + 1 + nu, a + nu) drawn as the triangles (0, 1, 2) and (0, 2, 3) puts on its
-/// diagonal from (i, j) to (i + 1, j + 1); read off `fine`, the fields on the grid of twice the
-/// resolution.
+/// (the midpoints of the cells' u edges), along v, and at the cells' centres, which a cell drawn
+/// as two triangles puts on the diagonal it is split along; read off `fine`, the fields on the
+/// grid of twice the resolution. Each cell of each field is split along the diagonal whose
+/// midpoint is nearer the field at the centre (`diagonals`, as DisplayGrid has them).
 struct Sag {
   double u = 0, v = 0, centre = 0;
+  std::vector<std::vector<unsigned char>> diagonals;
 };
 
 Sag sagOf(const SampledPlane& fine, std::span<const Field> fields, int nu, int nv) {
@@ -69,16 +70,21 @@ Sag sagOf(const SampledPlane& fine, std::span<const Field> fields, int nu, int n
   for (Field f : fields) {
     const std::vector<double>& x = fine[f];
     const auto at = [&](int i, int j) { return x[static_cast<std::size_t>(j) * n + i]; };
+    std::vector<unsigned char>& diagonal = sag.diagonals.emplace_back(
+        static_cast<std::size_t>(nu - 1) * (nv - 1), static_cast<unsigned char>(0));
     for (int j = 0; j < 2 * nv - 1; ++j)
       for (int i = 0; i < n; ++i) {
         const bool oddI = i % 2 == 1, oddJ = j % 2 == 1;
-        if (oddI && !oddJ)
+        if (oddI && !oddJ) {
           sag.u = std::max(sag.u, std::abs(at(i, j) - 0.5 * (at(i - 1, j) + at(i + 1, j))));
-        else if (!oddI && oddJ)
+        } else if (!oddI && oddJ) {
           sag.v = std::max(sag.v, std::abs(at(i, j) - 0.5 * (at(i, j - 1) + at(i, j + 1))));
-        else if (oddI && oddJ)
-          sag.centre = std::max(sag.centre,
-                                std::abs(at(i, j) - 0.5 * (at(i - 1, j - 1) + at(i + 1, j + 1))));
+        } else if (oddI && oddJ) {
+          const double along00 = std::abs(at(i, j) - 0.5 * (at(i - 1, j - 1) + at(i + 1, j + 1)));
+          const double along10 = std::abs(at(i, j) - 0.5 * (at(i + 1, j - 1) + at(i - 1, j + 1)));
+          diagonal[static_cast<std::size_t>(j / 2) * (nu - 1) + i / 2] = along10 < along00;
+          sag.centre = std::max(sag.centre, std::min(along00, along10));
+        }
       }
   }
   return sag;
@@ -112,7 +118,8 @@ DisplayGrid displayGrid(const Manipulator& m, const Parametrisation& c,
       (sag.u >= sag.v ? refineV : refineU) = false;
     refineU = refineU && fits(2 * nu - 1, refineV ? 2 * nv - 1 : nv);
     refineV = refineV && fits(refineU ? 2 * nu - 1 : nu, 2 * nv - 1);
-    if (!refineU && !refineV) return {displayPlane(p, nu, nv), worst * std::abs(world.scale)};
+    if (!refineU && !refineV)
+      return {displayPlane(p, nu, nv), worst * std::abs(world.scale), std::move(sag.diagonals)};
     if (refineU) nu = 2 * nu - 1;
     if (refineV) nv = 2 * nv - 1;
   }
@@ -120,7 +127,7 @@ DisplayGrid displayGrid(const Manipulator& m, const Parametrisation& c,
 
 vtkSmartPointer<vtkPolyData> surfaceData(const Manipulator& m, const Parametrisation& c, Field f,
                                          const Plane& display, const SurfaceWorld& world,
-                                         bool flat) {
+                                         std::span<const unsigned char> diagonals, bool flat) {
   const int nu = display.uCount(), nv = display.vCount();
   const std::size_t count = display.size();
   vtkNew<vtkPoints> points;
@@ -149,17 +156,22 @@ vtkSmartPointer<vtkPolyData> surfaceData(const Manipulator& m, const Parametrisa
         normals->SetTuple3(k, n[0], n[1], n[2]);
       }
   });
-  vtkNew<vtkCellArray> quads;
-  quads->AllocateExact((nu - 1) * (nv - 1), 4 * (nu - 1) * (nv - 1));
+  // Two triangles a cell, split along the diagonal from (i, j) to (i + 1, j + 1), or, where
+  // `diagonals` says 1, from (i + 1, j) to (i, j + 1).
+  vtkNew<vtkCellArray> triangles;
+  triangles->AllocateExact(2 * (nu - 1) * (nv - 1), 6 * (nu - 1) * (nv - 1));
   for (int j = 0; j + 1 < nv; ++j)
     for (int i = 0; i + 1 < nu; ++i) {
-      const vtkIdType a = static_cast<vtkIdType>(j) * nu + i;
-      const vtkIdType quad[4] = {a, a + 1, a + 1 + nu, a + nu};
-      quads->InsertNextCell(4, quad);
+      const vtkIdType a = static_cast<vtkIdType>(j) * nu + i, b = a + 1, c = a + 1 + nu, d = a + nu;
+      const std::size_t cell = static_cast<std::size_t>(j) * (nu - 1) + i;
+      const bool other = !diagonals.empty() && diagonals[cell] != 0;
+      const vtkIdType first[3] = {a, b, other ? d : c}, second[3] = {other ? b : a, c, d};
+      triangles->InsertNextCell(3, first);
+      triangles->InsertNextCell(3, second);
     }
   auto surface = vtkSmartPointer<vtkPolyData>::New();
   surface->SetPoints(points);
-  surface->SetPolys(quads);
+  surface->SetPolys(triangles);
   surface->GetPointData()->SetScalars(scalars);
   surface->GetPointData()->SetNormals(normals);
   return surface;

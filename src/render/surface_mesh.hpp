@@ -10,6 +10,7 @@
 #include <array>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "fields/field.hpp"
 #include "fields/plane.hpp"
@@ -64,16 +65,20 @@ Plane displayPlane(const Plane& p, int nu, int nv);
 struct DisplayGrid {
   Plane plane;
   double sag = 0;
+  /// For each of the fields, in their order, and each cell (i + j (nu − 1)): 0 to draw it as
+  /// two triangles split along its diagonal from (i, j) to (i + 1, j + 1), 1 along the other.
+  std::vector<std::vector<unsigned char>> diagonals;
 };
 
 /// The grid for `fields` drawn in `world`, whose units are `worldPerPixel` on the screen:
 /// `fixedVertices` a side if it is not 0 (a scene's `mesh`), else one vertex every
 /// kPixelsPerVertex pixels of the plot's side, an axis then refined (its cells halved) while
 /// the fields at the midpoints of its cells' edges stray more than kLargestSagPixels from the
-/// mean of the edge's ends, and both axes while only the cells' centres stray from their drawn
-/// diagonals (exact values on the grid of twice the resolution): a plane of a few turns, or a
-/// narrow trough, gets the vertices it needs, up to kRefinementBudget times the starting
-/// grid's. `sag` says how far the grid returned strays, refined or not.
+/// mean of the edge's ends, and both axes while only the cells' centres stray from the better
+/// of their two diagonals, along which each cell is then drawn (exact values on the grid of twice
+/// the resolution): a plane of a few turns, or a narrow trough, gets the vertices it needs, up to
+/// kRefinementBudget times the starting grid's. `sag` says how far the grid returned strays,
+/// refined or not.
 DisplayGrid displayGrid(const Manipulator& m, const Parametrisation& c,
                         std::span<const Field> fields, const Plane& p, const SurfaceWorld& world,
                         double worldPerPixel, int fixedVertices);
@@ -81,9 +86,12 @@ DisplayGrid displayGrid(const Manipulator& m, const Parametrisation& c,
 /// A surface over the display grid: points at world (u, v, value), colour scalars `value` =
 /// value / unit, and point normals of the height field from the field's analytic gradient
 /// (fieldValueAndGradient): exact values and normals at every vertex, none interpolated from a
-/// sampling. `flat`: every value 0 (a field zero everywhere, whose samples are rounding).
+/// sampling; two triangles a cell, split along the diagonal `diagonals` names (DisplayGrid's,
+/// for this field; empty: all along the first). `flat`: every value 0 (a field zero
+/// everywhere, whose samples are rounding).
 vtkSmartPointer<vtkPolyData> surfaceData(const Manipulator& m, const Parametrisation& c, Field f,
                                          const Plane& display, const SurfaceWorld& world,
+                                         std::span<const unsigned char> diagonals = {},
                                          bool flat = false);
 
 }  // namespace loci

@@ -289,11 +289,13 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     }
 
     const double worldPerPixel = worldPerPixelOf(W - column, H);
-    const DisplayGrid display = flat ? DisplayGrid{displayPlane(p, 2, 2), 0.0}
+    const DisplayGrid display = flat ? DisplayGrid{displayPlane(p, 2, 2), 0.0, {}}
                                      : displayGrid(scene.manipulator, c, panel.fields, p, world,
                                                    worldPerPixel, fixedVertices(panel));
     vtkNew<DrainingPolyDataMapper> mapper;
-    mapper->SetInputData(surfaceData(scene.manipulator, c, f, display.plane, world, flat));
+    mapper->SetInputData(surfaceData(scene.manipulator, c, f, display.plane, world,
+                                     flat ? std::span<const unsigned char>() : display.diagonals[0],
+                                     flat));
     mapper->SetLookupTable(table);
     mapper->SetScalarRange(-top, top);
     mapper->SetInterpolateScalarsBeforeMapping(true);
@@ -373,7 +375,8 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     const Field f = panel.fields[k];
     const double* colour = kSeriesColours[k % 3];
     vtkNew<DrainingPolyDataMapper> mapper;
-    mapper->SetInputData(surfaceData(scene.manipulator, c, f, display.plane, world));
+    mapper->SetInputData(
+        surfaceData(scene.manipulator, c, f, display.plane, world, display.diagonals[k]));
     mapper->ScalarVisibilityOff();
     vtkNew<vtkActor> surface;
     surface->SetMapper(mapper);

@@ -48,7 +48,7 @@ TEST(SurfaceMesh, VerticesAndNormalsAreTheFieldsExactValuesAndGradient) {
     const Plane display = displayPlane(p, 37, 25);
     const vtkSmartPointer<vtkPolyData> mesh = surfaceData(m, xyz(), f, display, world);
     ASSERT_EQ(mesh->GetNumberOfPoints(), 37 * 25);
-    ASSERT_EQ(mesh->GetNumberOfCells(), 36 * 24);
+    ASSERT_EQ(mesh->GetNumberOfCells(), 2 * 36 * 24);  // two triangles a cell
     vtkDataArray* normals = mesh->GetPointData()->GetNormals();
     vtkDataArray* scalars = mesh->GetPointData()->GetScalars();
     for (int j = 0; j < 25; j += 4)
@@ -82,7 +82,7 @@ TEST(SurfaceMesh, VerticesAndNormalsAreTheFieldsExactValuesAndGradient) {
 TEST(SurfaceMesh, AFieldZeroEverywhereIsDrawnFlat) {
   const Plane p = paperPlane();
   const vtkSmartPointer<vtkPolyData> mesh = surfaceData(
-      paperManipulator(), xyz(), Field::DetD, displayPlane(p, 5, 5), worldFor(p, 1), true);
+      paperManipulator(), xyz(), Field::DetD, displayPlane(p, 5, 5), worldFor(p, 1), {}, true);
   for (vtkIdType k = 0; k < mesh->GetNumberOfPoints(); ++k) {
     double at[3];
     mesh->GetPoint(k, at);
@@ -90,12 +90,12 @@ TEST(SurfaceMesh, AFieldZeroEverywhereIsDrawnFlat) {
   }
 }
 
-/// The largest distance (world units, in z) between the drawn mesh — each quad (a, a + 1,
-/// a + 1 + nu, a + nu) as VTK draws it, the triangles (0, 1, 2) and (0, 2, 3) on its diagonal
-/// from (i, j) to (i + 1, j + 1) — and the field, at 5 × 5 points of every cell, by the
+/// The largest distance (world units, in z) between the drawn mesh — each cell the two
+/// triangles of the diagonal the grid chose for field number `k`, from (i, j) to (i + 1, j + 1)
+/// or from (i + 1, j) to (i, j + 1) — and the field, at 5 × 5 points of every cell, by the
 /// per-pose functions.
-double largestStray(const Manipulator& m, Field f, const Plane& p, const DisplayGrid& grid,
-                    const SurfaceWorld& world) {
+double largestStray(const Manipulator& m, Field f, std::size_t k, const Plane& p,
+                    const DisplayGrid& grid, const SurfaceWorld& world) {
   const Plane& g = grid.plane;
   const int nu = g.uCount(), nv = g.vCount();
   std::vector<double> corner(g.size());
@@ -109,14 +109,19 @@ double largestStray(const Manipulator& m, Field f, const Plane& p, const Display
       const std::size_t a = static_cast<std::size_t>(j) * nu + i;
       const double f00 = corner[a], f10 = corner[a + 1], f01 = corner[a + nu],
                    f11 = corner[a + nu + 1];
+      const bool other = grid.diagonals[k][static_cast<std::size_t>(j) * (nu - 1) + i] != 0;
       for (int s = 1; s < 6; ++s)
         for (int t = 1; t < 6; ++t) {
           const double x = s / 6.0, y = t / 6.0;
           const double exact = evaluateField(
               f, m, xyz(), p.angles(g.u(i) + x * g.uSpacing(), g.v(j) + y * g.vSpacing()));
-          // The triangle (00, 10, 11) below the diagonal (x ≥ y), or (00, 11, 01) above it.
-          const double drawn = x >= y ? f00 + x * (f10 - f00) + y * (f11 - f10)
-                                      : f00 + y * (f01 - f00) + x * (f11 - f01);
+          // Along 00–11: the triangle (00, 10, 11) below the diagonal (x ≥ y), or (00, 11, 01);
+          // along 10–01: (00, 10, 01) below it (x + y ≤ 1), or (10, 11, 01).
+          const double drawn =
+              !other ? (x >= y ? f00 + x * (f10 - f00) + y * (f11 - f10)
+                               : f00 + y * (f01 - f00) + x * (f11 - f01))
+                     : (x + y <= 1 ? f00 + x * (f10 - f00) + y * (f01 - f00)
+                                   : f11 + (1 - x) * (f01 - f11) + (1 - y) * (f10 - f11));
           worst = std::max(worst, std::abs(exact - drawn));
         }
     }
@@ -135,7 +140,7 @@ TEST(SurfaceMesh, OneVertexEveryThreePixelsOfAPlotWhereTheFieldIsSmooth) {
   EXPECT_LE(grid.sag, 0.5 * worldPerPixel);
   // Checked independently: the triangles drawn stay within 0.6 pixels of the surface at 25
   // points of every cell (the grid's own check looks at its edges' midpoints and centres).
-  EXPECT_LE(largestStray(m, Field::DetD, p, grid, world), 0.6 * worldPerPixel);
+  EXPECT_LE(largestStray(m, Field::DetD, 0, p, grid, world), 0.6 * worldPerPixel);
 }
 
 // Four turns of θ3 in the plot's square: the default grid's cells along v would stray by
@@ -162,8 +167,9 @@ TEST(SurfaceMesh, AnAxisOfManyTurnsIsRefinedUntilItsCellsStrayLessThanHalfAPixel
   EXPECT_GT(grid.plane.vCount(), start);
   EXPECT_LE(grid.sag, 0.5 * worldPerPixel);
   EXPECT_LE(grid.plane.size(), 4u * start * start);  // the refinement's budget
-  for (Field f : fields)
-    EXPECT_LE(largestStray(m, f, p, grid, world), 0.6 * worldPerPixel) << fieldName(f);
+  for (std::size_t k = 0; k < fields.size(); ++k)
+    EXPECT_LE(largestStray(m, fields[k], k, p, grid, world), 0.6 * worldPerPixel)
+        << fieldName(fields[k]);
 }
 
 // A plane sampled at 30° misses the peaks between its samples; the range a surface is drawn in

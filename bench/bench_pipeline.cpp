@@ -212,30 +212,13 @@ void BM_RenderSurfaceMesh(benchmark::State& state, const char* name) {
   renderFigure(scene, figure, window);  // compile the shaders once
   for (auto _ : state) renderFigure(scene, figure, window);
 }
-BENCHMARK_CAPTURE(BM_RenderSurfaceMesh, fig02, "fig02")
-    ->Arg(0)
-    ->Arg(61)
-    ->Arg(91)
-    ->Arg(121)
-    ->Arg(151)
-    ->Arg(181)
-    ->Arg(241)
-    ->Arg(301)
-    ->Arg(361)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK_CAPTURE(BM_RenderSurfaceMesh, fig05, "fig05")
-    ->Arg(0)
-    ->Arg(61)
-    ->Arg(91)
-    ->Arg(121)
-    ->Arg(151)
-    ->Arg(181)
-    ->Arg(241)
-    ->Arg(301)
-    ->Arg(361)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+// The meshes of bench/mesh_tradeoff.sh, and 0: the default.
+void meshSizes(benchmark::internal::Benchmark* b) {
+  for (int n : {0, 61, 91, 121, 151, 181, 241, 301, 361}) b->Arg(n);
+  b->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+BENCHMARK_CAPTURE(BM_RenderSurfaceMesh, fig02, "fig02")->Apply(meshSizes);
+BENCHMARK_CAPTURE(BM_RenderSurfaceMesh, fig05, "fig05")->Apply(meshSizes);
 
 // The twelve paper figures drawn one after another in one window, in `loci render`'s order (largest
 // first), with their fields computed and their shaders compiled beforehand: the drawing alone,

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <initializer_list>
 
 // Builds whose sanitizer brings its own allocator: glibc's malloc settings mean nothing there.
 // GCC defines __SANITIZE_ADDRESS__, clang answers __has_feature.
@@ -25,7 +26,8 @@ namespace {
 
 constexpr std::size_t kReservedHeap = std::size_t{1} << 30;
 constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
-// glibc's defaults, put back when the heap cannot grow.
+// glibc's defaults, put back when the heap cannot grow (with them, glibc no longer slides its
+// mmap threshold as blocks are freed: the one way in which malloc is then not as it was).
 constexpr int kDefaultMmapMax = 65536, kDefaultTrimThreshold = 128 * 1024;
 
 }  // namespace
@@ -38,7 +40,10 @@ void keepAHugePageHeap() {
   const char* preload = std::getenv("LD_PRELOAD");
   if (preload != nullptr && *preload != '\0') return;
   const char* tunables = std::getenv("GLIBC_TUNABLES");
-  if (tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb") != nullptr) return;
+  if (tunables != nullptr && std::strstr(tunables, "glibc.malloc.") != nullptr) return;
+  for (const char* name :
+       {"MALLOC_MMAP_MAX_", "MALLOC_TRIM_THRESHOLD_", "MALLOC_MMAP_THRESHOLD_", "MALLOC_TOP_PAD_"})
+    if (std::getenv(name) != nullptr) return;
   mallopt(M_MMAP_MAX, 0);              // every block from the heap, reused when freed
   mallopt(M_TRIM_THRESHOLD, INT_MAX);  // and never handed back
   void* block = std::malloc(kReservedHeap);

@@ -16,11 +16,13 @@ namespace loci {
 /// 12-figure batch). Huge pages save a sixth of the batch (BENCHMARKS.md).
 ///
 /// Once per process, and only in the one that draws (each worker of `-j N`, which keeps its own
-/// heap). Left as it is: a GLIBC_TUNABLES that sets glibc.malloc.hugetlb (glibc is then in
-/// charge: `=0` turns huge pages off), a process with a preloaded library (valgrind,
-/// heaptrack, another malloc: the reservation would be its largest block), builds with a
-/// sanitizer, and a heap that cannot grow by 1 GiB (malloc's settings are put back and the
-/// batch runs on 4 KiB pages).
+/// heap). Left as it is: a GLIBC_TUNABLES that sets any of malloc's tunables or a MALLOC_…_
+/// variable for the settings used here (the user is then in charge:
+/// `GLIBC_TUNABLES=glibc.malloc.hugetlb=0` turns huge pages off), a process with a preloaded
+/// library (valgrind, heaptrack, another malloc: the reservation would be its largest block),
+/// builds with a sanitizer, and a heap that cannot grow by 1 GiB (malloc's settings are put
+/// back to glibc's defaults and the batch runs on 4 KiB pages). Under strict overcommit
+/// (vm.overcommit_memory = 2) each drawing process holds the 1 GiB as commit charge.
 void keepAHugePageHeap();
 
 }  // namespace loci

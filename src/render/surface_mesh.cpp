@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "fields/parallel.hpp"
 
@@ -110,14 +111,16 @@ DisplayGrid displayGrid(const Manipulator& m, const Parametrisation& c,
         sagOf(samplePlane(m, c, displayPlane(p, 2 * nu - 1, 2 * nv - 1)), fields, nu, nv);
     const double worst = std::max({sag.u, sag.v, sag.centre});
     // An axis whose edges stray is refined; cells that stray only across their diagonals, along
-    // both; within the budget, the axis that strays more first.
+    // both.
     const bool centreOnly = sag.centre > tolerance && sag.u <= tolerance && sag.v <= tolerance;
     bool refineU = !fixed && (centreOnly || sag.u > tolerance);
     bool refineV = !fixed && (centreOnly || sag.v > tolerance);
+    // Each axis alone within the budget, then, if both are but not together, the one that
+    // strays more.
+    refineU = refineU && fits(2 * nu - 1, nv);
+    refineV = refineV && fits(nu, 2 * nv - 1);
     if (refineU && refineV && !fits(2 * nu - 1, 2 * nv - 1))
       (sag.u >= sag.v ? refineV : refineU) = false;
-    refineU = refineU && fits(2 * nu - 1, refineV ? 2 * nv - 1 : nv);
-    refineV = refineV && fits(refineU ? 2 * nu - 1 : nu, 2 * nv - 1);
     if (!refineU && !refineV)
       return {displayPlane(p, nu, nv), worst * std::abs(world.scale), std::move(sag.diagonals)};
     if (refineU) nu = 2 * nu - 1;
@@ -158,13 +161,15 @@ vtkSmartPointer<vtkPolyData> surfaceData(const Manipulator& m, const Parametrisa
   });
   // Two triangles a cell, split along the diagonal from (i, j) to (i + 1, j + 1), or, where
   // `diagonals` says 1, from (i + 1, j) to (i, j + 1).
+  if (!diagonals.empty() && diagonals.size() != static_cast<std::size_t>(nu - 1) * (nv - 1))
+    throw std::logic_error("surfaceData: a diagonal for each cell of the grid, or none");
   vtkNew<vtkCellArray> triangles;
   triangles->AllocateExact(2 * (nu - 1) * (nv - 1), 6 * (nu - 1) * (nv - 1));
   for (int j = 0; j + 1 < nv; ++j)
     for (int i = 0; i + 1 < nu; ++i) {
       const vtkIdType a = static_cast<vtkIdType>(j) * nu + i, b = a + 1, c = a + 1 + nu, d = a + nu;
       const std::size_t cell = static_cast<std::size_t>(j) * (nu - 1) + i;
-      const bool other = !diagonals.empty() && diagonals[cell] != 0;
+      const bool other = !diagonals.empty() && diagonals[cell] != 0;  // (sized as the cells)
       const vtkIdType first[3] = {a, b, other ? d : c}, second[3] = {other ? b : a, c, d};
       triangles->InsertNextCell(3, first);
       triangles->InsertNextCell(3, second);

@@ -46,7 +46,8 @@ constexpr double kMaxLiftPixels = 4;  // how far a curve's vertex may be moved t
 /// drawn mesh that lies `sag` world units above the exact surface there, and a pixel more: by
 /// (sag + a pixel) / (r · n), r the unit line of sight and n = (−∂z/∂x, −∂z/∂y, 1) the surface's
 /// upward normal from the field's analytic gradient, and at most kMaxLiftPixels pixels (where
-/// the surface is seen edge-on); not at all where it faces away. Nothing moves on the picture. The
+/// the surface is seen edge-on); not at all where it faces away (where the surface in front
+/// usually hides it). Nothing moves on the picture. The
 /// points they had, which the figure's data share, are left as they are.
 void towardsEye(vtkPolyData* curves, const Scene& scene, Field f, const Plane& p,
                 const SurfaceWorld& world, const Vec3& eye, double sag, double worldPerPixel) {
@@ -66,7 +67,8 @@ void towardsEye(vtkPolyData* curves, const Scene& scene, Field f, const Plane& p
                       -world.scale * gradient[p.vAxis()] / world.sv, 1.0);
     const Vec3 sight = (eye - at).normalized();
     const double facing = sight.dot(normal);
-    // A vertex where the surface faces away is hidden by the surface in front of it: left there.
+    // A vertex where the surface faces away is (but for the plot's open sides) hidden by the
+    // surface in front of it: left there.
     const double distance = facing <= 0                           ? 0.0
                             : facing * most > sag + worldPerPixel ? (sag + worldPerPixel) / facing
                                                                   : most;
@@ -428,7 +430,8 @@ class SurfacePanel final : public PanelKind {
     return {};
   }
 
-  // Points, normals, colours, quads and their GPU copies, some 220 bytes a vertex and surface,
+  // Points, normals, colours, two triangles a cell and their GPU copies, some 240 bytes a vertex
+  // and surface (220 measured with quads; the triangles' ids add some 24),
   // and the grid of twice the resolution that checks the grid (every field, 8 bytes a value).
   // The grid is the scene's `mesh`, or: the plot's box is at most 0.55 of the figure's smaller
   // side, √pixels at most, a vertex every kPixelsPerVertex pixels of it, refined to at most
@@ -441,7 +444,7 @@ class SurfacePanel final : public PanelKind {
     const double vertices =
         (panel.options.contains("mesh") ? 1.0 : kRefinementBudget) * side * side;
     const double checked = 4 * vertices * 8 * static_cast<double>(kAllFields.size());
-    return vertices * 220 * static_cast<double>(panel.fields.size()) + checked;
+    return vertices * 240 * static_cast<double>(panel.fields.size()) + checked;
   }
 
   std::string titlePhrase(const Panel& panel) const override {

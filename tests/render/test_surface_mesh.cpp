@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "fields/field.hpp"
@@ -190,6 +191,31 @@ TEST(SurfaceMesh, TheDrawnRangeHoldsThePeaksBetweenCoarseSamples) {
   const double drawnMax = std::max(-range[0], range[1]);
   EXPECT_GE(drawnMax, sampledMax);
   EXPECT_NEAR(drawnMax, denseMax, 0.005 * denseMax);
+}
+
+// Each cell is two triangles along the diagonal the grid names: 0, from (i, j) to (i + 1, j + 1);
+// 1, from (i + 1, j) to (i, j + 1). A 3 × 3 grid with its second cell flipped.
+TEST(SurfaceMesh, EachCellIsSplitAlongTheDiagonalTheGridNames) {
+  const Plane p = paperPlane();
+  const std::vector<unsigned char> diagonals{0, 1, 0, 0};
+  const vtkSmartPointer<vtkPolyData> mesh = surfaceData(
+      paperManipulator(), xyz(), Field::L1, displayPlane(p, 3, 3), worldFor(p, 1), diagonals);
+  ASSERT_EQ(mesh->GetNumberOfCells(), 8);
+  const auto ids = [&](vtkIdType cell) {
+    vtkIdType n = 0;
+    const vtkIdType* points = nullptr;
+    mesh->GetCellPoints(cell, n, points);
+    return std::vector<vtkIdType>(points, points + n);
+  };
+  // Cell (0, 0): corners 0, 1, 4, 3 — split along 0–4.
+  EXPECT_EQ(ids(0), (std::vector<vtkIdType>{0, 1, 4}));
+  EXPECT_EQ(ids(1), (std::vector<vtkIdType>{0, 4, 3}));
+  // Cell (1, 0): corners 1, 2, 5, 4 — split along 2–4.
+  EXPECT_EQ(ids(2), (std::vector<vtkIdType>{1, 2, 4}));
+  EXPECT_EQ(ids(3), (std::vector<vtkIdType>{2, 5, 4}));
+  EXPECT_THROW(surfaceData(paperManipulator(), xyz(), Field::L1, displayPlane(p, 3, 3),
+                           worldFor(p, 1), std::vector<unsigned char>{0, 1}),
+               std::logic_error);
 }
 
 }  // namespace

@@ -4,15 +4,11 @@
 /// to three lengths, one colour each on a shared axis, with a legend.
 #include <vtkActor.h>
 #include <vtkCamera.h>
-#include <vtkCellArray.h>
 #include <vtkColorSeries.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkCoordinate.h>
-#include <vtkDoubleArray.h>
-#include <vtkFloatArray.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
-#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
@@ -47,8 +43,8 @@ constexpr double kMaxLiftPixels = 4;  // how far a curve's vertex may be moved t
 /// (sag + a pixel) / (r · n), r the unit line of sight and n = (−∂z/∂x, −∂z/∂y, 1) the surface's
 /// upward normal from the field's analytic gradient, and at most kMaxLiftPixels pixels (where
 /// the surface is seen edge-on); not at all where it faces away (where the surface in front
-/// usually hides it). Nothing moves on the picture. The
-/// points they had, which the figure's data share, are left as they are.
+/// usually hides it). Nothing moves on the picture. The points they had, which the figure's
+/// data share, are left as they are.
 void towardsEye(vtkPolyData* curves, const Scene& scene, Field f, const Plane& p,
                 const SurfaceWorld& world, const Vec3& eye, double sag, double worldPerPixel) {
   vtkPoints* planePoints = curves->GetPoints();

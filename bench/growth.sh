@@ -5,11 +5,11 @@
 #   bash bench/growth.sh [RUNS]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+source bench/gnu_time.sh
 runs=${1:-3}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 unset DISPLAY
-median() { printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print a[int((NR + 1) / 2)]}'; }
 batch() {  # LABEL STEP SCALE: the scenes rewritten with that step and size scale, timed
   local label=$1 step=$2 scale=$3 dir="$out/$1"
   mkdir -p "$dir/scenes"
@@ -23,9 +23,9 @@ batch() {  # LABEL STEP SCALE: the scenes rewritten with that step and size scal
   local walls=() cpus=() rsss=()
   for ((k = 0; k < runs; ++k)); do
     /usr/bin/time -v -o "$dir/time" ./build/loci render "$dir"/scenes/*.toml -o "$dir/figures" >/dev/null 2>&1
-    walls+=("$(awk -F': ' '/Elapsed \(wall clock\)/ {n = split($2, t, ":"); s = 0; for (i = 1; i <= n; ++i) s = s * 60 + t[i]; print s}' "$dir/time")")
-    cpus+=("$(awk -F': ' '/User time/ {u = $2} /System time/ {s = $2} END {print u + s}' "$dir/time")")
-    rsss+=("$(awk -F': ' '/Maximum resident set size/ {print $2 / 1024}' "$dir/time")")
+    walls+=("$(wallSeconds "$dir/time")")
+    cpus+=("$(cpuSeconds "$dir/time")")
+    rsss+=("$(peakMiB "$dir/time")")
   done
   printf '| %s | %s° | %s | %.2f | %.2f | %.0f |\n' "$label" "$step" "$scale" "$(median "${walls[@]}")" \
     "$(median "${cpus[@]}")" "$(median "${rsss[@]}")"

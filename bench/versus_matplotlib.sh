@@ -8,6 +8,7 @@
 #   bash bench/versus_matplotlib.sh [PAIRS]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+source bench/gnu_time.sh
 pairs=${1:-5}
 python=${PYTHON:-/usr/bin/python3}
 "$python" -c 'import matplotlib, numpy' 2>/dev/null ||
@@ -21,20 +22,19 @@ measure() {  # NAME COMMAND...: one run, appended to the NAME's lists
   local name=$1
   shift
   /usr/bin/time -v -o "$out/time" "$@" >/dev/null 2>&1
-  wall[$name]+="$(awk -F': ' '/Elapsed \(wall clock\)/ {n = split($2, t, ":"); s = 0; for (i = 1; i <= n; ++i) s = s * 60 + t[i]; print s}' "$out/time") "
-  cpu[$name]+="$(awk -F': ' '/User time/ {u = $2} /System time/ {s = $2} END {print u + s}' "$out/time") "
-  rss[$name]+="$(awk -F': ' '/Maximum resident set size/ {print $2 / 1024}' "$out/time") "
+  wall[$name]+="$(wallSeconds "$out/time") "
+  cpu[$name]+="$(cpuSeconds "$out/time") "
+  rss[$name]+="$(peakMiB "$out/time") "
 }
 for ((k = 0; k < pairs; ++k)); do
   measure loci ./build/loci render "${scenes[@]}" -o "$out/loci"
   measure matplotlib "$python" bench/matplotlib_figures.py "$out/matplotlib" "${scenes[@]}"
 done
-median() { printf '%s\n' $1 | sort -g | awk '{a[NR] = $1} END {print a[int((NR + 1) / 2)]}'; }
 printf '| program | pairs | wall (s, median) | CPU (s, median) | peak RSS (MB = 2^20 bytes, median) |\n'
 printf '|---|---|---|---|---|\n'
 for name in loci matplotlib; do
-  printf '| %s | %d | %.2f | %.2f | %.0f |\n' "$name" "$pairs" "$(median "${wall[$name]}")" \
-    "$(median "${cpu[$name]}")" "$(median "${rss[$name]}")"
+  printf '| %s | %d | %.2f | %.2f | %.0f |\n' "$name" "$pairs" "$(median ${wall[$name]})" \
+    "$(median ${cpu[$name]})" "$(median ${rss[$name]})"
 done
-awk -v a="$(median "${wall[matplotlib]}")" -v b="$(median "${wall[loci]}")" \
+awk -v a="$(median ${wall[matplotlib]})" -v b="$(median ${wall[loci]})" \
   'BEGIN {printf "\nloci is %.1f× faster (median wall times, %s s against %s s)\n", a / b, b, a}'

@@ -15,7 +15,7 @@ case "$1" in figures|test) ;; *) usage ;; esac
 # Every Debian package the build, the figures and the tests need (README, "Dependencies").
 packages=(
   cmake ninja-build g++ clang libclang-rt-14-dev
-  libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libssl-dev
   libvtk9-dev libosmesa6-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev
 )

@@ -35,20 +35,23 @@ target_include_directories(loci_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(loci_figure STATIC
   figure/layout.cpp
   figure/markup.cpp
+  figure/provenance.cpp
   figure/scene_key.cpp
   figure/statements.cpp
   figure/ticks.cpp
   figure/titles.cpp)
 target_link_libraries(loci_figure PUBLIC loci_fields)
+target_compile_definitions(loci_figure PRIVATE LOCI_VERSION="${PROJECT_VERSION}")  # provenance
 
 add_library(loci_io STATIC
   io/atomic_file.cpp
   io/manipulator_file.cpp
   io/path_csv.cpp
   io/scene_file.cpp
+  io/sha256.cpp
   io/text_lines.cpp
   io/toml_diagnostics.cpp)
-target_link_libraries(loci_io PUBLIC loci_figure tomlplusplus::tomlplusplus)
+target_link_libraries(loci_io PUBLIC loci_figure tomlplusplus::tomlplusplus PRIVATE OpenSSL::Crypto)
 
 # The VTK modules loci draws with; autoinit registers their object factories (without it the
 # OpenGL classes are missing and images come out black).
@@ -68,6 +71,7 @@ add_library(loci_render STATIC
   render/drawing.cpp
   render/encode.cpp
   render/figure.cpp
+  render/figure_metadata.cpp
   render/level_surface.cpp
   render/offscreen_window_osmesa.cpp
   render/panel_canvas.cpp
@@ -102,6 +106,7 @@ add_executable(loci
   app/cli.cpp
   app/compare_command.cpp
   app/fk_command.cpp
+  app/info_command.cpp
   app/main.cpp
   app/path_command.cpp
   app/pose_command.cpp

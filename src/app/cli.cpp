@@ -9,6 +9,7 @@
 #include "app/clearance_command.hpp"
 #include "app/compare_command.hpp"
 #include "app/fk_command.hpp"
+#include "app/info_command.hpp"
 #include "app/path_command.hpp"
 #include "app/pose_command.hpp"
 #include "app/render_command.hpp"
@@ -38,6 +39,8 @@ int runCli(int argc, char** argv) {
   CLI::App& compareCommand = addCompareCommand(app, compare);
   RenderOptions render;
   CLI::App& renderCommand = addRenderCommand(app, render);
+  InfoOptions info;
+  CLI::App& infoCommand = addInfoCommand(app, info);
   CLI::App& schemaCommand = *app.add_subcommand(
       "schema", "Print the scene file schema (every key, its type, default and meaning)");
 
@@ -80,6 +83,7 @@ int runCli(int argc, char** argv) {
     if (schemaCommand.parsed()) std::cout << sceneSchemaMarkdown(panelKinds());
     if (renderCommand.parsed()) status = runRender(render);
     if (compareCommand.parsed()) status = runCompare(compare);
+    if (infoCommand.parsed()) runInfo(info, std::cout);
     std::cout.flush();
     if (!std::cout) {
       std::cerr << "loci: cannot write to standard output\n";

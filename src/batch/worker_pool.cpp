@@ -43,7 +43,8 @@ void writeOutputs(const Scene& scene, const Figure& figure, const BatchOutputs& 
     writeFileAtomically(fs::path(*options.dataDir) / (scene.name + ".vtp"),
                         encodeVtp(figure.curves));
   }
-  writeFileAtomically(fs::path(options.outputDir) / (scene.name + ".png"), encodePng(figure.image));
+  writeFileAtomically(fs::path(options.outputDir) / (scene.name + ".png"),
+                      encodePng(figure.image, provenanceOf(scene)));
 }
 
 double secondsSince(std::chrono::steady_clock::time_point start) {

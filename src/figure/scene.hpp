@@ -31,9 +31,10 @@ inline DomainKind kindOf(const Domain& d) {
 enum class ColourMap { CoolWarm, PurpleOrange };
 
 struct Scene {
-  std::string file;   ///< the scene file, as given
-  std::string name;   ///< the file's stem: NAME.toml → NAME.png
-  std::string title;  ///< empty: made from the panels, the domain and the parametrisation
+  std::string file;        ///< the scene file, as given
+  std::string name;        ///< the file's stem: NAME.toml → NAME.png
+  std::string fileSha256;  ///< of the scene file's bytes, for the figure's provenance
+  std::string title;       ///< empty: made from the panels, the domain and the parametrisation
   Manipulator manipulator = paperManipulator();
   std::string manipulatorFile;  ///< where it was read from; empty for the paper's
   const Parametrisation* parametrisation = &defaultParametrisation();

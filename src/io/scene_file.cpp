@@ -1,5 +1,6 @@
 /// @file scene_file.cpp
 #include "io/scene_file.hpp"
+#include "io/sha256.hpp"
 
 #include <algorithm>
 #include <array>
@@ -703,13 +704,15 @@ std::string sceneSchemaMarkdown(PanelKinds kinds) {
 
 LoadedScene loadSceneFile(const std::filesystem::path& file, PanelKinds kinds) {
   TomlDiagnostics d(file);
-  return readScene(d.parse(), file, kinds, d);
+  return parseSceneText(d.read(), file, kinds);
 }
 
 LoadedScene parseSceneText(std::string_view text, const std::filesystem::path& file,
                            PanelKinds kinds) {
   TomlDiagnostics d(file);
-  return readScene(d.parseText(text), file, kinds, d);
+  LoadedScene loaded = readScene(d.parseText(text), file, kinds, d);
+  loaded.scene.fileSha256 = sha256Hex(text);
+  return loaded;
 }
 
 }  // namespace loci

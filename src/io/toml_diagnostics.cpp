@@ -8,7 +8,7 @@
 
 namespace loci {
 
-toml::table TomlDiagnostics::parse() const {
+std::string TomlDiagnostics::read() const {
   std::error_code ec;
   if (std::filesystem::is_directory(file_, ec))
     throw InputError(file_.string() + ": is a directory, not a TOML file");
@@ -23,7 +23,11 @@ toml::table TomlDiagnostics::parse() const {
                      " MiB, too large for a TOML file of loci's");
   std::ostringstream text;
   text << in.rdbuf();
-  return parseText(text.str());
+  return text.str();
+}
+
+toml::table TomlDiagnostics::parse() const {
+  return parseText(read());
 }
 
 toml::table TomlDiagnostics::parseText(std::string_view text) const {

@@ -25,6 +25,9 @@ class TomlDiagnostics {
   /// InputError.
   toml::table parse() const;
 
+  /// The file's bytes, with the same checks as parse() (for its digest as well as its parse).
+  std::string read() const;
+
   /// Parses `text` as the contents of the file (for tests and the fuzzer).
   toml::table parseText(std::string_view text) const;
 

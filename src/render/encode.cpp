@@ -11,9 +11,10 @@
 
 namespace loci {
 
-std::string encodePng(vtkImageData* image) {
+std::string encodePng(vtkImageData* image, const Provenance& provenance) {
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputData(image);
+  for (const ProvenanceEntry& e : provenance) writer->AddText(e.key.c_str(), e.value.c_str());
   writer->WriteToMemoryOn();
   writer->Write();
   vtkUnsignedCharArray* bytes = writer->GetResult();

@@ -4,12 +4,15 @@
 
 #include <string>
 
+#include "figure/provenance.hpp"
+
 class vtkImageData;
 class vtkPolyData;
 
 namespace loci {
 
-std::string encodePng(vtkImageData* image);
+/// The PNG of `image`, with a tEXt chunk for each provenance entry (key, value).
+std::string encodePng(vtkImageData* image, const Provenance& provenance = {});
 std::string encodeVti(vtkImageData* fields);
 std::string encodeVtp(vtkPolyData* curves);
 

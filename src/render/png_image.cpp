@@ -35,13 +35,36 @@ RgbImage toRgbImage(vtkImageData* image) {
   return out;
 }
 
-RgbImage readPng(const std::filesystem::path& file) {
+namespace {
+
+/// Throws InputError unless `file` can be read and starts with PNG's signature.
+void checkPngSignature(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot be opened for reading");
   std::array<char, 8> signature{};
   in.read(signature.data(), signature.size());
   if (in.gcount() != 8 || std::memcmp(signature.data(), "\x89PNG\r\n\x1a\n", 8) != 0)
     throw InputError(file.string() + ": not a PNG file");
+}
+
+}  // namespace
+
+Provenance readPngText(const std::filesystem::path& file) {
+  checkPngSignature(file);
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->UpdateInformation();
+  if (reader->GetErrorCode() != 0)
+    throw InputError(file.string() + ": cannot be decoded as a PNG image");
+  Provenance text;
+  for (std::size_t k = 0; k < reader->GetNumberOfTextChunks(); ++k)
+    text.push_back(
+        {reader->GetTextKey(static_cast<int>(k)), reader->GetTextValue(static_cast<int>(k))});
+  return text;
+}
+
+RgbImage readPng(const std::filesystem::path& file) {
+  checkPngSignature(file);
   vtkNew<vtkPNGReader> reader;
   reader->SetFileName(file.c_str());
   reader->Update();

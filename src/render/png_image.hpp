@@ -6,6 +6,7 @@
 #include <string>
 
 #include "compare/image_metric.hpp"
+#include "figure/provenance.hpp"
 
 class vtkImageData;
 
@@ -14,6 +15,10 @@ namespace loci {
 /// Reads a PNG (grey, grey + alpha, RGB or RGBA; alpha dropped) into RGB. Throws InputError
 /// naming the file when it is missing, unreadable or not a PNG.
 RgbImage readPng(const std::filesystem::path& file);
+
+/// The text chunks (tEXt) of a PNG, in file order. Throws InputError naming the file when it is
+/// missing, unreadable or not a PNG.
+Provenance readPngText(const std::filesystem::path& file);
 
 /// The PNG encoding of an RGB image.
 std::string encodePng(const RgbImage& image);

@@ -1,0 +1,34 @@
+/// @file provenance.hpp
+/// @brief What made a figure, as key–value pairs that every figure file carries (PNG text
+/// chunks, PDF and SVG metadata) and `loci info` prints: loci's version, the scene file and its
+/// SHA-256, the manipulator, the parametrisation, the sampling and the image size. ASCII only
+/// (PNG's tEXt chunks are Latin-1), and nothing that changes from run to run (no time, no
+/// absolute path): rendering a scene again gives the same bytes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "figure/scene.hpp"
+
+namespace loci {
+
+struct ProvenanceEntry {
+  std::string key;  ///< "loci.scene.sha256"; 1–79 printable characters, as PNG keywords are
+  std::string value;
+  bool operator==(const ProvenanceEntry&) const = default;
+};
+
+using Provenance = std::vector<ProvenanceEntry>;
+
+/// The key every loci figure carries first: "Software", "loci VERSION".
+inline constexpr const char* kSoftwareKey = "Software";
+
+/// The provenance of the figure of `scene`, in a fixed order.
+Provenance provenanceOf(const Scene& scene);
+
+/// Whether `entries` are a loci figure's provenance (its Software entry names loci, and its
+/// scene's digest is there).
+bool isLociProvenance(const Provenance& entries);
+
+}  // namespace loci

@@ -95,6 +95,7 @@ target_link_options(loci_render INTERFACE
 add_library(loci_batch STATIC
   batch/figure_order.cpp
   batch/huge_page_heap.cpp
+  batch/shard.cpp
   batch/stale_temporaries.cpp
   batch/stop_signals.cpp
   batch/worker_pool.cpp)
@@ -108,6 +109,8 @@ add_executable(loci
   app/fk_command.cpp
   app/info_command.cpp
   app/main.cpp
+  app/manifest.cpp
+  app/merge_command.cpp
   app/path_command.cpp
   app/pose_command.cpp
   app/pose_stream.cpp

@@ -10,6 +10,7 @@
 #include "app/compare_command.hpp"
 #include "app/fk_command.hpp"
 #include "app/info_command.hpp"
+#include "app/merge_command.hpp"
 #include "app/path_command.hpp"
 #include "app/pose_command.hpp"
 #include "app/render_command.hpp"
@@ -41,6 +42,8 @@ int runCli(int argc, char** argv) {
   CLI::App& renderCommand = addRenderCommand(app, render);
   InfoOptions info;
   CLI::App& infoCommand = addInfoCommand(app, info);
+  MergeOptions merge;
+  CLI::App& mergeCommand = addMergeCommand(app, merge);
   CLI::App& schemaCommand = *app.add_subcommand(
       "schema", "Print the scene file schema (every key, its type, default and meaning)");
 
@@ -84,6 +87,7 @@ int runCli(int argc, char** argv) {
     if (renderCommand.parsed()) status = runRender(render);
     if (compareCommand.parsed()) status = runCompare(compare);
     if (infoCommand.parsed()) runInfo(info, std::cout);
+    if (mergeCommand.parsed()) status = runMerge(merge, std::cout);
     std::cout.flush();
     if (!std::cout) {
       std::cerr << "loci: cannot write to standard output\n";

@@ -15,10 +15,14 @@
 
 #include "app/arguments.hpp"
 #include "app/cli.hpp"
+#include "app/manifest.hpp"
+#include "batch/shard.hpp"
 #include "batch/stale_temporaries.hpp"
 #include "batch/worker_pool.hpp"
+#include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/scene_file.hpp"
+#include "io/sha256.hpp"
 #include "render/figure.hpp"
 #include "render/panel_kinds.hpp"
 
@@ -95,20 +99,84 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options) {
       ->add_option("--memory-budget", options.memoryBudgetGiB,
                    "Refuse a scene estimated to need more memory than this, in GiB (default 2)")
       ->check(CLI::Range(0.1, 1024.0));
+  render->add_option("--shard", options.shard,
+                     "Render only shard K of N (1-based) of the scenes: every N-th of them sorted "
+                     "by name, from the K-th. Default in a Slurm array job: its task's shard");
+  render->add_flag("--list", options.list, "Print the scenes this run would render, and stop");
+  render->add_option("--manifest", options.manifest,
+                     "Write the manifest (the scenes, the files written, their SHA-256s) here; "
+                     "default with a shard DIR/loci-manifest-K-of-N.json");
   return *render;
 }
 
+namespace {
+
+/// The shard this run renders: --shard, else a Slurm array task's, else none.
+std::optional<Shard> chosenShard(const RenderOptions& options) {
+  if (options.shard) return parseShard(*options.shard, "--shard '" + *options.shard + "'");
+  return shardFromSlurm([](const char* name) -> std::optional<std::string> {
+    const char* value = std::getenv(name);
+    return value ? std::optional<std::string>(value) : std::nullopt;
+  });
+}
+
+/// The manifest's path: --manifest, else DIR/loci-manifest-K-of-N.json for a shard.
+std::optional<fs::path> manifestPath(const RenderOptions& options,
+                                     const std::optional<Shard>& shard) {
+  if (options.manifest) return fs::path(*options.manifest);
+  if (!shard) return std::nullopt;
+  return fs::path(options.outputDir) / ("loci-manifest-" + std::to_string(shard->index) + "-of-" +
+                                        std::to_string(shard->count) + ".json");
+}
+
+}  // namespace
+
 int runRender(const RenderOptions& options) {
+  // The share first: it depends only on the list of files, so every shard agrees on it.
+  const std::optional<Shard> shard = chosenShard(options);
+  // NAME.toml → DIR/NAME.png: two scenes of one name would overwrite each other's figure, in
+  // one run or in two shards of one batch.
+  for (std::size_t k = 0; k < options.scenes.size(); ++k)
+    for (std::size_t j = 0; j < k; ++j)
+      if (fs::path(options.scenes[j]).stem() == fs::path(options.scenes[k]).stem())
+        throw InputError("scenes '" + options.scenes[j] + "' and '" + options.scenes[k] +
+                         "' would both write " + fs::path(options.scenes[k]).stem().string() +
+                         ".png; rename one");
+  std::vector<std::size_t> share(options.scenes.size());
+  for (std::size_t k = 0; k < share.size(); ++k) share[k] = k;
+  if (shard) share = shareOf(options.scenes, *shard);
+  if (options.list) {
+    for (std::size_t k : share) std::cout << options.scenes[k] << "\n";
+    return kExitSuccess;
+  }
+
   checkOutputPath(options.outputDir, "-o");
   if (options.dataDir) checkOutputPath(*options.dataDir, "--data");
+  const std::optional<fs::path> manifestFile = manifestPath(options, shard);
+  if (options.manifest) {
+    if (fs::path(*options.manifest).extension() != ".json")
+      throw InputError("--manifest '" + *options.manifest + "': a manifest is a .json file");
+    if (std::error_code ec; fs::is_directory(*options.manifest, ec))
+      throw InputError("--manifest '" + *options.manifest + "': is a directory");
+    const fs::path parent = fs::path(*options.manifest).parent_path();
+    if (!parent.empty()) checkOutputPath(parent.string(), "--manifest");
+  }
 
-  // Every scene is read first: bad ones are reported and skipped, the others rendered.
+  // Every scene of the share is read first: bad ones are reported and skipped, the others
+  // rendered.
   std::vector<Scene> scenes;
+  std::vector<ManifestScene> record;  // one per scene of the share, in the share's order
+  std::vector<std::size_t> recordOf;  // scenes[k] is record[recordOf[k]]
   int badScenes = 0;
-  for (const std::string& file : options.scenes) {
+  for (std::size_t index : share) {
+    const std::string& file = options.scenes[index];
+    ManifestScene& entry = record.emplace_back();
+    entry.scene = file;
+    entry.name = fs::path(file).stem().string();
     try {
       LoadedScene loaded = loadSceneFile(file, panelKinds());
       Scene& scene = loaded.scene;
+      entry.sceneSha256 = scene.fileSha256;
       const double bytes = estimateFigureBytes(scene);
       if (bytes > options.memoryBudgetGiB * (1 << 30)) {
         char message[256];
@@ -123,58 +191,74 @@ int runRender(const RenderOptions& options) {
       if (!scene.manipulatorFile.empty())
         warnAboutGeometry(scene.manipulator, file + ": manipulator " + scene.manipulatorFile);
       scenes.push_back(std::move(scene));
+      recordOf.push_back(record.size() - 1);
     } catch (const InputError& e) {
       std::cerr << "loci: " << e.what() << "\n";
+      entry.status = "bad";
+      entry.message = e.what();
       ++badScenes;
     }
   }
 
-  // NAME.toml → DIR/NAME.png: two scenes of one name would overwrite each other's figure.
-  for (std::size_t k = 0; k < scenes.size(); ++k)
-    for (std::size_t j = 0; j < k; ++j)
-      if (scenes[j].name == scenes[k].name)
-        throw InputError("scenes '" + scenes[j].file + "' and '" + scenes[k].file +
-                         "' would both write " + scenes[k].name + ".png; rename one");
-
-  // The directories, made once the scenes are known to be worth writing.
-  if (!scenes.empty()) {
-    makeOutputDirectory(options.outputDir, "-o");
-    if (options.dataDir) makeOutputDirectory(*options.dataDir, "--data");
-  }
+  // The directories, made once the scenes are known to be worth writing (or a manifest is due).
+  if (!scenes.empty() || manifestFile) makeOutputDirectory(options.outputDir, "-o");
+  if (!scenes.empty() && options.dataDir) makeOutputDirectory(*options.dataDir, "--data");
+  if (options.manifest && !fs::path(*options.manifest).parent_path().empty())
+    makeOutputDirectory(fs::path(*options.manifest).parent_path().string(), "--manifest");
 
   // What a killed run left: temporaries of the files this run writes.
-  for (const Scene& scene : scenes) {
-    removeStaleTemporaries(fs::path(options.outputDir) / (scene.name + ".png"));
-    if (options.dataDir)
-      for (const char* extension : {".vti", ".vtp"})
-        removeStaleTemporaries(fs::path(*options.dataDir) / (scene.name + extension));
-  }
+  const BatchOutputs outputs{options.outputDir, options.dataDir};
+  for (const Scene& scene : scenes)
+    for (const fs::path& file : outputFiles(scene, outputs)) removeStaleTemporaries(file);
+  if (manifestFile) removeStaleTemporaries(*manifestFile);
 
   const bool terminal = isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   std::size_t done = 0, failed = 0;
-  renderScenes(scenes, BatchOutputs{options.outputDir, options.dataDir}, options.jobs,
-               [&](const SceneOutcome& o) {
-                 ++done;
-                 for (const std::string& note : o.notes)
-                   std::cerr << "loci: " << scenes[o.index].name << ": " << note << "\n";
-                 if (!o.ok) {
-                   ++failed;
-                   std::cerr << "loci: " << scenes[o.index].name << ": " << o.message << "\n";
-                 } else if (terminal) {
-                   char line[160];
-                   std::snprintf(line, sizeof line, "[%zu/%zu] %s  %.2f s\n", done, scenes.size(),
-                                 scenes[o.index].name.c_str(), o.seconds);
-                   std::cerr << line;
-                 }
-               });
+  renderScenes(scenes, outputs, options.jobs, [&](const SceneOutcome& o) {
+    ++done;
+    for (const std::string& note : o.notes)
+      std::cerr << "loci: " << scenes[o.index].name << ": " << note << "\n";
+    ManifestScene& entry = record[recordOf[o.index]];
+    entry.status = o.ok ? "written" : "failed";
+    entry.message = o.message;
+    if (!o.ok) {
+      ++failed;
+      std::cerr << "loci: " << scenes[o.index].name << ": " << o.message << "\n";
+    } else if (terminal) {
+      char line[160];
+      std::snprintf(line, sizeof line, "[%zu/%zu] %s  %.2f s\n", done, scenes.size(),
+                    scenes[o.index].name.c_str(), o.seconds);
+      std::cerr << line;
+    }
+  });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if (manifestFile) {
+    // Each file written, by its path from the manifest's directory and its digest.
+    const fs::path base = fs::absolute(*manifestFile).parent_path();
+    for (std::size_t k = 0; k < scenes.size(); ++k) {
+      ManifestScene& entry = record[recordOf[k]];
+      if (entry.status != "written") continue;
+      for (const fs::path& file : outputFiles(scenes[k], outputs))
+        entry.outputs.push_back(
+            {fs::absolute(file).lexically_normal().lexically_relative(base).string(),
+             sha256OfFile(file)});
+    }
+    const Manifest manifest{LOCI_VERSION, shard, options.scenes.size(), listDigest(options.scenes),
+                            record};
+    writeFileAtomically(*manifestFile, manifestJson(manifest));
+  }
+
   char summary[200];
   std::snprintf(summary, sizeof summary, "loci render: %zu of %zu figures written to %s in %.2f s",
                 done - failed, scenes.size() + badScenes, options.outputDir.c_str(), seconds);
   std::cerr << summary;
   if (failed + badScenes > 0) std::cerr << "; " << failed + badScenes << " failed";
+  if (shard)
+    std::cerr << " (shard " << shard->index << " of " << shard->count << ", " << share.size()
+              << " of " << options.scenes.size() << " scenes)";
   std::cerr << "\n";
   if (badScenes > 0) return kExitBadInput;
   return failed > 0 ? kExitFailure : kExitSuccess;

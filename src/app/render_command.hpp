@@ -1,5 +1,6 @@
 /// @file render_command.hpp
-/// @brief `loci render SCENE... [-o DIR] [--data DIR] [-j N]`: scene files to PNG figures.
+/// @brief `loci render SCENE... [-o DIR] [--data DIR] [-j N] [--shard K/N] [--list]
+/// [--manifest FILE]`: scene files to figures, all of them or one shard's share.
 #pragma once
 
 #include <optional>
@@ -17,7 +18,10 @@ struct RenderOptions {
   std::string outputDir = "figures";
   std::optional<std::string> dataDir;
   int jobs = 1;
-  double memoryBudgetGiB = 2;  ///< a scene estimated to need more is refused up front
+  double memoryBudgetGiB = 2;           ///< a scene estimated to need more is refused up front
+  std::optional<std::string> shard;     ///< "K/N"; without it, a Slurm array task's own
+  bool list = false;                    ///< print the share, render nothing
+  std::optional<std::string> manifest;  ///< where the manifest goes (default with a shard)
 };
 
 CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options);

@@ -35,16 +35,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Writes a drawn figure's files: DIR/NAME.png, and with --data the .vti and .vtp.
+/// Writes a drawn figure's files (outputFiles): the .vti and .vtp with --data, then the PNG.
 void writeOutputs(const Scene& scene, const Figure& figure, const BatchOutputs& options) {
-  if (options.dataDir) {
-    writeFileAtomically(fs::path(*options.dataDir) / (scene.name + ".vti"),
-                        encodeVti(figure.fields));
-    writeFileAtomically(fs::path(*options.dataDir) / (scene.name + ".vtp"),
-                        encodeVtp(figure.curves));
+  for (const fs::path& file : outputFiles(scene, options)) {
+    const std::string extension = file.extension().string();
+    writeFileAtomically(file, extension == ".vti"   ? encodeVti(figure.fields)
+                              : extension == ".vtp" ? encodeVtp(figure.curves)
+                                                    : encodePng(figure.image, provenanceOf(scene)));
   }
-  writeFileAtomically(fs::path(options.outputDir) / (scene.name + ".png"),
-                      encodePng(figure.image, provenanceOf(scene)));
 }
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -145,6 +143,15 @@ std::optional<SceneOutcome> deserialise(const std::string& line) {
 }
 
 }  // namespace
+
+std::vector<fs::path> outputFiles(const Scene& scene, const BatchOutputs& outputs) {
+  std::vector<fs::path> files;
+  if (outputs.dataDir)
+    for (const char* extension : {".vti", ".vtp"})
+      files.push_back(fs::path(*outputs.dataDir) / (scene.name + extension));
+  files.push_back(fs::path(outputs.outputDir) / (scene.name + ".png"));
+  return files;
+}
 
 void renderScenes(const std::vector<Scene>& scenes, const BatchOutputs& options, int jobsWanted,
                   const OutcomeReport& report) {

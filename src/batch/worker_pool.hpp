@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -19,6 +20,9 @@ struct BatchOutputs {
   std::string outputDir = "figures";
   std::optional<std::string> dataDir;
 };
+
+/// Every file the batch writes for `scene`, in the order written.
+std::vector<std::filesystem::path> outputFiles(const Scene& scene, const BatchOutputs& outputs);
 
 /// The outcome of one scene, as a worker reports it.
 struct SceneOutcome {

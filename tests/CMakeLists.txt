@@ -53,11 +53,13 @@ gtest_discover_tests(render_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 # Tests that run the executable, as a user would, with DISPLAY unset.
 add_executable(cli_tests cli/run_loci.cpp cli/test_pose_cli.cpp cli/test_render_cli.cpp
   cli/test_compare_cli.cpp cli/test_referee_cli.cpp cli/test_volume_cli.cpp
-  cli/test_fk_cli.cpp cli/test_clearance_cli.cpp cli/test_path_cli.cpp cli/test_stream_cli.cpp)
+  cli/test_fk_cli.cpp cli/test_clearance_cli.cpp cli/test_path_cli.cpp cli/test_stream_cli.cpp
+  cli/test_shard_cli.cpp)
 target_link_libraries(cli_tests PRIVATE loci_kinematics loci_compare nlohmann_json::nlohmann_json
-  VTK::IOImage VTK::IOXML GTest::gtest_main)
+  VTK::IOImage VTK::IOXML OpenSSL::Crypto GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   LOCI_EXECUTABLE="$<TARGET_FILE:loci>"
+  LOCI_VERSION="${PROJECT_VERSION}"
   LOCI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LOCI_SCENES="${PROJECT_SOURCE_DIR}/scenes"
   LOCI_FIGURES="${PROJECT_SOURCE_DIR}/figures")

@@ -35,12 +35,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Writes a drawn figure's files (outputFiles): the .vti and .vtp with --data, then the PNG.
+/// Writes a drawn figure's files (outputFiles): the .vti, .vtp and .csv with --data, then the
+/// PNG.
 void writeOutputs(const Scene& scene, const Figure& figure, const BatchOutputs& options) {
   for (const fs::path& file : outputFiles(scene, options)) {
     const std::string extension = file.extension().string();
     writeFileAtomically(file, extension == ".vti"   ? encodeVti(figure.fields)
                               : extension == ".vtp" ? encodeVtp(figure.curves)
+                              : extension == ".csv" ? encodeCurvesCsv(figure.curves)
                                                     : encodePng(figure.image, provenanceOf(scene)));
   }
 }
@@ -146,9 +148,12 @@ std::optional<SceneOutcome> deserialise(const std::string& line) {
 
 std::vector<fs::path> outputFiles(const Scene& scene, const BatchOutputs& outputs) {
   std::vector<fs::path> files;
-  if (outputs.dataDir)
+  if (outputs.dataDir) {
     for (const char* extension : {".vti", ".vtp"})
       files.push_back(fs::path(*outputs.dataDir) / (scene.name + extension));
+    if (kindOf(scene.domain) == DomainKind::Plane)  // a volume's .vtp holds surfaces
+      files.push_back(fs::path(*outputs.dataDir) / (scene.name + ".csv"));
+  }
   files.push_back(fs::path(outputs.outputDir) / (scene.name + ".png"));
   return files;
 }

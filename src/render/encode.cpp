@@ -1,13 +1,22 @@
 /// @file encode.cpp
 #include "render/encode.hpp"
 
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkIdList.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
+
+#include <cstdio>
+
+#include "fields/field.hpp"
 
 namespace loci {
 
@@ -38,6 +47,39 @@ std::string encodeVti(vtkImageData* fields) {
 }
 std::string encodeVtp(vtkPolyData* curves) {
   return encodeXml<vtkXMLPolyDataWriter>(curves);
+}
+
+std::string encodeCurvesCsv(vtkPolyData* curves) {
+  std::string csv = "curve,field,level,u,v,L1,L2,L3,representation\n";
+  vtkDataArray* fields = curves->GetCellData()->GetArray("field");
+  vtkDataArray* levels = curves->GetCellData()->GetArray("level");
+  vtkDataArray* kinds = curves->GetCellData()->GetArray("representation");
+  vtkDataArray* lengths[3];
+  for (int i = 0; i < 3; ++i)
+    lengths[i] = curves->GetPointData()->GetArray(("L" + std::to_string(i + 1)).c_str());
+  vtkCellArray* lines = curves->GetLines();
+  if (lines == nullptr || fields == nullptr || levels == nullptr || kinds == nullptr ||
+      lengths[0] == nullptr || lengths[1] == nullptr || lengths[2] == nullptr)
+    return csv;  // no curves
+  vtkNew<vtkIdList> ids;
+  char row[320];
+  vtkIdType cell = 0;
+  for (lines->InitTraversal(); lines->GetNextCell(ids); ++cell) {
+    const std::string field(fieldName(static_cast<Field>(fields->GetTuple1(cell))));
+    const double level = levels->GetTuple1(cell);
+    const int kind = static_cast<int>(kinds->GetTuple1(cell));
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
+      const vtkIdType p = ids->GetId(k);
+      double x[3];
+      curves->GetPoint(p, x);
+      std::snprintf(row, sizeof row, "%lld,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n",
+                    static_cast<long long>(cell), field.c_str(), level, x[0], x[1],
+                    lengths[0]->GetTuple1(p), lengths[1]->GetTuple1(p), lengths[2]->GetTuple1(p),
+                    kind);
+      csv += row;
+    }
+  }
+  return csv;
 }
 
 }  // namespace loci

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkIdList.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
@@ -112,6 +115,41 @@ TEST_F(RenderCli, DataFilesHoldTheFieldsAndTheCurves) {
   EXPECT_EQ(c->GetPoints()->GetDataType(), VTK_DOUBLE);
   for (const char* name : {"L1", "L2", "L3"})
     EXPECT_NE(c->GetPointData()->GetArray(name), nullptr) << name;
+
+  // The CSV beside it: one row a vertex of each polyline, in order, the same doubles.
+  std::istringstream csv(slurp(data / "good_small.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "curve,field,level,u,v,L1,L2,L3,representation");
+  const char* names[] = {"det_D", "det_D_omega",           "det_E", "L1", "L2",
+                         "L3",    "det_D_omega_normalised"};
+  vtkNew<vtkIdList> ids;
+  vtkIdType cell = 0, rows = 0;
+  vtkCellArray* lines = c->GetLines();
+  for (lines->InitTraversal(); lines->GetNextCell(ids); ++cell)
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k, ++rows) {
+      ASSERT_TRUE(std::getline(csv, line)) << "row " << rows;
+      std::istringstream fields(line);
+      std::vector<std::string> f;
+      for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+      ASSERT_EQ(f.size(), 9u) << line;
+      const vtkIdType p = ids->GetId(k);
+      double x[3];
+      c->GetPoint(p, x);
+      EXPECT_EQ(std::stoll(f[0]), cell);
+      EXPECT_EQ(f[1],
+                names[static_cast<int>(c->GetCellData()->GetArray("field")->GetTuple1(cell))]);
+      EXPECT_EQ(std::stod(f[2]), c->GetCellData()->GetArray("level")->GetTuple1(cell));
+      EXPECT_EQ(std::stod(f[3]), x[0]);
+      EXPECT_EQ(std::stod(f[4]), x[1]);
+      for (int i = 0; i < 3; ++i)
+        EXPECT_EQ(std::stod(f[5 + i]),
+                  c->GetPointData()->GetArray(("L" + std::to_string(i + 1)).c_str())->GetTuple1(p));
+      EXPECT_EQ(std::stoi(f[8]),
+                static_cast<int>(c->GetCellData()->GetArray("representation")->GetTuple1(cell)));
+    }
+  EXPECT_GT(rows, 100);
+  EXPECT_FALSE(std::getline(csv, line)) << "a row more than the vertices: " << line;
 }
 
 TEST_F(RenderCli, ABadSceneDoesNotStopTheOthersAndExitsTwo) {

@@ -106,7 +106,7 @@ TEST_F(ShardCli, ThreeShardsRenderWhatOneRunRendersByteForByte) {
   }
   const auto figures = filesIn(all), data = filesIn(allData);
   ASSERT_EQ(figures.size(), 9u);
-  ASSERT_EQ(data.size(), 18u);  // .vti and .vtp of each
+  ASSERT_EQ(data.size(), 26u);  // .vti, .vtp and (for a plane) .csv of each
   EXPECT_EQ(filesIn(shards), figures);
   EXPECT_EQ(filesIn(shardData), data);
 
@@ -122,10 +122,9 @@ TEST_F(ShardCli, ThreeShardsRenderWhatOneRunRendersByteForByte) {
     for (const auto& s : j["scenes"]) {
       EXPECT_EQ(s["status"], "written");
       named.insert(s["name"].get<std::string>());
-      ASSERT_EQ(s["outputs"].size(), 3u);
+      ASSERT_EQ(s["outputs"].size(), s["name"] == "volume-xyz" ? 3u : 4u);
       for (const auto& o : s["outputs"])
-        EXPECT_EQ(o["sha256"], sha256(slurp(shards / o["file"].get<std::string>())))
-            << o["file"];
+        EXPECT_EQ(o["sha256"], sha256(slurp(shards / o["file"].get<std::string>()))) << o["file"];
     }
   }
   EXPECT_EQ(named.size(), 9u);
@@ -136,7 +135,7 @@ TEST_F(ShardCli, ThreeShardsRenderWhatOneRunRendersByteForByte) {
                                (dir_ / "merged.json").string()});
   EXPECT_EQ(merged.exitStatus, 0) << merged.out << merged.err;
   EXPECT_EQ(merged.out,
-            "loci merge-manifests: 9 scenes in 3 shards, each rendered exactly once; 27 files as "
+            "loci merge-manifests: 9 scenes in 3 shards, each rendered exactly once; 35 files as "
             "written (SHA-256)\n");
   const auto whole = nlohmann::json::parse(slurp(dir_ / "merged.json"));
   EXPECT_TRUE(whole["shard"].is_null());
@@ -174,8 +173,8 @@ TEST_F(ShardCli, MergeSaysWhatIsMissingOrChanged) {
       << r.out;
 
   // A manifest of another list.
-  const auto other = runLoci({"render", kData + "good_small.toml", "-o", (dir_ / "o").string(),
-                              "--shard", "1/1"});
+  const auto other =
+      runLoci({"render", kData + "good_small.toml", "-o", (dir_ / "o").string(), "--shard", "1/1"});
   ASSERT_EQ(other.exitStatus, 0) << other.err;
   r = runLoci({"merge-manifests", manifests[0], manifests[1], manifests[2],
                (dir_ / "o" / "loci-manifest-1-of-1.json").string()});
@@ -227,13 +226,13 @@ TEST_F(ShardCli, SharesAreStableDisjointAndBalancedFromTheFlagOrSlurm) {
     EXPECT_LE(largest - smallest, 1u) << n << " shards";
   }
   // The flag wins over the environment.
-  EXPECT_EQ(list(files, "2/3", {"SLURM_ARRAY_TASK_ID=1", "SLURM_ARRAY_TASK_MIN=1",
-                                "SLURM_ARRAY_TASK_COUNT=3"}),
+  EXPECT_EQ(list(files, "2/3",
+                 {"SLURM_ARRAY_TASK_ID=1", "SLURM_ARRAY_TASK_MIN=1", "SLURM_ARRAY_TASK_COUNT=3"}),
             list(files, "2/3"));
   // Slurm's variables that give no shard: bad input, nothing rendered.
-  const auto r = runLoci({"render", files[0], "-o", (dir_ / "x").string()}, 0, 0,
-                         {"SLURM_ARRAY_TASK_ID=6", "SLURM_ARRAY_TASK_MIN=0",
-                          "SLURM_ARRAY_TASK_COUNT=3"});
+  const auto r =
+      runLoci({"render", files[0], "-o", (dir_ / "x").string()}, 0, 0,
+              {"SLURM_ARRAY_TASK_ID=6", "SLURM_ARRAY_TASK_MIN=0", "SLURM_ARRAY_TASK_COUNT=3"});
   EXPECT_EQ(r.exitStatus, 2);
   EXPECT_NE(r.err.find("is shard 7 of 3: loci needs an array of consecutive task ids"),
             std::string::npos)

@@ -19,6 +19,9 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of scenes and figures
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo-pdf>=1.16 cairo-ft)  # PDF figures
+find_package(Freetype REQUIRED)  # DejaVu Sans for cairo
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonColor CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersSources IOImage IOXML
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation)

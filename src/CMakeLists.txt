@@ -48,6 +48,7 @@ add_library(loci_io STATIC
   io/manipulator_file.cpp
   io/path_csv.cpp
   io/scene_file.cpp
+  io/base64.cpp
   io/sha256.cpp
   io/text_lines.cpp
   io/toml_diagnostics.cpp)
@@ -76,12 +77,16 @@ add_library(loci_render STATIC
   render/offscreen_window_osmesa.cpp
   render/panel_canvas.cpp
   render/panel_kinds.cpp
+  render/pdf_writer.cpp
   render/png_image.cpp
   render/surface_mesh.cpp
+  render/svg_writer.cpp
   render/text.cpp
+  render/vector_capture.cpp
   ${LOCI_PANEL_KINDS})
 # libOSMesa first, so that GL 1.1 symbols bind to it rather than to libGL (offscreen_window_osmesa.cpp).
-target_link_libraries(loci_render PUBLIC loci_fields loci_compare loci_io ${OSMESA_LIBRARY} ${LOCI_VTK_MODULES} ${CMAKE_DL_LIBS})
+target_link_libraries(loci_render PUBLIC loci_fields loci_compare loci_io ${OSMESA_LIBRARY} ${LOCI_VTK_MODULES} ${CMAKE_DL_LIBS}
+  PRIVATE PkgConfig::Cairo Freetype::Freetype nlohmann_json::nlohmann_json)
 target_include_directories(loci_render PRIVATE ${OSMESA_INCLUDE_DIR})
 vtk_module_autoinit(TARGETS loci_render MODULES ${LOCI_VTK_MODULES})
 # The OSMesa backend's stand-ins for GLEW's lookups must win over the libraries' own.

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -90,7 +91,12 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options) {
   CLI::App* render =
       app.add_subcommand("render", "Render scene files (TOML) into PNG figures, offscreen");
   render->add_option("scenes", options.scenes, "Scene files, NAME.toml → DIR/NAME.png")->required();
-  render->add_option("-o,--output", options.outputDir, "Directory for the PNGs (default figures)");
+  render->add_option("-o,--output", options.outputDir,
+                     "Directory for the figures (default figures)");
+  render->add_option(
+      "--format", options.formats,
+      "Comma-separated formats to write each figure in: png, pdf, svg (default png); "
+      "PDF and SVG keep curves and text as vectors");
   render->add_option("--data", options.dataDir,
                      "Also write DIR/NAME.vti (the sampled fields) and DIR/NAME.vtp (the curves)");
   render->add_option("-j,--jobs", options.jobs, "Render N scenes at a time, in N processes")
@@ -110,6 +116,26 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options) {
 }
 
 namespace {
+
+/// The formats of --format, each once, in the order given.
+std::vector<std::string> chosenFormats(const std::string& list) {
+  std::vector<std::string> formats;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = list.find(',', start);
+    const std::string format =
+        list.substr(start, comma == std::string::npos ? comma : comma - start);
+    if (format != "png" && format != "pdf" && format != "svg")
+      throw InputError("--format '" + list + "': " +
+                       (format.empty() ? std::string("an empty format")
+                                       : "'" + format + "' is not a format of loci's") +
+                       "; the formats are png, pdf and svg, comma-separated (--format png,pdf)");
+    if (std::find(formats.begin(), formats.end(), format) == formats.end())
+      formats.push_back(format);
+    if (comma == std::string::npos) return formats;
+    start = comma + 1;
+  }
+}
 
 /// The shard this run renders: --shard, else a Slurm array task's, else none.
 std::optional<Shard> chosenShard(const RenderOptions& options) {
@@ -132,6 +158,7 @@ std::optional<fs::path> manifestPath(const RenderOptions& options,
 }  // namespace
 
 int runRender(const RenderOptions& options) {
+  const std::vector<std::string> formats = chosenFormats(options.formats);
   // The share first: it depends only on the list of files, so every shard agrees on it.
   const std::optional<Shard> shard = chosenShard(options);
   // NAME.toml → DIR/NAME.png: two scenes of one name would overwrite each other's figure, in
@@ -200,6 +227,15 @@ int runRender(const RenderOptions& options) {
     }
   }
 
+  // A file to write that is there and cannot be replaced (a directory of its name): refused
+  // before any work.
+  const BatchOutputs outputs{options.outputDir, options.dataDir, formats};
+  for (const Scene& scene : scenes)
+    for (const fs::path& file : outputFiles(scene, outputs))
+      if (std::error_code ec; fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+        throw InputError("'" + file.string() + "': cannot be written: it is " +
+                         (fs::is_directory(file, ec) ? "a directory" : "not a regular file"));
+
   // The directories, made once the scenes are known to be worth writing (or a manifest is due).
   if (!scenes.empty() || manifestFile) makeOutputDirectory(options.outputDir, "-o");
   if (!scenes.empty() && options.dataDir) makeOutputDirectory(*options.dataDir, "--data");
@@ -207,7 +243,6 @@ int runRender(const RenderOptions& options) {
     makeOutputDirectory(fs::path(*options.manifest).parent_path().string(), "--manifest");
 
   // What a killed run left: temporaries of the files this run writes.
-  const BatchOutputs outputs{options.outputDir, options.dataDir};
   for (const Scene& scene : scenes)
     for (const fs::path& file : outputFiles(scene, outputs)) removeStaleTemporaries(file);
   if (manifestFile) removeStaleTemporaries(*manifestFile);

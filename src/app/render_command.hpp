@@ -1,6 +1,7 @@
 /// @file render_command.hpp
 /// @brief `loci render SCENE... [-o DIR] [--data DIR] [-j N] [--shard K/N] [--list]
-/// [--manifest FILE]`: scene files to figures, all of them or one shard's share.
+/// [--manifest FILE] [--format LIST]`: scene files to figures (PNG, PDF, SVG), all of them or
+/// one shard's share.
 #pragma once
 
 #include <optional>
@@ -22,6 +23,7 @@ struct RenderOptions {
   std::optional<std::string> shard;     ///< "K/N"; without it, a Slurm array task's own
   bool list = false;                    ///< print the share, render nothing
   std::optional<std::string> manifest;  ///< where the manifest goes (default with a shard)
+  std::string formats = "png";          ///< comma-separated: png, pdf, svg
 };
 
 CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options);

@@ -36,13 +36,15 @@ namespace {
 namespace fs = std::filesystem;
 
 /// Writes a drawn figure's files (outputFiles): the .vti, .vtp and .csv with --data, then the
-/// PNG.
+/// figure in each format.
 void writeOutputs(const Scene& scene, const Figure& figure, const BatchOutputs& options) {
   for (const fs::path& file : outputFiles(scene, options)) {
     const std::string extension = file.extension().string();
     writeFileAtomically(file, extension == ".vti"   ? encodeVti(figure.fields)
                               : extension == ".vtp" ? encodeVtp(figure.curves)
                               : extension == ".csv" ? encodeCurvesCsv(figure.curves)
+                              : extension == ".pdf" ? encodePdf(*figure.page)
+                              : extension == ".svg" ? encodeSvg(*figure.page)
                                                     : encodePng(figure.image, provenanceOf(scene)));
   }
 }
@@ -75,7 +77,7 @@ void renderSequence(const std::vector<Scene>& scenes, const std::vector<std::siz
     std::shared_ptr<Figure> figure;
     try {
       figure = std::make_shared<Figure>(computeFigure(scenes[k]));
-      renderFigure(scenes[k], *figure, window);
+      renderFigure(scenes[k], *figure, window, options.vectors());
     } catch (const std::exception& e) {
       outcome.message = e.what();
       figure.reset();
@@ -154,8 +156,14 @@ std::vector<fs::path> outputFiles(const Scene& scene, const BatchOutputs& output
     if (kindOf(scene.domain) == DomainKind::Plane)  // a volume's .vtp holds surfaces
       files.push_back(fs::path(*outputs.dataDir) / (scene.name + ".csv"));
   }
-  files.push_back(fs::path(outputs.outputDir) / (scene.name + ".png"));
+  for (const std::string& format : outputs.formats)
+    files.push_back(fs::path(outputs.outputDir) / (scene.name + "." + format));
   return files;
+}
+
+bool BatchOutputs::vectors() const {
+  return std::find(formats.begin(), formats.end(), "pdf") != formats.end() ||
+         std::find(formats.begin(), formats.end(), "svg") != formats.end();
 }
 
 void renderScenes(const std::vector<Scene>& scenes, const BatchOutputs& options, int jobsWanted,

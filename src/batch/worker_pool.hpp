@@ -15,10 +15,14 @@
 
 namespace loci {
 
-/// Where a batch writes: DIR/NAME.png, and with a data directory DIR2/NAME.vti and .vtp.
+/// Where a batch writes: DIR/NAME.png (and .pdf, .svg: `formats`), and with a data directory
+/// DIR2/NAME.vti, .vtp and (for a plane) .csv.
 struct BatchOutputs {
   std::string outputDir = "figures";
   std::optional<std::string> dataDir;
+  std::vector<std::string> formats{"png"};  ///< of "png", "pdf", "svg", in the order written
+
+  bool vectors() const;  ///< whether PDF or SVG are among the formats
 };
 
 /// Every file the batch writes for `scene`, in the order written.

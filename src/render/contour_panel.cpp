@@ -269,6 +269,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
                                     {curves[n].angles, kGrey}}) {
       auto actor = curveActor(thinnedForDrawing(data, 1.5 * k, sy), rgb, style.line());
       actor->SetScale(1, sy, 1);
+      canvas.noteCurves(actor, data);
       r->AddActor(actor);
     }
   }
@@ -294,7 +295,9 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     addText(r, vTicks.labels[n], label, Anchor::inWorld(at(u0, v)), VTK_TEXT_RIGHT,
             VTK_TEXT_CENTERED, -gap, 0);
   }
-  r->AddActor(frame.actor(kBlack, style.frame()));
+  const vtkSmartPointer<vtkActor> frameActor = frame.actor(kBlack, style.frame());
+  canvas.noteFrame(frameActor);
+  r->AddActor(frameActor);
   addText(r, uTitle, heading, Anchor::inWorld(at(0.5 * (u0 + u1), v0)), VTK_TEXT_CENTERED,
           VTK_TEXT_TOP, 0, -(3 * gap + labelHeight));
   addText(r, vTitle, heading, Anchor::inWorld(at(u0, 0.5 * (v0 + v1))), VTK_TEXT_CENTERED,

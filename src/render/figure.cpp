@@ -23,11 +23,13 @@
 #include "figure/layout.hpp"
 #include "figure/markup.hpp"
 #include "figure/panel_kind.hpp"
+#include "figure/provenance.hpp"
 #include "figure/titles.hpp"
 #include "kinematics/singularity.hpp"
 #include "render/level_surface.hpp"
 #include "render/offscreen_window.hpp"
 #include "render/panel_canvas.hpp"
+#include "render/png_image.hpp"
 #include "render/text.hpp"
 
 namespace loci {
@@ -179,17 +181,24 @@ Figure computeFigure(const Scene& scene) {
   return fig;
 }
 
-void renderFigure(const Scene& scene, Figure& fig, OffscreenWindow& window) {
+namespace {
+
+/// Draws the figure's panels into `window` and renders it; returns what the vector writers
+/// need to know of the drawing.
+DrawingNotes drawFigure(const Scene& scene, Figure& fig, OffscreenWindow& window,
+                        std::string* titleText = nullptr) {
   const double width = scene.size[0], height = scene.size[1];
   const FigureStyle style{figureScale(scene)};
   window.clear();
   window.resize(scene.size[0], scene.size[1]);
   vtkRenderWindow* w = window.window();
+  DrawingNotes notes;
 
   // The title band on top, as high as its lines, then the panels stacked by their shares.
   const TextStyle titleStyle{style.titleFont(), true};
   const std::string title = wrapText(scene.title.empty() ? defaultTitle(scene) : scene.title,
                                      titleStyle, width - 8 * style.gap());
+  if (titleText) *titleText = plainText(title);
   const double band = measureText(title, titleStyle)[1] + 5 * style.gap();
   vtkNew<vtkRenderer> titleRenderer;
   titleRenderer->SetViewport(0, 1 - band / height, 1, 1);
@@ -203,11 +212,42 @@ void renderFigure(const Scene& scene, Figure& fig, OffscreenWindow& window) {
   double top = 1 - band / height;
   for (const Panel& panel : scene.panels) {
     const double share = (1 - band / height) * panel.height / total;
-    PanelCanvas canvas(w, {0, top - share, 1, top}, width, height, style);
+    PanelCanvas canvas(w, {0, top - share, 1, top}, width, height, style, notes);
     panel.kind->draw(canvas, panel, scene, fig);
     top -= share;
   }
   fig.image = window.render();
+  return notes;
+}
+
+}  // namespace
+
+void renderFigure(const Scene& scene, Figure& fig, OffscreenWindow& window, bool vectors) {
+  std::string title;
+  const DrawingNotes notes = drawFigure(scene, fig, window, &title);
+  if (!vectors) return;
+  VectorPage page = captureVectorPage(window.window(), notes);
+  const double scale = figureScale(scene);
+  page.pixelsPerInch = pagePixelsPerInch(scale);
+  page.title = std::string(title);
+  std::replace(page.title.begin(), page.title.end(), '\n', ' ');
+  page.provenance = provenanceOf(scene);
+  if (!notes.scenes.empty()) {
+    // The 3D scenes' pictures: from the PNG when it has 300 dpi, else from the figure drawn
+    // again at as many times the pixels (its layout scales with it).
+    const int factor = rasterScaleFor(scale);
+    if (factor == 1) {
+      fillPictures(page, toRgbImage(fig.image), notes);
+    } else {
+      const vtkSmartPointer<vtkImageData> png = fig.image;
+      Scene larger = scene;
+      larger.size = {scene.size[0] * factor, scene.size[1] * factor};
+      const DrawingNotes largerNotes = drawFigure(larger, fig, window);
+      fillPictures(page, toRgbImage(fig.image), largerNotes);
+      fig.image = png;
+    }
+  }
+  fig.page = std::move(page);
 }
 
 }  // namespace loci

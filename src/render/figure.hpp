@@ -5,6 +5,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "fields/sampling.hpp"
 #include "figure/scene.hpp"
 #include "render/contours.hpp"
+#include "render/vector_page.hpp"
 
 class vtkImageData;
 class vtkPolyData;
@@ -29,6 +31,7 @@ struct Figure {
   vtkSmartPointer<vtkPolyData> curves;
   vtkSmartPointer<vtkImageData> image;  ///< the rendered picture (RGB)
   std::vector<std::string> notes;  ///< what the panels say in words, for stderr: "panels[1]: …"
+  std::optional<VectorPage> page;  ///< the same picture for PDF and SVG, when asked for
 
   Figure() = default;
   Figure(Figure&&) = default;  // moves keep the sampled values where `fields` reads them
@@ -43,8 +46,11 @@ struct Figure {
 /// Samples, contours and refines; no rendering.
 Figure computeFigure(const Scene& scene);
 
-/// Draws the figure's panels into `window` and renders it into figure.image.
-void renderFigure(const Scene& scene, Figure& figure, OffscreenWindow& window);
+/// Draws the figure's panels into `window` and renders it into figure.image; with `vectors`,
+/// also captures it as figure.page (its 3D scenes rendered again at 300 dpi or more where the
+/// PNG has less).
+void renderFigure(const Scene& scene, Figure& figure, OffscreenWindow& window,
+                  bool vectors = false);
 
 /// An estimate of the memory (bytes) that drawing the scene takes, from the sampled grid, what
 /// each panel draws and the image size; it errs on the high side (BENCHMARKS.md has the

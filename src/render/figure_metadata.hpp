@@ -9,7 +9,8 @@
 
 namespace loci {
 
-/// The provenance a figure file carries, told by the file's first bytes (not its name). Throws
+/// The provenance a figure file carries, told by the file's first bytes (not its name):
+/// Software first, then by key. Throws
 /// InputError naming the file when it is missing, not a PNG, PDF or SVG, or one without loci's
 /// provenance.
 Provenance readFigureProvenance(const std::filesystem::path& file);

@@ -386,7 +386,7 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
   const double column = swatch + gap + entryWidth + 5 * gap;
   // The plot has the whole panel; the legend stands in its top right corner, which the box
   // leaves empty in the default view (a camera turned far round may put the box under it).
-  vtkRenderer* r = canvas.addRenderer(0, 0, W, H);
+  vtkRenderer* r = canvas.addSceneRenderer(0, 0, W, H);
   const double worldPerPixel = kSide / (0.5 * std::min(W - 0.5 * column, H));
   const std::array<std::array<double, 3>, 2> colours = sideColours(scene.colourMap);
   if (fig.curves->GetNumberOfPoints() > 0) {

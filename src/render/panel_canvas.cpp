@@ -2,6 +2,7 @@
 #include "render/panel_canvas.hpp"
 
 #include <vtkNew.h>
+#include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
@@ -17,6 +18,17 @@ vtkRenderer* PanelCanvas::addRenderer(double x0, double y0, double x1, double y1
   return r;  // the window holds it
 }
 
+vtkRenderer* PanelCanvas::addSceneRenderer(double x0, double y0, double x1, double y1) {
+  vtkRenderer* r = addRenderer(x0, y0, x1, y1);
+  notes_.scenes.push_back(r);
+  return r;
+}
+
+void PanelCanvas::noteCurves(const vtkProp* actor, vtkPolyData* whole) {
+  notes_.wholeCurves[actor] = whole;
+  notes_.roles[actor] = "curve";
+}
+
 vtkRenderer* PanelCanvas::addOverlay(vtkRenderer* under) {
   vtkNew<vtkRenderer> r;
   r->SetViewport(under->GetViewport());
@@ -24,6 +36,8 @@ vtkRenderer* PanelCanvas::addOverlay(vtkRenderer* under) {
   r->SetActiveCamera(under->GetActiveCamera());
   if (window_->GetNumberOfLayers() < 2) window_->SetNumberOfLayers(2);
   window_->AddRenderer(r);
+  if (std::find(notes_.scenes.begin(), notes_.scenes.end(), under) != notes_.scenes.end())
+    notes_.scenes.push_back(r);
   return r;
 }
 

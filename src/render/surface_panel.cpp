@@ -272,7 +272,7 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     const double barWidth = 22 * style.scale;
     const double column =
         std::max(measureText(barTitle, heading)[0], barWidth + 2 * gap + labelWidth) + 6 * gap;
-    vtkRenderer* r = canvas.addRenderer(0, 0, W - column, H);
+    vtkRenderer* r = canvas.addSceneRenderer(0, 0, W - column, H);
     vtkRenderer* bar = canvas.addRenderer(W - column, 0, W, H);
 
     vtkSmartPointer<vtkColorTransferFunction> colours =
@@ -364,7 +364,7 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     entryWidth = std::max(entryWidth, measureText(entries.back(), heading)[0]);
   }
   const double column = swatch + gap + entryWidth + 5 * gap;
-  vtkRenderer* r = canvas.addRenderer(0, 0, W - column, H);
+  vtkRenderer* r = canvas.addSceneRenderer(0, 0, W - column, H);
   vtkRenderer* legend = canvas.addRenderer(W - column, 0, W, H);
   const double worldPerPixel = worldPerPixelOf(W - column, H);
   const DisplayGrid display = displayGrid(scene.manipulator, c, panel.fields, p, world,

@@ -27,18 +27,15 @@ constexpr double kLinePitch = 1.3;  // baseline to baseline, in line heights: ro
 /// VTK's text renders at the window's DPI, 72 by default: a point is a pixel.
 constexpr int kDpi = 72;
 
-struct RunMetrics {
-  double width = 0;
-  double ascent = 0, descent = 0;  // of the font's line at the run's size, pixels
-};
+}  // namespace
 
-RunMetrics metricsOf(const std::string& text, int size, bool bold) {
+RunExtent runExtent(const std::string& text, int size, bool bold) {
   vtkNew<vtkTextProperty> p;
   styleText(p, size, bold);
   p->SetJustificationToLeft();
   p->SetVerticalJustificationToBottom();
   vtkTextRenderer::Metrics m;
-  RunMetrics r;
+  RunExtent r;
   if (vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
       renderer && renderer->GetMetrics(p, vtkStdString(text), m, kDpi)) {
     r.width = m.BoundingBox[1] - m.BoundingBox[0] + 1;
@@ -48,11 +45,13 @@ RunMetrics metricsOf(const std::string& text, int size, bool bold) {
   return r;
 }
 
+namespace {
+
 struct PlacedRun {
   std::string text;
   int size;
   double x, baseline;
-  RunMetrics metrics;
+  RunExtent metrics;
 };
 
 /// The runs of one line, placed from x = 0 on baseline 0; returns the line's width.
@@ -61,7 +60,7 @@ double placeLine(const std::string& line, const TextStyle& style, std::vector<Pl
   for (const TextRun& run : parseMarkup(line)) {
     const int size =
         static_cast<int>(std::lround(run.shift == 0 ? style.size : kScriptSize * style.size));
-    const RunMetrics m = metricsOf(run.text, size, style.bold);
+    const RunExtent m = runExtent(run.text, size, style.bold);
     const double baseline = run.shift < 0   ? -kSubscriptDrop * style.size
                             : run.shift > 0 ? kSuperscriptRise * style.size
                                             : 0.0;
@@ -83,7 +82,7 @@ std::vector<std::string> linesOf(const std::string& markup) {
 }  // namespace
 
 std::array<double, 2> measureText(const std::string& markup, const TextStyle& style) {
-  const RunMetrics line = metricsOf("Hg", static_cast<int>(std::lround(style.size)), style.bold);
+  const RunExtent line = runExtent("Hg", static_cast<int>(std::lround(style.size)), style.bold);
   double width = 0;
   const std::vector<std::string> lines = linesOf(markup);
   for (const std::string& l : lines) {
@@ -121,7 +120,7 @@ std::string wrapText(const std::string& markup, const TextStyle& style, double m
 void addText(vtkRenderer* renderer, const std::string& markup, const TextStyle& style,
              const Anchor& anchor, int horizontal, int vertical, double dx, double dy,
              double degrees) {
-  const RunMetrics line = metricsOf("Hg", static_cast<int>(std::lround(style.size)), style.bold);
+  const RunExtent line = runExtent("Hg", static_cast<int>(std::lround(style.size)), style.bold);
   const double lineHeight = line.ascent + line.descent;
   const std::vector<std::string> lines = linesOf(markup);
   const double height =

@@ -28,6 +28,14 @@ struct Anchor {
   static Anchor inViewport(double x, double y) { return {false, Vec3(x, y, 0)}; }
 };
 
+/// The extent of one run of text (one size and weight) as VTK draws it, in pixels: its width,
+/// and its font line's ascent and descent at that size.
+struct RunExtent {
+  double width = 0;
+  double ascent = 0, descent = 0;
+};
+RunExtent runExtent(const std::string& text, int size, bool bold);
+
 /// The extent of a label in pixels: its width, and its line's height (ascent + descent of the
 /// font at the style's size, the same for every text of that size).
 std::array<double, 2> measureText(const std::string& markup, const TextStyle& style);

@@ -28,6 +28,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports false -Wrestrict warnings inside std::string's operator+ (GCC bug 105329).
 add_compile_options($<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
+include(GNUInstallDirs)  # bin/, lib/, include/ of `cmake --install` (src/CMakeLists.txt)
 add_subdirectory(src)
 
 if(LOCI_BUILD_BENCHMARKS)

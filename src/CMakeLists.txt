@@ -15,16 +15,48 @@ add_library(loci_kinematics STATIC
   kinematics/geometry_check.cpp
   kinematics/pose.cpp
   kinematics/singularity.cpp)
-target_include_directories(loci_kinematics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Installed too (below): the headers go to include/loci/kinematics, and include each other as
+# "kinematics/NAME.hpp", so the installed include directory is include/loci. (The file set implies
+# both include directories; they are written out to say which is which.)
+target_sources(loci_kinematics PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} FILES
+  kinematics/clearance.hpp
+  kinematics/dexterity.hpp
+  kinematics/forward_position.hpp
+  kinematics/geometry_check.hpp
+  kinematics/inverse_position.hpp
+  kinematics/jacobians.hpp
+  kinematics/manipulator.hpp
+  kinematics/parametrisation.hpp
+  kinematics/path.hpp
+  kinematics/pose.hpp
+  kinematics/rotation.hpp
+  kinematics/singularity.hpp
+  kinematics/types.hpp)
+target_include_directories(loci_kinematics PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/loci>)
+target_compile_features(loci_kinematics PUBLIC cxx_std_20)  # the headers' std::numbers, std::span
 target_link_libraries(loci_kinematics PUBLIC Eigen3::Eigen)
+set_target_properties(loci_kinematics PROPERTIES EXPORT_NAME kinematics)
+add_library(loci::kinematics ALIAS loci_kinematics)
 
 add_library(loci_fields STATIC
   fields/common_points.cpp
   fields/field.cpp
   fields/refine.cpp
   fields/sampling.cpp)
+target_sources(loci_fields PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} FILES
+  fields/common_points.hpp
+  fields/field.hpp
+  fields/parallel.hpp
+  fields/plane.hpp
+  fields/refine.hpp
+  fields/sampling.hpp
+  fields/volume.hpp)
 find_package(Threads REQUIRED)
 target_link_libraries(loci_fields PUBLIC loci_kinematics Threads::Threads)
+set_target_properties(loci_fields PROPERTIES EXPORT_NAME fields)
+add_library(loci::fields ALIAS loci_fields)
 
 # Image comparison on plain RGB buffers: no dependencies at all.
 add_library(loci_compare STATIC compare/image_metric.cpp)
@@ -110,3 +142,23 @@ add_executable(loci
 target_compile_definitions(loci PRIVATE LOCI_VERSION="${PROJECT_VERSION}")
 target_link_libraries(loci PRIVATE loci_io loci_batch CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(loci PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# What `cmake --install` puts under the prefix: the executable, and the two layers that need no
+# VTK as a CMake package (find_package(loci), targets loci::kinematics and loci::fields). The
+# other layers are not installed, so that the package needs neither VTK nor toml++.
+install(TARGETS loci RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS loci_kinematics loci_fields EXPORT lociTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/loci)
+set(LOCI_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/loci)
+install(EXPORT lociTargets NAMESPACE loci:: DESTINATION ${LOCI_CMAKE_DIR})
+
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/lociConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/lociConfig.cmake INSTALL_DESTINATION ${LOCI_CMAKE_DIR})
+# SameMinorVersion: before 1.0 a minor release may change the interface, so find_package(loci
+# 0.1) accepts 0.1.x and nothing else (not 0.2, nor 0.0); from 1.0 on, SameMajorVersion.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/lociConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/lociConfig.cmake ${PROJECT_BINARY_DIR}/lociConfigVersion.cmake
+  DESTINATION ${LOCI_CMAKE_DIR})

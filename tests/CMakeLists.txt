@@ -122,3 +122,20 @@ foreach(case ${LOCI_BAD_CASES})
       -P ${CMAKE_CURRENT_SOURCE_DIR}/bad/run_case.cmake)
   set_tests_properties(bad.${kind}.${name} PROPERTIES LABELS bad)
 endforeach()
+
+# The installed package: `cmake --install` of this build tree into build/install-test/prefix,
+# then tests/consumer, a project of its own, configured against it with this build's compiler
+# and flags, built and run (tests/install/install_test.cmake). Needs the build done first.
+add_test(NAME install.package
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${PROJECT_BINARY_DIR}/install-test
+    -DBINDIR=${CMAKE_INSTALL_BINDIR} -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
+    -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+    -DLOCI=$<TARGET_FILE:loci> -DKINEMATICS_LIBRARY=$<TARGET_FILE:loci_kinematics>
+    -DFIELDS_LIBRARY=$<TARGET_FILE:loci_fields>
+    "-DGENERATOR=${CMAKE_GENERATOR}" -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DEXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(install.package PROPERTIES LABELS install TIMEOUT 120)

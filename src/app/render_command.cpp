@@ -158,7 +158,7 @@ std::optional<fs::path> manifestPath(const RenderOptions& options,
 }  // namespace
 
 int runRender(const RenderOptions& options) {
-  const std::vector<std::string> formats = chosenFormats(options.formats);
+  const BatchOutputs outputs{options.outputDir, options.dataDir, chosenFormats(options.formats)};
   // The share first: it depends only on the list of files, so every shard agrees on it.
   const std::optional<Shard> shard = chosenShard(options);
   // NAME.toml → DIR/NAME.png: two scenes of one name would overwrite each other's figure, in
@@ -204,7 +204,7 @@ int runRender(const RenderOptions& options) {
       LoadedScene loaded = loadSceneFile(file, panelKinds());
       Scene& scene = loaded.scene;
       entry.sceneSha256 = scene.fileSha256;
-      const double bytes = estimateFigureBytes(scene);
+      const double bytes = estimateFigureBytes(scene, outputs.vectors());
       if (bytes > options.memoryBudgetGiB * (1 << 30)) {
         char message[256];
         std::snprintf(message, sizeof message,
@@ -229,7 +229,6 @@ int runRender(const RenderOptions& options) {
 
   // A file to write that is there and cannot be replaced (a directory of its name): refused
   // before any work.
-  const BatchOutputs outputs{options.outputDir, options.dataDir, formats};
   for (const Scene& scene : scenes)
     for (const fs::path& file : outputFiles(scene, outputs))
       if (std::error_code ec; fs::exists(file, ec) && !fs::is_regular_file(file, ec))

@@ -48,7 +48,7 @@ std::vector<Field> volumeFields(const Scene& scene) {
 
 }  // namespace
 
-double estimateFigureBytes(const Scene& scene) {
+double estimateFigureBytes(const Scene& scene, bool vectors) {
   constexpr double kFixed = 300e6;  // VTK, Mesa's llvmpipe and their caches, measured
   constexpr double kPerValue = 16;  // a plane's sampled value, as calibrated when the image
                                     // data copied it (8 since: the estimate errs high)
@@ -63,6 +63,12 @@ double estimateFigureBytes(const Scene& scene) {
   double bytes = kFixed + samples * perSample + pixels * kPerPixel;
   for (const Panel& panel : scene.panels)
     bytes += panel.kind->estimateBytes(panel, samples, pixels);
+  if (const int factor = rasterScaleFor(figureScale(scene)); vectors && factor > 1) {
+    const double larger = pixels * factor * factor;  // the drawing at 300 dpi, then its pictures
+    bytes += larger * (kPerPixel + 3);
+    for (const Panel& panel : scene.panels)
+      bytes += panel.kind->estimateBytes(panel, samples, larger);
+  }
   return bytes;
 }
 

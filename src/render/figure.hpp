@@ -54,7 +54,8 @@ void renderFigure(const Scene& scene, Figure& figure, OffscreenWindow& window,
 
 /// An estimate of the memory (bytes) that drawing the scene takes, from the sampled grid, what
 /// each panel draws and the image size; it errs on the high side (BENCHMARKS.md has the
-/// measurements it was calibrated on).
-double estimateFigureBytes(const Scene& scene);
+/// measurements it was calibrated on). With `vectors` (PDF or SVG asked for), also the figure
+/// drawn again at rasterScaleFor() times the pixels for its 3D scenes' pictures.
+double estimateFigureBytes(const Scene& scene, bool vectors = false);
 
 }  // namespace loci

@@ -64,10 +64,13 @@ double estimateFigureBytes(const Scene& scene, bool vectors) {
   for (const Panel& panel : scene.panels)
     bytes += panel.kind->estimateBytes(panel, samples, pixels);
   if (const int factor = rasterScaleFor(figureScale(scene)); vectors && factor > 1) {
-    const double larger = pixels * factor * factor;  // the drawing at 300 dpi, then its pictures
+    // The drawing at 300 dpi, then its pictures; each panel's mesh for its own share of it.
+    const double larger = pixels * factor * factor;
     bytes += larger * (kPerPixel + 3);
+    double total = 0;
+    for (const Panel& panel : scene.panels) total += panel.height;
     for (const Panel& panel : scene.panels)
-      bytes += panel.kind->estimateBytes(panel, samples, larger);
+      bytes += panel.kind->estimateBytes(panel, samples, larger * panel.height / total);
   }
   return bytes;
 }

@@ -24,7 +24,8 @@ pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo-pdf>=1.16 cairo-ft)  # PD
 find_package(Freetype REQUIRED)  # DejaVu Sans for cairo
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonColor CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersSources IOImage IOXML
-  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation)
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+  OPTIONAL_COMPONENTS IOExportGL2PS RenderingGL2PSOpenGL2)  # bench/gl2ps_probe only
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 

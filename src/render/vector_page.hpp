@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "compare/image_metric.hpp"
-#include "figure/provenance.hpp"
 #include "fields/refine.hpp"  // Vec2
+#include "figure/provenance.hpp"
 #include "kinematics/types.hpp"
 
 class vtkRenderWindow;

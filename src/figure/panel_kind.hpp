@@ -80,6 +80,10 @@ class PanelKind {
     return {};
   }
 
+  /// Whether it draws a 3D scene, which PDF and SVG embed as a picture (drawn again at 300 dpi
+  /// where the PNG has less), rather than flat props drawn as vectors.
+  virtual bool drawsAPicture() const { return false; }
+
   /// Draws the panel onto `canvas`, its part of the figure.
   virtual void draw(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
                     const Figure& figure) const = 0;

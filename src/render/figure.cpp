@@ -63,15 +63,12 @@ double estimateFigureBytes(const Scene& scene, bool vectors) {
   double bytes = kFixed + samples * perSample + pixels * kPerPixel;
   for (const Panel& panel : scene.panels)
     bytes += panel.kind->estimateBytes(panel, samples, pixels);
-  if (const int factor = rasterScaleFor(figureScale(scene)); vectors && factor > 1) {
-    // The drawing at 300 dpi, then its pictures; each panel's mesh for its own share of it.
-    const double larger = pixels * factor * factor;
-    bytes += larger * (kPerPixel + 3);
-    double total = 0;
-    for (const Panel& panel : scene.panels) total += panel.height;
-    for (const Panel& panel : scene.panels)
-      bytes += panel.kind->estimateBytes(panel, samples, larger * panel.height / total);
-  }
+  // PDF and SVG of a figure with 3D panels: its scenes drawn again at 300 dpi (framebuffers,
+  // read-back), then the picture and its crops.
+  const bool pictures = std::any_of(scene.panels.begin(), scene.panels.end(),
+                                    [](const Panel& p) { return p.kind->drawsAPicture(); });
+  if (const int factor = rasterScaleFor(figureScale(scene)); vectors && pictures && factor > 1)
+    bytes += pixels * factor * factor * (kPerPixel + 6);
   return bytes;
 }
 
@@ -242,19 +239,24 @@ void renderFigure(const Scene& scene, Figure& fig, OffscreenWindow& window, bool
   std::replace(page.title.begin(), page.title.end(), '\n', ' ');
   page.provenance = provenanceOf(scene);
   if (!notes.scenes.empty()) {
-    // The 3D scenes' pictures: from the PNG when it has 300 dpi, else from the figure drawn
-    // again at as many times the pixels (its layout scales with it).
-    const int factor = rasterScaleFor(scale);
-    if (factor == 1) {
-      fillPictures(page, toRgbImage(fig.image), notes);
-    } else {
-      const vtkSmartPointer<vtkImageData> png = fig.image;
-      Scene larger = scene;
-      larger.size = {scene.size[0] * factor, scene.size[1] * factor};
-      const DrawingNotes largerNotes = drawFigure(larger, fig, window);
-      fillPictures(page, toRgbImage(fig.image), largerNotes);
-      fig.image = png;
+    // The 3D scenes' pictures: from the PNG when it has 300 dpi, else from the same scenes
+    // drawn again at as many times the pixels, as far as the largest drawing allows.
+    const int wanted = rasterScaleFor(scale);
+    const int factor =
+        std::max(1, std::min(wanted, kLargestDrawing / std::max(scene.size[0], scene.size[1])));
+    if (factor < wanted) {
+      char note[240];
+      std::snprintf(note, sizeof note,
+                    "the 3D panels' pictures in PDF and SVG have %.0f dpi, not 300: %d times "
+                    "the figure's %d x %d pixels would be beyond the largest drawing, %d pixels "
+                    "a side",
+                    factor * page.pixelsPerInch, wanted, scene.size[0], scene.size[1],
+                    kLargestDrawing);
+      fig.notes.push_back(note);
     }
+    fillPictures(page,
+                 factor == 1 ? toRgbImage(fig.image) : drawScenesLarger(window, notes, factor),
+                 factor);
   }
   fig.page = std::move(page);
 }

@@ -47,15 +47,15 @@ struct Figure {
 Figure computeFigure(const Scene& scene);
 
 /// Draws the figure's panels into `window` and renders it into figure.image; with `vectors`,
-/// also captures it as figure.page (its 3D scenes rendered again at 300 dpi or more where the
-/// PNG has less).
+/// also captures it as figure.page (its 3D scenes drawn again at 300 dpi where the PNG has less,
+/// as far as kLargestDrawing allows: a figure note says when it does not).
 void renderFigure(const Scene& scene, Figure& figure, OffscreenWindow& window,
                   bool vectors = false);
 
 /// An estimate of the memory (bytes) that drawing the scene takes, from the sampled grid, what
 /// each panel draws and the image size; it errs on the high side (BENCHMARKS.md has the
-/// measurements it was calibrated on). With `vectors` (PDF or SVG asked for), also the figure
-/// drawn again at rasterScaleFor() times the pixels for its 3D scenes' pictures.
+/// measurements it was calibrated on). With `vectors` (PDF or SVG asked for), also its 3D
+/// scenes drawn again at rasterScaleFor() times the pixels for their pictures.
 double estimateFigureBytes(const Scene& scene, bool vectors = false);
 
 }  // namespace loci

@@ -505,6 +505,7 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
 
 class IsosurfacePanel final : public PanelKind {
  public:
+  bool drawsAPicture() const override { return true; }
   std::string_view name() const override { return "isosurface"; }
   std::string_view meaning() const override {
     return "The singularity surface det D_ω = 0 over a volume, every vertex refined onto it, in "

@@ -396,6 +396,7 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
 
 class SurfacePanel final : public PanelKind {
  public:
+  bool drawsAPicture() const override { return true; }
   std::string_view name() const override { return "surface"; }
   std::string_view meaning() const override {
     return "The fields as surfaces over the plane in a 3D plot: one determinant, colour-mapped "

@@ -8,9 +8,11 @@
 #include <vtkCoordinate.h>
 #include <vtkDataArray.h>
 #include <vtkIdList.h>
+#include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataMapper2D.h>
@@ -26,7 +28,9 @@
 #include <cmath>
 #include <map>
 
+#include "render/offscreen_window.hpp"
 #include "render/panel_canvas.hpp"
+#include "render/png_image.hpp"
 #include "render/text.hpp"
 #include "render/vector_page.hpp"
 
@@ -91,6 +95,7 @@ class Capture {
   }
 
   void actor3D(vtkActor* actor, const DrawingNotes& notes, VectorGroup& group) const {
+    if (actor->GetMapper() == nullptr) return;
     auto* data = vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput());
     if (auto it = notes.wholeCurves.find(actor); it != notes.wholeCurves.end()) data = it->second;
     if (data == nullptr) return;
@@ -111,13 +116,14 @@ class Capture {
     if (data == nullptr || data->GetNumberOfPoints() == 0) return;
     vtkCoordinate* system = mapper->GetTransformCoordinate();
     vtkNew<vtkCoordinate> c;
-    c->SetCoordinateSystem(system ? system->GetCoordinateSystem() : VTK_DISPLAY);
+    c->SetCoordinateSystem(system ? system->GetCoordinateSystem() : VTK_VIEWPORT);
     const auto toPage = [&](const double* x) {
       c->SetValue(x[0], x[1], 0);
       return page(c->GetComputedDoubleDisplayValue(renderer_));
     };
     vtkDataArray* colours = data->GetPointData()->GetScalars();
-    if (colours != nullptr && data->GetNumberOfPolys() > 0) {
+    if (colours != nullptr && colours->GetNumberOfComponents() >= 3 &&
+        data->GetNumberOfPolys() > 0) {
       // Polygons shaded by point colours: a colour bar, one vertical gradient over its bounds.
       std::map<double, Rgb> byHeight;  // page y → colour
       double x0 = 1e300, x1 = -1e300;
@@ -205,7 +211,7 @@ VectorPage captureVectorPage(vtkRenderWindow* window, const DrawingNotes& notes)
       while (vtkActor* a = all->GetNextActor())
         if (a->GetVisibility()) actors.push_back(a);
       std::stable_sort(actors.begin(), actors.end(), [](vtkActor* a, vtkActor* b) {
-        return a->GetPosition()[2] < b->GetPosition()[2];
+        return a->GetBounds()[5] < b->GetBounds()[5];  // its highest z, lifts included
       });
       for (vtkActor* a : actors) capture.actor3D(a, notes, group);
       vtkActor2DCollection* all2D = r->GetActors2D();
@@ -218,26 +224,73 @@ VectorPage captureVectorPage(vtkRenderWindow* window, const DrawingNotes& notes)
   return page;
 }
 
-void fillPictures(VectorPage& page, const RgbImage& image, const DrawingNotes& notes) {
-  std::vector<std::array<double, 4>> rects;  // of the layer-0 scenes in `image`, in order
-  for (const vtkRenderer* scene : notes.scenes) {
-    auto* r = const_cast<vtkRenderer*>(scene);
-    if (r->GetLayer() == 0) rects.push_back(viewportRect(r, image.width, image.height));
-  }
-  std::size_t next = 0;
-  for (VectorGroup& group : page.groups)
-    for (auto& item : group.items)
-      if (auto* picture = std::get_if<VectorPicture>(&item); picture && next < rects.size()) {
-        const auto [x0, y0, x1, y1] = rects[next++];
-        RgbImage& crop = picture->pixels;
-        crop.width = static_cast<int>(x1 - x0);
-        crop.height = static_cast<int>(y1 - y0);
-        crop.rgb.resize(static_cast<std::size_t>(crop.width) * crop.height * 3);
-        for (int y = 0; y < crop.height; ++y)
-          std::copy_n(image.pixel(static_cast<int>(x0), static_cast<int>(y0) + y),
-                      3 * static_cast<std::size_t>(crop.width),
-                      crop.rgb.data() + 3 * static_cast<std::size_t>(y) * crop.width);
+RgbImage drawScenesLarger(OffscreenWindow& window, const DrawingNotes& notes, int factor) {
+  vtkRenderWindow* w = window.window();
+  const double width = w->GetSize()[0], height = w->GetSize()[1];
+  vtkRendererCollection* renderers = w->GetRenderers();
+  renderers->InitTraversal();
+  while (vtkRenderer* r = renderers->GetNextItem()) {
+    if (!isScene(notes, r)) {
+      r->DrawOff();  // its props are vectors
+      continue;
+    }
+    // On the PNG's whole pixels, so that the larger drawing's are exactly `factor` times them.
+    const auto [x0, y0, x1, y1] = viewportRect(r, width, height);
+    r->SetViewport(x0 / width, 1 - y1 / height, x1 / width, 1 - y0 / height);
+    vtkActorCollection* actors = r->GetActors();
+    actors->InitTraversal();
+    while (vtkActor* a = actors->GetNextActor()) {
+      a->GetProperty()->SetLineWidth(factor * a->GetProperty()->GetLineWidth());
+      a->GetProperty()->SetPointSize(factor * a->GetProperty()->GetPointSize());
+    }
+    vtkActor2DCollection* actors2D = r->GetActors2D();
+    actors2D->InitTraversal();
+    while (vtkActor2D* a = actors2D->GetNextActor2D()) {
+      if (auto* text = vtkTextActor::SafeDownCast(a)) {
+        // Its size, and its offset in pixels from its anchor.
+        vtkTextProperty* p = text->GetTextProperty();
+        p->SetFontSize(factor * p->GetFontSize());
+        double* at = text->GetPositionCoordinate()->GetValue();
+        text->GetPositionCoordinate()->SetValue(factor * at[0], factor * at[1]);
+        continue;
       }
+      a->GetProperty()->SetLineWidth(factor * a->GetProperty()->GetLineWidth());
+      auto* mapper = vtkPolyDataMapper2D::SafeDownCast(a->GetMapper());
+      vtkCoordinate* system = mapper ? mapper->GetTransformCoordinate() : nullptr;
+      auto* data = mapper ? vtkPolyData::SafeDownCast(mapper->GetInput()) : nullptr;
+      if (data && data->GetPoints() && system &&
+          system->GetCoordinateSystem() == VTK_VIEWPORT) {  // pixels of the viewport
+        vtkPoints* points = data->GetPoints();
+        for (vtkIdType k = 0; k < points->GetNumberOfPoints(); ++k) {
+          double x[3];
+          points->GetPoint(k, x);
+          points->SetPoint(k, factor * x[0], factor * x[1], x[2]);
+        }
+        points->Modified();
+      }
+    }
+  }
+  window.resize(static_cast<int>(width) * factor, static_cast<int>(height) * factor);
+  return toRgbImage(window.render());
+}
+
+void fillPictures(VectorPage& page, const RgbImage& image, int factor) {
+  for (VectorGroup& group : page.groups)
+    for (auto& item : group.items) {
+      auto* picture = std::get_if<VectorPicture>(&item);
+      if (picture == nullptr) continue;
+      const int x0 = static_cast<int>(picture->rect[0]) * factor;
+      const int y0 = static_cast<int>(picture->rect[1]) * factor;
+      const int x1 = std::min(static_cast<int>(picture->rect[2]) * factor, image.width);
+      const int y1 = std::min(static_cast<int>(picture->rect[3]) * factor, image.height);
+      RgbImage& crop = picture->pixels;
+      crop.width = std::max(0, x1 - x0);
+      crop.height = std::max(0, y1 - y0);
+      crop.rgb.resize(static_cast<std::size_t>(crop.width) * crop.height * 3);
+      for (int y = 0; y < crop.height; ++y)
+        std::copy_n(image.pixel(x0, y0 + y), 3 * static_cast<std::size_t>(crop.width),
+                    crop.rgb.data() + 3 * static_cast<std::size_t>(y) * crop.width);
+    }
 }
 
 }  // namespace loci

@@ -22,6 +22,7 @@ class vtkRenderWindow;
 
 namespace loci {
 
+class OffscreenWindow;
 struct DrawingNotes;
 
 using Rgb = std::array<double, 3>;  ///< 0–1
@@ -80,17 +81,24 @@ struct VectorPage {
 /// 6.67 inches, text 7–10 pt), `scale` times that for a figure drawn at `scale`.
 double pagePixelsPerInch(double figureScale);
 
-/// How many times the PNG's pixels a 3D scene is rendered at for its picture to have 300 dpi.
+/// How many times the PNG's pixels a 3D scene is drawn at for its picture to have 300 dpi.
 int rasterScaleFor(double figureScale);
+
+/// The largest drawing OSMesa's llvmpipe makes, in pixels a side.
+inline constexpr int kLargestDrawing = 16384;
 
 /// The page of a figure drawn in `window` (rendered), with `notes` from drawing it. The pictures
 /// of its scenes are left empty, their rectangles set: fillPictures() fills them.
 VectorPage captureVectorPage(vtkRenderWindow* window, const DrawingNotes& notes);
 
-/// Fills the page's pictures, in order, from `image` (a rendering of the same figure, at
-/// rasterScaleFor() times the pixels or at the PNG's own) and the scene renderers of `notes`,
-/// those of that rendering, in order.
-void fillPictures(VectorPage& page, const RgbImage& image, const DrawingNotes& notes);
+/// Draws the figure's 3D scenes (and only them) again, at `factor` times the pixels, in the
+/// window they were drawn in: the same scene, each renderer on the PNG's whole pixels, its
+/// text, lines and points `factor` times as large. Returns the picture.
+RgbImage drawScenesLarger(OffscreenWindow& window, const DrawingNotes& notes, int factor);
+
+/// Fills the page's pictures from `image`, the figure drawn at `factor` times the PNG's pixels
+/// (or the PNG itself, factor 1): each its rectangle times `factor`.
+void fillPictures(VectorPage& page, const RgbImage& image, int factor);
 
 /// The page as an SVG document (text as text, pictures as embedded PNGs).
 std::string encodeSvg(const VectorPage& page);

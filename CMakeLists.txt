@@ -22,6 +22,7 @@ find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of scenes and figu
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo-pdf>=1.16 cairo-ft)  # PDF figures
 find_package(Freetype REQUIRED)  # DejaVu Sans for cairo
+find_package(ZLIB REQUIRED)  # PNG chunks' CRC-32, checked before a PNG is decoded
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonColor CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersSources IOImage IOXML
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation

@@ -16,8 +16,8 @@ case "$1" in figures|test) ;; *) usage ;; esac
 packages=(
   cmake ninja-build g++ clang libclang-rt-14-dev
   libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libssl-dev
-  libvtk9-dev libosmesa6-dev fonts-dejavu-core libcairo2-dev
-  libgtest-dev libbenchmark-dev qpdf poppler-utils
+  libvtk9-dev libosmesa6-dev fonts-dejavu-core libcairo2-dev zlib1g-dev
+  libgtest-dev libbenchmark-dev qpdf poppler-utils libxml2-utils
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -118,7 +118,7 @@ add_library(loci_render STATIC
   ${LOCI_PANEL_KINDS})
 # libOSMesa first, so that GL 1.1 symbols bind to it rather than to libGL (offscreen_window_osmesa.cpp).
 target_link_libraries(loci_render PUBLIC loci_fields loci_compare loci_io ${OSMESA_LIBRARY} ${LOCI_VTK_MODULES} ${CMAKE_DL_LIBS}
-  PRIVATE PkgConfig::Cairo Freetype::Freetype nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::Cairo Freetype::Freetype ZLIB::ZLIB nlohmann_json::nlohmann_json)
 target_include_directories(loci_render PRIVATE ${OSMESA_INCLUDE_DIR})
 vtk_module_autoinit(TARGETS loci_render MODULES ${LOCI_VTK_MODULES})
 # The OSMesa backend's stand-ins for GLEW's lookups must win over the libraries' own.

@@ -14,7 +14,7 @@ CLI::App& addInfoCommand(CLI::App& app, InfoOptions& options) {
       app.add_subcommand("info",
                          "Print what made a figure: loci's version, the scene and its SHA-256, the "
                          "manipulator, the parametrisation, the sampling");
-  info->add_option("figures", options.figures, "Figures written by loci render (PNG)")->required();
+  info->add_option("figures", options.figures, "Figures written by loci render (PNG, PDF, SVG)")->required();
   info->add_flag("--json", options.json, "One JSON object a figure, one a line");
   return *info;
 }
@@ -28,7 +28,7 @@ void runInfo(const InfoOptions& options, std::ostream& out) {
       nlohmann::ordered_json object;
       object["file"] = options.figures[k];
       for (const ProvenanceEntry& e : read[k]) object[e.key] = e.value;
-      out << object.dump() << "\n";
+      out << object.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
       continue;
     }
     if (k > 0) out << "\n";

@@ -49,7 +49,8 @@ std::string manifestJson(const Manifest& m) {
       scene["outputs"].push_back({{"file", o.file}, {"sha256", o.sha256}});
     j["scenes"].push_back(scene);
   }
-  return j.dump(2) + "\n";
+  // A file name that is not UTF-8 is written with U+FFFD in its place rather than lost.
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 Manifest readManifest(const std::filesystem::path& file) {

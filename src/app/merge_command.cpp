@@ -40,8 +40,17 @@ CLI::App& addMergeCommand(CLI::App& app, MergeOptions& options) {
 }
 
 int runMerge(const MergeOptions& options, std::ostream& out) {
-  if (options.output && fs::path(*options.output).extension() != ".json")
-    throw InputError("-o '" + *options.output + "': a manifest is a .json file");
+  if (options.output) {
+    const fs::path output = *options.output;
+    std::error_code ec;
+    if (output.extension() != ".json")
+      throw InputError("-o '" + *options.output + "': a manifest is a .json file");
+    if (fs::exists(output, ec) && !fs::is_regular_file(output, ec))
+      throw InputError("-o '" + *options.output + "': is not a file that can be replaced");
+    if (const fs::path parent = output.parent_path();
+        !parent.empty() && !fs::is_directory(parent, ec))
+      throw InputError("-o '" + *options.output + "': no directory '" + parent.string() + "'");
+  }
   std::vector<Manifest> manifests;
   for (const std::string& file : options.manifests) manifests.push_back(readManifest(file));
 
@@ -112,6 +121,26 @@ int runMerge(const MergeOptions& options, std::ostream& out) {
       merged.scenes.push_back(std::move(moved));
     }
   }
+  // The scenes found are the list's, not merely as many: the digest of their names is the one
+  // every shard recorded (manifests of one loci version, which byte identity depends on).
+  if (renderedIn.size() == first.scenesInList) {
+    std::vector<std::string> found;
+    for (std::size_t k = 0; k < manifests.size(); ++k)
+      if (!repeated[k])
+        for (const ManifestScene& s : manifests[k].scenes) found.push_back(s.scene);
+    if (listDigest(found) != first.listSha256)
+      problems.push_back(
+          "the scenes in the manifests are not those of the list the shards were "
+          "given (its digest differs)");
+  }
+  if (renderedIn.size() > first.scenesInList)
+    problems.push_back(std::to_string(renderedIn.size()) +
+                       " scenes in the manifests, but the list has " +
+                       std::to_string(first.scenesInList));
+  for (std::size_t k = 0; k < manifests.size(); ++k)
+    if (manifests[k].version != first.version)
+      problems.push_back(options.manifests[k] + ": written by loci " + manifests[k].version + ", " +
+                         options.manifests[0] + " by loci " + first.version);
   std::sort(merged.scenes.begin(), merged.scenes.end(),
             [](const ManifestScene& a, const ManifestScene& b) { return a.name < b.name; });
   if (renderedIn.size() < first.scenesInList)

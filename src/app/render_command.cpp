@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "app/arguments.hpp"
 #include "app/cli.hpp"
@@ -98,7 +99,8 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options) {
       "Comma-separated formats to write each figure in: png, pdf, svg (default png); "
       "PDF and SVG keep curves and text as vectors");
   render->add_option("--data", options.dataDir,
-                     "Also write DIR/NAME.vti (the sampled fields) and DIR/NAME.vtp (the curves)");
+                     "Also write DIR/NAME.vti (the sampled fields), DIR/NAME.vtp (the curves) and, for a "
+                     "plane, DIR/NAME.csv (the curves' vertices)");
   render->add_option("-j,--jobs", options.jobs, "Render N scenes at a time, in N processes")
       ->check(CLI::Range(1, 64));
   render
@@ -163,15 +165,20 @@ int runRender(const RenderOptions& options) {
   const std::optional<Shard> shard = chosenShard(options);
   // NAME.toml → DIR/NAME.png: two scenes of one name would overwrite each other's figure, in
   // one run or in two shards of one batch.
+  std::map<std::string, std::size_t> byName;
   for (std::size_t k = 0; k < options.scenes.size(); ++k)
-    for (std::size_t j = 0; j < k; ++j)
-      if (fs::path(options.scenes[j]).stem() == fs::path(options.scenes[k]).stem())
-        throw InputError("scenes '" + options.scenes[j] + "' and '" + options.scenes[k] +
-                         "' would both write " + fs::path(options.scenes[k]).stem().string() +
-                         ".png; rename one");
+    if (const auto [it, fresh] = byName.emplace(fs::path(options.scenes[k]).stem().string(), k);
+        !fresh)
+      throw InputError("scenes '" + options.scenes[it->second] + "' and '" + options.scenes[k] +
+                       "' would both write " + it->first + ".png; rename one");
   std::vector<std::size_t> share(options.scenes.size());
   for (std::size_t k = 0; k < share.size(); ++k) share[k] = k;
   if (shard) share = shareOf(options.scenes, *shard);
+  if (shard && !options.shard && share.empty())
+    std::cerr << "loci: shard " << shard->index << " of " << shard->count
+              << " (from SLURM_ARRAY_TASK_*) has none of the " << options.scenes.size()
+              << " scenes given: every task is to be given the whole list (--shard 1/1 renders "
+                 "all that is given)\n";
   if (options.list) {
     for (std::size_t k : share) std::cout << options.scenes[k] << "\n";
     return kExitSuccess;
@@ -183,11 +190,13 @@ int runRender(const RenderOptions& options) {
   if (options.manifest) {
     if (fs::path(*options.manifest).extension() != ".json")
       throw InputError("--manifest '" + *options.manifest + "': a manifest is a .json file");
-    if (std::error_code ec; fs::is_directory(*options.manifest, ec))
-      throw InputError("--manifest '" + *options.manifest + "': is a directory");
     const fs::path parent = fs::path(*options.manifest).parent_path();
     if (!parent.empty()) checkOutputPath(parent.string(), "--manifest");
   }
+  if (std::error_code ec;
+      manifestFile && fs::exists(*manifestFile, ec) && !fs::is_regular_file(*manifestFile, ec))
+    throw InputError("'" + manifestFile->string() + "': the manifest cannot be written: it is " +
+                     (fs::is_directory(*manifestFile, ec) ? "a directory" : "not a regular file"));
 
   // Every scene of the share is read first: bad ones are reported and skipped, the others
   // rendered.

@@ -38,15 +38,20 @@ namespace fs = std::filesystem;
 /// Writes a drawn figure's files (outputFiles): the .vti, .vtp and .csv with --data, then the
 /// figure in each format.
 void writeOutputs(const Scene& scene, const Figure& figure, const BatchOutputs& options) {
+  // Every file encoded first, then each written: a figure that cannot be encoded in one format
+  // leaves none of its files changed.
+  std::vector<std::pair<fs::path, std::string>> encoded;
   for (const fs::path& file : outputFiles(scene, options)) {
     const std::string extension = file.extension().string();
-    writeFileAtomically(file, extension == ".vti"   ? encodeVti(figure.fields)
-                              : extension == ".vtp" ? encodeVtp(figure.curves)
-                              : extension == ".csv" ? encodeCurvesCsv(figure.curves)
-                              : extension == ".pdf" ? encodePdf(*figure.page)
-                              : extension == ".svg" ? encodeSvg(*figure.page)
-                                                    : encodePng(figure.image, provenanceOf(scene)));
+    encoded.emplace_back(file, extension == ".vti"   ? encodeVti(figure.fields)
+                               : extension == ".vtp" ? encodeVtp(figure.curves)
+                               : extension == ".csv" ? encodeCurvesCsv(figure.curves)
+                               : extension == ".pdf" ? encodePdf(*figure.page)
+                               : extension == ".svg"
+                                   ? encodeSvg(*figure.page)
+                                   : encodePng(figure.image, provenanceOf(scene)));
   }
+  for (const auto& [file, bytes] : encoded) writeFileAtomically(file, bytes);
 }
 
 double secondsSince(std::chrono::steady_clock::time_point start) {

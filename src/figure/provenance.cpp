@@ -50,16 +50,34 @@ std::string samplingText(const Scene& scene) {
   return out;
 }
 
+/// `text` in printable ASCII: any other byte (a file name's UTF-8, a control character) as
+/// \xNN, so that every figure format holds it as it is.
+std::string ascii(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c < 0x7F && c != '\\') {
+      out += ch;
+    } else {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02X", c);
+      out += escaped;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 Provenance provenanceOf(const Scene& scene) {
   return {
       {kSoftwareKey, "loci " LOCI_VERSION},
-      {"loci.scene", std::filesystem::path(scene.file).filename().string()},
+      {"loci.scene", ascii(std::filesystem::path(scene.file).filename().string())},
       {"loci.scene.sha256", scene.fileSha256},
-      {"loci.manipulator", scene.manipulatorFile.empty()
-                               ? std::string("the paper's")
-                               : std::filesystem::path(scene.manipulatorFile).filename().string()},
+      {"loci.manipulator",
+       scene.manipulatorFile.empty()
+           ? std::string("the paper's")
+           : ascii(std::filesystem::path(scene.manipulatorFile).filename().string())},
       {"loci.manipulator.base", rows(scene.manipulator.base)},
       {"loci.manipulator.platform", rows(scene.manipulator.platform)},
       {"loci.parametrisation", std::string(scene.parametrisation->name)},

@@ -7,7 +7,6 @@
 #include <cctype>
 #include <fstream>
 #include <optional>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -129,11 +128,15 @@ Provenance svgProvenance(const std::filesystem::path& file) {
   const std::size_t end = svg.find("</metadata>");
   Provenance found;
   if (end == std::string::npos) return found;
-  static const std::regex entry("<loci:entry key=\"([^\"]*)\" value=\"([^\"]*)\"/>");
-  for (auto it =
-           std::sregex_iterator(svg.begin(), svg.begin() + static_cast<std::ptrdiff_t>(end), entry);
-       it != std::sregex_iterator(); ++it)
-    found.push_back({unescapedXml((*it)[1]), unescapedXml((*it)[2])});
+  const std::string open = "<loci:entry key=\"", middle = "\" value=\"";
+  for (std::size_t at = svg.find(open); at < end; at = svg.find(open, at + 1)) {
+    const std::size_t key = at + open.size(), split = svg.find(middle, key);
+    if (split == std::string::npos || split > end) break;
+    const std::size_t value = split + middle.size(), close = svg.find('"', value);
+    if (close == std::string::npos || close > end) break;
+    found.push_back({unescapedXml(svg.substr(key, split - key)),
+                     unescapedXml(svg.substr(value, close - value))});
+  }
   return found;
 }
 

@@ -81,6 +81,11 @@ void draw(cairo_t* cr, const VectorText& t) {
   }
   cairo_set_font_face(cr, fontFace(t.bold));
   cairo_set_font_size(cr, t.size);
+  // As wide as VTK drew it, which placed the next run (a subscript) after it: its hinted
+  // advances differ from the outlines' by a few per cent at small sizes.
+  cairo_text_extents_t extents;
+  cairo_text_extents(cr, t.text.c_str(), &extents);
+  if (t.width > 0 && extents.x_advance > 0) cairo_scale(cr, t.width / extents.x_advance, 1);
   colour(cr, t.colour);
   cairo_move_to(cr, 0, 0);
   cairo_show_text(cr, t.text.c_str());
@@ -141,7 +146,9 @@ std::string encodePdf(const VectorPage& page) {
   cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, software.c_str());
   cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_SUBJECT,
                                  "loci figure; its provenance is the JSON of Keywords");
-  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_KEYWORDS, provenance.dump().c_str());
+  cairo_pdf_surface_set_metadata(
+      surface, CAIRO_PDF_METADATA_KEYWORDS,
+      provenance.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
   // The creation date: SOURCE_DATE_EPOCH's when it is set (reproducible builds' convention,
   // which cairo 1.16 does not read), so that a pipeline can make PDFs the same to the byte;
   // else cairo's, the time of rendering.

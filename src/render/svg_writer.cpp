@@ -47,7 +47,9 @@ std::string escaped(const std::string& text) {
         out += "&quot;";
         break;
       default:
-        out += ch;
+        // XML 1.0 allows no C0 control character but tab, newline and carriage return.
+        if (static_cast<unsigned char>(ch) >= 0x20 || ch == '\t' || ch == '\n' || ch == '\r')
+          out += ch;
     }
   return out;
 }
@@ -79,7 +81,10 @@ struct Writer {
     body += "<g transform=\"translate(" + num(t.origin[0]) + " " + num(t.origin[1]) + ")" +
             (t.degrees != 0 ? " rotate(" + num(-t.degrees) + ")" : "") + "\">";
     if (t.background) body += rect({0, -t.ascent, t.width, t.descent}, "fill=\"#ffffff\"");
+    // As wide as VTK drew it, which placed the next run (a subscript) after it.
     body += "<text x=\"0\" y=\"0\" font-family=\"DejaVu Sans\" font-size=\"" + num(t.size) + "\"" +
+            (t.width > 0 ? " textLength=\"" + num(t.width) + "\" lengthAdjust=\"spacingAndGlyphs\""
+                         : "") +
             (t.bold ? " font-weight=\"bold\"" : "") + " fill=\"" + hex(t.colour) + "\">" +
             escaped(t.text) + "</text></g>\n";
   }

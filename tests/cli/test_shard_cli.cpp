@@ -181,6 +181,26 @@ TEST_F(ShardCli, MergeSaysWhatIsMissingOrChanged) {
   EXPECT_EQ(r.exitStatus, 1);
   EXPECT_NE(r.out.find("a manifest of another list of scenes"), std::string::npos) << r.out;
 
+  // A bad scene in a shard: the others rendered, exit 2, the manifest says so, and merge too.
+  const fs::path bad = dir_ / "bad";
+  fs::create_directories(bad);
+  { std::ofstream(bad / "broken.toml") << "size = [10, \n"; }
+  std::vector<std::string> withBad;
+  for (int k = 1; k <= 2; ++k) {
+    const auto b = runLoci({"render", kData + "good_small.toml", (bad / "broken.toml").string(),
+                            "-o", (bad / "out").string(), "--shard", std::to_string(k) + "/2"});
+    EXPECT_EQ(b.exitStatus, k == 1 ? 2 : 0) << k << ": " << b.err;  // broken < good_small
+    withBad.push_back(
+        (bad / "out" / ("loci-manifest-" + std::to_string(k) + "-of-2.json")).string());
+  }
+  const auto j = nlohmann::json::parse(slurp(withBad[0]));
+  ASSERT_EQ(j["scenes"].size(), 1u);
+  EXPECT_EQ(j["scenes"][0]["status"], "bad");
+  EXPECT_NE(j["scenes"][0]["message"].get<std::string>().find("broken.toml:"), std::string::npos);
+  r = runLoci({"merge-manifests", withBad[0], withBad[1]});
+  EXPECT_EQ(r.exitStatus, 1);
+  EXPECT_NE(r.out.find("broken: bad in shard 1 of 2"), std::string::npos) << r.out;
+
   // Not a manifest: bad input.
   r = runLoci({"merge-manifests", kData + "good_small.toml"});
   EXPECT_EQ(r.exitStatus, 2);
@@ -266,6 +286,19 @@ TEST_F(ShardCli, EveryFigureCarriesItsProvenanceAndRendersAgainToTheSameBytes) {
             "plane theta2 = 45 deg; theta1 from 0 to 360 deg, 73 samples 5 deg apart; theta3 from "
             "0 to 360 deg, 73 samples 5 deg apart");
   EXPECT_EQ(j["loci.image"], "500 x 700 pixels");
+
+  // A file name beyond ASCII is written \xNN (PNG's text is Latin-1).
+  fs::copy_file(kScenes + "fig08.toml", dir_ / "fig08-\xC3\xA4.toml");
+  ASSERT_EQ(runLoci({"render", (dir_ / "fig08-\xC3\xA4.toml").string(), "-o", (dir_ / "c").string(),
+                     "--format", "png,svg"})
+                .exitStatus,
+            0);
+  for (const char* format : {".png", ".svg"}) {
+    const auto named = runLoci(
+        {"info", (dir_ / "c" / ("fig08-\xC3\xA4" + std::string(format))).string(), "--json"});
+    ASSERT_EQ(named.exitStatus, 0) << named.err;
+    EXPECT_EQ(nlohmann::json::parse(named.out)["loci.scene"], "fig08-\\xC3\\xA4.toml") << format;
+  }
 
   // The same, for people: one "key: value" line each, under the file's name.
   const auto text = runLoci({"info", (dir_ / "a" / "good_small.png").string()});

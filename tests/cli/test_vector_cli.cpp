@@ -115,12 +115,20 @@ class VectorCli : public ::testing::Test {
   fs::path dir_;
 };
 
-/// Renders scenes/NAME.toml in all three formats with its data, and checks that every curve of
-/// the SVG's plots is a .vtp polyline, vertex for vertex, and every .vtp polyline drawn once.
-void checkSvgCurvesAreTheLoci(const fs::path& dir, const std::string& name, std::size_t panels) {
-  const auto r = runLoci({"render", kScenes + name + ".toml", "-o", dir.string(), "--data",
-                          dir.string(), "--format", "png,pdf,svg"});
+/// Renders the scene in all three formats with its data, and checks that every curve of the
+/// SVG's plots is a .vtp polyline, vertex for vertex, mapped through the plot's frame onto the
+/// plane's ranges u and v, and every .vtp polyline drawn once; and that the SVG is well-formed
+/// XML (xmllint).
+void checkSvgCurvesAreTheLoci(const fs::path& dir, const std::string& scene, std::size_t panels,
+                              std::array<double, 2> u = {0, 360},
+                              std::array<double, 2> v = {0, 360}) {
+  const std::string name = fs::path(scene).stem().string();
+  const auto r = runLoci(
+      {"render", scene, "-o", dir.string(), "--data", dir.string(), "--format", "png,pdf,svg"});
   ASSERT_EQ(r.exitStatus, 0) << r.err;
+  const auto [wellFormed, lint] =
+      shell("xmllint --noout '" + (dir / (name + ".svg")).string() + "'");
+  EXPECT_EQ(wellFormed, 0) << lint;
   const std::vector<Plot> found = plots(slurp(dir / (name + ".svg")));
   ASSERT_EQ(found.size(), panels);
   const std::vector<Polyline> loci = vtpPolylines(dir / (name + ".vtp"));
@@ -128,8 +136,7 @@ void checkSvgCurvesAreTheLoci(const fs::path& dir, const std::string& name, std:
   double worst = 0;
   std::size_t vertices = 0;
   for (const Plot& plot : found) {
-    // The frame's box: its corners are (u0, v0) = (0°, 0°) and (u1, v1) = (360°, 360°) in these
-    // scenes; the ticks point inwards.
+    // The frame's box: its corners are (u0, v0) and (u1, v1); the ticks point inwards.
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
     for (const Polyline& segment : plot.frame)
       for (const auto& [x, y] : segment) {
@@ -140,7 +147,8 @@ void checkSvgCurvesAreTheLoci(const fs::path& dir, const std::string& name, std:
     for (const Polyline& curve : plot.curves) {
       Polyline uv;
       for (const auto& [x, y] : curve)
-        uv.push_back({360 * (x - x0) / (x1 - x0), 360 * (y1 - y) / (y1 - y0)});
+        uv.push_back({u[0] + (u[1] - u[0]) * (x - x0) / (x1 - x0),
+                      v[0] + (v[1] - v[0]) * (y1 - y) / (y1 - y0)});
       bool matched = false;
       for (std::size_t n = 0; n < loci.size() && !matched; ++n) {
         if (loci[n].size() != uv.size()) continue;
@@ -148,7 +156,7 @@ void checkSvgCurvesAreTheLoci(const fs::path& dir, const std::string& name, std:
         for (std::size_t k = 0; k < uv.size(); ++k)
           off = std::max(
               {off, std::abs(uv[k][0] - loci[n][k][0]), std::abs(uv[k][1] - loci[n][k][1])});
-        if (off <= 1e-6 * 360) {
+        if (off <= 1e-6 * std::max(u[1] - u[0], v[1] - v[0])) {
           matched = true;
           ++drawn[n];
           worst = std::max(worst, off);
@@ -162,13 +170,16 @@ void checkSvgCurvesAreTheLoci(const fs::path& dir, const std::string& name, std:
   for (std::size_t n = 0; n < loci.size(); ++n)
     EXPECT_EQ(drawn[n], 1) << name << ": .vtp polyline " << n << " drawn " << drawn[n] << " times";
   EXPECT_GT(vertices, 1000u);
-  std::printf("%s: %zu SVG curve vertices, worst |SVG − .vtp| %.2e° (tolerance 3.6e-4°)\n",
-              name.c_str(), vertices, worst);
+  std::printf("%s: %zu SVG curve vertices, worst |SVG − .vtp| %.2e° (tolerance %.2e°)\n",
+              name.c_str(), vertices, worst, 1e-6 * std::max(u[1] - u[0], v[1] - v[0]));
 }
 
 TEST_F(VectorCli, SvgCurvesAreTheRefinedLociVertexForVertex) {
-  checkSvgCurvesAreTheLoci(dir_, "fig08", 3);  // three contour panels
-  checkSvgCurvesAreTheLoci(dir_, "fig02", 1);  // a surface (a picture) over a contour panel
+  checkSvgCurvesAreTheLoci(dir_, kScenes + "fig08.toml", 3);  // three contour panels
+  checkSvgCurvesAreTheLoci(dir_, kScenes + "fig02.toml", 1);  // a surface (a picture), a plot
+  // Free aspect over 100° by 1440°, two plots between two surfaces.
+  checkSvgCurvesAreTheLoci(dir_, LOCI_TEST_DATA "/scenes/referee/four_panels_odd_ranges.toml", 2,
+                           {0, 100}, {0, 1440});
 }
 
 TEST_F(VectorCli, PdfIsValidItsTextIsTextAndItsSurfaceA300DpiPicture) {
@@ -204,8 +215,9 @@ TEST_F(VectorCli, PdfIsValidItsTextIsTextAndItsSurfaceA300DpiPicture) {
     for (std::string x; f >> x;) fields.push_back(x);
     if (fields.size() < 14 || fields[2] != "image") continue;
     ++pictures;
-    EXPECT_GE(std::stoi(fields[12]), 300) << line;  // x-ppi
-    EXPECT_GE(std::stoi(fields[13]), 300) << line;  // y-ppi
+    // Exactly twice the PNG's pixels over exactly its rectangle: 300 dpi both ways.
+    EXPECT_EQ(std::stoi(fields[12]), 300) << line;  // x-ppi
+    EXPECT_EQ(std::stoi(fields[13]), 300) << line;  // y-ppi
   }
   EXPECT_EQ(pictures, 1) << images;
 }

@@ -91,6 +91,14 @@ foreach(file ${headers})
     endif()
   endforeach()
 endforeach()
+foreach(file ${cmake_files})
+  file(STRINGS ${file} lines REGEX "VTK|vtk")
+  foreach(line ${lines})
+    if(NOT line MATCHES "^[ \t]*#")  # a comment may say so
+      message(FATAL_ERROR "install test: ${file} names VTK (${line}): the package must not need it")
+    endif()
+  endforeach()
+endforeach()
 foreach(file ${headers} ${cmake_files})
   file(READ ${file} text)
   foreach(tree ${SOURCE_DIR} ${BUILD_DIR})
@@ -110,7 +118,8 @@ endif()
 
 # 3. A project of its own finds the package and builds against it, with the build's compiler and
 # flags, and computes the paper's check lengths by the installed libraries.
-set(configure_args -G ${GENERATOR} -DCMAKE_PREFIX_PATH=${prefix}
+# VTK is on this machine; the consumer is not let find it, as on a machine without it.
+set(configure_args -G ${GENERATOR} -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_DISABLE_FIND_PACKAGE_VTK=ON
   -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=${BUILD_TYPE}
   "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${EXE_LINKER_FLAGS}")
 if(MAKE_PROGRAM)

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "run_loci.hpp"
@@ -182,6 +183,58 @@ TEST_F(VectorCli, SvgCurvesAreTheRefinedLociVertexForVertex) {
                            {0, 100}, {0, 1440});
 }
 
+/// A text run of the SVG: where its baseline starts, its width (textLength) and its words.
+struct TextRun {
+  double x, y, width;
+  std::string text;
+};
+
+std::vector<TextRun> runs(const std::string& svg) {
+  std::vector<TextRun> found;
+  static const std::regex run(
+      R"re(<g transform="translate\(([-0-9.]+) ([-0-9.]+)\)"><text [^>]*textLength="([0-9.]+)")re"
+      R"re([^>]*>([^<]*)</text>)re");
+  std::istringstream lines(svg);
+  for (std::string line; std::getline(lines, line);)  // one item a line, each short
+    if (std::smatch m; line.size() < 2000 && std::regex_search(line, m, run))
+      found.push_back({std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), m[4]});
+  return found;
+}
+
+TEST_F(VectorCli, TextStandsWhereThePngHasIt) {
+  // fig08's plots: each tick of the bottom axis has its label centred under it, as text.cpp
+  // centres it (to a pixel), and the labels read 0 to 360 by 60.
+  const auto r =
+      runLoci({"render", kScenes + "fig08.toml", "-o", dir_.string(), "--format", "svg"});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  const std::string svg = slurp(dir_ / "fig08.svg");
+  const std::vector<TextRun> text = runs(svg);
+  ASSERT_GT(text.size(), 40u);
+  for (const Plot& plot : plots(svg)) {
+    double x0 = 1e300, x1 = -1e300, bottom = -1e300;
+    for (const Polyline& segment : plot.frame)
+      for (const auto& [x, y] : segment)
+        x0 = std::min(x0, x), x1 = std::max(x1, x), bottom = std::max(bottom, y);
+    std::vector<double> ticks;  // x of the short vertical segments standing on the bottom edge
+    for (const Polyline& segment : plot.frame)
+      if (segment.size() == 2 && segment[0][0] == segment[1][0] &&
+          std::max(segment[0][1], segment[1][1]) == bottom &&
+          std::abs(segment[0][1] - segment[1][1]) < 20)
+        ticks.push_back(segment[0][0]);
+    ASSERT_EQ(ticks.size(), 7u);
+    std::sort(ticks.begin(), ticks.end());
+    for (std::size_t n = 0; n < ticks.size(); ++n) {
+      const std::string label = std::to_string(60 * n);
+      const auto it = std::find_if(text.begin(), text.end(), [&](const TextRun& t) {
+        return t.text == label && t.y > bottom && t.y < bottom + 40 &&
+               std::abs(t.x + 0.5 * t.width - ticks[n]) <= 1;
+      });
+      EXPECT_NE(it, text.end()) << "no label " << label
+                                << " centred under the tick at x = " << ticks[n];
+    }
+  }
+}
+
 TEST_F(VectorCli, PdfIsValidItsTextIsTextAndItsSurfaceA300DpiPicture) {
   const auto r =
       runLoci({"render", kScenes + "fig02.toml", "-o", dir_.string(), "--format", "pdf"});
@@ -220,6 +273,17 @@ TEST_F(VectorCli, PdfIsValidItsTextIsTextAndItsSurfaceA300DpiPicture) {
     EXPECT_EQ(std::stoi(fields[13]), 300) << line;  // y-ppi
   }
   EXPECT_EQ(pictures, 1) << images;
+
+  // A figure at half the scale (500 pixels wide): its surface drawn at four times the pixels,
+  // 300 dpi still.
+  ASSERT_EQ(runLoci({"render", LOCI_TEST_DATA "/scenes/good_small.toml", "-o", dir_.string(),
+                     "--format", "pdf"})
+                .exitStatus,
+            0);
+  const auto [smallStatus, small] =
+      shell("pdfimages -list '" + (dir_ / "good_small.pdf").string() + "'");
+  EXPECT_EQ(smallStatus, 0) << small;
+  EXPECT_NE(small.find(" 300   300 "), std::string::npos) << small;
 }
 
 TEST_F(VectorCli, TheThreeFormatsCarryOneProvenance) {

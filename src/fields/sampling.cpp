@@ -32,8 +32,11 @@ struct Writer {
         usesLengths = usesLengths || d.usesLengths;
       }
   }
+  /// `+ 0.0` makes −0 (det E · det D_ω where det D_ω is 0) +0: a field that vanishes holds one
+  /// zero, so that VTK's range of it, taken over threads, is not −0 in one run and 0 in the
+  /// next (it is written into the .vti).
   void write(std::size_t at, const SampleQuantities& q) const {
-    for (const Target& t : targets) t.destination[at] = t.value(q);
+    for (const Target& t : targets) t.destination[at] = t.value(q) + 0.0;
   }
 };
 

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <map>
 #include <stdexcept>
 #include <utility>
@@ -232,12 +233,17 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Ma
       const Mat3& rotation = refined.rotation;
       const Eigen::Quaterniond r = unitQuaternion(rotation);
       const Vec3 l = actuatorLengths(m, rotation);
-      std::copy(q.data(), q.data() + 3, xyz + 3 * k);
+      // Each number + 0.0: a zero is +0, never −0, so that VTK's threaded ranges of the arrays
+      // (in the .vtp) come out the same every run (as the sampled fields, sampling.cpp).
+      const auto put = [](double* to, std::initializer_list<double> from) {
+        for (double x : from) *to++ = x + 0.0;
+      };
+      put(xyz + 3 * k, {q[0], q[1], q[2]});
       value->GetPointer(0)[k] = refined.residual + level;
-      std::copy(refined.gradient.data(), refined.gradient.data() + 3, gradient->GetPointer(3 * k));
-      double* w = quaternion->GetPointer(4 * k);
-      w[0] = r.w(), w[1] = r.x(), w[2] = r.y(), w[3] = r.z();
-      std::copy(l.data(), l.data() + 3, lengths->GetPointer(3 * k));
+      put(gradient->GetPointer(3 * k),
+          {refined.gradient[0], refined.gradient[1], refined.gradient[2]});
+      put(quaternion->GetPointer(4 * k), {r.w(), r.x(), r.y(), r.z()});
+      put(lengths->GetPointer(3 * k), {l[0], l[1], l[2]});
     }
   });
   LevelSurfaceReport reached{tolerance, maxAbs, 0, 0};

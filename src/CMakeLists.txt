@@ -65,6 +65,7 @@ target_include_directories(loci_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The figure description: scenes, panels, the panel-kind interface, titles and tick arithmetic.
 # Neither numbers nor pixels: no VTK, no TOML.
 add_library(loci_figure STATIC
+  figure/ink_map.cpp
   figure/layout.cpp
   figure/markup.cpp
   figure/provenance.cpp
@@ -110,6 +111,7 @@ add_library(loci_render STATIC
   render/panel_canvas.cpp
   render/panel_kinds.cpp
   render/pdf_writer.cpp
+  render/plot_key.cpp
   render/png_image.cpp
   render/surface_mesh.cpp
   render/svg_writer.cpp

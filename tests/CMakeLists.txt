@@ -41,7 +41,7 @@ target_compile_definitions(io_tests PRIVATE
 gtest_discover_tests(io_tests PROPERTIES LABELS unit)
 
 # Unit tests of the curves of every paper figure (VTK's contouring, no rendering).
-add_executable(render_tests render/test_contours.cpp render/test_compare_figures.cpp
+add_executable(render_tests render/test_contours.cpp render/test_compare_figures.cpp render/test_text.cpp
   render/test_level_surface.cpp render/test_surface_mesh.cpp)
 target_link_libraries(render_tests PRIVATE loci_render loci_io GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE

@@ -27,6 +27,10 @@ struct Plane {
   std::array<double, 2> vRange{0, 360};
   double stepDeg = 1;   ///< the grid's step along u, and along v unless vStepDeg is set
   double vStepDeg = 0;  ///< v's own step, where it differs (a slice of a volume); 0: stepDeg
+  /// For a chart confined to a ball (the rotation vector's, |r| ≤ 180°): the radius of the disc
+  /// u² + v² ≤ radius² in which the ball meets the plane, √(180² − fixed²); the plane's domain is
+  /// its box within that disc. 0: the whole box.
+  double discRadiusDeg = 0;
 
   /// The index (0, 1, 2) of the angle u, resp. v, stands for.
   int uAxis() const { return fixedAxis == 0 ? 1 : 0; }
@@ -43,6 +47,11 @@ struct Plane {
 
   double u(int i) const { return uRange[0] + i * uSpacing(); }
   double v(int j) const { return vRange[0] + j * vSpacing(); }
+
+  /// Whether (u, v) lies in the domain (the disc's boundary is in it).
+  bool contains(double u, double v) const {
+    return discRadiusDeg <= 0 || u * u + v * v <= discRadiusDeg * discRadiusDeg;
+  }
 
   /// θ (degrees) at plane coordinates (u, v).
   Vec3 angles(double u, double v) const {

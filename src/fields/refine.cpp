@@ -34,6 +34,29 @@ double refineOntoLevel(const LevelCurve& curve, Vec2& uv, double tolerance, doub
   return std::abs(r);
 }
 
+double refineOntoCircle(const LevelCurve& curve, Vec2& uv, double radius, double tolerance,
+                        double maxStep, int maxIterations) {
+  const auto on = [&](double angle) {
+    return Vec2(radius * std::cos(angle), radius * std::sin(angle));
+  };
+  double angle = std::atan2(uv[1], uv[0]);
+  uv = on(angle);
+  double r = curve.residual(uv);
+  const double maxTurn = maxStep / radius;  // radians of arc
+  const double h = 1e-5 * maxTurn;
+  for (int k = 0; k < maxIterations && std::abs(r) > tolerance; ++k) {
+    const double slope = (curve.residual(on(angle + h)) - curve.residual(on(angle - h))) / (2 * h);
+    if (!(std::abs(slope) > 0)) break;
+    const double turn = std::clamp(-r / slope, -maxTurn, maxTurn);
+    const double rNext = curve.residual(on(angle + turn));
+    if (!(std::abs(rNext) < std::abs(r))) break;  // no progress: keep the best point
+    angle += turn;
+    uv = on(angle);
+    r = rNext;
+  }
+  return std::abs(r);
+}
+
 namespace {
 
 RefinedVertex detDOmegaAt(const Manipulator& m, const Parametrisation& c, double level,

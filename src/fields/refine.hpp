@@ -34,6 +34,12 @@ struct LevelCurve {
 double refineOntoLevel(const LevelCurve& curve, Vec2& uv, double tolerance, double maxStep,
                        int maxIterations = 12, int heldAxis = -1);
 
+/// The same along the circle |(u, v)| = radius (the edge of the disc in which a plane meets the
+/// rotation vector's ball): Newton steps in the circle's angle, each at most `maxStep` degrees
+/// of arc, the point kept on the circle. Returns the final |r|.
+double refineOntoCircle(const LevelCurve& curve, Vec2& uv, double radius, double tolerance,
+                        double maxStep, int maxIterations = 12);
+
 /// Where a vertex of a level surface stays while it is refined: on the faces of the domain's box
 /// it lies on (those coordinates held), and on the sphere |q| = sphereRadiusDeg (the boundary of
 /// the rotation vector's ball) when that is > 0.

@@ -23,7 +23,7 @@ struct SourcePosition {
 
 /// The value of one of a panel kind's own keys, as read, with where it was written.
 struct PanelValue {
-  std::variant<double, bool, std::string, std::vector<double>> value;
+  std::variant<double, bool, std::string, std::vector<double>, std::vector<std::string>> value;
   SourcePosition at;
 };
 
@@ -47,6 +47,10 @@ struct Panel {
   std::vector<double> numbers(std::string_view key, std::vector<double> fallback) const {
     const auto it = options.find(key);
     return it == options.end() ? fallback : std::get<std::vector<double>>(it->second.value);
+  }
+  std::vector<std::string> texts(std::string_view key, std::vector<std::string> fallback) const {
+    const auto it = options.find(key);
+    return it == options.end() ? fallback : std::get<std::vector<std::string>>(it->second.value);
   }
 };
 

@@ -289,6 +289,20 @@ void readPlane(const toml::table& t, const Parametrisation& c, Plane& plane, Tom
   }
   checkRange(t, "plane", "u", plane.uRange, plane.stepDeg, kMaxPlaneSamples, c, d, notes);
   checkRange(t, "plane", "v", plane.vRange, plane.stepDeg, kMaxPlaneSamples, c, d, notes);
+  // A chart confined to a ball: the plane's domain is the disc in which it meets the ball.
+  if (const double radius = c.ballRadiusDeg(); radius > 0 && std::abs(plane.fixedDeg) <= radius) {
+    plane.discRadiusDeg = std::sqrt(radius * radius - plane.fixedDeg * plane.fixedDeg);
+    // The nearest point of the box to the centre must lie inside the disc, strictly: a plane
+    // that meets the ball in a point, or a box beyond the disc, has no domain to draw.
+    const double nu = std::clamp(0.0, plane.uRange[0], plane.uRange[1]);
+    const double nv = std::clamp(0.0, plane.vRange[0], plane.vRange[1]);
+    if (!(nu * nu + nv * nv < plane.discRadiusDeg * plane.discRadiusDeg))
+      d.error(t.source(), "plane: the plane " + std::string(c.coordinates[plane.fixedAxis].key) +
+                              " = " + shortNumber(plane.fixedDeg) + " meets the ball |r| ≤ " +
+                              shortNumber(radius) + "° in a disc of radius " +
+                              shortNumber(plane.discRadiusDeg) +
+                              "°, which holds no point of the plane's ranges inside it");
+  }
 }
 
 void readVolume(const toml::table& t, const Parametrisation& c, Volume& volume, TomlDiagnostics& d,
@@ -338,6 +352,13 @@ PanelValue panelValue(const toml::node& n, KeyType type) {
       std::vector<double> numbers;
       for (const toml::node& e : *n.as_array()) numbers.push_back(e.value<double>().value_or(0));
       v.value = numbers;
+      break;
+    }
+    case KeyType::StringList: {
+      std::vector<std::string> texts;
+      for (const toml::node& e : *n.as_array())
+        texts.push_back(e.value<std::string>().value_or(""));
+      v.value = texts;
       break;
     }
     case KeyType::TripleList: {

@@ -16,10 +16,12 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 
 #include "fields/common_points.hpp"
 #include "fields/refine.hpp"
+#include "figure/ink_map.hpp"
 #include "figure/panel_kind.hpp"
 #include "figure/statements.hpp"
 #include "figure/ticks.hpp"
@@ -29,6 +31,7 @@
 #include "render/figure.hpp"
 #include "render/overlays.hpp"
 #include "render/panel_canvas.hpp"
+#include "render/plot_key.hpp"
 #include "render/text.hpp"
 
 namespace loci {
@@ -39,10 +42,18 @@ constexpr std::array kContourKeys{
              "Contour panels: the levels drawn, in the field's unit (mm⁶, mm); 1 to 16. Several "
              "levels are labelled on their curves."},
     kMarksKey,
+    kMarkLabelsKey,
     kPathKey,
 };
 
 const std::vector<double> kDefaultLevels{0.0};
+
+/// A curve family with fewer pixels of its own (not under the frame, not under other curves) is
+/// not named in the key: a reader could not find it.
+constexpr std::size_t kOwnInkPixels = 6;
+
+/// The edge of the rotation vector's ball in a plane: dark grey, apart from the frame's black.
+constexpr double kDiscEdge[3] = {0.35, 0.35, 0.35};
 
 /// fields = ["L1", "L2", "L3"] with one level each: the three length level curves and where they
 /// meet, the forward-kinematics solutions in the plane.
@@ -59,8 +70,9 @@ std::vector<CurveRequest> drawnCurves(const Panel& panel) {
   return wanted;
 }
 
-/// Several levels: a ramp from dark purple to reddish purple, away from the blue, vermillion
-/// and green of the actuator lengths and from the grey of the parametrisation's lines.
+/// A ramp from dark purple to reddish purple, for the levels other than a determinant's zero,
+/// away from the blue, vermillion and green of the actuator lengths and from the grey of the
+/// parametrisation's lines.
 void levelColour(std::size_t k, std::size_t count, double rgb[3]) {
   constexpr double dark[3] = {0.22, 0.0, 0.33}, light[3] = {0.85, 0.37, 0.63};
   const double t = count <= 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(count - 1);
@@ -112,42 +124,178 @@ std::vector<Vec2> labelCandidates(vtkPolyData* curves) {
   return candidates;
 }
 
+/// One family of curves the panel draws: the curves of one (field, level), the manipulator's or
+/// the parametrisation's, in one colour, with the key entry that names it (none: "").
+struct CurveFamily {
+  vtkSmartPointer<vtkPolyData> curves;
+  std::array<double, 3> colour{};
+  std::string keyText;
+  std::size_t level = 0;  ///< index into the panel's levels
+  bool labelled = false;  ///< labelled on its curves with its level
+};
+
+/// How a panel's levels are drawn and named.
+struct LevelPlan {
+  std::vector<CurveFamily> families;
+  std::string heading;
+};
+
+/// The families of curves: the three lengths in their own colours; level 0 of a determinant
+/// (a field signed about zero) drawn as the singularity loci are everywhere, det D_ω = 0 blue
+/// (the manipulator's) and det E = 0 grey (the parametrisation's), det D = 0 as the two; the
+/// other levels in the ramp, each named in the key and labelled on its curves; one level of
+/// another field in blue, as the paper draws them.
+LevelPlan planLevels(const Panel& panel, const Figure& fig) {
+  const std::vector<double> levels = panel.numbers("levels", kDefaultLevels);
+  const std::vector<CurveRequest> drawn = drawnCurves(panel);
+  const Field f = panel.fields[0];
+  const FieldDescriptor& d = describe(f);
+  LevelPlan plan;
+  const auto rgb = [](const double* c) { return std::array<double, 3>{c[0], c[1], c[2]}; };
+  if (threeLengths(panel)) {
+    for (std::size_t n = 0; n < 3; ++n) {
+      plan.families.push_back({selectCurves(fig.curves, drawn[n].field, drawn[n].level, -1),
+                               rgb(kSeriesColours[n]),
+                               "━ " + std::string(describe(drawn[n].field).label), n, false});
+      plan.heading += (plan.heading.empty() ? "" : ", ") + levelsText(drawn[n].field, {levels[n]});
+    }
+    return plan;
+  }
+  const bool determinant = d.signedAboutZero;
+  const std::size_t others = static_cast<std::size_t>(std::count_if(
+      levels.begin(), levels.end(), [&](double l) { return !(determinant && l == 0); }));
+  const ValuesText values = valuesText(f, levels);
+  std::size_t ramp = 0;
+  for (std::size_t n = 0; n < levels.size(); ++n) {
+    if (determinant && levels[n] == 0) {
+      // The singularity loci: the manipulator's (det D_ω, or det D's factor) and the
+      // parametrisation's (det E, or det D's other factor).
+      const bool angles = f == Field::DetE;
+      const std::string own = d.zeroSetFactors ? std::string(describe((*d.zeroSetFactors)[0]).label)
+                                               : std::string(d.label);
+      const std::string parametrisation = d.zeroSetFactors
+                                              ? std::string(describe((*d.zeroSetFactors)[1]).label)
+                                              : std::string(d.label);
+      if (!angles)
+        plan.families.push_back({selectCurves(fig.curves, f, 0, 0), rgb(kBlue),
+                                 "━ " + own + " = 0: the manipulator", n, false});
+      if (angles || d.zeroSetFactors)
+        plan.families.push_back({selectCurves(fig.curves, f, 0, angles ? 0 : 1), rgb(kGrey),
+                                 "━ " + parametrisation + " = 0: the parametrisation only", n,
+                                 false});
+      continue;
+    }
+    std::array<double, 3> colour = rgb(kBlue);
+    const bool several = others > 1 || determinant;
+    if (several) levelColour(ramp++, others, colour.data());
+    std::string text;
+    if (several) text = "━ " + std::string(d.label) + " = " + values.values[n] + values.suffix;
+    plan.families.push_back(
+        {selectCurves(fig.curves, f, levels[n], 0), colour, text, n, several && levels.size() > 1});
+  }
+  const bool lociOnly = determinant && levels.size() == 1 && levels[0] == 0;
+  plan.heading = lociOnly ? (f == Field::DetE ? "Singularities of the parametrisation, "
+                                              : "Singularity loci, ") +
+                                std::string(d.label) + " = 0"
+                          : levelsText(f, levels);
+  return plan;
+}
+
+/// A mark's coordinates for the key: "(30°, 130°, 230°)".
+std::string coordinatesText(const Vec3& q) {
+  std::string text = "(";
+  for (int k = 0; k < 3; ++k) text += (k ? ", " : "") + formatNumber(q[k], "%.6g") + "°";
+  return text + ")";
+}
+
+/// The pixel geometry of a plot: its frame's box and its ticks.
+struct PlotGeometry {
+  double bx0 = 0, by0 = 0, bw = 0, bh = 0;  ///< the frame's box, pixels from the panel's corner
+  AxisTicks uTicks, vTicks;
+  double vLabelWidth = 0;
+  PixelBox box() const { return {bx0, by0, bx0 + bw, by0 + bh}; }
+};
+
+/// The frame of a plot over the plane in a panel W × H pixels, with `top` pixels above it for
+/// the heading and key and `outset` pixels more below and to the left for discs over the frame's
+/// bottom and left edges: margins measured for the tick labels and axis titles.
+PlotGeometry layoutPlot(const Plane& p, bool equalAspect, double W, double H, double top,
+                        const std::array<double, 2>& outset, const FigureStyle& style) {
+  const TextStyle label{style.labelFont()}, heading{style.headingFont()};
+  const double labelHeight = measureText("0", label)[1];
+  const double headingHeight = measureText("0", heading)[1];
+  const double gap = style.gap();
+  const double u0 = p.uRange[0], u1 = p.uRange[1], v0 = p.vRange[0], v1 = p.vRange[1];
+  const double bottom = gap + labelHeight + 2 * gap + headingHeight + 2 * gap + outset[1];
+  const auto width = [&](const std::string& s) { return measureText(s, label)[0]; };
+  const auto height = [&](const std::string&) { return labelHeight; };
+  PlotGeometry g;
+  g.vLabelWidth = width(formatNumber(v1, "%.0f"));
+  for (int pass = 0; pass < 2; ++pass) {
+    const double left = 2 * gap + headingHeight + 2 * gap + g.vLabelWidth + gap + outset[0];
+    const double right = 0.5 * width(formatNumber(u1, "%.0f")) + 2 * gap;
+    const double aw = std::max(W - left - right, 10.0), ah = std::max(H - top - bottom, 10.0);
+    if (equalAspect) {
+      const double k = std::max((u1 - u0) / aw, (v1 - v0) / ah);
+      g.bw = (u1 - u0) / k;
+      g.bh = (v1 - v0) / k;
+    } else {
+      g.bw = aw;
+      g.bh = ah;
+    }
+    g.bx0 = left + 0.5 * (aw - g.bw);
+    g.by0 = bottom + 0.5 * (ah - g.bh);
+    g.uTicks = chooseTicks(u0, u1, g.bw, true, width, 2 * gap);
+    g.vTicks = chooseTicks(v0, v1, g.bh, true, height, labelHeight);
+    g.vLabelWidth = 0;
+    for (const std::string& s : g.vTicks.labels) g.vLabelWidth = std::max(g.vLabelWidth, width(s));
+  }
+  return g;
+}
+
+/// Where a small label goes beside a disc of `radius` pixels at `centre`: the first of eight
+/// places around it (up-right first) that lies inside the frame and clear of everything placed
+/// and of every curve; else the first clear of what is placed; else up-right. Returns its box.
+PixelBox placeBeside(const Vec2& centre, double radius, const std::array<double, 2>& extent,
+                     const InkMap& ink, double gap) {
+  const double d = radius + 0.5 * gap;
+  const double w = extent[0], h = extent[1];
+  const std::array<Vec2, 8> centres{Vec2(d + 0.5 * w, d + 0.5 * h),
+                                    Vec2(-d - 0.5 * w, d + 0.5 * h),
+                                    Vec2(d + 0.5 * w, -d - 0.5 * h),
+                                    Vec2(-d - 0.5 * w, -d - 0.5 * h),
+                                    Vec2(d + 0.5 * w, 0),
+                                    Vec2(-d - 0.5 * w, 0),
+                                    Vec2(0, d + 0.5 * h),
+                                    Vec2(0, -d - 0.5 * h)};
+  for (int relaxed = 0; relaxed < 2; ++relaxed)
+    for (const Vec2& offset : centres) {
+      const PixelBox box = PixelBox::centredOn(centre + offset, w, h);
+      if (!ink.area().holds(box, 0.5 * gap) || ink.meetsPlaced(box, 0.5 * gap)) continue;
+      if (relaxed == 0 && ink.inkIn(box)) continue;
+      return box;
+    }
+  return PixelBox::centredOn(centre + centres[0], w, h);
+}
+
+/// The contour panel's drawing: the plan of its levels, its frame laid out for what stands above
+/// and beside it, the curves and their ink, the discs and labels placed where nothing is, the
+/// heading and key above the frame.
 void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
                      const Figure& fig) {
   const FigureStyle& style = canvas.style();
   const Plane& p = fig.plane().plane;
   const Parametrisation& c = *scene.parametrisation;
   const std::vector<double> levels = panel.numbers("levels", kDefaultLevels);
-  const std::vector<CurveRequest> drawn = drawnCurves(panel);
   const bool lengthsMeet = threeLengths(panel);
-  const Field f = panel.fields[0];
-  const FieldDescriptor& d = describe(f);
   const double u0 = p.uRange[0], u1 = p.uRange[1], v0 = p.vRange[0], v1 = p.vRange[1];
   const TextStyle label{style.labelFont()}, heading{style.headingFont()};
   const double labelHeight = measureText("0", label)[1];
   const double headingHeight = measureText("0", heading)[1];
   const double gap = style.gap();
+  const double W = canvas.width(), H = canvas.height();
 
-  // The curves, by level: the manipulator's (representation 0) and the parametrisation's (1).
-  struct LevelCurves {
-    vtkSmartPointer<vtkPolyData> own, angles;
-  };
-  std::vector<LevelCurves> curves;
-  for (const auto& [field, level] : drawn)
-    curves.push_back(
-        {selectCurves(fig.curves, field, level, 0), selectCurves(fig.curves, field, level, 1)});
-  const bool lociOnly = d.zeroSetFactors && levels.size() == 1 && levels[0] == 0;
-  // Each curve's colour: the actuators' own for the three lengths, else the ramp of levels
-  // (blue for one).
-  const auto colourOf = [&](std::size_t n, double rgb[3]) {
-    if (lengthsMeet) {
-      std::copy(kSeriesColours[n], kSeriesColours[n] + 3, rgb);
-    } else if (levels.size() > 1) {
-      levelColour(n, levels.size(), rgb);
-    } else {
-      std::copy(kBlue, kBlue + 3, rgb);
-    }
-  };
+  const LevelPlan plan = planLevels(panel, fig);
 
   // Where the three lengths meet: each point is an orientation with all three lengths, named by
   // its number among `loci fk`'s modes.
@@ -172,228 +320,271 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   }
 
   const PanelOverlays overlays = panelOverlays(panel, scene);
+  const std::vector<std::string> markLabels = panel.texts(kMarkLabelsKey.key, {});
 
-  // The heading, and a key of the curve families drawn (only those drawn).
-  std::string headingText =
-      lociOnly ? "Singularity loci, " + std::string(d.label) + " = 0" : levelsText(f, levels);
-  if (lengthsMeet) {
-    headingText.clear();
-    for (const auto& [field, level] : drawn)
-      headingText += (headingText.empty() ? "" : ", ") + levelsText(field, {level});
-  }
-  // When level 0 of a factored field (det D) is drawn, a key of its families, in the colours
-  // they are drawn in, listing only those drawn.
-  const auto zero = std::find(levels.begin(), levels.end(), 0.0);
-  std::vector<std::pair<std::string, std::array<double, 3>>> key;
-  if (lengthsMeet) {
-    for (std::size_t n = 0; n < 3; ++n) {
-      std::array<double, 3> rgb{};
-      colourOf(n, rgb.data());
-      key.emplace_back("━ " + std::string(describe(drawn[n].field).label), rgb);
+  // The discs drawn over the curves, in plane coordinates, with their radii in pixels.
+  const double meetRadius = 0.6 * labelHeight, overlayRadius = 0.45 * labelHeight;
+  struct Disc {
+    Vec2 uv;
+    double radius;  ///< its outer rim's, pixels
+  };
+  std::vector<Disc> discs;
+  for (const Vec2& uv : meet) discs.push_back({uv, 1.4 * meetRadius});
+  for (const PathCrossing& x : overlays.crossings)
+    discs.push_back({Vec2(x.anglesDeg[p.uAxis()], x.anglesDeg[p.vAxis()]), 1.4 * overlayRadius});
+  for (const Vec3& q : overlays.marks)
+    discs.push_back({Vec2(q[p.uAxis()], q[p.vAxis()]), 1.3 * overlayRadius});
+
+  // The key: the curve families that have ink of their own (decided on the ink map below), the
+  // meeting points, the path, the marks, then what the picture alone cannot say.
+  const std::vector<std::string> statements = contourStatements(panel, scene, fig);
+  const auto keyEntries = [&](const std::vector<bool>& inked) {
+    std::vector<KeyEntry> key;
+    for (std::size_t n = 0; n < plan.families.size(); ++n)
+      if (!plan.families[n].keyText.empty() && inked[n])
+        key.push_back({plan.families[n].keyText, plan.families[n].colour});
+    if (lengthsMeet)
+      key.push_back({"● where all three meet: " + std::to_string(meet.size()) +
+                     (meet.size() == 1 ? " orientation" : " orientations") +
+                     " with these lengths in the plane (loci fk's mode numbers)"});
+    if (!overlays.path.empty()) {
+      char span[96];
+      std::snprintf(span, sizeof span, "━ the path, t from %.4g to %.4g", overlays.path.front().t,
+                    overlays.path.back().t);
+      key.push_back({span});
+      if (overlays.crossings.empty())
+        key.push_back({"the path does not cross det D_{ω} = 0", {0, 0, 0}, true});
+      else
+        key.push_back({"● where it crosses det D_{ω} = 0: " + crossingTimes(overlays.crossings)});
     }
-    key.emplace_back("● where all three meet: " + std::to_string(meet.size()) +
-                         (meet.size() == 1 ? " orientation" : " orientations") +
-                         " with these lengths in the plane (loci fk's mode numbers)",
-                     std::array<double, 3>{0, 0, 0});
-  }
-  if (!overlays.path.empty()) {
-    char span[96];
-    std::snprintf(span, sizeof span, "━ the path, t from %.4g to %.4g", overlays.path.front().t,
-                  overlays.path.back().t);
-    key.emplace_back(span, std::array<double, 3>{0, 0, 0});
-    key.emplace_back(overlays.crossings.empty()
-                         ? "it does not cross det D_{ω} = 0"
-                         : "● where it crosses det D_{ω} = 0: " + crossingTimes(overlays.crossings),
-                     std::array<double, 3>{0, 0, 0});
-  }
-  if (!overlays.marks.empty())
-    key.emplace_back(overlays.marks.size() == 1 ? "○ the marked pose" : "○ the marked poses",
-                     std::array<double, 3>{0, 0, 0});
-  if (d.zeroSetFactors && zero != levels.end() && !lengthsMeet) {
-    const std::size_t n = static_cast<std::size_t>(zero - levels.begin());
-    std::array<double, 3> own{kBlue[0], kBlue[1], kBlue[2]};
-    if (levels.size() > 1) levelColour(n, levels.size(), own.data());
-    if (curves[n].own->GetNumberOfLines() > 0)
-      key.emplace_back(
-          "━ " + std::string(describe((*d.zeroSetFactors)[0]).label) + " = 0: the manipulator",
-          own);
-    if (curves[n].angles->GetNumberOfLines() > 0)
-      key.emplace_back("━ " + std::string(describe((*d.zeroSetFactors)[1]).label) +
-                           " = 0: the parametrisation only",
-                       std::array<double, 3>{kGrey[0], kGrey[1], kGrey[2]});
-  }
+    for (std::size_t n = 0; n < overlays.marks.size(); ++n)
+      key.push_back({"○ " + (n < markLabels.size() ? markLabels[n] : std::to_string(n + 1)) + ": " +
+                     coordinatesText(overlays.marks[n])});
+    if (p.discRadiusDeg > 0)
+      key.push_back({"━ |r| = " + formatNumber(c.ballRadiusDeg(), "%g") +
+                         "°: the ball of rotation vectors ends here",
+                     {kDiscEdge[0], kDiscEdge[1], kDiscEdge[2]}});
+    for (const std::string& s : statements) key.push_back({s, {0, 0, 0}, true});
+    return key;
+  };
 
-  // Margins in pixels, measured for the labels: heading and key above, tick labels and axis
-  // titles below and to the left.
-  const double top = gap + headingHeight + 0.5 * gap +
-                     static_cast<double>(key.size()) * 1.1 * labelHeight + 2 * gap;
+  // Lay the plot out twice: for the key as it would be with every family, then for the key of
+  // the families the first layout shows to have ink of their own.
   const std::string uTitle = coordinateAxisLabel(c, p.uAxis());
   const std::string vTitle = coordinateAxisLabel(c, p.vAxis());
-  const double bottom = gap + labelHeight + 2 * gap + headingHeight + 2 * gap;
-  const double W = canvas.width(), H = canvas.height();
-  const auto width = [&](const std::string& s) { return measureText(s, label)[0]; };
-  const auto height = [&](const std::string&) { return labelHeight; };
-  AxisTicks uTicks, vTicks;
-  double left = 0, right = 0, bx0 = 0, by0 = 0, bw = 0, bh = 0;
-  double vLabelWidth = width(formatNumber(v1, "%.0f"));
+  std::vector<bool> inked(plan.families.size(), true);
+  std::vector<KeyRow> keyRows;
+  PlotGeometry g;
+  std::array<double, 2> outset{0, 0};  // discs beyond the frame's left and bottom edges
+  double outsetTop = 0;
+  std::unique_ptr<InkMap> ink;
+  double k = 1, sy = 1;
+  const auto toPixels = [&](double u, double v) {
+    return Vec2(g.bx0 + (u - u0) / k, g.by0 + (v - v0) * sy / k);
+  };
   for (int pass = 0; pass < 2; ++pass) {
-    left = 2 * gap + headingHeight + 2 * gap + vLabelWidth + gap;
-    right = 0.5 * width(formatNumber(u1, "%.0f")) + 2 * gap;
-    const double aw = std::max(W - left - right, 10.0), ah = std::max(H - top - bottom, 10.0);
-    if (scene.equalAspect) {
-      const double k = std::max((u1 - u0) / aw, (v1 - v0) / ah);
-      bw = (u1 - u0) / k;
-      bh = (v1 - v0) / k;
-    } else {
-      bw = aw;
-      bh = ah;
+    // Room for the key: as wide as the panel allows about the frame's centre.
+    const double centre = g.bw > 0 ? g.bx0 + 0.5 * g.bw : 0.5 * W;
+    const double room = std::max(2 * std::min(centre, W - centre) - 4 * gap, 10.0);
+    keyRows = flowKey(keyEntries(inked), label, room, 3 * gap);
+    const double top = gap + headingHeight + 0.5 * gap + keyHeight(keyRows.size(), labelHeight) +
+                       2 * gap + outsetTop;
+    g = layoutPlot(p, scene.equalAspect, W, H, top, outset, style);
+    k = (u1 - u0) / g.bw;
+    sy = g.bh * k / (v1 - v0);
+    // The ink of every family at this layout.
+    ink = std::make_unique<InkMap>(g.box(), style.frame());
+    for (std::size_t n = 0; n < plan.families.size(); ++n) {
+      vtkPolyData* data = plan.families[n].curves;
+      vtkNew<vtkIdList> ids;
+      vtkCellArray* cells = data->GetLines();
+      for (cells->InitTraversal(); cells->GetNextCell(ids);) {
+        std::vector<Vec2> line;
+        for (vtkIdType q = 0; q < ids->GetNumberOfIds(); ++q) {
+          double x[3];
+          data->GetPoint(ids->GetId(q), x);
+          line.push_back(toPixels(x[0], x[1]));
+        }
+        ink->addPolyline(line, 0.5 * style.line(), static_cast<int>(n));
+      }
     }
-    bx0 = left + 0.5 * (aw - bw);
-    by0 = bottom + 0.5 * (ah - bh);
-    uTicks = chooseTicks(u0, u1, bw, true, width, 2 * gap);
-    vTicks = chooseTicks(v0, v1, bh, true, height, labelHeight);
-    vLabelWidth = 0;
-    for (const std::string& s : vTicks.labels) vLabelWidth = std::max(vLabelWidth, width(s));
+    for (std::size_t n = 0; n < plan.families.size(); ++n)
+      inked[n] = ink->ownPixels(static_cast<int>(n), 0.5 * style.line()) >= kOwnInkPixels;
+    // Discs over the frame's edges push the tick labels (and the key) out by what overhangs.
+    std::array<double, 2> over{0, 0};
+    double overTop = 0;
+    for (const Disc& disc : discs) {
+      const Vec2 px = toPixels(disc.uv[0], disc.uv[1]);
+      over[0] = std::max(over[0], disc.radius - (px[0] - g.bx0));
+      over[1] = std::max(over[1], disc.radius - (px[1] - g.by0));
+      overTop = std::max(overTop, disc.radius - (g.by0 + g.bh - px[1]));
+    }
+    if (pass == 0) {
+      outset = {std::max(0.0, over[0]), std::max(0.0, over[1])};
+      outsetTop = std::max(0.0, overTop);
+    }
   }
+  // What overhangs at the final layout (at most what was reserved, up to the layout's change).
+  std::array<double, 2> overhang{0, 0};
+  double overhangTop = 0;
+  for (const Disc& disc : discs) {
+    const Vec2 px = toPixels(disc.uv[0], disc.uv[1]);
+    overhang[0] = std::max(overhang[0], disc.radius - (px[0] - g.bx0));
+    overhang[1] = std::max(overhang[1], disc.radius - (px[1] - g.by0));
+    overhangTop = std::max(overhangTop, disc.radius - (g.by0 + g.bh - px[1]));
+  }
+  overhang = {std::max(0.0, overhang[0]), std::max(0.0, overhang[1])};
+  overhangTop = std::max(0.0, overhangTop);
 
   // World: x = u, y = v · sy (sy = 1 at equal aspect), k degrees of u per pixel.
-  const double k = (u1 - u0) / bw;
-  const double sy = bh * k / (v1 - v0);
   const auto at = [&](double u, double v) { return Vec3(u, v * sy, 0); };
-
   vtkRenderer* r = canvas.addRenderer(0, 0, W, H);
-  for (std::size_t n = 0; n < levels.size(); ++n) {
-    double colour[3];
-    colourOf(n, colour);
-    for (const auto& [data, rgb] : {std::pair{curves[n].own, static_cast<const double*>(colour)},
-                                    {curves[n].angles, kGrey}}) {
-      auto actor = curveActor(thinnedForDrawing(data, 1.5 * k, sy), rgb, style.line());
-      actor->SetScale(1, sy, 1);
-      canvas.noteCurves(actor, data);
-      r->AddActor(actor);
-    }
+  for (const CurveFamily& family : plan.families) {
+    auto actor = curveActor(thinnedForDrawing(family.curves, 1.5 * k, sy), family.colour.data(),
+                            style.line());
+    actor->SetScale(1, sy, 1);
+    canvas.noteCurves(actor, family.curves);
+    r->AddActor(actor);
   }
 
-  // The frame, inward ticks, tick labels and axis titles.
+  // The edge of the rotation vector's ball, where it crosses the frame.
+  if (p.discRadiusDeg > 0) {
+    Lines edge;
+    const int segments = 720;
+    Vec2 last;
+    for (int n = 0; n <= segments; ++n) {
+      const double a = 2 * M_PI * n / segments;
+      const Vec2 uv(p.discRadiusDeg * std::cos(a), p.discRadiusDeg * std::sin(a));
+      const Vec2 clamped(std::clamp(uv[0], u0, u1), std::clamp(uv[1], v0, v1));
+      if (n > 0 && clamped == uv &&
+          last == Vec2(std::clamp(last[0], u0, u1), std::clamp(last[1], v0, v1)))
+        edge.add(at(last[0], last[1]), at(uv[0], uv[1]));
+      last = uv;
+    }
+    r->AddActor(edge.actor(kDiscEdge, style.frame()));
+  }
+
+  // The frame, inward ticks, tick labels and axis titles; tick labels clear of discs over the
+  // frame's edges.
   const double tick = style.tick() * k;
   Lines frame;
   frame.add(at(u0, v0), at(u1, v0));
   frame.add(at(u1, v0), at(u1, v1));
   frame.add(at(u1, v1), at(u0, v1));
   frame.add(at(u0, v1), at(u0, v0));
-  for (std::size_t n = 0; n < uTicks.values.size(); ++n) {
-    const double u = uTicks.values[n];
+  for (std::size_t n = 0; n < g.uTicks.values.size(); ++n) {
+    const double u = g.uTicks.values[n];
     frame.add(at(u, v0), at(u, v0) + Vec3(0, tick, 0));
     frame.add(at(u, v1), at(u, v1) - Vec3(0, tick, 0));
-    addText(r, uTicks.labels[n], label, Anchor::inWorld(at(u, v0)), VTK_TEXT_CENTERED, VTK_TEXT_TOP,
-            0, -gap);
+    addText(r, g.uTicks.labels[n], label, Anchor::inWorld(at(u, v0)), VTK_TEXT_CENTERED,
+            VTK_TEXT_TOP, 0, -gap - overhang[1]);
   }
-  for (std::size_t n = 0; n < vTicks.values.size(); ++n) {
-    const double v = vTicks.values[n];
+  for (std::size_t n = 0; n < g.vTicks.values.size(); ++n) {
+    const double v = g.vTicks.values[n];
     frame.add(at(u0, v), at(u0, v) + Vec3(tick, 0, 0));
     frame.add(at(u1, v), at(u1, v) - Vec3(tick, 0, 0));
-    addText(r, vTicks.labels[n], label, Anchor::inWorld(at(u0, v)), VTK_TEXT_RIGHT,
-            VTK_TEXT_CENTERED, -gap, 0);
+    addText(r, g.vTicks.labels[n], label, Anchor::inWorld(at(u0, v)), VTK_TEXT_RIGHT,
+            VTK_TEXT_CENTERED, -gap - overhang[0], 0);
   }
   const vtkSmartPointer<vtkActor> frameActor = frame.actor(kBlack, style.frame());
   canvas.noteFrame(frameActor);
   r->AddActor(frameActor);
   addText(r, uTitle, heading, Anchor::inWorld(at(0.5 * (u0 + u1), v0)), VTK_TEXT_CENTERED,
-          VTK_TEXT_TOP, 0, -(3 * gap + labelHeight));
+          VTK_TEXT_TOP, 0, -(3 * gap + labelHeight + overhang[1]));
   addText(r, vTitle, heading, Anchor::inWorld(at(u0, 0.5 * (v0 + v1))), VTK_TEXT_CENTERED,
-          VTK_TEXT_BOTTOM, -(3 * gap + vLabelWidth), 0, 90);
+          VTK_TEXT_BOTTOM, -(3 * gap + g.vLabelWidth + overhang[0]), 0, 90);
 
-  // The meeting points: black discs with a white rim, numbered beside them.
+  // The discs: the meeting points (black with a white rim), the path's crossings (likewise,
+  // smaller) and the marks (rings), each taking its place on the ink map.
+  for (const Disc& disc : discs)
+    ink->occupy(
+        PixelBox::centredOn(toPixels(disc.uv[0], disc.uv[1]), 2 * disc.radius, 2 * disc.radius));
   if (!meet.empty()) {
     std::vector<Vec3> centres;
     for (const Vec2& uv : meet) centres.push_back(at(uv[0], uv[1]));
-    const double radius = 0.6 * labelHeight;
-    r->AddActor(discsActor(centres, 1.4 * radius * k, 1.4 * radius * k, kWhite, 0.1));
-    r->AddActor(discsActor(centres, radius * k, radius * k, kBlack, 0.2));
-    for (std::size_t n = 0; n < meet.size(); ++n)
-      if (modeNumbers[n] > 0)
-        addText(r, std::to_string(modeNumbers[n]),
-                TextStyle{style.labelFont(), false, kBlack, true}, Anchor::inWorld(centres[n]),
-                VTK_TEXT_LEFT, VTK_TEXT_BOTTOM, 1.2 * radius, 1.2 * radius);
+    r->AddActor(discsActor(centres, 1.4 * meetRadius * k, 1.4 * meetRadius * k, kWhite, 0.1));
+    r->AddActor(discsActor(centres, meetRadius * k, meetRadius * k, kBlack, 0.2));
   }
-
-  // The path, its crossings (filled discs) and the marks (rings), over the curves.
-  {
-    const double radius = 0.45 * labelHeight;
-    if (!overlays.path.empty()) {
-      Lines line;
-      for (std::size_t n = 0; n + 1 < overlays.path.size(); ++n) {
-        const Vec3& a = overlays.path[n].values;
-        const Vec3& b = overlays.path[n + 1].values;
-        line.add(at(a[p.uAxis()], a[p.vAxis()]) + Vec3(0, 0, 0.3),
-                 at(b[p.uAxis()], b[p.vAxis()]) + Vec3(0, 0, 0.3));
-      }
-      r->AddActor(line.actor(kBlack, 1.3 * style.line()));
-      std::vector<Vec3> centres;
-      for (const PathCrossing& x : overlays.crossings)
-        centres.push_back(at(x.anglesDeg[p.uAxis()], x.anglesDeg[p.vAxis()]));
-      r->AddActor(discsActor(centres, 1.4 * radius * k, 1.4 * radius * k, kWhite, 0.4));
-      r->AddActor(discsActor(centres, radius * k, radius * k, kBlack, 0.5));
+  if (!overlays.path.empty()) {
+    Lines line;
+    for (std::size_t n = 0; n + 1 < overlays.path.size(); ++n) {
+      const Vec3& a = overlays.path[n].values;
+      const Vec3& b = overlays.path[n + 1].values;
+      line.add(at(a[p.uAxis()], a[p.vAxis()]) + Vec3(0, 0, 0.3),
+               at(b[p.uAxis()], b[p.vAxis()]) + Vec3(0, 0, 0.3));
     }
+    r->AddActor(line.actor(kBlack, 1.3 * style.line()));
+    std::vector<Vec3> centres;
+    for (const PathCrossing& x : overlays.crossings)
+      centres.push_back(at(x.anglesDeg[p.uAxis()], x.anglesDeg[p.vAxis()]));
+    r->AddActor(discsActor(centres, 1.4 * overlayRadius * k, 1.4 * overlayRadius * k, kWhite, 0.4));
+    r->AddActor(discsActor(centres, overlayRadius * k, overlayRadius * k, kBlack, 0.5));
+  }
+  {
     std::vector<Vec3> marks;
     for (const Vec3& q : overlays.marks) marks.push_back(at(q[p.uAxis()], q[p.vAxis()]));
-    r->AddActor(discsActor(marks, 1.3 * radius * k, 1.3 * radius * k, kBlack, 0.6));
-    r->AddActor(discsActor(marks, 0.7 * radius * k, 0.7 * radius * k, kWhite, 0.7));
+    r->AddActor(discsActor(marks, 1.3 * overlayRadius * k, 1.3 * overlayRadius * k, kBlack, 0.6));
+    r->AddActor(discsActor(marks, 0.7 * overlayRadius * k, 0.7 * overlayRadius * k, kWhite, 0.7));
   }
 
-  // Heading and key, centred over the frame and standing on it (the frame may sit lower than
-  // the panel's top when equal aspect leaves room).
-  const Vec3 frameTop = at(0.5 * (u0 + u1), v1);
-  const double keyHeight = static_cast<double>(key.size()) * 1.1 * labelHeight;
-  addText(r, headingText, heading, Anchor::inWorld(frameTop), VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM, 0,
-          2 * gap + keyHeight + 0.5 * gap);
-  for (std::size_t n = 0; n < key.size(); ++n) {
-    const TextStyle entry{style.labelFont(), false, key[n].second.data()};
-    addText(r, key[n].first, entry, Anchor::inWorld(frameTop), VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM,
-            0, 2 * gap + 1.1 * labelHeight * static_cast<double>(key.size() - 1 - n));
+  // Labels on boxes: the boxes here, their glyphs in a layer over them (text.hpp).
+  vtkRenderer* glyphs = canvas.addOverlay(r);
+
+  // Small labels beside their discs, where nothing else is: the meeting points' mode numbers,
+  // then the marks' numbers (or labels).
+  const TextStyle small{style.labelFont(), false, kBlack, true};
+  const auto besideDisc = [&](const std::string& text, const Vec2& uv, double radius) {
+    const PixelBox box =
+        placeBeside(toPixels(uv[0], uv[1]), radius, measureText(text, small), *ink, gap);
+    ink->occupy(box);
+    const Vec2 centre(0.5 * (box.x0 + box.x1), 0.5 * (box.y0 + box.y1));
+    addText(r, text, small,
+            Anchor::inWorld(at(u0 + (centre[0] - g.bx0) * k, v0 + (centre[1] - g.by0) * k / sy)),
+            VTK_TEXT_CENTERED, VTK_TEXT_CENTERED, 0, 0, 0, glyphs);
+  };
+  for (std::size_t n = 0; n < meet.size(); ++n)
+    if (modeNumbers[n] > 0) besideDisc(std::to_string(modeNumbers[n]), meet[n], 1.4 * meetRadius);
+  for (std::size_t n = 0; n < overlays.marks.size(); ++n) {
+    const Vec3& q = overlays.marks[n];
+    besideDisc(n < markLabels.size() ? markLabels[n] : std::to_string(n + 1),
+               Vec2(q[p.uAxis()], q[p.vAxis()]), 1.3 * overlayRadius);
   }
 
-  // Several levels: each labelled on one of its curves, in its colour, where the label is
-  // inside the frame and clear of the labels already placed (pixel distances).
+  // Several levels: each labelled on one of its curves, in its colour, where the label is inside
+  // the frame, clear of every other curve and of everything placed.
   if (levels.size() > 1 && !lengthsMeet) {
-    const ValuesText values = valuesText(f, levels);
-    std::vector<std::pair<Vec2, std::array<double, 2>>> placed;  // centre (px), extent
-    for (std::size_t n = 0; n < levels.size(); ++n) {
-      const std::array<double, 2> extent = measureText(values.values[n], label);
-      for (const Vec2& uv : labelCandidates(curves[n].own)) {
-        const Vec2 px(bx0 + (uv[0] - u0) / k, by0 + (uv[1] - v0) * sy / k);
-        const bool inside =
-            px[0] - 0.5 * extent[0] > bx0 + gap && px[0] + 0.5 * extent[0] < bx0 + bw - gap &&
-            px[1] - 0.5 * extent[1] > by0 + gap && px[1] + 0.5 * extent[1] < by0 + bh - gap;
-        const bool clear = std::all_of(placed.begin(), placed.end(), [&](const auto& other) {
-          return std::abs(px[0] - other.first[0]) > 0.5 * (extent[0] + other.second[0]) + gap ||
-                 std::abs(px[1] - other.first[1]) > 0.5 * (extent[1] + other.second[1]) + gap;
-        });
-        if (!inside || !clear) continue;
-        placed.push_back({px, extent});
-        double colour[3];
-        levelColour(n, levels.size(), colour);
-        const TextStyle inLine{style.labelFont(), false, colour, true};
-        addText(r, values.values[n], inLine, Anchor::inWorld(at(uv[0], uv[1])), VTK_TEXT_CENTERED,
-                VTK_TEXT_CENTERED);
+    const ValuesText values = valuesText(panel.fields[0], levels);
+    for (std::size_t n = 0; n < plan.families.size(); ++n) {
+      const CurveFamily& family = plan.families[n];
+      if (!family.labelled) continue;
+      const std::string& text = values.values[family.level];
+      const std::array<double, 2> extent = measureText(text, label);
+      for (const Vec2& uv : labelCandidates(family.curves)) {
+        const PixelBox box = PixelBox::centredOn(toPixels(uv[0], uv[1]), extent[0], extent[1]);
+        if (!ink->area().holds(box, gap) || ink->meetsPlaced(box, gap) ||
+            ink->inkIn(box, static_cast<int>(n)))
+          continue;
+        ink->occupy(box);
+        const TextStyle inLine{style.labelFont(), false, family.colour.data(), true};
+        addText(r, text, inLine, Anchor::inWorld(at(uv[0], uv[1])), VTK_TEXT_CENTERED,
+                VTK_TEXT_CENTERED, 0, 0, 0, glyphs);
         break;
       }
     }
   }
 
-  // What the picture alone cannot say, in the middle of the frame.
-  std::string said;
-  for (const std::string& s : contourStatements(panel, scene, fig))
-    said += (said.empty() ? "" : "\n") + wrapText(s, label, bw - 4 * gap);
-  if (!said.empty())
-    addText(r, said, TextStyle{style.labelFont(), false, kBlack, true},
-            Anchor::inWorld(at(0.5 * (u0 + u1), 0.5 * (v0 + v1))), VTK_TEXT_CENTERED,
-            VTK_TEXT_CENTERED);
+  // Heading and key, centred over the frame and standing on it (the frame may sit lower than
+  // the panel's top when equal aspect leaves room), above any disc over its top edge.
+  const Vec3 frameTop = at(0.5 * (u0 + u1), v1);
+  const double keyBottom = 2 * gap + overhangTop;
+  addText(r, plan.heading, heading, Anchor::inWorld(frameTop), VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM,
+          0, keyBottom + keyHeight(keyRows.size(), labelHeight) + 0.5 * gap);
+  drawKey(r, keyRows, label, Anchor::inWorld(frameTop), keyBottom);
 
   // Parallel projection: the frame at its pixel box.
   vtkCamera* camera = r->GetActiveCamera();
   camera->ParallelProjectionOn();
-  const double fx = u0 + (0.5 * W - bx0) * k, fy = v0 * sy + (0.5 * H - by0) * k;
+  const double fx = u0 + (0.5 * W - g.bx0) * k, fy = v0 * sy + (0.5 * H - g.by0) * k;
   const double span = std::max(u1 - u0, (v1 - v0) * sy);
   camera->SetFocalPoint(fx, fy, 0);
   camera->SetPosition(fx, fy, 10 * span);
@@ -415,6 +606,7 @@ class ContourPanel final : public PanelKind {
   std::span<const SceneKey> keys() const override { return kContourKeys; }
 
   void check(const Panel& panel, const PanelProblem& problem) const override {
+    checkMarkLabels(panel, problem);
     const std::vector<double> levels = panel.numbers("levels", kDefaultLevels);
     if (threeLengths(panel)) {
       if (levels.size() != 3)

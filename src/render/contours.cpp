@@ -137,6 +137,53 @@ Vec2 clampedTo(const Plane& p, const Vec2& uv) {
               std::clamp(uv[1], p.vRange[0], p.vRange[1]));
 }
 
+/// A refined polyline cut to the plane's disc (Plane::discRadiusDeg > 0): its pieces inside,
+/// each ending where it leaves the disc on the point of the circle where the field takes its
+/// level. A closed polyline that stays inside is returned whole (closed).
+struct DiscPiece {
+  std::vector<Vec2> points;
+  bool closed = false;
+};
+std::vector<DiscPiece> cutToDisc(std::vector<Vec2> points, bool closed, const LevelCurve& curve,
+                                 double tolerance, double cell) {
+  const Plane& plane = curve.plane;
+  const double radius = plane.discRadiusDeg;
+  const auto inside = [&](const Vec2& p) { return plane.contains(p[0], p[1]); };
+  if (std::all_of(points.begin(), points.end(), inside)) return {{std::move(points), closed}};
+  if (closed) {  // start at a vertex outside, and come back to it
+    const auto out = std::find_if_not(points.begin(), points.end(), inside);
+    std::rotate(points.begin(), out, points.end());
+    points.push_back(points.front());
+  }
+  // Where the segment from a (inside) to b (outside) meets the circle, moved onto the level.
+  const auto edgePoint = [&](const Vec2& a, const Vec2& b) {
+    const Vec2 d = b - a;
+    const double qa = d.squaredNorm(), qb = 2 * a.dot(d), qc = a.squaredNorm() - radius * radius;
+    const double t =
+        std::clamp((-qb + std::sqrt(std::max(0.0, qb * qb - 4 * qa * qc))) / (2 * qa), 0.0, 1.0);
+    Vec2 p = a + t * d;
+    refineOntoCircle(curve, p, radius, tolerance, cell);
+    return p;
+  };
+  std::vector<DiscPiece> pieces;
+  std::vector<Vec2> piece;
+  for (std::size_t n = 0; n < points.size(); ++n) {
+    const bool in = inside(points[n]);
+    if (n > 0 && in != inside(points[n - 1])) {
+      const Vec2 p = in ? edgePoint(points[n], points[n - 1]) : edgePoint(points[n - 1], points[n]);
+      piece.push_back(p);
+      if (!in) {
+        pieces.push_back({std::move(piece), false});
+        piece.clear();
+      }
+    }
+    if (in) piece.push_back(points[n]);
+  }
+  if (piece.size() >= 2) pieces.push_back({std::move(piece), false});
+  std::erase_if(pieces, [](const DiscPiece& p) { return p.points.size() < 2; });
+  return pieces;
+}
+
 }  // namespace
 
 vtkSmartPointer<vtkImageData> toImageData(const SampledPlane& sampled) {
@@ -203,7 +250,7 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
       const LevelCurve curve{m, c, plane, piece, level};
       const double tolerance = levelTolerance(piece, maxAbsOf(sampled[piece]));
       for (const GridCurve& polyline : wholeCurves(gridContours(image, piece, level))) {
-        vtkNew<vtkIdList> ids;
+        std::vector<Vec2> refined;
         for (Vec2 uv : polyline.points) {
           refineOntoLevel(curve, uv, tolerance, cell, 12, holdOnBoundary(plane, uv));
           // Inside the range: a vertex refined past the boundary is moved back onto it and
@@ -213,16 +260,27 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
             refineOntoLevel(curve, uv, tolerance, cell, 12, holdOnBoundary(plane, uv));
             uv = clampedTo(plane, uv);
           }
-          ids->InsertNextId(points->InsertNextPoint(uv[0], uv[1], 0.0));
-          const Vec3 l =
-              actuatorLengths(m, orientation(c, radians(plane.angles(uv[0], uv[1]))).rotation);
-          for (int i = 0; i < 3; ++i) lengths[i]->InsertNextValue(l[i]);
+          refined.push_back(uv);
         }
-        if (polyline.closed) ids->InsertNextId(ids->GetId(0));
-        lines->InsertNextCell(ids);
-        fieldIds->InsertNextValue(static_cast<int>(field));
-        levelValues->InsertNextValue(level);
-        representation->InsertNextValue(parametrisationsOwn ? 1 : 0);
+        // Within the rotation vector's ball: what lies outside it repeats orientations inside.
+        std::vector<DiscPiece> kept =
+            plane.discRadiusDeg > 0
+                ? cutToDisc(std::move(refined), polyline.closed, curve, tolerance, cell)
+                : std::vector<DiscPiece>{{std::move(refined), polyline.closed}};
+        for (const DiscPiece& part : kept) {
+          vtkNew<vtkIdList> ids;
+          for (const Vec2& uv : part.points) {
+            ids->InsertNextId(points->InsertNextPoint(uv[0], uv[1], 0.0));
+            const Vec3 l =
+                actuatorLengths(m, orientation(c, radians(plane.angles(uv[0], uv[1]))).rotation);
+            for (int i = 0; i < 3; ++i) lengths[i]->InsertNextValue(l[i]);
+          }
+          if (part.closed) ids->InsertNextId(ids->GetId(0));
+          lines->InsertNextCell(ids);
+          fieldIds->InsertNextValue(static_cast<int>(field));
+          levelValues->InsertNextValue(level);
+          representation->InsertNextValue(parametrisationsOwn ? 1 : 0);
+        }
       }
     }
   }

@@ -65,6 +65,7 @@ constexpr std::array kKeys{
              "Isosurface panels: the cutting plane's normal; the part of the surface on the side "
              "it points to is cut away, showing the inside."},
     kMarksKey,
+    kMarkLabelsKey,
     kPathKey,
 };
 
@@ -375,12 +376,23 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
                         ? "it does not cross " + name + " = 0"
                         : "black balls: where it crosses, " + crossingTimes(overlays.crossings));
   }
-  if (!overlays.marks.empty())
-    notes.push_back(overlays.marks.size() == 1 ? "green ball: the marked pose"
-                                               : "green balls: the marked poses");
+  const std::vector<std::string> markLabels = panel.texts(kMarkLabelsKey.key, {});
+  const auto markName = [&](std::size_t n) {
+    return n < markLabels.size() ? markLabels[n] : std::to_string(n + 1);
+  };
+  for (std::size_t n = 0; n < overlays.marks.size(); ++n) {
+    std::string at;
+    for (int k = 0; k < 3; ++k)
+      at += (k ? ", " : "") + formatNumber(overlays.marks[n][k], "%.6g") + "°";
+    notes.push_back("green ball " + markName(n) + ": (" + at + ")");
+  }
+  // A side is named only when the surface is drawn: a design singular everywhere draws none.
+  const bool surfaceDrawn = fig.curves->GetNumberOfPoints() > 0;
   const double swatch = 0.8 * measureText("0", heading)[1];
   double entryWidth = measureText(legendTitle, heading)[0] - swatch - gap;
-  for (const std::string& e : entries) entryWidth = std::max(entryWidth, measureText(e, label)[0]);
+  if (surfaceDrawn)
+    for (const std::string& e : entries)
+      entryWidth = std::max(entryWidth, measureText(e, label)[0]);
   for (const std::string& note : notes)
     entryWidth = std::max(entryWidth, measureText(note, label)[0] - swatch - gap);
   const double column = swatch + gap + entryWidth + 5 * gap;
@@ -476,13 +488,18 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
   for (const PathCrossing& x : overlays.crossings) crossings.push_back(x.anglesDeg);
   balls(crossings, kBlack);
   balls(overlays.marks, kGreen);
+  // Each mark's number (or label) beside its ball, over the surface.
+  for (std::size_t n = 0; n < overlays.marks.size(); ++n)
+    addText(over, markName(n), TextStyle{style.labelFont(), false, kBlack},
+            Anchor::inWorld(placed(overlays.marks[n])), VTK_TEXT_LEFT, VTK_TEXT_BOTTOM,
+            6 * style.scale, 6 * style.scale);
 
   // The legend: its title, then a swatch and a label per side.
   const double x0 = W - column + 2 * gap;
   double y = H - 4 * gap;
   addText(r, legendTitle, heading, Anchor::inViewport(x0 / W, y / H), VTK_TEXT_LEFT, VTK_TEXT_TOP);
   y -= measureText(legendTitle, heading)[1] + 2 * gap;
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < (surfaceDrawn ? 2 : 0); ++k) {
     const double mid = y - 0.5 * swatch;
     addSwatch(r, colours[k].data(), {x0, mid - 0.5 * swatch, x0 + swatch, mid + 0.5 * swatch});
     addText(r, entries[k], label, Anchor::inViewport((x0 + swatch + gap) / W, mid / H),
@@ -499,8 +516,8 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
   for (const std::string& line : said)
     statement += (statement.empty() ? "" : "\n") + wrapText(line, label, W - 2 * column - 8 * gap);
   if (!statement.empty())
-    addText(r, statement, TextStyle{style.labelFont(), false, kBlack, true},
-            Anchor::inViewport(0.5, 1), VTK_TEXT_CENTERED, VTK_TEXT_TOP, 0, -3 * gap);
+    addText(r, statement, TextStyle{style.labelFont(), false, kBlack}, Anchor::inViewport(0.5, 1),
+            VTK_TEXT_CENTERED, VTK_TEXT_TOP, 0, -3 * gap);
 }
 
 class IsosurfacePanel final : public PanelKind {
@@ -518,6 +535,7 @@ class IsosurfacePanel final : public PanelKind {
   std::span<const SceneKey> keys() const override { return kKeys; }
 
   void check(const Panel& panel, const PanelProblem& problem) const override {
+    checkMarkLabels(panel, problem);
     if (panel.fields.size() != 1 || panel.fields[0] != Field::DetDOmega)
       problem("fields",
               "an isosurface panel draws [\"det_D_omega\"], the manipulator's own "

@@ -18,6 +18,20 @@ PanelOverlays panelOverlays(const Panel& panel, const Scene& scene) {
   return o;
 }
 
+void checkMarkLabels(const Panel& panel,
+                     const std::function<void(std::string_view, const std::string&)>& problem) {
+  const std::vector<std::string> labels = panel.texts(kMarkLabelsKey.key, {});
+  if (labels.empty()) return;
+  const std::size_t marks = panel.numbers(kMarksKey.key, {}).size() / 3;
+  if (labels.size() != marks)
+    problem(kMarkLabelsKey.key, "one label for each mark: " + std::to_string(marks) +
+                                    (marks == 1 ? " mark, " : " marks, ") +
+                                    std::to_string(labels.size()) +
+                                    (labels.size() == 1 ? " label" : " labels"));
+  for (const std::string& l : labels)
+    if (l.empty()) problem(kMarkLabelsKey.key, "a label must not be empty");
+}
+
 std::string crossingTimes(const std::vector<PathCrossing>& crossings, std::size_t shown) {
   std::string text;
   for (std::size_t k = 0; k < crossings.size() && k < shown; ++k) {

@@ -4,7 +4,9 @@
 /// these keys; the scene reader checks that the poses lie in the panel's domain.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "figure/panel.hpp"
@@ -18,6 +20,10 @@ inline constexpr SceneKey kMarksKey{
     "panels", "marks", KeyType::TripleList, "[]",
     "Contour and isosurface panels: poses to mark, each [q1, q2, q3] in the scene's coordinates "
     "(degrees), in the panel's plane (or volume)."};
+inline constexpr SceneKey kMarkLabelsKey{
+    "panels", "labels", KeyType::StringList, "[]",
+    "Contour and isosurface panels: a label for each of the `marks` (markup), drawn beside it "
+    "and in the key; without it the marks are numbered 1, 2, …"};
 inline constexpr SceneKey kPathKey{
     "panels", "path", KeyType::PathFile, "(none)",
     "Contour and isosurface panels: a path to draw, a CSV file `t,theta1,theta2,theta3` (the "
@@ -29,6 +35,10 @@ struct PanelOverlays {
   std::vector<PathRow> path;            ///< empty: no path
   std::vector<PathCrossing> crossings;  ///< of the path
 };
+
+/// Checks `labels` against `marks`: one label each, none empty.
+void checkMarkLabels(const Panel& panel,
+                     const std::function<void(std::string_view, const std::string&)>& problem);
 
 /// The panel's marks and path, and the path's crossings.
 PanelOverlays panelOverlays(const Panel& panel, const Scene& scene);

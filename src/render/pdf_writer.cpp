@@ -79,6 +79,10 @@ void draw(cairo_t* cr, const VectorText& t) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_fill(cr);
   }
+  if (!t.ink) {
+    cairo_restore(cr);
+    return;
+  }
   cairo_set_font_face(cr, fontFace(t.bold));
   cairo_set_font_size(cr, t.size);
   // As wide as VTK drew it, which placed the next run (a subscript) after it: its hinted

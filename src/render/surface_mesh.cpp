@@ -2,6 +2,7 @@
 #include "render/surface_mesh.hpp"
 
 #include <vtkCellArray.h>
+#include <vtkClipPolyData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkNew.h>
@@ -37,12 +38,19 @@ std::array<double, 2> drawnRange(const SampledPlane& sampled, const Manipulator&
   const SampledPlane drawn = samplePlane(m, c, displayPlane(sampled.plane, vertices, vertices));
   std::array<double, 2> range{std::numeric_limits<double>::infinity(),
                               -std::numeric_limits<double>::infinity()};
-  for (const SampledPlane* plane : {&sampled, &drawn})
-    for (Field f : fields)
-      for (double x : (*plane)[f]) {
-        range[0] = std::min(range[0], x);
-        range[1] = std::max(range[1], x);
+  for (const SampledPlane* plane : {&sampled, &drawn}) {
+    const Plane& q = plane->plane;
+    const std::size_t nu = static_cast<std::size_t>(q.uCount());
+    for (Field f : fields) {
+      const std::vector<double>& values = (*plane)[f];
+      for (std::size_t k = 0; k < values.size(); ++k) {
+        // Only what is drawn: within the rotation vector's ball, for a plane of its coordinates.
+        if (!q.contains(q.u(static_cast<int>(k % nu)), q.v(static_cast<int>(k / nu)))) continue;
+        range[0] = std::min(range[0], values[k]);
+        range[1] = std::max(range[1], values[k]);
       }
+    }
+  }
   return range;
 }
 
@@ -179,7 +187,29 @@ vtkSmartPointer<vtkPolyData> surfaceData(const Manipulator& m, const Parametrisa
   surface->SetPolys(triangles);
   surface->GetPointData()->SetScalars(scalars);
   surface->GetPointData()->SetNormals(normals);
-  return surface;
+  if (display.discRadiusDeg <= 0) return surface;
+  // A plane of rotation vectors: the surface cut to the disc in which the plane meets the ball
+  // |r| ≤ 180° (outside it the coordinates name orientations again), along ρ² − u² − v² = 0
+  // interpolated on the mesh's edges, its values and normals with it.
+  vtkNew<vtkDoubleArray> inside;
+  inside->SetName("inside");
+  inside->SetNumberOfValues(static_cast<vtkIdType>(count));
+  const double r2 = display.discRadiusDeg * display.discRadiusDeg;
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i)
+      inside->SetValue(static_cast<vtkIdType>(j) * nu + i,
+                       r2 - display.u(i) * display.u(i) - display.v(j) * display.v(j));
+  surface->GetPointData()->AddArray(inside);
+  vtkNew<vtkClipPolyData> clip;
+  clip->SetInputData(surface);
+  clip->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "inside");
+  clip->SetValue(0);
+  clip->Update();
+  auto cut = vtkSmartPointer<vtkPolyData>::New();
+  cut->ShallowCopy(clip->GetOutput());
+  cut->GetPointData()->SetActiveScalars("value");
+  cut->GetPointData()->RemoveArray("inside");
+  return cut;
 }
 
 }  // namespace loci

@@ -287,9 +287,11 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     }
 
     const double worldPerPixel = worldPerPixelOf(W - column, H);
-    const DisplayGrid display = flat ? DisplayGrid{displayPlane(p, 2, 2), 0.0, {}}
-                                     : displayGrid(scene.manipulator, c, panel.fields, p, world,
-                                                   worldPerPixel, fixedVertices(panel));
+    const int flatVertices = p.discRadiusDeg > 0 ? 121 : 2;  // a disc's edge cut smoothly
+    const DisplayGrid display =
+        flat ? DisplayGrid{displayPlane(p, flatVertices, flatVertices), 0.0, {}}
+             : displayGrid(scene.manipulator, c, panel.fields, p, world, worldPerPixel,
+                           fixedVertices(panel));
     vtkNew<DrainingPolyDataMapper> mapper;
     mapper->SetInputData(surfaceData(scene.manipulator, c, f, display.plane, world,
                                      flat ? std::span<const unsigned char>() : display.diagonals[0],
@@ -336,9 +338,8 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     for (const std::string& line : said)
       text += (text.empty() ? "" : "\n") + wrapText(line, label, W - column - 8 * gap);
     if (!text.empty())
-      addText(r, text, TextStyle{style.labelFont(), false, kBlack, true},
-              Anchor::inViewport(0.5, 1), VTK_TEXT_CENTERED, VTK_TEXT_TOP, 0,
-              -(3 * gap + measureText("0", heading)[1]));
+      addText(r, text, TextStyle{style.labelFont(), false, kBlack}, Anchor::inViewport(0.5, 1),
+              VTK_TEXT_CENTERED, VTK_TEXT_TOP, 0, -(3 * gap + measureText("0", heading)[1]));
     return;
   }
 

@@ -81,6 +81,10 @@ struct Writer {
     body += "<g transform=\"translate(" + num(t.origin[0]) + " " + num(t.origin[1]) + ")" +
             (t.degrees != 0 ? " rotate(" + num(-t.degrees) + ")" : "") + "\">";
     if (t.background) body += rect({0, -t.ascent, t.width, t.descent}, "fill=\"#ffffff\"");
+    if (!t.ink) {
+      body += "</g>\n";
+      return;
+    }
     // As wide as VTK drew it, which placed the next run (a subscript) after it.
     body += "<text x=\"0\" y=\"0\" font-family=\"DejaVu Sans\" font-size=\"" + num(t.size) + "\"" +
             (t.width > 0 ? " textLength=\"" + num(t.width) + "\" lengthAdjust=\"spacingAndGlyphs\""

@@ -12,6 +12,7 @@
 #include <vtkTextRenderer.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "figure/markup.hpp"
@@ -119,7 +120,9 @@ std::string wrapText(const std::string& markup, const TextStyle& style, double m
 
 void addText(vtkRenderer* renderer, const std::string& markup, const TextStyle& style,
              const Anchor& anchor, int horizontal, int vertical, double dx, double dy,
-             double degrees) {
+             double degrees, vtkRenderer* glyphLayer) {
+  if (style.background && glyphLayer == nullptr)
+    throw std::logic_error("addText: a label on a box draws its glyphs in a layer over it");
   const RunExtent line = runExtent("Hg", static_cast<int>(std::lround(style.size)), style.bold);
   const double lineHeight = line.ascent + line.descent;
   const std::vector<std::string> lines = linesOf(markup);
@@ -149,21 +152,28 @@ void addText(vtkRenderer* renderer, const std::string& markup, const TextStyle& 
     for (const PlacedRun& run : runs) {
       // The run's bottom-left corner (bottom of its own font line), turned about the anchor.
       const double x = x0 + run.x, y = baseline + run.baseline - run.metrics.descent;
-      auto actor = vtkSmartPointer<vtkTextActor>::New();
-      actor->SetInput(run.text.c_str());
-      styleText(actor->GetTextProperty(), run.size, style.bold);
-      actor->GetTextProperty()->SetColor(style.colour[0], style.colour[1], style.colour[2]);
-      actor->GetTextProperty()->SetJustificationToLeft();
-      actor->GetTextProperty()->SetVerticalJustificationToBottom();
-      actor->GetTextProperty()->SetOrientation(degrees);
-      if (style.background) {
-        actor->GetTextProperty()->SetBackgroundColor(1, 1, 1);
-        actor->GetTextProperty()->SetBackgroundOpacity(1);
-      }
-      actor->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
-      actor->GetPositionCoordinate()->SetReferenceCoordinate(reference);
-      actor->GetPositionCoordinate()->SetValue(dx + c * x - s * y, dy + s * x + c * y);
-      renderer->AddActor2D(actor);
+      const auto runActor = [&](bool boxOnly) {
+        auto actor = vtkSmartPointer<vtkTextActor>::New();
+        actor->SetInput(run.text.c_str());
+        vtkTextProperty* p = actor->GetTextProperty();
+        styleText(p, run.size, style.bold);
+        p->SetJustificationToLeft();
+        p->SetVerticalJustificationToBottom();
+        p->SetOrientation(degrees);
+        if (boxOnly) {  // white glyphs on an opaque white box: the box alone
+          p->SetColor(1, 1, 1);
+          p->SetBackgroundColor(1, 1, 1);
+          p->SetBackgroundOpacity(1);
+        } else {
+          p->SetColor(style.colour[0], style.colour[1], style.colour[2]);
+        }
+        actor->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+        actor->GetPositionCoordinate()->SetReferenceCoordinate(reference);
+        actor->GetPositionCoordinate()->SetValue(dx + c * x - s * y, dy + s * x + c * y);
+        return actor;
+      };
+      if (style.background) renderer->AddActor2D(runActor(true));
+      (style.background ? glyphLayer : renderer)->AddActor2D(runActor(false));
     }
   }
 }

@@ -47,8 +47,13 @@ std::string wrapText(const std::string& markup, const TextStyle& style, double m
 /// Draws a label (several lines if `markup` holds line breaks) so that its box stands on the
 /// anchor as `horizontal` (VTK_TEXT_LEFT, _CENTERED, _RIGHT) and `vertical` (VTK_TEXT_BOTTOM,
 /// _CENTERED, _TOP) say, moved by (dx, dy) pixels, and turned by `degrees` about the anchor.
+///
+/// A label on a box (style.background) draws its runs' boxes in `renderer` and its glyphs in
+/// `glyphLayer`, a renderer over it (PanelCanvas::addOverlay): VTK draws a 2D actor's opaque
+/// pixels into the depth buffer, so a box drawn in the same renderer hides whatever of a later
+/// run's ink falls on it (a subscript's top under its neighbour's box).
 void addText(vtkRenderer* renderer, const std::string& markup, const TextStyle& style,
              const Anchor& anchor, int horizontal, int vertical, double dx = 0, double dy = 0,
-             double degrees = 0);
+             double degrees = 0, vtkRenderer* glyphLayer = nullptr);
 
 }  // namespace loci

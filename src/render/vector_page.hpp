@@ -45,7 +45,9 @@ struct VectorText {
   bool bold = false;
   Rgb colour{0, 0, 0};
   double degrees = 0;
-  bool background = false;                    ///< an opaque white box behind it:
+  bool ink = true;          ///< its glyphs drawn: false for a box alone (text.cpp draws a label's
+                            ///< boxes before its glyphs, so that none cuts another run's ink)
+  bool background = false;  ///< an opaque white box behind it:
   double width = 0, ascent = 0, descent = 0;  ///< its extent from the origin (pixels)
 };
 

@@ -97,6 +97,7 @@ set(LOCI_VTK_MODULES
 # render/panel_kinds.cpp.
 file(GLOB LOCI_PANEL_KINDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_panel.cpp)
 add_library(loci_render STATIC
+  render/axes_box.cpp
   render/colour_bar.cpp
   render/contours.cpp
   render/overlays.cpp

@@ -99,6 +99,30 @@ AxisTicks chooseTicks(double lo, double hi, double lengthPixels, bool angles,
   return fallback;
 }
 
+AxisTicks SharedTicks::choose(double lo, double hi, double lengthPixels, bool angles,
+                              const std::function<double(const std::string&)>& extent,
+                              double gapPixels, int maxTicks) {
+  const Range range{lo, hi, angles};
+  if (const auto it = imposed_.find(range); it != imposed_.end())
+    return ticksWithStep(lo, hi, it->second);
+  AxisTicks t = chooseTicks(lo, hi, lengthPixels, angles, extent, gapPixels, maxTicks);
+  chosen_[range].push_back(t.step);
+  return t;
+}
+
+bool SharedTicks::differ() const {
+  for (const auto& [range, steps] : chosen_)
+    if (*std::min_element(steps.begin(), steps.end()) !=
+        *std::max_element(steps.begin(), steps.end()))
+      return true;
+  return false;
+}
+
+void SharedTicks::impose() {
+  for (const auto& [range, steps] : chosen_)
+    imposed_[range] = *std::max_element(steps.begin(), steps.end());
+}
+
 std::string formatNumber(double x, const char* format) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, format, std::abs(x));

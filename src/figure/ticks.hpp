@@ -5,7 +5,9 @@
 
 #include <array>
 #include <functional>
+#include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace loci {
@@ -37,6 +39,28 @@ AxisTicks ticksWithStep(double lo, double hi, double step);
 AxisTicks chooseTicks(double lo, double hi, double lengthPixels, bool angles,
                       const std::function<double(const std::string&)>& extent, double gapPixels,
                       int maxTicks = 7);
+
+/// Tick steps shared by a figure's axes over the same range (2D plots and 3D boxes alike): a
+/// figure is drawn once with each axis's own choice recorded; where axes over one range chose
+/// different steps, it is drawn again with the coarsest of them (which leaves every axis's labels
+/// the room they needed) imposed on all of them.
+class SharedTicks {
+ public:
+  /// chooseTicks', recorded; or, once imposed, the ticks at the coarsest step recorded for the
+  /// range.
+  AxisTicks choose(double lo, double hi, double lengthPixels, bool angles,
+                   const std::function<double(const std::string&)>& extent, double gapPixels,
+                   int maxTicks = 7);
+  /// Whether some range's axes chose different steps.
+  bool differ() const;
+  /// From now on, each range's coarsest step recorded.
+  void impose();
+
+ private:
+  using Range = std::tuple<double, double, bool>;
+  std::map<Range, std::vector<double>> chosen_;
+  std::map<Range, double> imposed_;
+};
 
 /// A number for a label, printf `format`, with a true minus sign (U+2212) rather than a hyphen.
 std::string formatNumber(double x, const char* format = "%g");

@@ -250,8 +250,8 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     }
     bx0 = left + 0.5 * (aw - bw);
     by0 = bottom + 0.5 * (ah - bh);
-    uTicks = chooseTicks(u0, u1, bw, true, width, 2 * gap);
-    vTicks = chooseTicks(v0, v1, bh, true, height, labelHeight);
+    uTicks = canvas.ticks().choose(u0, u1, bw, true, width, 2 * gap);
+    vTicks = canvas.ticks().choose(v0, v1, bh, true, height, labelHeight);
     vLabelWidth = 0;
     for (const std::string& s : vTicks.labels) vLabelWidth = std::max(vLabelWidth, width(s));
   }

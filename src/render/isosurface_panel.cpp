@@ -36,6 +36,7 @@
 #include "figure/ticks.hpp"
 #include "figure/titles.hpp"
 #include "kinematics/inverse_position.hpp"
+#include "render/axes_box.hpp"
 #include "render/colour_bar.hpp"
 #include "render/draining_mapper.hpp"
 #include "render/drawing.hpp"
@@ -131,116 +132,13 @@ Vec3 viewDirection(double azimuthDeg, double elevationDeg) {
   return Vec3(std::cos(el) * std::sin(az), -std::cos(el) * std::cos(az), std::sin(el));
 }
 
-/// How a label hangs from its anchor so that it reads away from the box, for an outward
-/// direction `out` seen from `view`.
-int horizontalJustification(const Vec3& out, const Vec3& view) {
-  const Vec3 right = Vec3::UnitZ().cross(view).normalized();  // the screen's x, in world
-  const double x = out.normalized().dot(right);
-  return x > 0.35 ? VTK_TEXT_LEFT : x < -0.35 ? VTK_TEXT_RIGHT : VTK_TEXT_CENTERED;
-}
-
-/// The box's far walls and floor with light grid lines at the ticks, ticks and labels on the
-/// three edges nearest the viewer (the first axis along the front, the second along the side,
-/// the third up a corner), and the axes' titles. Returns the world bounds of it all with room
-/// for the labels, for framing the camera.
-std::array<double, 6> addBox(vtkRenderer* r, const Box& box, const Vec3& view,
-                             const FigureStyle& style, double worldPerPixel) {
-  const double tick = 7.2 * style.scale * worldPerPixel;
-  // Per axis: the end towards the viewer (near) and away from it (far), in box coordinates.
-  std::array<double, 3> nearEnd, farEnd;
-  for (int a = 0; a < 3; ++a) {
-    const bool high = view[a] >= 0;
-    nearEnd[a] = box.range[a][high ? 1 : 0];
-    farEnd[a] = box.range[a][high ? 0 : 1];
-  }
-  const double bottom = farEnd[2], top = nearEnd[2];  // seen from above, the floor is far
-  const auto at = [&](double x, double y, double z) { return box.world(Vec3(x, y, z)); };
-  Lines edges, grid;
-  const double x0 = box.range[0][0], x1 = box.range[0][1], y0 = box.range[1][0],
-               y1 = box.range[1][1];
-  // The floor, the far walls' edges, and the verticals but the one nearest the viewer.
-  edges.add(at(x0, y0, bottom), at(x1, y0, bottom));
-  edges.add(at(x1, y0, bottom), at(x1, y1, bottom));
-  edges.add(at(x1, y1, bottom), at(x0, y1, bottom));
-  edges.add(at(x0, y1, bottom), at(x0, y0, bottom));
-  for (double x : {x0, x1})
-    for (double y : {y0, y1})
-      if (x != nearEnd[0] || y != nearEnd[1]) edges.add(at(x, y, bottom), at(x, y, top));
-  edges.add(at(x0, farEnd[1], top), at(x1, farEnd[1], top));
-  edges.add(at(farEnd[0], y0, top), at(farEnd[0], y1, top));
-
-  const TextStyle label{style.labelFont()}, heading{style.headingFont()};
-  const auto width = [&](const std::string& t) { return measureText(t, label)[0]; };
-  const auto height = [&](const std::string&) { return measureText("0", label)[1]; };
-  const int below = view[2] >= 0 ? VTK_TEXT_TOP : VTK_TEXT_BOTTOM;
-  const double down = view[2] >= 0 ? -1 : 1;  // world z towards the labels' side of the floor
-
-  // The first axis along the floor's edge nearest the viewer, its labels outward in y.
-  {
-    const Vec3 out(0, view[1] >= 0 ? 1 : -1, 0);
-    const AxisTicks t =
-        chooseTicks(box.range[0][0], box.range[0][1], 0.7 * box.side(0) / worldPerPixel, box.angles,
-                    width, 2 * style.gap());
-    const int h = horizontalJustification(out, view);
-    for (std::size_t n = 0; n < t.values.size(); ++n) {
-      const Vec3 p = at(t.values[n], nearEnd[1], bottom);
-      edges.add(p, p + tick * out);
-      grid.add(at(t.values[n], farEnd[1], bottom), at(t.values[n], farEnd[1], top));
-      grid.add(at(t.values[n], y0, bottom), at(t.values[n], y1, bottom));
-      addText(r, t.labels[n], label, Anchor::inWorld(p + 2.5 * tick * out), h, below);
-    }
-    addText(r, box.title[0], heading,
-            Anchor::inWorld(at(0.5 * (x0 + x1), nearEnd[1], bottom) + 9 * tick * out +
-                            Vec3(0, 0, down * 2 * tick)),
-            h, below);
-  }
-  // The second along the floor's other edge nearest the viewer, outward in x.
-  {
-    const Vec3 out(view[0] >= 0 ? 1 : -1, 0, 0);
-    const AxisTicks t =
-        chooseTicks(box.range[1][0], box.range[1][1], 0.7 * box.side(1) / worldPerPixel, box.angles,
-                    width, 2 * style.gap());
-    const int h = horizontalJustification(out, view);
-    for (std::size_t n = 0; n < t.values.size(); ++n) {
-      const Vec3 p = at(nearEnd[0], t.values[n], bottom);
-      edges.add(p, p + tick * out);
-      grid.add(at(farEnd[0], t.values[n], bottom), at(farEnd[0], t.values[n], top));
-      grid.add(at(x0, t.values[n], bottom), at(x1, t.values[n], bottom));
-      addText(r, t.labels[n], label, Anchor::inWorld(p + 2.5 * tick * out), h, below);
-    }
-    addText(r, box.title[1], heading,
-            Anchor::inWorld(at(nearEnd[0], 0.5 * (y0 + y1), bottom) + 9 * tick * out +
-                            Vec3(0, 0, down * 2 * tick)),
-            h, below);
-  }
-  // The third up the vertical edge at the far end of the first axis and the near end of the
-  // second (the box's left edge in the default view), outward in x.
-  {
-    const Vec3 out(farEnd[0] == x0 ? -1 : 1, 0, 0);
-    const AxisTicks t =
-        chooseTicks(box.range[2][0], box.range[2][1], 0.8 * box.side(2) / worldPerPixel, box.angles,
-                    height, 0.5 * measureText("0", label)[1]);
-    const int h = horizontalJustification(out, view);
-    for (std::size_t n = 0; n < t.values.size(); ++n) {
-      const Vec3 p = at(farEnd[0], nearEnd[1], t.values[n]);
-      edges.add(p, p + tick * out);
-      grid.add(at(farEnd[0], y0, t.values[n]), at(farEnd[0], y1, t.values[n]));
-      grid.add(at(x0, farEnd[1], t.values[n]), at(x1, farEnd[1], t.values[n]));
-      addText(r, t.labels[n], label, Anchor::inWorld(p + 2 * tick * out), h, VTK_TEXT_CENTERED);
-    }
-    // Its title beyond the edge's end away from the floor, clear of the other axes' labels.
-    const bool floorLow = bottom == box.range[2][0];
-    addText(
-        r, box.title[2], heading,
-        Anchor::inWorld(at(farEnd[0], nearEnd[1], floorLow ? box.range[2][1] : box.range[2][0]) +
-                        Vec3(0, 0, (floorLow ? 3 : -3) * tick)),
-        VTK_TEXT_CENTERED, floorLow ? VTK_TEXT_BOTTOM : VTK_TEXT_TOP);
-  }
-  r->AddActor(edges.actor(kBlack, style.frame()));
-  r->AddActor(grid.actor(kLightGrey, style.grid()));
-  const double margin = 12 * tick;
-  return {-margin, box.side(0) + margin, -margin, box.side(1) + margin,
-          -margin, box.side(2) + margin};
+/// The box as the axes box draws it.
+AxesBox axesOf(const Box& box, const Vec3& view) {
+  AxesBox axes;
+  for (int a = 0; a < 3; ++a) axes.axes[a] = {box.range[a], box.title[a], box.angles, {}};
+  axes.world = [box](const Vec3& x) { return box.world(x); };
+  axes.view = view;
+  return axes;
 }
 
 void frameCamera(vtkRenderer* r, const Box& box, const Vec3& view, std::array<double, 6> bounds) {
@@ -436,7 +334,12 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
       }
     r->AddActor(circles.actor(kGrey, style.grid()));
   }
-  frameCamera(r, box, view, addBox(r, box, view, style, worldPerPixel));
+  // Room for the labels around the box, then the box drawn for the camera.
+  const double margin = 12 * 7.2 * style.scale * worldPerPixel;
+  frameCamera(r, box, view,
+              {-margin, box.side(0) + margin, -margin, box.side(1) + margin, -margin,
+               box.side(2) + margin});
+  addAxesBox(r, axesOf(box, view), style, &canvas.ticks());
 
   // The path, its crossings and the marks, where the panel draws its poses (their coordinates,
   // or their lengths), over the surface: a path inside the surface's folds would be hidden.

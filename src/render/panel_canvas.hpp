@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "figure/ticks.hpp"
+
 class vtkPolyData;
 class vtkProp;
 class vtkRenderWindow;
@@ -25,6 +27,7 @@ struct DrawingNotes {
   std::vector<const vtkRenderer*> scenes;  ///< in the order added; their overlays too
   std::map<const vtkProp*, vtkSmartPointer<vtkPolyData>> wholeCurves;
   std::map<const vtkProp*, std::string> roles;  ///< "curve", "frame"
+  SharedTicks ticks;  ///< the steps of axes over the same range, shared across panels
 };
 
 /// Sizes of text, lines and margins for a figure of scale `scale` (1 for a figure 1000 pixels
@@ -57,6 +60,8 @@ class PanelCanvas {
   double width() const { return (viewport_[2] - viewport_[0]) * windowWidth_; }
   double height() const { return (viewport_[3] - viewport_[1]) * windowHeight_; }
   const FigureStyle& style() const { return style_; }
+  /// The figure's tick choice for an axis, shared with its other axes over the same range.
+  SharedTicks& ticks() { return notes_.ticks; }
 
   /// A white renderer over [x0, x1] × [y0, y1] of the panel, in pixels from its bottom left,
   /// for flat drawing (a plot, a key): in PDF and SVG, each of its props is drawn as vectors.

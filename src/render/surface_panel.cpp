@@ -24,6 +24,7 @@
 #include "figure/statements.hpp"
 #include "figure/ticks.hpp"
 #include "figure/titles.hpp"
+#include "render/axes_box.hpp"
 #include "render/colour_bar.hpp"
 #include "render/draining_mapper.hpp"
 #include "render/drawing.hpp"
@@ -34,6 +35,15 @@
 
 namespace loci {
 namespace {
+
+constexpr double kElevationDeg = 28;  // the camera's, above the plane
+constexpr double kAzimuthDeg = 37.5;  // about z, from −v towards +u
+
+/// The unit vector from the plot's centre towards the camera, (+u, −v, +z).
+Vec3 viewOf3D() {
+  const double az = radians(kAzimuthDeg), el = radians(kElevationDeg);
+  return Vec3(std::cos(el) * std::sin(az), -std::cos(el) * std::cos(az), std::sin(el));
+}
 
 constexpr double kMaxLiftPixels = 4;  // how far a curve's vertex may be moved towards the eye
 
@@ -83,6 +93,11 @@ constexpr std::array kKeys{
              "plane's sampling (`step`), which the level curves keep."},
 };
 
+/// The widest a 3D plot is drawn, over its height: its box and labels fill about that.
+constexpr double kWidest = 1.4;
+/// The width of a 3D plot over its height below which it is drawn no taller.
+constexpr double kTallest = 1.1;
+
 /// The scene's `mesh`, or 0.
 int fixedVertices(const Panel& panel) {
   return static_cast<int>(panel.number("mesh", 0));
@@ -104,81 +119,38 @@ AxisTicks zAxisTicks(double lo, double hi, double worldHeight, double worldPerPi
       [&](const std::string&) { return labelHeight; }, 0.5 * labelHeight);
 }
 
-/// A box with labelled ticks on three edges: u along the front, v along the right side, z up
-/// the front-left corner, for a camera looking from (+u, −v, +z). Returns the bounds of the box
-/// and its label anchors, for framing the camera (the labels are 2D overlays, which VTK leaves
-/// out of a renderer's bounds).
-/// `worldPerPixel` says how large the plot is drawn: ticks and the offsets of labels are sized
-/// in pixels, so that a small plot keeps its labels clear of one another.
-std::array<double, 6> addAxes3D(vtkRenderer* r, const Plane& p, const Parametrisation& c,
-                                const SurfaceWorld& world, const AxisTicks& zTicks, double zLo,
-                                double zHi, const FigureStyle& style, double worldPerPixel) {
-  const double u0 = p.uRange[0], u1 = p.uRange[1], v0 = p.vRange[0], v1 = p.vRange[1];
+/// The plot's box (the surface's plane and its z axis over [zLo, zHi] in label units, its
+/// ticks `zTicks`, shared with a colour bar if there is one), for the camera of cameraFor3D.
+AxesBox axesOf(const Plane& p, const Parametrisation& c, const SurfaceWorld& world,
+               const AxisTicks& zTicks, double zLo, double zHi) {
+  AxesBox axes;
+  axes.axes[0] = {p.uRange, coordinateAxisLabel(c, p.uAxis()), true, {}};
+  axes.axes[1] = {p.vRange, coordinateAxisLabel(c, p.vAxis()), true, {}};
+  // The z axis's title is drawn in the plot's top left corner (addZTitle).
+  axes.axes[2] = {{zLo, zHi}, "", false, zTicks};
+  axes.world = [world](const Vec3& x) { return world.at(x[0], x[1], x[2] * world.unit); };
+  axes.view = viewOf3D();
+  return axes;
+}
+
+/// The bounds the camera frames: the box, and room for the text beside and below it (the
+/// labels are 2D overlays, which VTK leaves out of a renderer's bounds).
+std::array<double, 6> framedBounds(const SurfaceWorld& world, double zLo, double zHi,
+                                   const FigureStyle& style, double worldPerPixel) {
   const double tick = 7.2 * style.scale * worldPerPixel;
-  const auto at = [&](double u, double v, double value) { return world.at(u, v, value); };
-  Lines box, grid;
-  // Floor and the two back walls.
-  box.add(at(u0, v0, zLo), at(u1, v0, zLo));
-  box.add(at(u1, v0, zLo), at(u1, v1, zLo));
-  box.add(at(u1, v1, zLo), at(u0, v1, zLo));
-  box.add(at(u0, v1, zLo), at(u0, v0, zLo));
-  box.add(at(u0, v0, zLo), at(u0, v0, zHi));
-  box.add(at(u0, v1, zLo), at(u0, v1, zHi));
-  box.add(at(u1, v1, zLo), at(u1, v1, zHi));
-  box.add(at(u0, v1, zHi), at(u1, v1, zHi));
-  box.add(at(u0, v0, zHi), at(u0, v1, zHi));
-  const TextStyle label{style.labelFont()}, title{style.headingFont()};
-  // An axis of the box is drawn about 0.7 of its side long, foreshortened.
-  const double axisPixels = 0.7 * kPlotSide / worldPerPixel;
-  const auto width = [&](const std::string& text) { return measureText(text, label)[0]; };
-  const AxisTicks uTicks = chooseTicks(u0, u1, axisPixels, true, width, 2 * style.gap());
-  const AxisTicks vTicks = chooseTicks(v0, v1, axisPixels, true, width, 2 * style.gap());
-  for (std::size_t n = 0; n < uTicks.values.size(); ++n) {
-    const double u = uTicks.values[n];
-    box.add(at(u, v0, zLo), at(u, v0, zLo) - Vec3(0, tick, 0));
-    grid.add(at(u, v1, zLo), at(u, v1, zHi));
-    grid.add(at(u, v0, zLo), at(u, v1, zLo));
-    addText(r, uTicks.labels[n], label, Anchor::inWorld(at(u, v0, zLo) - Vec3(0, 2.5 * tick, 0)),
-            VTK_TEXT_CENTERED, VTK_TEXT_TOP);
-  }
-  for (std::size_t n = 0; n < vTicks.values.size(); ++n) {
-    const double v = vTicks.values[n];
-    box.add(at(u1, v, zLo), at(u1, v, zLo) + Vec3(tick, 0, 0));
-    grid.add(at(u0, v, zLo), at(u0, v, zHi));
-    grid.add(at(u0, v, zLo), at(u1, v, zLo));
-    addText(r, vTicks.labels[n], label, Anchor::inWorld(at(u1, v, zLo) + Vec3(2.5 * tick, 0, 0)),
-            VTK_TEXT_LEFT, VTK_TEXT_TOP);
-  }
-  for (std::size_t n = 0; n < zTicks.values.size(); ++n) {
-    const double value = zTicks.values[n] * world.unit;
-    box.add(at(u0, v0, value), at(u0, v0, value) - Vec3(tick, 0, 0));
-    grid.add(at(u0, v0, value), at(u0, v1, value));
-    grid.add(at(u0, v1, value), at(u1, v1, value));
-    addText(r, zTicks.labels[n], label, Anchor::inWorld(at(u0, v0, value) - Vec3(2 * tick, 0, 0)),
-            VTK_TEXT_RIGHT, VTK_TEXT_CENTERED);
-  }
-  addText(r, coordinateAxisLabel(c, p.uAxis()), title,
-          Anchor::inWorld(at(0.5 * (u0 + u1), v0, zLo) - Vec3(0, 9 * tick, 0)), VTK_TEXT_CENTERED,
-          VTK_TEXT_TOP);
-  addText(r, coordinateAxisLabel(c, p.vAxis()), title,
-          Anchor::inWorld(at(u1, 0.5 * (v0 + v1), zLo) + Vec3(9 * tick, 0, 0)), VTK_TEXT_LEFT,
-          VTK_TEXT_TOP);
-  // The z axis's title in the plot's top left corner, where no label of any length is cut off.
-  addText(r, world.title, title, Anchor::inViewport(0, 1), VTK_TEXT_LEFT, VTK_TEXT_TOP,
-          3 * style.gap(), -2 * style.gap());
-  r->AddActor(box.actor(kBlack, style.frame()));
-  r->AddActor(grid.actor(kLightGrey, style.grid()));
-  // Text hangs below and beside its anchor: leave room for it.
-  const double w0 = at(u0, v0, zLo)[2], w1 = at(u0, v0, zHi)[2];
+  const double w0 = world.at(0, 0, zLo * world.unit)[2], w1 = world.at(0, 0, zHi * world.unit)[2];
   return {-4 * tick, kPlotSide + 12 * tick, -12 * tick, kPlotSide, w0 - 4 * tick, w1 + 8 * tick};
 }
 
-constexpr double kElevationDeg = 28;  // the camera's, above the plane
+/// The z axis's title in the plot's top left corner, where no label of any length is cut off.
+void addZTitle(vtkRenderer* r, const SurfaceWorld& world, const FigureStyle& style) {
+  addText(r, world.title, TextStyle{style.headingFont()}, Anchor::inViewport(0, 1), VTK_TEXT_LEFT,
+          VTK_TEXT_TOP, 3 * style.gap(), -2 * style.gap());
+}
 
 void cameraFor3D(vtkRenderer* r, double wMid, std::array<double, 6> bounds) {
   const Vec3 centre(0.5 * kPlotSide, 0.5 * kPlotSide, wMid);
-  const double az = radians(37.5), el = radians(kElevationDeg);
-  const Vec3 direction(std::cos(el) * std::sin(az), -std::cos(el) * std::cos(az), std::sin(el));
+  const Vec3 direction = viewOf3D();
   vtkCamera* camera = r->GetActiveCamera();
   camera->SetFocalPoint(centre.data());
   const Vec3 eye = centre + 4.0 * kPlotSide * direction;
@@ -259,8 +231,9 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     // Ticks for the plot's estimated size (its width less a column of about 15 %), and the
     // range out to the next tick, so that the box and the colour bar end on a labelled value.
     const double m = maxAbs / world.unit;  // in label units
-    const double step =
-        zAxisTicks(-m, m, 0.64 * kPlotSide, worldPerPixelOf(0.85 * W, H), style).step;
+    const double step = zAxisTicks(-m, m, 0.64 * kPlotSide,
+                                   worldPerPixelOf(std::min(0.85 * W, kWidest * H), H), style)
+                            .step;
     const double top = std::ceil(m / step - 1e-9) * step;
     const AxisTicks zTicks = ticksWithStep(-top, top, step);
 
@@ -272,8 +245,13 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     const double barWidth = 22 * style.scale;
     const double column =
         std::max(measureText(barTitle, heading)[0], barWidth + 2 * gap + labelWidth) + 6 * gap;
-    vtkRenderer* r = canvas.addSceneRenderer(0, 0, W - column, H);
-    vtkRenderer* bar = canvas.addRenderer(W - column, 0, W, H);
+    // The plot no wider than its picture needs, the bar beside it, the two centred.
+    // In a panel taller than that, no taller than the picture needs either, centred.
+    const double plotWidth = std::min(W - column, kWidest * H), px = 0.5 * (W - column - plotWidth);
+    const double plotHeight = std::min(H, plotWidth / kTallest), py = 0.5 * (H - plotHeight);
+    vtkRenderer* r = canvas.addSceneRenderer(px, py, px + plotWidth, py + plotHeight);
+    vtkRenderer* bar =
+        canvas.addRenderer(px + plotWidth, py, px + plotWidth + column, py + plotHeight);
 
     vtkSmartPointer<vtkColorTransferFunction> colours =
         divergingColours(scene.colourMap, -top, top);
@@ -286,7 +264,7 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
       table->SetTableValue(k, rgb[0], rgb[1], rgb[2], 1.0);
     }
 
-    const double worldPerPixel = worldPerPixelOf(W - column, H);
+    const double worldPerPixel = worldPerPixelOf(plotWidth, plotHeight);
     const DisplayGrid display = flat ? DisplayGrid{displayPlane(p, 2, 2), 0.0, {}}
                                      : displayGrid(scene.manipulator, c, panel.fields, p, world,
                                                    worldPerPixel, fixedVertices(panel));
@@ -305,9 +283,9 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     surface->GetProperty()->SetSpecular(0.05);
     r->AddActor(surface);
 
-    const std::array<double, 6> bounds = addAxes3D(r, p, c, world, zTicks, -top * world.unit,
-                                                   top * world.unit, style, worldPerPixel);
-    cameraFor3D(r, 0, bounds);
+    cameraFor3D(r, 0, framedBounds(world, -top, top, style, worldPerPixel));
+    addAxesBox(r, axesOf(p, c, world, zTicks, -top, top), style, &canvas.ticks());
+    addZTitle(r, world, style);
 
     // The zero level on the surface (z = 0 there), as in the contour panel, thinned to vertices
     // about 1.5 pixels apart (in the plot's u degrees). Its vertices lie on the exact surface,
@@ -321,20 +299,21 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
 
     // The colour bar: a strip of vertex colours (smooth at any size), ticks and labels.
     const double titleHeight = measureText(barTitle, heading)[1];
-    const double y1 = std::min(0.8 * H, H - 4 * gap - titleHeight), y0 = 0.12 * H;
-    addText(bar, barTitle, heading, Anchor::inViewport(0.5, y1 / H), VTK_TEXT_CENTERED,
+    const double y1 = std::min(0.8 * plotHeight, plotHeight - 4 * gap - titleHeight),
+                 y0 = 0.12 * plotHeight;
+    addText(bar, barTitle, heading, Anchor::inViewport(0.5, y1 / plotHeight), VTK_TEXT_CENTERED,
             VTK_TEXT_BOTTOM, 0, 2 * gap);
     const double x0 = 2 * gap, x1 = x0 + barWidth;
     addColourBar(bar, colours, -top, top, {x0, y0, x1, y1}, style);
     for (std::size_t n = 0; n < zTicks.values.size(); ++n) {
       const double y = y0 + (y1 - y0) * (zTicks.values[n] + top) / (2 * top);
-      addText(bar, zTicks.labels[n], label, Anchor::inViewport((x1 + gap) / column, y / H),
+      addText(bar, zTicks.labels[n], label, Anchor::inViewport((x1 + gap) / column, y / plotHeight),
               VTK_TEXT_LEFT, VTK_TEXT_CENTERED);
     }
     // The statements, under the z axis's title.
     std::string text;
     for (const std::string& line : said)
-      text += (text.empty() ? "" : "\n") + wrapText(line, label, W - column - 8 * gap);
+      text += (text.empty() ? "" : "\n") + wrapText(line, label, plotWidth - 8 * gap);
     if (!text.empty())
       addText(r, text, TextStyle{style.labelFont(), false, kBlack, true},
               Anchor::inViewport(0.5, 1), VTK_TEXT_CENTERED, VTK_TEXT_TOP, 0,
@@ -363,12 +342,25 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     entries.push_back(std::string(describe(f).label) + " (" + std::string(describe(f).unit) + ")");
     entryWidth = std::max(entryWidth, measureText(entries.back(), heading)[0]);
   }
+  // The legend where there is room: a column beside the plot, or, in a panel taller than the
+  // plot would be wide beside it, a row above the plot when the entries fit across.
   const double column = swatch + gap + entryWidth + 5 * gap;
-  vtkRenderer* r = canvas.addSceneRenderer(0, 0, W - column, H);
-  vtkRenderer* legend = canvas.addRenderer(W - column, 0, W, H);
-  const double worldPerPixel = worldPerPixelOf(W - column, H);
+  double rowWidth = 2 * gap;
+  for (const std::string& e : entries)
+    rowWidth += swatch + gap + measureText(e, heading)[0] + 4 * gap;
+  const bool inRow = W - column < 0.9 * H && rowWidth <= W;
+  const double band = 4 * gap + 1.6 * swatch;
+  const double plotWidth = inRow ? W : std::min(W - column, kWidest * H);
+  const double px = inRow ? 0 : 0.5 * (W - column - plotWidth);
+  const double plotHeight = inRow ? H - band : H;
+  vtkRenderer* r = canvas.addSceneRenderer(px, 0, px + plotWidth, plotHeight);
+  vtkRenderer* legend = inRow ? canvas.addRenderer(0, plotHeight, W, H)
+                              : canvas.addRenderer(px + plotWidth, 0, px + plotWidth + column, H);
+  const double legendWidth = inRow ? W : column, legendHeight = inRow ? band : H;
+  const double worldPerPixel = worldPerPixelOf(plotWidth, plotHeight);
   const DisplayGrid display = displayGrid(scene.manipulator, c, panel.fields, p, world,
                                           worldPerPixel, fixedVertices(panel));
+  double entryX = inRow ? 0.5 * (W - rowWidth) + 2 * gap : 2 * gap;
   for (std::size_t k = 0; k < panel.fields.size(); ++k) {
     const Field f = panel.fields[k];
     const double* colour = kSeriesColours[k % 3];
@@ -382,16 +374,19 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     surface->GetProperty()->SetAmbient(0.3);
     surface->GetProperty()->SetDiffuse(0.7);
     r->AddActor(surface);
-    // The entry: a swatch and the label, in the surface's colour.
-    const double y = H - 4 * gap - (k + 0.5) * 1.6 * swatch;
-    addSwatch(legend, colour, {2 * gap, y - 0.5 * swatch, 2 * gap + swatch, y + 0.5 * swatch});
+    // The entry: a swatch and the label, in the surface's colour, down the column or along
+    // the row.
+    const double y = inRow ? 0.5 * band : H - 4 * gap - (k + 0.5) * 1.6 * swatch;
+    addSwatch(legend, colour, {entryX, y - 0.5 * swatch, entryX + swatch, y + 0.5 * swatch});
     addText(legend, entries[k], TextStyle{style.headingFont(), false, colour},
-            Anchor::inViewport((3 * gap + swatch) / column, y / H), VTK_TEXT_LEFT,
-            VTK_TEXT_CENTERED);
+            Anchor::inViewport((entryX + gap + swatch) / legendWidth, y / legendHeight),
+            VTK_TEXT_LEFT, VTK_TEXT_CENTERED);
+    if (inRow) entryX += swatch + gap + measureText(entries[k], heading)[0] + 4 * gap;
   }
   const AxisTicks zTicks = zAxisTicks(lo, hi, (hi - lo) * world.scale, worldPerPixel, style);
-  cameraFor3D(r, 0.5 * (hi - lo) * world.scale,
-              addAxes3D(r, p, c, world, zTicks, lo, hi, style, worldPerPixel));
+  cameraFor3D(r, 0.5 * (hi - lo) * world.scale, framedBounds(world, lo, hi, style, worldPerPixel));
+  addAxesBox(r, axesOf(p, c, world, zTicks, lo, hi), style, &canvas.ticks());
+  addZTitle(r, world, style);
 }
 
 class SurfacePanel final : public PanelKind {

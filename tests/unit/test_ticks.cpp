@@ -90,5 +90,20 @@ TEST(Ticks, NumbersHaveATrueMinusSign) {
   EXPECT_EQ(formatNumber(-2e-5, "%.0e"), "−2e-05");
 }
 
+// Issue 21, item 8: axes over one range share the coarsest step any of them chose.
+TEST(SharedTicks, TheCoarsestStepOfARangeIsImposedOnAll) {
+  SharedTicks shared;
+  EXPECT_EQ(shared.choose(0, 360, 430, true, tenPixelsAChar, 10).step, 60);
+  EXPECT_FALSE(shared.differ());
+  EXPECT_EQ(shared.choose(0, 360, 200, true, tenPixelsAChar, 10).step, 90);
+  EXPECT_EQ(shared.choose(0, 100, 400, true, tenPixelsAChar, 10).step, 15);  // another range
+  EXPECT_TRUE(shared.differ());
+  shared.impose();
+  const AxisTicks wide = shared.choose(0, 360, 430, true, tenPixelsAChar, 10);
+  EXPECT_EQ(wide.step, 90);
+  EXPECT_EQ(wide.labels, (std::vector<std::string>{"0", "90", "180", "270", "360"}));
+  EXPECT_EQ(shared.choose(0, 100, 400, true, tenPixelsAChar, 10).step, 15);
+}
+
 }  // namespace
 }  // namespace loci

@@ -37,7 +37,8 @@ constexpr std::array kSchema{
     SceneKey{"", "size", KeyType::IntegerPair, "[1000, 1400]",
              "Image width and height in pixels, each 200 to 8000. Text, lines and margins scale "
              "with the width over 1000 pixels (less when the height leaves a panel under 300 "
-             "pixels at that scale); a size that would make labels under 8 pixels is refused."},
+             "pixels at that scale), but never below half (labels 8 pixels high); each panel "
+             "needs 150 pixels of height (its share of what the title leaves)."},
     SceneKey{"", "aspect", KeyType::String, "\"equal\"",
              "Contour panels: `equal`, one degree the same length on both axes, or `free`, the "
              "plot filling its panel."},
@@ -50,7 +51,8 @@ constexpr std::array kSchema{
     SceneKey{"", "volume", KeyType::Table, "(plane or volume)",
              "A volume of coordinates: all three sampled."},
     SceneKey{"", "panels", KeyType::TableArray, "required",
-             "The panels, top to bottom, one `[[panels]]` table each; 1 to 6."},
+             "The panels, top to bottom (row by row in a grid: `height`), one `[[panels]]` table "
+             "each; 1 to 6."},
     SceneKey{"plane", "fixed", KeyType::String, "required",
              "The fixed coordinate: `theta1`, `theta2` or `theta3` (`phi`, `theta`, `sigma` for "
              "`tilt-torsion`; `r1`, `r2`, `r3` for `rotvec`). The free coordinates (u, v) are the "
@@ -86,7 +88,10 @@ constexpr std::array kSchema{
     SceneKey{"panels", "fields", KeyType::StringList, "required",
              "The fields drawn, by name (below: the fields)."},
     SceneKey{"panels", "height", KeyType::Number, "1",
-             "The panel's share of the figure's height, relative to the other panels; > 0."},
+             "The panel's share of the figure's height, relative to the other panels; > 0. "
+             "Panels are laid out row by row in one column, or in two or three when that gives "
+             "the smallest panel's shorter side 20 % more pixels; a row is as high as its "
+             "tallest panel's share."},
 };
 
 constexpr int kMaxPlaneSamples = 4001;
@@ -615,19 +620,20 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
     }
   }
 
-  // Room for the panels' text: labels at least 8 pixels high (panels' heights must be good
-  // for it to mean anything: a height ≤ 0 is reported above).
+  // Room for the panels' text: labels are never under 8 pixels (kSmallestScale), so a panel
+  // needs kSmallestPanel pixels of height (panels' heights must be good for it to mean anything:
+  // a height ≤ 0 is reported above).
   const bool heightsGood = std::all_of(scene.panels.begin(), scene.panels.end(),
                                        [](const Panel& p) { return p.height > 0; });
-  if (const double scale = figureScale(scene);
-      !scene.panels.empty() && heightsGood && scale < kSmallestScale) {
+  if (!scene.panels.empty() && heightsGood && shortestPanel(scene) < kSmallestPanel - 1e-9) {
     const toml::node* n = root.get("size");
     d.error(n ? n->source() : toml::source_region{},
             "size: " + std::to_string(scene.size[0]) + " x " + std::to_string(scene.size[1]) +
                 " pixels is too small for these " + std::to_string(scene.panels.size()) +
-                " panel(s) and their heights: labels would be under 8 pixels; give at least " +
-                std::to_string(static_cast<int>(kSmallestScale * kReferenceWidth)) +
-                " pixels of width and " + heightText(heightNeeded(scene, kSmallestScale)));
+                " panel(s) and their heights: the shortest would be " +
+                std::to_string(static_cast<int>(std::floor(shortestPanel(scene)))) +
+                " pixels high, under the " + std::to_string(static_cast<int>(kSmallestPanel)) +
+                " a panel needs; give at least " + heightText(heightNeeded(scene, kSmallestScale)));
   }
 
   // Read last, so that the scene's own problems are reported even if this file is bad too.

@@ -1,6 +1,6 @@
 /// @file figure.cpp
 /// @brief The figure pipeline: sample the domain, contour and refine every curve the panels ask
-/// for, then stack the panels under a title band and let each kind draw its own.
+/// for, then lay the panels out under a title band and let each kind draw its own.
 #include "render/figure.hpp"
 
 #include <vtkAppendPolyData.h>
@@ -189,18 +189,14 @@ Figure computeFigure(const Scene& scene) {
 
 namespace {
 
-/// Draws the figure's panels into `window` and renders it; returns what the vector writers
-/// need to know of the drawing.
-DrawingNotes drawFigure(const Scene& scene, Figure& fig, OffscreenWindow& window,
-                        std::string* titleText = nullptr) {
+/// Draws the title band and the panels into `window` (cleared first), with `notes`.
+void drawPanels(const Scene& scene, const Figure& fig, OffscreenWindow& window,
+                const FigureStyle& style, DrawingNotes& notes, std::string* titleText) {
   const double width = scene.size[0], height = scene.size[1];
-  const FigureStyle style{figureScale(scene)};
   window.clear();
   window.resize(scene.size[0], scene.size[1]);
   vtkRenderWindow* w = window.window();
-  DrawingNotes notes;
-
-  // The title band on top, as high as its lines, then the panels stacked by their shares.
+  // The title band on top, as high as its lines, then the panels.
   const TextStyle titleStyle{style.titleFont(), true};
   const std::string title = wrapText(scene.title.empty() ? defaultTitle(scene) : scene.title,
                                      titleStyle, width - 8 * style.gap());
@@ -213,14 +209,30 @@ DrawingNotes drawFigure(const Scene& scene, Figure& fig, OffscreenWindow& window
           VTK_TEXT_CENTERED);
   w->AddRenderer(titleRenderer);
 
-  double total = 0;
-  for (const Panel& panel : scene.panels) total += panel.height;
-  double top = 1 - band / height;
-  for (const Panel& panel : scene.panels) {
-    const double share = (1 - band / height) * panel.height / total;
-    PanelCanvas canvas(w, {0, top - share, 1, top}, width, height, style, notes);
-    panel.kind->draw(canvas, panel, scene, fig);
-    top -= share;
+  // The panels in a grid of one to three columns (figure/layout.hpp), row by row.
+  const std::vector<std::array<double, 4>> cells = panelCells(scene, band);
+  for (std::size_t k = 0; k < scene.panels.size(); ++k) {
+    PanelCanvas canvas(w, cells[k], width, height, style, notes);
+    scene.panels[k].kind->draw(canvas, scene.panels[k], scene, fig);
+  }
+}
+
+/// Draws the figure's panels into `window` and renders it; returns what the vector writers
+/// need to know of the drawing.
+DrawingNotes drawFigure(const Scene& scene, Figure& fig, OffscreenWindow& window,
+                        std::string* titleText = nullptr) {
+  const FigureStyle style{figureScale(scene)};
+  DrawingNotes notes;
+  // Drawn again, once, when axes over one range chose different tick steps (SharedTicks).
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) {
+      if (!notes.ticks.differ()) break;
+      SharedTicks ticks = notes.ticks;
+      ticks.impose();
+      notes = DrawingNotes{};
+      notes.ticks = ticks;
+    }
+    drawPanels(scene, fig, window, style, notes, titleText);
   }
   fig.image = window.render();
   return notes;

@@ -14,6 +14,10 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
 
 #include "compare/image_metric.hpp"
 #include "run_loci.hpp"
@@ -35,7 +39,7 @@ class RefereeScenes : public ::testing::Test {
     for (const char* name :
          {"singular_design", "untitled_mixed", "four_panels_odd_ranges", "large", "large_1x",
           "several_levels", "unreached_level", "uneven_step", "normalised_rotvec", "six_panels",
-          "small_one_panel", "gimbal_lock_plane"})
+          "small_one_panel", "gimbal_lock_plane", "small_400x300", "smallest_200x200"})
       arguments.push_back(kReferee + name + ".toml");
     for (const char* a : {"-o", "", "-j", "2"}) arguments.emplace_back(a);
     arguments[arguments.size() - 3] = dir_.string();
@@ -150,8 +154,9 @@ TEST_F(RefereeScenes, ASingularDesignClaimsNoLoci) {
 // Item 1: text scales with the figure, and stays clear of the edges: the outermost columns and
 // rows of every figure are white.
 TEST_F(RefereeScenes, NothingTouchesTheEdges) {
-  for (const char* name : {"four_panels_odd_ranges", "normalised_rotvec", "untitled_mixed",
-                           "several_levels", "large", "six_panels", "small_one_panel"}) {
+  for (const char* name :
+       {"four_panels_odd_ranges", "normalised_rotvec", "untitled_mixed", "several_levels", "large",
+        "six_panels", "small_one_panel", "small_400x300", "smallest_200x200"}) {
     const RgbImage image = read(name);
     long dark = 0;
     for (int y = 0; y < image.height; ++y)
@@ -162,6 +167,145 @@ TEST_F(RefereeScenes, NothingTouchesTheEdges) {
         dark += image.pixel(x, y)[0] < 200 || image.pixel(x, y)[2] < 200;
     EXPECT_EQ(dark, 0) << name;
   }
+}
+
+/// A text of an SVG figure: its runs joined (a subscript's too), and its box, x0, y0 (top), x1,
+/// y1 in pixels, from each run's baseline, width (textLength) and size (glyphs from 0.75 of the
+/// size above the baseline to 0.2 below).
+struct SvgText {
+  std::string text;
+  double size;
+  std::array<double, 4> box;
+};
+
+std::vector<SvgText> svgTexts(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream all;
+  all << in.rdbuf();
+  static const std::regex run(
+      R"re(<g transform="translate\(([-0-9.]+) ([-0-9.]+)\)"><text [^>]*font-size="([0-9.]+)")re"
+      R"re([^>]*textLength="([0-9.]+)"[^>]*>([^<]*)</text>)re");
+  std::vector<SvgText> texts;
+  std::istringstream lines(all.str());
+  for (std::string line; std::getline(lines, line);) {
+    std::smatch m;
+    if (line.size() >= 2000 || !std::regex_search(line, m, run)) continue;
+    const double x = std::stod(m[1]), y = std::stod(m[2]), size = std::stod(m[3]),
+                 width = std::stod(m[4]);
+    const std::array<double, 4> box{x, y - 0.75 * size, x + width, y + 0.2 * size};
+    // A run that starts where the last ended, on about its line: the same text.
+    if (!texts.empty() && std::abs(x - texts.back().box[2]) < 1.5 &&
+        std::abs(y - texts.back().box[3] + 0.2 * texts.back().size) < 0.5 * texts.back().size) {
+      SvgText& t = texts.back();
+      t.text += m[5].str();
+      t.box = {std::min(t.box[0], box[0]), std::min(t.box[1], box[1]), std::max(t.box[2], box[2]),
+               std::max(t.box[3], box[3])};
+      continue;
+    }
+    texts.push_back({m[5].str(), size, box});
+  }
+  return texts;
+}
+
+/// Pairs of texts whose boxes overlap by more than half a pixel each way.
+std::vector<std::string> overlapping(const std::vector<SvgText>& texts) {
+  std::vector<std::string> found;
+  for (std::size_t a = 0; a < texts.size(); ++a)
+    for (std::size_t b = a + 1; b < texts.size(); ++b) {
+      const auto& p = texts[a].box;
+      const auto& q = texts[b].box;
+      if (std::min(p[2], q[2]) - std::max(p[0], q[0]) > 0.5 &&
+          std::min(p[3], q[3]) - std::max(p[1], q[1]) > 0.5)
+        found.push_back("'" + texts[a].text + "' and '" + texts[b].text + "'");
+    }
+  return found;
+}
+
+std::string joined(const std::vector<std::string>& list) {
+  std::string s;
+  for (const std::string& x : list) s += x + "; ";
+  return s;
+}
+
+/// Renders referee scenes as SVG (and PNG) into a directory of their own.
+fs::path renderedAsSvg(const std::vector<std::string>& names, const std::string& tag) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("loci-referee-svg-" + tag + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::vector<std::string> arguments{"render"};
+  for (const std::string& n : names) arguments.push_back(kReferee + n + ".toml");
+  for (const char* a : {"--format", "svg,png", "-o"}) arguments.emplace_back(a);
+  arguments.push_back(dir.string());
+  const test::RunResult r = runLoci(arguments);
+  EXPECT_EQ(r.exitStatus, 0) << r.err;
+  return dir;
+}
+
+// Issue 21, item 3: from cameras along an axis (azimuth 0 or 90, elevation ±85), the box's
+// third axis is seen end-on; its labels thin out or go, and no text overlaps another.
+TEST(RefereeEndOn, AxisLabelsAndTitlesStayApart) {
+  const fs::path dir = renderedAsSvg({"end_on_cameras"}, "end-on");
+  const std::vector<SvgText> texts = svgTexts(dir / "end_on_cameras.svg");
+  EXPECT_EQ(overlapping(texts), std::vector<std::string>{}) << joined(overlapping(texts));
+  // Every panel titles its three axes (θ₁, θ₂, θ₃ in degrees), in the heading's size.
+  int titles = 0;
+  for (const SvgText& t : texts) titles += t.text.find("(°)") != std::string::npos;
+  EXPECT_EQ(titles, 12);
+  // Each panel's first axis keeps its labels, 0 to 360 (foreshortened only by cos 5°).
+  int zeros = 0, ends = 0;
+  for (const SvgText& t : texts) {
+    zeros += t.text == "0";
+    ends += t.text == "360";
+  }
+  EXPECT_GE(zeros, 8);
+  EXPECT_GE(ends, 8);
+  fs::remove_all(dir);
+}
+
+// Issue 21, item 9: figures of 400 × 300 and 200 × 200 pixels render, their labels at least
+// 8 pixels high and apart (nothing within 2 pixels of the edge: NothingTouchesTheEdges).
+TEST(RefereeSmall, SmallFiguresKeepTheirTextReadableAndApart) {
+  const fs::path dir = renderedAsSvg({"small_400x300", "smallest_200x200"}, "small");
+  for (const char* name : {"small_400x300", "smallest_200x200"}) {
+    const std::vector<SvgText> texts = svgTexts(dir / (std::string(name) + ".svg"));
+    EXPECT_GE(texts.size(), 8u) << name;
+    EXPECT_EQ(overlapping(texts), std::vector<std::string>{})
+        << name << ": " << joined(overlapping(texts));
+    const double width = std::string(name) == "small_400x300" ? 400 : 200;
+    for (const SvgText& t : texts) {
+      EXPECT_GE(t.size, 5.5) << name << ": '" << t.text << "'";  // a subscript: 0.7 × 8
+      EXPECT_GE(t.box[0], 2) << name << ": '" << t.text << "'";
+      EXPECT_LE(t.box[2], width - 2) << name << ": '" << t.text << "'";
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// Issue 21, item 8: six panels in a figure 1000 pixels wide lie in two columns (three rows),
+// each 3D plot's colour bar beside it; panels over the same θ range share their tick step.
+TEST(RefereeSixPanels, TwoColumnsAndSharedTicks) {
+  const fs::path dir = renderedAsSvg({"six_panels", "four_panels_odd_ranges"}, "six");
+  const std::vector<SvgText> texts = svgTexts(dir / "six_panels.svg");
+  EXPECT_EQ(overlapping(texts), std::vector<std::string>{}) << joined(overlapping(texts));
+  // Labels of the second column start right of the middle.
+  int right = 0;
+  for (const SvgText& t : texts) right += t.box[0] > 505;
+  EXPECT_GT(right, 20);
+  // The odd ranges: θ₃ over [0°, 1440°] in two contour panels and two 3D boxes, one step for
+  // all: the same labels of θ₃ wherever it is labelled (each a multiple of the one step).
+  const std::vector<SvgText> odd = svgTexts(dir / "four_panels_odd_ranges.svg");
+  EXPECT_EQ(overlapping(odd), std::vector<std::string>{}) << joined(overlapping(odd));
+  std::map<std::string, int> counts;
+  for (const SvgText& t : odd)
+    if (t.text == "360" || t.text == "720" || t.text == "1080" || t.text == "1440" ||
+        t.text == "180" || t.text == "540" || t.text == "240" || t.text == "480")
+      ++counts[t.text];
+  std::string seen;
+  for (const auto& [label, n] : counts) seen += label + "×" + std::to_string(n) + " ";
+  // Whatever the step, every axis over [0°, 1440°] shows the same labels: counts agree.
+  for (const auto& [label, n] : counts) EXPECT_EQ(n, counts.begin()->second) << seen;
+  fs::remove_all(dir);
 }
 
 }  // namespace

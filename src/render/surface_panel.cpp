@@ -205,6 +205,8 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
   const double W = canvas.width(), H = canvas.height(), gap = style.gap();
   const TextStyle label{style.labelFont()}, heading{style.headingFont()};
   SurfaceWorld world = surfaceWorldOf(p);
+  // White under the whole panel: the plot and its key may leave parts of it uncovered.
+  canvas.addRenderer(0, 0, W, H);
 
   if (panel.fields.size() == 1 && describe(panel.fields[0]).signedAboutZero) {
     // A determinant: symmetric diverging colours about zero, the zero level on the surface.

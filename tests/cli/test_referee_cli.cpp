@@ -250,7 +250,7 @@ TEST(RefereeEndOn, AxisLabelsAndTitlesStayApart) {
   EXPECT_EQ(overlapping(texts), std::vector<std::string>{}) << joined(overlapping(texts));
   // Every panel titles its three axes (θ₁, θ₂, θ₃ in degrees), in the heading's size.
   int titles = 0;
-  for (const SvgText& t : texts) titles += t.text.find("(°)") != std::string::npos;
+  for (const SvgText& t : texts) titles += t.text.find("(deg)") != std::string::npos;
   EXPECT_EQ(titles, 12);
   // Each panel's first axis keeps its labels, 0 to 360 (foreshortened only by cos 5°).
   int zeros = 0, ends = 0;

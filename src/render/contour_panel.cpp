@@ -218,9 +218,11 @@ struct PlotGeometry {
 
 /// The frame of a plot over the plane in a panel W × H pixels, with `top` pixels above it for
 /// the heading and key and `outset` pixels more below and to the left for discs over the frame's
-/// bottom and left edges: margins measured for the tick labels and axis titles.
+/// bottom and left edges: margins measured for the tick labels and axis titles, ticks as the
+/// figure's panels over the same ranges share them.
 PlotGeometry layoutPlot(const Plane& p, bool equalAspect, double W, double H, double top,
-                        const std::array<double, 2>& outset, const FigureStyle& style) {
+                        const std::array<double, 2>& outset, const FigureStyle& style,
+                        SharedTicks& ticks) {
   const TextStyle label{style.labelFont()}, heading{style.headingFont()};
   const double labelHeight = measureText("0", label)[1];
   const double headingHeight = measureText("0", heading)[1];
@@ -245,8 +247,8 @@ PlotGeometry layoutPlot(const Plane& p, bool equalAspect, double W, double H, do
     }
     g.bx0 = left + 0.5 * (aw - g.bw);
     g.by0 = bottom + 0.5 * (ah - g.bh);
-    g.uTicks = chooseTicks(u0, u1, g.bw, true, width, 2 * gap);
-    g.vTicks = chooseTicks(v0, v1, g.bh, true, height, labelHeight);
+    g.uTicks = ticks.choose(u0, u1, g.bw, true, width, 2 * gap);
+    g.vTicks = ticks.choose(v0, v1, g.bh, true, height, labelHeight);
     g.vLabelWidth = 0;
     for (const std::string& s : g.vTicks.labels) g.vLabelWidth = std::max(g.vLabelWidth, width(s));
   }
@@ -389,7 +391,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     keyRows = flowKey(keyEntries(inked), label, room, 3 * gap);
     const double top = gap + headingHeight + 0.5 * gap + keyHeight(keyRows.size(), labelHeight) +
                        2 * gap + outsetTop;
-    g = layoutPlot(p, scene.equalAspect, W, H, top, outset, style);
+    g = layoutPlot(p, scene.equalAspect, W, H, top, outset, style, canvas.ticks());
     k = (u1 - u0) / g.bw;
     sy = g.bh * k / (v1 - v0);
     // The ink of every family at this layout.

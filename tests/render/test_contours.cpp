@@ -129,6 +129,8 @@ TEST_P(PaperFigureCurves, NoBranchIsMissing) {
     for (int j = 0; j < nv; ++j)
       for (int i = 0; i + 1 < nu; ++i) {
         const std::size_t k = static_cast<std::size_t>(j) * nu + i;
+        // Within the domain (a plane of rotation vectors: its disc in the ball) only.
+        if (!p.contains(p.u(i), p.v(j)) || !p.contains(p.u(i + 1), p.v(j))) continue;
         if (((f[k] - level) < 0) != ((f[k + 1] - level) < 0) &&
             std::abs(f[k] - level) > 1e-6 * maxAbs(f) &&
             std::abs(f[k + 1] - level) > 1e-6 * maxAbs(f)) {
@@ -164,9 +166,15 @@ TEST_P(PaperFigureCurves, PolylinesHaveNoJumps) {
 TEST_P(PaperFigureCurves, EveryCurveIsWholeAndInsideThePlane) {
   const Plane& p = scene_.plane();
   vtkPolyData* curves = figure_.curves;
+  // The boundary: the range's edges, and for a plane of rotation vectors the circle in which it
+  // meets the ball |r| = 180° (to the rounding of the circle's cosine and sine).
   const auto onBoundary = [&](const double x[3]) {
-    return x[0] == p.uRange[0] || x[0] == p.uRange[1] || x[1] == p.vRange[0] || x[1] == p.vRange[1];
+    return x[0] == p.uRange[0] || x[0] == p.uRange[1] || x[1] == p.vRange[0] ||
+           x[1] == p.vRange[1] ||
+           (p.discRadiusDeg > 0 &&
+            std::abs(std::hypot(x[0], x[1]) - p.discRadiusDeg) <= 1e-12 * p.discRadiusDeg);
   };
+  int onCircle = 0;
   vtkNew<vtkIdList> ids;
   vtkCellArray* lines = curves->GetLines();
   int closed = 0, open = 0, outside = 0;
@@ -175,8 +183,11 @@ TEST_P(PaperFigureCurves, EveryCurveIsWholeAndInsideThePlane) {
     for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
       double x[3];
       curves->GetPoint(ids->GetId(k), x);
-      outside +=
-          x[0] < p.uRange[0] || x[0] > p.uRange[1] || x[1] < p.vRange[0] || x[1] > p.vRange[1];
+      outside += x[0] < p.uRange[0] || x[0] > p.uRange[1] || x[1] < p.vRange[0] ||
+                 x[1] > p.vRange[1] ||
+                 (p.discRadiusDeg > 0 && std::hypot(x[0], x[1]) > p.discRadiusDeg * (1 + 1e-12));
+      onCircle += p.discRadiusDeg > 0 &&
+                  std::abs(std::hypot(x[0], x[1]) - p.discRadiusDeg) <= 1e-12 * p.discRadiusDeg;
     }
     double first[3], last[3];
     curves->GetPoint(ids->GetId(0), first);
@@ -190,7 +201,12 @@ TEST_P(PaperFigureCurves, EveryCurveIsWholeAndInsideThePlane) {
           << last[0] << ", " << last[1] << ")";
     }
   }
-  EXPECT_EQ(outside, 0) << "vertices outside the plane's range";
+  EXPECT_EQ(outside, 0) << "vertices outside the plane's domain";
+  // The rotation vector's plane at r3 = 30°: its curves end on the disc of radius √(180² − 30²).
+  if (p.discRadiusDeg > 0) {
+    EXPECT_NEAR(p.discRadiusDeg, std::sqrt(180.0 * 180 - 30 * 30), 1e-12);
+    EXPECT_GE(onCircle, 10) << "curves that run out of the disc end on its circle";
+  }
   std::printf("%s: %d closed curves, %d ending on the boundary\n", GetParam(), closed, open);
 }
 

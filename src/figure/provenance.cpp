@@ -70,14 +70,15 @@ std::string ascii(const std::string& text) {
 }  // namespace
 
 Provenance provenanceOf(const Scene& scene) {
-  return {
+  const auto fileName = [](const std::string& file) {
+    return ascii(std::filesystem::path(file).filename().string());
+  };
+  Provenance entries{
       {kSoftwareKey, "loci " LOCI_VERSION},
-      {"loci.scene", ascii(std::filesystem::path(scene.file).filename().string())},
+      {"loci.scene", fileName(scene.file)},
       {"loci.scene.sha256", scene.fileSha256},
-      {"loci.manipulator",
-       scene.manipulatorFile.empty()
-           ? std::string("the paper's")
-           : ascii(std::filesystem::path(scene.manipulatorFile).filename().string())},
+      {"loci.manipulator", scene.manipulatorFile.empty() ? std::string("the paper's")
+                                                         : fileName(scene.manipulatorFile)},
       {"loci.manipulator.base", rows(scene.manipulator.base)},
       {"loci.manipulator.platform", rows(scene.manipulator.platform)},
       {"loci.parametrisation", std::string(scene.parametrisation->name)},
@@ -85,6 +86,15 @@ Provenance provenanceOf(const Scene& scene) {
       {"loci.image",
        std::to_string(scene.size[0]) + " x " + std::to_string(scene.size[1]) + " pixels"},
   };
+  // Every other file the figure reads, with the digest of its bytes: a changed manipulator or
+  // path file changes the figure's provenance as a changed scene file does.
+  if (!scene.manipulatorFile.empty())
+    entries.push_back({"loci.manipulator.sha256", scene.manipulatorSha256});
+  for (const SceneInput& input : scene.pathFiles) {
+    entries.push_back({"loci." + input.key, fileName(input.file)});
+    entries.push_back({"loci." + input.key + ".sha256", input.sha256});
+  }
+  return entries;
 }
 
 bool isLociProvenance(const Provenance& entries) {

@@ -1,7 +1,9 @@
 /// @file provenance.hpp
 /// @brief What made a figure, as key–value pairs that every figure file carries (PNG text
 /// chunks, PDF and SVG metadata) and `loci info` prints: loci's version, the scene file and its
-/// SHA-256, the manipulator, the parametrisation, the sampling and the image size. Printable
+/// SHA-256, the manipulator (and its file's SHA-256), the parametrisation, the sampling, the image
+/// size, and each path CSV a panel reads with its SHA-256 (`loci.panels[K].path`,
+/// `loci.panels[K].path.sha256`): every file the figure reads is named with its digest. Printable
 /// ASCII only (PNG's tEXt chunks are Latin-1; a file name's other bytes are written \xNN, and a
 /// backslash \x5C), and nothing that changes from run to run (no time, no absolute path):
 /// rendering a scene again gives the same bytes.

@@ -30,19 +30,28 @@ inline DomainKind kindOf(const Domain& d) {
 /// purple–orange (PuOr).
 enum class ColourMap { CoolWarm, PurpleOrange };
 
+/// A file a figure reads besides its scene and manipulator files, as its provenance names it.
+struct SceneInput {
+  std::string key;     ///< where the scene names it: "panels[1].path"
+  std::string file;    ///< the file, as the scene's directory and the name give it
+  std::string sha256;  ///< of its bytes
+};
+
 struct Scene {
   std::string file;        ///< the scene file, as given
   std::string name;        ///< the file's stem: NAME.toml → NAME.png
   std::string fileSha256;  ///< of the scene file's bytes, for the figure's provenance
   std::string title;       ///< empty: made from the panels, the domain and the parametrisation
   Manipulator manipulator = paperManipulator();
-  std::string manipulatorFile;  ///< where it was read from; empty for the paper's
+  std::string manipulatorFile;    ///< where it was read from; empty for the paper's
+  std::string manipulatorSha256;  ///< of that file's bytes; empty for the paper's
   const Parametrisation* parametrisation = &defaultParametrisation();
   Domain domain = Plane{};
   std::vector<Panel> panels;
   std::array<int, 2> size{1000, 1400};  ///< image width, height in pixels
   ColourMap colourMap = ColourMap::CoolWarm;
-  bool equalAspect = true;  ///< contour panels: one degree the same length on both axes
+  bool equalAspect = true;            ///< contour panels: one degree the same length on both axes
+  std::vector<SceneInput> pathFiles;  ///< the panels' path CSV files, in the panels' order
 
   const Plane& plane() const { return std::get<Plane>(domain); }
 };

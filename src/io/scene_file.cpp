@@ -356,8 +356,9 @@ PanelValue panelValue(const toml::node& n, KeyType type) {
 }
 
 /// A path file named by a panel's key, read with the scene's convention, relative to the scene
-/// file, and kept as its rows (t, q1, q2, q3, flat); false (reported) when it cannot be.
-bool readPathOption(const toml::node& n, const std::string& path, const Scene& scene, Panel& panel,
+/// file, and kept as its rows (t, q1, q2, q3, flat) and, for the figure's provenance, as the
+/// file and its SHA-256 in scene.pathFiles; false (reported) when it cannot be.
+bool readPathOption(const toml::node& n, const std::string& path, Scene& scene, Panel& panel,
                     TomlDiagnostics& d) {
   const std::string name = n.value<std::string>().value_or("");
   const std::filesystem::path file =
@@ -377,8 +378,9 @@ bool readPathOption(const toml::node& n, const std::string& path, const Scene& s
       rows.insert(rows.end(), {row.t, row.values[0], row.values[1], row.values[2]});
     v.value = rows;
     panel.options.emplace(path.substr(path.rfind('.') + 1), v);
+    scene.pathFiles.push_back({path, file.string(), sha256OfFile(file)});
     return true;
-  } catch (const InputError& e) {
+  } catch (const std::runtime_error& e) {  // an InputError, or sha256OfFile's: gone since read
     d.error(n.source(), path + ": " + e.what());
     return false;
   }
@@ -438,7 +440,7 @@ void checkPointsInDomain(const toml::table& t, const std::string& path, const Sc
   }
 }
 
-void readPanel(const toml::table& t, const std::string& path, const Scene& scene, PanelKinds kinds,
+void readPanel(const toml::table& t, const std::string& path, Scene& scene, PanelKinds kinds,
                Panel& panel, TomlDiagnostics& d) {
   panel.at = positionOf(t.source());
   const toml::node* kindNode = t.get("kind");
@@ -636,8 +638,11 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
     if (!name.empty()) {
       const std::filesystem::path path = file.parent_path() / name;
       try {
-        scene.manipulator = loadManipulatorFile(path);
+        // Parsed from the bytes its digest is of.
+        const std::string text = TomlDiagnostics(path).read();
+        scene.manipulator = parseManipulatorText(text, path);
         scene.manipulatorFile = path.string();
+        scene.manipulatorSha256 = sha256Hex(text);
       } catch (const InputError& e) {
         d.error(m->source(), "manipulator: " + std::string(e.what()));
       }

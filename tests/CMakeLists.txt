@@ -47,7 +47,7 @@ target_link_libraries(render_tests PRIVATE loci_render loci_io GTest::gtest_main
 target_compile_definitions(render_tests PRIVATE
   LOCI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LOCI_SCENES="${PROJECT_SOURCE_DIR}/scenes"
-  LOCI_FIGURES="${PROJECT_SOURCE_DIR}/figures")
+  LOCI_FIGURES="${CMAKE_CURRENT_SOURCE_DIR}/baselines")  # committed; no command writes there
 gtest_discover_tests(render_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
 # Tests that run the executable, as a user would, with DISPLAY unset.
@@ -62,47 +62,87 @@ target_compile_definitions(cli_tests PRIVATE
   LOCI_VERSION="${PROJECT_VERSION}"
   LOCI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LOCI_SCENES="${PROJECT_SOURCE_DIR}/scenes"
-  LOCI_FIGURES="${PROJECT_SOURCE_DIR}/figures")
+  LOCI_FIGURES="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
 add_dependencies(cli_tests loci)
 gtest_discover_tests(cli_tests PROPERTIES LABELS cli)
 
-# Image tests: one per scene in scenes/, rendered into the build tree and compared with
-# figures/NAME.png (tests/README.md: how baselines are made, reviewed and updated).
+# Image tests: one per scene in scenes/, rendered into the build tree and compared with its
+# baseline in baselines/ (tests/README.md, "Image tests and baselines": how baselines are made,
+# reviewed and updated). No loci command and no bootstrap step writes into baselines/; figures/,
+# which `bootstrap.sh figures` rewrites, is checked against the committed digests instead.
 set(LOCI_IMAGE_TEST_DIR ${PROJECT_BINARY_DIR}/image-tests)
+set(LOCI_BASELINES ${CMAKE_CURRENT_SOURCE_DIR}/baselines)
+set(LOCI_DIGESTS ${LOCI_BASELINES}/digests.txt)
 function(loci_add_image_test scene baseline)
-  cmake_parse_arguments(ARG "" "EXPECT;LABEL;PREFIX" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "EXPECT;LABEL;PREFIX;OUT_DIR" "" ${ARGN})
   get_filename_component(name ${scene} NAME_WE)
   add_test(NAME ${ARG_PREFIX}${name}
     COMMAND ${CMAKE_COMMAND} -DLOCI=$<TARGET_FILE:loci> -DSCENE=${scene} -DBASELINE=${baseline}
-      -DOUT_DIR=${LOCI_IMAGE_TEST_DIR}/${ARG_LABEL} -DEXPECT=${ARG_EXPECT}
+      -DOUT_DIR=${ARG_OUT_DIR} -DEXPECT=${ARG_EXPECT}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/image/image_test.cmake)
   set_tests_properties(${ARG_PREFIX}${name} PROPERTIES LABELS ${ARG_LABEL})
+  if(ARG_LABEL STREQUAL "image")  # the renders digests.rendered checks
+    set_tests_properties(${ARG_PREFIX}${name} PROPERTIES FIXTURES_SETUP loci-image-renders)
+  endif()
 endfunction()
 
 file(GLOB LOCI_SCENE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.toml)
+set(LOCI_SCENE_NAMES "")
 foreach(scene ${LOCI_SCENE_FILES})
   get_filename_component(name ${scene} NAME_WE)
-  loci_add_image_test(${scene} ${PROJECT_SOURCE_DIR}/figures/${name}.png
-    EXPECT match LABEL image PREFIX image.)
+  loci_add_image_test(${scene} ${LOCI_BASELINES}/${name}.png
+    EXPECT match LABEL image PREFIX image. OUT_DIR ${LOCI_IMAGE_TEST_DIR}/image)
+  list(APPEND LOCI_SCENE_NAMES ${name})
 endforeach()
+set(LOCI_DIGEST_NAMES ${LOCI_SCENE_NAMES})  # every image test's scene, as digests.txt names it
 
 # The referee scenes (data/scenes/referee), each guarded by its own baseline in
-# data/referee-figures, but the 3000 x 4500 one (its test compares it with large_1x instead).
+# baselines/referee, but the 3000 x 4500 one (its test compares it with large_1x instead).
 file(GLOB LOCI_REFEREE_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/referee/*.toml)
 foreach(scene ${LOCI_REFEREE_SCENES})
   get_filename_component(name ${scene} NAME_WE)
   if(NOT name STREQUAL "large")
-    loci_add_image_test(${scene} ${CMAKE_CURRENT_SOURCE_DIR}/data/referee-figures/${name}.png
-      EXPECT match LABEL image PREFIX image.referee.)
+    loci_add_image_test(${scene} ${LOCI_BASELINES}/referee/${name}.png
+      EXPECT match LABEL image PREFIX image.referee. OUT_DIR ${LOCI_IMAGE_TEST_DIR}/image/referee)
+    list(APPEND LOCI_DIGEST_NAMES referee/${name})
   endif()
 endforeach()
+
+# The exact checks (tests/README.md): the digest of every image test's render (pixels and
+# provenance but the version) against baselines/digests.txt, after the renders; and the
+# committed figures/ against the same list, scene for scene.
+add_executable(loci_figure_digest image/figure_digest.cpp)
+target_link_libraries(loci_figure_digest PRIVATE loci_render loci_io)
+string(REPLACE ";" "," LOCI_DIGEST_NAMES_ARG "${LOCI_DIGEST_NAMES}")
+string(REPLACE ";" "," LOCI_SCENE_NAMES_ARG "${LOCI_SCENE_NAMES}")
+add_test(NAME digests.rendered
+  COMMAND ${CMAKE_COMMAND} -DDIGEST=$<TARGET_FILE:loci_figure_digest> -DLIST=${LOCI_DIGESTS}
+    -DDIR=${LOCI_IMAGE_TEST_DIR}/image -DNAMES=${LOCI_DIGEST_NAMES_ARG} -DSCOPE=all
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/image/digest_test.cmake)
+set_tests_properties(digests.rendered PROPERTIES LABELS "image;digest"
+  FIXTURES_REQUIRED loci-image-renders)
+add_test(NAME digests.figures
+  COMMAND ${CMAKE_COMMAND} -DDIGEST=$<TARGET_FILE:loci_figure_digest> -DLIST=${LOCI_DIGESTS}
+    -DDIR=${PROJECT_SOURCE_DIR}/figures -DNAMES=${LOCI_SCENE_NAMES_ARG} -DONLY_NAMED=ON
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/image/digest_test.cmake)
+set_tests_properties(digests.figures PROPERTIES LABELS "image;digest")
 
 # Tests of the tests: perturbed scenes must not pass for their unperturbed baselines.
 file(GLOB LOCI_PERTURBED_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/perturbed/*.toml)
 foreach(scene ${LOCI_PERTURBED_SCENES})
   get_filename_component(name ${scene} NAME_WE)
-  loci_add_image_test(${scene} ${PROJECT_SOURCE_DIR}/figures/${name}.png
-    EXPECT differ LABEL perturbation PREFIX perturbed.)
+  loci_add_image_test(${scene} ${LOCI_BASELINES}/${name}.png
+    EXPECT differ LABEL perturbation PREFIX perturbed. OUT_DIR ${LOCI_IMAGE_TEST_DIR}/perturbation)
+endforeach()
+# ... the image tests' commands name baselines/ and never figures/, and the digest check fails
+# for a figure replaced by another, a missing one and a stray one (image/image_selftest.cmake).
+foreach(check baselines digests)
+  add_test(NAME selftest.${check}
+    COMMAND ${CMAKE_COMMAND} -DCHECK=${check} -DCTEST=${CMAKE_CTEST_COMMAND}
+      -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DDIGEST=$<TARGET_FILE:loci_figure_digest> -DWORK_DIR=${LOCI_IMAGE_TEST_DIR}/selftest
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/image/image_selftest.cmake)
+  set_tests_properties(selftest.${check} PROPERTIES LABELS perturbation)
 endforeach()
 
 # The bad-input corpus: one test per file of bad/scenes, bad/manipulators, bad/paths and bad/args, each
@@ -119,7 +159,7 @@ foreach(case ${LOCI_BAD_CASES})
   add_test(NAME bad.${kind}.${name}
     COMMAND ${CMAKE_COMMAND} -DLOCI=$<TARGET_FILE:loci> -DCASE=${case}
       -DOUT=${PROJECT_BINARY_DIR}/bad-cases/${kind}.${name}
-      -DSCENES=${PROJECT_SOURCE_DIR}/scenes -DFIGURES=${PROJECT_SOURCE_DIR}/figures
+      -DSCENES=${PROJECT_SOURCE_DIR}/scenes -DFIGURES=${CMAKE_CURRENT_SOURCE_DIR}/baselines
       -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/bad
       -P ${CMAKE_CURRENT_SOURCE_DIR}/bad/run_case.cmake)
   set_tests_properties(bad.${kind}.${name} PROPERTIES LABELS bad)

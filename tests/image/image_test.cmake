@@ -1,4 +1,5 @@
-# One image test: render SCENE with LOCI into OUT_DIR and compare it with BASELINE.
+# One image test: render SCENE with LOCI into OUT_DIR and compare it with BASELINE (a file of
+# tests/baselines/, which no loci command writes).
 #   cmake -DLOCI=... -DSCENE=... -DBASELINE=... -DOUT_DIR=... [-DEXPECT=differ] -P image_test.cmake
 # EXPECT=match (default): pass when the images match. A missing baseline fails, and the
 # rendered image is kept for review. On failure the rendered image and the difference picture
@@ -23,8 +24,8 @@ if(NOT rendered EQUAL 0)
 endif()
 if(NOT EXISTS "${BASELINE}")
   message(FATAL_ERROR "no baseline ${BASELINE}\n  rendered: ${image}\n"
-                      "Look at it; if it is right, copy it to ${BASELINE} and commit it "
-                      "(tests/README.md, \"Baselines\").")
+                      "Look at it; if it is right, bash scripts/update-baselines.sh --write NAME "
+                      "makes it the baseline (tests/README.md, \"Image tests and baselines\").")
 endif()
 execute_process(COMMAND "${LOCI}" compare "${image}" "${BASELINE}" --diff "${diff}"
   RESULT_VARIABLE compared OUTPUT_VARIABLE report ERROR_VARIABLE compare_err)

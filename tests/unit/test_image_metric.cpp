@@ -4,6 +4,7 @@
 /// 40-pixel piece of a line, a 3-pixel shift, a different size).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "compare/image_metric.hpp"
@@ -114,6 +115,43 @@ TEST(ImageMetric, TheDifferencePictureMarksChangedPixelsInRed) {
   const std::uint8_t* unchanged = picture.pixel(5, 5);
   EXPECT_EQ(unchanged[0], unchanged[1]);  // faded grey
   EXPECT_GT(unchanged[0], 200);
+}
+
+// The colours README and tests/README.md document: faded grey for error 0 (also for a pixel
+// that matches one a pixel away), yellow (255, 210, 80) for 1–24 (within the colour
+// tolerance, not counted), red above 24, pale at 25 (255, 78, 78) and full from 51.
+TEST(ImageMetric, TheDifferencePictureColoursEachPixelByItsError) {
+  const RgbImage baseline = synthetic();
+  RgbImage changed = synthetic();
+  const int errors[] = {1, 10, 24, 25, 50, 51, 200};
+  for (int k = 0; k < 7; ++k) {  // lone pixels of the white margin, 4 apart
+    const auto v = static_cast<std::uint8_t>(255 - errors[k]);
+    setPixel(changed, 4 + 4 * k, 6, v, v, v);
+  }
+  const ImageDifference d = compareImages(changed, baseline);
+  EXPECT_EQ(d.changedPixels, 4);  // 25, 50, 51 and 200
+  const RgbImage picture = differenceImage(baseline, d);
+  const auto colour = [&](int x, int y) {
+    const std::uint8_t* p = picture.pixel(x, y);
+    return std::array<int, 3>{p[0], p[1], p[2]};
+  };
+  const std::array<int, 3> yellow{255, 210, 80}, red{255, 0, 0};
+  EXPECT_EQ(colour(4, 6), yellow);
+  EXPECT_EQ(colour(8, 6), yellow);
+  EXPECT_EQ(colour(12, 6), yellow);
+  EXPECT_EQ(colour(16, 6)[0], 255);
+  EXPECT_NEAR(colour(16, 6)[1], 78, 1);  // 255 (1 − (0.4 + 3 · 25 / 255))
+  EXPECT_EQ(colour(16, 6)[1], colour(16, 6)[2]);
+  EXPECT_NEAR(colour(20, 6)[1], 3, 1);
+  EXPECT_EQ(colour(24, 6), red);
+  EXPECT_EQ(colour(28, 6), red);
+  // Between them, faded grey (white stays white).
+  EXPECT_EQ(colour(6, 6), (std::array<int, 3>{255, 255, 255}));
+  // A whole image shifted by one pixel: every pixel matches one a pixel away, all grey.
+  const RgbImage shifted = differenceImage(baseline, compareImages(synthetic(1, 0), baseline));
+  for (std::size_t k = 0; k < shifted.rgb.size(); k += 3)
+    ASSERT_TRUE(shifted.rgb[k] == shifted.rgb[k + 1] && shifted.rgb[k + 1] == shifted.rgb[k + 2])
+        << "pixel " << k / 3 << " is not grey";
 }
 
 }  // namespace

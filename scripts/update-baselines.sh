@@ -6,11 +6,13 @@
 #       `loci compare`'s numbers against its baseline and whether its digest changed; nothing
 #       in the repository is written
 #   bash scripts/update-baselines.sh --write [NAME...]  the same, then copy the renders (all, or
-#       those NAMEd: fig02, referee/six_panels) over their baselines in tests/baselines/ and
-#       write their digests into tests/baselines/digests.txt
+#       those NAMEd: fig02, referee/six_panels) over their baselines in tests/baselines/, write
+#       their digests into tests/baselines/digests.txt, and copy the scenes' renders into
+#       figures/ too (what `bootstrap.sh figures` would write there), so that figures/ and the
+#       digests agree
 # Look at the renders and the difference pictures it keeps (the path is printed) before
-# --write; afterwards render figures/ (bash scripts/bootstrap.sh figures) and commit
-# tests/baselines/ and figures/ with a message that says why the figures changed.
+# --write; afterwards commit tests/baselines/ and figures/ with a message that says why the
+# figures changed.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -72,6 +74,7 @@ for name in "${names[@]}"; do
   if [ $take -eq 1 ]; then
     echo "$new  $name" >>"$new_list"
     cp "$out/$name.png" "$baselines/$name.png"
+    case "$name" in referee/*) ;; *) cp "$out/$name.png" "figures/$name.png" ;; esac
   elif [ -n "$old" ]; then
     echo "$old  $name" >>"$new_list"
   fi
@@ -82,7 +85,7 @@ if [ $write -eq 1 ]; then
     echo "# SHA-256 of the pixels and the provenance but the version, by tests/image/figure_digest.cpp."
     echo "# Written by scripts/update-baselines.sh --write; do not edit by hand."
     cat "$new_list"; } >"$list"
-  echo "update-baselines: baselines and $list written; now render figures/ (bash scripts/bootstrap.sh figures), look at git diff --stat, commit with the reason"
+  echo "update-baselines: baselines, $list and figures/ written; look at git diff --stat, commit with the reason"
 else
   echo "update-baselines: nothing written; renders and difference pictures (NAME.diff.png) in $out"
 fi

@@ -56,6 +56,16 @@ std::vector<std::string> geometryWarnings(const Manipulator& m) {
       warnings.emplace_back(text);
     }
   }
+  // Lengths are in mm (loci's manipulator files, like the paper's design, are written in mm):
+  // a design whose points all lie within 10 mm of O is most likely one written in metres, its
+  // lengths a thousand times too short to be read as mm.
+  if (size > 0 && size < kLargestPointOfAMetresFile) {
+    std::snprintf(text, sizeof text,
+                  "every |A_i| and |B_i| is under %g mm (the largest %.6g mm): lengths are in "
+                  "mm, and a design written in metres gives lengths a thousand times too short",
+                  kLargestPointOfAMetresFile, size);
+    warnings.emplace_back(text);
+  }
   return warnings;
 }
 

@@ -2,7 +2,10 @@
 /// @brief The table of rotation parametrisations, and R, ∂R/∂q for each family.
 #include "kinematics/parametrisation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <numbers>
 #include <string>
 #include <utility>
@@ -39,7 +42,8 @@ constexpr std::array<Coordinate, 3> kTiltTorsionAngles{
 const AxisProduct kTiltTorsion{"tilt-torsion",
                                "R = Rz(φ) Ry(θ) Rz(σ − φ)  (azimuth, tilt, torsion)",
                                kTiltTorsionAngles,
-                               {{{Axis::Z, kQ1}, {Axis::Y, kQ2}, {Axis::Z, {-1, 0, 1}}}}};
+                               {{{Axis::Z, kQ1}, {Axis::Y, kQ2}, {Axis::Z, {-1, 0, 1}}}},
+                               tiltTorsionInRange};
 
 /// The twelve axis sequences abc: six Tait–Bryan (three different axes) and six proper Euler
 /// (the first axis again last).
@@ -100,7 +104,64 @@ Mat3 skew(const Vec3& v) {
   return s;
 }
 
+/// Whether "%.*f" prints x and `end` alike with `decimals` decimals (never, for decimals < 0).
+bool printsAs(double x, int decimals, double end) {
+  if (decimals < 0) return false;
+  decimals = std::min(decimals, 30);
+  char a[80], b[80];
+  std::snprintf(a, sizeof a, "%.*f", decimals, x);
+  std::snprintf(b, sizeof b, "%.*f", decimals, end);
+  return std::strcmp(a, b) == 0;
+}
+
+/// x (degrees) turned by whole turns into [0°, 360°); exact (fmod is, and so is adding 360° to
+/// a value in (−360°, 0°)).
+double intoFullTurn(double x, int decimals) {
+  x = std::fmod(x, 360.0);
+  if (x < 0) x += 360;
+  if (x >= 360 || printsAs(x, decimals, 360)) x = 0;  // −1e-17 + 360 rounds to 360
+  return x + 0.0;                                     // −0 → +0
+}
+
+/// x (degrees) turned by whole turns into (−180°, 180°]; exact (Sterbenz: x and 360° are within
+/// a factor of two of each other where one is subtracted from the other).
+double intoHalfTurns(double x, int decimals) {
+  x = std::fmod(x, 360.0);
+  if (x > 180) x -= 360;
+  if (x <= -180) x += 360;
+  if (printsAs(x, decimals, -180)) x = 180;
+  return x + 0.0;
+}
+
 }  // namespace
+
+Vec3 eulerAnglesInRange(const Vec3& q, int decimals) {
+  return {intoFullTurn(q[0], decimals), intoFullTurn(q[1], decimals), intoFullTurn(q[2], decimals)};
+}
+
+Vec3 tiltTorsionInRange(const Vec3& q, int decimals) {
+  // R = Rz(φ) Ry(θ) Rz(σ − φ), and Rz(180°) Ry(−θ) Rz(−180°) = Ry(θ): so (φ, θ, σ) and
+  // (φ + 180°, −θ, σ) are one rotation, and a tilt θ of (−180°, 0°) is the tilt −θ.
+  double phi = q[0], theta = intoHalfTurns(q[1], -1);
+  if (theta < 0) {
+    theta = -theta;
+    phi += 180;
+  }
+  return {intoHalfTurns(phi, decimals), theta + 0.0, intoHalfTurns(q[2], decimals)};
+}
+
+Vec3 rotationVectorInRange(const Vec3& r, int) {
+  // exp([r]×) is periodic along r's axis with a period of 360°: the angle |r| into (−180°, 180°]
+  // along the same axis. The ball is closed: nothing prints as an end it leaves out.
+  const double angle = r.norm();
+  Vec3 q = r;
+  if (angle > 180) {
+    double a = std::fmod(angle, 360.0);
+    if (a > 180) a -= 360;
+    q = r * (a / angle);
+  }
+  return q + Vec3::Zero();  // −0 → +0
+}
 
 Orientation AxisProduct::orientation(const Vec3& qRad) const {
   std::array<Mat3, 3> factor, factorDerivative;
@@ -240,6 +301,16 @@ const Parametrisation* findParametrisation(std::string_view name) {
   for (const Parametrisation& p : parametrisations())
     if (p.name == name) return &p;
   return nullptr;
+}
+
+std::vector<const Parametrisation*> parametrisationsWithKeys(
+    const std::array<std::string_view, 3>& keys) {
+  std::vector<const Parametrisation*> found;
+  for (const Parametrisation& p : parametrisations())
+    if (p.coordinates[0].key == keys[0] && p.coordinates[1].key == keys[1] &&
+        p.coordinates[2].key == keys[2])
+      found.push_back(&p);
+  return found;
 }
 
 const Parametrisation& defaultParametrisation() {

@@ -54,7 +54,8 @@ class Parametrisation {
   virtual Orientation orientation(const Vec3& qRad) const = 0;
 
   /// Coordinates q (radians) of a rotation: R(q) = rotation. One of the coordinates that give
-  /// it, where several do (every parametrisation covers some rotations more than once).
+  /// it, where several do (every parametrisation covers some rotations more than once); for
+  /// printing, coordinatesInRangeDeg.
   virtual Vec3 coordinatesOf(const Mat3& rotation) const = 0;
 
   /// R = Rot(factor 0) · Rot(factor 1) · Rot(factor 2), when R is such a product (the fast
@@ -81,18 +82,47 @@ class Parametrisation {
   /// chart whose domain is a ball (the rotation vector's, 180°); 0 when they are not confined.
   virtual double ballRadiusDeg() const { return 0; }
 
+  /// Coordinates (degrees) of the same rotation in this parametrisation's documented range
+  /// (docs/MATHEMATICS.md, "Coordinates' ranges"): Euler triples in [0°, 360°)³; tilt-and-torsion
+  /// φ, σ in (−180°, 180°] and θ in [0°, 180°]; the rotation vector within |r| ≤ 180°. With
+  /// `decimals` ≥ 0, the coordinates are for printing with that many decimals ("%.*f"): a value
+  /// that would print as the open end of a half-open range is given as its closed end instead
+  /// (359.9999996 as 0, since "%.6f" prints it as "360.000000"). Never −0.
+  Vec3 inRangeDeg(const Vec3& qDeg, int decimals = -1) const { return range_(qDeg, decimals); }
+
+  /// The coordinates (degrees) of `rotation` in the documented range: inRangeDeg of
+  /// coordinatesOf.
+  Vec3 coordinatesInRangeDeg(const Mat3& rotation) const {
+    return inRangeDeg(degrees(coordinatesOf(rotation)));
+  }
+
+  /// The functions that wrap coordinates (degrees) into one documented range each.
+  using RangeFunction = Vec3 (*)(const Vec3& qDeg, int decimals);
+
  protected:
   Parametrisation(std::string_view name, std::string_view formula,
-                  std::array<Coordinate, 3> coordinates)
-      : name(name), formula(formula), coordinates(coordinates) {}
+                  std::array<Coordinate, 3> coordinates, RangeFunction range)
+      : name(name), formula(formula), coordinates(coordinates), range_(range) {}
+
+ private:
+  RangeFunction range_;
 };
+
+/// Euler triples (every axis sequence): each angle into [0°, 360°).
+Vec3 eulerAnglesInRange(const Vec3& qDeg, int decimals = -1);
+/// Tilt-and-torsion (φ, θ, σ): θ into [0°, 180°] (a negative tilt θ is the tilt −θ at the
+/// azimuth φ + 180°, R unchanged), then φ and σ into (−180°, 180°].
+Vec3 tiltTorsionInRange(const Vec3& qDeg, int decimals = -1);
+/// The rotation vector: within the ball |r| ≤ 180° (r − 360° r̂ beyond it, the same rotation).
+Vec3 rotationVectorInRange(const Vec3& qDeg, int decimals = -1);
 
 /// A product of three basic rotations, R = Rot(a0, w0 · q) Rot(a1, w1 · q) Rot(a2, w2 · q).
 class AxisProduct final : public Parametrisation {
  public:
   AxisProduct(std::string_view name, std::string_view formula,
-              std::array<Coordinate, 3> coordinates, std::array<RotationFactor, 3> factors)
-      : Parametrisation(name, formula, coordinates), factors_(factors) {}
+              std::array<Coordinate, 3> coordinates, std::array<RotationFactor, 3> factors,
+              RangeFunction range = eulerAnglesInRange)
+      : Parametrisation(name, formula, coordinates, range), factors_(factors) {}
 
   /// R by the product; ∂R/∂q_j = Σ_k w_kj · F0 ⋯ F'_k ⋯ F2 (product rule).
   Orientation orientation(const Vec3& qRad) const override;
@@ -118,7 +148,7 @@ class RotationVector final : public Parametrisation {
  public:
   RotationVector(std::string_view name, std::string_view formula,
                  std::array<Coordinate, 3> coordinates)
-      : Parametrisation(name, formula, coordinates) {}
+      : Parametrisation(name, formula, coordinates, rotationVectorInRange) {}
 
   /// ∂R/∂r_j = (r_j [r]× + [r × (I − R) e_j]×) R / θ² (Gallego & Yezzi 2015, eq. 9); for
   /// θ < 1e-4 rad, the exponential series.
@@ -140,6 +170,12 @@ const std::vector<std::reference_wrapper<const Parametrisation>>& parametrisatio
 /// The parametrisation called `name` (`intrinsic-xyz` and `extrinsic-xyz` are the paper's `xyz`
 /// and `zyx`), or nullptr.
 const Parametrisation* findParametrisation(std::string_view name);
+
+/// The parametrisations whose coordinates are keyed `keys` (`phi`, `theta`, `sigma`), in the
+/// order parametrisations() lists them: the convention a header or a scene of another convention
+/// was written for.
+std::vector<const Parametrisation*> parametrisationsWithKeys(
+    const std::array<std::string_view, 3>& keys);
 
 /// The default parametrisation, `xyz` (paper eq. 4).
 const Parametrisation& defaultParametrisation();

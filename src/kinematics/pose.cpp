@@ -20,9 +20,11 @@ PoseAnalysis analysePose(const Manipulator& m, const Parametrisation& convention
   p.dOmega = jacobianDOmega(m, p.orientation.rotation);
   p.e = angularVelocityMap(p.orientation);
   p.detC = determinantC(p.lengths);
-  p.detD = p.d.determinant();
   p.detDOmega = p.dOmega.determinant();
   p.detE = p.e.determinant();
+  // D = D_ω E (docs/MATHEMATICS.md), so det D = det E · det D_ω: computed so, det D is zero
+  // wherever det D_ω or det E is, rather than the rounding of D's own determinant there.
+  p.detD = p.detE * p.detDOmega;
   p.conditionNumber = conditionNumber(p.lengths, p.dOmega);
   p.singularity = classifySingularity(m, p.lengths, p.detDOmega, tolerance);
   p.representationSingular = std::abs(p.detE) <= tolerance.determinant;

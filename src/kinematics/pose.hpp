@@ -19,10 +19,10 @@ struct PoseAnalysis {
   Mat3 dOmega;                  ///< D_ω, row i = 2 (A_i × R B_i)ᵀ
   Mat3 e;                       ///< E with ω = E θ̇
   double detC;                  ///< 8 L1 L2 L3 (mm³)
-  double detD;                  ///< det D (mm⁶ per rad³)
+  double detD;                  ///< det D = det E · det D_ω (mm⁶ per rad³)
   double detDOmega;             ///< det D_ω (mm⁶ per rad³); det D = det E · det D_ω
   double detE;                  ///< cos θ2 for xyz and zyx
-  double conditionNumber;       ///< κ(C⁻¹ D_ω), +∞ when singular
+  double conditionNumber;       ///< κ(C⁻¹ D_ω), +∞ when singular (to working precision)
   Singularity singularity;      ///< of the manipulator, from det C and det D_ω
   bool representationSingular;  ///< the angles are singular (|det E| ≤ tolerance)
 };

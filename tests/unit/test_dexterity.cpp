@@ -47,5 +47,16 @@ TEST(ConditionNumber, IsInfiniteWhenSingular) {
   EXPECT_TRUE(std::isinf(conditionNumber(Vec3(100, 0, 100), Mat3::Identity())));
 }
 
+// κ is infinite once σ_min ≤ 2⁻⁵² σ_max (J = diag(1, 1, s) has σ_min / σ_max = s), finite above.
+TEST(ConditionNumber, IsInfiniteAtTheRoundingOfTheSvd) {
+  const Vec3 lengths(0.5, 0.5, 0.5);  // C⁻¹ = I
+  const auto kappa = [&](double s) { return conditionNumber(lengths, Vec3(1, 1, s).asDiagonal()); };
+  EXPECT_TRUE(std::isinf(kappa(std::ldexp(1.0, -52))));
+  EXPECT_TRUE(std::isinf(kappa(std::ldexp(1.0, -60))));
+  EXPECT_TRUE(std::isinf(kappa(0)));
+  EXPECT_EQ(kappa(std::ldexp(1.0, -51)), std::ldexp(1.0, 51));
+  EXPECT_EQ(kappa(1e-10), 1e10);
+}
+
 }  // namespace
 }  // namespace loci

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -168,6 +169,67 @@ TEST(Parametrisations, CoordinatesOfAwkwardRotationsGiveThemBack) {
           EXPECT_LT(q[j], 2 * std::numbers::pi) << c.name;
         }
     }
+}
+
+// Every parametrisation's documented range (docs/MATHEMATICS.md, "Coordinates' ranges"): the
+// same rotation, within the range, never −0, at random coordinates of ten turns and more.
+TEST(Parametrisations, CoordinatesInRangeAreTheSameRotationWithinTheRange) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> wide(-3600, 3600);
+  for (const Parametrisation& c : parametrisations())
+    for (int k = 0; k < 300; ++k) {
+      Vec3 q(wide(random), wide(random), wide(random));
+      if (k < 8) q = Vec3(k & 1 ? -0.0 : 360, k & 2 ? -180 : 180, k & 4 ? -540 : 720);
+      const Vec3 p = c.inRangeDeg(q);
+      EXPECT_LT((orientation(c, radians(p)).rotation - orientation(c, radians(q)).rotation).norm(),
+                1e-12)
+          << c.name << " " << q.transpose();
+      for (int j = 0; j < 3; ++j) EXPECT_FALSE(p[j] == 0 && std::signbit(p[j])) << c.name;  // no −0
+      if (c.name == "rotvec") {
+        EXPECT_LE(p.norm(), 180 * (1 + 1e-15)) << q.transpose();
+      } else if (c.name == "tilt-torsion") {
+        EXPECT_GT(p[0], -180);
+        EXPECT_LE(p[0], 180);
+        EXPECT_GE(p[1], 0);
+        EXPECT_LE(p[1], 180);
+        EXPECT_GT(p[2], -180);
+        EXPECT_LE(p[2], 180);
+      } else {
+        for (int j = 0; j < 3; ++j) {
+          EXPECT_GE(p[j], 0);
+          EXPECT_LT(p[j], 360);
+        }
+      }
+      EXPECT_LT(
+          (orientation(c, radians(c.coordinatesInRangeDeg(orientation(c, radians(q)).rotation)))
+               .rotation -
+           orientation(c, radians(q)).rotation)
+              .norm(),
+          1e-12)
+          << c.name;
+    }
+}
+
+// At the ends of the ranges, as printed: a value that would print as an open end prints as the
+// closed end; nothing else moves.
+TEST(Parametrisations, AValuePrintedAsAnOpenEndIsItsClosedEnd) {
+  const Parametrisation& xyz = *findParametrisation("xyz");
+  EXPECT_EQ(xyz.inRangeDeg(Vec3(359.9999996, -1e-12, 360), 6), Vec3(0, 0, 0));
+  EXPECT_EQ(xyz.inRangeDeg(Vec3(359.9999996, -1e-17, 720)), Vec3(359.9999996, 0, 0));
+  EXPECT_EQ(xyz.inRangeDeg(Vec3(359.9999994, -0.0, 365), 6), Vec3(359.9999994, 0, 5));
+  EXPECT_EQ(xyz.inRangeDeg(Vec3(-1e-3, 1e-3, 0), 2), Vec3(0, 1e-3, 0));  // "360.00"
+  const Parametrisation& tt = *findParametrisation("tilt-torsion");
+  EXPECT_EQ(tt.inRangeDeg(Vec3(-179.9999997, 30, 180.0000004), 6), Vec3(180, 30, 180));
+  EXPECT_EQ(tt.inRangeDeg(Vec3(-180, 180, -180)), Vec3(180, 180, 180));
+  EXPECT_EQ(tt.inRangeDeg(Vec3(10, 245.7, 20)), Vec3(-170, 360 - 245.7, 20));  // tilt −114.3°
+  EXPECT_EQ(tt.inRangeDeg(Vec3(10, -30, 20)), Vec3(-170, 30, 20));
+  EXPECT_EQ(tt.inRangeDeg(Vec3(190, 30, 540)), Vec3(-170, 30, 180));
+  const Parametrisation& rotvec = *findParametrisation("rotvec");
+  EXPECT_EQ(rotvec.inRangeDeg(Vec3(0, 180, 0)), Vec3(0, 180, 0));  // the closed ball
+  EXPECT_LT((rotvec.inRangeDeg(Vec3(0, 0, 200)) - Vec3(0, 0, -160)).norm(), 1e-13);
+  EXPECT_LT((rotvec.inRangeDeg(Vec3(0, -400, 0)) - Vec3(0, -40, 0)).norm(), 1e-13);
+  EXPECT_EQ(rotvec.inRangeDeg(Vec3(-0.0, 0, -0.0)), Vec3(0, 0, 0));
+  EXPECT_FALSE(std::signbit(rotvec.inRangeDeg(Vec3(-0.0, 0, -0.0))[0]));
 }
 
 // The inverse of every parametrisation: R(coordinatesOf(R)) = R for random rotations.

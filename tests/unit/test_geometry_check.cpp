@@ -44,5 +44,23 @@ TEST(GeometryWarnings, CollinearBasePointsAreArchitecturallySingular) {
   EXPECT_TRUE(anyContains(w, "architecturally singular")) << w[0];
 }
 
+// A design whose points all lie within 10 mm of O is most likely one written in metres: the
+// paper's in metres is warned about, once, and the paper's at 10 mm and more is not.
+TEST(GeometryWarnings, ADesignWithinTenMillimetresLooksLikeMetres) {
+  Manipulator metres = paperManipulator();
+  for (Vec3& p : metres.base) p /= 1000;
+  for (Vec3& p : metres.platform) p /= 1000;
+  const auto w = geometryWarnings(metres);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0],
+            "every |A_i| and |B_i| is under 10 mm (the largest 0.433705 mm): lengths are in mm, "
+            "and a design written in metres gives lengths a thousand times too short");
+  Manipulator small = paperManipulator();  // its largest point, |A1| = 434 mm, at 10.001 mm
+  const double scale = 10.001 / small.base[0].norm();
+  for (Vec3& p : small.base) p *= scale;
+  for (Vec3& p : small.platform) p *= scale;
+  EXPECT_TRUE(geometryWarnings(small).empty());
+}
+
 }  // namespace
 }  // namespace loci

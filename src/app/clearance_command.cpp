@@ -38,7 +38,7 @@ void runClearance(const ClearanceCommandOptions& options, std::ostream& out) {
 
   const Mat3 rotation = convention.orientation(radians(angles)).rotation;
   const Clearance c = singularityClearance(manipulator, rotation);
-  const Vec3 nearestAngles = degrees(convention.coordinatesOf(c.nearest));
+  const Vec3 nearestAngles = convention.coordinatesInRangeDeg(c.nearest);
   if (options.json) {
     nlohmann::json nearest = nullptr;
     if (c.found)
@@ -46,13 +46,12 @@ void runClearance(const ClearanceCommandOptions& options, std::ostream& out) {
                  {"quaternion", quaternionJson(c.nearest)},
                  {"rotation", matrixJson(c.nearest)},
                  {"det_D_omega", jacobianDOmega(manipulator, c.nearest).determinant()}};
-    out << nlohmann::json{{"angles_deg", vectorJson(angles)},
-                          {"convention", convention.name},
-                          {"det_D_omega", jacobianDOmega(manipulator, rotation).determinant()},
-                          {"clearance_deg", clearanceJson(c)},
-                          {"lower_bound_deg", degrees(c.lowerBound)},
-                          {"nearest", nearest}}
-               .dump()
+    out << jsonText({{"angles_deg", vectorJson(angles)},
+                     {"convention", convention.name},
+                     {"det_D_omega", jacobianDOmega(manipulator, rotation).determinant()},
+                     {"clearance_deg", clearanceJson(c)},
+                     {"lower_bound_deg", degrees(c.lowerBound)},
+                     {"nearest", nearest}})
         << '\n';
     return;
   }
@@ -64,7 +63,7 @@ void runClearance(const ClearanceCommandOptions& options, std::ostream& out) {
   }
   out << "clearance     " << clearanceText(c)
       << " (geodesic angle to the nearest orientation where det D_ω = 0)\n"
-      << "nearest       " << coordinatesText(convention, nearestAngles)
+      << "nearest       " << rotationCoordinatesText(convention, nearestAngles)
       << "; quaternion (w, x, y, z) = " << quaternionText(c.nearest) << "\n"
       << "certified     no orientation nearer than " << fixed(degrees(c.lowerBound), 9)
       << "° is singular\n";

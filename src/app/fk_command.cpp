@@ -32,11 +32,11 @@ void printHuman(std::ostream& out, const Vec3& lengths, const std::vector<FkMode
       << ", nearest the identity first; convention " << c.name << ": " << c.formula << "\n";
   for (std::size_t k = 0; k < modes.size(); ++k) {
     const PoseAnalysis& p = modes[k].pose;
-    out << "mode " << k + 1 << "        " << coordinatesText(c, p.anglesDeg) << "; quaternion "
-        << quaternionText(modes[k].mode.rotation) << "; det D_ω " << scientific(p.detDOmega)
-        << " mm⁶; singularity " << toString(p.singularity) << "; condition "
-        << (std::isfinite(p.conditionNumber) ? fixed(p.conditionNumber, 4) : "inf")
-        << "; clearance " << clearanceText(modes[k].clearance)
+    out << "mode " << k + 1 << "        " << rotationCoordinatesText(c, p.anglesDeg)
+        << "; quaternion " << quaternionText(modes[k].mode.rotation) << "; det D_ω "
+        << scientific(p.detDOmega) << " mm⁶; singularity " << toString(p.singularity)
+        << "; condition " << conditionText(p.conditionNumber) << "; clearance "
+        << clearanceText(modes[k].clearance)
         << (modes[k].mode.merged ? "; two modes meet here" : "") << "\n";
   }
 }
@@ -71,7 +71,7 @@ std::vector<FkMode> analyseModes(const Manipulator& m, const Parametrisation& c,
   }
   std::vector<FkMode> modes;
   for (const AssemblyMode& mode : found)
-    modes.push_back({mode, analysePose(m, c, degrees(c.coordinatesOf(mode.rotation))),
+    modes.push_back({mode, analysePose(m, c, c.coordinatesInRangeDeg(mode.rotation)),
                      singularityClearance(m, mode.rotation)});
   return modes;
 }
@@ -115,7 +115,7 @@ void runFk(const FkOptions& options, std::ostream& out) {
 
   const std::vector<FkMode> modes = analyseModes(manipulator, convention, lengths);
   if (options.json)
-    out << modesJson(lengths, modes, convention).dump() << '\n';
+    out << jsonText(modesJson(lengths, modes, convention)) << '\n';
   else
     printHuman(out, lengths, modes, convention);
 }

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "kinematics/clearance.hpp"
 #include "kinematics/rotation.hpp"
@@ -32,6 +33,22 @@ inline nlohmann::json numberJson(double x) {
 inline nlohmann::json quaternionJson(const Mat3& rotation) {
   const Eigen::Quaterniond q = unitQuaternion(rotation);
   return {q.w(), q.x(), q.y(), q.z()};
+}
+
+/// `j` with every −0 made +0, recursively: JSON of loci's never has a negative zero.
+inline void clearNegativeZeros(nlohmann::json& j) {
+  if (j.is_number_float()) {
+    j = j.get<double>() + 0.0;
+  } else if (j.is_structured()) {
+    for (nlohmann::json& element : j) clearNegativeZeros(element);
+  }
+}
+
+/// The text of `j` (compact, as dump() writes it), without a negative zero: every command writes
+/// its JSON through this.
+inline std::string jsonText(nlohmann::json j) {
+  clearNegativeZeros(j);
+  return j.dump();
 }
 
 /// The clearance in degrees; null when no orientation is singular.

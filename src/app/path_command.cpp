@@ -21,9 +21,7 @@ namespace loci {
 namespace {
 
 std::string timeText(double t) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.9f", t);
-  return buffer;
+  return fixed(t, 9);
 }
 
 std::string_view eventName(ModeEvent::Kind kind) {
@@ -43,22 +41,21 @@ int reportAngles(const PathFile& path, const std::string& name, const Parametris
       nearMisses.push_back({{"t", n.t},
                             {"angles_deg", vectorJson(n.anglesDeg)},
                             {"clearance_deg", degrees(n.clearance)}});
-    out << nlohmann::json{{"file", name},
-                          {"rows", path.rows.size()},
-                          {"convention", c.name},
-                          {"margin_deg", degrees(margin)},
-                          {"min_clearance_deg", degrees(r.minClearance)},
-                          {"min_clearance_t", r.minClearanceT},
-                          {"crossings", crossings},
-                          {"near_misses", nearMisses},
-                          {"clear", clear}}
-               .dump()
+    out << jsonText({{"file", name},
+                     {"rows", path.rows.size()},
+                     {"convention", c.name},
+                     {"margin_deg", degrees(margin)},
+                     {"min_clearance_deg", degrees(r.minClearance)},
+                     {"min_clearance_t", r.minClearanceT},
+                     {"crossings", crossings},
+                     {"near_misses", nearMisses},
+                     {"clear", clear}})
         << '\n';
     return clear ? kExitSuccess : kExitFailure;
   }
   out << "path          " << name << ": " << path.rows.size() << " rows of coordinates, t from "
-      << path.rows.front().t << " to " << path.rows.back().t << ", convention " << c.name << ": "
-      << c.formula << "\n";
+      << shortest(path.rows.front().t) << " to " << shortest(path.rows.back().t) << ", convention "
+      << c.name << ": " << c.formula << "\n";
   out << "clearance     least " << fixed(degrees(r.minClearance), 6)
       << "° at t = " << timeText(r.minClearanceT) << "\n";
   out << "crossings     " << r.crossings.size() << " of det D_ω = 0\n";
@@ -89,7 +86,7 @@ int reportLengths(const PathFile& path, const std::string& name, const Parametri
     throw InputError(name + ": " + e.what());
   }
   const bool clear = r.events.empty() && r.minClearance >= margin;
-  const auto anglesOf = [&](const Mat3& rotation) { return degrees(c.coordinatesOf(rotation)); };
+  const auto anglesOf = [&](const Mat3& rotation) { return c.coordinatesInRangeDeg(rotation); };
   if (json) {
     nlohmann::json events = nlohmann::json::array();
     for (const ModeEvent& e : r.events)
@@ -98,23 +95,22 @@ int reportLengths(const PathFile& path, const std::string& name, const Parametri
                         {"angles_deg", vectorJson(anglesOf(e.rotation))},
                         {"quaternion", quaternionJson(e.rotation)},
                         {"det_D_omega", jacobianDOmega(m, e.rotation).determinant()}});
-    out << nlohmann::json{{"file", name},
-                          {"rows", path.rows.size()},
-                          {"convention", c.name},
-                          {"margin_deg", degrees(margin)},
-                          {"mode", mode + 1},
-                          {"modes_at_start", r.modesAtStart},
-                          {"rows_followed", r.rotations.size()},
-                          {"min_clearance_deg", degrees(r.minClearance)},
-                          {"min_clearance_t", r.minClearanceT},
-                          {"mode_events", events},
-                          {"clear", clear}}
-               .dump()
+    out << jsonText({{"file", name},
+                     {"rows", path.rows.size()},
+                     {"convention", c.name},
+                     {"margin_deg", degrees(margin)},
+                     {"mode", mode + 1},
+                     {"modes_at_start", r.modesAtStart},
+                     {"rows_followed", r.rotations.size()},
+                     {"min_clearance_deg", degrees(r.minClearance)},
+                     {"min_clearance_t", r.minClearanceT},
+                     {"mode_events", events},
+                     {"clear", clear}})
         << '\n';
     return clear ? kExitSuccess : kExitFailure;
   }
   out << "path          " << name << ": " << path.rows.size() << " rows of lengths, t from "
-      << path.rows.front().t << " to " << path.rows.back().t << "\n";
+      << shortest(path.rows.front().t) << " to " << shortest(path.rows.back().t) << "\n";
   out << "mode          " << mode + 1 << " of the " << r.modesAtStart
       << " assembly modes at the first row, followed through " << r.rotations.size()
       << " rows; convention " << c.name << "\n";
@@ -127,7 +123,7 @@ int reportLengths(const PathFile& path, const std::string& name, const Parametri
         << (e.kind == ModeEvent::Kind::Lost
                 ? "the mode is lost: it meets another at a fold and no orientation continues it"
                 : "the mode passes a singularity (det D_ω = 0)")
-        << "  " << coordinatesText(c, anglesOf(e.rotation)) << "\n";
+        << "  " << rotationCoordinatesText(c, anglesOf(e.rotation)) << "\n";
   out << (clear ? "clear         the mode keeps clear of the singularity loci by the margin at "
                   "every row\n"
                 : "not clear     the mode meets the singularity loci or comes within the margin\n");

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -45,9 +46,8 @@ void printMatrix(std::ostream& out, const char* name, const Mat3& m) {
   for (int i = 0; i < 3; ++i) {
     out << (i == 0 ? name : "        ");
     for (int j = 0; j < 3; ++j) {
-      char buffer[32];
-      std::snprintf(buffer, sizeof buffer, " %14.6e", m(i, j));
-      out << buffer;
+      const std::string number = scientific(m(i, j));
+      out << std::string(15 - std::min<std::size_t>(number.size(), 14), ' ') << number;
     }
     out << '\n';
   }
@@ -66,9 +66,7 @@ void printHuman(std::ostream& out, const PoseAnalysis& p, const Parametrisation&
       << "det E = " << fixed(p.detE, 6) << ")\n";
   out << "normalised    " << fixed(normalizedDetDOmega(m, p.detDOmega), 6)
       << "  (det D_ω / Π 2|Aᵢ||Bᵢ|, within [−1, 1])\n";
-  out << "condition     "
-      << (std::isfinite(p.conditionNumber) ? fixed(p.conditionNumber, 4) : "inf")
-      << "  (of J = C⁻¹ D_ω)\n";
+  out << "condition     " << conditionText(p.conditionNumber) << "  (of J = C⁻¹ D_ω)\n";
   out << "singularity   " << toString(p.singularity)
       << (p.representationSingular ? "; the angles are singular here (det E = 0)" : "") << "\n";
   printMatrix(out, "C       ", p.c);
@@ -118,7 +116,7 @@ void runPose(const PoseOptions& options, std::ostream& out) {
       analysePose(manipulator, convention, angles,
                   {.length = options.tolerance, .determinant = options.tolerance});
   if (options.json)
-    out << poseJson(p, convention, manipulator).dump() << '\n';
+    out << jsonText(poseJson(p, convention, manipulator)) << '\n';
   else
     printHuman(out, p, convention, manipulator);
 }

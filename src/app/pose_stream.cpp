@@ -11,7 +11,9 @@
 #include <utility>
 
 #include "app/fk_command.hpp"
+#include "app/json_output.hpp"
 #include "io/input_error.hpp"
+#include "io/path_csv.hpp"
 #include "io/text_lines.hpp"
 #include "kinematics/pose.hpp"
 #include "kinematics/rotation.hpp"
@@ -47,6 +49,11 @@ class Triples {
       if (first && fields.size() == 3 && fields[0] == names_[0] && fields[1] == names_[1] &&
           fields[2] == names_[2])
         continue;  // the header
+      if (first && !positive_)
+        if (const std::string guess = conventionLookalike(fields); !guess.empty())
+          throw InputError(lines_->where() + "the header '" + std::string(*text) + "' is not '" +
+                           names_[0] + "," + names_[1] + "," + names_[2] +
+                           "' (the coordinates of the convention given)" + guess);
       if (fields.size() != 3)
         throw InputError(lines_->where() + std::to_string(fields.size()) + " field" +
                          (fields.size() == 1 ? "" : "s") + ", expected three: " + names_[0] + "," +
@@ -258,7 +265,7 @@ void streamForwardPositions(const StreamInput& input, const Manipulator& m,
     }
     std::string& line = lines.text();
     if (input.json) {
-      line += modesJson(*lengths, modes, c).dump();
+      line += jsonText(modesJson(*lengths, modes, c));
     } else {
       appendNumber(line, (*lengths)[0]);
       appendCsv(line, {(*lengths)[1], (*lengths)[2], static_cast<double>(modes.size())});

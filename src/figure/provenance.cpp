@@ -9,8 +9,9 @@
 namespace loci {
 namespace {
 
-/// A number as the shortest text that reads back to the same double.
+/// A number as the shortest text that reads back to the same double; −0 as "0".
 std::string number(double x) {
+  x += 0.0;
   char text[32];
   for (int digits = 6; digits <= 17; ++digits) {
     std::snprintf(text, sizeof text, "%.*g", digits, x);

@@ -20,6 +20,19 @@ std::string joined(const std::vector<std::string>& names) {
 
 }  // namespace
 
+std::string conventionLookalike(const std::vector<std::string_view>& names) {
+  if (names.size() != 3) return "";
+  const std::vector<const Parametrisation*> found =
+      parametrisationsWithKeys({names[0], names[1], names[2]});
+  if (found.empty()) return "";
+  std::string text = "; it looks like --convention " + std::string(found.front()->name);
+  if (found.size() > 1)
+    text += " (or any of the " + std::to_string(found.size() - 1) +
+            " other conventions with coordinates " + std::string(names[0]) + "," +
+            std::string(names[1]) + "," + std::string(names[2]) + ")";
+  return text;
+}
+
 PathFile parsePathCsv(std::istream& in, const std::string& name, const Parametrisation& c) {
   std::vector<std::string> coordinates{"t"}, lengths{"t", "L1", "L2", "L3"};
   for (const Coordinate& k : c.coordinates) coordinates.emplace_back(k.key);
@@ -41,7 +54,10 @@ PathFile parsePathCsv(std::istream& in, const std::string& name, const Parametri
         throw InputError(where + "the header '" + std::string(*text) + "' is neither '" +
                          joined(coordinates) + "' (coordinates of convention " +
                          std::string(c.name) + ", degrees) nor '" + joined(lengths) +
-                         "' (lengths, mm)");
+                         "' (lengths, mm)" +
+                         (header.size() == 4 && header[0] == "t"
+                              ? conventionLookalike({header[1], header[2], header[3]})
+                              : ""));
       }
       continue;
     }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <istream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "kinematics/parametrisation.hpp"
@@ -35,6 +36,11 @@ inline constexpr double kMaxPathLength = 1e9;
 /// ±kMaxPathAngle or kMaxPathLength, lengths > 0, t increasing, two rows at least. Throws
 /// InputError naming `name` and the line otherwise.
 PathFile parsePathCsv(std::istream& in, const std::string& name, const Parametrisation& c);
+
+/// For a header of coordinates' names: "; it looks like --convention NAME" (and how many others
+/// share these names) when some parametrisation has them, from the table of parametrisations;
+/// "" otherwise.
+std::string conventionLookalike(const std::vector<std::string_view>& names);
 
 /// parsePathCsv of a file; InputError when it cannot be read.
 PathFile readPathCsv(const std::filesystem::path& file, const Parametrisation& c);

@@ -73,7 +73,7 @@ std::optional<double> parseNumber(std::string_view text) {
 
 void appendNumber(std::string& out, double x) {
   char buffer[32];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, x);
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, x + 0.0);  // −0 → 0
   out.append(buffer, error == std::errc() ? end : buffer);
 }
 

@@ -46,7 +46,7 @@ std::vector<std::string_view> splitFields(std::string_view line);
 /// leading '+' allowed); nullopt when it is not one.
 std::optional<double> parseNumber(std::string_view text);
 
-/// Appends the shortest text that reads back as x (std::to_chars).
+/// Appends the shortest text that reads back as x (std::to_chars); −0 as "0".
 void appendNumber(std::string& out, double x);
 
 }  // namespace loci

@@ -73,9 +73,9 @@ std::string encodeCurvesCsv(vtkPolyData* curves) {
       double x[3];
       curves->GetPoint(p, x);
       std::snprintf(row, sizeof row, "%lld,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n",
-                    static_cast<long long>(cell), field.c_str(), level, x[0], x[1],
-                    lengths[0]->GetTuple1(p), lengths[1]->GetTuple1(p), lengths[2]->GetTuple1(p),
-                    kind);
+                    static_cast<long long>(cell), field.c_str(), level + 0.0, x[0] + 0.0,
+                    x[1] + 0.0, lengths[0]->GetTuple1(p) + 0.0, lengths[1]->GetTuple1(p) + 0.0,
+                    lengths[2]->GetTuple1(p) + 0.0, kind);  // + 0.0: −0 written as 0
       csv += row;
     }
   }

@@ -37,6 +37,32 @@ TEST(PathCsv, ReadsLengthsAndTheHeadersOfOtherConventions) {
   EXPECT_THROW(parse("t,r1,r2,r3\n0,1,2,3\n1,2,3,4\n", "xyz"), InputError);
 }
 
+// A header of another convention's coordinates names the convention it looks like, from the
+// table of parametrisations.
+TEST(PathCsv, AHeaderOfAnotherConventionSaysWhichItLooksLike) {
+  const auto message = [&](const std::string& text, const char* convention) {
+    try {
+      parse(text, convention);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("t,phi,theta,sigma\n0,1,2,3\n1,2,3,4\n", "xyz"),
+            "path.csv:1: the header 't,phi,theta,sigma' is neither 't,theta1,theta2,theta3' "
+            "(coordinates of convention xyz, degrees) nor 't,L1,L2,L3' (lengths, mm); it looks "
+            "like --convention tilt-torsion");
+  EXPECT_NE(message("t,r1,r2,r3\n0,1,2,3\n1,2,3,4\n", "zyx")
+                .find("; it looks like --convention "
+                      "rotvec"),
+            std::string::npos);
+  EXPECT_NE(message("t,theta1,theta2,theta3\n0,1,2,3\n1,2,3,4\n", "rotvec")
+                .find("; it looks like --convention xyz (or any of the 23 other conventions "
+                      "with coordinates theta1,theta2,theta3)"),
+            std::string::npos);
+  EXPECT_EQ(message("t,a,b,c\n0,1,2,3\n1,2,3,4\n", "xyz").find("looks like"), std::string::npos);
+}
+
 TEST(PathCsv, NamesTheFileAndLineOfWhatItRefuses) {
   try {
     parse("t,theta1,theta2,theta3\n\n# note\n0,1,2,3\n1,2,x,4\n");

@@ -98,9 +98,10 @@ CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options) {
       "--format", options.formats,
       "Comma-separated formats to write each figure in: png, pdf, svg (default png); "
       "PDF and SVG keep curves and text as vectors");
-  render->add_option("--data", options.dataDir,
-                     "Also write DIR/NAME.vti (the sampled fields), DIR/NAME.vtp (the curves) and, for a "
-                     "plane, DIR/NAME.csv (the curves' vertices)");
+  render->add_option(
+      "--data", options.dataDir,
+      "Also write DIR/NAME.vti (the sampled fields), DIR/NAME.vtp (the curves) and, for a "
+      "plane, DIR/NAME.csv (the curves' vertices)");
   render->add_option("-j,--jobs", options.jobs, "Render N scenes at a time, in N processes")
       ->check(CLI::Range(1, 64));
   render
@@ -298,7 +299,9 @@ int runRender(const RenderOptions& options) {
   std::snprintf(summary, sizeof summary, "loci render: %zu of %zu figures written to %s in %.2f s",
                 done - failed, scenes.size() + badScenes, options.outputDir.c_str(), seconds);
   std::cerr << summary;
-  if (failed + badScenes > 0) std::cerr << "; " << failed + badScenes << " failed";
+  // A scene refused as bad input (exit 2) is told apart from one that failed while rendering.
+  if (badScenes > 0) std::cerr << "; " << badScenes << " refused (bad input)";
+  if (failed > 0) std::cerr << "; " << failed << " failed";
   if (shard)
     std::cerr << " (shard " << shard->index << " of " << shard->count << ", " << share.size()
               << " of " << options.scenes.size() << " scenes)";

@@ -55,6 +55,31 @@ std::optional<std::string> scripted(const std::string& text, int shift) {
 
 }  // namespace
 
+std::optional<MarkupProblem> markupProblem(std::string_view markup) {
+  std::vector<std::size_t> open;  // the literal `{`s not closed yet
+  for (std::size_t k = 0; k < markup.size(); ++k) {
+    const char c = markup[k];
+    if ((c == '_' || c == '^') && k + 1 < markup.size() && markup[k + 1] == '{') {
+      const std::size_t close = markup.find_first_of("{}", k + 2);
+      const std::string run = std::string(1, c) + "{";
+      if (close == std::string_view::npos)
+        return MarkupProblem{k, "'" + run + "' is never closed by '}'"};
+      if (markup[close] == '{')
+        return MarkupProblem{close, "'{' inside '" + run +
+                                        "…}': a sub- or superscript holds no "
+                                        "braces (they do not nest)"};
+      k = close;
+    } else if (c == '{') {
+      open.push_back(k);
+    } else if (c == '}') {
+      if (open.empty()) return MarkupProblem{k, "'}' closes no '{' or '_{' or '^{'"};
+      open.pop_back();
+    }
+  }
+  if (!open.empty()) return MarkupProblem{open.front(), "'{' is never closed by '}'"};
+  return std::nullopt;
+}
+
 std::vector<TextRun> parseMarkup(std::string_view markup) {
   std::vector<TextRun> runs;
   const auto add = [&](std::string_view text, int shift) {

@@ -506,6 +506,34 @@ void readPanel(const toml::table& t, const std::string& path, const Scene& scene
   });
 }
 
+/// The number of UTF-8 code points in `text` (toml++ counts columns in code points).
+std::size_t codePoints(std::string_view text) {
+  return static_cast<std::size_t>(
+      std::count_if(text.begin(), text.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+}
+
+/// A string drawn as markup (figure/markup.hpp) whose braces do not balance is refused, at the
+/// line and column of the offending character. The column is exact for a string on one line
+/// written without escapes (its source as long as its text and two quotes); otherwise the
+/// string's own position is given, and the character's place in it.
+void checkMarkup(const toml::node& node, std::string_view key, TomlDiagnostics& d) {
+  const std::string text = node.value<std::string>().value_or("");
+  const std::optional<MarkupProblem> problem = markupProblem(text);
+  if (!problem) return;
+  const toml::source_region& at = node.source();
+  const std::size_t before = codePoints(std::string_view(text).substr(0, problem->offset));
+  const bool verbatim =
+      at.begin.line == at.end.line && at.end.column - at.begin.column == codePoints(text) + 2;
+  toml::source_region where = at;
+  std::string place;
+  if (verbatim)
+    where.begin.column = static_cast<toml::source_index>(at.begin.column + 1 + before);
+  else
+    place = " (character " + std::to_string(before + 1) + " of the string)";
+  d.error(where, std::string(key) + ": unbalanced markup" + place + ": " + problem->message +
+                     " in \"" + text + "\" (scenes/README.md, \"Markup\")");
+}
+
 /// The height a scene needs, for a message: sizes above 8000 pixels are not allowed.
 std::string heightText(double needed) {
   if (!(needed <= 8000))  // nan too
@@ -522,6 +550,8 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
   scene.file = file.string();
   scene.name = file.stem().string();
   scene.title = root["title"].value<std::string>().value_or("");
+  if (const toml::node* title = root.get("title"); title && title->is_string())
+    checkMarkup(*title, "title", d);
 
   if (const toml::node* c = root.get("convention"); c && c->is_string()) {
     const std::string name = c->value<std::string>().value_or("");

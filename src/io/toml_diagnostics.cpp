@@ -1,12 +1,82 @@
 /// @file toml_diagnostics.cpp
 #include "io/toml_diagnostics.hpp"
 
+#include <cctype>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "io/input_error.hpp"
 
 namespace loci {
+namespace {
+
+bool isWordByte(char c) {
+  const auto u = static_cast<unsigned char>(c);
+  return std::isalnum(u) || c == '_' || c == '-' || c == '.' || c == '+' || u >= 0x80;
+}
+
+/// Where toml++ failed inside a bare word written as a value (`fixed = theta1`, `fields =
+/// [det_D]`): the message that a string needs quotes, at the word's column; nullopt for any other
+/// syntax error. toml++'s columns count code points.
+std::optional<std::string> bareWordMessage(std::string_view text, const toml::parse_error& e,
+                                           const std::string& file) {
+  // A value toml++ could not read as a value, a boolean or inf/nan (a word's first letter picks
+  // which); not a table header's or a key's error.
+  const std::string_view description = e.description();
+  if (!description.starts_with("Error while parsing value:") &&
+      !description.starts_with("Error while parsing boolean:") &&
+      !description.starts_with("Error while parsing floating-point:"))
+    return std::nullopt;
+  const toml::source_position& at = e.source().begin;
+  if (at.line == 0 || at.column == 0) return std::nullopt;
+  std::size_t start = 0;
+  for (toml::source_index n = 1; n < at.line; ++n) {
+    start = text.find('\n', start);
+    if (start == std::string_view::npos) return std::nullopt;
+    ++start;
+  }
+  std::string_view line = text.substr(start, text.find('\n', start) - start);
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  std::size_t b = 0;  // the first byte of the error's column
+  for (toml::source_index column = 1; column < at.column && b < line.size(); ++column) {
+    ++b;                                                      // past a code point's lead byte
+    while (b < line.size() && (line[b] & 0xC0) == 0x80) ++b;  // and its continuation bytes
+  }
+  if (b >= line.size() || !isWordByte(line[b])) {
+    if (b == 0) return std::nullopt;
+    --b;
+  }
+  if (!isWordByte(line[b])) return std::nullopt;
+  std::size_t first = b, end = b;
+  while (first > 0 && isWordByte(line[first - 1])) --first;
+  while (end < line.size() && isWordByte(line[end])) ++end;
+  const std::string_view word = line.substr(first, end - first);
+  const auto lead = static_cast<unsigned char>(word.front());
+  if (!(std::isalpha(lead) || lead >= 0x80) || word == "true" || word == "false" || word == "inf" ||
+      word == "nan")
+    return std::nullopt;
+  std::size_t before = first;  // what comes before the word: `=`, `[` or `,`
+  while (before > 0 && (line[before - 1] == ' ' || line[before - 1] == '\t')) --before;
+  std::size_t after = end;
+  while (after < line.size() && (line[after] == ' ' || line[after] == '\t')) ++after;
+  if (before == 0 || std::string_view("=[,").find(line[before - 1]) == std::string_view::npos ||
+      (after < line.size() && std::string_view("#,]}").find(line[after]) == std::string_view::npos))
+    return std::nullopt;
+  std::string shown = "\"" + std::string(word) + "\"";
+  if (line[before - 1] == '=') {
+    std::string_view key = line.substr(0, before - 1);
+    while (!key.empty() && (key.front() == ' ' || key.front() == '\t')) key.remove_prefix(1);
+    while (!key.empty() && (key.back() == ' ' || key.back() == '\t')) key.remove_suffix(1);
+    shown = std::string(key) + " = " + shown;
+  }
+  std::size_t column = 1;
+  for (std::size_t k = 0; k < first; ++k) column += (line[k] & 0xC0) != 0x80;
+  return file + ":" + std::to_string(at.line) + ":" + std::to_string(column) +
+         ": a string value needs quotes: " + shown;
+}
+
+}  // namespace
 
 std::string TomlDiagnostics::read() const {
   std::error_code ec;
@@ -37,6 +107,8 @@ toml::table TomlDiagnostics::parseText(std::string_view text) const {
   try {
     return toml::parse(text, file_.string());
   } catch (const toml::parse_error& e) {
+    if (const std::optional<std::string> m = bareWordMessage(text, e, file_.string()))
+      throw InputError(*m);
     throw InputError(location(e.source().begin) +
                      ": syntax error: " + std::string(e.description()));
   }

@@ -162,6 +162,9 @@ TEST_F(RenderCli, ABadSceneDoesNotStopTheOthersAndExitsTwo) {
             std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("1 of 2 figures written"), std::string::npos) << r.err;
+  // Refused as bad input, not failed: the summary tells the two apart.
+  EXPECT_NE(r.err.find(" s; 1 refused (bad input)\n"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("failed"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(dir_ / "good_small.png"));
   EXPECT_EQ(slurp(kept), "an earlier, good figure");  // nothing good is overwritten
 }

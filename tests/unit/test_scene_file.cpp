@@ -299,6 +299,51 @@ fields = ["det_D_omega"]
       << message;
 }
 
+// A title's markup that does not balance is refused at its character's line and column (code
+// points, as TOML counts them); where the string's source is not its text (an escape), at the
+// string, with the character's place in it.
+TEST(SceneFile, UnbalancedMarkupInTheTitleIsRefusedWhereItIs) {
+  const std::string rest =
+      "\n[plane]\nfixed = \"theta1\"\nvalue = 0\n[[panels]]\nkind = "
+      "\"surface\"\nfields = [\"det_D\"]\n";
+  EXPECT_EQ(parseError("title = \"θ₁ = 30°: D_{omega\"" + rest),
+            "test.toml:1:21: title: unbalanced markup: '_{' is never closed by '}' in \"θ₁ = "
+            "30°: D_{omega\" (scenes/README.md, \"Markup\")");
+  EXPECT_NE(parseError("\n  title = 'L_{1}}'" + rest)
+                .find("test.toml:2:17: title: unbalanced "
+                      "markup: '}' closes no"),
+            std::string::npos)
+      << parseError("\n  title = 'L_{1}}'" + rest);
+  EXPECT_NE(parseError("title = \"\\u03b8 D_{x\"" + rest)
+                .find("test.toml:1:9: title: unbalanced markup (character 4 of the string): '_{'"),
+            std::string::npos)
+      << parseError("title = \"\\u03b8 D_{x\"" + rest);
+  EXPECT_EQ(parseError("title = \"det D_{ω} = 0, {u, v}\"" + rest), "");
+}
+
+// A bare word where a value belongs is a string without its quotes, and said so; any other
+// syntax error keeps toml++'s words.
+TEST(SceneFile, ABareWordIsAStringThatNeedsQuotes) {
+  const std::string panels = "[[panels]]\nkind = \"surface\"\nfields = [\"det_D\"]\n";
+  EXPECT_EQ(parseError("[plane]\nfixed = theta1\nvalue = 0\n" + panels),
+            "test.toml:2:9: a string value needs quotes: fixed = \"theta1\"");
+  EXPECT_EQ(parseError("[plane]\n  fixed=xyz  # the axis\nvalue = 0\n" + panels),
+            "test.toml:2:9: a string value needs quotes: fixed = \"xyz\"");
+  EXPECT_EQ(parseError("convention = rotvec\n[plane]\nfixed = \"r1\"\nvalue = 0\n" + panels),
+            "test.toml:1:14: a string value needs quotes: convention = \"rotvec\"");
+  EXPECT_EQ(parseError("[plane]\nfixed = \"theta1\"\nvalue = 0\n[[panels]]\nkind = "
+                       "\"surface\"\nfields = [det_D]\n"),
+            "test.toml:6:11: a string value needs quotes: \"det_D\"");
+  EXPECT_EQ(parseError("[plane]\nfixed = \"theta1\"\nvalue = 0\n[[panels]]\nkind = "
+                       "\"surface\"\nfields = [\"det_D\", nope]\n"),
+            "test.toml:6:20: a string value needs quotes: \"nope\"");
+  // Not bare words: a number gone wrong, a boolean, a table header.
+  EXPECT_EQ(parseError("[plane\n").find("a string value needs quotes"), std::string::npos);
+  EXPECT_NE(parseError("[plane]\nvalue = 3x\n").find("test.toml:2:"), std::string::npos);
+  EXPECT_EQ(parseError("[plane]\nvalue = 3x\n").find("needs quotes"), std::string::npos);
+  EXPECT_EQ(parseError("title = D_{ω}\n").find("needs quotes"), std::string::npos);
+}
+
 // A key of one kind written in a panel of another is named for what it is.
 TEST(SceneFile, AKeyOfAnotherKindIsNamedAsSuch) {
   const std::string message = parseError(R"(

@@ -151,8 +151,10 @@ add_executable(loci
   app/path_command.cpp
   app/pose_command.cpp
   app/pose_stream.cpp
-  app/render_command.cpp)
-target_compile_definitions(loci PRIVATE LOCI_VERSION="${PROJECT_VERSION}")
+  app/render_command.cpp
+  app/schema_command.cpp
+  app/subcommands.cpp)
+target_compile_definitions(loci PRIVATE LOCI_VERSION="${PROJECT_VERSION}" LOCI_WITH_RENDERER)
 target_link_libraries(loci PRIVATE loci_io loci_batch CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(loci PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -112,6 +112,18 @@ file(GLOB LOCI_BAD_CASES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/bad/manipulators/*.toml
   ${CMAKE_CURRENT_SOURCE_DIR}/bad/paths/*.csv
   ${CMAKE_CURRENT_SOURCE_DIR}/bad/args/*.args)
+# The subcommands' names, read from the rows of their table (src/app/subcommands.cpp), for the
+# cases whose message lists them ({subcommands} in an expect-message line).
+file(STRINGS ${PROJECT_SOURCE_DIR}/src/app/subcommands.cpp LOCI_SUBCOMMAND_ROWS
+  REGEX "^ *Subcommand{\"[a-z-]+\"")
+set(LOCI_SUBCOMMANDS "")
+foreach(row ${LOCI_SUBCOMMAND_ROWS})
+  string(REGEX MATCH "Subcommand{\"([a-z-]+)\"" name "${row}")
+  list(APPEND LOCI_SUBCOMMANDS ${CMAKE_MATCH_1})
+endforeach()
+list(JOIN LOCI_SUBCOMMANDS ", " LOCI_SUBCOMMANDS)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/app/subcommands.cpp)
 foreach(case ${LOCI_BAD_CASES})
   get_filename_component(kind ${case} DIRECTORY)
   get_filename_component(kind ${kind} NAME)
@@ -120,7 +132,7 @@ foreach(case ${LOCI_BAD_CASES})
     COMMAND ${CMAKE_COMMAND} -DLOCI=$<TARGET_FILE:loci> -DCASE=${case}
       -DOUT=${PROJECT_BINARY_DIR}/bad-cases/${kind}.${name}
       -DSCENES=${PROJECT_SOURCE_DIR}/scenes -DFIGURES=${PROJECT_SOURCE_DIR}/figures
-      -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/bad
+      -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/bad "-DSUBCOMMANDS=${LOCI_SUBCOMMANDS}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/bad/run_case.cmake)
   set_tests_properties(bad.${kind}.${name} PROPERTIES LABELS bad)
 endforeach()

@@ -2,33 +2,38 @@
 #include "app/clearance_command.hpp"
 
 #include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "app/arguments.hpp"
+#include "app/cli.hpp"
 #include "app/json_output.hpp"
+#include "app/subcommand.hpp"
 #include "app/text_output.hpp"
 #include "kinematics/clearance.hpp"
 #include "kinematics/jacobians.hpp"
 
 namespace loci {
 
-CLI::App& addClearanceCommand(CLI::App& app, ClearanceCommandOptions& options) {
-  CLI::App* clearance = app.add_subcommand(
-      "clearance",
-      "Distance to singularity: the geodesic angle from a pose to the nearest orientation "
-      "where det D_ω = 0, found globally (README, \"Clearance\")");
+SubcommandRun clearanceCommand(CLI::App& command) {
+  auto options = std::make_shared<ClearanceCommandOptions>();
+  CLI::App* clearance = &command;
   clearance
-      ->add_option("angles", options.angles,
+      ->add_option("angles", options->angles,
                    "The three coordinates in degrees: θ1 θ2 θ3 (r1 r2 r3 for rotvec)")
       ->required()
       ->expected(3);
-  clearance->add_option("--convention", options.convention,
+  clearance->add_option("--convention", options->convention,
                         "Orientation convention (default xyz; as for pose)");
   clearance->add_option(
-      "--manipulator", options.manipulatorFile,
+      "--manipulator", options->manipulatorFile,
       "Manipulator TOML file (base, platform; mm); default: the paper's geometry");
-  clearance->add_flag("--json", options.json, "Print one JSON object");
-  return *clearance;
+  clearance->add_flag("--json", options->json, "Print one JSON object");
+  return [options] {
+    runClearance(*options, std::cout);
+    return kExitSuccess;
+  };
 }
 
 void runClearance(const ClearanceCommandOptions& options, std::ostream& out) {

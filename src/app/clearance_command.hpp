@@ -8,10 +8,6 @@
 #include <string>
 #include <vector>
 
-namespace CLI {
-class App;
-}
-
 namespace loci {
 
 struct ClearanceCommandOptions {
@@ -20,9 +16,6 @@ struct ClearanceCommandOptions {
   std::optional<std::string> manipulatorFile;
   bool json = false;
 };
-
-/// Adds the `clearance` subcommand to `app`, filling `options`.
-CLI::App& addClearanceCommand(CLI::App& app, ClearanceCommandOptions& options);
 
 /// Runs it; throws InputError for bad input.
 void runClearance(const ClearanceCommandOptions& options, std::ostream& out);

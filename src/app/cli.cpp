@@ -5,19 +5,11 @@
 #include <exception>
 #include <iostream>
 #include <string>
+#include <vector>
 
-#include "app/clearance_command.hpp"
-#include "app/compare_command.hpp"
-#include "app/fk_command.hpp"
-#include "app/info_command.hpp"
-#include "app/merge_command.hpp"
-#include "app/path_command.hpp"
-#include "app/pose_command.hpp"
-#include "app/render_command.hpp"
+#include "app/subcommand.hpp"
 #include "batch/stop_signals.hpp"
 #include "io/input_error.hpp"
-#include "io/scene_file.hpp"
-#include "render/panel_kinds.hpp"
 
 namespace loci {
 
@@ -28,32 +20,20 @@ int runCli(int argc, char** argv) {
   app.set_version_flag("--version", "loci " LOCI_VERSION);
   app.require_subcommand(1);
 
-  PoseOptions pose;
-  CLI::App& poseCommand = addPoseCommand(app, pose);
-  FkOptions fk;
-  CLI::App& fkCommand = addFkCommand(app, fk);
-  ClearanceCommandOptions clearance;
-  CLI::App& clearanceCommand = addClearanceCommand(app, clearance);
-  PathOptions path;
-  CLI::App& pathCommand = addPathCommand(app, path);
-  CompareOptions compare;
-  CLI::App& compareCommand = addCompareCommand(app, compare);
-  RenderOptions render;
-  CLI::App& renderCommand = addRenderCommand(app, render);
-  InfoOptions info;
-  CLI::App& infoCommand = addInfoCommand(app, info);
-  MergeOptions merge;
-  CLI::App& mergeCommand = addMergeCommand(app, merge);
-  CLI::App& schemaCommand = *app.add_subcommand(
-      "schema", "Print the scene file schema (every key, its type, default and meaning)");
+  // One CLI11 subcommand a row of the table, and what runs it.
+  std::vector<std::pair<CLI::App*, SubcommandRun>> commands;
+  for (const Subcommand& row : subcommands()) {
+    CLI::App* command = app.add_subcommand(std::string(row.name), std::string(row.description));
+    commands.emplace_back(command, row.define ? row.define(*command) : SubcommandRun{});
+  }
 
   // CLI11 would call an unknown first word a stray positional; name it for what it is.
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
     bool found = false;
-    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
-      found = found || sub->get_name() == argv[1];
-      known += (known.empty() ? "" : ", ") + sub->get_name();
+    for (const Subcommand& row : subcommands()) {
+      found = found || row.name == argv[1];
+      known += (known.empty() ? "" : ", ") + std::string(row.name);
     }
     if (!found) {
       std::cerr << "loci: unknown subcommand '" << argv[1] << "' (known: " << known << ")\n"
@@ -79,15 +59,8 @@ int runCli(int argc, char** argv) {
   installStopHandlers();  // before any output is written
   try {
     int status = kExitSuccess;
-    if (poseCommand.parsed()) runPose(pose, std::cout);
-    if (fkCommand.parsed()) runFk(fk, std::cout);
-    if (clearanceCommand.parsed()) runClearance(clearance, std::cout);
-    if (pathCommand.parsed()) status = runPath(path, std::cout);
-    if (schemaCommand.parsed()) std::cout << sceneSchemaMarkdown(panelKinds());
-    if (renderCommand.parsed()) status = runRender(render);
-    if (compareCommand.parsed()) status = runCompare(compare);
-    if (infoCommand.parsed()) runInfo(info, std::cout);
-    if (mergeCommand.parsed()) status = runMerge(merge, std::cout);
+    for (const auto& [command, run] : commands)
+      if (command->parsed()) status = run();
     std::cout.flush();
     if (!std::cout) {
       std::cerr << "loci: cannot write to standard output\n";

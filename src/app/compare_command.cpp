@@ -5,24 +5,26 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "app/cli.hpp"
+#include "app/subcommand.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "render/png_image.hpp"
 
 namespace loci {
 
-CLI::App& addCompareCommand(CLI::App& app, CompareOptions& options) {
-  CLI::App* compare = app.add_subcommand(
-      "compare", "Compare a rendered PNG with its baseline: exit 0 if they match, 1 if not");
-  compare->add_option("image", options.image, "The rendered PNG")->required();
-  compare->add_option("baseline", options.baseline, "The baseline PNG")->required();
-  compare->add_option("--threshold", options.threshold,
+SubcommandRun compareCommand(CLI::App& command) {
+  auto options = std::make_shared<CompareOptions>();
+  CLI::App* compare = &command;
+  compare->add_option("image", options->image, "The rendered PNG")->required();
+  compare->add_option("baseline", options->baseline, "The baseline PNG")->required();
+  compare->add_option("--threshold", options->threshold,
                       "Largest share of changed pixels allowed in any 20 x 20 window "
                       "(default 0.02)");
-  compare->add_option("--diff", options.diff, "Write a picture of the difference (PNG)");
-  return *compare;
+  compare->add_option("--diff", options->diff, "Write a picture of the difference (PNG)");
+  return [options] { return runCompare(*options); };
 }
 
 int runCompare(const CompareOptions& options) {

@@ -5,10 +5,6 @@
 #include <optional>
 #include <string>
 
-namespace CLI {
-class App;
-}
-
 namespace loci {
 
 struct CompareOptions {
@@ -16,8 +12,6 @@ struct CompareOptions {
   double threshold = 0.02;  ///< tests/README.md gives the measurements behind it
   std::optional<std::string> diff;
 };
-
-CLI::App& addCompareCommand(CLI::App& app, CompareOptions& options);
 
 /// 0 when the images match within the threshold, 1 when they differ; bad files throw
 /// InputError (exit status 2).

@@ -5,12 +5,16 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "app/arguments.hpp"
+#include "app/cli.hpp"
 #include "app/json_output.hpp"
 #include "app/pose_stream.hpp"
+#include "app/subcommand.hpp"
 #include "app/text_output.hpp"
 #include "io/input_error.hpp"
 #include "kinematics/clearance.hpp"
@@ -76,21 +80,24 @@ std::vector<FkMode> analyseModes(const Manipulator& m, const Parametrisation& c,
   return modes;
 }
 
-CLI::App& addFkCommand(CLI::App& app, FkOptions& options) {
-  CLI::App* fk = app.add_subcommand(
-      "fk", "Forward position: every orientation (assembly mode) with the given actuator lengths");
-  fk->add_option("lengths", options.lengths,
+SubcommandRun fkCommand(CLI::App& command) {
+  auto options = std::make_shared<FkOptions>();
+  CLI::App* fk = &command;
+  fk->add_option("lengths", options->lengths,
                  "The three actuator lengths in mm: L1 L2 L3; or, for lengths a line, - "
                  "(standard input) or a file of lines L1,L2,L3")
       ->required()
       ->expected(1, 3);
-  fk->add_option("--convention", options.convention,
+  fk->add_option("--convention", options->convention,
                  "The coordinates the modes are given in (default xyz; as for pose)");
-  fk->add_option("--manipulator", options.manipulatorFile,
+  fk->add_option("--manipulator", options->manipulatorFile,
                  "Manipulator TOML file (base, platform; mm); default: the paper's geometry");
-  fk->add_flag("--json", options.json,
+  fk->add_flag("--json", options->json,
                "Print one JSON object (with - or a file: JSON Lines, one object a line)");
-  return *fk;
+  return [options] {
+    runFk(*options, std::cout);
+    return kExitSuccess;
+  };
 }
 
 void runFk(const FkOptions& options, std::ostream& out) {

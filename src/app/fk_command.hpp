@@ -9,10 +9,6 @@
 #include <string>
 #include <vector>
 
-namespace CLI {
-class App;
-}
-
 #include "kinematics/clearance.hpp"
 #include "kinematics/forward_position.hpp"
 #include "kinematics/pose.hpp"
@@ -40,9 +36,6 @@ std::vector<FkMode> analyseModes(const Manipulator& m, const Parametrisation& c,
 /// The object `loci fk --json` prints.
 nlohmann::json modesJson(const Vec3& lengths, const std::vector<FkMode>& modes,
                          const Parametrisation& c);
-
-/// Adds the `fk` subcommand to `app`, filling `options`.
-CLI::App& addFkCommand(CLI::App& app, FkOptions& options);
 
 /// Runs it; throws InputError for bad input.
 void runFk(const FkOptions& options, std::ostream& out);

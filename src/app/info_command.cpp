@@ -2,21 +2,27 @@
 #include "app/info_command.hpp"
 
 #include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "app/cli.hpp"
+#include "app/subcommand.hpp"
 #include "render/figure_metadata.hpp"
 
 namespace loci {
 
-CLI::App& addInfoCommand(CLI::App& app, InfoOptions& options) {
-  CLI::App* info =
-      app.add_subcommand("info",
-                         "Print what made a figure: loci's version, the scene and its SHA-256, the "
-                         "manipulator, the parametrisation, the sampling");
-  info->add_option("figures", options.figures, "Figures written by loci render (PNG, PDF, SVG)")->required();
-  info->add_flag("--json", options.json, "One JSON object a figure, one a line");
-  return *info;
+SubcommandRun infoCommand(CLI::App& command) {
+  auto options = std::make_shared<InfoOptions>();
+  CLI::App* info = &command;
+  info->add_option("figures", options->figures, "Figures written by loci render (PNG, PDF, SVG)")
+      ->required();
+  info->add_flag("--json", options->json, "One JSON object a figure, one a line");
+  return [options] {
+    runInfo(*options, std::cout);
+    return kExitSuccess;
+  };
 }
 
 void runInfo(const InfoOptions& options, std::ostream& out) {

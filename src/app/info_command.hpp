@@ -6,18 +6,12 @@
 #include <string>
 #include <vector>
 
-namespace CLI {
-class App;
-}
-
 namespace loci {
 
 struct InfoOptions {
   std::vector<std::string> figures;
   bool json = false;
 };
-
-CLI::App& addInfoCommand(CLI::App& app, InfoOptions& options);
 
 /// Prints each figure's provenance; a file that is not a figure of loci's throws InputError
 /// before anything is printed.

@@ -4,11 +4,14 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <map>
+#include <memory>
 #include <ostream>
 
 #include "app/cli.hpp"
 #include "app/manifest.hpp"
+#include "app/subcommand.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/sha256.hpp"
@@ -26,17 +29,15 @@ std::string shardText(const Manifest& m) {
 
 }  // namespace
 
-CLI::App& addMergeCommand(CLI::App& app, MergeOptions& options) {
-  CLI::App* merge = app.add_subcommand(
-      "merge-manifests",
-      "Check the manifests of a sharded loci render: exit 0 when every scene of the list was "
-      "rendered exactly once, 1 if not");
-  merge->add_option("manifests", options.manifests, "The shards' manifests (JSON)")->required();
-  merge->add_flag("--check", options.check,
+SubcommandRun mergeManifestsCommand(CLI::App& command) {
+  auto options = std::make_shared<MergeOptions>();
+  CLI::App* merge = &command;
+  merge->add_option("manifests", options->manifests, "The shards' manifests (JSON)")->required();
+  merge->add_flag("--check", options->check,
                   "Also read every file the manifests list and compare it with its SHA-256");
-  merge->add_option("-o,--output", options.output,
+  merge->add_option("-o,--output", options->output,
                     "Write the merged manifest here when the check passes");
-  return *merge;
+  return [options] { return runMerge(*options, std::cout); };
 }
 
 int runMerge(const MergeOptions& options, std::ostream& out) {

@@ -8,10 +8,6 @@
 #include <string>
 #include <vector>
 
-namespace CLI {
-class App;
-}
-
 namespace loci {
 
 struct MergeOptions {
@@ -19,8 +15,6 @@ struct MergeOptions {
   bool check = false;                 ///< also compare every output file with its SHA-256
   std::optional<std::string> output;  ///< the merged manifest, written when all is well
 };
-
-CLI::App& addMergeCommand(CLI::App& app, MergeOptions& options);
 
 /// 0 when the manifests are of one list and hold every scene of it exactly once, rendered (and
 /// with --check every file on disk as recorded); 1 otherwise, each problem printed. A file that

@@ -4,6 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <stdexcept>
@@ -11,6 +13,7 @@
 #include "app/arguments.hpp"
 #include "app/cli.hpp"
 #include "app/json_output.hpp"
+#include "app/subcommand.hpp"
 #include "app/text_output.hpp"
 #include "io/input_error.hpp"
 #include "io/path_csv.hpp"
@@ -136,23 +139,21 @@ int reportLengths(const PathFile& path, const std::string& name, const Parametri
 
 }  // namespace
 
-CLI::App& addPathCommand(CLI::App& app, PathOptions& options) {
-  CLI::App* path = app.add_subcommand(
-      "path",
-      "Check a path (CSV: t,theta1,theta2,theta3 or t,L1,L2,L3) against the singularity "
-      "loci: crossings, clearance, near misses, the assembly mode followed");
-  path->add_option("file", options.file, "The path, a CSV file with a header")->required();
-  path->add_option("--convention", options.convention,
+SubcommandRun pathCommand(CLI::App& command) {
+  auto options = std::make_shared<PathOptions>();
+  CLI::App* path = &command;
+  path->add_option("file", options->file, "The path, a CSV file with a header")->required();
+  path->add_option("--convention", options->convention,
                    "The coordinates of the path and of the output (default xyz; as for pose)");
-  path->add_option("--manipulator", options.manipulatorFile,
+  path->add_option("--manipulator", options->manipulatorFile,
                    "Manipulator TOML file (base, platform; mm); default: the paper's geometry");
-  path->add_option("--margin", options.margin,
+  path->add_option("--margin", options->margin,
                    "Clearance (degrees) below which the path counts as a near miss (default 1)");
-  path->add_option("--mode", options.mode,
+  path->add_option("--mode", options->mode,
                    "For a path of lengths: the assembly mode at the first row to follow, as "
                    "`loci fk` numbers them (default 1, the one nearest the identity)");
-  path->add_flag("--json", options.json, "Print one JSON object");
-  return *path;
+  path->add_flag("--json", options->json, "Print one JSON object");
+  return [options] { return runPath(*options, std::cout); };
 }
 
 int runPath(const PathOptions& options, std::ostream& out) {

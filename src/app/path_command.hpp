@@ -6,10 +6,6 @@
 #include <optional>
 #include <string>
 
-namespace CLI {
-class App;
-}
-
 namespace loci {
 
 struct PathOptions {
@@ -20,9 +16,6 @@ struct PathOptions {
   std::optional<std::string> mode;  ///< 1-based, as typed (paths of lengths only)
   bool json = false;
 };
-
-/// Adds the `path` subcommand to `app`, filling `options`.
-CLI::App& addPathCommand(CLI::App& app, PathOptions& options);
 
 /// Runs it: 0 when the path keeps clear of the loci by the margin, 1 when it does not (a
 /// crossing, a near miss, a mode met or lost); throws InputError for bad input.

@@ -5,11 +5,15 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "app/arguments.hpp"
+#include "app/cli.hpp"
 #include "app/json_output.hpp"
 #include "app/pose_stream.hpp"
+#include "app/subcommand.hpp"
 #include "app/text_output.hpp"
 #include "io/input_error.hpp"
 #include "kinematics/pose.hpp"
@@ -78,11 +82,10 @@ void printHuman(std::ostream& out, const PoseAnalysis& p, const Parametrisation&
 
 }  // namespace
 
-CLI::App& addPoseCommand(CLI::App& app, PoseOptions& options) {
-  CLI::App* pose = app.add_subcommand("pose",
-                                      "Kinematics of one pose: lengths, Jacobians, "
-                                      "determinants, condition number, singularity");
-  pose->add_option("angles", options.angles,
+SubcommandRun poseCommand(CLI::App& command) {
+  auto options = std::make_shared<PoseOptions>();
+  CLI::App* pose = &command;
+  pose->add_option("angles", options->angles,
                    "The three coordinates in degrees: θ1 θ2 θ3 (r1 r2 r3 for rotvec); or, for "
                    "one pose a line, - (standard input) or a file of lines θ1,θ2,θ3")
       ->required()
@@ -90,15 +93,18 @@ CLI::App& addPoseCommand(CLI::App& app, PoseOptions& options) {
   std::string conventionNames;
   for (const Parametrisation& c : parametrisations())
     conventionNames += "\n  " + std::string(c.name) + ": " + std::string(c.formula);
-  pose->add_option("--convention", options.convention,
+  pose->add_option("--convention", options->convention,
                    "Orientation convention (default xyz):" + conventionNames);
-  pose->add_option("--manipulator", options.manipulatorFile,
+  pose->add_option("--manipulator", options->manipulatorFile,
                    "Manipulator TOML file (base, platform; mm); default: the paper's geometry");
-  pose->add_flag("--json", options.json,
+  pose->add_flag("--json", options->json,
                  "Print one JSON object (with - or a file: JSON Lines, one object a line)");
-  pose->add_option("--tolerance", options.tolerance,
+  pose->add_option("--tolerance", options->tolerance,
                    "Dimensionless singularity tolerance (default 1e-6; see README)");
-  return *pose;
+  return [options] {
+    runPose(*options, std::cout);
+    return kExitSuccess;
+  };
 }
 
 void runPose(const PoseOptions& options, std::ostream& out) {

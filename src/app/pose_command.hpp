@@ -8,10 +8,6 @@
 #include <string>
 #include <vector>
 
-namespace CLI {
-class App;
-}
-
 namespace loci {
 
 struct PoseOptions {
@@ -21,9 +17,6 @@ struct PoseOptions {
   bool json = false;
   double tolerance = 1e-6;
 };
-
-/// Adds the `pose` subcommand to `app`, filling `options`.
-CLI::App& addPoseCommand(CLI::App& app, PoseOptions& options);
 
 /// Runs it; throws InputError for bad input.
 void runPose(const PoseOptions& options, std::ostream& out);

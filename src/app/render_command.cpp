@@ -2,6 +2,7 @@
 #include "app/render_command.hpp"
 
 #include <unistd.h>
+#include <memory>
 
 #include <stdlib.h>
 #include <CLI/CLI.hpp>
@@ -18,6 +19,7 @@
 #include "app/arguments.hpp"
 #include "app/cli.hpp"
 #include "app/manifest.hpp"
+#include "app/subcommand.hpp"
 #include "batch/shard.hpp"
 #include "batch/stale_temporaries.hpp"
 #include "batch/worker_pool.hpp"
@@ -88,33 +90,35 @@ void makeOutputDirectory(const std::string& dir, const char* option) {
 
 }  // namespace
 
-CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options) {
-  CLI::App* render =
-      app.add_subcommand("render", "Render scene files (TOML) into PNG figures, offscreen");
-  render->add_option("scenes", options.scenes, "Scene files, NAME.toml → DIR/NAME.png")->required();
-  render->add_option("-o,--output", options.outputDir,
+SubcommandRun renderCommand(CLI::App& command) {
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* render = &command;
+  render->add_option("scenes", options->scenes, "Scene files, NAME.toml → DIR/NAME.png")
+      ->required();
+  render->add_option("-o,--output", options->outputDir,
                      "Directory for the figures (default figures)");
   render->add_option(
-      "--format", options.formats,
+      "--format", options->formats,
       "Comma-separated formats to write each figure in: png, pdf, svg (default png); "
       "PDF and SVG keep curves and text as vectors");
-  render->add_option("--data", options.dataDir,
-                     "Also write DIR/NAME.vti (the sampled fields), DIR/NAME.vtp (the curves) and, for a "
-                     "plane, DIR/NAME.csv (the curves' vertices)");
-  render->add_option("-j,--jobs", options.jobs, "Render N scenes at a time, in N processes")
+  render->add_option(
+      "--data", options->dataDir,
+      "Also write DIR/NAME.vti (the sampled fields), DIR/NAME.vtp (the curves) and, for a "
+      "plane, DIR/NAME.csv (the curves' vertices)");
+  render->add_option("-j,--jobs", options->jobs, "Render N scenes at a time, in N processes")
       ->check(CLI::Range(1, 64));
   render
-      ->add_option("--memory-budget", options.memoryBudgetGiB,
+      ->add_option("--memory-budget", options->memoryBudgetGiB,
                    "Refuse a scene estimated to need more memory than this, in GiB (default 2)")
       ->check(CLI::Range(0.1, 1024.0));
-  render->add_option("--shard", options.shard,
+  render->add_option("--shard", options->shard,
                      "Render only shard K of N (1-based) of the scenes: every N-th of them sorted "
                      "by name, from the K-th. Default in a Slurm array job: its task's shard");
-  render->add_flag("--list", options.list, "Print the scenes this run would render, and stop");
-  render->add_option("--manifest", options.manifest,
+  render->add_flag("--list", options->list, "Print the scenes this run would render, and stop");
+  render->add_option("--manifest", options->manifest,
                      "Write the manifest (the scenes, the files written, their SHA-256s) here; "
                      "default with a shard DIR/loci-manifest-K-of-N.json");
-  return *render;
+  return [options] { return runRender(*options); };
 }
 
 namespace {

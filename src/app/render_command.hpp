@@ -8,10 +8,6 @@
 #include <string>
 #include <vector>
 
-namespace CLI {
-class App;
-}
-
 namespace loci {
 
 struct RenderOptions {
@@ -25,8 +21,6 @@ struct RenderOptions {
   std::optional<std::string> manifest;  ///< where the manifest goes (default with a shard)
   std::string formats = "png";          ///< comma-separated: png, pdf, svg
 };
-
-CLI::App& addRenderCommand(CLI::App& app, RenderOptions& options);
 
 /// Renders every scene; a bad or failing scene does not stop the others. Returns the exit
 /// status: 2 if a scene file was bad, else 1 if a figure failed, else 0.

@@ -3,7 +3,8 @@
 # The case file says what to expect in comment lines (anywhere in it, so that line numbers of
 # the content stay as written):
 #   # expect-status: 2
-#   # expect-message: a fragment of stderr
+#   # expect-message: a fragment of stderr   ({subcommands}: every subcommand's name, from the
+#                                             table src/app/subcommands.cpp, ", " between)
 #   # args: pose 30 130 nan          (args/*.args only; {scenes} {figures} {bad} {out} expand)
 # A scene file is run as `loci render CASE -o OUT`, a manipulator file as
 # `loci pose 30 130 230 --manipulator CASE`, a path file as `loci path CASE`; for all three,
@@ -25,6 +26,7 @@ foreach(line IN LISTS lines)
     set(have_args TRUE)
   endif()
 endforeach()
+string(REPLACE "{subcommands}" "${SUBCOMMANDS}" message "${message}")
 if(status STREQUAL "" OR message STREQUAL "")
   message(FATAL_ERROR "${CASE}: no '# expect-status:' or '# expect-message:' line")
 endif()

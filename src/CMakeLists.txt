@@ -62,9 +62,14 @@ add_library(loci::fields ALIAS loci_fields)
 add_library(loci_compare STATIC compare/image_metric.cpp)
 target_include_directories(loci_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-# The figure description: scenes, panels, the panel-kind interface, titles and tick arithmetic.
-# Neither numbers nor pixels: no VTK, no TOML.
+# The figure description: scenes, panels, the panel-kind interface and each kind's declaration
+# (figure/NAME_declaration.cpp, found here by its name: its keys and their checks), titles and
+# tick arithmetic. Neither numbers nor pixels: no VTK, no TOML.
+file(GLOB LOCI_PANEL_DECLARATIONS CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/figure/*_declaration.cpp)
 add_library(loci_figure STATIC
+  ${LOCI_PANEL_DECLARATIONS}
+  figure/panel_declarations.cpp
   figure/layout.cpp
   figure/markup.cpp
   figure/provenance.cpp
@@ -93,8 +98,8 @@ set(LOCI_VTK_MODULES
   VTK::IOImage VTK::IOXML VTK::RenderingCore VTK::RenderingOpenGL2 VTK::CommonColor
   VTK::RenderingFreeType VTK::RenderingAnnotation)
 
-# Each panel kind is one file, render/NAME_panel.cpp, found here by its name, and one row of
-# render/panel_kinds.cpp.
+# Each panel kind is drawn by one file, render/NAME_panel.cpp, found here by its name, and one
+# row of render/panel_kinds.cpp.
 file(GLOB LOCI_PANEL_KINDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_panel.cpp)
 add_library(loci_render STATIC
   render/colour_bar.cpp

@@ -31,10 +31,11 @@ add_executable(compare_tests unit/test_image_metric.cpp)
 target_link_libraries(compare_tests PRIVATE loci_compare GTest::gtest_main)
 gtest_discover_tests(compare_tests PROPERTIES LABELS unit)
 
-# Unit tests of the file readers (scene files are read with the panel kinds of loci_render).
+# Unit tests of the file readers (scene files are read with the panel kinds' declarations of
+# loci_figure: no VTK).
 add_executable(io_tests unit/test_manipulator_file.cpp unit/test_scene_file.cpp
   unit/test_path_csv.cpp)
-target_link_libraries(io_tests PRIVATE loci_io loci_render GTest::gtest_main)  # the panel kinds
+target_link_libraries(io_tests PRIVATE loci_io GTest::gtest_main)
 target_compile_definitions(io_tests PRIVATE
   LOCI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LOCI_SCENES="${PROJECT_SOURCE_DIR}/scenes")

@@ -7,13 +7,13 @@
 #include "app/cli.hpp"
 #include "app/subcommand.hpp"
 #include "io/scene_file.hpp"
-#include "render/panel_kinds.hpp"
+#include "figure/panel_declarations.hpp"
 
 namespace loci {
 
 SubcommandRun schemaCommand(CLI::App&) {
   return [] {
-    std::cout << sceneSchemaMarkdown(panelKinds());
+    std::cout << sceneSchemaMarkdown(panelDeclarations());
     return kExitSuccess;
   };
 }

@@ -14,6 +14,7 @@
 namespace loci {
 
 class PanelKind;
+struct PanelDeclaration;
 
 /// Where a value was written: line and column in the scene file (0 when unknown).
 struct SourcePosition {
@@ -28,6 +29,9 @@ struct PanelValue {
 };
 
 struct Panel {
+  const PanelDeclaration* declaration = nullptr;  ///< what the scene file says of its kind
+  /// Its kind, which draws it: set when the scene is read with the renderer's kinds
+  /// (io/scene_file.hpp), null when it is read with their declarations only.
   const PanelKind* kind = nullptr;
   std::vector<Field> fields;
   double height = 1;  ///< share of the figure's height, relative to the other panels

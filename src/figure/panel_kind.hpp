@@ -1,9 +1,12 @@
 /// @file panel_kind.hpp
-/// @brief A kind of panel (a surface plot, level curves, ...): what it needs sampled and
-/// contoured, its own scene keys and their checks, its memory, and how it draws itself.
+/// @brief A kind of panel (a surface plot, level curves, ...): its declaration (what scene files
+/// say of it: name, meaning, domain, its own keys and their checks), and the kind itself: what
+/// it needs sampled and contoured, its memory, and how it draws itself.
 ///
-/// Each kind is one file under render/ and one row of render/panel_kinds.cpp; the scene reader,
-/// the schema, the figure pipeline and the memory budget all go through this interface.
+/// Each kind is declared in one file under figure/ (figure/panel_declarations.hpp: no VTK, so
+/// the scene reader and the schema need no renderer) and drawn by one file under render/, each
+/// one row of its table; the scene reader and the schema go through the declaration, the figure
+/// pipeline and the memory budget through the kind.
 #pragma once
 
 #include <functional>
@@ -36,32 +39,42 @@ enum class LevelSetSpace { Coordinates, Lengths };
 /// Reports a problem with one key of a panel ("" for the panel as a whole).
 using PanelProblem = std::function<void(std::string_view key, const std::string& message)>;
 
+/// What scene files say of a kind of panel.
+struct PanelDeclaration {
+  std::string_view name;           ///< the value of `kind` in scene files
+  std::string_view meaning;        ///< what it draws, for the schema
+  DomainKind domain;               ///< the domain it is drawn over
+  std::span<const SceneKey> keys;  ///< its own keys, besides `kind`, `fields` and `height`
+  /// Checks a panel read from a scene file: its fields and its own keys' values.
+  void (*check)(const Panel& panel, const PanelProblem& problem);
+  /// Where it draws its level sets; nullptr: in the coordinates. The figure holds its level
+  /// sets where its panels draw them (and `--data` writes them so), so a scene's panels must
+  /// agree.
+  LevelSetSpace (*levelSetSpace)(const Panel& panel) = nullptr;
+
+  LevelSetSpace spaceOf(const Panel& panel) const {
+    return levelSetSpace ? levelSetSpace(panel) : LevelSetSpace::Coordinates;
+  }
+};
+
+/// The declarations a scene may use (figure/panel_declarations.hpp has loci's own).
+using PanelDeclarations = std::span<const PanelDeclaration* const>;
+
 class PanelKind {
  public:
   virtual ~PanelKind() = default;
 
+  /// What scene files say of it.
+  virtual const PanelDeclaration& declaration() const = 0;
   /// The value of `kind` in scene files.
-  virtual std::string_view name() const = 0;
-  /// What it draws, for the schema.
-  virtual std::string_view meaning() const = 0;
-  /// The domain it is drawn over.
-  virtual DomainKind domain() const = 0;
-  /// Its own keys, besides `kind`, `fields` and `height` (table "panels").
-  virtual std::span<const SceneKey> keys() const = 0;
-
-  /// Checks a panel read from a scene file: its fields and its own keys' values.
-  virtual void check(const Panel& panel, const PanelProblem& problem) const = 0;
+  std::string_view name() const { return declaration().name; }
 
   /// The level sets it draws, contoured and refined before drawing: curves over a plane,
   /// surfaces over a volume.
   virtual std::vector<CurveRequest> curves(const Panel& panel) const = 0;
 
-  /// Where it draws them. The figure holds its level sets where its panels draw them (and
-  /// `--data` writes them so), so a scene's panels must agree.
-  virtual LevelSetSpace levelSetSpace(const Panel& panel) const {
-    (void)panel;
-    return LevelSetSpace::Coordinates;
-  }
+  /// Where it draws them (PanelDeclaration::levelSetSpace).
+  LevelSetSpace levelSetSpace(const Panel& panel) const { return declaration().spaceOf(panel); }
 
   /// The memory (bytes) drawing it takes for a domain of `samples` samples in a figure of
   /// `pixels` pixels, beyond the sampled fields themselves; an estimate that errs on the high

@@ -390,7 +390,7 @@ bool readPathOption(const toml::node& n, const std::string& path, const Scene& s
 void checkPointsInDomain(const toml::table& t, const std::string& path, const Scene& scene,
                          const Panel& panel, TomlDiagnostics& d) {
   const Parametrisation& c = *scene.parametrisation;
-  for (const SceneKey& k : panel.kind->keys()) {
+  for (const SceneKey& k : panel.declaration->keys) {
     if (k.type != KeyType::TripleList && k.type != KeyType::PathFile) continue;
     const auto it = panel.options.find(k.key);
     if (it == panel.options.end()) continue;
@@ -438,31 +438,31 @@ void checkPointsInDomain(const toml::table& t, const std::string& path, const Sc
   }
 }
 
-void readPanel(const toml::table& t, const std::string& path, const Scene& scene, PanelKinds kinds,
-               Panel& panel, TomlDiagnostics& d) {
+void readPanel(const toml::table& t, const std::string& path, const Scene& scene,
+               PanelDeclarations kinds, Panel& panel, TomlDiagnostics& d) {
   panel.at = positionOf(t.source());
   const toml::node* kindNode = t.get("kind");
   if (kindNode && kindNode->is_string()) {
     const std::string k = kindNode->value<std::string>().value_or("");
     std::vector<std::string> names;
-    for (const PanelKind* kind : kinds) {
-      names.emplace_back(kind->name());
-      if (kind->name() == k) panel.kind = kind;
+    for (const PanelDeclaration* kind : kinds) {
+      names.emplace_back(kind->name);
+      if (kind->name == k) panel.declaration = kind;
     }
-    if (panel.kind == nullptr)
+    if (panel.declaration == nullptr)
       d.error(kindNode->source(), path + ".kind: expected " + orList(names) + ", got '" + k + "'");
   }
   // The keys allowed here: the common ones and, once the kind is known, its own.
   std::vector<SceneKey> allowed = commonKeys("panels");
-  if (panel.kind)
-    for (const SceneKey& k : panel.kind->keys()) allowed.push_back(k);
+  if (panel.declaration)
+    for (const SceneKey& k : panel.declaration->keys) allowed.push_back(k);
   const auto elsewhere = [&](std::string_view key) -> std::string {
-    if (panel.kind == nullptr) return "";
-    for (const PanelKind* other : kinds)
-      for (const SceneKey& k : other->keys())
+    if (panel.declaration == nullptr) return "";
+    for (const PanelDeclaration* other : kinds)
+      for (const SceneKey& k : other->keys)
         if (k.key == key)
-          return "only " + std::string(other->name()) + " panels have " + std::string(key) +
-                 " (this is a " + std::string(panel.kind->name()) + " panel)";
+          return "only " + std::string(other->name) + " panels have " + std::string(key) +
+                 " (this is a " + std::string(panel.declaration->name) + " panel)";
     return "";
   };
   checkKeys(t, allowed, path, t.source(), d, elsewhere);
@@ -485,9 +485,9 @@ void readPanel(const toml::table& t, const std::string& path, const Scene& scene
   panel.height = number(t.get("height"), 1);
   if (const toml::node* n = t.get("height"); n && n->is_number() && !(panel.height > 0))
     d.error(n->source(), path + ".height: must be > 0");
-  if (panel.kind == nullptr) return;
+  if (panel.declaration == nullptr) return;
   bool optionsRead = true;
-  for (const SceneKey& k : panel.kind->keys())
+  for (const SceneKey& k : panel.declaration->keys)
     if (const toml::node* n = t.get(k.key)) {
       if (!hasType(*n, k.type)) {
         optionsRead = false;
@@ -499,7 +499,7 @@ void readPanel(const toml::table& t, const std::string& path, const Scene& scene
       }
     }
   if (!fieldsRead || !optionsRead) return;  // already reported
-  panel.kind->check(panel, [&](std::string_view key, const std::string& message) {
+  panel.declaration->check(panel, [&](std::string_view key, const std::string& message) {
     const toml::node* n = key.empty() ? nullptr : t.get(key);
     d.error(n ? n->source() : t.source(),
             path + (key.empty() ? "" : "." + std::string(key)) + ": " + message);
@@ -513,8 +513,8 @@ std::string heightText(double needed) {
   return std::to_string(static_cast<int>(std::ceil(needed))) + " of height";
 }
 
-LoadedScene readScene(const toml::table& root, const std::filesystem::path& file, PanelKinds kinds,
-                      TomlDiagnostics& d) {
+LoadedScene readScene(const toml::table& root, const std::filesystem::path& file,
+                      PanelDeclarations kinds, TomlDiagnostics& d) {
   checkKeys(root, commonKeys(""), "", toml::source_region{}, d);
 
   LoadedScene loaded;
@@ -591,26 +591,28 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
       const std::string path = "panels[" + std::to_string(k) + "]";
       Panel panel;
       readPanel(t, path, scene, kinds, panel, d);
-      if (panel.kind && (plane || volume) && panel.kind->domain() != kindOf(scene.domain)) {
-        const bool wantsPlane = panel.kind->domain() == DomainKind::Plane;
-        const std::string kind(panel.kind->name());
+      if (panel.declaration && (plane || volume) &&
+          panel.declaration->domain != kindOf(scene.domain)) {
+        const bool wantsPlane = panel.declaration->domain == DomainKind::Plane;
+        const std::string kind(panel.declaration->name);
         const bool vowel = std::string_view("aeiou").find(kind[0]) != std::string_view::npos;
         d.error(t.source(), path + (vowel ? ": an " : ": a ") + kind + " panel is drawn over a " +
                                 (wantsPlane ? "[plane]" : "[volume]") + "; this scene has a " +
                                 (wantsPlane ? "[volume]" : "[plane]"));
       }
-      if (panel.kind && !scene.panels.empty() && scene.panels[0].kind &&
-          panel.kind->levelSetSpace(panel) != scene.panels[0].kind->levelSetSpace(scene.panels[0]))
+      if (panel.declaration && !scene.panels.empty() && scene.panels[0].declaration &&
+          panel.declaration->spaceOf(panel) !=
+              scene.panels[0].declaration->spaceOf(scene.panels[0]))
         d.error(
             t.source(),
             path + ": draws its level sets in " +
-                (panel.kind->levelSetSpace(panel) == LevelSetSpace::Lengths ? "actuator lengths"
-                                                                            : "the coordinates") +
+                (panel.declaration->spaceOf(panel) == LevelSetSpace::Lengths ? "actuator lengths"
+                                                                             : "the coordinates") +
                 ", panels[0] in " +
-                (panel.kind->levelSetSpace(panel) == LevelSetSpace::Lengths ? "the coordinates"
-                                                                            : "actuator lengths") +
+                (panel.declaration->spaceOf(panel) == LevelSetSpace::Lengths ? "the coordinates"
+                                                                             : "actuator lengths") +
                 "; the panels of one scene draw them in one space");
-      if (panel.kind && (plane || volume)) checkPointsInDomain(t, path, scene, panel, d);
+      if (panel.declaration && (plane || volume)) checkPointsInDomain(t, path, scene, panel, d);
       scene.panels.push_back(panel);
     }
   }
@@ -654,7 +656,7 @@ std::span<const SceneKey> sceneSchema() {
   return kSchema;
 }
 
-std::string sceneSchemaMarkdown(PanelKinds kinds) {
+std::string sceneSchemaMarkdown(PanelDeclarations kinds) {
   // A table cell: a '|' of the text would end it.
   const auto cell = [](std::string_view text) {
     std::string out;
@@ -680,20 +682,20 @@ std::string sceneSchemaMarkdown(PanelKinds kinds) {
   md +=
       "\nPanel kinds (`kind`), and the keys of each besides `kind`, `fields` and `height`:\n\n"
       "| kind | over | draws | its own keys |\n|---|---|---|---|\n";
-  for (const PanelKind* kind : kinds) {
+  for (const PanelDeclaration* kind : kinds) {
     std::string own;
-    for (const SceneKey& k : kind->keys())
+    for (const SceneKey& k : kind->keys)
       own += (own.empty() ? "`" : ", `") + std::string(k.key) + "`";
-    md += "| `" + std::string(kind->name()) + "` | " +
-          (kind->domain() == DomainKind::Plane ? "[plane]" : "[volume]") + " | " +
-          cell(kind->meaning()) + " | " + (own.empty() ? "none" : own) + " |\n";
+    md += "| `" + std::string(kind->name) + "` | " +
+          (kind->domain == DomainKind::Plane ? "[plane]" : "[volume]") + " | " +
+          cell(kind->meaning) + " | " + (own.empty() ? "none" : own) + " |\n";
   }
   bool anyOwn = false;
-  for (const PanelKind* kind : kinds) anyOwn = anyOwn || !kind->keys().empty();
+  for (const PanelDeclaration* kind : kinds) anyOwn = anyOwn || !kind->keys.empty();
   if (anyOwn) {
     md += "\n| kind | key | type | default | meaning |\n|---|---|---|---|---|\n";
-    for (const PanelKind* kind : kinds)
-      for (const SceneKey& k : kind->keys()) md += row(k, "`" + std::string(kind->name()) + "`");
+    for (const PanelDeclaration* kind : kinds)
+      for (const SceneKey& k : kind->keys) md += row(k, "`" + std::string(kind->name) + "`");
   }
   md += "\nFields (`fields`):\n\n| field | label | unit | meaning |\n|---|---|---|---|\n";
   for (const FieldDescriptor& f : fieldDescriptors())
@@ -702,13 +704,41 @@ std::string sceneSchemaMarkdown(PanelKinds kinds) {
   return md;
 }
 
+namespace {
+
+/// The kinds' declarations, in their order.
+std::vector<const PanelDeclaration*> declarationsOf(PanelKinds kinds) {
+  std::vector<const PanelDeclaration*> declarations;
+  for (const PanelKind* kind : kinds) declarations.push_back(&kind->declaration());
+  return declarations;
+}
+
+/// Each panel's kind, the one of `kinds` with its declaration.
+LoadedScene withKinds(LoadedScene loaded, PanelKinds kinds) {
+  for (Panel& panel : loaded.scene.panels)
+    for (const PanelKind* kind : kinds)
+      if (&kind->declaration() == panel.declaration) panel.kind = kind;
+  return loaded;
+}
+
+}  // namespace
+
 LoadedScene loadSceneFile(const std::filesystem::path& file, PanelKinds kinds) {
+  return withKinds(loadSceneFile(file, declarationsOf(kinds)), kinds);
+}
+
+LoadedScene parseSceneText(std::string_view text, const std::filesystem::path& file,
+                           PanelKinds kinds) {
+  return withKinds(parseSceneText(text, file, declarationsOf(kinds)), kinds);
+}
+
+LoadedScene loadSceneFile(const std::filesystem::path& file, PanelDeclarations kinds) {
   TomlDiagnostics d(file);
   return parseSceneText(d.read(), file, kinds);
 }
 
 LoadedScene parseSceneText(std::string_view text, const std::filesystem::path& file,
-                           PanelKinds kinds) {
+                           PanelDeclarations kinds) {
   TomlDiagnostics d(file);
   LoadedScene loaded = readScene(d.parseText(text), file, kinds, d);
   loaded.scene.fileSha256 = sha256Hex(text);

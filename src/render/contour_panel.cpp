@@ -20,7 +20,7 @@
 
 #include "fields/common_points.hpp"
 #include "fields/refine.hpp"
-#include "figure/panel_kind.hpp"
+#include "figure/panel_declarations.hpp"
 #include "figure/statements.hpp"
 #include "figure/ticks.hpp"
 #include "figure/titles.hpp"
@@ -33,14 +33,6 @@
 
 namespace loci {
 namespace {
-
-constexpr std::array kContourKeys{
-    SceneKey{"panels", "levels", KeyType::NumberList, "[0]",
-             "Contour panels: the levels drawn, in the field's unit (mm⁶, mm); 1 to 16. Several "
-             "levels are labelled on their curves."},
-    kMarksKey,
-    kPathKey,
-};
 
 const std::vector<double> kDefaultLevels{0.0};
 
@@ -404,37 +396,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
 
 class ContourPanel final : public PanelKind {
  public:
-  std::string_view name() const override { return "contour"; }
-  std::string_view meaning() const override {
-    return "The level curves of one field in the plane, at the panel's `levels`, every vertex "
-           "refined onto the exact curve; or, with fields = [\"L1\", \"L2\", \"L3\"] and three "
-           "levels, each length at its own and the points where all three meet (the "
-           "orientations with those lengths in the plane), numbered as `loci fk` numbers them.";
-  }
-  DomainKind domain() const override { return DomainKind::Plane; }
-  std::span<const SceneKey> keys() const override { return kContourKeys; }
-
-  void check(const Panel& panel, const PanelProblem& problem) const override {
-    const std::vector<double> levels = panel.numbers("levels", kDefaultLevels);
-    if (threeLengths(panel)) {
-      if (levels.size() != 3)
-        problem("levels",
-                "with fields = [\"L1\", \"L2\", \"L3\"], one length each: three "
-                "levels (mm), got " +
-                    std::to_string(levels.size()));
-      else if (!(levels[0] > 0 && levels[1] > 0 && levels[2] > 0))
-        problem("levels", "with fields = [\"L1\", \"L2\", \"L3\"], lengths > 0 mm");
-      return;
-    }
-    if (panel.fields.size() != 1)
-      problem("fields",
-              "a contour panel draws one field, or the three lengths [\"L1\", \"L2\", "
-              "\"L3\"] (one level each)");
-    if (levels.empty())
-      problem("levels", "at least one level");
-    else if (levels.size() > 16)
-      problem("levels", "at most 16 levels");
-  }
+  const PanelDeclaration& declaration() const override { return contourDeclaration(); }
 
   std::vector<CurveRequest> curves(const Panel& panel) const override { return drawnCurves(panel); }
 

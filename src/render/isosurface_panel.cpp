@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-#include "figure/panel_kind.hpp"
+#include "figure/panel_declarations.hpp"
 #include "figure/statements.hpp"
 #include "figure/ticks.hpp"
 #include "figure/titles.hpp"
@@ -46,27 +46,6 @@
 
 namespace loci {
 namespace {
-
-constexpr std::array kKeys{
-    SceneKey{"panels", "space", KeyType::String, "\"coordinates\"",
-             "Isosurface panels: `coordinates`, the surface over the volume's coordinates "
-             "(degrees), or `lengths`, the same surface at the actuator lengths (L1, L2, L3) of "
-             "its poses, in mm (joint space)."},
-    SceneKey{"panels", "azimuth", KeyType::Number, "37.5",
-             "Isosurface panels: the camera's azimuth (degrees) about the third axis, from the "
-             "side of the second axis's low end towards the first axis's high end."},
-    SceneKey{"panels", "elevation", KeyType::Number, "28",
-             "Isosurface panels: the camera's elevation (degrees) above the plane of the first "
-             "two axes; −85 to 85."},
-    SceneKey{"panels", "cut_point", KeyType::NumberTriple, "(no cut)",
-             "Isosurface panels: a point of a plane that cuts the surface open, in the drawn "
-             "space's coordinates (degrees, or mm for `lengths`); with `cut_normal`."},
-    SceneKey{"panels", "cut_normal", KeyType::NumberTriple, "(no cut)",
-             "Isosurface panels: the cutting plane's normal; the part of the surface on the side "
-             "it points to is cut away, showing the inside."},
-    kMarksKey,
-    kPathKey,
-};
 
 constexpr double kSide = 360;  // world units of the box's longest side
 
@@ -506,44 +485,10 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
 class IsosurfacePanel final : public PanelKind {
  public:
   bool drawsAPicture() const override { return true; }
-  std::string_view name() const override { return "isosurface"; }
-  std::string_view meaning() const override {
-    return "The singularity surface det D_ω = 0 over a volume, every vertex refined onto it, in "
-           "a labelled 3D box: its side facing det D_ω > 0 in the colour map's warm colour, the "
-           "other in its cool one; or, with `space = \"lengths\"`, the same surface at the "
-           "actuator lengths of its poses, its sides told apart by where the two assembly modes "
-           "that meet on it exist.";
-  }
-  DomainKind domain() const override { return DomainKind::Volume; }
-  std::span<const SceneKey> keys() const override { return kKeys; }
-
-  void check(const Panel& panel, const PanelProblem& problem) const override {
-    if (panel.fields.size() != 1 || panel.fields[0] != Field::DetDOmega)
-      problem("fields",
-              "an isosurface panel draws [\"det_D_omega\"], the manipulator's own "
-              "singularities");
-    if (const std::string space = panel.text("space", "coordinates");
-        space != "coordinates" && space != "lengths")
-      problem("space", "expected coordinates or lengths, got '" + space + "'");
-    if (const double e = panel.number("elevation", 28); !(e >= -85 && e <= 85))
-      problem("elevation", "must be −85 to 85 degrees, got " + formatNumber(e));
-    const bool point = panel.options.contains("cut_point"),
-               normal = panel.options.contains("cut_normal");
-    if (point != normal)
-      problem(point ? "cut_point" : "cut_normal", "a cut takes both cut_point and cut_normal");
-    if (normal) {
-      const std::vector<double> n = panel.numbers("cut_normal", {});
-      if (!(std::abs(n[0]) + std::abs(n[1]) + std::abs(n[2]) > 0))
-        problem("cut_normal", "must not be zero");
-    }
-  }
+  const PanelDeclaration& declaration() const override { return isosurfaceDeclaration(); }
 
   std::vector<CurveRequest> curves(const Panel&) const override {
     return {{Field::DetDOmega, 0.0}};
-  }
-
-  LevelSetSpace levelSetSpace(const Panel& panel) const override {
-    return inLengths(panel) ? LevelSetSpace::Lengths : LevelSetSpace::Coordinates;
   }
 
   // The surface's vertices grow as the samples to the power 2/3 (the paper's design: 9.2 per

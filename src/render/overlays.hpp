@@ -8,21 +8,11 @@
 #include <vector>
 
 #include "figure/panel.hpp"
+#include "figure/panel_declarations.hpp"  // kMarksKey, kPathKey
 #include "figure/scene.hpp"
-#include "figure/scene_key.hpp"
 #include "kinematics/path.hpp"
 
 namespace loci {
-
-inline constexpr SceneKey kMarksKey{
-    "panels", "marks", KeyType::TripleList, "[]",
-    "Contour and isosurface panels: poses to mark, each [q1, q2, q3] in the scene's coordinates "
-    "(degrees), in the panel's plane (or volume)."};
-inline constexpr SceneKey kPathKey{
-    "panels", "path", KeyType::PathFile, "(none)",
-    "Contour and isosurface panels: a path to draw, a CSV file `t,theta1,theta2,theta3` (the "
-    "scene's coordinates; as for `loci path`), relative to the scene file; its crossings of "
-    "det D_ω = 0 are marked. On a plane it must lie in the plane."};
 
 struct PanelOverlays {
   std::vector<Vec3> marks;              ///< degrees

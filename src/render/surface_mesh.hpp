@@ -15,6 +15,7 @@
 #include "fields/field.hpp"
 #include "fields/plane.hpp"
 #include "fields/sampling.hpp"
+#include "figure/panel_declarations.hpp"  // kMinDisplayVertices, kMaxDisplayVertices
 
 namespace loci {
 
@@ -44,7 +45,6 @@ SurfaceWorld surfaceWorldOf(const Plane& p);
 constexpr double kPixelsPerVertex = 3;
 constexpr double kLargestSagPixels = 0.5;
 constexpr int kRefinementBudget = 4;
-constexpr int kMinDisplayVertices = 2, kMaxDisplayVertices = 1001;
 
 /// The display grid's vertices a side before any refinement, for a plot whose world units are
 /// `worldPerPixel` on the screen: one every kPixelsPerVertex pixels of its side.

@@ -20,7 +20,7 @@
 #include <cmath>
 #include <limits>
 
-#include "figure/panel_kind.hpp"
+#include "figure/panel_declarations.hpp"
 #include "figure/statements.hpp"
 #include "figure/ticks.hpp"
 #include "figure/titles.hpp"
@@ -73,15 +73,6 @@ void towardsEye(vtkPolyData* curves, const Scene& scene, Field f, const Plane& p
   }
   curves->SetPoints(points);
 }
-
-constexpr std::array kKeys{
-    SceneKey{"panels", "mesh", KeyType::Integer, "(from the panel's size)",
-             "Surface panels: vertices along each side of the drawn surface, 2 to 1001. By "
-             "default one every 3 pixels of the plot's side, and more along an axis where the "
-             "flat cells between them would stray half a pixel from the surface, up to four "
-             "times the vertices; the surface is evaluated exactly at its vertices, whatever the "
-             "plane's sampling (`step`), which the level curves keep."},
-};
 
 /// The scene's `mesh`, or 0.
 int fixedVertices(const Panel& panel) {
@@ -397,29 +388,7 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
 class SurfacePanel final : public PanelKind {
  public:
   bool drawsAPicture() const override { return true; }
-  std::string_view name() const override { return "surface"; }
-  std::string_view meaning() const override {
-    return "The fields as surfaces over the plane in a 3D plot: one determinant, colour-mapped "
-           "about zero with its zero level drawn on it, or one to three lengths, one colour each, "
-           "with a legend.";
-  }
-  DomainKind domain() const override { return DomainKind::Plane; }
-  std::span<const SceneKey> keys() const override { return kKeys; }
-
-  void check(const Panel& panel, const PanelProblem& problem) const override {
-    if (panel.options.contains("mesh"))
-      if (const double n = panel.number("mesh", 0);
-          !(n >= kMinDisplayVertices && n <= kMaxDisplayVertices))
-        problem("mesh", "must be " + formatNumber(kMinDisplayVertices) + " to " +
-                            formatNumber(kMaxDisplayVertices) + " vertices, got " +
-                            formatNumber(n));
-    const bool anySigned = std::any_of(panel.fields.begin(), panel.fields.end(),
-                                       [](Field f) { return describe(f).signedAboutZero; });
-    if (anySigned && panel.fields.size() != 1)
-      problem("fields", "a surface panel draws one determinant, or one to three lengths");
-    else if (panel.fields.size() > 3)
-      problem("fields", "at most three lengths in one panel");
-  }
+  const PanelDeclaration& declaration() const override { return surfaceDeclaration(); }
 
   std::vector<CurveRequest> curves(const Panel& panel) const override {
     if (panel.fields.size() == 1 && describe(panel.fields[0]).signedAboutZero)

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <string>
 
+#include "figure/panel_declarations.hpp"
 #include "figure/titles.hpp"
 #include "io/scene_file.hpp"
 #include "kinematics/inverse_position.hpp"
@@ -45,6 +46,20 @@ double maxAbs(const std::vector<double>& v) {
   double m = 0;
   for (double x : v) m = std::max(m, std::abs(x));
   return m;
+}
+
+// The renderer's kinds are the declared ones, one each, in the declarations' order; a scene
+// read with them gets each panel's kind.
+TEST(PanelKinds, OneKindForEachDeclarationInItsOrder) {
+  ASSERT_EQ(panelKinds().size(), panelDeclarations().size());
+  for (std::size_t k = 0; k < panelKinds().size(); ++k) {
+    EXPECT_EQ(&panelKinds()[k]->declaration(), panelDeclarations()[k]);
+    EXPECT_EQ(findPanelKind(panelDeclarations()[k]->name), panelKinds()[k]);
+  }
+  const Scene s = loadSceneFile(std::string(LOCI_SCENES) + "/fig02.toml", panelKinds()).scene;
+  ASSERT_EQ(s.panels.size(), 2u);
+  EXPECT_EQ(s.panels[1].kind, findPanelKind("contour"));
+  EXPECT_EQ(s.panels[1].declaration, &contourDeclaration());
 }
 
 TEST_P(PaperFigureCurves, EveryVertexIsOnItsCurve) {

@@ -9,10 +9,10 @@
 #include <sstream>
 #include <string>
 
+#include "figure/panel_declarations.hpp"
 #include "io/input_error.hpp"
 #include "io/path_csv.hpp"
 #include "io/scene_file.hpp"
-#include "render/panel_kinds.hpp"
 
 namespace loci {
 namespace {
@@ -21,15 +21,15 @@ const std::string kScenes = LOCI_SCENES;
 const std::string kData = LOCI_TEST_DATA "/scenes/";
 
 Scene load(const std::string& file) {
-  return loadSceneFile(file, panelKinds()).scene;
+  return loadSceneFile(file, panelDeclarations()).scene;
 }
 
 LoadedScene parse(std::string_view text) {
-  return parseSceneText(text, "test.toml", panelKinds());
+  return parseSceneText(text, "test.toml", panelDeclarations());
 }
 
 /// The message of the InputError that parsing `text` throws, or "" if it parses.
-std::string parseError(std::string_view text, PanelKinds kinds = panelKinds()) {
+std::string parseError(std::string_view text, PanelDeclarations kinds = panelDeclarations()) {
   try {
     parseSceneText(text, "test.toml", kinds);
   } catch (const InputError& e) {
@@ -62,7 +62,7 @@ TEST_P(PaperScene, MatchesThePapersTable) {
   EXPECT_EQ(s.plane().vRange, (std::array<double, 2>{0, 360}));
   EXPECT_EQ(s.plane().stepDeg, 1.0);
   ASSERT_EQ(s.panels.size(), expected.panels);
-  EXPECT_EQ(s.panels[0].kind->name(), expected.firstPanel);
+  EXPECT_EQ(s.panels[0].declaration->name, expected.firstPanel);
   EXPECT_FALSE(s.title.empty());
 }
 
@@ -101,7 +101,8 @@ TEST(SceneFile, DefaultsAndARelativeManipulatorFile) {
   EXPECT_EQ(s.plane().uCount(), 73);
   ASSERT_EQ(s.panels.size(), 2u);
   EXPECT_FALSE(s.panels[1].options.contains("levels"));  // the kind's default, [0]
-  EXPECT_EQ(s.panels[1].kind->curves(s.panels[1]), (std::vector<CurveRequest>{{Field::DetD, 0.0}}));
+  EXPECT_EQ(s.panels[1].declaration, &contourDeclaration());
+  EXPECT_EQ(s.panels[1].kind, nullptr);  // read without the renderer's kinds
   EXPECT_EQ(s.panels[0].height, 1.0);
   EXPECT_EQ(s.manipulator.base[0], paperManipulator().base[0]);
 }
@@ -114,13 +115,13 @@ TEST(SceneSchema, ScenesReadmeDocumentsEveryKey) {
   ASSERT_TRUE(in) << "scenes/README.md is missing";
   std::stringstream text;
   text << in.rdbuf();
-  EXPECT_NE(text.str().find(sceneSchemaMarkdown(panelKinds())), std::string::npos)
+  EXPECT_NE(text.str().find(sceneSchemaMarkdown(panelDeclarations())), std::string::npos)
       << "scenes/README.md is out of date; paste the output of `loci schema`:\n"
-      << sceneSchemaMarkdown(panelKinds());
+      << sceneSchemaMarkdown(panelDeclarations());
   for (const SceneKey& k : sceneSchema()) EXPECT_FALSE(k.meaning.empty()) << k.key;
-  for (const PanelKind* kind : panelKinds()) {
-    EXPECT_NE(text.str().find("| `" + std::string(kind->name()) + "` |"), std::string::npos);
-    for (const SceneKey& k : kind->keys()) EXPECT_FALSE(k.meaning.empty()) << k.key;
+  for (const PanelDeclaration* kind : panelDeclarations()) {
+    EXPECT_NE(text.str().find("| `" + std::string(kind->name) + "` |"), std::string::npos);
+    for (const SceneKey& k : kind->keys) EXPECT_FALSE(k.meaning.empty()) << k.key;
   }
   for (const FieldDescriptor& f : fieldDescriptors())
     EXPECT_NE(text.str().find("| `" + std::string(f.name) + "` |"), std::string::npos) << f.name;
@@ -150,24 +151,19 @@ TEST(SceneFile, AStepThatDoesNotDivideItsRangeIsReported) {
 
 /// A panel kind drawn over a volume, for the reader's tests: it reads and checks like any
 /// kind, and is never drawn.
-class VolumeProbe final : public PanelKind {
- public:
-  std::string_view name() const override { return "probe"; }
-  std::string_view meaning() const override { return "A test kind over a volume."; }
-  DomainKind domain() const override { return DomainKind::Volume; }
-  std::span<const SceneKey> keys() const override { return {}; }
-  void check(const Panel& panel, const PanelProblem& problem) const override {
-    if (panel.fields.size() != 1) problem("fields", "exactly one field");
-  }
-  std::vector<CurveRequest> curves(const Panel&) const override { return {}; }
-  double estimateBytes(const Panel&, double, double) const override { return 0; }
-  std::string titlePhrase(const Panel&) const override { return "probe"; }
-  void draw(PanelCanvas&, const Panel&, const Scene&, const Figure&) const override {}
+const PanelDeclaration probe{
+    .name = "probe",
+    .meaning = "A test kind over a volume.",
+    .domain = DomainKind::Volume,
+    .keys = {},
+    .check =
+        [](const Panel& panel, const PanelProblem& problem) {
+          if (panel.fields.size() != 1) problem("fields", "exactly one field");
+        },
 };
 
 TEST(SceneFile, AVolumeTakesThreeRangesAndAStep) {
-  const VolumeProbe probe;
-  const std::array<const PanelKind*, 1> kinds{&probe};
+  const std::array<const PanelDeclaration*, 1> kinds{&probe};
   const LoadedScene loaded = parseSceneText(R"(
 convention = "rotvec"
 [volume]
@@ -183,13 +179,12 @@ fields = ["det_D"]
   EXPECT_EQ(v.ranges[0], (std::array<double, 2>{-90, 90}));
   EXPECT_EQ(v.ranges[1], (std::array<double, 2>{-180, 180}));  // rotvec's default
   EXPECT_EQ(v.count(2), 37);
-  EXPECT_EQ(loaded.scene.panels[0].kind, &probe);
+  EXPECT_EQ(loaded.scene.panels[0].declaration, &probe);
   EXPECT_TRUE(loaded.notes.empty());
 }
 
 TEST(SceneFile, AVolumeTakesAStepForEachCoordinate) {
-  const VolumeProbe probe;
-  const std::array<const PanelKind*, 1> kinds{&probe};
+  const std::array<const PanelDeclaration*, 1> kinds{&probe};
   const LoadedScene loaded = parseSceneText(R"(
 [volume]
 q2 = [-90, 90]
@@ -211,8 +206,7 @@ fields = ["det_D_omega"]
 }
 
 TEST(SceneFile, TheRotationVectorsVolumeIsTheBallWithinPlusOrMinus180) {
-  const VolumeProbe probe;
-  const std::array<const PanelKind*, 1> kinds{&probe};
+  const std::array<const PanelDeclaration*, 1> kinds{&probe};
   const LoadedScene loaded = parseSceneText(
       "convention = \"rotvec\"\n[volume]\n[[panels]]\nkind = \"probe\"\nfields = "
       "[\"det_D_omega\"]\n",
@@ -236,8 +230,7 @@ TEST(SceneFile, TheRotationVectorsVolumeIsTheBallWithinPlusOrMinus180) {
 }
 
 TEST(SceneFile, AVolumeStepMustBePositive) {
-  const VolumeProbe probe;
-  const std::array<const PanelKind*, 1> kinds{&probe};
+  const std::array<const PanelDeclaration*, 1> kinds{&probe};
   for (const char* step : {"0", "[4, -1, 4]"}) {
     const std::string message =
         parseError(std::string("[volume]\nstep = ") + step +
@@ -323,7 +316,7 @@ namespace loci {
 namespace {
 
 TEST(SceneFile, APathAndMarksAreReadAsTheirPosesInTheDomain) {
-  const Scene plane = loadSceneFile(LOCI_SCENES "/path-example.toml", panelKinds()).scene;
+  const Scene plane = loadSceneFile(LOCI_SCENES "/path-example.toml", panelDeclarations()).scene;
   const PathFile csv = readPathCsv(LOCI_SCENES "/path-example.csv", *plane.parametrisation);
   const std::vector<double> rows = plane.panels[0].numbers("path", {});
   ASSERT_EQ(rows.size(), 4 * csv.rows.size());
@@ -333,7 +326,7 @@ TEST(SceneFile, APathAndMarksAreReadAsTheirPosesInTheDomain) {
     EXPECT_EQ(rows[4 * k + 3], csv.rows[k].values[2]);
   }
   EXPECT_EQ(plane.panels[0].numbers("marks", {}), (std::vector<double>{30, 130, 230}));
-  const Scene volume = loadSceneFile(LOCI_SCENES "/path-volume.toml", panelKinds()).scene;
+  const Scene volume = loadSceneFile(LOCI_SCENES "/path-volume.toml", panelDeclarations()).scene;
   EXPECT_EQ(volume.panels[0].numbers("path", {}).size(), 4u * 241);
 }
 
@@ -341,11 +334,13 @@ TEST(SceneFile, APathOrAMarkOffThePlaneIsRefused) {
   const std::string plane =
       "[plane]\nfixed = \"theta2\"\nvalue = 90\nstep = 5\n"
       "[[panels]]\nkind = \"contour\"\nfields = [\"det_D\"]\n";
-  EXPECT_NO_THROW(parseSceneText(plane + "marks = [[10, 90, 20]]\n", "test.toml", panelKinds()));
-  EXPECT_THROW(parseSceneText(plane + "marks = [[10, 91, 20]]\n", "test.toml", panelKinds()),
+  EXPECT_NO_THROW(
+      parseSceneText(plane + "marks = [[10, 90, 20]]\n", "test.toml", panelDeclarations()));
+  EXPECT_THROW(parseSceneText(plane + "marks = [[10, 91, 20]]\n", "test.toml", panelDeclarations()),
                InputError);
-  EXPECT_THROW(parseSceneText(plane + "marks = [[10, 90, 361]]\n", "test.toml", panelKinds()),
-               InputError);  // outside the plane's range of θ3
+  EXPECT_THROW(
+      parseSceneText(plane + "marks = [[10, 90, 361]]\n", "test.toml", panelDeclarations()),
+      InputError);  // outside the plane's range of θ3
 }
 
 }  // namespace

@@ -1,0 +1,37 @@
+/// @file panel_declarations.hpp
+/// @brief The declarations of loci's panel kinds (figure/panel_kind.hpp): what scene files say
+/// of each, one file each (figure/NAME_declaration.cpp) and one row of the table
+/// (panel_declarations.cpp). No VTK: the scene reader and `loci schema` read them without the
+/// renderer, which draws each kind in render/NAME_panel.cpp.
+#pragma once
+
+#include "figure/panel_kind.hpp"
+#include "figure/scene_key.hpp"
+
+namespace loci {
+
+/// Every panel kind's declaration, in the order the schema lists them.
+PanelDeclarations panelDeclarations();
+
+// Each defined in the file named after it.
+const PanelDeclaration& surfaceDeclaration();     // surface_declaration.cpp
+const PanelDeclaration& contourDeclaration();     // contour_declaration.cpp
+const PanelDeclaration& isosurfaceDeclaration();  // isosurface_declaration.cpp
+
+/// Keys that contour and isosurface panels share: marks and a path drawn over the loci
+/// (render/overlays.hpp draws them; the scene reader checks that their poses lie in the domain).
+inline constexpr SceneKey kMarksKey{
+    "panels", "marks", KeyType::TripleList, "[]",
+    "Contour and isosurface panels: poses to mark, each [q1, q2, q3] in the scene's coordinates "
+    "(degrees), in the panel's plane (or volume)."};
+inline constexpr SceneKey kPathKey{
+    "panels", "path", KeyType::PathFile, "(none)",
+    "Contour and isosurface panels: a path to draw, a CSV file `t,theta1,theta2,theta3` (the "
+    "scene's coordinates; as for `loci path`), relative to the scene file; its crossings of "
+    "det D_ω = 0 are marked. On a plane it must lie in the plane."};
+
+/// The vertices a side of a surface panel's drawn mesh may have (its key `mesh`;
+/// render/surface_mesh.hpp).
+constexpr int kMinDisplayVertices = 2, kMaxDisplayVertices = 1001;
+
+}  // namespace loci

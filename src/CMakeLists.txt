@@ -4,7 +4,9 @@
 #   loci_compare (image metric, no dependencies)
 #   loci_fields, loci_compare, loci_io <- loci_render (VTK, OSMesa)
 #   loci_render <- loci_batch (batches: order, -j workers, signals, stale temporaries)
-#   loci_io, loci_batch <- loci (the command line)
+#   loci_io <- loci (the command line's front: the subcommands without VTK)
+#   loci_io, loci_batch <- loci-render (every subcommand; loci hands render, compare and
+#   merge-manifests over to it)
 
 add_library(loci_kinematics STATIC
   kinematics/clearance.cpp
@@ -80,16 +82,25 @@ add_library(loci_figure STATIC
 target_link_libraries(loci_figure PUBLIC loci_fields)
 target_compile_definitions(loci_figure PRIVATE LOCI_VERSION="${PROJECT_VERSION}")  # provenance
 
+# The manipulator-file reader, installed too (below): its headers name neither toml++ nor VTK.
+add_library(loci_manipulator_file STATIC io/manipulator_file.cpp io/toml_diagnostics.cpp)
+target_sources(loci_manipulator_file PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
+  FILES io/manipulator_file.hpp io/input_error.hpp)
+target_link_libraries(loci_manipulator_file PUBLIC loci_kinematics PRIVATE tomlplusplus::tomlplusplus)
+set_target_properties(loci_manipulator_file PROPERTIES EXPORT_NAME manipulator_file)
+add_library(loci::manipulator_file ALIAS loci_manipulator_file)
+
 add_library(loci_io STATIC
   io/atomic_file.cpp
-  io/manipulator_file.cpp
+  io/figure_metadata.cpp
+  io/png_chunks.cpp
   io/path_csv.cpp
   io/scene_file.cpp
   io/base64.cpp
   io/sha256.cpp
-  io/text_lines.cpp
-  io/toml_diagnostics.cpp)
-target_link_libraries(loci_io PUBLIC loci_figure tomlplusplus::tomlplusplus PRIVATE OpenSSL::Crypto)
+  io/text_lines.cpp)
+target_link_libraries(loci_io PUBLIC loci_figure loci_manipulator_file tomlplusplus::tomlplusplus
+  PRIVATE OpenSSL::Crypto ZLIB::ZLIB nlohmann_json::nlohmann_json)
 
 # The VTK modules loci draws with; autoinit registers their object factories (without it the
 # OpenGL classes are missing and images come out black).
@@ -109,7 +120,6 @@ add_library(loci_render STATIC
   render/drawing.cpp
   render/encode.cpp
   render/figure.cpp
-  render/figure_metadata.cpp
   render/level_surface.cpp
   render/offscreen_window_osmesa.cpp
   render/panel_canvas.cpp
@@ -123,7 +133,7 @@ add_library(loci_render STATIC
   ${LOCI_PANEL_KINDS})
 # libOSMesa first, so that GL 1.1 symbols bind to it rather than to libGL (offscreen_window_osmesa.cpp).
 target_link_libraries(loci_render PUBLIC loci_fields loci_compare loci_io ${OSMESA_LIBRARY} ${LOCI_VTK_MODULES} ${CMAKE_DL_LIBS}
-  PRIVATE PkgConfig::Cairo Freetype::Freetype ZLIB::ZLIB nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::Cairo Freetype::Freetype nlohmann_json::nlohmann_json)
 target_include_directories(loci_render PRIVATE ${OSMESA_INCLUDE_DIR})
 vtk_module_autoinit(TARGETS loci_render MODULES ${LOCI_VTK_MODULES})
 # The OSMesa backend's stand-ins for GLEW's lookups must win over the libraries' own.
@@ -143,35 +153,58 @@ add_library(loci_batch STATIC
   batch/worker_pool.cpp)
 target_link_libraries(loci_batch PUBLIC loci_render)
 
-add_executable(loci
+# The command line, as two executables over one table of subcommands (app/subcommands.cpp):
+# `loci`, the front users run, links no VTK and runs the subcommands that need none (pose, fk,
+# clearance, path, info, schema) itself, and hands the others (render, compare, merge-manifests)
+# over to loci-render by exec(), which has every subcommand and VTK (README, "Start-up").
+add_library(loci_commands OBJECT
   app/arguments.cpp
   app/clearance_command.cpp
-  app/cli.cpp
-  app/compare_command.cpp
   app/fk_command.cpp
   app/info_command.cpp
-  app/main.cpp
-  app/manifest.cpp
-  app/merge_command.cpp
   app/path_command.cpp
   app/pose_command.cpp
   app/pose_stream.cpp
-  app/render_command.cpp
-  app/schema_command.cpp
-  app/subcommands.cpp)
-target_compile_definitions(loci PRIVATE LOCI_VERSION="${PROJECT_VERSION}" LOCI_WITH_RENDERER)
-target_link_libraries(loci PRIVATE loci_io loci_batch CLI11::CLI11 nlohmann_json::nlohmann_json)
+  app/schema_command.cpp)
+target_link_libraries(loci_commands PUBLIC loci_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_executable(loci app/main.cpp app/cli.cpp app/subcommands.cpp)
+# loci-render is found from loci's own path: PREFIX/bin/loci runs
+# PREFIX/libexec/loci/loci-render, build/loci runs build/libexec/loci/loci-render.
+target_compile_definitions(loci PRIVATE LOCI_VERSION="${PROJECT_VERSION}"
+  LOCI_BINDIR="${CMAKE_INSTALL_BINDIR}" LOCI_LIBEXECDIR="${CMAKE_INSTALL_LIBEXECDIR}")
+# --as-needed: no shared library that nothing calls is loaded at start-up.
+target_link_libraries(loci PRIVATE loci_commands -Wl,--as-needed)
 set_target_properties(loci PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
-# What `cmake --install` puts under the prefix: the executable, and the two layers that need no
-# VTK as a CMake package (find_package(loci), targets loci::kinematics and loci::fields). The
-# other layers are not installed, so that the package needs neither VTK nor toml++.
+add_executable(loci-render app/main.cpp app/cli.cpp app/subcommands.cpp
+  app/compare_command.cpp
+  app/manifest.cpp
+  app/merge_command.cpp
+  app/render_command.cpp)
+target_compile_definitions(loci-render PRIVATE LOCI_VERSION="${PROJECT_VERSION}" LOCI_WITH_RENDERER)
+target_link_libraries(loci-render PRIVATE loci_commands loci_batch)
+set_target_properties(loci-render PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBEXECDIR}/loci)
+add_dependencies(loci loci-render)  # building loci builds what it hands over to
+
+# What `cmake --install` puts under the prefix: the executable (and loci-render, in libexec/loci),
+# the two layers that need no VTK as a CMake package (find_package(loci), targets
+# loci::kinematics and loci::fields), and the manipulator-file reader (loci::manipulator_file,
+# toml++ behind it). The other layers are not installed, so that the package needs no VTK.
 install(TARGETS loci RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS loci-render RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/loci)
 install(TARGETS loci_kinematics loci_fields EXPORT lociTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/loci)
 set(LOCI_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/loci)
 install(EXPORT lociTargets NAMESPACE loci:: DESTINATION ${LOCI_CMAKE_DIR})
+# The manipulator-file reader needs toml++'s library to link: its own export, which
+# lociConfig.cmake loads when toml++ is found (find_package(loci COMPONENTS manipulator_file)).
+install(TARGETS loci_manipulator_file EXPORT lociManipulatorFileTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/loci)
+install(EXPORT lociManipulatorFileTargets NAMESPACE loci:: DESTINATION ${LOCI_CMAKE_DIR})
 
 include(CMakePackageConfigHelpers)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/lociConfig.cmake.in

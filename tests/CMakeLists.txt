@@ -55,7 +55,7 @@ gtest_discover_tests(render_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 add_executable(cli_tests cli/run_loci.cpp cli/test_pose_cli.cpp cli/test_render_cli.cpp
   cli/test_compare_cli.cpp cli/test_referee_cli.cpp cli/test_volume_cli.cpp
   cli/test_fk_cli.cpp cli/test_clearance_cli.cpp cli/test_path_cli.cpp cli/test_stream_cli.cpp
-  cli/test_shard_cli.cpp cli/test_vector_cli.cpp)
+  cli/test_shard_cli.cpp cli/test_vector_cli.cpp cli/test_startup_cli.cpp)
 target_link_libraries(cli_tests PRIVATE loci_kinematics loci_compare nlohmann_json::nlohmann_json
   VTK::IOImage VTK::IOXML OpenSSL::Crypto GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
@@ -145,7 +145,8 @@ add_test(NAME install.package
   COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${PROJECT_BINARY_DIR}/install-test
-    -DBINDIR=${CMAKE_INSTALL_BINDIR} -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
+    -DBINDIR=${CMAKE_INSTALL_BINDIR} -DLIBEXECDIR=${CMAKE_INSTALL_LIBEXECDIR}
+    -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
     -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
     -DLOCI=$<TARGET_FILE:loci> -DKINEMATICS_LIBRARY=$<TARGET_FILE:loci_kinematics>
     -DFIELDS_LIBRARY=$<TARGET_FILE:loci_fields>

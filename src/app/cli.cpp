@@ -8,10 +8,57 @@
 #include <vector>
 
 #include "app/subcommand.hpp"
-#include "batch/stop_signals.hpp"
 #include "io/input_error.hpp"
 
+#ifdef LOCI_WITH_RENDERER
+#include "batch/stop_signals.hpp"
+#else
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#endif
+
 namespace loci {
+
+#ifndef LOCI_WITH_RENDERER
+namespace {
+
+/// Runs loci-render with loci's own arguments in place of this process, for a subcommand that
+/// renders. It is found from this executable's path: PREFIX/bin/loci hands over to
+/// PREFIX/libexec/loci/loci-render, build/loci to build/libexec/loci/loci-render. Returns only
+/// when it cannot be run.
+int handOver(char** argv) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path dir = self.parent_path();
+  fs::path prefix = dir;  // the installation's: dir less the components of bin/
+  for (const fs::path& component : fs::path(LOCI_BINDIR)) {
+    (void)component;
+    prefix = prefix.parent_path();
+  }
+  const fs::path renderer = fs::path(LOCI_LIBEXECDIR) / "loci" / "loci-render";
+  std::string tried;
+  for (const fs::path& candidate : {prefix / renderer, dir / renderer}) {
+    if (ec || ::access(candidate.c_str(), X_OK) != 0) {
+      tried += (tried.empty() ? "" : " nor ") + candidate.lexically_normal().string();
+      continue;
+    }
+    ::execv(candidate.c_str(), argv);
+    std::cerr << "loci: " << argv[1] << ": cannot run " << candidate.lexically_normal().string()
+              << ": " << std::strerror(errno) << "\n";
+    return kExitFailure;
+  }
+  std::cerr << "loci: " << argv[1] << " is run by loci-render, which is not installed beside loci"
+            << (ec ? " (/proc/self/exe cannot be read)" : " (neither " + tried + " exists)")
+            << "\n";
+  return kExitFailure;
+}
+
+}  // namespace
+#endif
 
 int runCli(int argc, char** argv) {
   CLI::App app{
@@ -40,6 +87,10 @@ int runCli(int argc, char** argv) {
                 << "Run 'loci --help' for usage.\n";
       return kExitBadInput;
     }
+#ifndef LOCI_WITH_RENDERER
+    for (const Subcommand& row : subcommands())
+      if (row.name == argv[1] && row.define == nullptr) return handOver(argv);
+#endif
   }
 
   try {
@@ -56,7 +107,9 @@ int runCli(int argc, char** argv) {
     return kExitBadInput;
   }
 
+#ifdef LOCI_WITH_RENDERER
   installStopHandlers();  // before any output is written
+#endif
   try {
     int status = kExitSuccess;
     for (const auto& [command, run] : commands)

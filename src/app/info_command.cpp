@@ -9,7 +9,7 @@
 
 #include "app/cli.hpp"
 #include "app/subcommand.hpp"
-#include "render/figure_metadata.hpp"
+#include "io/figure_metadata.hpp"
 
 namespace loci {
 

@@ -16,11 +16,6 @@ namespace loci {
 /// naming the file when it is missing, unreadable, not a PNG, truncated or damaged.
 RgbImage readPng(const std::filesystem::path& file);
 
-/// The text chunks (tEXt) of a PNG, in file order, as UTF-8. Throws InputError naming the file
-/// when it is missing, unreadable, not a PNG, or truncated or damaged (a chunk cut short or
-/// failing its CRC).
-Provenance readPngText(const std::filesystem::path& file);
-
 /// The PNG encoding of an RGB image.
 std::string encodePng(const RgbImage& image);
 

@@ -6,7 +6,7 @@ project(loci_consumer LANGUAGES CXX)
 
 # The version asked for; the install test asks for others, which must be refused.
 set(LOCI_REQUESTED_VERSION 0.1 CACHE STRING "The version of loci to ask find_package for")
-find_package(loci ${LOCI_REQUESTED_VERSION} REQUIRED)
+find_package(loci ${LOCI_REQUESTED_VERSION} REQUIRED COMPONENTS kinematics fields manipulator_file)
 
 # The paper's check lengths, by the kinematics alone (Eigen only).
 add_executable(paper_lengths main.cpp)
@@ -15,6 +15,10 @@ target_link_libraries(paper_lengths PRIVATE loci::kinematics)
 # The same lengths sampled on a plane by the fields layer (which also needs threads).
 add_executable(sampled_lengths sampled_lengths.cpp)
 target_link_libraries(sampled_lengths PRIVATE loci::fields)
+
+# A manipulator file read by the installed reader (toml++ behind it, not in its headers).
+add_executable(manipulator_lengths manipulator_lengths.cpp)
+target_link_libraries(manipulator_lengths PRIVATE loci::manipulator_file)
 
 # Every installed header in one file, compiled with nothing but Eigen and the installed
 # include/loci (LOCI_HEADER_DIR; the install test sets it): a header that includes one not

@@ -3,8 +3,8 @@
 #   SOURCE_DIR, BUILD_DIR    the source tree and the build tree whose install rules are tested
 #   WORK_DIR                 a directory of the build tree, emptied first: the prefix and the
 #                            consumer's binary directories go there
-#   BINDIR, INCLUDEDIR, LIBDIR
-#                            CMAKE_INSTALL_BINDIR, _INCLUDEDIR and _LIBDIR of the build
+#   BINDIR, LIBEXECDIR, INCLUDEDIR, LIBDIR
+#                            CMAKE_INSTALL_BINDIR, _LIBEXECDIR, _INCLUDEDIR and _LIBDIR of the build
 #   LOCI, KINEMATICS_LIBRARY, FIELDS_LIBRARY
 #                            the built files the install step copies
 #   GENERATOR, MAKE_PROGRAM, CXX_COMPILER, BUILD_TYPE, CXX_FLAGS, EXE_LINKER_FLAGS
@@ -14,7 +14,7 @@
 # of this machine's trees); configure, build and run tests/consumer against it; ask for versions
 # the package must refuse.
 
-foreach(var SOURCE_DIR BUILD_DIR WORK_DIR BINDIR INCLUDEDIR LIBDIR LOCI KINEMATICS_LIBRARY
+foreach(var SOURCE_DIR BUILD_DIR WORK_DIR BINDIR LIBEXECDIR INCLUDEDIR LIBDIR LOCI KINEMATICS_LIBRARY
     FIELDS_LIBRARY GENERATOR CXX_COMPILER BUILD_TYPE)
   if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
     message(FATAL_ERROR "install test: ${var} not given")
@@ -43,21 +43,25 @@ endif()
 # files.
 set(cmake_dir ${prefix}/${LIBDIR}/cmake/loci)
 set(include_dir ${prefix}/${INCLUDEDIR}/loci)
-foreach(file ${BINDIR}/loci ${LIBDIR}/libloci_kinematics.a ${LIBDIR}/libloci_fields.a
+foreach(file ${BINDIR}/loci ${LIBEXECDIR}/loci/loci-render ${LIBDIR}/libloci_kinematics.a
+    ${LIBDIR}/libloci_fields.a ${LIBDIR}/libloci_manipulator_file.a ${INCLUDEDIR}/loci/io/manipulator_file.hpp
     ${LIBDIR}/cmake/loci/lociConfig.cmake ${LIBDIR}/cmake/loci/lociConfigVersion.cmake
     ${LIBDIR}/cmake/loci/lociTargets.cmake)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "install test: ${file} is not installed under ${prefix}")
   endif()
 endforeach()
-string(JOIN "|" allowed "${BINDIR}/loci" "${LIBDIR}/libloci_(kinematics|fields)\\.a"
-  "${LIBDIR}/cmake/loci/loci(Config|ConfigVersion|Targets|Targets-[a-z]+)\\.cmake"
-  "${INCLUDEDIR}/loci/(kinematics|fields)/[a-z_]+\\.hpp")
+string(JOIN "|" allowed "${BINDIR}/loci" "${LIBEXECDIR}/loci/loci-render"
+  "${LIBDIR}/libloci_(kinematics|fields|manipulator_file)\\.a"
+  "${LIBDIR}/cmake/loci/loci(Config|ConfigVersion|Targets|Targets-[a-z]+|ManipulatorFileTargets|ManipulatorFileTargets-[a-z]+)\\.cmake"
+  "${INCLUDEDIR}/loci/(kinematics|fields)/[a-z_]+\\.hpp"
+  "${INCLUDEDIR}/loci/io/(manipulator_file|input_error)\\.hpp")
 file(GLOB_RECURSE installed RELATIVE ${prefix} ${prefix}/*)
 foreach(file ${installed})
   if(NOT file MATCHES "^(${allowed})$")
-    message(FATAL_ERROR "install test: ${file} is installed, but only loci, the kinematics and "
-                        "fields libraries, their headers and the CMake package should be")
+    message(FATAL_ERROR "install test: ${file} is installed, but only loci and loci-render, the "
+                        "kinematics, fields and manipulator-file libraries, their headers and "
+                        "the CMake package should be")
   endif()
 endforeach()
 
@@ -81,7 +85,11 @@ foreach(file ${headers})
     if(line MATCHES "vtk|VTK")
       message(FATAL_ERROR "install test: ${file} includes VTK: ${line}")
     endif()
-    if(line MATCHES "\"" AND NOT line MATCHES "\"(kinematics|fields)/[a-z_]+\\.hpp\"")
+    if(line MATCHES "toml")
+      message(FATAL_ERROR "install test: ${file} includes toml++: ${line}")
+    endif()
+    if(line MATCHES "\"" AND NOT line MATCHES "\"(kinematics|fields)/[a-z_]+\\.hpp\""
+       AND NOT line MATCHES "\"io/(manipulator_file|input_error)\\.hpp\"")
       message(FATAL_ERROR "install test: ${file} includes a header not installed: ${line}")
     endif()
     # <Eigen/...> and the standard library's headers (lower case, no directory) only.
@@ -114,6 +122,13 @@ execute_process(COMMAND ${prefix}/${BINDIR}/loci --version
   RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
 if(NOT status EQUAL 0 OR NOT output MATCHES "0\\.1\\.0")
   message(FATAL_ERROR "install test: the installed loci --version gave (${status}):\n${output}")
+endif()
+
+# ... and hands render over to the installed loci-render (PREFIX/libexec/loci).
+execute_process(COMMAND ${prefix}/${BINDIR}/loci render --help
+  RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
+if(NOT status EQUAL 0 OR NOT output MATCHES "--memory-budget")
+  message(FATAL_ERROR "install test: the installed loci render --help gave (${status}):\n${output}")
 endif()
 
 # 3. A project of its own finds the package and builds against it, with the build's compiler and
@@ -162,6 +177,24 @@ foreach(program paper_lengths sampled_lengths)
   endforeach()
   message(STATUS "${program}:\n${output}")
 endforeach()
+
+# The installed reader: the paper's file gives the paper's lengths; a bad file its message,
+# naming the file, and exit status 2.
+set(paper_file ${SOURCE_DIR}/tests/data/manipulators/paper.toml)
+set(bad_file ${SOURCE_DIR}/tests/bad/manipulators/missing_platform.toml)
+execute_process(COMMAND ${consumer}/manipulator_lengths ${paper_file}
+  RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE error)
+if(NOT status EQUAL 0 OR NOT output MATCHES "L1 = 400\\.1622 mm\nL2 = 233\\.9549 mm\nL3 = 667\\.0713 mm")
+  message(FATAL_ERROR "install test: manipulator_lengths ${paper_file} gave (${status}):\n"
+                      "${output}${error}")
+endif()
+message(STATUS "manipulator_lengths:\n${output}")
+execute_process(COMMAND ${consumer}/manipulator_lengths ${bad_file}
+  RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE error)
+if(NOT status EQUAL 2 OR NOT error MATCHES "missing_platform\\.toml.*missing key 'platform'")
+  message(FATAL_ERROR "install test: manipulator_lengths ${bad_file} gave (${status}), not 2 "
+                      "and the reader's message:\n${output}${error}")
+endif()
 
 # 4. Versions the package must refuse: 9.0 (a later major version) and 0.0 (for 0.x, a minor
 # version is a different interface: SameMinorVersion, src/CMakeLists.txt).

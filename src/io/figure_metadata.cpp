@@ -1,5 +1,5 @@
 /// @file figure_metadata.cpp
-#include "render/figure_metadata.hpp"
+#include "io/figure_metadata.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "io/input_error.hpp"
-#include "render/png_image.hpp"
+#include "io/png_chunks.hpp"
 
 namespace loci {
 namespace {

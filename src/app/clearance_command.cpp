@@ -23,7 +23,7 @@ SubcommandRun clearanceCommand(CLI::App& command) {
       ->add_option("angles", options->angles,
                    "The three coordinates in degrees: θ1 θ2 θ3 (r1 r2 r3 for rotvec)")
       ->required()
-      ->expected(3);
+      ->expected(1, -1);  // counted by loci, which says how many it wants
   clearance->add_option("--convention", options->convention,
                         "Orientation convention (default xyz; as for pose)");
   clearance->add_option(

@@ -2,8 +2,10 @@
 #include "app/cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <exception>
 #include <iostream>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -60,6 +62,89 @@ int handOver(char** argv) {
 }  // namespace
 #endif
 
+namespace {
+
+/// A number as the user would write it: 0.1, not CLI11's 0.100000.
+std::string shortNumber(const std::string& text) {
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0') return text;
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", x);
+  return buffer;
+}
+
+template <class Error>
+bool isA(const CLI::ParseError& e) {
+  return dynamic_cast<const Error*>(&e) != nullptr;
+}
+
+/// "'a'", "'a', 'b'": arguments as a message quotes them.
+std::string quoted(const std::vector<std::string>& words) {
+  std::string out;
+  for (const std::string& w : words) out += (out.empty() ? "'" : ", '") + w + "'";
+  return out;
+}
+
+/// A CLI11 parse error in loci's words, naming the subcommand and the argument at fault:
+/// CLI11 words its messages for programmers ("angles: At Most 3 required but received 4").
+std::string inLociWords(const CLI::ParseError& e, CLI::App& app) {
+  const std::string what = e.what();
+  CLI::App* command = nullptr;
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    if (sub->parsed()) command = sub;
+  const std::string where = command ? command->get_name() + ": " : "";
+  std::smatch m;
+  if (isA<CLI::ExtrasError>(e) && std::regex_search(what, m, std::regex(": (.*)$"))) {
+    std::vector<std::string> words, options;
+    std::string rest = m[1];
+    for (std::size_t at = 0; at <= rest.size();) {  // CLI11 lists them last first
+      const std::size_t space = std::min(rest.find(' ', at), rest.size());
+      if (space > at) {
+        const std::string w = rest.substr(at, space - at);
+        (w[0] == '-' ? options : words).insert((w[0] == '-' ? options : words).begin(), w);
+      }
+      at = space + 1;
+    }
+    if (!options.empty())
+      return where + (options.size() == 1 ? "unknown option " : "unknown options ") +
+             quoted(options);
+    return where + (words.size() == 1 ? "unexpected argument " : "unexpected arguments ") +
+           quoted(words) + (command ? " (it takes none more)" : "");
+  }
+  if (isA<CLI::RequiredError>(e)) {
+    if (what.rfind("A subcommand", 0) == 0) {
+      std::string known;
+      for (const Subcommand& row : subcommands())
+        known += (known.empty() ? "" : ", ") + std::string(row.name);
+      return "a subcommand is required (known: " + known + ")";
+    }
+    if (std::regex_search(what, m, std::regex("^(\\S+) is required$")) && command)
+      for (const CLI::Option* option : command->get_options())
+        if (option->check_name(m[1]))
+          return where + "missing " + (option->get_positional() ? "argument " : "option ") +
+                 std::string(m[1]) + ": " + option->get_description();
+  }
+  if (isA<CLI::ArgumentMismatch>(e)) {
+    if (std::regex_search(
+            what, m, std::regex("^(\\S+): At (least|Most) (\\d+) required but received (\\d+)")))
+      return where + std::string(m[1]) + ": at " + (m[2] == "least" ? "least " : "most ") +
+             std::string(m[3]) + " values, got " + std::string(m[4]);
+    if (std::regex_search(what, m, std::regex("^(\\S+): \\d+ required \\S+ missing")))
+      return where + std::string(m[1]) + ": needs a value";
+  }
+  if (isA<CLI::ConversionError>(e) &&
+      std::regex_search(what, m, std::regex("^Could not convert: (\\S+) = (.*)$")))
+    return where + std::string(m[1]) + " '" + std::string(m[2]) + "': not a number";
+  if (isA<CLI::ValidationError>(e) &&
+      std::regex_search(what, m, std::regex("^(\\S+): Value (.*) not in range (\\S+) to (\\S+)$")))
+    return where + std::string(m[1]) + " '" + std::string(m[2]) + "': must be a number from " +
+           shortNumber(m[3]) + " to " + shortNumber(m[4]);
+  return where + what;
+}
+
+}  // namespace
+
 int runCli(int argc, char** argv) {
   CLI::App app{
       "loci: singularity loci of a 3-DOF spherical parallel manipulator "
@@ -102,7 +187,7 @@ int runCli(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "loci: " << e.what() << "\n"
+    std::cerr << "loci: " << inLociWords(e, app) << "\n"
               << "Run 'loci --help' for usage.\n";
     return kExitBadInput;
   }

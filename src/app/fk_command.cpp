@@ -87,7 +87,7 @@ SubcommandRun fkCommand(CLI::App& command) {
                  "The three actuator lengths in mm: L1 L2 L3; or, for lengths a line, - "
                  "(standard input) or a file of lines L1,L2,L3")
       ->required()
-      ->expected(1, 3);
+      ->expected(1, -1);  // counted by loci, which says how many it wants
   fk->add_option("--convention", options->convention,
                  "The coordinates the modes are given in (default xyz; as for pose)");
   fk->add_option("--manipulator", options->manipulatorFile,

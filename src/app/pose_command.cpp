@@ -89,7 +89,7 @@ SubcommandRun poseCommand(CLI::App& command) {
                    "The three coordinates in degrees: θ1 θ2 θ3 (r1 r2 r3 for rotvec); or, for "
                    "one pose a line, - (standard input) or a file of lines θ1,θ2,θ3")
       ->required()
-      ->expected(1, 3);
+      ->expected(1, -1);  // counted by loci, which says how many it wants
   std::string conventionNames;
   for (const Parametrisation& c : parametrisations())
     conventionNames += "\n  " + std::string(c.name) + ": " + std::string(c.formula);

@@ -27,8 +27,9 @@ measure() {  # measure RUNS ARGUMENTS...
     /usr/bin/time -v -o "$out/time" "$loci" "$@" >/dev/null 2>&1 || true
     rsss+=("$(peakMiB "$out/time")")
   done
-  printf '| `%s %s` | %d | %.1f | %.1f |\n' "$(basename "$loci")" "$*" "$n" "$(median "${walls[@]}")" \
-    "$(median "${rsss[@]}")"
+  local shown="$*"
+  printf '| `%s %s` | %d | %.1f | %.1f |\n' "$(basename "$loci")" "${shown//$out/TMP}" "$n" \
+    "$(median "${walls[@]}")" "$(median "${rsss[@]}")"
 }
 measure "$runs" pose 30 130 230
 measure "$runs" --version

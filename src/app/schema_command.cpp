@@ -6,8 +6,8 @@
 
 #include "app/cli.hpp"
 #include "app/subcommand.hpp"
-#include "io/scene_file.hpp"
 #include "figure/panel_declarations.hpp"
+#include "io/scene_file.hpp"
 
 namespace loci {
 

@@ -26,15 +26,14 @@ bool loaded(const RunResult& r, const std::string& library) {
 }
 
 TEST(Startup, TheSubcommandsWithoutVtkLoadNeitherVtkNorMesa) {
-  const std::vector<std::vector<std::string>> runs{
-      {"pose", "30", "130", "230"},
-      {"fk", "400.1622", "233.9549", "667.0713"},
-      {"clearance", "30", "130", "230"},
-      {"path", LOCI_TEST_DATA "/paths/crossing.csv"},
-      {"info", LOCI_FIGURES "/fig02.png"},
-      {"schema"},
-      {"--version"},
-      {"--help"}};
+  const std::vector<std::vector<std::string>> runs{{"pose", "30", "130", "230"},
+                                                   {"fk", "400.1622", "233.9549", "667.0713"},
+                                                   {"clearance", "30", "130", "230"},
+                                                   {"path", LOCI_TEST_DATA "/paths/crossing.csv"},
+                                                   {"info", LOCI_FIGURES "/fig02.png"},
+                                                   {"schema"},
+                                                   {"--version"},
+                                                   {"--help"}};
   for (const std::vector<std::string>& arguments : runs) {
     const RunResult r = runLoci(arguments, 0, 0, {"LD_DEBUG=libs"});
     EXPECT_TRUE(r.exitStatus == 0 || r.exitStatus == 1) << arguments[0] << ": " << r.exitStatus;
@@ -46,9 +45,8 @@ TEST(Startup, TheSubcommandsWithoutVtkLoadNeitherVtkNorMesa) {
 }
 
 TEST(Startup, RenderCompareAndMergeAreHandedOverToLociRender) {
-  const RunResult compare =
-      runLoci({"compare", LOCI_FIGURES "/fig02.png", LOCI_FIGURES "/fig02.png"}, 0, 0,
-              {"LD_DEBUG=libs"});
+  const RunResult compare = runLoci(
+      {"compare", LOCI_FIGURES "/fig02.png", LOCI_FIGURES "/fig02.png"}, 0, 0, {"LD_DEBUG=libs"});
   EXPECT_EQ(compare.exitStatus, 0);
   EXPECT_TRUE(loaded(compare, "libvtk")) << "compare runs without VTK?\n" << compare.err;
   const RunResult help = runLoci({"render", "--help"});
@@ -80,7 +78,9 @@ TEST(Startup, AFrontWithoutLociRenderSaysSo) {
             std::string::npos)
       << text.str();
   // The front's own subcommands still run.
-  EXPECT_EQ(WEXITSTATUS(std::system(((dir / "loci").string() + " pose 30 130 230 >/dev/null").c_str())), 0);
+  EXPECT_EQ(
+      WEXITSTATUS(std::system(((dir / "loci").string() + " pose 30 130 230 >/dev/null").c_str())),
+      0);
   fs::remove_all(dir);
 }
 

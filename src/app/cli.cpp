@@ -159,6 +159,15 @@ int runCli(int argc, char** argv) {
     commands.emplace_back(command, row.define ? row.define(*command) : SubcommandRun{});
   }
 
+  // CLI11 would call an unknown first option a missing subcommand; name it for what it is.
+  if (argc > 1 && argv[1][0] == '-') {
+    const std::string option(argv[1]);
+    if (app.get_option_no_throw(option.substr(0, option.find('='))) == nullptr) {
+      std::cerr << "loci: unknown option '" << option << "' (before any subcommand: --help, "
+                << "--version)\nRun 'loci --help' for usage.\n";
+      return kExitBadInput;
+    }
+  }
   // CLI11 would call an unknown first word a stray positional; name it for what it is.
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;

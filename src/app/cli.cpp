@@ -146,6 +146,12 @@ std::string inLociWords(const CLI::ParseError& e, CLI::App& app) {
 }  // namespace
 
 int runCli(int argc, char** argv) {
+#ifndef LOCI_WITH_RENDERER
+  // A subcommand that renders goes to loci-render before anything else is set up here.
+  if (argc > 1)
+    for (const Subcommand& row : subcommands())
+      if (row.name == argv[1] && row.define == nullptr) return handOver(argv);
+#endif
   CLI::App app{
       "loci: singularity loci of a 3-DOF spherical parallel manipulator "
       "(Alıcı & Shirinzadeh 2004). Angles in degrees, lengths in mm."};
@@ -181,10 +187,6 @@ int runCli(int argc, char** argv) {
                 << "Run 'loci --help' for usage.\n";
       return kExitBadInput;
     }
-#ifndef LOCI_WITH_RENDERER
-    for (const Subcommand& row : subcommands())
-      if (row.name == argv[1] && row.define == nullptr) return handOver(argv);
-#endif
   }
 
   try {

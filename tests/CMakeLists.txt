@@ -31,10 +31,11 @@ add_executable(compare_tests unit/test_image_metric.cpp)
 target_link_libraries(compare_tests PRIVATE loci_compare GTest::gtest_main)
 gtest_discover_tests(compare_tests PROPERTIES LABELS unit)
 
-# Unit tests of the file readers (scene files are read with the panel kinds of loci_render).
+# Unit tests of the file readers (scene files are read with the panel kinds' declarations of
+# loci_figure: no VTK).
 add_executable(io_tests unit/test_manipulator_file.cpp unit/test_scene_file.cpp
   unit/test_path_csv.cpp)
-target_link_libraries(io_tests PRIVATE loci_io loci_render GTest::gtest_main)  # the panel kinds
+target_link_libraries(io_tests PRIVATE loci_io GTest::gtest_main)
 target_compile_definitions(io_tests PRIVATE
   LOCI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LOCI_SCENES="${PROJECT_SOURCE_DIR}/scenes")
@@ -56,7 +57,7 @@ add_executable(cli_tests cli/run_loci.cpp cli/test_pose_cli.cpp cli/test_render_
   cli/test_compare_cli.cpp cli/test_referee_cli.cpp cli/test_volume_cli.cpp
   cli/test_fk_cli.cpp cli/test_clearance_cli.cpp cli/test_path_cli.cpp cli/test_stream_cli.cpp
   cli/test_shard_cli.cpp cli/test_vector_cli.cpp cli/test_provenance_cli.cpp
-  cli/test_output_cli.cpp)
+  cli/test_output_cli.cpp cli/test_startup_cli.cpp)
 target_link_libraries(cli_tests PRIVATE loci_kinematics loci_compare nlohmann_json::nlohmann_json
   VTK::IOImage VTK::IOXML OpenSSL::Crypto GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
@@ -154,6 +155,18 @@ file(GLOB LOCI_BAD_CASES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/bad/manipulators/*.toml
   ${CMAKE_CURRENT_SOURCE_DIR}/bad/paths/*.csv
   ${CMAKE_CURRENT_SOURCE_DIR}/bad/args/*.args)
+# The subcommands' names, read from the rows of their table (src/app/subcommands.cpp), for the
+# cases whose message lists them ({subcommands} in an expect-message line).
+file(STRINGS ${PROJECT_SOURCE_DIR}/src/app/subcommands.cpp LOCI_SUBCOMMAND_ROWS
+  REGEX "^ *Subcommand{\"[a-z-]+\"")
+set(LOCI_SUBCOMMANDS "")
+foreach(row ${LOCI_SUBCOMMAND_ROWS})
+  string(REGEX MATCH "Subcommand{\"([a-z-]+)\"" name "${row}")
+  list(APPEND LOCI_SUBCOMMANDS ${CMAKE_MATCH_1})
+endforeach()
+list(JOIN LOCI_SUBCOMMANDS ", " LOCI_SUBCOMMANDS)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/app/subcommands.cpp)
 foreach(case ${LOCI_BAD_CASES})
   get_filename_component(kind ${case} DIRECTORY)
   get_filename_component(kind ${kind} NAME)
@@ -162,7 +175,7 @@ foreach(case ${LOCI_BAD_CASES})
     COMMAND ${CMAKE_COMMAND} -DLOCI=$<TARGET_FILE:loci> -DCASE=${case}
       -DOUT=${PROJECT_BINARY_DIR}/bad-cases/${kind}.${name}
       -DSCENES=${PROJECT_SOURCE_DIR}/scenes -DFIGURES=${CMAKE_CURRENT_SOURCE_DIR}/baselines
-      -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/bad
+      -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/bad "-DSUBCOMMANDS=${LOCI_SUBCOMMANDS}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/bad/run_case.cmake)
   set_tests_properties(bad.${kind}.${name} PROPERTIES LABELS bad)
 endforeach()
@@ -174,7 +187,8 @@ add_test(NAME install.package
   COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${PROJECT_BINARY_DIR}/install-test
-    -DBINDIR=${CMAKE_INSTALL_BINDIR} -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
+    -DBINDIR=${CMAKE_INSTALL_BINDIR} -DLIBEXECDIR=${CMAKE_INSTALL_LIBEXECDIR}
+    -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
     -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
     -DLOCI=$<TARGET_FILE:loci> -DKINEMATICS_LIBRARY=$<TARGET_FILE:loci_kinematics>
     -DFIELDS_LIBRARY=$<TARGET_FILE:loci_fields>

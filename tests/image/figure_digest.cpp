@@ -19,7 +19,7 @@
 #include <string>
 
 #include "io/sha256.hpp"
-#include "render/figure_metadata.hpp"
+#include "io/figure_metadata.hpp"
 #include "render/png_image.hpp"
 
 int main(int argc, char** argv) {

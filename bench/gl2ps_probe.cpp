@@ -1,5 +1,5 @@
 /// @file gl2ps_probe.cpp
-/// @brief The measurement behind loci's vector output (README, "Vector figures"): a figure
+/// @brief The measurement behind loci's vector output (docs/rendering.md, "Vector figures"): a figure
 /// drawn by loci, exported once through VTK's GL2PS exporter and once through loci's own
 /// capture (render/vector_page.hpp), with what each makes of the curves, the text and the 3D
 /// panels, its size and its time.

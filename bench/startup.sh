@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Start-up of the whole process (README, "Start-up"): `loci pose 30 130 230`, `loci --version`,
+# Start-up of the whole process (docs/commands.md, "Start-up"): `loci pose 30 130 230`, `loci --version`,
 # `loci schema` and `loci render scenes/fig08.toml`, each RUNS times; prints the median wall
 # time (ms, bash's clock around each run: from exec to exit, loading included) and the median
 # peak RSS (MB, GNU time -v, a run of its own).

@@ -159,7 +159,7 @@ target_link_libraries(loci_batch PUBLIC loci_render)
 # The command line, as two executables over one table of subcommands (app/subcommands.cpp):
 # `loci`, the front users run, links no VTK and runs the subcommands that need none (pose, fk,
 # clearance, path, info, schema) itself, and hands the others (render, compare, merge-manifests)
-# over to loci-render by exec(), which has every subcommand and VTK (README, "Start-up").
+# over to loci-render by exec(), which has every subcommand and VTK (docs/commands.md, "Start-up").
 add_library(loci_commands OBJECT
   app/arguments.cpp
   app/clearance_command.cpp

@@ -4,7 +4,7 @@
 
 namespace loci {
 
-/// Exit statuses (README, "Exit statuses"): success, a failure while doing valid work, bad input or
+/// Exit statuses (docs/commands.md, "Exit statuses"): success, a failure while doing valid work, bad input or
 /// usage.
 enum ExitStatus : int { kExitSuccess = 0, kExitFailure = 1, kExitBadInput = 2 };
 

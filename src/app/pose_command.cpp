@@ -98,7 +98,7 @@ SubcommandRun poseCommand(CLI::App& command) {
   pose->add_flag("--json", options->json,
                  "Print one JSON object (with - or a file: JSON Lines, one object a line)");
   pose->add_option("--tolerance", options->tolerance,
-                   "Dimensionless singularity tolerance (default 1e-6; see README)");
+                   "Dimensionless singularity tolerance (default 1e-6; see docs/poses.md)");
   return [options] {
     runPose(*options, std::cout);
     return kExitSuccess;

@@ -24,7 +24,7 @@ std::span<const Subcommand> subcommands() {
       Subcommand{"fk", "Forward position: every orientation (assembly mode) with the given "
                  "actuator lengths", false, &fkCommand},
       Subcommand{"clearance", "Distance to singularity: the geodesic angle from a pose to the "
-                 "nearest orientation where det D_ω = 0, found globally (README, \"Clearance\")",
+                 "nearest orientation where det D_ω = 0, found globally (docs/poses.md, \"Clearance\")",
                  false, &clearanceCommand},
       Subcommand{"path", "Check a path (CSV: t,theta1,theta2,theta3 or t,L1,L2,L3) against the "
                  "singularity loci: crossings, clearance, near misses, the assembly mode followed",

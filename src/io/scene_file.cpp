@@ -466,8 +466,8 @@ void checkPointsInDomain(const toml::table& t, const std::string& path, const Sc
   }
 }
 
-void readPanel(const toml::table& t, const std::string& path, Scene& scene,
-               PanelDeclarations kinds, Panel& panel, TomlDiagnostics& d) {
+void readPanel(const toml::table& t, const std::string& path, Scene& scene, PanelDeclarations kinds,
+               Panel& panel, TomlDiagnostics& d) {
   panel.at = positionOf(t.source());
   const toml::node* kindNode = t.get("kind");
   if (kindNode && kindNode->is_string()) {
@@ -680,7 +680,23 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
   // a height ≤ 0 is reported above).
   const bool heightsGood = std::all_of(scene.panels.begin(), scene.panels.end(),
                                        [](const Panel& p) { return p.height > 0; });
-  if (!scene.panels.empty() && heightsGood && shortestPanel(scene) < kSmallestPanel - 1e-9) {
+  // Heights a hundredfold apart: in one column the smaller panel would get no room, and in a
+  // grid its height would mean nothing (a row is as high as its tallest panel).
+  double tallest = 0;
+  for (const Panel& p : scene.panels) tallest = std::max(tallest, p.height);
+  bool heightsApart = false;
+  if (heightsGood)
+    for (std::size_t k = 0; k < scene.panels.size(); ++k)
+      if (scene.panels[k].height < tallest / 100 && !heightsApart) {
+        heightsApart = true;
+        const toml::node* h = root.at_path("panels[" + std::to_string(k) + "].height").node();
+        d.error(h ? h->source() : toml::source_region{},
+                "panels[" + std::to_string(k) + "].height: " + shortNumber(scene.panels[k].height) +
+                    " is under a hundredth of the " + "tallest panel's " + shortNumber(tallest) +
+                    ": the panels' heights are too unequal");
+      }
+  if (!scene.panels.empty() && heightsGood && !heightsApart &&
+      shortestPanel(scene) < kSmallestPanel - 1e-9) {
     const toml::node* n = root.get("size");
     d.error(n ? n->source() : toml::source_region{},
             "size: " + std::to_string(scene.size[0]) + " x " + std::to_string(scene.size[1]) +

@@ -287,6 +287,8 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   const double headingHeight = measureText("0", heading)[1];
   const double gap = style.gap();
   const double W = canvas.width(), H = canvas.height();
+  // Between the heading and the key: room for a superscript of the key's first row (×10¹⁵).
+  const double headingGap = 0.5 * gap + 0.25 * labelHeight;
 
   const LevelPlan plan = planLevels(panel, fig);
 
@@ -380,7 +382,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     const double centre = g.bw > 0 ? g.bx0 + 0.5 * g.bw : 0.5 * W;
     const double room = std::max(2 * std::min(centre, W - centre) - 4 * gap, 10.0);
     keyRows = flowKey(keyEntries(inked), label, room, 3 * gap);
-    const double top = gap + headingHeight + 0.5 * gap + keyHeight(keyRows.size(), labelHeight) +
+    const double top = gap + headingHeight + headingGap + keyHeight(keyRows.size(), labelHeight) +
                        2 * gap + outsetTop;
     g = layoutPlot(p, scene.equalAspect, W, H, top, outset, style, canvas.ticks());
     k = (u1 - u0) / g.bw;
@@ -472,10 +474,27 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     addText(r, g.uTicks.labels[n], label, Anchor::inWorld(at(u, v0)), VTK_TEXT_CENTERED,
             VTK_TEXT_TOP, 0, -gap - overhang[1]);
   }
+  // The bottom-left corner's two labels, the first of each axis, would meet when they are wide
+  // ("−180" under and beside the corner): the left axis's is then left out (its other labels
+  // give its scale), so that neither prints over the other.
+  const auto cornerLabelsMeet = [&] {
+    if (g.uTicks.values.empty() || g.vTicks.values.empty() || g.uTicks.values[0] != u0 ||
+        g.vTicks.values[0] != v0)
+      return false;
+    const double uw = measureText(g.uTicks.labels[0], label)[0];
+    const double vw = measureText(g.vTicks.labels[0], label)[0];
+    const PixelBox under{g.bx0 - 0.5 * uw, g.by0 - gap - overhang[1] - labelHeight,
+                         g.bx0 + 0.5 * uw, g.by0 - gap - overhang[1]};
+    const PixelBox beside{g.bx0 - gap - overhang[0] - vw, g.by0 - 0.5 * labelHeight,
+                          g.bx0 - gap - overhang[0], g.by0 + 0.5 * labelHeight};
+    return under.overlaps(beside, 0.5 * gap);
+  };
+  const bool skipCorner = cornerLabelsMeet();
   for (std::size_t n = 0; n < g.vTicks.values.size(); ++n) {
     const double v = g.vTicks.values[n];
     frame.add(at(u0, v), at(u0, v) + Vec3(tick, 0, 0));
     frame.add(at(u1, v), at(u1, v) - Vec3(tick, 0, 0));
+    if (n == 0 && skipCorner) continue;
     addText(r, g.vTicks.labels[n], label, Anchor::inWorld(at(u0, v)), VTK_TEXT_RIGHT,
             VTK_TEXT_CENTERED, -gap - overhang[0], 0);
   }
@@ -571,7 +590,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   const Vec3 frameTop = at(0.5 * (u0 + u1), v1);
   const double keyBottom = 2 * gap + overhangTop;
   addText(r, plan.heading, heading, Anchor::inWorld(frameTop), VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM,
-          0, keyBottom + keyHeight(keyRows.size(), labelHeight) + 0.5 * gap);
+          0, keyBottom + keyHeight(keyRows.size(), labelHeight) + headingGap);
   drawKey(r, keyRows, label, Anchor::inWorld(frameTop), keyBottom);
 
   // Parallel projection: the frame at its pixel box.

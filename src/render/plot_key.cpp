@@ -46,7 +46,7 @@ std::vector<KeyRow> flowKey(const std::vector<KeyEntry>& entries, const TextStyl
 
 void drawKey(vtkRenderer* renderer, const std::vector<KeyRow>& rows, const TextStyle& style,
              const Anchor& anchor, double dy) {
-  const double pitch = keyHeight(1, measureText("0", style)[1]);
+  const double pitch = 1.3 * measureText("0", style)[1];
   for (std::size_t n = 0; n < rows.size(); ++n) {
     const double rowDy = dy + pitch * static_cast<double>(rows.size() - 1 - n);
     for (const KeyItem& item : rows[n].items) {

@@ -40,9 +40,10 @@ struct KeyRow {
 std::vector<KeyRow> flowKey(const std::vector<KeyEntry>& entries, const TextStyle& style,
                             double maxWidth, double separation);
 
-/// The height of `rows` rows of text of `lineHeight` (measureText's height of one line).
+/// The height of `rows` rows of text of `lineHeight` (measureText's height of one line): rows
+/// 1.3 lines apart, room for a subscript over the next row's capitals (as text.cpp's lines).
 inline double keyHeight(std::size_t rows, double lineHeight) {
-  return static_cast<double>(rows) * 1.1 * lineHeight;
+  return rows == 0 ? 0.0 : lineHeight + static_cast<double>(rows - 1) * 1.3 * lineHeight;
 }
 
 /// Draws the rows, each centred on the anchor's x, the last row's bottom `dy` pixels above the

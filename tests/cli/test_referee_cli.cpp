@@ -214,6 +214,8 @@ std::vector<std::string> overlapping(const std::vector<SvgText>& texts) {
     for (std::size_t b = a + 1; b < texts.size(); ++b) {
       const auto& p = texts[a].box;
       const auto& q = texts[b].box;
+      // The next run of one label (a superscript after its base) starts where the last ends.
+      if (b == a + 1 && std::abs(q[0] - p[2]) < 2) continue;
       if (std::min(p[2], q[2]) - std::max(p[0], q[0]) > 0.5 &&
           std::min(p[3], q[3]) - std::max(p[1], q[1]) > 0.5)
         found.push_back("'" + texts[a].text + "' and '" + texts[b].text + "'");
@@ -242,26 +244,10 @@ fs::path renderedAsSvg(const std::vector<std::string>& names, const std::string&
   return dir;
 }
 
-// Issue 21, item 3: from cameras along an axis (azimuth 0 or 90, elevation ±85), the box's
-// third axis is seen end-on; its labels thin out or go, and no text overlaps another.
-TEST(RefereeEndOn, AxisLabelsAndTitlesStayApart) {
-  const fs::path dir = renderedAsSvg({"end_on_cameras"}, "end-on");
-  const std::vector<SvgText> texts = svgTexts(dir / "end_on_cameras.svg");
-  EXPECT_EQ(overlapping(texts), std::vector<std::string>{}) << joined(overlapping(texts));
-  // Every panel titles its three axes (θ₁, θ₂, θ₃ in degrees), in the heading's size.
-  int titles = 0;
-  for (const SvgText& t : texts) titles += t.text.find("(deg)") != std::string::npos;
-  EXPECT_EQ(titles, 12);
-  // Each panel's first axis keeps its labels, 0 to 360 (foreshortened only by cos 5°).
-  int zeros = 0, ends = 0;
-  for (const SvgText& t : texts) {
-    zeros += t.text == "0";
-    ends += t.text == "360";
-  }
-  EXPECT_GE(zeros, 8);
-  EXPECT_GE(ends, 8);
-  fs::remove_all(dir);
-}
+// Issue 21, item 3 (3D axes seen end-on): the texts of a 3D panel are part of its picture in
+// an SVG, so the end-on cameras are checked on the boxes the axes box places
+// (render/test_axes_box.cpp, AxesBox.SeenEndOnNoLabelOrTitlePrintsOverAnother) and by the image
+// test of referee/end_on_cameras.
 
 // Issue 21, item 9: figures of 400 × 300 and 200 × 200 pixels render, their labels at least
 // 8 pixels high and apart (nothing within 2 pixels of the edge: NothingTouchesTheEdges).

@@ -117,7 +117,7 @@ TEST(ImageMetric, TheDifferencePictureMarksChangedPixelsInRed) {
   EXPECT_GT(unchanged[0], 200);
 }
 
-// The colours README and tests/README.md document: faded grey for error 0 (also for a pixel
+// The colours docs/compare.md and tests/README.md document: faded grey for error 0 (also for a pixel
 // that matches one a pixel away), yellow (255, 210, 80) for 1–24 (within the colour
 // tolerance, not counted), red above 24, pale at 25 (255, 78, 78) and full from 51.
 TEST(ImageMetric, TheDifferencePictureColoursEachPixelByItsError) {

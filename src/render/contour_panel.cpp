@@ -487,7 +487,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
                          g.bx0 + 0.5 * uw, g.by0 - gap - overhang[1]};
     const PixelBox beside{g.bx0 - gap - overhang[0] - vw, g.by0 - 0.5 * labelHeight,
                           g.bx0 - gap - overhang[0], g.by0 + 0.5 * labelHeight};
-    return under.overlaps(beside, 0.5 * gap);
+    return under.overlaps(beside);
   };
   const bool skipCorner = cornerLabelsMeet();
   for (std::size_t n = 0; n < g.vTicks.values.size(); ++n) {

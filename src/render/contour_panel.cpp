@@ -611,7 +611,8 @@ class ContourPanel final : public PanelKind {
 
   std::vector<CurveRequest> curves(const Panel& panel) const override { return drawnCurves(panel); }
 
-  double estimateBytes(const Panel&, double, double) const override { return 0; }
+  /// Its ink map (figure/ink_map.hpp): a byte a pixel of its plot, at most the figure's.
+  double estimateBytes(const Panel&, double, double pixels) const override { return pixels; }
 
   std::string titlePhrase(const Panel& panel) const override {
     const Field f = panel.fields[0];

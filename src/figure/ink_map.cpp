@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace loci {
 
@@ -13,6 +14,7 @@ InkMap::InkMap(const PixelBox& area, double frameWidth) : area_(area), frameWidt
 }
 
 void InkMap::addPolyline(std::span<const Vec2> points, double halfWidth, int family) {
+  if (family < 0 || family > 253) throw std::logic_error("InkMap: a family is 0 to 253");
   const auto mark = [&](const Vec2& p) {
     // Pixel (i, j) covers [x0 + i, x0 + i + 1) × [y0 + j, y0 + j + 1); inked where its centre
     // lies within halfWidth of p.

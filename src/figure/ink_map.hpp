@@ -23,7 +23,8 @@ struct PixelBox {
     return {centre[0] - 0.5 * width, centre[1] - 0.5 * height, centre[0] + 0.5 * width,
             centre[1] + 0.5 * height};
   }
-  /// Whether the two boxes, each grown by `gap` on every side, share any point.
+  /// Whether the two boxes share any point once this one is grown by `gap` on every side (they
+  /// are then less than `gap` apart).
   bool overlaps(const PixelBox& other, double gap = 0) const {
     return x0 - gap < other.x1 && other.x0 < x1 + gap && y0 - gap < other.y1 && other.y0 < y1 + gap;
   }

@@ -72,13 +72,24 @@ std::optional<std::string> noCrossingStatement(Field f, double level, const Samp
 }
 
 std::optional<std::string> unreachedLevelStatement(Field f, double level, const SampledPlane& s) {
-  const auto [lo, hi] = std::minmax_element(s[f].begin(), s[f].end());
-  if (lo == s[f].end() || (level >= *lo && level <= *hi)) return std::nullopt;
+  // Over the plane's domain: for a plane of rotation vectors, its disc in the ball.
+  const Plane& p = s.plane;
+  const std::size_t nu = static_cast<std::size_t>(p.uCount());
+  double lo = 0, hi = 0;
+  bool any = false;
+  for (std::size_t k = 0; k < s[f].size(); ++k) {
+    if (!p.contains(p.u(static_cast<int>(k % nu)), p.v(static_cast<int>(k / nu)))) continue;
+    lo = any ? std::min(lo, s[f][k]) : s[f][k];
+    hi = any ? std::max(hi, s[f][k]) : s[f][k];
+    any = true;
+  }
+  if (!any || (level >= lo && level <= hi)) return std::nullopt;
   const ValuesText at = valuesText(f, {level});
-  const ValuesText range = valuesText(f, {*lo, *hi}, 4);
+  const ValuesText range = valuesText(f, {lo, hi}, 4);
   const std::string label(describe(f).label);
   return label + " = " + at.values[0] + at.suffix + " is not reached: " + label + " spans " +
-         range.values[0] + "–" + range.values[1] + range.suffix;
+         range.values[0] + "–" + range.values[1] + range.suffix +
+         (p.discRadiusDeg > 0 ? " in the plane's disc of the ball" : "");
 }
 
 }  // namespace loci

@@ -301,12 +301,16 @@ void readPlane(const toml::table& t, const Parametrisation& c, Plane& plane, Tom
     // that meets the ball in a point, or a box beyond the disc, has no domain to draw.
     const double nu = std::clamp(0.0, plane.uRange[0], plane.uRange[1]);
     const double nv = std::clamp(0.0, plane.vRange[0], plane.vRange[1]);
-    if (!(nu * nu + nv * nv < plane.discRadiusDeg * plane.discRadiusDeg))
+    bool sampleInside = false;
+    for (int j = 0; j < plane.vCount() && !sampleInside; ++j)
+      for (int i = 0; i < plane.uCount() && !sampleInside; ++i)
+        sampleInside = plane.contains(plane.u(i), plane.v(j));
+    if (!(nu * nu + nv * nv < plane.discRadiusDeg * plane.discRadiusDeg) || !sampleInside)
       d.error(t.source(), "plane: the plane " + std::string(c.coordinates[plane.fixedAxis].key) +
                               " = " + shortNumber(plane.fixedDeg) + " meets the ball |r| ≤ " +
                               shortNumber(radius) + "° in a disc of radius " +
                               shortNumber(plane.discRadiusDeg) +
-                              "°, which holds no point of the plane's ranges inside it");
+                              "°, which holds no sample of the plane's ranges");
   }
 }
 
@@ -452,6 +456,10 @@ void checkPointsInDomain(const toml::table& t, const std::string& path, const Sc
                                                  : ": a mark must lie in the plane");
         else
           outside(p->uAxis(), p->uRange), outside(p->vAxis(), p->vRange);
+        if (problem.empty() &&
+            !p->contains(q[p->uAxis()] * (1 - 1e-12), q[p->vAxis()] * (1 - 1e-12)))
+          problem = "|r| = " + shortNumber(q.norm()) + "° is outside the ball of radius " +
+                    shortNumber(std::hypot(p->discRadiusDeg, p->fixedDeg)) + "°";
       } else if (const Volume* v = std::get_if<Volume>(&scene.domain)) {
         for (int axis = 0; axis < 3 && problem.empty(); ++axis) outside(axis, v->ranges[axis]);
         if (problem.empty() && v->ballRadiusDeg > 0 && q.norm() > v->ballRadiusDeg * (1 + 1e-12))

@@ -43,6 +43,9 @@ const std::vector<double> kDefaultLevels{0.0};
 /// not named in the key: a reader could not find it.
 constexpr std::size_t kOwnInkPixels = 6;
 
+/// The ink map's family for what is drawn over the curves (the path, the disc's circle).
+constexpr int kOverlayInk = 253;
+
 /// The edge of the rotation vector's ball in a plane: dark grey, apart from the frame's black.
 constexpr double kDiscEdge[3] = {0.35, 0.35, 0.35};
 
@@ -213,7 +216,7 @@ struct PlotGeometry {
 /// figure's panels over the same ranges share them.
 PlotGeometry layoutPlot(const Plane& p, bool equalAspect, double W, double H, double top,
                         const std::array<double, 2>& outset, const FigureStyle& style,
-                        SharedTicks& ticks) {
+                        SharedTicks* ticks) {
   const TextStyle label{style.labelFont()}, heading{style.headingFont()};
   const double labelHeight = measureText("0", label)[1];
   const double headingHeight = measureText("0", heading)[1];
@@ -238,8 +241,14 @@ PlotGeometry layoutPlot(const Plane& p, bool equalAspect, double W, double H, do
     }
     g.bx0 = left + 0.5 * (aw - g.bw);
     g.by0 = bottom + 0.5 * (ah - g.bh);
-    g.uTicks = ticks.choose(u0, u1, g.bw, true, width, 2 * gap);
-    g.vTicks = ticks.choose(v0, v1, g.bh, true, height, labelHeight);
+    // Only the final layout's choice is the figure's (SharedTicks records every choice).
+    if (ticks != nullptr && pass == 1) {
+      g.uTicks = ticks->choose(u0, u1, g.bw, true, width, 2 * gap);
+      g.vTicks = ticks->choose(v0, v1, g.bh, true, height, labelHeight);
+    } else {
+      g.uTicks = chooseTicks(u0, u1, g.bw, true, width, 2 * gap);
+      g.vTicks = chooseTicks(v0, v1, g.bh, true, height, labelHeight);
+    }
     g.vLabelWidth = 0;
     for (const std::string& s : g.vTicks.labels) g.vLabelWidth = std::max(g.vLabelWidth, width(s));
   }
@@ -251,7 +260,7 @@ PlotGeometry layoutPlot(const Plane& p, bool equalAspect, double W, double H, do
 /// and of every curve; else the first clear of what is placed; else up-right. Returns its box.
 PixelBox placeBeside(const Vec2& centre, double radius, const std::array<double, 2>& extent,
                      const InkMap& ink, double gap) {
-  const double d = radius + 0.5 * gap;
+  const double d = radius + 0.75 * gap;  // clear of its own disc by more than the test asks
   const double w = extent[0], h = extent[1];
   const std::array<Vec2, 8> centres{Vec2(d + 0.5 * w, d + 0.5 * h),
                                     Vec2(-d - 0.5 * w, d + 0.5 * h),
@@ -299,6 +308,8 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   if (lengthsMeet) {
     const Vec3 lengths(levels[0], levels[1], levels[2]);
     meet = lengthCommonPoints(fig.plane(), scene.manipulator, c, lengths);
+    // Within the domain: outside a rotation vector's disc a point repeats one inside it.
+    std::erase_if(meet, [&](const Vec2& uv) { return !p.contains(uv[0], uv[1]); });
     std::vector<AssemblyMode> modes;
     try {
       modes = forwardPosition(scene.manipulator, lengths);
@@ -330,6 +341,30 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   for (const Vec3& q : overlays.marks)
     discs.push_back({Vec2(q[p.uAxis()], q[p.vAxis()]), 1.3 * overlayRadius});
 
+  // The edge of the rotation vector's disc, where it runs inside the box: pieces of the circle
+  // between its crossings of the box's edges (none when the box lies inside the disc).
+  std::vector<std::vector<Vec2>> circle;
+  if (p.discRadiusDeg > 0) {
+    constexpr int kSegments = 1440;
+    std::vector<Vec2> piece;
+    const auto inBox = [&](const Vec2& uv) {
+      return uv[0] >= u0 && uv[0] <= u1 && uv[1] >= v0 && uv[1] <= v1;
+    };
+    for (int n = 0; n <= kSegments; ++n) {
+      const double a = 2 * M_PI * n / kSegments;
+      const Vec2 uv(p.discRadiusDeg * std::cos(a), p.discRadiusDeg * std::sin(a));
+      if (inBox(uv)) {
+        piece.push_back(uv);
+      } else if (!piece.empty()) {
+        circle.push_back(std::move(piece));
+        piece.clear();
+      }
+    }
+    if (!piece.empty()) circle.push_back(std::move(piece));
+    std::erase_if(circle, [](const std::vector<Vec2>& c) { return c.size() < 2; });
+  }
+  const bool circleDrawn = !circle.empty();
+
   // The key: the curve families that have ink of their own (decided on the ink map below), the
   // meeting points, the path, the marks, then what the picture alone cannot say.
   const std::vector<std::string> statements = contourStatements(panel, scene, fig);
@@ -355,7 +390,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     for (std::size_t n = 0; n < overlays.marks.size(); ++n)
       key.push_back({"○ " + (n < markLabels.size() ? markLabels[n] : std::to_string(n + 1)) + ": " +
                      coordinatesText(overlays.marks[n])});
-    if (p.discRadiusDeg > 0)
+    if (circleDrawn)
       key.push_back({"━ |r| = " + formatNumber(c.ballRadiusDeg(), "%g") +
                          "°: the ball of rotation vectors ends here",
                      {kDiscEdge[0], kDiscEdge[1], kDiscEdge[2]}});
@@ -384,10 +419,12 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     keyRows = flowKey(keyEntries(inked), label, room, 3 * gap);
     const double top = gap + headingHeight + headingGap + keyHeight(keyRows.size(), labelHeight) +
                        2 * gap + outsetTop;
-    g = layoutPlot(p, scene.equalAspect, W, H, top, outset, style, canvas.ticks());
+    g = layoutPlot(p, scene.equalAspect, W, H, top, outset, style,
+                   pass == 1 ? &canvas.ticks() : nullptr);
     k = (u1 - u0) / g.bw;
     sy = g.bh * k / (v1 - v0);
     // The ink of every family at this layout.
+    ink.reset();  // one map at a time (estimateBytes counts one)
     ink = std::make_unique<InkMap>(g.box(), style.frame());
     for (std::size_t n = 0; n < plan.families.size(); ++n) {
       vtkPolyData* data = plan.families[n].curves;
@@ -402,6 +439,16 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
         }
         ink->addPolyline(line, 0.5 * style.line(), static_cast<int>(n));
       }
+    }
+    // Drawn over the curves, and ink all the same: the path and the disc's circle.
+    std::vector<Vec2> pathPixels;
+    for (const PathRow& row : overlays.path)
+      pathPixels.push_back(toPixels(row.values[p.uAxis()], row.values[p.vAxis()]));
+    ink->addPolyline(pathPixels, 0.65 * style.line(), kOverlayInk);
+    for (const std::vector<Vec2>& piece : circle) {
+      std::vector<Vec2> pixels;
+      for (const Vec2& uv : piece) pixels.push_back(toPixels(uv[0], uv[1]));
+      ink->addPolyline(pixels, 0.5 * style.frame(), kOverlayInk);
     }
     for (std::size_t n = 0; n < plan.families.size(); ++n)
       inked[n] = ink->ownPixels(static_cast<int>(n), 0.5 * style.line()) >= kOwnInkPixels;
@@ -442,20 +489,12 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     r->AddActor(actor);
   }
 
-  // The edge of the rotation vector's ball, where it crosses the frame.
-  if (p.discRadiusDeg > 0) {
+  // The edge of the rotation vector's ball, where it runs inside the frame.
+  if (circleDrawn) {
     Lines edge;
-    const int segments = 720;
-    Vec2 last;
-    for (int n = 0; n <= segments; ++n) {
-      const double a = 2 * M_PI * n / segments;
-      const Vec2 uv(p.discRadiusDeg * std::cos(a), p.discRadiusDeg * std::sin(a));
-      const Vec2 clamped(std::clamp(uv[0], u0, u1), std::clamp(uv[1], v0, v1));
-      if (n > 0 && clamped == uv &&
-          last == Vec2(std::clamp(last[0], u0, u1), std::clamp(last[1], v0, v1)))
-        edge.add(at(last[0], last[1]), at(uv[0], uv[1]));
-      last = uv;
-    }
+    for (const std::vector<Vec2>& piece : circle)
+      for (std::size_t n = 1; n < piece.size(); ++n)
+        edge.add(at(piece[n - 1][0], piece[n - 1][1]), at(piece[n][0], piece[n][1]));
     r->AddActor(edge.actor(kDiscEdge, style.frame()));
   }
 

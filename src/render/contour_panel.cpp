@@ -412,6 +412,17 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   const auto toPixels = [&](double u, double v) {
     return Vec2(g.bx0 + (u - u0) / k, g.by0 + (v - v0) * sy / k);
   };
+  // How far the discs reach beyond the frame's left, bottom and top edges (pixels, ≥ 0).
+  const auto overhangs = [&] {
+    std::array<double, 3> over{0, 0, 0};
+    for (const Disc& disc : discs) {
+      const Vec2 px = toPixels(disc.uv[0], disc.uv[1]);
+      over[0] = std::max(over[0], disc.radius - (px[0] - g.bx0));
+      over[1] = std::max(over[1], disc.radius - (px[1] - g.by0));
+      over[2] = std::max(over[2], disc.radius - (g.by0 + g.bh - px[1]));
+    }
+    return over;
+  };
   for (int pass = 0; pass < 2; ++pass) {
     // Room for the key: as wide as the panel allows about the frame's centre.
     const double centre = g.bw > 0 ? g.bx0 + 0.5 * g.bw : 0.5 * W;
@@ -453,30 +464,16 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     for (std::size_t n = 0; n < plan.families.size(); ++n)
       inked[n] = ink->ownPixels(static_cast<int>(n), 0.5 * style.line()) >= kOwnInkPixels;
     // Discs over the frame's edges push the tick labels (and the key) out by what overhangs.
-    std::array<double, 2> over{0, 0};
-    double overTop = 0;
-    for (const Disc& disc : discs) {
-      const Vec2 px = toPixels(disc.uv[0], disc.uv[1]);
-      over[0] = std::max(over[0], disc.radius - (px[0] - g.bx0));
-      over[1] = std::max(over[1], disc.radius - (px[1] - g.by0));
-      overTop = std::max(overTop, disc.radius - (g.by0 + g.bh - px[1]));
-    }
     if (pass == 0) {
-      outset = {std::max(0.0, over[0]), std::max(0.0, over[1])};
-      outsetTop = std::max(0.0, overTop);
+      const std::array<double, 3> over = overhangs();
+      outset = {over[0], over[1]};
+      outsetTop = over[2];
     }
   }
   // What overhangs at the final layout (at most what was reserved, up to the layout's change).
-  std::array<double, 2> overhang{0, 0};
-  double overhangTop = 0;
-  for (const Disc& disc : discs) {
-    const Vec2 px = toPixels(disc.uv[0], disc.uv[1]);
-    overhang[0] = std::max(overhang[0], disc.radius - (px[0] - g.bx0));
-    overhang[1] = std::max(overhang[1], disc.radius - (px[1] - g.by0));
-    overhangTop = std::max(overhangTop, disc.radius - (g.by0 + g.bh - px[1]));
-  }
-  overhang = {std::max(0.0, overhang[0]), std::max(0.0, overhang[1])};
-  overhangTop = std::max(0.0, overhangTop);
+  const std::array<double, 3> over = overhangs();
+  const std::array<double, 2> overhang{over[0], over[1]};
+  const double overhangTop = over[2];
 
   // World: x = u, y = v · sy (sy = 1 at equal aspect), k degrees of u per pixel.
   const auto at = [&](double u, double v) { return Vec3(u, v * sy, 0); };

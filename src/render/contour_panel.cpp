@@ -39,9 +39,10 @@ namespace {
 
 const std::vector<double> kDefaultLevels{0.0};
 
-/// A curve family with fewer pixels of its own (not under the frame, not under other curves) is
-/// not named in the key: a reader could not find it.
-constexpr std::size_t kOwnInkPixels = 6;
+/// A curve family with less ink of its own (not under the frame, not under other curves) than
+/// a stroke this many pixels long at scale 1 is not named in the key: a reader could not find it.
+/// (At scale 1 a curve is 2 pixels wide: 6 pixels.)
+constexpr double kOwnInkLength = 3;
 
 /// The ink map's family for what is drawn over the curves (the path, the disc's circle).
 constexpr int kOverlayInk = 253;
@@ -462,7 +463,8 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
       ink->addPolyline(pixels, 0.5 * style.frame(), kOverlayInk);
     }
     for (std::size_t n = 0; n < plan.families.size(); ++n)
-      inked[n] = ink->ownPixels(static_cast<int>(n), 0.5 * style.line()) >= kOwnInkPixels;
+      inked[n] = static_cast<double>(ink->ownPixels(static_cast<int>(n), 0.5 * style.line())) >=
+                 kOwnInkLength * style.scale * style.line();
     // Discs over the frame's edges push the tick labels (and the key) out by what overhangs.
     if (pass == 0) {
       const std::array<double, 3> over = overhangs();

@@ -167,7 +167,6 @@ class Capture {
     t.background = p->GetBackgroundOpacity() > 0;
     // White glyphs on a white box are a box alone (text.cpp draws a label's boxes so).
     t.ink = !(t.background && t.colour == Rgb{1, 1, 1});
-    if (!t.ink && !t.background) return;
     const RunExtent extent = runExtent(t.text, p->GetFontSize(), t.bold);
     t.width = extent.width;
     t.ascent = extent.ascent;

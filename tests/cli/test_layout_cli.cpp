@@ -287,7 +287,7 @@ labels = ["home", "goal"]
 }
 
 TEST_F(LayoutCli, NothingOverlapsInTheSceneFigures) {
-  for (const std::string scene :
+  for (const std::string& scene :
        {std::string(LOCI_SCENES "/path-example.toml"),
         std::string(LOCI_SCENES "/fk-plane-theta1.toml"), std::string(LOCI_SCENES "/fig08.toml"),
         std::string(LOCI_TEST_DATA "/scenes/referee/several_levels.toml"),

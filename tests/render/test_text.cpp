@@ -50,7 +50,7 @@ TEST(Text, ALabelOnItsBoxDrawsEveryPixelItDrawsWithout) {
   OffscreenWindow window;
   // The runs of a statement and of a mark's label: subscripts and superscripts between words,
   // at the sizes of figures 400 to 3000 pixels wide.
-  for (const std::string markup :
+  for (const std::string& markup :
        {std::string("det D_{ω} = 0 everywhere: the design is architecturally singular"),
         std::string("L_{1} = 10^{4} mm, q_{0}, x^{2}_{ω}")})
     for (double size : {6.0, 8.0, 12.0, 15.0, 45.0}) {

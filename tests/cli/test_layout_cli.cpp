@@ -53,7 +53,7 @@ std::vector<TextRun> textRuns(const std::string& svg) {
   std::istringstream lines(svg);
   for (std::string line; std::getline(lines, line);) {
     std::smatch m;
-    if (line.size() > 4000 || !std::regex_search(line, m, run)) continue;
+    if (line.size() > 2000 || !std::regex_search(line, m, run)) continue;
     const double x = std::stod(m[1]), y = std::stod(m[2]), size = std::stod(m[5]),
                  w = std::stod(m[6]);
     const double rotate = m[4].matched ? std::stod(m[4]) : 0;
@@ -81,25 +81,44 @@ Box boundsOf(const std::string& d) {
   return b;
 }
 
+/// The value of attribute `name` in an SVG element's text, or "" (read by hand: std::regex
+/// recurses once a character, and a curve's path is many thousands of characters long).
+std::string attribute(const std::string& element, const std::string& name) {
+  const std::string key = " " + name + "=\"";
+  const std::size_t at = element.find(key);
+  if (at == std::string::npos) return "";
+  const std::size_t from = at + key.size();
+  return element.substr(from, element.find('"', from) - from);
+}
+
+/// Every <path ...> element of the SVG, one a line.
+std::vector<std::string> pathElements(const std::string& svg) {
+  std::vector<std::string> found;
+  std::istringstream lines(svg);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("<path ", 0) == 0 || line.find("<path ") != std::string::npos)
+      found.push_back(line.substr(line.find("<path ")));
+  return found;
+}
+
 Shapes shapes(const std::string& svg) {
   Shapes found;
-  static const std::regex path(
-      R"re(<path( class="([a-z]+)")? d="([^"]*)" fill="(#[0-9a-f]{6}|none)")re");
-  std::istringstream lines(svg);
   bool inPlot = false;
+  std::istringstream lines(svg);
   for (std::string line; std::getline(lines, line);) {
     // A plot's frame is its group's frame segments together (its ticks lie inside the box).
     if (line.rfind("<g class=\"plot\"", 0) == 0) inPlot = false;
-    std::smatch m;
-    if (!std::regex_search(line, m, path)) continue;
-    const std::string d = m[3];
-    if (m[2] == "frame") {
+    const std::size_t at = line.find("<path ");
+    if (at == std::string::npos) continue;
+    const std::string element = line.substr(at);
+    const std::string d = attribute(element, "d"), fill = attribute(element, "fill");
+    if (attribute(element, "class") == "frame") {
       const Box b = boundsOf(d);
       if (!inPlot) found.frames.push_back(b);
       Box& f = found.frames.back();
       f = {std::min(f.x0, b.x0), std::min(f.y0, b.y0), std::max(f.x1, b.x1), std::max(f.y1, b.y1)};
       inPlot = true;
-    } else if (m[4] != "none" && std::count(d.begin(), d.end(), 'L') >= 16) {
+    } else if (!fill.empty() && fill != "none" && std::count(d.begin(), d.end(), 'L') >= 16) {
       found.discs.push_back(boundsOf(d));
     }
   }
@@ -109,11 +128,8 @@ Shapes shapes(const std::string& svg) {
 /// The curves' stroke colours, as the SVG draws them.
 std::vector<std::string> curveColours(const std::string& svg) {
   std::vector<std::string> found;
-  static const std::regex curve(
-      R"re(<path class="curve" d="[^"]*" fill="none" stroke="(#[0-9a-f]{6})")re");
-  std::istringstream lines(svg);
-  for (std::string line; std::getline(lines, line);)
-    if (std::smatch m; std::regex_search(line, m, curve)) found.push_back(m[1]);
+  for (const std::string& element : pathElements(svg))
+    if (attribute(element, "class") == "curve") found.push_back(attribute(element, "stroke"));
   return found;
 }
 

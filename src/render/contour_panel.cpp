@@ -196,13 +196,6 @@ LevelPlan planLevels(const Panel& panel, const Figure& fig) {
   return plan;
 }
 
-/// A mark's coordinates for the key: "(30°, 130°, 230°)".
-std::string coordinatesText(const Vec3& q) {
-  std::string text = "(";
-  for (int k = 0; k < 3; ++k) text += (k ? ", " : "") + formatNumber(q[k], "%.6g") + "°";
-  return text + ")";
-}
-
 /// The pixel geometry of a plot: its frame's box and its ticks.
 struct PlotGeometry {
   double bx0 = 0, by0 = 0, bw = 0, bh = 0;  ///< the frame's box, pixels from the panel's corner
@@ -390,7 +383,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     }
     for (std::size_t n = 0; n < overlays.marks.size(); ++n)
       key.push_back({"○ " + (n < markLabels.size() ? markLabels[n] : std::to_string(n + 1)) + ": " +
-                     coordinatesText(overlays.marks[n])});
+                     poseText(overlays.marks[n])});
     if (circleDrawn)
       key.push_back({"━ |r| = " + formatNumber(c.ballRadiusDeg(), "%g") +
                          "°: the ball of rotation vectors ends here",

@@ -256,12 +256,8 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
   const auto markName = [&](std::size_t n) {
     return n < markLabels.size() ? markLabels[n] : std::to_string(n + 1);
   };
-  for (std::size_t n = 0; n < overlays.marks.size(); ++n) {
-    std::string at;
-    for (int k = 0; k < 3; ++k)
-      at += (k ? ", " : "") + formatNumber(overlays.marks[n][k], "%.6g") + "°";
-    notes.push_back("green ball " + markName(n) + ": (" + at + ")");
-  }
+  for (std::size_t n = 0; n < overlays.marks.size(); ++n)
+    notes.push_back("green ball " + markName(n) + ": " + poseText(overlays.marks[n]));
   // A side is named only when the surface is drawn: a design singular everywhere draws none.
   const bool surfaceDrawn = fig.curves->GetNumberOfPoints() > 0;
   const double swatch = 0.8 * measureText("0", heading)[1];

@@ -3,6 +3,8 @@
 
 #include <cstdio>
 
+#include "figure/ticks.hpp"
+
 namespace loci {
 
 PanelOverlays panelOverlays(const Panel& panel, const Scene& scene) {
@@ -16,6 +18,13 @@ PanelOverlays panelOverlays(const Panel& panel, const Scene& scene) {
   if (o.path.size() >= 2)
     o.crossings = pathCrossings(scene.manipulator, *scene.parametrisation, o.path);
   return o;
+}
+
+std::string poseText(const Vec3& coordinatesDeg) {
+  std::string text = "(";
+  for (int k = 0; k < 3; ++k)
+    text += (k ? ", " : "") + formatNumber(coordinatesDeg[k], "%.6g") + "°";
+  return text + ")";
 }
 
 std::string crossingTimes(const std::vector<PathCrossing>& crossings, std::size_t shown) {

@@ -25,6 +25,9 @@ struct PanelOverlays {
 /// The panel's marks and path, and the path's crossings.
 PanelOverlays panelOverlays(const Panel& panel, const Scene& scene);
 
+/// A mark's coordinates for a key: "(30°, 130°, 230°)".
+std::string poseText(const Vec3& coordinatesDeg);
+
 /// "t = 0.5, 1.25" for a key: the crossings' times, at most `shown` of them.
 std::string crossingTimes(const std::vector<PathCrossing>& crossings, std::size_t shown = 4);
 

@@ -59,6 +59,19 @@ AxisTicks everyNth(const AxisTicks& t, std::size_t every) {
   return out;
 }
 
+/// Only the range's ends, each written with the decimals it needs.
+AxisTicks endTicks(double lo, double hi) {
+  AxisTicks ends;
+  ends.step = hi - lo;
+  for (double x : {lo, hi}) {
+    char format[16];
+    std::snprintf(format, sizeof format, "%%.%df", decimalsFor(std::abs(x)));
+    ends.values.push_back(x);
+    ends.labels.push_back(formatNumber(x, format));
+  }
+  return ends;
+}
+
 }  // namespace
 
 AxisTicks fittingTicks(double lo, double hi, double lengthPixels, bool angles,
@@ -75,16 +88,9 @@ AxisTicks fittingTicks(double lo, double hi, double lengthPixels, bool angles,
              t.values.size() >= 2 && labelsFit(t, lo, hi, lengthPixels, extent, gapPixels)) {
     return t;
   }
-  // Only the ends, each written with the decimals it needs.
-  AxisTicks ends;
-  ends.step = hi - lo;
-  for (double x : {lo, hi}) {
-    char format[16];
-    std::snprintf(format, sizeof format, "%%.%df", decimalsFor(std::abs(x)));
-    ends.values.push_back(x);
-    ends.labels.push_back(formatNumber(x, format));
-  }
-  if (hi > lo && labelsFit(ends, lo, hi, lengthPixels, extent, gapPixels)) return ends;
+  if (const AxisTicks ends = endTicks(lo, hi);
+      hi > lo && labelsFit(ends, lo, hi, lengthPixels, extent, gapPixels))
+    return ends;
   return AxisTicks{hi - lo, {}, {}};
 }
 
@@ -122,7 +128,56 @@ double extentAlong(const std::array<double, 2>& size, const Vec2& d) {
   return std::abs(d[0]) * size[0] + std::abs(d[1]) * size[1];
 }
 
+/// The convex hull of `points`, counter-clockwise (Andrew's monotone chain).
+std::vector<Vec2> convexHull(std::vector<Vec2> points) {
+  std::sort(points.begin(), points.end(), [](const Vec2& a, const Vec2& b) {
+    return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]);
+  });
+  const auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+  };
+  std::vector<Vec2> hull(2 * points.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {  // the lower chain
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {  // the upper chain
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+  return hull;
+}
+
 }  // namespace
+
+bool rectMeetsPolygon(const std::array<double, 4>& rect, const std::vector<Vec2>& polygon,
+                      double depth) {
+  if (polygon.size() < 3) return false;
+  // Separating axes: the rectangle's two and the polygon's edge normals. They meet when their
+  // projections on every axis overlap by more than `depth`.
+  const Vec2 corners[4] = {
+      {rect[0], rect[1]}, {rect[2], rect[1]}, {rect[2], rect[3]}, {rect[0], rect[3]}};
+  std::vector<Vec2> axes{Vec2(1, 0), Vec2(0, 1)};
+  for (std::size_t k = 0; k < polygon.size(); ++k) {
+    const Vec2 edge = polygon[(k + 1) % polygon.size()] - polygon[k];
+    if (edge.norm() > 1e-9) axes.push_back(Vec2(-edge[1], edge[0]).normalized());
+  }
+  for (const Vec2& axis : axes) {
+    double a0 = 1e300, a1 = -1e300, b0 = 1e300, b1 = -1e300;
+    for (const Vec2& c : corners) {
+      a0 = std::min(a0, c.dot(axis));
+      a1 = std::max(a1, c.dot(axis));
+    }
+    for (const Vec2& c : polygon) {
+      b0 = std::min(b0, c.dot(axis));
+      b1 = std::max(b1, c.dot(axis));
+    }
+    if (std::min(a1, b1) - std::max(a0, b0) <= depth) return false;
+  }
+  return true;
+}
 
 std::vector<PlacedLabel> addAxesBox(vtkRenderer* r, const AxesBox& box, const FigureStyle& style,
                                     SharedTicks* shared) {
@@ -151,21 +206,43 @@ std::vector<PlacedLabel> addAxesBox(vtkRenderer* r, const AxesBox& box, const Fi
   edges.add(at(x0, e.farEnd[1], top), at(x1, e.farEnd[1], top));
   edges.add(at(e.farEnd[0], y0, top), at(e.farEnd[0], y1, top));
 
+  const double zLow = box.axes[2].range[0], zHigh = box.axes[2].range[1];
+  const Vec3 middle = 0.5 * (at(x0, y0, zLow) + at(x1, y1, zHigh));
+  const Vec2 centre = onScreen(r, middle);
+  // The first two axes are labelled along the floor's near edges, or, seen so steeply that
+  // the lid's near edge lies outside the floor's on the screen (in perspective, the nearer lid
+  // looks the larger), along the lid's, which is then drawn: labels outside the box's outline.
+  const auto outerHeight = [&](const Vec3& floorPoint, const Vec3& lidPoint) {
+    return (onScreen(r, lidPoint) - centre).norm() > (onScreen(r, floorPoint) - centre).norm()
+               ? top
+               : bottom;
+  };
+  const double xMid = 0.5 * (x0 + x1), yMid = 0.5 * (y0 + y1);
+  const double xEdgeHeight =
+      outerHeight(at(xMid, e.nearEnd[1], bottom), at(xMid, e.nearEnd[1], top));
+  const double yEdgeHeight =
+      outerHeight(at(e.nearEnd[0], yMid, bottom), at(e.nearEnd[0], yMid, top));
+  if (xEdgeHeight == top) edges.add(at(x0, e.nearEnd[1], top), at(x1, e.nearEnd[1], top));
+  if (yEdgeHeight == top) edges.add(at(e.nearEnd[0], y0, top), at(e.nearEnd[0], y1, top));
+
   // Per axis: the edge labelled (from its low end to its high end), the world direction its
   // ticks point out of the box, and the point of the edge at a value.
-  const double zLow = box.axes[2].range[0], zHigh = box.axes[2].range[1];
   const std::array<std::function<Vec3(double)>, 3> edgeAt{
-      [&](double x) { return at(x, e.nearEnd[1], bottom); },
-      [&](double y) { return at(e.nearEnd[0], y, bottom); },
+      [&](double x) { return at(x, e.nearEnd[1], xEdgeHeight); },
+      [&](double y) { return at(e.nearEnd[0], y, yEdgeHeight); },
       [&](double z) { return at(e.farEnd[0], e.nearEnd[1], z); }};
   const std::array<Vec3, 3> out{Vec3(0, box.view[1] >= 0 ? 1 : -1, 0),
                                 Vec3(box.view[0] >= 0 ? 1 : -1, 0, 0),
                                 Vec3(e.farEnd[0] == x0 ? -1 : 1, 0, 0)};
-  const Vec3 middle = 0.5 * (at(x0, y0, zLow) + at(x1, y1, zHigh));
-  const Vec2 centre = onScreen(r, middle);
   const double reach = 0.1 * (at(x1, y1, zHigh) - at(x0, y0, zLow)).norm();
 
   const TextStyle label{style.labelFont()}, heading{style.headingFont()};
+  // The box's outline on the screen, over which no label is placed.
+  std::vector<Vec2> corners;
+  for (double x : {x0, x1})
+    for (double y : {y0, y1})
+      for (double z : {zLow, zHigh}) corners.push_back(onScreen(r, at(x, y, z)));
+  const std::vector<Vec2> outline = convexHull(corners);
   std::vector<PlacedLabel> placed;
   const auto place = [&](const std::string& text, const TextStyle& s, const Vec3& anchor,
                          const Vec2& offset, bool title) {
@@ -199,9 +276,29 @@ std::vector<PlacedLabel> addAxesBox(vtkRenderer* r, const AxesBox& box, const Fi
     const auto alongExtent = [&](const std::string& t) {
       return extentAlong(measureText(t, label), along);
     };
-    const AxisTicks t =
+    // The labels' offset from their tick's foot along the normal, and their boxes there.
+    const auto offsetOf = [&](const std::string& text) {
+      return Vec2((2.5 * tickPixels + 0.5 * extentAlong(measureText(text, label), normal)) *
+                  normal);
+    };
+    const auto overPlot = [&](const AxisTicks& t) {
+      for (std::size_t n = 0; n < t.values.size(); ++n) {
+        const std::array<double, 2> size = measureText(t.labels[n], label);
+        const Vec2 c = onScreen(r, edgeAt[a](t.values[n])) + offsetOf(t.labels[n]);
+        if (rectMeetsPolygon({c[0] - 0.5 * size[0], c[1] - 0.5 * size[1], c[0] + 0.5 * size[0],
+                              c[1] + 0.5 * size[1]},
+                             outline, 0.5))
+          return true;
+      }
+      return false;
+    };
+    // As many as fit along the axis; of those, none over the plot: an axis seen end-on puts
+    // its labels at one corner, where the normal is ill-defined and they may fall inside.
+    AxisTicks t =
         fittingTicks(lo, hi, length, axis.angles, alongExtent,
                      a == 2 ? 0.5 * measureText("0", label)[1] : 2 * gap, axis.ticks, shared);
+    if (overPlot(t)) t = t.values.size() > 2 ? endTicks(lo, hi) : AxisTicks{hi - lo, {}, {}};
+    if (overPlot(t)) t = AxisTicks{hi - lo, {}, {}};
     double depth = 0;  // of the labels, along the normal
     for (std::size_t n = 0; n < t.values.size(); ++n) {
       const double v = t.values[n];
@@ -217,9 +314,8 @@ std::vector<PlacedLabel> addAxesBox(vtkRenderer* r, const AxesBox& box, const Fi
         grid.add(at(e.farEnd[0], y0, v), at(e.farEnd[0], y1, v));
         grid.add(at(x0, e.farEnd[1], v), at(x1, e.farEnd[1], v));
       }
-      const double d = extentAlong(measureText(t.labels[n], label), normal);
-      depth = std::max(depth, d);
-      place(t.labels[n], label, p, (2.5 * tickPixels + 0.5 * d) * normal, false);
+      depth = std::max(depth, extentAlong(measureText(t.labels[n], label), normal));
+      place(t.labels[n], label, p, offsetOf(t.labels[n]), false);
     }
     if (axis.title.empty()) continue;
     const std::array<double, 2> size = measureText(axis.title, heading);

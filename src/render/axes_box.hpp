@@ -61,6 +61,11 @@ struct PlacedLabel {
   std::array<double, 4> rect{};  ///< x0, y0, x1, y1
 };
 
+/// Whether the rectangle (x0, y0, x1, y1) and the convex `polygon` overlap by more than
+/// `depth` pixels across every separating direction (touching or nearly so is not meeting).
+bool rectMeetsPolygon(const std::array<double, 4>& rect,
+                      const std::vector<Eigen::Vector2d>& polygon, double depth);
+
 /// The box's world bounds (x0, x1, y0, y1, z0, z1), for framing the camera.
 std::array<double, 6> axesBoxBounds(const AxesBox& box);
 

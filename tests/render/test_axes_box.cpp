@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <vtkCamera.h>
+#include <vtkCoordinate.h>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -53,6 +54,17 @@ TEST(AxesBox, GivenTicksAreThinnedFromZero) {
   EXPECT_EQ(t.values.size(), 9u);
 }
 
+TEST(AxesBox, ARectangleMeetsAPolygonOnlyWhenTheyOverlap) {
+  // The triangle (0, 0), (10, 0), (0, 10): its hypotenuse x + y = 10.
+  const std::vector<Eigen::Vector2d> triangle{{0, 0}, {10, 0}, {0, 10}};
+  EXPECT_TRUE(rectMeetsPolygon({1, 1, 3, 3}, triangle, 0.5));       // inside
+  EXPECT_TRUE(rectMeetsPolygon({-5, -5, 2, 2}, triangle, 0.5));     // over a corner
+  EXPECT_FALSE(rectMeetsPolygon({6, 6, 9, 9}, triangle, 0.5));      // beyond the hypotenuse
+  EXPECT_FALSE(rectMeetsPolygon({4.9, 4.9, 8, 8}, triangle, 0.5));  // touching it, 0.14 deep
+  EXPECT_TRUE(rectMeetsPolygon({4, 4, 8, 8}, triangle, 0.5));       // 1.4 pixels over it
+  EXPECT_FALSE(rectMeetsPolygon({11, 0, 12, 1}, triangle, 0.5));    // beside it
+}
+
 TEST(AxesBox, TheEdgesLabelledAreTheOnesNearTheViewer) {
   AxesBox box;
   box.axes[0].range = {0, 360};
@@ -74,9 +86,35 @@ TEST(AxesBox, TheEdgesLabelledAreTheOnesNearTheViewer) {
 namespace loci {
 namespace {
 
+/// Where a box of [0°, 360°]³ was drawn: every text as placed, and the box's outline on the
+/// screen (the convex hull of its corners, counter-clockwise).
+struct DrawnBox {
+  std::vector<PlacedLabel> placed;
+  std::vector<Eigen::Vector2d> outline;
+};
+
+/// The convex hull of `points` by gift wrapping (independent of the code under test).
+std::vector<Eigen::Vector2d> hullOf(const std::vector<Eigen::Vector2d>& points) {
+  std::vector<Eigen::Vector2d> hull;
+  std::size_t start = 0;
+  for (std::size_t k = 1; k < points.size(); ++k)
+    if (points[k][0] < points[start][0]) start = k;
+  std::size_t current = start;
+  do {
+    hull.push_back(points[current]);
+    std::size_t next = (current + 1) % points.size();
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const Eigen::Vector2d a = points[next] - points[current], b = points[k] - points[current];
+      if (a[0] * b[1] - a[1] * b[0] < 0) next = k;
+    }
+    current = next;
+  } while (current != start && hull.size() <= points.size());
+  return hull;
+}
+
 /// The box of an isosurface panel over [0°, 360°]³, seen from `azimuth`, `elevation` (degrees)
-/// in a 600 × 600 window: every text the box places, as placed.
-std::vector<PlacedLabel> placedFrom(OffscreenWindow& window, double azimuth, double elevation) {
+/// in a 600 × 600 window.
+DrawnBox drawnFrom(OffscreenWindow& window, double azimuth, double elevation) {
   window.clear();
   window.resize(600, 600);
   vtkNew<vtkRenderer> r;
@@ -98,19 +136,36 @@ std::vector<PlacedLabel> placedFrom(OffscreenWindow& window, double azimuth, dou
   r->ResetCamera(bounds.data());
   r->ResetCamera(bounds.data());
   camera->Zoom(1.1);
-  const std::vector<PlacedLabel> placed = addAxesBox(r, box, FigureStyle{});
+  DrawnBox drawn{addAxesBox(r, box, FigureStyle{}), {}};
   window.render();
-  return placed;
+  std::vector<Eigen::Vector2d> corners;
+  for (double x : {0, 360})
+    for (double y : {0, 360})
+      for (double z : {0, 360}) {
+        vtkNew<vtkCoordinate> c;
+        c->SetCoordinateSystemToWorld();
+        c->SetValue(x, y, z);
+        const double* d = c->GetComputedDoubleDisplayValue(r);
+        corners.emplace_back(d[0], d[1]);
+      }
+  drawn.outline = hullOf(corners);
+  return drawn;
 }
 
 TEST(AxesBox, SeenEndOnNoLabelOrTitlePrintsOverAnother) {
   OffscreenWindow window;
   for (const auto& [azimuth, elevation] :
        std::vector<std::pair<double, double>>{{0, 85}, {90, 85}, {0, -85}, {90, -85}, {37.5, 28}}) {
-    const std::vector<PlacedLabel> placed = placedFrom(window, azimuth, elevation);
+    const DrawnBox drawn = drawnFrom(window, azimuth, elevation);
+    const std::vector<PlacedLabel>& placed = drawn.placed;
+    ASSERT_GE(drawn.outline.size(), 4u);
     int titles = 0;
     for (std::size_t a = 0; a < placed.size(); ++a) {
       titles += placed[a].title;
+      // Nor over the plot: no text lies more than half a pixel into the box's outline.
+      EXPECT_FALSE(rectMeetsPolygon(placed[a].rect, drawn.outline, 0.5))
+          << "azimuth " << azimuth << ", elevation " << elevation << ": '" << placed[a].text
+          << "' over the plot at (" << placed[a].rect[0] << ", " << placed[a].rect[1] << ")";
       for (std::size_t b = a + 1; b < placed.size(); ++b) {
         const auto& p = placed[a].rect;
         const auto& q = placed[b].rect;

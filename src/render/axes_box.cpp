@@ -4,6 +4,7 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
+#include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 #include <vtkTextProperty.h>
@@ -77,6 +78,7 @@ AxisTicks endTicks(double lo, double hi) {
 AxisTicks fittingTicks(double lo, double hi, double lengthPixels, bool angles,
                        const std::function<double(const std::string&)>& extent, double gapPixels,
                        const std::optional<AxisTicks>& given, SharedTicks* shared) {
+  if (given && given->values.size() < 2) return *given;  // one value (a flat surface's 0)
   if (given) {
     for (std::size_t every = 1; every <= std::max<std::size_t>(1, given->values.size()); ++every)
       if (const AxisTicks t = everyNth(*given, every);
@@ -179,15 +181,15 @@ bool rectMeetsPolygon(const std::array<double, 4>& rect, const std::vector<Vec2>
   return true;
 }
 
-std::vector<PlacedLabel> addAxesBox(vtkRenderer* r, const AxesBox& box, const FigureStyle& style,
-                                    SharedTicks* shared) {
+namespace {
+
+/// addAxesBox's work; with `draw` false, only where its texts would go (nothing is added).
+std::vector<PlacedLabel> layOutAxesBox(vtkRenderer* r, const AxesBox& box, const FigureStyle& style,
+                                       SharedTicks* shared, bool draw) {
   const BoxEdges e = boxEdges(box);
   const auto at = [&](double x, double y, double z) { return box.world(Vec3(x, y, z)); };
   // World units a pixel spans at the focal point: the tick marks are sized in pixels.
-  vtkCamera* camera = r->GetActiveCamera();
-  const double worldPerPixel = 2 * camera->GetDistance() *
-                               std::tan(0.5 * camera->GetViewAngle() * M_PI / 180) /
-                               std::max(1, r->GetSize()[1]);
+  const double worldPerPixel = worldPerPixelAtFocus(r);
   const double tickPixels = 7.2 * style.scale, tick = tickPixels * worldPerPixel;
   const double gap = style.gap();
   const double x0 = box.axes[0].range[0], x1 = box.axes[0].range[1];
@@ -244,16 +246,40 @@ std::vector<PlacedLabel> addAxesBox(vtkRenderer* r, const AxesBox& box, const Fi
       for (double z : {zLow, zHigh}) corners.push_back(onScreen(r, at(x, y, z)));
   const std::vector<Vec2> outline = convexHull(corners);
   std::vector<PlacedLabel> placed;
-  const auto place = [&](const std::string& text, const TextStyle& s, const Vec3& anchor,
-                         const Vec2& offset, bool title) {
-    addText(r, text, s, Anchor::inWorld(anchor), VTK_TEXT_CENTERED, VTK_TEXT_CENTERED, offset[0],
-            offset[1]);
+  // A text's box on the screen, centred `offset` pixels from its anchor's point.
+  const auto rectOf = [&](const std::string& text, const TextStyle& s, const Vec3& anchor,
+                          const Vec2& offset) {
     const std::array<double, 2> size = measureText(text, s);
     const Vec2 c = onScreen(r, anchor) + offset;
-    placed.push_back(
-        {text,
-         title,
-         {c[0] - 0.5 * size[0], c[1] - 0.5 * size[1], c[0] + 0.5 * size[0], c[1] + 0.5 * size[1]}});
+    return std::array<double, 4>{c[0] - 0.5 * size[0], c[1] - 0.5 * size[1], c[0] + 0.5 * size[0],
+                                 c[1] + 0.5 * size[1]};
+  };
+  // Whether a box would lie over the plot, or over or within `margin` pixels of a text
+  // placed before it (labels of two axes side by side at a corner read as one number).
+  const auto crowded = [&](const std::array<double, 4>& q, double margin) {
+    if (rectMeetsPolygon(q, outline, 0.5)) return true;
+    for (const PlacedLabel& other : placed) {
+      const auto& p = other.rect;
+      if (std::min(p[2], q[2]) - std::max(p[0], q[0]) > 0.5 - margin &&
+          std::min(p[3], q[3]) - std::max(p[1], q[1]) > 0.5 - margin)
+        return true;
+    }
+    return false;
+  };
+  const auto place = [&](const std::string& text, const TextStyle& s, const Vec3& anchor,
+                         const Vec2& offset, bool title) {
+    if (draw)
+      addText(r, text, s, Anchor::inWorld(anchor), VTK_TEXT_CENTERED, VTK_TEXT_CENTERED, offset[0],
+              offset[1]);
+    placed.push_back({text, title, rectOf(text, s, anchor, offset)});
+  };
+  // A title at `offset`, or moved on along `outwards` a gap at a time (at most 30) until it
+  // lies clear of the plot and of every text placed.
+  const auto placeTitle = [&](const std::string& text, const Vec3& anchor, Vec2 offset,
+                              const Vec2& outwards) {
+    for (int step = 0; step < 30 && crowded(rectOf(text, heading, anchor, offset), 0); ++step)
+      offset += gap * outwards;
+    place(text, heading, anchor, offset, true);
   };
 
   for (int a = 0; a < 3; ++a) {
@@ -281,24 +307,29 @@ std::vector<PlacedLabel> addAxesBox(vtkRenderer* r, const AxesBox& box, const Fi
       return Vec2((2.5 * tickPixels + 0.5 * extentAlong(measureText(text, label), normal)) *
                   normal);
     };
-    const auto overPlot = [&](const AxisTicks& t) {
-      for (std::size_t n = 0; n < t.values.size(); ++n) {
-        const std::array<double, 2> size = measureText(t.labels[n], label);
-        const Vec2 c = onScreen(r, edgeAt[a](t.values[n])) + offsetOf(t.labels[n]);
-        if (rectMeetsPolygon({c[0] - 0.5 * size[0], c[1] - 0.5 * size[1], c[0] + 0.5 * size[0],
-                              c[1] + 0.5 * size[1]},
-                             outline, 0.5))
-          return true;
-      }
-      return false;
+    // The ticks of `t` whose labels lie clear of the plot and of other axes' labels.
+    const auto uncrowded = [&](const AxisTicks& t) {
+      AxisTicks kept{t.step, {}, {}};
+      for (std::size_t n = 0; n < t.values.size(); ++n)
+        if (!crowded(rectOf(t.labels[n], label, edgeAt[a](t.values[n]), offsetOf(t.labels[n])),
+                     gap)) {
+          kept.values.push_back(t.values[n]);
+          kept.labels.push_back(t.labels[n]);
+        }
+      return kept;
     };
-    // As many as fit along the axis; of those, none over the plot: an axis seen end-on puts
-    // its labels at one corner, where the normal is ill-defined and they may fall inside.
-    AxisTicks t =
+    // As many as fit along the axis, less those over the plot or beside another axis's
+    // labels: an axis seen end-on puts its labels at one corner, where the normal is
+    // ill-defined and they may fall inside or over its neighbours', and two axes meet at a
+    // corner. At least two labels, else only the ends, else none.
+    const AxisTicks fitting =
         fittingTicks(lo, hi, length, axis.angles, alongExtent,
                      a == 2 ? 0.5 * measureText("0", label)[1] : 2 * gap, axis.ticks, shared);
-    if (overPlot(t)) t = t.values.size() > 2 ? endTicks(lo, hi) : AxisTicks{hi - lo, {}, {}};
-    if (overPlot(t)) t = AxisTicks{hi - lo, {}, {}};
+    AxisTicks t = uncrowded(fitting);
+    if (t.values.size() < std::min<std::size_t>(2, fitting.values.size()))
+      t = fitting.values.size() > 2 ? uncrowded(endTicks(lo, hi)) : AxisTicks{hi - lo, {}, {}};
+    if (t.values.size() < std::min<std::size_t>(2, fitting.values.size()))
+      t = AxisTicks{hi - lo, {}, {}};
     double depth = 0;  // of the labels, along the normal
     for (std::size_t n = 0; n < t.values.size(); ++n) {
       const double v = t.values[n];
@@ -322,7 +353,7 @@ std::vector<PlacedLabel> addAxesBox(vtkRenderer* r, const AxesBox& box, const Fi
     if (a < 2) {
       // Beyond the labels along the normal.
       const double from = 2.5 * tickPixels + (depth > 0 ? depth + 1.5 * gap : 0);
-      place(axis.title, heading, mid, (from + 0.5 * extentAlong(size, normal)) * normal, true);
+      placeTitle(axis.title, mid, (from + 0.5 * extentAlong(size, normal)) * normal, normal);
     } else {
       // Beyond the edge's end away from the floor, past the labels' half extent there.
       const bool floorLow = bottom == lo;
@@ -330,13 +361,86 @@ std::vector<PlacedLabel> addAxesBox(vtkRenderer* r, const AxesBox& box, const Fi
           length > 1 ? Vec2(floorLow ? along : Vec2(-along)) : Vec2(0, floorLow ? 1 : -1);
       double half = 0;
       for (const std::string& l : t.labels) half = std::max(half, 0.5 * alongExtent(l));
-      place(axis.title, heading, edgeAt[a](floorLow ? hi : lo),
-            (std::max(half, 0.5 * tickPixels) + gap + 0.5 * extentAlong(size, away)) * away, true);
+      placeTitle(axis.title, edgeAt[a](floorLow ? hi : lo),
+                 (std::max(half, 0.5 * tickPixels) + gap + 0.5 * extentAlong(size, away)) * away,
+                 away);
     }
   }
-  r->AddActor(edges.actor(kBlack, style.frame()));
-  r->AddActor(grid.actor(kLightGrey, style.grid()));
+  if (draw) {
+    r->AddActor(edges.actor(kBlack, style.frame()));
+    r->AddActor(grid.actor(kLightGrey, style.grid()));
+  }
   return placed;
+}
+
+}  // namespace
+
+std::vector<PlacedLabel> addAxesBox(vtkRenderer* r, const AxesBox& box, const FigureStyle& style,
+                                    SharedTicks* shared) {
+  return layOutAxesBox(r, box, style, shared, true);
+}
+
+double worldPerPixelAtFocus(vtkRenderer* r) {
+  vtkCamera* camera = r->GetActiveCamera();
+  return 2 * camera->GetDistance() * std::tan(0.5 * camera->GetViewAngle() * M_PI / 180) /
+         std::max(1, r->GetSize()[1]);
+}
+
+void fitCameraToAxesBox(vtkRenderer* r, const AxesBox& box, const FigureStyle& style,
+                        const std::array<double, 4>& region) {
+  vtkCamera* camera = r->GetActiveCamera();
+  const std::array<double, 6> bounds = axesBoxBounds(box);
+  camera->SetViewAngle(kViewAngleDeg);
+  r->ResetCamera(bounds.data());
+  const int* origin = r->GetOrigin();
+  const double targetWidth = region[2] - region[0], targetHeight = region[3] - region[1];
+  const Vec2 targetCentre(origin[0] + 0.5 * (region[0] + region[2]),
+                          origin[1] + 0.5 * (region[1] + region[3]));
+  // The box's corners scale with the zoom, its texts (sized in pixels) do not: each round
+  // zooms the box to fill what the texts leave of the region, and moves the camera across
+  // so that the whole lies at the region's centre. Perspective makes it a few rounds.
+  for (int round = 0; round < 5; ++round) {
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;  // the box's corners
+    for (double x : box.axes[0].range)
+      for (double y : box.axes[1].range)
+        for (double z : box.axes[2].range) {
+          const Vec2 p = onScreen(r, box.world(Vec3(x, y, z)));
+          x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]);
+          y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+        }
+    double X0 = x0, X1 = x1, Y0 = y0, Y1 = y1;  // and its texts
+    for (const PlacedLabel& t : layOutAxesBox(r, box, style, nullptr, false)) {
+      X0 = std::min(X0, t.rect[0]), X1 = std::max(X1, t.rect[2]);
+      Y0 = std::min(Y0, t.rect[1]), Y1 = std::max(Y1, t.rect[3]);
+    }
+    const double zoom = std::min((targetWidth - (X1 - X0 - (x1 - x0))) / std::max(x1 - x0, 1.0),
+                                 (targetHeight - (Y1 - Y0 - (y1 - y0))) / std::max(y1 - y0, 1.0));
+    // Moved by `shift` pixels, then zoomed about the viewport's centre v, the whole's centre
+    // c lands at v + zoom (c − shift − v): at the region's centre t for this shift.
+    const int* size = r->GetSize();
+    const Vec2 v(origin[0] + 0.5 * size[0], origin[1] + 0.5 * size[1]);
+    const Vec2 c(0.5 * (X0 + X1), 0.5 * (Y0 + Y1));
+    const Vec2 shift = c - v - (targetCentre - v) / (zoom > 0 ? zoom : 1.0);
+    // World units a pixel spans at the focal point, across the screen and up it.
+    const double worldPerPixel = worldPerPixelAtFocus(r);
+    // The screen's right and up in the world (the camera's view up need not be orthogonal
+    // to its line of sight).
+    double viewUp[3], forward[3], right[3], up[3];
+    camera->GetViewUp(viewUp);
+    camera->GetDirectionOfProjection(forward);
+    vtkMath::Cross(forward, viewUp, right);
+    vtkMath::Normalize(right);
+    vtkMath::Cross(right, forward, up);
+    vtkMath::Normalize(up);
+    const Vec3 across = worldPerPixel * (shift[0] * Vec3(right[0], right[1], right[2]) +
+                                         shift[1] * Vec3(up[0], up[1], up[2]));
+    const Vec3 focal = Eigen::Map<const Vec3>(camera->GetFocalPoint()) + across;
+    const Vec3 eye = Eigen::Map<const Vec3>(camera->GetPosition()) + across;
+    camera->SetFocalPoint(focal.data());
+    camera->SetPosition(eye.data());
+    if (zoom > 0) camera->Zoom(zoom);
+  }
+  r->ResetCameraClippingRange();
 }
 
 }  // namespace loci

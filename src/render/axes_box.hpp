@@ -47,8 +47,8 @@ BoxEdges boxEdges(const AxesBox& box);
 /// The ticks an axis `lengthPixels` long on the screen can show when its labels are measured
 /// `extent(label)` pixels along it and need `gapPixels` between them: chooseTicks' (or, for
 /// `given` ticks, every one, else every second, third …; through `shared`, the figure's choice
-/// for the range), as long as neighbouring labels keep
-/// the gap; else only the range's two ends; else none.
+/// for the range), as long as neighbouring labels keep the gap; else only the range's two
+/// ends; else none. A single given tick (a flat surface's 0) is kept.
 AxisTicks fittingTicks(double lo, double hi, double lengthPixels, bool angles,
                        const std::function<double(const std::string&)>& extent, double gapPixels,
                        const std::optional<AxisTicks>& given = std::nullopt,
@@ -77,5 +77,18 @@ std::array<double, 6> axesBoxBounds(const AxesBox& box);
 /// Returns the texts' boxes as placed.
 std::vector<PlacedLabel> addAxesBox(vtkRenderer* r, const AxesBox& box, const FigureStyle& style,
                                     SharedTicks* shared = nullptr);
+
+/// World units a pixel of `r` spans at its camera's focal point.
+double worldPerPixelAtFocus(vtkRenderer* r);
+
+/// The view angle of the 3D plots' cameras before they are fitted (degrees): a mild perspective.
+constexpr double kViewAngleDeg = 20;
+
+/// Frames `r`'s camera, whose direction of view and view up must be set, so that the box and
+/// its texts fill `region` (pixels from the renderer's lower left corner: x0, y0, x1, y1) as
+/// far as the box's shape allows, centred in it: from kViewAngleDeg, zoomed, and moved across
+/// the line of sight.
+void fitCameraToAxesBox(vtkRenderer* r, const AxesBox& box, const FigureStyle& style,
+                        const std::array<double, 4>& region);
 
 }  // namespace loci

@@ -120,17 +120,32 @@ AxesBox axesOf(const Box& box, const Vec3& view) {
   return axes;
 }
 
-void frameCamera(vtkRenderer* r, const Box& box, const Vec3& view, std::array<double, 6> bounds) {
+/// Points the camera at the box from `view` and frames it, with its labels, in whichever of
+/// `regions` (pixels of the renderer) shows it the larger.
+void frameCamera(vtkRenderer* r, const Box& box, const Vec3& view, const FigureStyle& style,
+                 const std::vector<std::array<double, 4>>& regions) {
   const Vec3 centre(0.5 * box.side(0), 0.5 * box.side(1), 0.5 * box.side(2));
   vtkCamera* camera = r->GetActiveCamera();
+  const AxesBox axes = axesOf(box, view);
+  std::size_t best = 0;
+  double largest = 0;
+  for (std::size_t k = 0; k < regions.size(); ++k) {
+    camera->SetFocalPoint(centre.data());
+    const Vec3 eye = centre + 4.0 * kSide * view;
+    camera->SetPosition(eye.data());
+    camera->SetViewUp(0, 0, 1);
+    fitCameraToAxesBox(r, axes, style, regions[k]);
+    if (const double pixelsPerWorld = 1 / worldPerPixelAtFocus(r); pixelsPerWorld > largest) {
+      largest = pixelsPerWorld;
+      best = k;
+    }
+  }
+  if (best + 1 == regions.size()) return;  // framed for it last
   camera->SetFocalPoint(centre.data());
   const Vec3 eye = centre + 4.0 * kSide * view;
   camera->SetPosition(eye.data());
   camera->SetViewUp(0, 0, 1);
-  camera->SetViewAngle(20);
-  r->ResetCamera(bounds.data());
-  camera->Zoom(1.25);
-  r->ResetCameraClippingRange();
+  fitCameraToAxesBox(r, axes, style, regions[best]);
 }
 
 /// The two sides' colours: the colour map's ends, a little lighter, so that shading reads.
@@ -271,7 +286,19 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
   // The plot has the whole panel; the legend stands in its top right corner, which the box
   // leaves empty in the default view (a camera turned far round may put the box under it).
   vtkRenderer* r = canvas.addSceneRenderer(0, 0, W, H);
-  const double worldPerPixel = kSide / (0.5 * std::min(W - 0.5 * column, H));
+  // The legend's height (as drawn below), and the statements' over the plot.
+  const double legendHeight = 4 * gap + measureText(legendTitle, heading)[1] + 2 * gap +
+                              (surfaceDrawn ? 2 * 1.6 * swatch : 0.0) +
+                              static_cast<double>(notes.size()) * 1.4 * swatch;
+  std::string statement;
+  for (const std::string& line : said)
+    statement += (statement.empty() ? "" : "\n") + wrapText(line, label, W - 2 * column - 8 * gap);
+  const double statementRoom = statement.empty() ? 0.0 : 4 * gap + measureText(statement, label)[1];
+  // The box and its labels beside the legend, or under it, whichever shows them the larger.
+  frameCamera(r, box, view, style,
+              {{gap, gap, W - column, H - std::max(gap, statementRoom)},
+               {gap, gap, W - gap, H - std::max(legendHeight, statementRoom)}});
+  const double worldPerPixel = worldPerPixelAtFocus(r);
   const std::array<std::array<double, 3>, 2> colours = sideColours(scene.colourMap);
   if (fig.curves->GetNumberOfPoints() > 0) {
     vtkNew<DrainingPolyDataMapper> mapper;
@@ -320,11 +347,6 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
       }
     r->AddActor(circles.actor(kGrey, style.grid()));
   }
-  // Room for the labels around the box, then the box drawn for the camera.
-  const double margin = 12 * 7.2 * style.scale * worldPerPixel;
-  frameCamera(r, box, view,
-              {-margin, box.side(0) + margin, -margin, box.side(1) + margin, -margin,
-               box.side(2) + margin});
   addAxesBox(r, axesOf(box, view), style, &canvas.ticks());
 
   // The path, its crossings and the marks, where the panel draws its poses (their coordinates,
@@ -389,9 +411,6 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
     y -= 1.4 * swatch;
   }
   // What the panel must say in words, on top of the plot.
-  std::string statement;
-  for (const std::string& line : said)
-    statement += (statement.empty() ? "" : "\n") + wrapText(line, label, W - 2 * column - 8 * gap);
   if (!statement.empty())
     addText(r, statement, TextStyle{style.labelFont(), false, kBlack}, Anchor::inViewport(0.5, 1),
             VTK_TEXT_CENTERED, VTK_TEXT_TOP, 0, -3 * gap);

@@ -94,8 +94,11 @@ int fixedVertices(const Panel& panel) {
   return static_cast<int>(panel.number("mesh", 0));
 }
 
-/// About how many world units a pixel of a 3D plot in a `width` × `height` viewport spans:
-/// the box's side fills about 0.46 of the smaller dimension once the camera is reset.
+/// About how many world units a pixel of a 3D plot in a `width` × `height` viewport spans, a
+/// first estimate before the camera is framed (for the z axis's tick step and the range the
+/// surface spans): the box's side taken as 0.46 of the smaller dimension. Framed to fill its
+/// room (fitCameraToAxesBox), it fills 0.54 to 0.69 of it in the figures measured, and the
+/// display mesh is made for the camera's own scale (worldPerPixelAtFocus).
 double worldPerPixelOf(double width, double height) {
   return kPlotSide / (0.46 * std::min(width, height));
 }
@@ -124,33 +127,26 @@ AxesBox axesOf(const Plane& p, const Parametrisation& c, const SurfaceWorld& wor
   return axes;
 }
 
-/// The bounds the camera frames: the box, and room for the text beside and below it (the
-/// labels are 2D overlays, which VTK leaves out of a renderer's bounds).
-std::array<double, 6> framedBounds(const SurfaceWorld& world, double zLo, double zHi,
-                                   const FigureStyle& style, double worldPerPixel) {
-  const double tick = 7.2 * style.scale * worldPerPixel;
-  const double w0 = world.at(0, 0, zLo * world.unit)[2], w1 = world.at(0, 0, zHi * world.unit)[2];
-  return {-4 * tick, kPlotSide + 12 * tick, -12 * tick, kPlotSide, w0 - 4 * tick, w1 + 8 * tick};
-}
-
 /// The z axis's title in the plot's top left corner, where no label of any length is cut off.
 void addZTitle(vtkRenderer* r, const SurfaceWorld& world, const FigureStyle& style) {
   addText(r, world.title, TextStyle{style.headingFont()}, Anchor::inViewport(0, 1), VTK_TEXT_LEFT,
           VTK_TEXT_TOP, 3 * style.gap(), -2 * style.gap());
 }
 
-void cameraFor3D(vtkRenderer* r, double wMid, std::array<double, 6> bounds) {
-  const Vec3 centre(0.5 * kPlotSide, 0.5 * kPlotSide, wMid);
-  const Vec3 direction = viewOf3D();
+/// Points the camera at the plot from viewOf3D and frames the box `axes` and its labels in
+/// the plot's `width` × `height` viewport, below `topRoom` pixels kept for the z axis's title
+/// (and any statement under it).
+void cameraFor3D(vtkRenderer* r, const AxesBox& axes, const FigureStyle& style, double width,
+                 double height, double topRoom) {
+  const std::array<double, 6> b = axesBoxBounds(axes);
+  const Vec3 centre(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
   vtkCamera* camera = r->GetActiveCamera();
   camera->SetFocalPoint(centre.data());
-  const Vec3 eye = centre + 4.0 * kPlotSide * direction;
+  const Vec3 eye = centre + 4.0 * kPlotSide * viewOf3D();
   camera->SetPosition(eye.data());
   camera->SetViewUp(0, 0, 1);
-  camera->SetViewAngle(20);
-  r->ResetCamera(bounds.data());
-  camera->Zoom(1.2);
-  r->ResetCameraClippingRange();
+  const double gap = style.gap();
+  fitCameraToAxesBox(r, axes, style, {gap, gap, width - gap, height - topRoom});
 }
 
 /// A diverging map over [lo, hi], neutral at the middle.
@@ -228,7 +224,9 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
                                    worldPerPixelOf(std::min(0.85 * W, kWidest * H), H), style)
                             .step;
     const double top = std::ceil(m / step - 1e-9) * step;
-    const AxisTicks zTicks = ticksWithStep(-top, top, step);
+    // A flat surface has one value: its z axis says 0, and it has no colour bar, whose range
+    // would be made up.
+    const AxisTicks zTicks = flat ? AxisTicks{top, {0.0}, {"0"}} : ticksWithStep(-top, top, step);
 
     // The colour bar's column, then the 3D plot beside it.
     const std::string barTitle = std::string(d.label) + (unit.empty() ? "" : "\n" + unit);
@@ -237,14 +235,24 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
       labelWidth = std::max(labelWidth, measureText(t, label)[0]);
     const double barWidth = 22 * style.scale;
     const double column =
-        std::max(measureText(barTitle, heading)[0], barWidth + 2 * gap + labelWidth) + 6 * gap;
+        flat ? 0.0
+             : std::max(measureText(barTitle, heading)[0], barWidth + 2 * gap + labelWidth) +
+                   6 * gap;
     // The plot no wider than its picture needs, the bar beside it, the two centred.
     // In a panel taller than that, no taller than the picture needs either, centred.
     const double plotWidth = std::min(W - column, kWidest * H), px = 0.5 * (W - column - plotWidth);
     const double plotHeight = std::min(H, plotWidth / kTallest), py = 0.5 * (H - plotHeight);
     vtkRenderer* r = canvas.addSceneRenderer(px, py, px + plotWidth, py + plotHeight);
-    vtkRenderer* bar =
-        canvas.addRenderer(px + plotWidth, py, px + plotWidth + column, py + plotHeight);
+
+    // The statements, under the z axis's title; the box below both.
+    std::string text;
+    for (const std::string& line : said)
+      text += (text.empty() ? "" : "\n") + wrapText(line, label, plotWidth - 8 * gap);
+    const double titleRoom = 3 * gap + measureText("0", heading)[1];
+    const double topRoom = titleRoom + (text.empty() ? 0.0 : measureText(text, label)[1] + gap);
+    const AxesBox axes = axesOf(p, c, world, zTicks, -top, top);
+    cameraFor3D(r, axes, style, plotWidth, plotHeight, topRoom);
+    const double worldPerPixel = worldPerPixelAtFocus(r);
 
     vtkSmartPointer<vtkColorTransferFunction> colours =
         divergingColours(scene.colourMap, -top, top);
@@ -257,7 +265,6 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
       table->SetTableValue(k, rgb[0], rgb[1], rgb[2], 1.0);
     }
 
-    const double worldPerPixel = worldPerPixelOf(plotWidth, plotHeight);
     const int flatVertices = p.discRadiusDeg > 0 ? 121 : 2;  // a disc's edge cut smoothly
     const DisplayGrid display =
         flat ? DisplayGrid{displayPlane(p, flatVertices, flatVertices), 0.0, {}}
@@ -278,9 +285,12 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     surface->GetProperty()->SetSpecular(0.05);
     r->AddActor(surface);
 
-    cameraFor3D(r, 0, framedBounds(world, -top, top, style, worldPerPixel));
-    addAxesBox(r, axesOf(p, c, world, zTicks, -top, top), style, &canvas.ticks());
+    addAxesBox(r, axes, style, &canvas.ticks());
     addZTitle(r, world, style);
+    if (!text.empty())
+      addText(r, text, TextStyle{style.labelFont(), false, kBlack}, Anchor::inViewport(0.5, 1),
+              VTK_TEXT_CENTERED, VTK_TEXT_TOP, 0, -titleRoom);
+    if (flat) return;  // no zero level to draw on it: the surface is the zero level
 
     // The zero level on the surface (z = 0 there), as in the contour panel, thinned to vertices
     // about 1.5 pixels apart (in the plot's u degrees). Its vertices lie on the exact surface,
@@ -293,6 +303,8 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     r->AddActor(curveActor(zero, kBlack, style.line()));
 
     // The colour bar: a strip of vertex colours (smooth at any size), ticks and labels.
+    vtkRenderer* bar =
+        canvas.addRenderer(px + plotWidth, py, px + plotWidth + column, py + plotHeight);
     const double titleHeight = measureText(barTitle, heading)[1];
     const double y1 = std::min(0.8 * plotHeight, plotHeight - 4 * gap - titleHeight),
                  y0 = 0.12 * plotHeight;
@@ -305,13 +317,6 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
       addText(bar, zTicks.labels[n], label, Anchor::inViewport((x1 + gap) / column, y / plotHeight),
               VTK_TEXT_LEFT, VTK_TEXT_CENTERED);
     }
-    // The statements, under the z axis's title.
-    std::string text;
-    for (const std::string& line : said)
-      text += (text.empty() ? "" : "\n") + wrapText(line, label, plotWidth - 8 * gap);
-    if (!text.empty())
-      addText(r, text, TextStyle{style.labelFont(), false, kBlack}, Anchor::inViewport(0.5, 1),
-              VTK_TEXT_CENTERED, VTK_TEXT_TOP, 0, -(3 * gap + measureText("0", heading)[1]));
     return;
   }
 
@@ -344,14 +349,20 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     rowWidth += swatch + gap + measureText(e, heading)[0] + 4 * gap;
   const bool inRow = W - column < 0.9 * H && rowWidth <= W;
   const double band = 4 * gap + 1.6 * swatch;
+  // The plot no taller than its picture needs, the row on it, the two centred.
   const double plotWidth = inRow ? W : std::min(W - column, kWidest * H);
   const double px = inRow ? 0 : 0.5 * (W - column - plotWidth);
-  const double plotHeight = inRow ? H - band : H;
-  vtkRenderer* r = canvas.addSceneRenderer(px, 0, px + plotWidth, plotHeight);
-  vtkRenderer* legend = inRow ? canvas.addRenderer(0, plotHeight, W, H)
+  const double plotHeight = inRow ? std::min(H - band, plotWidth / kTallest) : H;
+  const double py = inRow ? 0.5 * (H - band - plotHeight) : 0;
+  vtkRenderer* r = canvas.addSceneRenderer(px, py, px + plotWidth, py + plotHeight);
+  vtkRenderer* legend = inRow ? canvas.addRenderer(0, py + plotHeight, W, py + plotHeight + band)
                               : canvas.addRenderer(px + plotWidth, 0, px + plotWidth + column, H);
   const double legendWidth = inRow ? W : column, legendHeight = inRow ? band : H;
-  const double worldPerPixel = worldPerPixelOf(plotWidth, plotHeight);
+  const AxisTicks zTicks =
+      zAxisTicks(lo, hi, (hi - lo) * world.scale, worldPerPixelOf(plotWidth, plotHeight), style);
+  const AxesBox axes = axesOf(p, c, world, zTicks, lo, hi);
+  cameraFor3D(r, axes, style, plotWidth, plotHeight, 3 * gap + measureText("0", heading)[1]);
+  const double worldPerPixel = worldPerPixelAtFocus(r);
   const DisplayGrid display = displayGrid(scene.manipulator, c, panel.fields, p, world,
                                           worldPerPixel, fixedVertices(panel));
   double entryX = inRow ? 0.5 * (W - rowWidth) + 2 * gap : 2 * gap;
@@ -377,9 +388,7 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
             VTK_TEXT_LEFT, VTK_TEXT_CENTERED);
     if (inRow) entryX += swatch + gap + measureText(entries[k], heading)[0] + 4 * gap;
   }
-  const AxisTicks zTicks = zAxisTicks(lo, hi, (hi - lo) * world.scale, worldPerPixel, style);
-  cameraFor3D(r, 0.5 * (hi - lo) * world.scale, framedBounds(world, lo, hi, style, worldPerPixel));
-  addAxesBox(r, axesOf(p, c, world, zTicks, lo, hi), style, &canvas.ticks());
+  addAxesBox(r, axes, style, &canvas.ticks());
   addZTitle(r, world, style);
 }
 
@@ -397,13 +406,14 @@ class SurfacePanel final : public PanelKind {
   // Points, normals, colours, two triangles a cell and their GPU copies, some 240 bytes a vertex
   // and surface (220 measured with quads; the triangles' ids add some 24),
   // and the grid of twice the resolution that checks the grid (every field, 8 bytes a value).
-  // The grid is the scene's `mesh`, or: the plot's box is at most 0.55 of the figure's smaller
-  // side, √pixels at most, a vertex every kPixelsPerVertex pixels of it, refined to at most
-  // kRefinementBudget times that.
+  // The grid is the scene's `mesh`, or: the plot's box, framed to fill its room, spans at most
+  // about 0.55 √pixels (549 pixels a side in a 1000 × 1000 figure of one panel, less in any
+  // other shape measured); 0.65 √pixels, a vertex every kPixelsPerVertex pixels of it, refined
+  // to at most kRefinementBudget times that.
   double estimateBytes(const Panel& panel, double, double pixels) const override {
     const double side = panel.options.contains("mesh")
                             ? panel.number("mesh", 0)
-                            : std::min(0.55 * std::sqrt(pixels) / kPixelsPerVertex + 1,
+                            : std::min(0.65 * std::sqrt(pixels) / kPixelsPerVertex + 1,
                                        static_cast<double>(kMaxDisplayVertices));
     const double vertices =
         (panel.options.contains("mesh") ? 1.0 : kRefinementBudget) * side * side;

@@ -54,6 +54,13 @@ TEST(AxesBox, GivenTicksAreThinnedFromZero) {
   EXPECT_EQ(t.values.size(), 9u);
 }
 
+TEST(AxesBox, ASingleGivenTickIsKept) {
+  // A flat surface's z axis says 0 only, not the ends of the range drawn about it.
+  const AxisTicks t = fittingTicks(-1, 1, 200, false, tenPixelsAChar, 5, AxisTicks{1, {0}, {"0"}});
+  EXPECT_EQ(t.values, (std::vector<double>{0}));
+  EXPECT_EQ(t.labels, (std::vector<std::string>{"0"}));
+}
+
 TEST(AxesBox, ARectangleMeetsAPolygonOnlyWhenTheyOverlap) {
   // The triangle (0, 0), (10, 0), (0, 10): its hypotenuse x + y = 10.
   const std::vector<Eigen::Vector2d> triangle{{0, 0}, {10, 0}, {0, 10}};
@@ -113,35 +120,35 @@ std::vector<Eigen::Vector2d> hullOf(const std::vector<Eigen::Vector2d>& points) 
 }
 
 /// The box of an isosurface panel over [0°, 360°]³, seen from `azimuth`, `elevation` (degrees)
-/// in a 600 × 600 window.
-DrawnBox drawnFrom(OffscreenWindow& window, double azimuth, double elevation) {
+/// in a `width` × `height` window.
+DrawnBox drawnFrom(OffscreenWindow& window, double azimuth, double elevation, int width, int height,
+                   double lo) {
   window.clear();
-  window.resize(600, 600);
+  window.resize(width, height);
   vtkNew<vtkRenderer> r;
   window.window()->AddRenderer(r);
   AxesBox box;
   for (int k = 0; k < 3; ++k) {
-    box.axes[k].range = {0, 360};
+    box.axes[k].range = {lo, lo + 360};
     box.axes[k].title = "θ_{" + std::to_string(k + 1) + "} (deg)";
   }
   box.world = [](const Vec3& q) { return q; };
   const double a = azimuth * M_PI / 180, e = elevation * M_PI / 180;
   box.view = Vec3(std::sin(a) * std::cos(e), -std::cos(a) * std::cos(e), std::sin(e));
   vtkCamera* camera = r->GetActiveCamera();
-  camera->SetFocalPoint(180, 180, 180);
-  const Vec3 eye = Vec3(180, 180, 180) + 2000 * box.view;
+  const Vec3 centre = Vec3::Constant(lo + 180);
+  camera->SetFocalPoint(centre.data());
+  const Vec3 eye = centre + 2000 * box.view;
   camera->SetPosition(eye.data());
   camera->SetViewUp(0, 0, 1);
-  const std::array<double, 6> bounds = axesBoxBounds(box);
-  r->ResetCamera(bounds.data());
-  r->ResetCamera(bounds.data());
-  camera->Zoom(1.1);
+  // Framed as the panels frame it: the box and its texts filling the window.
+  fitCameraToAxesBox(r, box, FigureStyle{}, {0, 0, double(width), double(height)});
   DrawnBox drawn{addAxesBox(r, box, FigureStyle{}), {}};
   window.render();
   std::vector<Eigen::Vector2d> corners;
-  for (double x : {0, 360})
-    for (double y : {0, 360})
-      for (double z : {0, 360}) {
+  for (double x : {lo, lo + 360})
+    for (double y : {lo, lo + 360})
+      for (double z : {lo, lo + 360}) {
         vtkNew<vtkCoordinate> c;
         c->SetCoordinateSystemToWorld();
         c->SetValue(x, y, z);
@@ -152,34 +159,58 @@ DrawnBox drawnFrom(OffscreenWindow& window, double azimuth, double elevation) {
   return drawn;
 }
 
-TEST(AxesBox, SeenEndOnNoLabelOrTitlePrintsOverAnother) {
+TEST(AxesBox, FromAnyAllowedCameraNoTextLiesOverThePlotOrAnotherAndTheWholeFillsItsRoom) {
   OffscreenWindow window;
-  for (const auto& [azimuth, elevation] :
-       std::vector<std::pair<double, double>>{{0, 85}, {90, 85}, {0, -85}, {90, -85}, {37.5, 28}}) {
-    const DrawnBox drawn = drawnFrom(window, azimuth, elevation);
-    const std::vector<PlacedLabel>& placed = drawn.placed;
-    ASSERT_GE(drawn.outline.size(), 4u);
-    int titles = 0;
-    for (std::size_t a = 0; a < placed.size(); ++a) {
-      titles += placed[a].title;
-      // Nor over the plot: no text lies more than half a pixel into the box's outline.
-      EXPECT_FALSE(rectMeetsPolygon(placed[a].rect, drawn.outline, 0.5))
-          << "azimuth " << azimuth << ", elevation " << elevation << ": '" << placed[a].text
-          << "' over the plot at (" << placed[a].rect[0] << ", " << placed[a].rect[1] << ")";
-      for (std::size_t b = a + 1; b < placed.size(); ++b) {
-        const auto& p = placed[a].rect;
-        const auto& q = placed[b].rect;
-        const bool meet = std::min(p[2], q[2]) - std::max(p[0], q[0]) > 0.5 &&
-                          std::min(p[3], q[3]) - std::max(p[1], q[1]) > 0.5;
-        EXPECT_FALSE(meet) << "azimuth " << azimuth << ", elevation " << elevation << ": '"
-                           << placed[a].text << "' over '" << placed[b].text << "'";
+  for (const double lo : {0.0, -180.0})  // [0°, 360°]³, and a rotation vector's [−180°, 180°]³
+    for (const auto& [width, height] :
+         std::vector<std::pair<int, int>>{{600, 600}, {480, 420}, {300, 260}})
+      for (const auto& [azimuth, elevation] : std::vector<std::pair<double, double>>{
+               {0, 85}, {90, 85}, {0, -85}, {90, -85}, {37.5, 28}}) {
+        const std::string where = "from " + std::to_string(lo) + ", " + std::to_string(width) +
+                                  " x " + std::to_string(height) + ", azimuth " +
+                                  std::to_string(azimuth) + ", elevation " +
+                                  std::to_string(elevation);
+        const DrawnBox drawn = drawnFrom(window, azimuth, elevation, width, height, lo);
+        const std::vector<PlacedLabel>& placed = drawn.placed;
+        ASSERT_GE(drawn.outline.size(), 4u);
+        int titles = 0;
+        for (std::size_t a = 0; a < placed.size(); ++a) {
+          titles += placed[a].title;
+          // Not over the plot: no text lies more than half a pixel into the box's outline.
+          EXPECT_FALSE(rectMeetsPolygon(placed[a].rect, drawn.outline, 0.5))
+              << where << ": '" << placed[a].text << "' over the plot at (" << placed[a].rect[0]
+              << ", " << placed[a].rect[1] << ")";
+          for (std::size_t b = a + 1; b < placed.size(); ++b) {
+            const auto& p = placed[a].rect;
+            const auto& q = placed[b].rect;
+            // Nor within 3 pixels of another: two labels side by side read as one number.
+            const bool meet = std::min(p[2], q[2]) - std::max(p[0], q[0]) > -3 &&
+                              std::min(p[3], q[3]) - std::max(p[1], q[1]) > -3;
+            EXPECT_FALSE(meet) << where << ": '" << placed[a].text << "' over '" << placed[b].text
+                               << "'";
+          }
+        }
+        EXPECT_EQ(titles, 3) << where;
+        // Framed to fill the window: every text inside it, and the whole as wide or as high as
+        // the window, to within a few pixels.
+        double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+        for (const PlacedLabel& t : placed) {
+          EXPECT_GE(t.rect[0], -1) << where << ": " << t.text;
+          EXPECT_GE(t.rect[1], -1) << where << ": " << t.text;
+          EXPECT_LE(t.rect[2], width + 1) << where << ": " << t.text;
+          EXPECT_LE(t.rect[3], height + 1) << where << ": " << t.text;
+          x0 = std::min(x0, t.rect[0]), x1 = std::max(x1, t.rect[2]);
+          y0 = std::min(y0, t.rect[1]), y1 = std::max(y1, t.rect[3]);
+        }
+        for (const Eigen::Vector2d& q : drawn.outline) {
+          x0 = std::min(x0, q[0]), x1 = std::max(x1, q[0]);
+          y0 = std::min(y0, q[1]), y1 = std::max(y1, q[1]);
+        }
+        EXPECT_GE(std::max(x1 - x0 - width, y1 - y0 - height), -4) << where;
+        // The two axes seen across keep their labels (0 to 360): more than the ends of each,
+        // and at least the ends in the smallest window (whose labels are 15 pixels high).
+        EXPECT_GE(static_cast<int>(placed.size()) - titles, width >= 400 ? 6 : 4) << where;
       }
-    }
-    EXPECT_EQ(titles, 3) << "azimuth " << azimuth << ", elevation " << elevation;
-    // The two axes seen across keep their labels (0 to 360): more than the ends of each.
-    EXPECT_GE(static_cast<int>(placed.size()) - titles, 6)
-        << "azimuth " << azimuth << ", elevation " << elevation;
-  }
 }
 
 }  // namespace

@@ -408,12 +408,13 @@ class SurfacePanel final : public PanelKind {
   // and the grid of twice the resolution that checks the grid (every field, 8 bytes a value).
   // The grid is the scene's `mesh`, or: the plot's box, framed to fill its room, spans at most
   // about 0.55 √pixels (549 pixels a side in a 1000 × 1000 figure of one panel, less in any
-  // other shape measured); 0.65 √pixels, a vertex every kPixelsPerVertex pixels of it, refined
-  // to at most kRefinementBudget times that.
+  // other shape measured); 0.6 √pixels, a vertex every kPixelsPerVertex pixels of it, refined
+  // to at most kRefinementBudget times that. (Referee's large.toml, 3000 × 4500 at 1° steps:
+  // 1.87 GiB estimated, 1.07 GiB peak measured.)
   double estimateBytes(const Panel& panel, double, double pixels) const override {
     const double side = panel.options.contains("mesh")
                             ? panel.number("mesh", 0)
-                            : std::min(0.65 * std::sqrt(pixels) / kPixelsPerVertex + 1,
+                            : std::min(0.6 * std::sqrt(pixels) / kPixelsPerVertex + 1,
                                        static_cast<double>(kMaxDisplayVertices));
     const double vertices =
         (panel.options.contains("mesh") ? 1.0 : kRefinementBudget) * side * side;

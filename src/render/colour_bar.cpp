@@ -48,21 +48,28 @@ vtkSmartPointer<vtkPoints> corners(const std::array<double, 4>& rect) {
 }  // namespace
 
 void addColourBar(vtkRenderer* renderer, vtkColorTransferFunction* colours, double lo, double hi,
-                  std::array<double, 4> rect, const FigureStyle& style) {
+                  std::array<double, 4> rect, const FigureStyle& style, bool horizontal) {
   const auto [x0, y0, x1, y1] = rect;
   vtkNew<vtkPoints> points;
   vtkNew<vtkUnsignedCharArray> rgb;
   rgb->SetNumberOfComponents(3);
   vtkNew<vtkCellArray> quads;
   for (int k = 0; k <= kBarSteps; ++k) {
-    const double t = static_cast<double>(k) / kBarSteps, y = y0 + t * (y1 - y0);
+    const double t = static_cast<double>(k) / kBarSteps;
     double c[3];
     colours->GetColor(lo + t * (hi - lo), c);
     const unsigned char bytes[3] = {static_cast<unsigned char>(std::lround(255 * c[0])),
                                     static_cast<unsigned char>(std::lround(255 * c[1])),
                                     static_cast<unsigned char>(std::lround(255 * c[2]))};
-    points->InsertNextPoint(x0, y, 0);
-    points->InsertNextPoint(x1, y, 0);
+    if (horizontal) {  // a step across the strip at x, from its bottom to its top
+      const double x = x0 + t * (x1 - x0);
+      points->InsertNextPoint(x, y1, 0);
+      points->InsertNextPoint(x, y0, 0);
+    } else {
+      const double y = y0 + t * (y1 - y0);
+      points->InsertNextPoint(x0, y, 0);
+      points->InsertNextPoint(x1, y, 0);
+    }
     rgb->InsertNextTypedTuple(bytes);
     rgb->InsertNextTypedTuple(bytes);
     if (k > 0) {

@@ -97,7 +97,8 @@ void draw(cairo_t* cr, const VectorText& t) {
 }
 
 void draw(cairo_t* cr, const VectorGradient& g) {
-  cairo_pattern_t* pattern = cairo_pattern_create_linear(0, g.rect[3], 0, g.rect[1]);
+  cairo_pattern_t* pattern = g.horizontal ? cairo_pattern_create_linear(g.rect[0], 0, g.rect[2], 0)
+                                          : cairo_pattern_create_linear(0, g.rect[3], 0, g.rect[1]);
   for (std::size_t k = 0; k < g.t.size(); ++k)
     cairo_pattern_add_color_stop_rgb(pattern, g.t[k], g.stops[k][0], g.stops[k][1], g.stops[k][2]);
   cairo_rectangle(cr, g.rect[0], g.rect[1], g.rect[2] - g.rect[0], g.rect[3] - g.rect[1]);

@@ -238,10 +238,21 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
         flat ? 0.0
              : std::max(measureText(barTitle, heading)[0], barWidth + 2 * gap + labelWidth) +
                    6 * gap;
-    // The plot no wider than its picture needs, the bar beside it, the two centred.
+    // The colour bar beside the plot, in a column; or, in a panel taller than wide where the
+    // plot is the wider for it (by 15 %), under the plot, in a band: the bar across, its title
+    // at its left, its labels under it.
+    const double labelHeight = measureText("0", label)[1];
+    const double titleSize = measureText(barTitle, heading)[1];
+    const double band = 4 * gap + std::max(titleSize, barWidth + gap + labelHeight);
+    const double besideWidth = std::min(W - column, kWidest * H);
+    const double underWidth = std::min(W, kWidest * (H - band));
+    const bool under = !flat && H > W && underWidth > 1.15 * besideWidth;
+    // The plot no wider than its picture needs, the bar beside or under it, the two centred.
     // In a panel taller than that, no taller than the picture needs either, centred.
-    const double plotWidth = std::min(W - column, kWidest * H), px = 0.5 * (W - column - plotWidth);
-    const double plotHeight = std::min(H, plotWidth / kTallest), py = 0.5 * (H - plotHeight);
+    const double plotWidth = under ? underWidth : besideWidth;
+    const double px = under ? 0.5 * (W - plotWidth) : 0.5 * (W - column - plotWidth);
+    const double plotHeight = std::min(under ? H - band : H, plotWidth / kTallest);
+    const double py = under ? band + 0.5 * (H - band - plotHeight) : 0.5 * (H - plotHeight);
     vtkRenderer* r = canvas.addSceneRenderer(px, py, px + plotWidth, py + plotHeight);
 
     // The statements, under the z axis's title; the box below both.
@@ -303,10 +314,30 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     r->AddActor(curveActor(zero, kBlack, style.line()));
 
     // The colour bar: a strip of vertex colours (smooth at any size), ticks and labels.
+    if (under) {
+      vtkRenderer* bar = canvas.addRenderer(0, py - band, W, py);
+      const double titleWidth = measureText(barTitle, heading)[0];
+      const double length = std::min(0.55 * W, W - titleWidth - 10 * gap);
+      const double x0 = 0.5 * (W - length + titleWidth + 2 * gap), x1 = x0 + length;
+      const double y0 = 2 * gap + labelHeight + gap, y1 = y0 + barWidth;
+      addText(bar, barTitle, heading,
+              Anchor::inViewport((x0 - 2 * gap) / W, 0.5 * (y0 + y1) / band), VTK_TEXT_RIGHT,
+              VTK_TEXT_CENTERED);
+      addColourBar(bar, colours, -top, top, {x0, y0, x1, y1}, style, true);
+      // The z axis's labels, as many as fit across (every second, third … counted from 0).
+      const AxisTicks across = fittingTicks(
+          -top, top, length, false, [&](const std::string& t) { return measureText(t, label)[0]; },
+          2 * gap, zTicks);
+      for (std::size_t n = 0; n < across.values.size(); ++n) {
+        const double x = x0 + length * (across.values[n] + top) / (2 * top);
+        addText(bar, across.labels[n], label, Anchor::inViewport(x / W, (y0 - gap) / band),
+                VTK_TEXT_CENTERED, VTK_TEXT_TOP);
+      }
+      return;
+    }
     vtkRenderer* bar =
         canvas.addRenderer(px + plotWidth, py, px + plotWidth + column, py + plotHeight);
-    const double titleHeight = measureText(barTitle, heading)[1];
-    const double y1 = std::min(0.8 * plotHeight, plotHeight - 4 * gap - titleHeight),
+    const double y1 = std::min(0.8 * plotHeight, plotHeight - 4 * gap - titleSize),
                  y0 = 0.12 * plotHeight;
     addText(bar, barTitle, heading, Anchor::inViewport(0.5, y1 / plotHeight), VTK_TEXT_CENTERED,
             VTK_TEXT_BOTTOM, 0, 2 * gap);

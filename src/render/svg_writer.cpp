@@ -95,8 +95,11 @@ struct Writer {
 
   void item(const VectorGradient& g) {
     const std::string id = "gradient" + std::to_string(ids++);
-    defs += "<linearGradient id=\"" + id + "\" gradientUnits=\"userSpaceOnUse\" x1=\"0\" y1=\"" +
-            num(g.rect[3]) + "\" x2=\"0\" y2=\"" + num(g.rect[1]) + "\">";
+    defs +=
+        "<linearGradient id=\"" + id + "\" gradientUnits=\"userSpaceOnUse\" " +
+        (g.horizontal
+             ? "x1=\"" + num(g.rect[0]) + "\" y1=\"0\" x2=\"" + num(g.rect[2]) + "\" y2=\"0\">"
+             : "x1=\"0\" y1=\"" + num(g.rect[3]) + "\" x2=\"0\" y2=\"" + num(g.rect[1]) + "\">");
     for (std::size_t k = 0; k < g.t.size(); ++k)
       defs += "<stop offset=\"" + num(g.t[k]) + "\" stop-color=\"" + hex(g.stops[k]) + "\"/>";
     defs += "</linearGradient>\n";

@@ -124,23 +124,33 @@ class Capture {
     vtkDataArray* colours = data->GetPointData()->GetScalars();
     if (colours != nullptr && colours->GetNumberOfComponents() >= 3 &&
         data->GetNumberOfPolys() > 0) {
-      // Polygons shaded by point colours: a colour bar, one vertical gradient over its bounds.
-      std::map<double, Rgb> byHeight;  // page y → colour
-      double x0 = 1e300, x1 = -1e300;
+      // Polygons shaded by point colours: a colour bar, one gradient over its bounds, along
+      // whichever of its sides the colours change (its points across the strip share one).
+      std::map<double, Rgb> byHeight, byWidth;  // page y, page x → colour
+      double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
       for (vtkIdType k = 0; k < data->GetNumberOfPoints(); ++k) {
         const Vec2 at = toPage(data->GetPoint(k));
-        x0 = std::min(x0, at[0]);
-        x1 = std::max(x1, at[0]);
+        x0 = std::min(x0, at[0]), x1 = std::max(x1, at[0]);
+        y0 = std::min(y0, at[1]), y1 = std::max(y1, at[1]);
         const double scale = colours->GetDataType() == VTK_UNSIGNED_CHAR ? 255.0 : 1.0;
-        byHeight[at[1]] = {colours->GetComponent(k, 0) / scale, colours->GetComponent(k, 1) / scale,
-                           colours->GetComponent(k, 2) / scale};
+        const Rgb colour{colours->GetComponent(k, 0) / scale, colours->GetComponent(k, 1) / scale,
+                         colours->GetComponent(k, 2) / scale};
+        byHeight[at[1]] = colour;
+        byWidth[at[0]] = colour;
       }
       VectorGradient g;
-      const double top = byHeight.begin()->first, bottom = byHeight.rbegin()->first;
-      g.rect = {x0, top, x1, bottom};
-      for (auto it = byHeight.rbegin(); it != byHeight.rend(); ++it) {
-        g.t.push_back(bottom > top ? (bottom - it->first) / (bottom - top) : 0);
-        g.stops.push_back(it->second);
+      g.rect = {x0, y0, x1, y1};
+      g.horizontal = byWidth.size() > byHeight.size();
+      if (g.horizontal) {
+        for (const auto& [x, colour] : byWidth) {
+          g.t.push_back(x1 > x0 ? (x - x0) / (x1 - x0) : 0);
+          g.stops.push_back(colour);
+        }
+      } else {
+        for (auto it = byHeight.rbegin(); it != byHeight.rend(); ++it) {
+          g.t.push_back(y1 > y0 ? (y1 - it->first) / (y1 - y0) : 0);
+          g.stops.push_back(it->second);
+        }
       }
       group.items.emplace_back(std::move(g));
       return;

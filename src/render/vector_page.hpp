@@ -51,11 +51,13 @@ struct VectorText {
   double width = 0, ascent = 0, descent = 0;  ///< its extent from the origin (pixels)
 };
 
-/// A vertical gradient over a rectangle: stops[k] at height fractions t[k], 0 at the bottom.
+/// A gradient over a rectangle: stops[k] at height fractions t[k], 0 at the bottom, or, for a
+/// horizontal one, at width fractions, 0 at the left.
 struct VectorGradient {
   std::array<double, 4> rect{};  ///< x0, y0 (top), x1, y1 (bottom)
   std::vector<double> t;
   std::vector<Rgb> stops;
+  bool horizontal = false;
 };
 
 /// A picture over `rect` (x0, y0, x1, y1: its top left and bottom right), of scale × its size.

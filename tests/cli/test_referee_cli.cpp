@@ -268,9 +268,10 @@ TEST(RefereeSmall, SmallFiguresKeepTheirTextReadableAndApart) {
   fs::remove_all(dir);
 }
 
-// Issue 21, item 8: six panels in a figure 1000 pixels wide lie in two columns (three rows),
-// each 3D plot's colour bar beside it; panels over the same θ range share their tick step.
-TEST(RefereeSixPanels, TwoColumnsAndSharedTicks) {
+// Issue 21, item 8: six panels in a figure 1000 pixels wide lie in two columns (three rows);
+// in cells so much taller than wide, the 3D plot takes the cell's width and its colour bar
+// lies under it, across; panels over the same θ range share their tick step.
+TEST(RefereeSixPanels, TwoColumnsColourBarUnderAndSharedTicks) {
   const fs::path dir = renderedAsSvg({"six_panels", "four_panels_odd_ranges"}, "six");
   const std::vector<SvgText> texts = svgTexts(dir / "six_panels.svg");
   EXPECT_EQ(overlapping(texts), std::vector<std::string>{}) << joined(overlapping(texts));
@@ -278,6 +279,30 @@ TEST(RefereeSixPanels, TwoColumnsAndSharedTicks) {
   int right = 0;
   for (const SvgText& t : texts) right += t.box[0] > 505;
   EXPECT_GT(right, 20);
+  // One step for θ1 and θ2 in all six panels, 90° (3D plots that fill their cells leave their
+  // labels the room; 180° before): every multiple of it on the 8 axes of the contour panels
+  // (the 3D plots are pictures in the SVG), and no other.
+  std::map<std::string, int> thetaLabels;
+  for (const SvgText& t : texts) ++thetaLabels[t.text];
+  for (const char* label : {"90", "180", "270", "360"}) EXPECT_EQ(thetaLabels[label], 8);
+  EXPECT_EQ(thetaLabels["0"], 9);  // and the colour bar's middle
+  for (const char* label : {"60", "120", "240", "300"}) EXPECT_EQ(thetaLabels[label], 0);
+  // The det D plot's colour bar: one horizontal gradient, wider than half its cell (500).
+  std::ifstream in(dir / "six_panels.svg");
+  std::stringstream svg;
+  svg << in.rdbuf();
+  const std::string all = svg.str();
+  const std::size_t at = all.find("<linearGradient ");
+  ASSERT_NE(at, std::string::npos);
+  const std::string tag = all.substr(at, all.find('>', at) - at);
+  const auto attribute = [&](const std::string& name) {
+    const std::size_t k = tag.find(" " + name + "=\"");
+    return k == std::string::npos ? std::nan("") : std::stod(tag.substr(k + name.size() + 3));
+  };
+  EXPECT_EQ(attribute("y1"), 0) << tag;
+  EXPECT_EQ(attribute("y2"), 0) << tag;
+  EXPECT_GT(attribute("x2") - attribute("x1"), 250) << tag;
+  EXPECT_EQ(all.find("<linearGradient ", at + 1), std::string::npos) << "a second colour bar";
   // The odd ranges: θ₃ over [0°, 1440°] in two contour panels and two 3D boxes, one step for
   // all: the same labels of θ₃ wherever it is labelled (each a multiple of the one step).
   const std::vector<SvgText> odd = svgTexts(dir / "four_panels_odd_ranges.svg");

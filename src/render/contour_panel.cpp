@@ -393,7 +393,9 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   };
 
   // Lay the plot out twice: for the key as it would be with every family, then for the key of
-  // the families the first layout shows to have ink of their own.
+  // the families the first layout shows to have ink of their own; and a third time if, in
+  // the second layout, which families have ink changed (the key names what the drawn frame
+  // shows).
   const std::string uTitle = coordinateAxisLabel(c, p.uAxis());
   const std::string vTitle = coordinateAxisLabel(c, p.vAxis());
   std::vector<bool> inked(plan.families.size(), true);
@@ -417,7 +419,10 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     }
     return over;
   };
-  for (int pass = 0; pass < 2; ++pass) {
+  std::vector<bool> flowedFrom;  // the ink decision the key was flowed from
+  for (int pass = 0; pass < 3; ++pass) {
+    if (pass == 2 && inked == flowedFrom) break;
+    flowedFrom = inked;
     // Room for the key: as wide as the panel allows about the frame's centre.
     const double centre = g.bw > 0 ? g.bx0 + 0.5 * g.bw : 0.5 * W;
     const double room = std::max(2 * std::min(centre, W - centre) - 4 * gap, 10.0);
@@ -425,7 +430,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     const double top = gap + headingHeight + headingGap + keyHeight(keyRows.size(), labelHeight) +
                        2 * gap + outsetTop;
     g = layoutPlot(p, scene.equalAspect, W, H, top, outset, style,
-                   pass == 1 ? &canvas.ticks() : nullptr);
+                   pass >= 1 ? &canvas.ticks() : nullptr);
     k = (u1 - u0) / g.bw;
     sy = g.bh * k / (v1 - v0);
     // The ink of every family at this layout.

@@ -201,6 +201,7 @@ struct PlotGeometry {
   double bx0 = 0, by0 = 0, bw = 0, bh = 0;  ///< the frame's box, pixels from the panel's corner
   AxisTicks uTicks, vTicks;
   double vLabelWidth = 0;
+  double left = 0, right = 0;  ///< the margins measured for the labels and titles (pixels)
   PixelBox box() const { return {bx0, by0, bx0 + bw, by0 + bh}; }
 };
 
@@ -233,6 +234,8 @@ PlotGeometry layoutPlot(const Plane& p, bool equalAspect, double W, double H, do
       g.bw = aw;
       g.bh = ah;
     }
+    g.left = left;
+    g.right = right;
     g.bx0 = left + 0.5 * (aw - g.bw);
     g.by0 = bottom + 0.5 * (ah - g.bh);
     // Only the final layout's choice is the figure's (SharedTicks records every choice).
@@ -419,18 +422,48 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     }
     return over;
   };
+  // The key above the frame, in rows as wide as the panel allows about the frame's centre;
+  // or, where that leaves the frame a side 10 % the shorter (a wide panel, a long key), in a
+  // column right of it, its width the widest entry's (at most 45 % of the panel's).
+  const double headingBand = gap + headingHeight + headingGap;
+  const auto keyAbove = [&](const std::vector<KeyEntry>& entries) {
+    const double centre = g.bw > 0 ? g.bx0 + 0.5 * g.bw : 0.5 * W;
+    const double room = std::max(2 * std::min(centre, W - centre) - 4 * gap, 10.0);
+    return flowKey(entries, label, room, 3 * gap);
+  };
+  double column = 0;  // the key's column, when it stands beside the frame
+  {
+    const std::vector<KeyEntry> entries = keyEntries(inked);
+    const std::vector<KeyRow> above = keyAbove(entries);
+    const PlotGeometry overKey = layoutPlot(
+        p, scene.equalAspect, W, H, headingBand + keyHeight(above.size(), labelHeight) + 2 * gap,
+        outset, style, nullptr);
+    double widest = 0;
+    for (const KeyEntry& e : entries)
+      if (!e.statement) widest = std::max(widest, measureText(e.text, label)[0]);
+    const double width = std::min(widest + 3 * gap, 0.45 * W);
+    const PlotGeometry besideKey = layoutPlot(p, scene.equalAspect, W - width, H,
+                                              headingBand + 2 * gap, outset, style, nullptr);
+    // Only a column that fits between the frame's top and the panel's bottom.
+    const double columnHeight =
+        keyHeight(flowKey(entries, label, width - 3 * gap, 3 * gap).size(), labelHeight);
+    if (std::min(besideKey.bw, besideKey.bh) > 1.1 * std::min(overKey.bw, overKey.bh) &&
+        columnHeight <= besideKey.by0 + besideKey.bh - gap)
+      column = width;
+  }
   std::vector<bool> flowedFrom;  // the ink decision the key was flowed from
   for (int pass = 0; pass < 3; ++pass) {
     if (pass == 2 && inked == flowedFrom) break;
     flowedFrom = inked;
-    // Room for the key: as wide as the panel allows about the frame's centre.
-    const double centre = g.bw > 0 ? g.bx0 + 0.5 * g.bw : 0.5 * W;
-    const double room = std::max(2 * std::min(centre, W - centre) - 4 * gap, 10.0);
-    keyRows = flowKey(keyEntries(inked), label, room, 3 * gap);
-    const double top = gap + headingHeight + headingGap + keyHeight(keyRows.size(), labelHeight) +
+    keyRows = column > 0 ? flowKey(keyEntries(inked), label, column - 3 * gap, 3 * gap)
+                         : keyAbove(keyEntries(inked));
+    const double top = headingBand + (column > 0 ? 0.0 : keyHeight(keyRows.size(), labelHeight)) +
                        2 * gap + outsetTop;
-    g = layoutPlot(p, scene.equalAspect, W, H, top, outset, style,
+    g = layoutPlot(p, scene.equalAspect, W - column, H, top, outset, style,
                    pass >= 1 ? &canvas.ticks() : nullptr);
+    // Beside its key, the frame and the key's column centred together.
+    if (column > 0)
+      g.bx0 = std::max(g.left, 0.5 * (W - (g.left + g.bw + g.right + column)) + g.left);
     k = (u1 - u0) / g.bw;
     sy = g.bh * k / (v1 - v0);
     // The ink of every family at this layout.
@@ -469,6 +502,17 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
       outset = {over[0], over[1]};
       outsetTop = over[2];
     }
+  }
+  // A key above the frame more than half the frame's height leaves the plot little of its
+  // panel: say so.
+  if (column == 0 && keyHeight(keyRows.size(), labelHeight) > 0.5 * g.bh) {
+    char sentence[220];
+    std::snprintf(sentence, sizeof sentence,
+                  "its key (%zu rows) is more than half as tall as its plot, which is drawn "
+                  "%.0f x %.0f pixels: a taller figure, or fewer levels or marks, would give the "
+                  "plot room",
+                  keyRows.size(), g.bw, g.bh);
+    canvas.say(sentence);
   }
   // What overhangs at the final layout (at most what was reserved, up to the layout's change).
   const std::array<double, 3> over = overhangs();
@@ -625,9 +669,17 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   // the panel's top when equal aspect leaves room), above any disc over its top edge.
   const Vec3 frameTop = at(0.5 * (u0 + u1), v1);
   const double keyBottom = 2 * gap + overhangTop;
-  addText(r, plan.heading, heading, Anchor::inWorld(frameTop), VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM,
-          0, keyBottom + keyHeight(keyRows.size(), labelHeight) + headingGap);
-  drawKey(r, keyRows, label, Anchor::inWorld(frameTop), keyBottom);
+  if (column > 0) {
+    // The key's column: its rows left-aligned right of the frame's margin, from its top down.
+    addText(r, plan.heading, heading, Anchor::inWorld(frameTop), VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM,
+            0, keyBottom);
+    const double keyHigh = keyHeight(keyRows.size(), labelHeight);
+    drawKey(r, keyRows, label, Anchor::inWorld(at(u1, v1)), -keyHigh, g.right + gap);
+  } else {
+    addText(r, plan.heading, heading, Anchor::inWorld(frameTop), VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM,
+            0, keyBottom + keyHeight(keyRows.size(), labelHeight) + headingGap);
+    drawKey(r, keyRows, label, Anchor::inWorld(frameTop), keyBottom);
+  }
 
   // Parallel projection: the frame at its pixel box.
   vtkCamera* camera = r->GetActiveCamera();

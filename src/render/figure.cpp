@@ -212,8 +212,11 @@ void drawPanels(const Scene& scene, const Figure& fig, OffscreenWindow& window,
   // The panels in a grid of one to three columns (figure/layout.hpp), row by row.
   const std::vector<std::array<double, 4>> cells = panelCells(scene, band);
   for (std::size_t k = 0; k < scene.panels.size(); ++k) {
+    const std::size_t before = notes.said.size();
     PanelCanvas canvas(w, cells[k], width, height, style, notes);
     scene.panels[k].kind->draw(canvas, scene.panels[k], scene, fig);
+    for (std::size_t n = before; n < notes.said.size(); ++n)
+      notes.said[n] = "panels[" + std::to_string(k) + "]: " + notes.said[n];
   }
 }
 
@@ -243,6 +246,7 @@ DrawingNotes drawFigure(const Scene& scene, Figure& fig, OffscreenWindow& window
 void renderFigure(const Scene& scene, Figure& fig, OffscreenWindow& window, bool vectors) {
   std::string title;
   const DrawingNotes notes = drawFigure(scene, fig, window, &title);
+  fig.notes.insert(fig.notes.end(), notes.said.begin(), notes.said.end());
   if (!vectors) return;
   VectorPage page = captureVectorPage(window.window(), notes);
   const double scale = figureScale(scene);

@@ -28,6 +28,7 @@ struct DrawingNotes {
   std::map<const vtkProp*, vtkSmartPointer<vtkPolyData>> wholeCurves;
   std::map<const vtkProp*, std::string> roles;  ///< "curve", "frame"
   SharedTicks ticks;  ///< the steps of axes over the same range, shared across panels
+  std::vector<std::string> said;  ///< what the panels' layouts say, for stderr: "panels[1]: …"
 };
 
 /// Sizes of text, lines and margins for a figure of scale `scale` (1 for a figure 1000 pixels
@@ -62,6 +63,8 @@ class PanelCanvas {
   const FigureStyle& style() const { return style_; }
   /// The figure's tick choice for an axis, shared with its other axes over the same range.
   SharedTicks& ticks() { return notes_.ticks; }
+  /// Says `sentence` on stderr, about this panel (drawPanels names it).
+  void say(const std::string& sentence) { notes_.said.push_back(sentence); }
 
   /// A white renderer over [x0, x1] × [y0, y1] of the panel, in pixels from its bottom left,
   /// for flat drawing (a plot, a key): in PDF and SVG, each of its props is drawn as vectors.

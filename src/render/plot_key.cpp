@@ -45,14 +45,14 @@ std::vector<KeyRow> flowKey(const std::vector<KeyEntry>& entries, const TextStyl
 }
 
 void drawKey(vtkRenderer* renderer, const std::vector<KeyRow>& rows, const TextStyle& style,
-             const Anchor& anchor, double dy) {
+             const Anchor& anchor, double dy, std::optional<double> left) {
   const double pitch = 1.3 * measureText("0", style)[1];
   for (std::size_t n = 0; n < rows.size(); ++n) {
     const double rowDy = dy + pitch * static_cast<double>(rows.size() - 1 - n);
     for (const KeyItem& item : rows[n].items) {
       const TextStyle coloured{style.size, style.bold, item.colour.data(), style.background};
       addText(renderer, item.text, coloured, anchor, VTK_TEXT_LEFT, VTK_TEXT_BOTTOM,
-              -0.5 * rows[n].width + item.x, rowDy);
+              (left ? *left : -0.5 * rows[n].width) + item.x, rowDy);
     }
   }
 }

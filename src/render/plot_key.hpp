@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,9 +47,10 @@ inline double keyHeight(std::size_t rows, double lineHeight) {
   return rows == 0 ? 0.0 : lineHeight + static_cast<double>(rows - 1) * 1.3 * lineHeight;
 }
 
-/// Draws the rows, each centred on the anchor's x, the last row's bottom `dy` pixels above the
-/// anchor and the others stacked above it.
+/// Draws the rows, each centred on the anchor's x (or, given `left`, starting `left` pixels
+/// right of it), the last row's bottom `dy` pixels above the anchor and the others stacked
+/// above it.
 void drawKey(vtkRenderer* renderer, const std::vector<KeyRow>& rows, const TextStyle& style,
-             const Anchor& anchor, double dy);
+             const Anchor& anchor, double dy, std::optional<double> left = std::nullopt);
 
 }  // namespace loci

@@ -225,6 +225,62 @@ marks = [[30, 0, 0], [30, 130, 230]]
   expectNothingOverlaps(svg, "corner");
 }
 
+TEST_F(LayoutCli, AWidePanelsLongKeyStandsBesideThePlotAndASqueezedPlotIsSaid) {
+  // Issue 21, item 8: in a panel much wider than high, eight levels and three marks make a
+  // key of several rows; above the frame they would leave it less than 90 % of the height it
+  // gets with the key in a column at its right.
+  const std::string wide = R"(size = [1000, 420]
+[plane]
+fixed = "theta1"
+value = 60
+step = 4
+[[panels]]
+kind = "contour"
+fields = ["L1"]
+levels = [400, 450, 500, 550, 600, 650]
+marks = [[60, 90, 90], [60, 180, 180], [60, 270, 270]]
+)";
+  const std::string svg = render("wide", wide);
+  const std::vector<TextRun> runs = textRuns(svg);
+  const Shapes s = shapes(svg);
+  ASSERT_EQ(s.frames.size(), 1u);
+  const Box& frame = s.frames[0];
+  int beside = 0;
+  for (const TextRun& r : runs)
+    if (r.text.find("○ ") == 0 || r.text.find("━ L") == 0) {
+      ++beside;
+      EXPECT_GT(r.box.x0, frame.x1) << "'" << r.text << "' is not right of the frame";
+      EXPECT_GE(r.box.y0, frame.y0 - 1) << "'" << r.text << "' starts above the frame's top";
+      EXPECT_LE(r.box.y1, 420) << "'" << r.text << "' runs off the panel";
+    }
+  EXPECT_EQ(beside, 9) << "six levels and three marks in the key";
+  // 270.5 pixels high; 238.3 with the key above it.
+  EXPECT_GT(frame.y1 - frame.y0, 260) << "the frame is no taller than with the key above";
+  expectNothingOverlaps(svg, "wide");
+  // Where a key does not fit beside the plot either (statements too), it stands above it and
+  // stderr says how small that leaves the plot.
+  std::ofstream(dir_ / "squeezed.toml") << R"(size = [500, 300]
+[plane]
+fixed = "theta1"
+value = 60
+step = 4
+[[panels]]
+kind = "contour"
+fields = ["L1"]
+levels = [250, 290, 330, 370, 410, 450, 490, 530, 570, 610, 650, 690, 730, 750]
+marks = [[60, 10, 10], [60, 20, 20], [60, 30, 30], [60, 40, 40], [60, 50, 50], [60, 60, 60]]
+)";
+  const auto r = runLoci({"render", (dir_ / "squeezed.toml").string(), "-o", dir_.string()});
+  EXPECT_EQ(r.exitStatus, 0) << r.err;
+  EXPECT_NE(r.err.find("squeezed: panels[0]: its key (8 rows) is more than half as tall as its "
+                       "plot, which is drawn 129 x 129 pixels"),
+            std::string::npos)
+      << r.err;
+  // The wide figure says nothing of the kind.
+  const auto w = runLoci({"render", (dir_ / "wide.toml").string(), "-o", dir_.string()});
+  EXPECT_EQ(w.err.find("its key"), std::string::npos) << w.err;
+}
+
 TEST_F(LayoutCli, TheKeyNamesOnlyFamiliesWithInkOfTheirOwn) {
   // θ2 from 90° to 180°: det E = cos θ2 = 0 only along the frame's left edge; no grey entry.
   const std::string svg = render("edge", R"(size = [800, 900]

@@ -21,7 +21,7 @@ constexpr std::array kContourKeys{
 
 void checkContour(const Panel& panel, const PanelProblem& problem) {
   checkMarkLabels(panel, problem);
-  const std::vector<double> levels = panel.numbers("levels", {0.0});
+  const std::vector<double> levels = panel.numbers("levels", kContourDefaultLevels);
   if (panel.fields == std::vector<Field>{Field::L1, Field::L2, Field::L3}) {
     if (levels.size() != 3)
       problem("levels",

@@ -5,6 +5,8 @@
 /// renderer, which draws each kind in render/NAME_panel.cpp.
 #pragma once
 
+#include <vector>
+
 #include "figure/panel_kind.hpp"
 #include "figure/scene_key.hpp"
 
@@ -17,6 +19,9 @@ PanelDeclarations panelDeclarations();
 const PanelDeclaration& surfaceDeclaration();     // surface_declaration.cpp
 const PanelDeclaration& contourDeclaration();     // contour_declaration.cpp
 const PanelDeclaration& isosurfaceDeclaration();  // isosurface_declaration.cpp
+
+/// A contour panel's levels when its scene gives none (the schema says "[0]"): the zero set.
+inline const std::vector<double> kContourDefaultLevels{0.0};
 
 /// Keys that contour and isosurface panels share: marks and a path drawn over the loci
 /// (render/overlays.hpp draws them; the scene reader checks that their poses lie in the domain).

@@ -37,8 +37,6 @@
 namespace loci {
 namespace {
 
-const std::vector<double> kDefaultLevels{0.0};
-
 /// A curve family with less ink of its own (not under the frame, not under other curves) than
 /// a stroke this many pixels long at scale 1 is not named in the key: a reader could not find it.
 /// (At scale 1 a curve is 2 pixels wide: 6 pixels.)
@@ -58,7 +56,7 @@ bool threeLengths(const Panel& panel) {
 
 /// The (field, level) pairs drawn: the one field at each level, or each length at its own.
 std::vector<CurveRequest> drawnCurves(const Panel& panel) {
-  const std::vector<double> levels = panel.numbers("levels", kDefaultLevels);
+  const std::vector<double> levels = panel.numbers("levels", kContourDefaultLevels);
   std::vector<CurveRequest> wanted;
   for (std::size_t n = 0; n < levels.size(); ++n)
     wanted.push_back({threeLengths(panel) ? panel.fields[n] : panel.fields[0], levels[n]});
@@ -141,7 +139,7 @@ struct LevelPlan {
 /// other levels in the ramp, each named in the key and labelled on its curves; one level of
 /// another field in blue, as the paper draws them.
 LevelPlan planLevels(const Panel& panel, const Figure& fig) {
-  const std::vector<double> levels = panel.numbers("levels", kDefaultLevels);
+  const std::vector<double> levels = panel.numbers("levels", kContourDefaultLevels);
   const std::vector<CurveRequest> drawn = drawnCurves(panel);
   const Field f = panel.fields[0];
   const FieldDescriptor& d = describe(f);
@@ -285,7 +283,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   const FigureStyle& style = canvas.style();
   const Plane& p = fig.plane().plane;
   const Parametrisation& c = *scene.parametrisation;
-  const std::vector<double> levels = panel.numbers("levels", kDefaultLevels);
+  const std::vector<double> levels = panel.numbers("levels", kContourDefaultLevels);
   const bool lengthsMeet = threeLengths(panel);
   const double u0 = p.uRange[0], u1 = p.uRange[1], v0 = p.vRange[0], v1 = p.vRange[1];
   const TextStyle label{style.labelFont()}, heading{style.headingFont()};
@@ -704,7 +702,7 @@ class ContourPanel final : public PanelKind {
 
   std::string titlePhrase(const Panel& panel) const override {
     const Field f = panel.fields[0];
-    const std::vector<double> levels = panel.numbers("levels", kDefaultLevels);
+    const std::vector<double> levels = panel.numbers("levels", kContourDefaultLevels);
     if (threeLengths(panel)) {
       std::string phrase;
       for (const auto& [field, level] : drawnCurves(panel))

@@ -3,6 +3,7 @@
 /// exit status, standard output and standard error.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -21,5 +22,8 @@ struct RunResult {
 RunResult runLoci(const std::vector<std::string>& arguments, int signal = 0, int afterMs = 0,
                   const std::vector<std::string>& environment = {},
                   const std::string& input = "/dev/null");
+
+/// The whole of a file, byte for byte ("" when it cannot be read).
+std::string readFile(const std::filesystem::path& path);
 
 }  // namespace loci::test

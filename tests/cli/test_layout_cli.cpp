@@ -21,14 +21,8 @@ namespace loci {
 namespace {
 
 namespace fs = std::filesystem;
+using test::readFile;
 using test::runLoci;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct Box {
   double x0, y0, x1, y1;  ///< page pixels, y down
@@ -155,12 +149,12 @@ class LayoutCli : public ::testing::Test {
     const auto r = runLoci(
         {"render", (dir_ / (name + ".toml")).string(), "-o", dir_.string(), "--format", "svg"});
     EXPECT_EQ(r.exitStatus, 0) << r.err;
-    return slurp(dir_ / (name + ".svg"));
+    return readFile(dir_ / (name + ".svg"));
   }
   std::string renderFile(const fs::path& scene) {
     const auto r = runLoci({"render", scene.string(), "-o", dir_.string(), "--format", "svg"});
     EXPECT_EQ(r.exitStatus, 0) << r.err;
-    return slurp(dir_ / (scene.stem().string() + ".svg"));
+    return readFile(dir_ / (scene.stem().string() + ".svg"));
   }
 
   /// Nothing printed over anything: no two text runs' ink boxes meet, and no text run meets a

@@ -20,14 +20,8 @@ namespace loci {
 namespace {
 
 namespace fs = std::filesystem;
+using test::readFile;
 using test::runLoci;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void write(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
@@ -141,7 +135,7 @@ TEST_F(ProvenanceCli, ChangingOneRowOfOnePathChangesExactlyItsDigest) {
   write(dir_ / "in" / "second.csv", second);
   const auto after = render("b");
   // The figure changed (the path is drawn elsewhere) ...
-  EXPECT_NE(slurp(dir_ / "a" / "two-paths.png"), slurp(dir_ / "b" / "two-paths.png"));
+  EXPECT_NE(readFile(dir_ / "a" / "two-paths.png"), readFile(dir_ / "b" / "two-paths.png"));
   // ... and so did its provenance, in that file's digest alone.
   for (const char* format : {"png", "pdf", "svg"}) {
     EXPECT_EQ(differing(before.at(format), after.at(format)),

@@ -26,6 +26,7 @@ namespace loci {
 namespace {
 
 namespace fs = std::filesystem;
+using test::readFile;
 using test::runLoci;
 const std::string kReferee = LOCI_TEST_DATA "/scenes/referee/";
 
@@ -179,14 +180,11 @@ struct SvgText {
 };
 
 std::vector<SvgText> svgTexts(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream all;
-  all << in.rdbuf();
   static const std::regex run(
       R"re(<g transform="translate\(([-0-9.]+) ([-0-9.]+)\)"><text [^>]*font-size="([0-9.]+)")re"
       R"re([^>]*textLength="([0-9.]+)"[^>]*>([^<]*)</text>)re");
   std::vector<SvgText> texts;
-  std::istringstream lines(all.str());
+  std::istringstream lines(readFile(file));
   for (std::string line; std::getline(lines, line);) {
     std::smatch m;
     if (line.size() >= 2000 || !std::regex_search(line, m, run)) continue;
@@ -288,10 +286,7 @@ TEST(RefereeSixPanels, TwoColumnsColourBarUnderAndSharedTicks) {
   EXPECT_EQ(thetaLabels["0"], 9);  // and the colour bar's middle
   for (const char* label : {"60", "120", "240", "300"}) EXPECT_EQ(thetaLabels[label], 0);
   // The det D plot's colour bar: one horizontal gradient, wider than half its cell (500).
-  std::ifstream in(dir / "six_panels.svg");
-  std::stringstream svg;
-  svg << in.rdbuf();
-  const std::string all = svg.str();
+  const std::string all = readFile(dir / "six_panels.svg");
   const std::size_t at = all.find("<linearGradient ");
   ASSERT_NE(at, std::string::npos);
   const std::string tag = all.substr(at, all.find('>', at) - at);

@@ -30,6 +30,7 @@ namespace loci {
 namespace {
 
 namespace fs = std::filesystem;
+using test::readFile;
 using test::runLoci;
 const std::string kData = LOCI_TEST_DATA "/scenes/";
 const std::string kBad = LOCI_TEST_DATA "/../bad/scenes/";
@@ -46,13 +47,6 @@ class RenderCli : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
 };
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST_F(RenderCli, WritesAPngOfTheSceneSizeThatIsNotBlank) {
   const test::RunResult r = runLoci({"render", kData + "good_small.toml", "-o", dir_.string()});
@@ -117,7 +111,7 @@ TEST_F(RenderCli, DataFilesHoldTheFieldsAndTheCurves) {
     EXPECT_NE(c->GetPointData()->GetArray(name), nullptr) << name;
 
   // The CSV beside it: one row a vertex of each polyline, in order, the same doubles.
-  std::istringstream csv(slurp(data / "good_small.csv"));
+  std::istringstream csv(readFile(data / "good_small.csv"));
   std::string line;
   std::getline(csv, line);
   EXPECT_EQ(line, "curve,field,level,u,v,L1,L2,L3,representation");
@@ -166,7 +160,7 @@ TEST_F(RenderCli, ABadSceneDoesNotStopTheOthersAndExitsTwo) {
   EXPECT_NE(r.err.find(" s; 1 refused (bad input)\n"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("failed"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(dir_ / "good_small.png"));
-  EXPECT_EQ(slurp(kept), "an earlier, good figure");  // nothing good is overwritten
+  EXPECT_EQ(readFile(kept), "an earlier, good figure");  // nothing good is overwritten
 }
 
 TEST_F(RenderCli, ParallelJobsWriteTheSameBytes) {
@@ -182,7 +176,7 @@ TEST_F(RenderCli, ParallelJobsWriteTheSameBytes) {
   ASSERT_EQ(runLoci(withDir(one, "1")).exitStatus, 0);
   ASSERT_EQ(runLoci(withDir(two, "2")).exitStatus, 0);
   for (const char* name : {"good_small.png", "fig08.png"})
-    EXPECT_EQ(slurp(one / name), slurp(two / name)) << name;
+    EXPECT_EQ(readFile(one / name), readFile(two / name)) << name;
 }
 
 // The huge-page heap (src/batch/huge_page_heap.hpp), glibc's own huge pages and none: the same
@@ -200,7 +194,7 @@ TEST_F(RenderCli, TheHugePageHeapChangesNeitherStatusNorOutput) {
                 environments[k]);
     EXPECT_EQ(r.exitStatus, 2) << environments[k][0];  // one scene bad, the other written
     EXPECT_NE(r.err.find("1 of 2 figures written"), std::string::npos) << r.err;
-    images.push_back(slurp(out / "good_small.png"));
+    images.push_back(readFile(out / "good_small.png"));
     EXPECT_FALSE(images.back().empty());
   }
   EXPECT_EQ(images[0], images[1]);

@@ -21,6 +21,7 @@ namespace loci {
 namespace {
 
 namespace fs = std::filesystem;
+using test::readFile;
 using test::runLoci;
 const std::string kData = LOCI_TEST_DATA "/scenes/";
 const std::string kScenes = LOCI_SCENES "/";
@@ -33,13 +34,6 @@ std::vector<std::string> batch() {
                            "uneven_step", "unreached_level", "singular_design"})
     files.push_back(kData + "referee/" + name + ".toml");
   return files;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 /// SHA-256 in hex, computed here with OpenSSL's one-shot EVP_Digest.
@@ -60,7 +54,7 @@ std::string sha256(const std::string& bytes) {
 std::map<std::string, std::string> filesIn(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() != ".json") files[e.path().filename().string()] = slurp(e.path());
+    if (e.path().extension() != ".json") files[e.path().filename().string()] = readFile(e.path());
   return files;
 }
 
@@ -114,7 +108,7 @@ TEST_F(ShardCli, ThreeShardsRenderWhatOneRunRendersByteForByte) {
   std::set<std::string> named;
   for (int k = 1; k <= 3; ++k) {
     const auto j = nlohmann::json::parse(
-        slurp(shards / ("loci-manifest-" + std::to_string(k) + "-of-3.json")));
+        readFile(shards / ("loci-manifest-" + std::to_string(k) + "-of-3.json")));
     EXPECT_EQ(j["shard"]["index"], k);
     EXPECT_EQ(j["shard"]["count"], 3);
     EXPECT_EQ(j["scenes_in_list"], 9);
@@ -124,7 +118,8 @@ TEST_F(ShardCli, ThreeShardsRenderWhatOneRunRendersByteForByte) {
       named.insert(s["name"].get<std::string>());
       ASSERT_EQ(s["outputs"].size(), s["name"] == "volume-xyz" ? 3u : 4u);
       for (const auto& o : s["outputs"])
-        EXPECT_EQ(o["sha256"], sha256(slurp(shards / o["file"].get<std::string>()))) << o["file"];
+        EXPECT_EQ(o["sha256"], sha256(readFile(shards / o["file"].get<std::string>())))
+            << o["file"];
     }
   }
   EXPECT_EQ(named.size(), 9u);
@@ -137,7 +132,7 @@ TEST_F(ShardCli, ThreeShardsRenderWhatOneRunRendersByteForByte) {
   EXPECT_EQ(merged.out,
             "loci merge-manifests: 9 scenes in 3 shards, each rendered exactly once; 35 files as "
             "written (SHA-256)\n");
-  const auto whole = nlohmann::json::parse(slurp(dir_ / "merged.json"));
+  const auto whole = nlohmann::json::parse(readFile(dir_ / "merged.json"));
   EXPECT_TRUE(whole["shard"].is_null());
   EXPECT_EQ(whole["scenes"].size(), 9u);
   EXPECT_EQ(whole["scenes"][0]["outputs"][0]["file"], "shards-data/fig08.vti");
@@ -193,7 +188,7 @@ TEST_F(ShardCli, MergeSaysWhatIsMissingOrChanged) {
     withBad.push_back(
         (bad / "out" / ("loci-manifest-" + std::to_string(k) + "-of-2.json")).string());
   }
-  const auto j = nlohmann::json::parse(slurp(withBad[0]));
+  const auto j = nlohmann::json::parse(readFile(withBad[0]));
   ASSERT_EQ(j["scenes"].size(), 1u);
   EXPECT_EQ(j["scenes"][0]["status"], "bad");
   EXPECT_NE(j["scenes"][0]["message"].get<std::string>().find("broken.toml:"), std::string::npos);
@@ -269,15 +264,15 @@ TEST_F(ShardCli, EveryFigureCarriesItsProvenanceAndRendersAgainToTheSameBytes) {
   const std::string scene = kData + "good_small.toml";
   ASSERT_EQ(runLoci({"render", scene, "-o", (dir_ / "a").string()}).exitStatus, 0);
   ASSERT_EQ(runLoci({"render", scene, "-o", (dir_ / "b").string()}).exitStatus, 0);
-  const std::string png = slurp(dir_ / "a" / "good_small.png");
-  EXPECT_EQ(png, slurp(dir_ / "b" / "good_small.png"));
+  const std::string png = readFile(dir_ / "a" / "good_small.png");
+  EXPECT_EQ(png, readFile(dir_ / "b" / "good_small.png"));
 
   const auto r = runLoci({"info", (dir_ / "a" / "good_small.png").string(), "--json"});
   ASSERT_EQ(r.exitStatus, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["Software"], "loci " LOCI_VERSION);
   EXPECT_EQ(j["loci.scene"], "good_small.toml");
-  EXPECT_EQ(j["loci.scene.sha256"], sha256(slurp(scene)));
+  EXPECT_EQ(j["loci.scene.sha256"], sha256(readFile(scene)));
   EXPECT_EQ(j["loci.manipulator"], "paper.toml");
   EXPECT_EQ(j["loci.manipulator.base"], "[[-30, -240, -360], [60, 210, -330], [-210, 30, 240]]");
   EXPECT_EQ(j["loci.manipulator.platform"], "[[180, 30, 300], [-240, -30, 240], [30, -210, 360]]");

@@ -1,8 +1,8 @@
 /// @file test_startup_cli.cpp
-/// @brief The front and loci-render (docs/commands.md, "Start-up"): the subcommands that need no VTK load
-/// neither VTK nor Mesa, as the dynamic loader's own log (LD_DEBUG=libs) of each run shows; the
-/// others are handed over to loci-render, which does; a front without loci-render beside it
-/// says so.
+/// @brief The front and loci-render (docs/commands.md, "Start-up"): the subcommands that need no
+/// VTK load neither VTK nor Mesa, as the dynamic loader's own log (LD_DEBUG=libs) of each run
+/// shows; the others are handed over to loci-render, which does; a front without loci-render beside
+/// it says so.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>

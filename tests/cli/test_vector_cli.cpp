@@ -26,15 +26,9 @@ namespace loci {
 namespace {
 
 namespace fs = std::filesystem;
+using test::readFile;
 using test::runLoci;
 const std::string kScenes = LOCI_SCENES "/";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// Runs a shell command; returns its exit status and standard output.
 std::pair<int, std::string> shell(const std::string& command) {
@@ -130,7 +124,7 @@ void checkSvgCurvesAreTheLoci(const fs::path& dir, const std::string& scene, std
   const auto [wellFormed, lint] =
       shell("xmllint --noout '" + (dir / (name + ".svg")).string() + "'");
   EXPECT_EQ(wellFormed, 0) << lint;
-  const std::vector<Plot> found = plots(slurp(dir / (name + ".svg")));
+  const std::vector<Plot> found = plots(readFile(dir / (name + ".svg")));
   ASSERT_EQ(found.size(), panels);
   const std::vector<Polyline> loci = vtpPolylines(dir / (name + ".vtp"));
   std::vector<int> drawn(loci.size(), 0);
@@ -207,7 +201,7 @@ TEST_F(VectorCli, TextStandsWhereThePngHasIt) {
   const auto r =
       runLoci({"render", kScenes + "fig08.toml", "-o", dir_.string(), "--format", "svg"});
   ASSERT_EQ(r.exitStatus, 0) << r.err;
-  const std::string svg = slurp(dir_ / "fig08.svg");
+  const std::string svg = readFile(dir_ / "fig08.svg");
   const std::vector<TextRun> text = runs(svg);
   ASSERT_GT(text.size(), 40u);
   for (const Plot& plot : plots(svg)) {
@@ -303,12 +297,12 @@ TEST_F(VectorCli, TheThreeFormatsCarryOneProvenance) {
         << entries;
   }
   // The SVG renders again to the same bytes, and its words are text.
-  const std::string svg = slurp(dir_ / "volume-xyz.svg");
+  const std::string svg = readFile(dir_ / "volume-xyz.svg");
   ASSERT_EQ(runLoci({"render", kScenes + "volume-xyz.toml", "-o", (dir_ / "again").string(),
                      "--format", "svg"})
                 .exitStatus,
             0);
-  EXPECT_EQ(slurp(dir_ / "again" / "volume-xyz.svg"), svg);
+  EXPECT_EQ(readFile(dir_ / "again" / "volume-xyz.svg"), svg);
   EXPECT_NE(svg.find("<title>the singularity surface det D_ω = 0 over"), std::string::npos);
 }
 

@@ -11,6 +11,10 @@
 add_library(loci_kinematics STATIC
   kinematics/clearance.cpp
   kinematics/dexterity.cpp
+  kinematics/families/gough_stewart.cpp
+  kinematics/families/planar_3rpr.cpp
+  kinematics/families/spherical_3ups.cpp
+  kinematics/mechanism_families.cpp
   kinematics/parametrisation.cpp
   kinematics/path.cpp
   kinematics/forward_position.cpp
@@ -23,11 +27,16 @@ add_library(loci_kinematics STATIC
 target_sources(loci_kinematics PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} FILES
   kinematics/clearance.hpp
   kinematics/dexterity.hpp
+  kinematics/families/gough_stewart.hpp
+  kinematics/families/planar_3rpr.hpp
+  kinematics/families/prismatic_legs.hpp
+  kinematics/families/spherical_3ups.hpp
   kinematics/forward_position.hpp
   kinematics/geometry_check.hpp
   kinematics/inverse_position.hpp
   kinematics/jacobians.hpp
   kinematics/manipulator.hpp
+  kinematics/mechanism.hpp
   kinematics/parametrisation.hpp
   kinematics/path.hpp
   kinematics/pose.hpp

@@ -54,7 +54,7 @@ endforeach()
 string(JOIN "|" allowed "${BINDIR}/loci" "${LIBEXECDIR}/loci/loci-render"
   "${LIBDIR}/libloci_(kinematics|fields|manipulator_file)\\.a"
   "${LIBDIR}/cmake/loci/loci(Config|ConfigVersion|Targets|Targets-[a-z]+|ManipulatorFileTargets|ManipulatorFileTargets-[a-z]+)\\.cmake"
-  "${INCLUDEDIR}/loci/(kinematics|fields)/[a-z_]+\\.hpp"
+  "${INCLUDEDIR}/loci/(kinematics|fields|kinematics/families)/[a-z_0-9]+\\.hpp"
   "${INCLUDEDIR}/loci/io/(manipulator_file|input_error)\\.hpp")
 file(GLOB_RECURSE installed RELATIVE ${prefix} ${prefix}/*)
 foreach(file ${installed})
@@ -65,8 +65,8 @@ foreach(file ${installed})
   endif()
 endforeach()
 
-# Every header of src/kinematics and src/fields, and no other.
-foreach(layer kinematics fields)
+# Every header of src/kinematics (its families' folder too) and src/fields, and no other.
+foreach(layer kinematics kinematics/families fields)
   file(GLOB source_headers RELATIVE ${SOURCE_DIR}/src/${layer} ${SOURCE_DIR}/src/${layer}/*.hpp)
   file(GLOB installed_headers RELATIVE ${include_dir}/${layer} ${include_dir}/${layer}/*.hpp)
   if(NOT source_headers STREQUAL installed_headers)
@@ -88,7 +88,7 @@ foreach(file ${headers})
     if(line MATCHES "toml")
       message(FATAL_ERROR "install test: ${file} includes toml++: ${line}")
     endif()
-    if(line MATCHES "\"" AND NOT line MATCHES "\"(kinematics|fields)/[a-z_]+\\.hpp\""
+    if(line MATCHES "\"" AND NOT line MATCHES "\"(kinematics|fields|kinematics/families)/[a-z_0-9]+\\.hpp\""
        AND NOT line MATCHES "\"io/(manipulator_file|input_error)\\.hpp\"")
       message(FATAL_ERROR "install test: ${file} includes a header not installed: ${line}")
     endif()

@@ -1,0 +1,157 @@
+/// @file mechanism.hpp
+/// @brief A parallel mechanism: a family (its pose coordinates, actuators, inverse kinematics
+/// and Jacobians, in one convention for all) and a design (its geometry), behind one
+/// interface; the families are rows of one table (mechanism_families.cpp), one file each under
+/// kinematics/families/.
+///
+/// The convention (docs/MATHEMATICS.md, "Mechanisms"): C q̇ = D_ω t, q the actuators' values
+/// and t the platform's twist (ṗ, ω) in the base frame (for a planar mechanism (ẋ, ẏ, ω_z));
+/// D = D_ω E for the rates of the pose coordinates, t = E ċ. Type I singularities where
+/// det C = 0 (an actuator loses a freedom), type II where det D_ω = 0 (the platform gains one).
+/// For a prismatic leg from base point a_i to platform point b_i, differentiating
+/// L_i² = |s_i|², s_i = p + R b_i − a_i, gives C = diag(2 L_i) and row i of D_ω
+/// 2 [s_iᵀ, (c_i × s_i)ᵀ] with c_i = R b_i: 2 L_i times the leg's line in Plücker coordinates.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "kinematics/parametrisation.hpp"
+#include "kinematics/types.hpp"
+
+namespace loci {
+
+/// The most degrees of freedom a family has (the Gough–Stewart platform's six).
+inline constexpr int kMaxDof = 6;
+
+/// A pose's coordinates, actuators' values, or a twist: at most kMaxDof numbers, on the stack.
+using PoseVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
+/// A Jacobian: at most kMaxDof × kMaxDof, on the stack.
+using SquareMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kMaxDof>;
+
+enum class Unit { Millimetre, Degree };
+
+/// One coordinate of a mechanism's pose, or one actuator: its name in files and on the command
+/// line, its label in figures (markup), and its unit.
+struct Quantity {
+  std::string name;   ///< "x", "theta1", "phi", "L1"
+  std::string label;  ///< "x", "θ_{1}", "φ", "L_{1}"
+  Unit unit;
+};
+
+/// Where the platform is: its position p (mm) and orientation R in the base frame. A planar
+/// mechanism's pose has z = 0 and R a rotation about z.
+struct Pose {
+  Vec3 position = Vec3::Zero();
+  Mat3 rotation = Mat3::Identity();
+};
+
+/// A pose from its coordinates, and the map from their rates to the twist.
+struct PoseAndRates {
+  Pose pose;
+  SquareMatrix e;  ///< t = E ċ, ċ in mm and radians per unit time
+};
+
+/// The kinematics of a design at one pose.
+struct PoseKinematics {
+  PoseVector actuators;  ///< the actuators' values: leg lengths L_i (mm)
+  SquareMatrix c;        ///< C: diag(2 L_i) for prismatic legs
+  SquareMatrix dOmega;   ///< D_ω, C q̇ = D_ω t
+  double detC = 0;
+  double detDOmega = 0;
+};
+
+/// What a family offers beyond the kinematics of a pose.
+struct Capabilities {
+  bool forwardKinematics = false;  ///< every assembly mode for given actuators
+  bool clearance = false;          ///< the certified distance to the nearest singular pose
+  bool paths = false;              ///< paths checked against the loci
+};
+
+/// A design's kinematics. Implementations are immutable values: every method is const and
+/// safe to call from several threads at once.
+class Mechanism {
+ public:
+  virtual ~Mechanism() = default;
+
+  /// The family's name in manipulator files: "spherical-3ups", "planar-3rpr", "gough-stewart".
+  virtual std::string_view family() const = 0;
+  /// Degrees of freedom: the pose coordinates, the actuators and the twist each have as many.
+  virtual int dof() const = 0;
+  /// The pose coordinates in order (mm, degrees); the orientation part as `parametrisation`
+  /// names it (a planar mechanism's is its own φ).
+  virtual std::vector<Quantity> coordinates(const Parametrisation& parametrisation) const = 0;
+  virtual std::vector<Quantity> actuators() const = 0;
+  virtual Capabilities capabilities() const = 0;
+
+  /// The pose of coordinates `coordinates` (mm and degrees, in the order of coordinates()).
+  virtual PoseAndRates poseOf(const Parametrisation& parametrisation,
+                              const PoseVector& coordinates) const = 0;
+  /// Inverse kinematics, C and D_ω, and their determinants.
+  virtual PoseKinematics kinematics(const Pose& pose) const = 0;
+  /// det D_ω over a bound of |det D_ω|, in [−1, 1] and the same in any unit of length: 0 at a
+  /// type II singularity. How each family bounds it is in docs/MATHEMATICS.md.
+  virtual double normalisedDetDOmega(const Pose& pose) const = 0;
+  /// Why every pose of the design is singular, or nothing when some pose is not.
+  virtual std::optional<std::string> architecturalSingularity() const = 0;
+  /// Every assembly mode with these actuators' values, as pose coordinates (mm, degrees),
+  /// where capabilities().forwardKinematics; for other families it throws std::logic_error.
+  virtual std::vector<PoseVector> assemblyModes(const Parametrisation& parametrisation,
+                                                const PoseVector& actuators) const;
+};
+
+/// A manipulator file's values for a family, by key, as the io layer read them: points (each
+/// padded to three coordinates; the planar families' z is 0) and numbers.
+struct DesignInput {
+  std::map<std::string, std::vector<Vec3>> points;
+  std::map<std::string, double> numbers;
+};
+
+/// The shape of a key a family reads from a manipulator file.
+struct DesignKey {
+  std::string name;
+  int points = 0;     ///< the number of points (rows); 0 for a number
+  int dimension = 3;  ///< coordinates a point (2 for the planar families)
+  bool required = true;
+  std::string meaning;
+};
+
+/// A design the family cannot build: the key at fault and why.
+class DesignError : public std::runtime_error {
+ public:
+  DesignError(std::string key, const std::string& why)
+      : std::runtime_error(why), key_(std::move(key)) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
+/// One row of the family table.
+struct MechanismFamily {
+  std::string_view name;
+  std::string_view description;  ///< a sentence for `loci schema` and errors
+  std::vector<DesignKey> keys;
+  /// The family's default design (nothing when a file must give one).
+  std::function<std::unique_ptr<Mechanism>()> makeDefault;
+  /// A design from a file's values; throws DesignError.
+  std::function<std::unique_ptr<Mechanism>(const DesignInput&)> make;
+};
+
+/// Every family loci knows, the paper's first.
+const std::vector<MechanismFamily>& mechanismFamilies();
+
+/// The family of that name, or nothing.
+const MechanismFamily* findMechanismFamily(std::string_view name);
+
+/// The families' names, quoted and comma-separated, for messages.
+std::string mechanismFamilyNames();
+
+}  // namespace loci

@@ -1,45 +1,63 @@
 /// @file manipulator_file.cpp
 #include "io/manipulator_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
 
+#include "io/input_error.hpp"
 #include "io/toml_diagnostics.hpp"
 
 namespace loci {
 namespace {
 
-/// Reads `key` = [[x, y, z] × 3] into `points`; reports every problem it finds.
-void readPoints(const toml::table& root, std::string_view key, std::array<Vec3, 3>& points,
+constexpr std::string_view kMechanismKey = "mechanism";
+
+std::string countWord(int n) {
+  static const char* const kWords[] = {"zero", "one", "two", "three", "four", "five", "six"};
+  return n >= 0 && n <= 6 ? kWords[n] : std::to_string(n);
+}
+
+/// "[x, y, z]" or "[x, y]".
+std::string rowShape(int dimension) {
+  return dimension == 2 ? "[x, y]" : "[x, y, z]";
+}
+
+/// Reads `key` = [[x, y, z] × count] (or [x, y] rows) into `points`, each padded to three
+/// coordinates; reports every problem it finds.
+void readPoints(const toml::table& root, const DesignKey& key, std::vector<Vec3>& points,
                 TomlDiagnostics& diagnostics) {
-  const toml::node* node = root.get(key);
+  const std::string shape = rowShape(key.dimension);
+  const toml::node* node = root.get(key.name);
   if (node == nullptr) {
-    diagnostics.error(toml::source_region{},
-                      "missing key '" + std::string(key) + "' (three [x, y, z] rows in mm)");
+    diagnostics.error(
+        toml::source_region{},
+        "missing key '" + key.name + "' (" + countWord(key.points) + " " + shape + " rows in mm)");
     return;
   }
   const toml::array* rows = node->as_array();
-  if (rows == nullptr || rows->size() != 3) {
-    diagnostics.error(node->source(), std::string(key) +
-                                          ": expected an array of three [x, y, z] rows, got " +
+  if (rows == nullptr || static_cast<int>(rows->size()) != key.points) {
+    diagnostics.error(node->source(), key.name + ": expected an array of " + countWord(key.points) +
+                                          " " + shape + " rows, got " +
                                           (rows ? "an array of " + std::to_string(rows->size())
                                                 : "a " + std::string(typeName(*node))));
     return;
   }
-  for (int i = 0; i < 3; ++i) {
-    const toml::node& rowNode = *rows->get(i);
-    const std::string rowPath = std::string(key) + "[" + std::to_string(i) + "]";
+  points.assign(static_cast<std::size_t>(key.points), Vec3::Zero());
+  for (int i = 0; i < key.points; ++i) {
+    const toml::node& rowNode = *rows->get(static_cast<std::size_t>(i));
+    const std::string rowPath = key.name + "[" + std::to_string(i) + "]";
     const toml::array* row = rowNode.as_array();
-    if (row == nullptr || row->size() != 3) {
-      diagnostics.error(rowNode.source(), rowPath +
-                                              ": expected [x, y, z] (three numbers, mm), got " +
+    if (row == nullptr || static_cast<int>(row->size()) != key.dimension) {
+      diagnostics.error(rowNode.source(), rowPath + ": expected " + shape + " (" +
+                                              countWord(key.dimension) + " numbers, mm), got " +
                                               (row ? "an array of " + std::to_string(row->size())
                                                    : "a " + std::string(typeName(rowNode))));
       continue;
     }
-    for (int c = 0; c < 3; ++c) {
-      const toml::node& value = *row->get(c);
+    for (int c = 0; c < key.dimension; ++c) {
+      const toml::node& value = *row->get(static_cast<std::size_t>(c));
       const std::string path = rowPath + "[" + std::to_string(c) + "]";
       const std::optional<double> number = value.value<double>();
       if (!value.is_number() || !number) {
@@ -49,34 +67,124 @@ void readPoints(const toml::table& root, std::string_view key, std::array<Vec3, 
         diagnostics.error(value.source(),
                           path + ": must be finite, got " + (std::isnan(*number) ? "nan" : "inf"));
       } else {
-        points[i][c] = *number;
+        points[static_cast<std::size_t>(i)][c] = *number;
       }
     }
   }
 }
 
-Manipulator readManipulator(const toml::table& root, TomlDiagnostics& diagnostics) {
-  for (const auto& [key, value] : root)
-    if (key != "base" && key != "platform")
-      diagnostics.error(key.source(), "unknown key '" + std::string(key.str()) +
-                                          "' (a manipulator file has only 'base' and 'platform')");
-  Manipulator m{};
-  readPoints(root, "base", m.base, diagnostics);
-  readPoints(root, "platform", m.platform, diagnostics);
+/// Reads the number `key` (mm) if the file gives it.
+void readNumber(const toml::table& root, const DesignKey& key, DesignInput& input,
+                TomlDiagnostics& diagnostics) {
+  const toml::node* node = root.get(key.name);
+  if (node == nullptr) {
+    if (key.required) diagnostics.error(toml::source_region{}, "missing key '" + key.name + "'");
+    return;
+  }
+  const std::optional<double> number = node->value<double>();
+  if (!node->is_number() || !number)
+    diagnostics.error(node->source(),
+                      key.name + ": expected a number (mm), got a " + std::string(typeName(*node)));
+  else if (!std::isfinite(*number))
+    diagnostics.error(node->source(), key.name + ": must be finite");
+  else
+    input.numbers[key.name] = *number;
+}
+
+/// The family the file names (`mechanism`, by default the paper's), or nothing with the
+/// problem reported.
+const MechanismFamily* familyOf(const toml::table& root, TomlDiagnostics& diagnostics) {
+  const toml::node* node = root.get(kMechanismKey);
+  if (node == nullptr) return &mechanismFamilies().front();
+  const std::optional<std::string> name = node->value<std::string>();
+  if (!node->is_string() || !name) {
+    diagnostics.error(node->source(), "mechanism: expected a string, one of " +
+                                          mechanismFamilyNames() + ", got a " +
+                                          std::string(typeName(*node)));
+    return nullptr;
+  }
+  const MechanismFamily* family = findMechanismFamily(*name);
+  if (family == nullptr)
+    diagnostics.error(node->source(), "mechanism: unknown family \"" + *name + "\"; loci knows " +
+                                          mechanismFamilyNames());
+  return family;
+}
+
+/// "'mechanism', 'base' and 'platform'": the keys a file of `family` may have.
+std::string keyList(const MechanismFamily& family) {
+  std::vector<std::string> names{std::string(kMechanismKey)};
+  for (const DesignKey& k : family.keys) names.push_back(k.name);
+  std::string list;
+  for (std::size_t n = 0; n < names.size(); ++n)
+    list += (n == 0 ? "" : n + 1 == names.size() ? " and " : ", ") + ("'" + names[n] + "'");
+  return list;
+}
+
+DesignFile readDesign(const toml::table& root, TomlDiagnostics& diagnostics) {
+  const MechanismFamily* family = familyOf(root, diagnostics);
+  if (family == nullptr) diagnostics.throwIfAny();
+  for (const auto& [key, value] : root) {
+    const bool known = key.str() == kMechanismKey ||
+                       std::any_of(family->keys.begin(), family->keys.end(),
+                                   [&](const DesignKey& k) { return k.name == key.str(); });
+    if (!known)
+      diagnostics.error(key.source(), "unknown key '" + std::string(key.str()) + "' (a " +
+                                          std::string(family->name) + " file has only " +
+                                          keyList(*family) + ")");
+  }
+  DesignInput input;
+  for (const DesignKey& key : family->keys) {
+    if (key.points > 0)
+      readPoints(root, key, input.points[key.name], diagnostics);
+    else
+      readNumber(root, key, input, diagnostics);
+  }
   diagnostics.throwIfAny();
-  return m;
+  DesignFile file{family, nullptr, std::nullopt};
+  try {
+    file.mechanism = family->make(input);
+  } catch (const DesignError& e) {
+    const toml::node* node = root.get(e.key());
+    diagnostics.error(node ? node->source() : toml::source_region{}, e.key() + ": " + e.what());
+    diagnostics.throwIfAny();
+  }
+  if (family->name == "spherical-3ups") {
+    Manipulator m;
+    for (int i = 0; i < 3; ++i) {
+      m.base[i] = input.points["base"][static_cast<std::size_t>(i)];
+      m.platform[i] = input.points["platform"][static_cast<std::size_t>(i)];
+    }
+    file.paper = m;
+  }
+  return file;
+}
+
+/// The paper's manipulator of `design`, or an InputError naming the family the file is of.
+Manipulator papersFamilyOnly(const DesignFile& design, const std::filesystem::path& file) {
+  if (design.paper) return *design.paper;
+  throw InputError(file.string() + ": mechanism = \"" + std::string(design.family->name) +
+                   "\": this reads the paper's family (spherical-3ups) only; `loci pose` takes "
+                   "every family");
 }
 
 }  // namespace
 
-Manipulator loadManipulatorFile(const std::filesystem::path& file) {
+DesignFile loadDesignFile(const std::filesystem::path& file) {
   TomlDiagnostics diagnostics(file);
-  return readManipulator(diagnostics.parse(), diagnostics);
+  return readDesign(diagnostics.parse(), diagnostics);
+}
+
+DesignFile parseDesignText(std::string_view text, const std::filesystem::path& file) {
+  TomlDiagnostics diagnostics(file);
+  return readDesign(diagnostics.parseText(text), diagnostics);
+}
+
+Manipulator loadManipulatorFile(const std::filesystem::path& file) {
+  return papersFamilyOnly(loadDesignFile(file), file);
 }
 
 Manipulator parseManipulatorText(std::string_view text, const std::filesystem::path& file) {
-  TomlDiagnostics diagnostics(file);
-  return readManipulator(diagnostics.parseText(text), diagnostics);
+  return papersFamilyOnly(parseDesignText(text, file), file);
 }
 
 }  // namespace loci

@@ -16,6 +16,7 @@
 #include "io/manipulator_file.hpp"
 #include "io/path_csv.hpp"
 #include "io/toml_diagnostics.hpp"
+#include "kinematics/mechanism.hpp"
 
 namespace loci {
 namespace {
@@ -32,8 +33,8 @@ constexpr std::array kSchema{
              "(R = Rz(φ) Ry(θ) Rz(σ − φ); coordinates `phi`, `theta`, `sigma`) or `rotvec` "
              "(R = exp([r]×), the rotation vector in degrees; coordinates `r1`, `r2`, `r3`)."},
     SceneKey{"", "manipulator", KeyType::String, "\"\"",
-             "Manipulator file (TOML: `base`, `platform`), relative to the scene file; empty: "
-             "the paper's geometry."},
+             "Manipulator file (TOML; its keys below), relative to the scene file; empty: the "
+             "paper's geometry. Scenes draw designs of the paper's family (`spherical-3ups`)."},
     SceneKey{"", "size", KeyType::IntegerPair, "[1000, 1400]",
              "Image width and height in pixels, each 200 to 8000. Text, lines and margins scale "
              "with the width over 1000 pixels (less when the height leaves a panel under 300 "
@@ -787,6 +788,23 @@ std::string sceneSchemaMarkdown(PanelDeclarations kinds) {
   for (const FieldDescriptor& f : fieldDescriptors())
     md += "| `" + std::string(f.name) + "` | " + cell(plainText(f.label)) + " | " +
           (f.unit.empty() ? "—" : std::string(f.unit)) + " | " + cell(f.meaning) + " |\n";
+  // The manipulator files' keys, from the family table.
+  md +=
+      "\nManipulator files (`manipulator`, `--manipulator`): `mechanism` names the family, "
+      "by default `spherical-3ups`, and the family's keys follow:\n\n"
+      "| mechanism | what it is |\n|---|---|\n";
+  for (const MechanismFamily& f : mechanismFamilies())
+    md += "| `" + std::string(f.name) + "` | " + cell(f.description) + " |\n";
+  md += "\n| mechanism | key | value | meaning |\n|---|---|---|---|\n";
+  for (const MechanismFamily& f : mechanismFamilies())
+    for (const DesignKey& k : f.keys) {
+      const std::string value = k.points > 0
+                                    ? std::to_string(k.points) + " " +
+                                          (k.dimension == 2 ? "[x, y]" : "[x, y, z]") + " rows (mm)"
+                                    : std::string("number (mm)") + (k.required ? "" : ", optional");
+      md += "| `" + std::string(f.name) + "` | `" + k.name + "` | " + value + " | " +
+            cell(k.meaning) + " |\n";
+    }
   return md;
 }
 

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "kinematics/parametrisation.hpp"
+#include "kinematics/singularity.hpp"
 #include "kinematics/types.hpp"
 
 namespace loci {
@@ -99,6 +100,16 @@ class Mechanism {
   /// det D_ω over a bound of |det D_ω|, in [−1, 1] and the same in any unit of length: 0 at a
   /// type II singularity. How each family bounds it is in docs/MATHEMATICS.md.
   virtual double normalisedDetDOmega(const Pose& pose) const = 0;
+  /// The length (mm) that makes positions and turns commensurate (normalisedDetDOmega, the
+  /// condition number, the type I test); and how many of the twist's components are the
+  /// position's (0 for the paper's family, whose pose is an orientation).
+  virtual double characteristicLength() const = 0;
+  virtual int positionColumns() const = 0;
+  /// Type I where an actuator's value is at most `tolerance.length` of the characteristic
+  /// length (a leg of zero length), type II where |normalisedDetDOmega| is at most
+  /// `tolerance.determinant`; a family may say otherwise (the paper's: its own tests).
+  virtual Singularity classify(const PoseKinematics& kinematics, double normalised,
+                               const SingularityTolerance& tolerance) const;
   /// Why every pose of the design is singular, or nothing when some pose is not.
   virtual std::optional<std::string> architecturalSingularity() const = 0;
   /// Every assembly mode with these actuators' values, as pose coordinates (mm, degrees),
@@ -133,6 +144,28 @@ class DesignError : public std::runtime_error {
  private:
   std::string key_;
 };
+
+/// Everything loci knows about one pose of a design, computed in one call (`loci pose`).
+struct MechanismPoseAnalysis {
+  PoseVector coordinates;  ///< as given (mm, degrees)
+  PoseAndRates pose;
+  PoseKinematics kinematics;
+  double detE = 1;             ///< of E (the orientation part's; 1 where E is the identity)
+  double detD = 0;             ///< det D = det E · det D_ω
+  double normalised = 0;       ///< normalisedDetDOmega
+  double conditionNumber = 0;  ///< κ(C⁻¹ D_ω S), S = diag(ℓ I, I): unit-free; +∞ when singular
+  Singularity singularity = Singularity::None;
+  bool representationSingular = false;  ///< |det E| ≤ the determinant tolerance
+};
+
+MechanismPoseAnalysis analyseMechanismPose(const Mechanism& mechanism,
+                                           const Parametrisation& parametrisation,
+                                           const PoseVector& coordinates,
+                                           const SingularityTolerance& tolerance = {});
+
+/// κ = σ_max / σ_min of `j` (2-norm), +∞ where σ_min ≤ 2⁻⁵² σ_max (singular to working
+/// precision) or j has a non-finite entry.
+double conditionNumberOf(const SquareMatrix& j);
 
 /// One row of the family table.
 struct MechanismFamily {

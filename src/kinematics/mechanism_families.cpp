@@ -1,5 +1,8 @@
 /// @file mechanism_families.cpp
 /// @brief The family table: one row a family (kinematics/families/NAME.cpp), the paper's first.
+#include <Eigen/SVD>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "kinematics/families/gough_stewart.hpp"
@@ -12,6 +15,47 @@ namespace loci {
 std::vector<PoseVector> Mechanism::assemblyModes(const Parametrisation&, const PoseVector&) const {
   throw std::logic_error("the family " + std::string(family()) +
                          " has no forward kinematics (capabilities().forwardKinematics)");
+}
+
+Singularity Mechanism::classify(const PoseKinematics& k, double normalised,
+                                const SingularityTolerance& tolerance) const {
+  const bool typeI = k.actuators.minCoeff() <= tolerance.length * characteristicLength();
+  const bool typeII = std::abs(normalised) <= tolerance.determinant;
+  return typeI && typeII ? Singularity::TypeIII
+         : typeI         ? Singularity::TypeI
+         : typeII        ? Singularity::TypeII
+                         : Singularity::None;
+}
+
+double conditionNumberOf(const SquareMatrix& j) {
+  constexpr double infinity = std::numeric_limits<double>::infinity();
+  if (!j.allFinite()) return infinity;
+  const PoseVector sigma = Eigen::JacobiSVD<SquareMatrix>(j).singularValues();  // descending
+  const double largest = sigma[0], smallest = sigma[sigma.size() - 1];
+  return smallest > std::ldexp(largest, -52) ? largest / smallest : infinity;
+}
+
+MechanismPoseAnalysis analyseMechanismPose(const Mechanism& m, const Parametrisation& c,
+                                           const PoseVector& coordinates,
+                                           const SingularityTolerance& tolerance) {
+  MechanismPoseAnalysis a;
+  a.coordinates = coordinates;
+  a.pose = m.poseOf(c, coordinates);
+  a.kinematics = m.kinematics(a.pose.pose);
+  a.detE = a.pose.e.determinant();
+  // D = D_ω E, so det D = det E · det D_ω: zero wherever either factor is.
+  a.detD = a.detE * a.kinematics.detDOmega;
+  a.normalised = m.normalisedDetDOmega(a.pose.pose);
+  if ((a.kinematics.actuators.array() > 0).all()) {
+    SquareMatrix j = a.kinematics.c.diagonal().cwiseInverse().asDiagonal() * a.kinematics.dOmega;
+    j.leftCols(m.positionColumns()) *= m.characteristicLength();
+    a.conditionNumber = conditionNumberOf(j);
+  } else {
+    a.conditionNumber = std::numeric_limits<double>::infinity();
+  }
+  a.singularity = m.classify(a.kinematics, a.normalised, tolerance);
+  a.representationSingular = std::abs(a.detE) <= tolerance.determinant;
+  return a;
 }
 
 const std::vector<MechanismFamily>& mechanismFamilies() {

@@ -3,6 +3,8 @@
 /// version. (Its bad inputs are in tests/bad/.)
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <array>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -30,10 +32,13 @@ nlohmann::json poseJson(const std::vector<std::string>& args) {
 
 TEST(PoseCli, JsonHasThePapersLengthsAndEveryKey) {
   const nlohmann::json j = poseJson({"30", "130", "230"});
-  for (const char* key :
-       {"angles_deg", "convention", "lengths", "C", "D", "det_C", "det_D", "D_omega", "det_D_omega",
-        "det_D_omega_normalised", "condition_number", "singularity"})
+  for (const char* key : {"mechanism", "coordinates", "angles_deg", "convention", "lengths", "C",
+                          "D", "det_C", "det_D", "D_omega", "det_D_omega", "det_D_omega_normalised",
+                          "condition_number", "singularity"})
     EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["mechanism"], "spherical-3ups");
+  EXPECT_EQ(j["coordinates"],
+            nlohmann::json({{"theta1", 30.0}, {"theta2", 130.0}, {"theta3", 230.0}}));
   EXPECT_EQ(j["convention"], "xyz");
   EXPECT_EQ(j["angles_deg"], nlohmann::json({30.0, 130.0, 230.0}));
   EXPECT_NEAR(j["lengths"][0].get<double>(), 400.1622, 5e-5);
@@ -168,6 +173,72 @@ TEST(PoseCli, HelpAndVersionExitZero) {
 TEST(PoseCli, NegativeAnglesAreAccepted) {
   const nlohmann::json j = poseJson({"-30", "-130", "-230"});
   EXPECT_EQ(j["angles_deg"], nlohmann::json({-30.0, -130.0, -230.0}));
+}
+
+// Issue 22: designs of the other families take their own coordinates. Each length is checked
+// against |p + R b_i − a_i| written out here from the file's points; D_ω's rows against
+// 2 [s_iᵀ, (c_i × s_i)ᵀ] likewise.
+TEST(PoseCli, APlanar3RprDesignTakesXYPhi) {
+  const nlohmann::json j = poseJson({"5", "5", "0", "--manipulator", kData + "merlet-3rpr.toml"});
+  EXPECT_EQ(j["mechanism"], "planar-3rpr");
+  EXPECT_EQ(j["coordinates"], nlohmann::json({{"x", 5.0}, {"y", 5.0}, {"phi", 0.0}}));
+  EXPECT_FALSE(j.contains("convention"));  // its turn is its own angle
+  // Merlet's example: L² = 50, 26, 25 at (5, 5, 0°).
+  EXPECT_NEAR(j["lengths"][0].get<double>(), std::sqrt(50.0), 1e-12);
+  EXPECT_NEAR(j["lengths"][1].get<double>(), std::sqrt(26.0), 1e-12);
+  EXPECT_NEAR(j["lengths"][2].get<double>(), 5.0, 1e-12);
+  // s_2 = (5, 5) + (4, 0) − (10, 0) = (−1, 5), c_2 = (4, 0): row 2 [−1, 5, 4 · 5 − 0].
+  EXPECT_EQ(j["D_omega"][1], nlohmann::json({-2.0, 10.0, 40.0}));
+  EXPECT_EQ(j["C"].size(), 3u);
+  EXPECT_EQ(j["singularity"], "none");
+  const double normalised = j["det_D_omega_normalised"].get<double>();
+  EXPECT_GT(normalised, 0);
+  EXPECT_LE(normalised, 1);
+}
+
+TEST(PoseCli, AGoughStewartDesignTakesItsPositionAndThreeAngles) {
+  const nlohmann::json j = poseJson({"10", "-20", "420", "5", "-8", "12", "--manipulator",
+                                     kData + "hexapod-general.toml", "--convention", "zyx"});
+  EXPECT_EQ(j["mechanism"], "gough-stewart");
+  EXPECT_EQ(j["convention"], "zyx");
+  EXPECT_EQ(j["coordinates"]["z"], 420.0);
+  EXPECT_EQ(j["coordinates"]["theta3"], 12.0);
+  ASSERT_EQ(j["lengths"].size(), 6u);
+  ASSERT_EQ(j["D_omega"].size(), 6u);
+  const std::vector<std::array<double, 3>> base{{300, 40, 10},   {120, 280, -15}, {-170, 240, 20},
+                                                {-290, -60, -5}, {-90, -300, 12}, {190, -220, -18}};
+  const std::vector<std::array<double, 3>> platform{{140, 60, 8},    {20, 150, -12},
+                                                    {-110, 100, 5},  {-150, -30, -9},
+                                                    {-30, -160, 14}, {120, -90, -6}};
+  // R as the JSON gives it (zyx's matrix), checked orthonormal, then used for the lengths.
+  Eigen::Matrix3d r;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) r(a, b) = j["rotation"][a][b].get<double>();
+  EXPECT_LE((r.transpose() * r - Eigen::Matrix3d::Identity()).norm(), 1e-14);
+  const Eigen::Vector3d p(10, -20, 420);
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Vector3d a(base[i][0], base[i][1], base[i][2]);
+    const Eigen::Vector3d b(platform[i][0], platform[i][1], platform[i][2]);
+    const Eigen::Vector3d s = p + r * b - a, moment = (r * b).cross(s);
+    EXPECT_NEAR(j["lengths"][i].get<double>(), s.norm(), 1e-9 * s.norm()) << i;
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(j["D_omega"][i][c].get<double>(), 2 * s[c], 1e-9 * s.norm());
+      EXPECT_NEAR(j["D_omega"][i][c + 3].get<double>(), 2 * moment[c], 1e-9 * moment.norm());
+    }
+  }
+}
+
+TEST(PoseCli, ADesignOfAnotherFamilySaysHowManyCoordinatesItTakes) {
+  const test::RunResult r =
+      runLoci({"pose", "30", "130", "230", "--manipulator", kData + "hexapod-general.toml"});
+  EXPECT_EQ(r.exitStatus, 2);
+  EXPECT_EQ(r.err,
+            "loci: pose: a gough-stewart design takes 6 coordinates, x y z theta1 theta2 theta3 "
+            "(mm and degrees), got 3\n");
+  const test::RunResult fk =
+      runLoci({"fk", "7", "5", "5", "--manipulator", kData + "merlet-3rpr.toml"});
+  EXPECT_EQ(fk.exitStatus, 2);
+  EXPECT_NE(fk.err.find("mechanism = \"planar-3rpr\""), std::string::npos) << fk.err;
 }
 
 }  // namespace

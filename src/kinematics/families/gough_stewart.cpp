@@ -43,6 +43,8 @@ class GoughStewart final : public Mechanism {
   double normalisedDetDOmega(const Pose& pose) const override {
     return hadamardRatio(kinematics(pose).dOmega, 3, d_.characteristicLength);
   }
+  double characteristicLength() const override { return d_.characteristicLength; }
+  int positionColumns() const override { return 3; }
   std::optional<std::string> architecturalSingularity() const override {
     // det D_ω at a spread of poses about the platform's place over the base: its centroid
     // over the base's, a characteristic length up, turned every way.
@@ -80,8 +82,8 @@ GoughStewartDesign designOf(const DesignInput& input) {
   d.characteristicLength = length != input.numbers.end() ? length->second : mean;
   if (!(d.characteristicLength > 0))
     throw DesignError("characteristic_length",
-                      "`characteristic_length` is a length > 0 mm (by default the mean |b_i|, "
-                      "which is 0 here: give it)");
+                      "must be a length > 0 mm (by default the mean |b_i|, which is 0 here: "
+                      "give it)");
   return d;
 }
 

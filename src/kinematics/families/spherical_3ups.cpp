@@ -53,6 +53,15 @@ class Spherical3Ups final : public Mechanism {
     return normalizedDetDOmega(m_, jacobianDOmega(m_, pose.rotation).determinant());
   }
 
+  double characteristicLength() const override { return 1; }  // no position: unused
+  int positionColumns() const override { return 0; }
+  // The paper's tests (singularity.hpp): type I where min_i L_i / (|A_i| + |B_i|) is small.
+  Singularity classify(const PoseKinematics& k, double,
+                       const SingularityTolerance& tolerance) const override {
+    return classifySingularity(m_, Vec3(k.actuators[0], k.actuators[1], k.actuators[2]),
+                               k.detDOmega, tolerance);
+  }
+
   std::optional<std::string> architecturalSingularity() const override {
     if (!isArchitecturallySingular(m_)) return std::nullopt;
     return "det D_omega is zero at every orientation: the design is architecturally singular";

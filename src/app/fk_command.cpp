@@ -17,8 +17,10 @@
 #include "app/subcommand.hpp"
 #include "app/text_output.hpp"
 #include "io/input_error.hpp"
+#include "io/manipulator_file.hpp"
 #include "kinematics/clearance.hpp"
 #include "kinematics/forward_position.hpp"
+#include "kinematics/mechanism.hpp"
 #include "kinematics/pose.hpp"
 
 namespace loci {
@@ -43,6 +45,84 @@ void printHuman(std::ostream& out, const Vec3& lengths, const std::vector<FkMode
         << clearanceText(modes[k].clearance)
         << (modes[k].mode.merged ? "; two modes meet here" : "") << "\n";
   }
+}
+
+/// The families whose designs have forward kinematics: "spherical-3ups", "planar-3rpr".
+std::string familiesWithForwardKinematics() {
+  std::string names;
+  for (const MechanismFamily& f : mechanismFamilies())
+    if (f.capabilities.forwardKinematics)
+      names += (names.empty() ? "" : ", ") + std::string(f.name);
+  return names;
+}
+
+/// `loci fk` of a design of another family than the paper's: its every assembly mode, in its
+/// own coordinates.
+void runMechanismFk(const FkOptions& options, const Mechanism& m, const Parametrisation& c,
+                    std::ostream& out) {
+  if (!m.capabilities().forwardKinematics)
+    throw InputError("fk: loci has no forward kinematics for the family " +
+                     std::string(m.family()) +
+                     "; the families that have it: " + familiesWithForwardKinematics());
+  if (options.lengths.size() == 1 && !parseNumberArgument(options.lengths[0]))
+    throw InputError("fk: lengths from " + options.lengths[0] + " take the paper's family " +
+                     "(spherical-3ups) only so far; give a " + std::string(m.family()) +
+                     " design's lengths");
+  const std::vector<Quantity> actuators = m.actuators();
+  if (options.lengths.size() != actuators.size())
+    throw InputError("fk: a " + std::string(m.family()) + " design takes " +
+                     std::to_string(actuators.size()) + " lengths (mm), got " +
+                     std::to_string(options.lengths.size()));
+  PoseVector lengths(static_cast<Eigen::Index>(actuators.size()));
+  for (std::size_t i = 0; i < actuators.size(); ++i) {
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    lengths[k] = parseFiniteNumber(options.lengths[i], "length " + actuators[i].name);
+    if (!(lengths[k] > 0))
+      throw InputError("length " + actuators[i].name + ": must be > 0 mm, got " +
+                       options.lengths[i]);
+  }
+  const std::vector<Quantity> names = m.coordinates(c);
+  nlohmann::json list = nlohmann::json::array();
+  std::string text;
+  const std::vector<PoseVector> modes = m.assemblyModes(c, lengths);
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    const MechanismPoseAnalysis a = analyseMechanismPose(m, c, modes[k]);
+    nlohmann::json coordinates = nlohmann::json::object();
+    std::string pose;
+    for (std::size_t j = 0; j < names.size(); ++j) {
+      const double value = modes[k][static_cast<Eigen::Index>(j)];
+      coordinates[names[j].name] = value;
+      pose += (j == 0 ? "" : ", ") + names[j].label + " = " + fixed(value, 6) +
+              (names[j].unit == Unit::Degree ? "°" : " mm");
+    }
+    list.push_back({{"coordinates", coordinates},
+                    {"residual_mm", (a.kinematics.actuators - lengths).cwiseAbs().maxCoeff()},
+                    {"det_D_omega", a.kinematics.detDOmega},
+                    {"det_D_omega_normalised", a.normalised},
+                    {"singularity", toString(a.singularity)},
+                    {"condition_number", numberJson(a.conditionNumber)}});
+    text += "mode " + std::to_string(k + 1) + "        " + pose + "; det D_ω " +
+            scientific(a.kinematics.detDOmega) + "; singularity " +
+            std::string(toString(a.singularity)) + "; condition " +
+            conditionText(a.conditionNumber) + "\n";
+  }
+  if (options.json) {
+    nlohmann::json values = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < lengths.size(); ++i) values.push_back(lengths[i]);
+    out << jsonText({{"mechanism", m.family()}, {"lengths", values}, {"modes", list}}) << '\n';
+    return;
+  }
+  std::string typed;
+  for (Eigen::Index i = 0; i < lengths.size(); ++i)
+    typed += (i == 0 ? "" : ", ") + fixed(lengths[i], 4);
+  out << "lengths       L = (" << typed << ") mm: ";
+  if (modes.empty()) {
+    out << "no pose has these lengths (0 assembly modes)\n";
+    return;
+  }
+  out << modes.size() << " assembly mode" << (modes.size() == 1 ? "" : "s") << " of the "
+      << m.family() << " design, the least turned first\n"
+      << text;
 }
 
 }  // namespace
@@ -91,7 +171,8 @@ SubcommandRun fkCommand(CLI::App& command) {
   fk->add_option("--convention", options->convention,
                  "The coordinates the modes are given in (default xyz; as for pose)");
   fk->add_option("--manipulator", options->manipulatorFile,
-                 "Manipulator TOML file (base, platform; mm); default: the paper's geometry");
+                 "Manipulator TOML file (its mechanism family and geometry, mm); default: the "
+                 "paper's geometry. A planar-3rpr design gives its modes as x y phi");
   fk->add_flag("--json", options->json,
                "Print one JSON object (with - or a file: JSON Lines, one object a line)");
   return [options] {
@@ -101,6 +182,13 @@ SubcommandRun fkCommand(CLI::App& command) {
 }
 
 void runFk(const FkOptions& options, std::ostream& out) {
+  if (options.manipulatorFile) {
+    const DesignFile design = loadDesignFile(*options.manipulatorFile);
+    if (!design.paper) {
+      runMechanismFk(options, *design.mechanism, conventionArgument(options.convention), out);
+      return;
+    }
+  }
   if (options.lengths.size() == 1 && !parseNumberArgument(options.lengths[0])) {
     const Parametrisation& convention = conventionArgument(options.convention);
     streamForwardPositions({options.lengths[0], options.json},

@@ -172,6 +172,7 @@ struct MechanismFamily {
   std::string_view name;
   std::string_view description;  ///< a sentence for `loci schema` and errors
   std::vector<DesignKey> keys;
+  Capabilities capabilities;  ///< what every design of the family offers
   /// The family's default design (nothing when a file must give one).
   std::function<std::unique_ptr<Mechanism>()> makeDefault;
   /// A design from a file's values; throws DesignError.

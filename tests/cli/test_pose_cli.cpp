@@ -235,10 +235,37 @@ TEST(PoseCli, ADesignOfAnotherFamilySaysHowManyCoordinatesItTakes) {
   EXPECT_EQ(r.err,
             "loci: pose: a gough-stewart design takes 6 coordinates, x y z theta1 theta2 theta3 "
             "(mm and degrees), got 3\n");
-  const test::RunResult fk =
-      runLoci({"fk", "7", "5", "5", "--manipulator", kData + "merlet-3rpr.toml"});
-  EXPECT_EQ(fk.exitStatus, 2);
-  EXPECT_NE(fk.err.find("mechanism = \"planar-3rpr\""), std::string::npos) << fk.err;
+  // The commands that take the paper's family only name the family they were given.
+  const test::RunResult clearance =
+      runLoci({"clearance", "5", "5", "0", "--manipulator", kData + "merlet-3rpr.toml"});
+  EXPECT_EQ(clearance.exitStatus, 2);
+  EXPECT_NE(clearance.err.find("mechanism = \"planar-3rpr\""), std::string::npos) << clearance.err;
+}
+
+// `loci fk` of Merlet's 3-RPR: exactly its two real modes (the ALIAS manual), in x, y, φ; of a
+// hexapod: refused (exit 2), naming the families that have forward kinematics.
+TEST(PoseCli, FkOfAPlanar3RprGivesMerletsTwoModes) {
+  const test::RunResult r = runLoci({"fk", "7.0710678118654755", "5.0990195135927845", "5",
+                                     "--manipulator", kData + "merlet-3rpr.toml", "--json"});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["mechanism"], "planar-3rpr");
+  ASSERT_EQ(j["modes"].size(), 2u);
+  const auto& first = j["modes"][0]["coordinates"];
+  const auto& second = j["modes"][1]["coordinates"];
+  EXPECT_NEAR(first["x"].get<double>(), 5, 1e-7);
+  EXPECT_NEAR(first["y"].get<double>(), 5, 1e-7);
+  EXPECT_NEAR(first["phi"].get<double>(), 0, 1e-7);
+  EXPECT_NEAR(second["x"].get<double>(), 3.369707132, 1e-7);
+  EXPECT_NEAR(second["y"].get<double>(), 6.216516219, 1e-7);
+  EXPECT_NEAR(second["phi"].get<double>(), -46.225285980, 1e-7);
+  for (const auto& mode : j["modes"]) EXPECT_LE(mode["residual_mm"].get<double>(), 1e-9);
+  const test::RunResult hexapod = runLoci({"fk", "400", "400", "400", "400", "400", "400",
+                                           "--manipulator", kData + "hexapod-general.toml"});
+  EXPECT_EQ(hexapod.exitStatus, 2);
+  EXPECT_EQ(hexapod.err,
+            "loci: fk: loci has no forward kinematics for the family gough-stewart; the "
+            "families that have it: spherical-3ups, planar-3rpr\n");
 }
 
 }  // namespace

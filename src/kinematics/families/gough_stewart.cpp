@@ -102,6 +102,7 @@ MechanismFamily goughStewartFamily() {
            {"characteristic_length", 0, 0, false,
             "the length (mm) that makes positions and turns commensurate in "
             "det_D_omega_normalised; by default the mean |b_i|"}},
+          {false, false, false},
           nullptr,
           [](const DesignInput& input) { return makeGoughStewart(designOf(input)); }};
 }

@@ -285,6 +285,7 @@ MechanismFamily planar3RprFamily() {
            {"characteristic_length", 0, 0, false,
             "the length (mm) that makes positions and turns commensurate in "
             "det_D_omega_normalised; by default the mean |b_i|"}},
+          {true, false, false},
           nullptr,
           [](const DesignInput& input) { return makePlanar3Rpr(designOf(input)); }};
 }

@@ -103,6 +103,7 @@ MechanismFamily spherical3UpsFamily() {
           "prismatic legs from A_i to B_i",
           {{"base", 3, 3, true, "A_1, A_2, A_3 in the base frame (mm), the legs' base ends"},
            {"platform", 3, 3, true, "B_1, B_2, B_3 in the platform frame (mm)"}},
+          {true, true, true},
           [] { return makeSpherical3Ups(paperManipulator()); },
           [](const DesignInput& input) { return makeSpherical3Ups(manipulatorOf(input)); }};
 }

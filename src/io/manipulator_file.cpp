@@ -163,8 +163,7 @@ DesignFile readDesign(const toml::table& root, TomlDiagnostics& diagnostics) {
 Manipulator papersFamilyOnly(const DesignFile& design, const std::filesystem::path& file) {
   if (design.paper) return *design.paper;
   throw InputError(file.string() + ": mechanism = \"" + std::string(design.family->name) +
-                   "\": this reads the paper's family (spherical-3ups) only; `loci pose` takes "
-                   "every family");
+                   "\": this takes designs of the paper's family (spherical-3ups) only, for now");
 }
 
 }  // namespace

@@ -22,6 +22,7 @@
 #include "io/scene_file.hpp"
 #include "kinematics/clearance.hpp"
 #include "kinematics/forward_position.hpp"
+#include "kinematics/mechanism.hpp"
 #include "kinematics/path.hpp"
 #include "render/contours.hpp"
 #include "render/encode.hpp"
@@ -111,6 +112,49 @@ void BM_PerPoseDetD(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * n * n * n);
 }
 BENCHMARK(BM_PerPoseDetD)->Arg(61)->Unit(benchmark::kMillisecond);
+
+// det D_ω of the other mechanism families through the per-pose interface (Mechanism::
+// kinematics: the legs, C, D_ω and both determinants, one virtual call a pose), one core, over
+// a 101 × 101 plane of positions: what a sampler built on it would start from (issue 22's
+// targets are for the sampler on 2 cores: 1e7 per second for gough-stewart, 1e8 for
+// planar-3rpr).
+void BM_PerPoseMechanismDetDOmega(benchmark::State& state, const char* family) {
+  DesignInput in;
+  PoseVector q;
+  if (std::string(family) == "planar-3rpr") {
+    in.points["base"] = {Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(3, 10, 0)};
+    in.points["platform"] = {Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(2, 2, 0)};
+    q = PoseVector::Zero(3);
+    q[2] = 20;
+  } else {
+    in.points["base"] = {Vec3(300, 40, 10),   Vec3(120, 280, -15), Vec3(-170, 240, 20),
+                         Vec3(-290, -60, -5), Vec3(-90, -300, 12), Vec3(190, -220, -18)};
+    in.points["platform"] = {Vec3(140, 60, 8),    Vec3(20, 150, -12),  Vec3(-110, 100, 5),
+                             Vec3(-150, -30, -9), Vec3(-30, -160, 14), Vec3(120, -90, -6)};
+    q = PoseVector::Zero(6);
+    q << 0, 0, 420, 12, -7, 25;
+  }
+  const auto m = findMechanismFamily(family)->make(in);
+  const Parametrisation& xyz = defaultParametrisation();
+  const Pose at = m->poseOf(xyz, q).pose;
+  constexpr int n = 101;
+  for (auto _ : state) {
+    double sum = 0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        Pose pose = at;
+        pose.position[0] += 0.1 * (i - 50);
+        pose.position[1] += 0.1 * (j - 50);
+        sum += m->kinematics(pose).detDOmega;
+      }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(state.iterations() * n * n);
+}
+BENCHMARK_CAPTURE(BM_PerPoseMechanismDetDOmega, planar_3rpr, "planar-3rpr")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PerPoseMechanismDetDOmega, gough_stewart, "gough-stewart")
+    ->Unit(benchmark::kMillisecond);
 
 // Forward position of the paper's check lengths (six modes), one core.
 void BM_ForwardPosition(benchmark::State& state) {

@@ -1,6 +1,8 @@
 /// @file pose_stream.cpp
 #include "app/pose_stream.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -188,12 +190,26 @@ void appendPoseJson(std::string& out, const PoseAnalysis& p, const Parametrisati
   o.key("angles_deg").vector(p.anglesDeg);
   o.key("condition_number").number(p.conditionNumber);
   o.key("convention").text(c.name);
+  o.key("coordinates");  // its keys sorted too (phi, sigma, theta for tilt-torsion)
+  std::array<int, 3> order{0, 1, 2};
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return c.coordinates[a].key < c.coordinates[b].key; });
+  out += '{';
+  for (int n = 0; n < 3; ++n) {
+    if (n > 0) out += ',';
+    out += '"';
+    out += c.coordinates[order[n]].key;
+    out += "\":";
+    o.number(p.anglesDeg[order[n]]);
+  }
+  out += '}';
   o.key("det_C").number(p.detC);
   o.key("det_D").number(p.detD);
   o.key("det_D_omega").number(p.detDOmega);
   o.key("det_D_omega_normalised").number(normalizedDetDOmega(m, p.detDOmega));
   o.key("det_E").number(p.detE);
   o.key("lengths").vector(p.lengths);
+  o.key("mechanism").text("spherical-3ups");
   o.key("quaternion");
   out += '[';
   o.number(q.w());

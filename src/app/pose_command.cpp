@@ -109,33 +109,6 @@ nlohmann::json vectorJson(const PoseVector& v) {
   return values;
 }
 
-/// `loci pose --json` of a design of any family: the paper's keys where they apply.
-nlohmann::json mechanismPoseJson(const MechanismPoseAnalysis& a, const Mechanism& m,
-                                 const Parametrisation& convention) {
-  nlohmann::json j{
-      {"mechanism", m.family()},
-      {"coordinates", coordinatesJson(m.coordinates(convention), a.coordinates)},
-      {"position", vectorJson(a.pose.pose.position)},
-      {"lengths", vectorJson(a.kinematics.actuators)},
-      {"C", matrixJson(a.kinematics.c)},
-      {"det_C", a.kinematics.detC},
-      {"D_omega", matrixJson(a.kinematics.dOmega)},
-      {"det_D_omega", a.kinematics.detDOmega},
-      {"det_D_omega_normalised", a.normalised},
-      {"characteristic_length", m.characteristicLength()},
-      {"E", matrixJson(a.pose.e)},
-      {"det_E", a.detE},
-      {"det_D", a.detD},
-      {"rotation", matrixJson(a.pose.pose.rotation)},
-      {"quaternion", quaternionJson(a.pose.pose.rotation)},
-      {"condition_number", numberJson(a.conditionNumber)},
-      {"singularity", toString(a.singularity)},
-      {"representation_singular", a.representationSingular},
-  };
-  if (m.positionColumns() == 3) j["convention"] = convention.name;  // the angles' convention
-  return j;
-}
-
 /// "mm", "mm²" … "mm⁹".
 std::string millimetresTo(int power) {
   static const char* const kSuperscripts[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
@@ -203,6 +176,33 @@ PoseVector mechanismCoordinates(const std::vector<std::string>& typed, const Mec
 
 }  // namespace
 
+/// `loci pose --json` of a design of any family: the paper's keys where they apply.
+nlohmann::json mechanismPoseJson(const MechanismPoseAnalysis& a, const Mechanism& m,
+                                 const Parametrisation& convention) {
+  nlohmann::json j{
+      {"mechanism", m.family()},
+      {"coordinates", coordinatesJson(m.coordinates(convention), a.coordinates)},
+      {"position", vectorJson(a.pose.pose.position)},
+      {"lengths", vectorJson(a.kinematics.actuators)},
+      {"C", matrixJson(a.kinematics.c)},
+      {"det_C", a.kinematics.detC},
+      {"D_omega", matrixJson(a.kinematics.dOmega)},
+      {"det_D_omega", a.kinematics.detDOmega},
+      {"det_D_omega_normalised", a.normalised},
+      {"characteristic_length", m.characteristicLength()},
+      {"E", matrixJson(a.pose.e)},
+      {"det_E", a.detE},
+      {"det_D", a.detD},
+      {"rotation", matrixJson(a.pose.pose.rotation)},
+      {"quaternion", quaternionJson(a.pose.pose.rotation)},
+      {"condition_number", numberJson(a.conditionNumber)},
+      {"singularity", toString(a.singularity)},
+      {"representation_singular", a.representationSingular},
+  };
+  if (m.positionColumns() == 3) j["convention"] = convention.name;  // the angles' convention
+  return j;
+}
+
 SubcommandRun poseCommand(CLI::App& command) {
   auto options = std::make_shared<PoseOptions>();
   CLI::App* pose = &command;
@@ -242,12 +242,13 @@ void runPose(const PoseOptions& options, std::ostream& out) {
   if (options.manipulatorFile) {
     DesignFile design = loadDesignFile(*options.manipulatorFile);
     if (!design.paper) {
-      if (options.angles.size() == 1 && !parseNumberArgument(options.angles[0]))
-        throw InputError("pose: poses from " + options.angles[0] + " take the paper's family " +
-                         "(spherical-3ups) only so far; give a " +
-                         std::string(design.family->name) + " pose's coordinates");
       if (const auto why = design.mechanism->architecturalSingularity())
         std::cerr << "loci: warning: " << *options.manipulatorFile << ": " << *why << "\n";
+      if (options.angles.size() == 1 && !parseNumberArgument(options.angles[0])) {
+        streamMechanismPoses({options.angles[0], options.json}, *design.mechanism, convention,
+                             tolerance, out);
+        return;
+      }
       const PoseVector q = mechanismCoordinates(options.angles, *design.mechanism, convention);
       const MechanismPoseAnalysis a =
           analyseMechanismPose(*design.mechanism, convention, q, tolerance);

@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "kinematics/mechanism.hpp"
+
 namespace loci {
 
 struct PoseOptions {
@@ -20,5 +24,10 @@ struct PoseOptions {
 
 /// Runs it; throws InputError for bad input.
 void runPose(const PoseOptions& options, std::ostream& out);
+
+/// `loci pose --json` of a pose of a design of any family but the paper's: `mechanism`,
+/// `coordinates` and the paper's keys where they apply.
+nlohmann::json mechanismPoseJson(const MechanismPoseAnalysis& a, const Mechanism& m,
+                                 const Parametrisation& convention);
 
 }  // namespace loci

@@ -14,6 +14,7 @@
 
 #include "app/fk_command.hpp"
 #include "app/json_output.hpp"
+#include "app/pose_command.hpp"
 #include "io/input_error.hpp"
 #include "io/path_csv.hpp"
 #include "io/text_lines.hpp"
@@ -23,12 +24,14 @@
 namespace loci {
 namespace {
 
-/// The input's lines, as triples of finite numbers.
-class Triples {
+/// The input's lines, as rows of finite numbers, as many as `names`.
+class Rows {
  public:
-  /// `names`: the columns an optional first line may name; `positive`: lengths, > 0.
-  Triples(const std::string& source, std::array<std::string, 3> names, bool positive)
-      : names_(std::move(names)), positive_(positive) {
+  /// `names`: the columns an optional first line may name; `positive`: lengths, > 0;
+  /// `angles`: the paper's three coordinates, whose header may be another convention's.
+  Rows(const std::string& source, std::vector<std::string> names, bool positive,
+       bool angles = false)
+      : names_(std::move(names)), positive_(positive), angles_(angles) {
     if (source == "-") {
       lines_.emplace(std::cin, "standard input");
       return;
@@ -41,34 +44,33 @@ class Triples {
     lines_.emplace(*file_, source);
   }
 
-  /// The next triple, nullopt at the end; InputError naming the line of a bad one.
-  std::optional<Vec3> next() {
+  /// The next row, nullopt at the end; InputError naming the line of a bad one.
+  std::optional<PoseVector> next() {
     while (const std::optional<std::string_view> text = lines_->next()) {
       if (text->empty() || text->front() == '#') continue;
       const std::vector<std::string_view> fields = splitFields(*text);
       const bool first = !seenRow_;
       seenRow_ = true;
-      if (first && fields.size() == 3 && fields[0] == names_[0] && fields[1] == names_[1] &&
-          fields[2] == names_[2])
+      if (first && fields.size() == names_.size() &&
+          std::equal(fields.begin(), fields.end(), names_.begin()))
         continue;  // the header
-      if (first && !positive_)
+      if (first && angles_)
         if (const std::string guess = conventionLookalike(fields); !guess.empty())
           throw InputError(lines_->where() + "the header '" + std::string(*text) + "' is not '" +
-                           names_[0] + "," + names_[1] + "," + names_[2] +
-                           "' (the coordinates of the convention given)" + guess);
-      if (fields.size() != 3)
+                           joined() + "' (the coordinates of the convention given)" + guess);
+      if (fields.size() != names_.size())
         throw InputError(lines_->where() + std::to_string(fields.size()) + " field" +
-                         (fields.size() == 1 ? "" : "s") + ", expected three: " + names_[0] + "," +
-                         names_[1] + "," + names_[2]);
-      Vec3 v;
-      for (int j = 0; j < 3; ++j) {
+                         (fields.size() == 1 ? "" : "s") + ", expected " + count() + ": " +
+                         joined());
+      PoseVector v(static_cast<Eigen::Index>(names_.size()));
+      for (std::size_t j = 0; j < names_.size(); ++j) {
         const std::string culprit =
             lines_->where() + names_[j] + " '" + std::string(fields[j]) + "'";
         const std::optional<double> x = parseNumber(fields[j]);
         if (!x) throw InputError(culprit + ": not a number");
         if (!std::isfinite(*x)) throw InputError(culprit + ": must be a finite number");
         if (positive_ && !(*x > 0)) throw InputError(culprit + ": a length must be > 0 mm");
-        v[j] = *x;
+        v[static_cast<Eigen::Index>(j)] = *x;
       }
       return v;
     }
@@ -82,12 +84,27 @@ class Triples {
   std::string where() const { return lines_->where(); }
 
  private:
+  std::string joined() const {
+    std::string text;
+    for (const std::string& n : names_) text += (text.empty() ? "" : ",") + n;
+    return text;
+  }
+  std::string count() const {
+    static const char* const kWords[] = {"none", "one", "two", "three", "four", "five", "six"};
+    return names_.size() < 7 ? kWords[names_.size()] : std::to_string(names_.size());
+  }
+
   std::unique_ptr<std::ifstream> file_;
   std::optional<TextLines> lines_;
-  std::array<std::string, 3> names_;
+  std::vector<std::string> names_;
   bool positive_;
+  bool angles_;
   bool seenRow_ = false;
 };
+
+Vec3 triple(const PoseVector& v) {
+  return Vec3(v[0], v[1], v[2]);
+}
 
 /// Output gathered and written in blocks, and whenever the input would make us wait; the lines
 /// finished so far are written when a bad line ends the stream.
@@ -119,7 +136,7 @@ class Lines {
   std::size_t finished_ = 0;  ///< text_'s finished lines
 };
 
-std::array<std::string, 3> keysOf(const Parametrisation& c) {
+std::vector<std::string> keysOf(const Parametrisation& c) {
   return {std::string(c.coordinates[0].key), std::string(c.coordinates[1].key),
           std::string(c.coordinates[2].key)};
 }
@@ -229,16 +246,16 @@ void appendPoseJson(std::string& out, const PoseAnalysis& p, const Parametrisati
 void streamPoses(const StreamInput& input, const Manipulator& m, const Parametrisation& c,
                  const SingularityTolerance& tolerance, std::ostream& out) {
   std::ios::sync_with_stdio(false);
-  const std::array<std::string, 3> keys = keysOf(c);
-  Triples triples(input.source, keys, false);
+  const std::vector<std::string> keys = keysOf(c);
+  Rows triples(input.source, keys, false, true);
   // The CSV header goes out with the first row: a first line that is bad writes nothing.
   Lines lines(out, input.json ? ""
                               : keys[0] + "," + keys[1] + "," + keys[2] +
                                     ",L1,L2,L3,det_C,det_D,det_D_omega,det_D_omega_normalised,"
                                     "det_E,condition_number,singularity,representation_singular,"
                                     "qw,qx,qy,qz\n");
-  while (const std::optional<Vec3> angles = triples.next()) {
-    const PoseAnalysis p = analysePose(m, c, *angles, tolerance);
+  while (const std::optional<PoseVector> angles = triples.next()) {
+    const PoseAnalysis p = analysePose(m, c, triple(*angles), tolerance);
     std::string& line = lines.text();
     if (input.json) {
       appendPoseJson(line, p, c, m);
@@ -260,8 +277,8 @@ void streamPoses(const StreamInput& input, const Manipulator& m, const Parametri
 void streamForwardPositions(const StreamInput& input, const Manipulator& m,
                             const Parametrisation& c, std::ostream& out) {
   std::ios::sync_with_stdio(false);
-  Triples triples(input.source, {"L1", "L2", "L3"}, true);
-  const std::array<std::string, 3> keys = keysOf(c);
+  Rows triples(input.source, {"L1", "L2", "L3"}, true);
+  const std::vector<std::string> keys = keysOf(c);
   std::string header;
   if (!input.json) {
     header = "L1,L2,L3,modes";
@@ -272,19 +289,20 @@ void streamForwardPositions(const StreamInput& input, const Manipulator& m,
     header += '\n';
   }
   Lines lines(out, header);
-  while (const std::optional<Vec3> lengths = triples.next()) {
+  while (const std::optional<PoseVector> row = triples.next()) {
+    const Vec3 lengths = triple(*row);
     std::vector<FkMode> modes;
     try {
-      modes = analyseModes(m, c, *lengths);
+      modes = analyseModes(m, c, lengths);
     } catch (const InputError& e) {  // a continuum of orientations for these lengths
       throw InputError(triples.where() + e.what());
     }
     std::string& line = lines.text();
     if (input.json) {
-      line += jsonText(modesJson(*lengths, modes, c));
+      line += jsonText(modesJson(lengths, modes, c));
     } else {
-      appendNumber(line, (*lengths)[0]);
-      appendCsv(line, {(*lengths)[1], (*lengths)[2], static_cast<double>(modes.size())});
+      appendNumber(line, lengths[0]);
+      appendCsv(line, {lengths[1], lengths[2], static_cast<double>(modes.size())});
       for (const FkMode& mode : modes)
         appendCsv(line, {mode.pose.anglesDeg[0], mode.pose.anglesDeg[1], mode.pose.anglesDeg[2],
                          mode.pose.detDOmega,
@@ -292,6 +310,43 @@ void streamForwardPositions(const StreamInput& input, const Manipulator& m,
       for (std::size_t k = modes.size(); k < 8; ++k) line += ",,,,,";
     }
     lines.endLine(triples.buffered());
+  }
+}
+
+void streamMechanismPoses(const StreamInput& input, const Mechanism& m, const Parametrisation& c,
+                          const SingularityTolerance& tolerance, std::ostream& out) {
+  std::ios::sync_with_stdio(false);
+  std::vector<std::string> keys;
+  for (const Quantity& q : m.coordinates(c)) keys.push_back(q.name);
+  Rows rows(input.source, keys, false);
+  std::string header;
+  if (!input.json) {
+    for (const std::string& k : keys) header += (header.empty() ? "" : ",") + k;
+    for (const Quantity& a : m.actuators()) header += "," + a.name;
+    header +=
+        ",det_C,det_D,det_D_omega,det_D_omega_normalised,det_E,condition_number,singularity,"
+        "representation_singular,qw,qx,qy,qz\n";
+  }
+  Lines lines(out, header);
+  while (const std::optional<PoseVector> q = rows.next()) {
+    const MechanismPoseAnalysis a = analyseMechanismPose(m, c, *q, tolerance);
+    std::string& line = lines.text();
+    if (input.json) {
+      line += jsonText(mechanismPoseJson(a, m, c));
+    } else {
+      appendNumber(line, (*q)[0]);
+      for (Eigen::Index j = 1; j < q->size(); ++j) appendCsv(line, {(*q)[j]});
+      for (Eigen::Index i = 0; i < a.kinematics.actuators.size(); ++i)
+        appendCsv(line, {a.kinematics.actuators[i]});
+      appendCsv(line, {a.kinematics.detC, a.detD, a.kinematics.detDOmega, a.normalised, a.detE,
+                       a.conditionNumber});
+      line += ',';
+      line += toString(a.singularity);
+      line += a.representationSingular ? ",true" : ",false";
+      const Eigen::Quaterniond r = unitQuaternion(a.pose.pose.rotation);
+      appendCsv(line, {r.w(), r.x(), r.y(), r.z()});
+    }
+    lines.endLine(rows.buffered());
   }
 }
 

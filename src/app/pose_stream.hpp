@@ -7,6 +7,7 @@
 #include <string>
 
 #include "kinematics/manipulator.hpp"
+#include "kinematics/mechanism.hpp"
 #include "kinematics/parametrisation.hpp"
 #include "kinematics/singularity.hpp"
 
@@ -27,5 +28,11 @@ void streamPoses(const StreamInput& input, const Manipulator& m, const Parametri
 /// The same for `L1,L2,L3` lines and `loci fk`: every assembly mode of each line's lengths.
 void streamForwardPositions(const StreamInput& input, const Manipulator& m,
                             const Parametrisation& c, std::ostream& out);
+
+/// The same for a design of any family (`m`): each line the design's coordinates in its order
+/// (mm, degrees; an optional first line naming them), analysed as `loci pose` does: CSV with the
+/// coordinates, L1 … Ln and the paper's columns, or JSON Lines of `loci pose --json` objects.
+void streamMechanismPoses(const StreamInput& input, const Mechanism& m, const Parametrisation& c,
+                          const SingularityTolerance& tolerance, std::ostream& out);
 
 }  // namespace loci

@@ -52,6 +52,45 @@ TEST(StreamCli, PoseJsonLinesAreWhatPoseJsonSaysOfEachPose) {
   std::filesystem::remove(file);
 }
 
+// Issue 22: a design of another family streams its own coordinates, six for a hexapod.
+TEST(StreamCli, AHexapodsPosesStreamAsPoseJsonSaysOfEach) {
+  const std::string design = LOCI_TEST_DATA "/manipulators/hexapod-general.toml";
+  const std::vector<std::vector<std::string>> poses{{"10", "-20", "420", "5", "-8", "12"},
+                                                    {"0", "0", "500", "0", "0", "0"}};
+  const auto file = writeFile("loci-hexapod-poses.csv",
+                              "x,y,z,theta1,theta2,theta3\n10,-20,420,5,-8,12\n0 0 500 0 0 0\n");
+  const test::RunResult r =
+      runLoci({"pose", "-", "--json", "--manipulator", design}, 0, 0, {}, file.string());
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  const std::vector<std::string> lines = linesOf(r.out);
+  ASSERT_EQ(lines.size(), poses.size());
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    std::vector<std::string> args{"pose"};
+    args.insert(args.end(), poses[k].begin(), poses[k].end());
+    for (const std::string a : {"--json", "--manipulator"}) args.push_back(a);
+    args.push_back(design);
+    EXPECT_EQ(nlohmann::json::parse(lines[k]), nlohmann::json::parse(runLoci(args).out)) << k;
+  }
+  const test::RunResult csv =
+      runLoci({"pose", "-", "--manipulator", design}, 0, 0, {}, file.string());
+  ASSERT_EQ(csv.exitStatus, 0) << csv.err;
+  EXPECT_EQ(linesOf(csv.out)[0],
+            "x,y,z,theta1,theta2,theta3,L1,L2,L3,L4,L5,L6,det_C,det_D,det_D_omega,"
+            "det_D_omega_normalised,det_E,condition_number,singularity,representation_singular,"
+            "qw,qx,qy,qz");
+  // Three numbers on a hexapod's line: refused naming the line and the six it needs.
+  const auto bad = writeFile("loci-hexapod-bad.csv", "10,-20,420,5,-8,12\n1,2,3\n");
+  const test::RunResult refused =
+      runLoci({"pose", "-", "--manipulator", design}, 0, 0, {}, bad.string());
+  EXPECT_EQ(refused.exitStatus, 2);
+  EXPECT_NE(
+      refused.err.find("standard input:2: 3 fields, expected six: x,y,z,theta1,theta2,theta3"),
+      std::string::npos)
+      << refused.err;
+  std::filesystem::remove(file);
+  std::filesystem::remove(bad);
+}
+
 TEST(StreamCli, PoseCsvHasAHeaderAndTheNumbersOfEachPose) {
   const auto file = writeFile("loci-poses-zyx.csv", "10,20,30\n40,50,60\n");
   const test::RunResult r = runLoci({"pose", file.string(), "--convention", "zyx"});

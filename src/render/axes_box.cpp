@@ -386,7 +386,33 @@ double worldPerPixelAtFocus(vtkRenderer* r) {
          std::max(1, r->GetSize()[1]);
 }
 
-void fitCameraToAxesBox(vtkRenderer* r, const AxesBox& box, const FigureStyle& style,
+namespace {
+
+/// The box's corners' and the whole's (its texts too) extents on the screen: x0, x1, y0, y1.
+struct Extents {
+  std::array<double, 4> box{1e300, -1e300, 1e300, -1e300};
+  std::array<double, 4> whole{};
+};
+
+Extents extentsOf(vtkRenderer* r, const AxesBox& box, const FigureStyle& style) {
+  Extents e;
+  for (double x : box.axes[0].range)
+    for (double y : box.axes[1].range)
+      for (double z : box.axes[2].range) {
+        const Vec2 p = onScreen(r, box.world(Vec3(x, y, z)));
+        e.box = {std::min(e.box[0], p[0]), std::max(e.box[1], p[0]), std::min(e.box[2], p[1]),
+                 std::max(e.box[3], p[1])};
+      }
+  e.whole = e.box;
+  for (const PlacedLabel& t : layOutAxesBox(r, box, style, nullptr, false))
+    e.whole = {std::min(e.whole[0], t.rect[0]), std::max(e.whole[1], t.rect[2]),
+               std::min(e.whole[2], t.rect[1]), std::max(e.whole[3], t.rect[3])};
+  return e;
+}
+
+}  // namespace
+
+bool fitCameraToAxesBox(vtkRenderer* r, const AxesBox& box, const FigureStyle& style,
                         const std::array<double, 4>& region) {
   vtkCamera* camera = r->GetActiveCamera();
   const std::array<double, 6> bounds = axesBoxBounds(box);
@@ -398,21 +424,13 @@ void fitCameraToAxesBox(vtkRenderer* r, const AxesBox& box, const FigureStyle& s
                           origin[1] + 0.5 * (region[1] + region[3]));
   // The box's corners scale with the zoom, its texts (sized in pixels) do not: each round
   // zooms the box to fill what the texts leave of the region, and moves the camera across
-  // so that the whole lies at the region's centre. Perspective makes it a few rounds.
-  for (int round = 0; round < 5; ++round) {
-    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;  // the box's corners
-    for (double x : box.axes[0].range)
-      for (double y : box.axes[1].range)
-        for (double z : box.axes[2].range) {
-          const Vec2 p = onScreen(r, box.world(Vec3(x, y, z)));
-          x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]);
-          y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
-        }
-    double X0 = x0, X1 = x1, Y0 = y0, Y1 = y1;  // and its texts
-    for (const PlacedLabel& t : layOutAxesBox(r, box, style, nullptr, false)) {
-      X0 = std::min(X0, t.rect[0]), X1 = std::max(X1, t.rect[2]);
-      Y0 = std::min(Y0, t.rect[1]), Y1 = std::max(Y1, t.rect[3]);
-    }
+  // so that the whole lies at the region's centre. Perspective, and labels that come and go
+  // with the zoom, make it a few rounds: until the zoom and the shift are within a thousandth
+  // and half a pixel, at most ten.
+  for (int round = 0; round < 10; ++round) {
+    const Extents e = extentsOf(r, box, style);
+    const auto& [x0, x1, y0, y1] = e.box;
+    const auto& [X0, X1, Y0, Y1] = e.whole;
     const double zoom = std::min((targetWidth - (X1 - X0 - (x1 - x0))) / std::max(x1 - x0, 1.0),
                                  (targetHeight - (Y1 - Y0 - (y1 - y0))) / std::max(y1 - y0, 1.0));
     // Moved by `shift` pixels, then zoomed about the viewport's centre v, the whole's centre
@@ -421,6 +439,7 @@ void fitCameraToAxesBox(vtkRenderer* r, const AxesBox& box, const FigureStyle& s
     const Vec2 v(origin[0] + 0.5 * size[0], origin[1] + 0.5 * size[1]);
     const Vec2 c(0.5 * (X0 + X1), 0.5 * (Y0 + Y1));
     const Vec2 shift = c - v - (targetCentre - v) / (zoom > 0 ? zoom : 1.0);
+    if (std::abs(zoom - 1) < 1e-3 && shift.norm() < 0.5) break;
     // World units a pixel spans at the focal point, across the screen and up it.
     const double worldPerPixel = worldPerPixelAtFocus(r);
     // The screen's right and up in the world (the camera's view up need not be orthogonal
@@ -438,9 +457,14 @@ void fitCameraToAxesBox(vtkRenderer* r, const AxesBox& box, const FigureStyle& s
     const Vec3 eye = Eigen::Map<const Vec3>(camera->GetPosition()) + across;
     camera->SetFocalPoint(focal.data());
     camera->SetPosition(eye.data());
-    if (zoom > 0) camera->Zoom(zoom);
+    // Texts wider than the region leave it no room: the box at a tenth of its size at most.
+    camera->Zoom(std::max(zoom, 0.1));
   }
-  r->ResetCameraClippingRange();
+  r->ResetCameraClippingRange(bounds.data());
+  // Whether the whole lies in the region, to a pixel.
+  const Extents e = extentsOf(r, box, style);
+  return e.whole[0] >= origin[0] + region[0] - 1 && e.whole[1] <= origin[0] + region[2] + 1 &&
+         e.whole[2] >= origin[1] + region[1] - 1 && e.whole[3] <= origin[1] + region[3] + 1;
 }
 
 }  // namespace loci

@@ -87,8 +87,9 @@ constexpr double kViewAngleDeg = 20;
 /// Frames `r`'s camera, whose direction of view and view up must be set, so that the box and
 /// its texts fill `region` (pixels from the renderer's lower left corner: x0, y0, x1, y1) as
 /// far as the box's shape allows, centred in it: from kViewAngleDeg, zoomed, and moved across
-/// the line of sight.
-void fitCameraToAxesBox(vtkRenderer* r, const AxesBox& box, const FigureStyle& style,
+/// the line of sight. Returns whether the box and its texts lie in the region (to a pixel);
+/// where its texts alone are wider, the box is drawn small and they overrun it.
+bool fitCameraToAxesBox(vtkRenderer* r, const AxesBox& box, const FigureStyle& style,
                         const std::array<double, 4>& region);
 
 }  // namespace loci

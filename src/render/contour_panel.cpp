@@ -450,8 +450,12 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
       column = width;
   }
   std::vector<bool> flowedFrom;  // the ink decision the key was flowed from
+  // Only the last layout's tick choices are the figure's: a pass after another puts the
+  // figure's record back as it was before it.
+  const SharedTicks ticksBefore = canvas.ticks();
   for (int pass = 0; pass < 3; ++pass) {
     if (pass == 2 && inked == flowedFrom) break;
+    if (pass == 2) canvas.ticks() = ticksBefore;
     flowedFrom = inked;
     keyRows = column > 0 ? flowKey(keyEntries(inked), label, column - 3 * gap, 3 * gap)
                          : keyAbove(keyEntries(inked));

@@ -127,17 +127,21 @@ void frameCamera(vtkRenderer* r, const Box& box, const Vec3& view, const FigureS
   const Vec3 centre(0.5 * box.side(0), 0.5 * box.side(1), 0.5 * box.side(2));
   vtkCamera* camera = r->GetActiveCamera();
   const AxesBox axes = axesOf(box, view);
+  // The largest among the regions the whole fits in (or among all, if it fits in none).
   std::size_t best = 0;
   double largest = 0;
+  bool bestFits = false;
   for (std::size_t k = 0; k < regions.size(); ++k) {
     camera->SetFocalPoint(centre.data());
     const Vec3 eye = centre + 4.0 * kSide * view;
     camera->SetPosition(eye.data());
     camera->SetViewUp(0, 0, 1);
-    fitCameraToAxesBox(r, axes, style, regions[k]);
-    if (const double pixelsPerWorld = 1 / worldPerPixelAtFocus(r); pixelsPerWorld > largest) {
+    const bool fits = fitCameraToAxesBox(r, axes, style, regions[k]);
+    const double pixelsPerWorld = 1 / worldPerPixelAtFocus(r);
+    if ((fits && !bestFits) || (fits == bestFits && pixelsPerWorld > largest)) {
       largest = pixelsPerWorld;
       best = k;
+      bestFits = fits;
     }
   }
   if (best + 1 == regions.size()) return;  // framed for it last

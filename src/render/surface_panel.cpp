@@ -246,7 +246,8 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     const double band = 4 * gap + std::max(titleSize, barWidth + gap + labelHeight);
     const double besideWidth = std::min(W - column, kWidest * H);
     const double underWidth = std::min(W, kWidest * (H - band));
-    const bool under = !flat && H > W && underWidth > 1.15 * besideWidth;
+    const bool under = !flat && H > W && underWidth > 1.15 * besideWidth &&
+                       0.55 * W > measureText(barTitle, heading)[0] + 20 * gap;
     // The plot no wider than its picture needs, the bar beside or under it, the two centred.
     // In a panel taller than that, no taller than the picture needs either, centred.
     const double plotWidth = under ? underWidth : besideWidth;
@@ -316,13 +317,14 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     // The colour bar: a strip of vertex colours (smooth at any size), ticks and labels.
     if (under) {
       vtkRenderer* bar = canvas.addRenderer(0, py - band, W, py);
-      const double titleWidth = measureText(barTitle, heading)[0];
+      // The title clear of the first label, which is centred under the bar's left end.
+      const double titleWidth = measureText(barTitle, heading)[0] + 0.5 * labelWidth;
       const double length = std::min(0.55 * W, W - titleWidth - 10 * gap);
       const double x0 = 0.5 * (W - length + titleWidth + 2 * gap), x1 = x0 + length;
       const double y0 = 2 * gap + labelHeight + gap, y1 = y0 + barWidth;
       addText(bar, barTitle, heading,
-              Anchor::inViewport((x0 - 2 * gap) / W, 0.5 * (y0 + y1) / band), VTK_TEXT_RIGHT,
-              VTK_TEXT_CENTERED);
+              Anchor::inViewport((x0 - 2 * gap - 0.5 * labelWidth) / W, 0.5 * (y0 + y1) / band),
+              VTK_TEXT_RIGHT, VTK_TEXT_CENTERED);
       addColourBar(bar, colours, -top, top, {x0, y0, x1, y1}, style, true);
       // The z axis's labels, as many as fit across (every second, third … counted from 0).
       const AxisTicks across = fittingTicks(

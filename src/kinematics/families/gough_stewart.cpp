@@ -82,8 +82,9 @@ GoughStewartDesign designOf(const DesignInput& input) {
   d.characteristicLength = length != input.numbers.end() ? length->second : mean;
   if (!(d.characteristicLength > 0))
     throw DesignError("characteristic_length",
-                      "must be a length > 0 mm (by default the mean |b_i|, which is 0 here: "
-                      "give it)");
+                      length != input.numbers.end()
+                          ? "must be a length > 0 mm"
+                          : "by default the mean |b_i|, which is 0 here: give a length > 0 mm");
   return d;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <stdexcept>
 #include <unsupported/Eigen/Polynomials>
 
 #include "kinematics/families/prismatic_legs.hpp"
@@ -33,7 +34,9 @@ Vec2 legOffset(const Planar3RprDesign& d, int i, double phiRad) {
 /// For a fixed φ: |p + u_i|² = L_i², less the first, is linear in p, M p = r with rows
 /// 2 (u_i − u_1)ᵀ and r_i = L_i² − L_1² − |u_i|² + |u_1|² (i = 2, 3). Substituted into the
 /// first, with p = adj(M) r / Δ, Δ = det M: F(φ) = |adj(M) r + Δ u_1|² − L_1² Δ², a
-/// trigonometric polynomial of degree 6 (M, r and u_1 are of degree 1 in cos φ, sin φ).
+/// trigonometric polynomial of degree at most 4: M, r and u_1 are of degree 1 in cos φ, sin φ,
+/// and Δ too (det(R β_2, R β_3) does not depend on φ). (Its fourth harmonic cancels as well:
+/// degree 3, the classical degree 6 in tan(φ/2); loci does not rely on that.)
 struct Elimination {
   Mat2 m;
   Vec2 r;
@@ -56,20 +59,21 @@ Elimination eliminate(const Planar3RprDesign& d, const Vec3& squared, double phi
   return e;
 }
 
-/// The coefficients (constant first) of P(t) = (1 + t²)⁶ F(2 atan t): F's Fourier coefficients
-/// from 16 samples (exact for degree 6), and cos kφ (1 + t²)⁶, sin kφ (1 + t²)⁶ the real and
-/// imaginary parts of (1 + it)^{6+k} (1 − it)^{6−k}, since e^{iφ} = (1 + it) / (1 − it).
-Eigen::VectorXd halfAnglePolynomial(const Planar3RprDesign& d, const Vec3& squared) {
-  constexpr int kDegree = 6, kSamples = 16;
-  std::array<double, kDegree + 1> a{}, b{};
-  for (int n = 0; n < kSamples; ++n) {
-    const double phi = 2 * std::numbers::pi * n / kSamples;
-    const double f = eliminate(d, squared, phi).f;
-    for (int k = 0; k <= kDegree; ++k) {
-      a[k] += f * std::cos(k * phi) * (k == 0 ? 1.0 : 2.0) / kSamples;
-      b[k] += f * std::sin(k * phi) * 2.0 / kSamples;
-    }
-  }
+/// F's Fourier coefficients (degree ≤ 4) from 16 samples, exact; `scale`, the largest of the
+/// terms F is the difference of over the samples, against which F ≡ 0 is judged.
+struct Fourier {
+  std::array<double, 5> a{}, b{};
+  double scale = 0;
+};
+
+/// The coefficients (constant first) of P(t) = (1 + t²)⁴ F(2 atan t): cos kφ (1 + t²)⁴ and
+/// sin kφ (1 + t²)⁴ are the real and imaginary parts of (1 + it)^{4+k} (1 − it)^{4−k}, since
+/// e^{iφ} = (1 + it) / (1 − it). (F of degree 3 leaves P the factor 1 + t²: roots ±i, which are
+/// not real, so they are never candidates.)
+Eigen::VectorXd halfAnglePolynomial(const Fourier& f) {
+  constexpr int kDegree = 4;
+  const auto& a = f.a;
+  const auto& b = f.b;
   using Complex = std::complex<double>;
   Eigen::VectorXd p = Eigen::VectorXd::Zero(2 * kDegree + 1);
   for (int k = 0; k <= kDegree; ++k) {
@@ -88,6 +92,25 @@ Eigen::VectorXd halfAnglePolynomial(const Planar3RprDesign& d, const Vec3& squar
       p[static_cast<Eigen::Index>(j)] += a[k] * product[j].real() + b[k] * product[j].imag();
   }
   return p;
+}
+
+Fourier fourierOf(const Planar3RprDesign& d, const Vec3& squared) {
+  constexpr int kDegree = 4, kSamples = 16;
+  Fourier out;
+  for (int n = 0; n < kSamples; ++n) {
+    const double phi = 2 * std::numbers::pi * n / kSamples;
+    const Elimination e = eliminate(d, squared, phi);
+    Mat2 adjugate;
+    adjugate << e.m(1, 1), -e.m(0, 1), -e.m(1, 0), e.m(0, 0);
+    const double delta = e.m.determinant();
+    out.scale = std::max({out.scale, (adjugate * e.r).squaredNorm(), (delta * e.u1).squaredNorm(),
+                          squared[0] * delta * delta});
+    for (int k = 0; k <= kDegree; ++k) {
+      out.a[k] += e.f * std::cos(k * phi) * (k == 0 ? 1.0 : 2.0) / kSamples;
+      out.b[k] += e.f * std::sin(k * phi) * 2.0 / kSamples;
+    }
+  }
+  return out;
 }
 
 /// The angles of P's roots that are real or nearly so (complete: every real root is among
@@ -226,8 +249,9 @@ Planar3RprDesign designOf(const DesignInput& input) {
   d.characteristicLength = length != input.numbers.end() ? length->second : mean;
   if (!(d.characteristicLength > 0))
     throw DesignError("characteristic_length",
-                      "must be a length > 0 mm (by default the mean |b_i|, which is 0 here: "
-                      "give it)");
+                      length != input.numbers.end()
+                          ? "must be a length > 0 mm"
+                          : "by default the mean |b_i|, which is 0 here: give a length > 0 mm");
   return d;
 }
 
@@ -238,7 +262,14 @@ std::vector<Vec3> planar3RprAssemblyModes(const Planar3RprDesign& d, const Vec3&
   const double scale = designScale(d) + lengths.maxCoeff();
   const double tolerance = std::max(1e-9, 1e-13 * scale);
   std::vector<Vec3> starts;  // (x, y, φ in radians)
-  for (const double phi : candidateAngles(halfAnglePolynomial(d, squared))) {
+  const Fourier f = fourierOf(d, squared);
+  double largest = 0;
+  for (int k = 0; k < 5; ++k) largest = std::max({largest, std::abs(f.a[k]), std::abs(f.b[k])});
+  if (largest <= 1e-12 * f.scale)
+    throw std::runtime_error(
+        "these lengths leave the platform a continuum of poses (the design or the lengths are "
+        "singular at every turn): it has no isolated assembly modes");
+  for (const double phi : candidateAngles(halfAnglePolynomial(f))) {
     const Elimination e = eliminate(d, squared, phi);
     const double delta = e.m.determinant();
     if (std::abs(delta) > 1e-9 * e.m.squaredNorm()) {
@@ -246,8 +277,12 @@ std::vector<Vec3> planar3RprAssemblyModes(const Planar3RprDesign& d, const Vec3&
       adjugate << e.m(1, 1), -e.m(0, 1), -e.m(1, 0), e.m(0, 0);
       const Vec2 p = adjugate * e.r / delta;
       starts.emplace_back(p[0], p[1], phi);
-    } else {  // the differences do not fix p: where the first two legs' circles meet
-      for (const Vec2& p : circlesMeet(-e.u1, lengths[0], -legOffset(d, 1, phi), lengths[1]))
+    } else {  // the differences do not fix p: where leg 1's circle meets another's (the one
+              // whose centre is the farther from its centre: concentric circles do not meet)
+      const Vec2 u2 = legOffset(d, 1, phi), u3 = legOffset(d, 2, phi);
+      const bool second = (u2 - e.u1).norm() >= (u3 - e.u1).norm();
+      for (const Vec2& p :
+           circlesMeet(-e.u1, lengths[0], second ? -u2 : -u3, lengths[second ? 1 : 2]))
         starts.emplace_back(p[0], p[1], phi);
     }
   }

@@ -84,7 +84,12 @@ void runMechanismFk(const FkOptions& options, const Mechanism& m, const Parametr
   const std::vector<Quantity> names = m.coordinates(c);
   nlohmann::json list = nlohmann::json::array();
   std::string text;
-  const std::vector<PoseVector> modes = m.assemblyModes(c, lengths);
+  std::vector<PoseVector> modes;
+  try {
+    modes = m.assemblyModes(c, lengths);
+  } catch (const std::runtime_error& e) {  // a continuum of poses for these lengths
+    throw InputError("fk: " + std::string(e.what()));
+  }
   for (std::size_t k = 0; k < modes.size(); ++k) {
     const MechanismPoseAnalysis a = analyseMechanismPose(m, c, modes[k]);
     nlohmann::json coordinates = nlohmann::json::object();

@@ -10,7 +10,8 @@
 /// det C = 0 (an actuator loses a freedom), type II where det D_ω = 0 (the platform gains one).
 /// For a prismatic leg from base point a_i to platform point b_i, differentiating
 /// L_i² = |s_i|², s_i = p + R b_i − a_i, gives C = diag(2 L_i) and row i of D_ω
-/// 2 [s_iᵀ, (c_i × s_i)ᵀ] with c_i = R b_i: 2 L_i times the leg's line in Plücker coordinates.
+/// 2 [s_iᵀ, (c_i × s_i)ᵀ] with c_i = R b_i: 2 L_i times the leg's line in Plücker coordinates
+/// (its moment about p).
 #pragma once
 
 #include <Eigen/Core>

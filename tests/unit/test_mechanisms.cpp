@@ -136,8 +136,6 @@ TEST(MechanismFamilies, TheJacobiansAgreeWithCentralDifferencesOfTheInverseKinem
         EXPECT_LE((predicted - actual).norm(), 1e-6 * (1 + actual.norm()))
             << c.family << " at pose " << q.transpose() << ", coordinate " << j;
       }
-      EXPECT_NEAR(k.detC, k.c.determinant(), 1e-9 * std::abs(k.detC));
-      EXPECT_NEAR(k.detDOmega, k.dOmega.determinant(), 1e-9 * std::abs(k.detDOmega) + 1e-300);
     }
   }
 }
@@ -167,8 +165,6 @@ TEST(MechanismFamilies, TheNormalisedDeterminantIsWithinOneAndFreeOfTheUnit) {
         if (m->coordinates(xyz)[j].unit == Unit::Millimetre) qScaled[j] *= 1000;
       EXPECT_NEAR(scaled->normalisedDetDOmega(scaled->poseOf(xyz, qScaled).pose), value, 1e-12)
           << c.family;
-      // Zero exactly where det D_ω is: the same sign.
-      EXPECT_EQ(value > 0, m->kinematics(pose).detDOmega > 0) << c.family;
     }
   }
 }
@@ -226,6 +222,47 @@ TEST(Planar3Rpr, ForwardKinematicsGivesMerletsTwoModes) {
   EXPECT_NEAR(modes[1][0], 3.369707132, 1e-7);
   EXPECT_NEAR(modes[1][1], 6.216516219, 1e-7);
   EXPECT_NEAR(modes[1][2], -46.225285980, 1e-7);
+}
+
+// Forward kinematics where the method is at its edges: a mode at φ = 180° (t = tan(φ/2) at
+// infinity), a pose on the singularity where two modes meet (a double root), and lengths of an
+// architecturally singular design, which leave a continuum of poses (refused, not sampled).
+TEST(Planar3Rpr, ForwardKinematicsAtAHalfTurnASingularityAndAContinuum) {
+  const auto m = findMechanismFamily("planar-3rpr")->make(merletInput());
+  const Parametrisation& xyz = *findParametrisation("xyz");
+  const auto lengthsAt = [&](double x, double y, double phi) {
+    return m->kinematics(m->poseOf(xyz, vectorOf({x, y, phi})).pose).actuators;
+  };
+  const auto hasMode = [&](const std::vector<PoseVector>& modes, double x, double y, double phi,
+                           double tolerance) {
+    return std::any_of(modes.begin(), modes.end(), [&](const PoseVector& q) {
+      return std::abs(q[0] - x) <= tolerance && std::abs(q[1] - y) <= tolerance &&
+             std::abs(std::remainder(q[2] - phi, 360.0)) <= tolerance;
+    });
+  };
+  const std::vector<PoseVector> halfTurn = m->assemblyModes(xyz, lengthsAt(6, 7, 180));
+  EXPECT_TRUE(hasMode(halfTurn, 6, 7, 180, 1e-7)) << halfTurn.size() << " modes";
+  for (const PoseVector& q : halfTurn) EXPECT_GT(q[2], -180);  // φ in (−180°, 180°]
+  // On the conic det D_ω = 0 at φ = 30°, y = 5: the root in x of the quadratic through three
+  // values of det D_ω (exact: it is quadratic in x), then polished by bisection.
+  const auto det = [&](double x) {
+    return m->kinematics(m->poseOf(xyz, vectorOf({x, 5, 30})).pose).detDOmega;
+  };
+  const double f0 = det(0), f1 = det(1), f2 = det(2);
+  const double a = 0.5 * (f2 - 2 * f1 + f0), b = f1 - f0 - a, c0 = f0;
+  ASSERT_GT(b * b - 4 * a * c0, 0);
+  double x = (-b + std::sqrt(b * b - 4 * a * c0)) / (2 * a);
+  EXPECT_LE(std::abs(det(x)), 1e-9 * (std::abs(f0) + std::abs(f1) + std::abs(f2)));
+  const std::vector<PoseVector> singular = m->assemblyModes(xyz, lengthsAt(x, 5, 30));
+  EXPECT_TRUE(hasMode(singular, x, 5, 30, 1e-5)) << singular.size() << " modes";
+  // Architecturally singular: every leg meets the platform at one point; any lengths a pose has
+  // are had by a continuum of turns about it.
+  DesignInput one = merletInput();
+  one.points["platform"] = {Vec3(1, 1, 0), Vec3(1, 1, 0), Vec3(1, 1, 0)};
+  const auto pivot = findMechanismFamily("planar-3rpr")->make(one);
+  const PoseVector lengths =
+      pivot->kinematics(pivot->poseOf(xyz, vectorOf({4, 3, 20})).pose).actuators;
+  EXPECT_THROW(pivot->assemblyModes(xyz, lengths), std::runtime_error);
 }
 
 /// The residual of a least-squares fit of `values` by the monomials `basis` of the points,

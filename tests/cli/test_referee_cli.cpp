@@ -298,6 +298,20 @@ TEST(RefereeSixPanels, TwoColumnsColourBarUnderAndSharedTicks) {
   EXPECT_EQ(attribute("y2"), 0) << tag;
   EXPECT_GT(attribute("x2") - attribute("x1"), 250) << tag;
   EXPECT_EQ(all.find("<linearGradient ", at + 1), std::string::npos) << "a second colour bar";
+  // Its ramp runs from the cool end at the left (offset 0, −2 × 10¹⁶ mm⁶) to the warm end at the
+  // right (offset 1): the first stop blue, the last red.
+  const std::size_t end = all.find("</linearGradient>", at);
+  const std::size_t first = all.find("stop-color=\"#", at), last = all.rfind("stop-color=\"#", end);
+  ASSERT_LT(first, end);
+  const auto rgb = [&](std::size_t k) {
+    const std::string hex = all.substr(k + 13, 6);
+    return std::array<int, 3>{std::stoi(hex.substr(0, 2), nullptr, 16),
+                              std::stoi(hex.substr(2, 2), nullptr, 16),
+                              std::stoi(hex.substr(4, 2), nullptr, 16)};
+  };
+  EXPECT_GT(rgb(first)[2], rgb(first)[0] + 80) << all.substr(first, 22);
+  EXPECT_GT(rgb(last)[0], rgb(last)[2] + 80) << all.substr(last, 22);
+  EXPECT_NE(all.find("<stop offset=\"0\" ", at), std::string::npos);
   // The odd ranges: θ₃ over [0°, 1440°] in two contour panels and two 3D boxes, one step for
   // all: the same labels of θ₃ wherever it is labelled (each a multiple of the one step).
   const std::vector<SvgText> odd = svgTexts(dir / "four_panels_odd_ranges.svg");

@@ -442,11 +442,12 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     const double width = std::min(widest + 3 * gap, 0.45 * W);
     const PlotGeometry besideKey = layoutPlot(p, scene.equalAspect, W - width, H,
                                               headingBand + 2 * gap, outset, style, nullptr);
-    // Only a column that fits between the frame's top and the panel's bottom.
+    // Only a column that fits between the frame's top and the panel's bottom, with room for
+    // marks over the frame's top edge, which the layout passes may move it down by.
     const double columnHeight =
         keyHeight(flowKey(entries, label, width - 3 * gap, 3 * gap).size(), labelHeight);
     if (std::min(besideKey.bw, besideKey.bh) > 1.1 * std::min(overKey.bw, overKey.bh) &&
-        columnHeight <= besideKey.by0 + besideKey.bh - gap)
+        columnHeight <= besideKey.by0 + besideKey.bh - 4 * gap)
       column = width;
   }
   std::vector<bool> flowedFrom;  // the ink decision the key was flowed from

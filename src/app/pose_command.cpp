@@ -210,8 +210,8 @@ SubcommandRun poseCommand(CLI::App& command) {
                    "The pose's coordinates: for the paper's family three angles in degrees, "
                    "θ1 θ2 θ3 (r1 r2 r3 for rotvec), or, for one pose a line, - (standard input) "
                    "or a file of lines θ1,θ2,θ3; for a design of another family (--manipulator) "
-                   "its own, in mm and degrees: x y phi (planar-3rpr), x y z θ1 θ2 θ3 "
-                   "(gough-stewart)")
+                   "its own, in mm and degrees: x y phi (planar-3rpr), x y z and --convention's "
+                   "three angles (gough-stewart); - or a file of such lines too")
       ->required()
       ->expected(1, -1);  // counted by loci, which says how many it wants
   std::string conventionNames;

@@ -69,22 +69,8 @@ class GoughStewart final : public Mechanism {
 
 GoughStewartDesign designOf(const DesignInput& input) {
   GoughStewartDesign d{};
-  for (const auto& [key, points] : {std::pair{"base", &d.base}, {"platform", &d.platform}}) {
-    const auto it = input.points.find(key);
-    if (it == input.points.end()) throw DesignError(key, std::string("needs `") + key + "`");
-    if (it->second.size() != 6)
-      throw DesignError(key, std::string("`") + key + "` has 6 points of 3 coordinates (mm)");
-    for (int i = 0; i < 6; ++i) (*points)[i] = it->second[i];
-  }
-  double mean = 0;
-  for (const Vec3& b : d.platform) mean += b.norm() / 6;
-  const auto length = input.numbers.find("characteristic_length");
-  d.characteristicLength = length != input.numbers.end() ? length->second : mean;
-  if (!(d.characteristicLength > 0))
-    throw DesignError("characteristic_length",
-                      length != input.numbers.end()
-                          ? "must be a length > 0 mm"
-                          : "by default the mean |b_i|, which is 0 here: give a length > 0 mm");
+  legPointsOf(input, d.base, d.platform, 3);
+  d.characteristicLength = characteristicLengthOf(input, d.platform);
   return d;
 }
 
@@ -100,9 +86,7 @@ MechanismFamily goughStewartFamily() {
           "b_i (platform); its pose (x, y, z) and three angles",
           {{"base", 6, 3, true, "a_1 … a_6 in the base frame (mm)"},
            {"platform", 6, 3, true, "b_1 … b_6 in the platform frame (mm)"},
-           {"characteristic_length", 0, 0, false,
-            "the length (mm) that makes positions and turns commensurate in "
-            "det_D_omega_normalised; by default the mean |b_i|"}},
+           characteristicLengthKey()},
           {false, false, false},
           nullptr,
           [](const DesignInput& input) { return makeGoughStewart(designOf(input)); }};

@@ -236,22 +236,8 @@ class Planar3Rpr final : public Mechanism {
 
 Planar3RprDesign designOf(const DesignInput& input) {
   Planar3RprDesign d{};
-  for (const auto& [key, points] : {std::pair{"base", &d.base}, {"platform", &d.platform}}) {
-    const auto it = input.points.find(key);
-    if (it == input.points.end()) throw DesignError(key, std::string("needs `") + key + "`");
-    if (it->second.size() != 3)
-      throw DesignError(key, std::string("`") + key + "` has 3 points of 2 coordinates (mm)");
-    for (int i = 0; i < 3; ++i) (*points)[i] = Vec3(it->second[i][0], it->second[i][1], 0);
-  }
-  double mean = 0;
-  for (const Vec3& b : d.platform) mean += b.norm() / 3;
-  const auto length = input.numbers.find("characteristic_length");
-  d.characteristicLength = length != input.numbers.end() ? length->second : mean;
-  if (!(d.characteristicLength > 0))
-    throw DesignError("characteristic_length",
-                      length != input.numbers.end()
-                          ? "must be a length > 0 mm"
-                          : "by default the mean |b_i|, which is 0 here: give a length > 0 mm");
+  legPointsOf(input, d.base, d.platform, 2);
+  d.characteristicLength = characteristicLengthOf(input, d.platform);
   return d;
 }
 
@@ -317,9 +303,7 @@ MechanismFamily planar3RprFamily() {
           "at a_i (base) and b_i (platform); its pose (x, y, phi)",
           {{"base", 3, 2, true, "a_1, a_2, a_3 in the base frame (mm)"},
            {"platform", 3, 2, true, "b_1, b_2, b_3 in the platform frame (mm)"},
-           {"characteristic_length", 0, 0, false,
-            "the length (mm) that makes positions and turns commensurate in "
-            "det_D_omega_normalised; by default the mean |b_i|"}},
+           characteristicLengthKey()},
           {true, false, false},
           nullptr,
           [](const DesignInput& input) { return makePlanar3Rpr(designOf(input)); }};

@@ -3,8 +3,10 @@
 /// inverse kinematics and Jacobians every prismatic family shares (mechanism.hpp's convention).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <span>
+#include <string>
 
 #include "kinematics/mechanism.hpp"
 
@@ -52,6 +54,46 @@ inline double hadamardRatio(const SquareMatrix& dOmega, int positions, double le
   double bound = 1;
   for (int i = 0; i < scaled.rows(); ++i) bound *= scaled.row(i).norm();
   return bound > 0 ? scaled.determinant() / bound : 0.0;
+}
+
+/// The rows `base` and `platform` of a file's values into `base`, `platform` (N points each,
+/// `dimension` coordinates: 3, or 2 for a planar family, whose z is 0); DesignError naming the
+/// key that is missing or of another size.
+template <std::size_t N>
+void legPointsOf(const DesignInput& input, std::array<Vec3, N>& base, std::array<Vec3, N>& platform,
+                 int dimension) {
+  for (const auto& [key, points] : {std::pair{"base", &base}, {"platform", &platform}}) {
+    const auto it = input.points.find(key);
+    if (it == input.points.end()) throw DesignError(key, std::string("needs `") + key + "`");
+    if (it->second.size() != N)
+      throw DesignError(key, std::string("`") + key + "` has " + std::to_string(N) + " points of " +
+                                 std::to_string(dimension) + " coordinates (mm)");
+    for (std::size_t i = 0; i < N; ++i) {
+      (*points)[i] = it->second[i];
+      if (dimension == 2) (*points)[i][2] = 0;
+    }
+  }
+}
+
+/// The file's `characteristic_length`, or the mean |b_i|; DesignError unless > 0 mm.
+inline double characteristicLengthOf(const DesignInput& input, std::span<const Vec3> platform) {
+  double mean = 0;
+  for (const Vec3& b : platform) mean += b.norm() / static_cast<double>(platform.size());
+  const auto given = input.numbers.find("characteristic_length");
+  const double length = given != input.numbers.end() ? given->second : mean;
+  if (!(length > 0))
+    throw DesignError("characteristic_length",
+                      given != input.numbers.end()
+                          ? "must be a length > 0 mm"
+                          : "by default the mean |b_i|, which is 0 here: give a length > 0 mm");
+  return length;
+}
+
+/// The prismatic families' key `characteristic_length`, as manipulator files read it.
+inline DesignKey characteristicLengthKey() {
+  return {"characteristic_length", 0, 0, false,
+          "the length (mm) that makes positions and turns commensurate in "
+          "det_D_omega_normalised; by default the mean |b_i|"};
 }
 
 }  // namespace loci

@@ -124,9 +124,10 @@ DesignFile readDesign(const toml::table& root, TomlDiagnostics& diagnostics) {
   const MechanismFamily* family = familyOf(root, diagnostics);
   if (family == nullptr) diagnostics.throwIfAny();
   for (const auto& [key, value] : root) {
-    const bool known = key.str() == kMechanismKey ||
-                       std::any_of(family->keys.begin(), family->keys.end(),
-                                   [&](const DesignKey& k) { return k.name == key.str(); });
+    const std::string_view name = key.str();  // a lambda may not capture a structured binding
+    const bool known =
+        name == kMechanismKey || std::any_of(family->keys.begin(), family->keys.end(),
+                                             [&](const DesignKey& k) { return k.name == name; });
     if (!known)
       diagnostics.error(key.source(), "unknown key '" + std::string(key.str()) + "' (a " +
                                           std::string(family->name) + " file has only " +

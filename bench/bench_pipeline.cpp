@@ -21,6 +21,7 @@
 #include "fields/sampling.hpp"
 #include "io/scene_file.hpp"
 #include "kinematics/clearance.hpp"
+#include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/forward_position.hpp"
 #include "kinematics/mechanism.hpp"
 #include "kinematics/path.hpp"
@@ -54,7 +55,7 @@ void BM_SampleDetDCube(benchmark::State& state) {
   std::vector<double> out(static_cast<std::size_t>(state.range(0)) * state.range(0) *
                           state.range(0));  // allocated once: the sampling is measured
   Volume cube;
-  cube.stepDeg.fill(step);
+  cube.step.fill(step);
   for (auto _ : state) {
     sampleVolume(m, defaultParametrisation(), cube, Field::DetD, out);
     benchmark::DoNotOptimize(out.data());
@@ -69,7 +70,7 @@ void BM_SampleDetDOmegaCube(benchmark::State& state) {
   std::vector<double> out(static_cast<std::size_t>(state.range(0)) * state.range(0) *
                           state.range(0));
   Volume cube;
-  cube.stepDeg.fill(step);
+  cube.step.fill(step);
   for (auto _ : state) {
     sampleVolume(paperManipulator(), defaultParametrisation(), cube, Field::DetDOmega, out);
     benchmark::DoNotOptimize(out.data());
@@ -82,14 +83,15 @@ BENCHMARK(BM_SampleDetDOmegaCube)->Arg(181)->Unit(benchmark::kMillisecond)->UseR
 // onto the exact surface, with its quaternion and lengths.
 void BM_LevelSurfaceCube(benchmark::State& state) {
   Volume cube;
-  cube.stepDeg.fill(360.0 / static_cast<double>(state.range(0) - 1));
+  cube.step.fill(360.0 / static_cast<double>(state.range(0) - 1));
   const std::array fields{Field::DetDOmega};
   const SampledVolume sampled =
       sampleVolume(paperManipulator(), defaultParametrisation(), cube, fields);
+  const std::unique_ptr<Mechanism> paper = makeSpherical3Ups(paperManipulator());
   vtkIdType vertices = 0;
   for (auto _ : state) {
     vtkSmartPointer<vtkPolyData> surface =
-        levelSurface(sampled, paperManipulator(), defaultParametrisation(), 0.0);
+        levelSurface(sampled, *paper, defaultParametrisation(), 0.0);
     vertices = surface->GetNumberOfPoints();
   }
   state.counters["vertices"] = static_cast<double>(vertices);
@@ -222,7 +224,7 @@ void BM_ContourAndRefine(benchmark::State& state, const char* name) {
   const Field field = scene.panels.back().fields[0];
   const std::vector<double> levels = scene.panels.back().numbers("levels", {0.0});
   for (auto _ : state)
-    benchmark::DoNotOptimize(levelCurves(figure.plane(), figure.fields, scene.manipulator,
+    benchmark::DoNotOptimize(levelCurves(figure.plane(), figure.fields, *scene.mechanism,
                                          *scene.parametrisation, field, levels));
 }
 BENCHMARK_CAPTURE(BM_ContourAndRefine, fig02, "fig02")->Unit(benchmark::kMillisecond);

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/inverse_position.hpp"
 #include "kinematics/jacobians.hpp"
 #include "kinematics/singularity.hpp"
@@ -16,11 +17,31 @@ namespace {
 constexpr LevelResidual kDeterminantResidual{true, 1e-12};
 constexpr LevelResidual kLengthResidual{false, 1e-9};
 
+/// The row of leg length L_i (i = 1 … 6).
+template <int leg>
+constexpr FieldDescriptor lengthRow(Field id, std::string_view name, std::string_view label,
+                                    std::string_view meaning) {
+  return {id,
+          name,
+          label,
+          "mm",
+          meaning,
+          false,
+          true,
+          leg,
+          [](const SampleQuantities& q) { return q.lengths[leg - 1]; },
+          [](const SampleQuantities&, const SampleGradients& g) -> Vec3 {
+            return g.lengths.row(leg - 1).transpose();
+          },
+          kLengthResidual,
+          std::nullopt};
+}
+
 constexpr std::array kFieldTable{
     FieldDescriptor{Field::DetD, "det_D", "det D", "mm⁶",
                     "det D (eq. 9): zero where the manipulator or the parametrisation is "
                     "singular; det D = det E · det D_ω.",
-                    true, false, [](const SampleQuantities& q) { return q.detE * q.detDOmega; },
+                    true, false, 0, [](const SampleQuantities& q) { return q.detE * q.detDOmega; },
                     [](const SampleQuantities& q, const SampleGradients& g) -> Vec3 {
                       return q.detE * g.detDOmega + q.detDOmega * g.detE;
                     },
@@ -28,44 +49,46 @@ constexpr std::array kFieldTable{
     FieldDescriptor{Field::DetDOmega, "det_D_omega", "det D_{ω}", "mm⁶",
                     "det D_ω, the manipulator's own: zero exactly where it is singular (type II), "
                     "the same in every parametrisation.",
-                    true, false, [](const SampleQuantities& q) { return q.detDOmega; },
+                    true, false, 0, [](const SampleQuantities& q) { return q.detDOmega; },
                     [](const SampleQuantities&, const SampleGradients& g) { return g.detDOmega; },
                     kDeterminantResidual, std::nullopt},
     FieldDescriptor{Field::DetE, "det_E", "det E", "",
                     "det E, the parametrisation's own (ω = E q̇): cos θ2 for xyz and zyx.", true,
-                    false, [](const SampleQuantities& q) { return q.detE; },
+                    false, 0, [](const SampleQuantities& q) { return q.detE; },
                     [](const SampleQuantities&, const SampleGradients& g) { return g.detE; },
                     kDeterminantResidual, std::nullopt},
-    FieldDescriptor{Field::L1, "L1", "L_{1}", "mm", "The length of actuator 1 (eq. 1–5).", false,
-                    true, [](const SampleQuantities& q) { return q.lengths[0]; },
-                    [](const SampleQuantities&, const SampleGradients& g) -> Vec3 {
-                      return g.lengths.row(0).transpose();
-                    },
-                    kLengthResidual, std::nullopt},
-    FieldDescriptor{Field::L2, "L2", "L_{2}", "mm", "The length of actuator 2 (eq. 1–5).", false,
-                    true, [](const SampleQuantities& q) { return q.lengths[1]; },
-                    [](const SampleQuantities&, const SampleGradients& g) -> Vec3 {
-                      return g.lengths.row(1).transpose();
-                    },
-                    kLengthResidual, std::nullopt},
-    FieldDescriptor{Field::L3, "L3", "L_{3}", "mm", "The length of actuator 3 (eq. 1–5).", false,
-                    true, [](const SampleQuantities& q) { return q.lengths[2]; },
-                    [](const SampleQuantities&, const SampleGradients& g) -> Vec3 {
-                      return g.lengths.row(2).transpose();
-                    },
-                    kLengthResidual, std::nullopt},
+    lengthRow<1>(Field::L1, "L1", "L_{1}", "The length of actuator 1 (eq. 1–5)."),
+    lengthRow<2>(Field::L2, "L2", "L_{2}", "The length of actuator 2 (eq. 1–5)."),
+    lengthRow<3>(Field::L3, "L3", "L_{3}", "The length of actuator 3 (eq. 1–5)."),
     FieldDescriptor{
         Field::DetDOmegaNormalised, "det_D_omega_normalised", "det D_{ω} / Π 2|A_{i}||B_{i}|", "",
         "det D_ω / Π 2|A_i||B_i|, within [−1, 1] by Hadamard's inequality: designs of "
-        "any size on one scale.",
-        true, false,
-        [](const SampleQuantities& q) {
-          return q.detDOmegaScale > 0 ? q.detDOmega / q.detDOmegaScale : 0.0;
-        },
+        "any size on one scale (other families: over Hadamard's bound with the position "
+        "columns scaled by the characteristic length).",
+        true, false, 0, [](const SampleQuantities& q) { return q.normalisedDetDOmega; },
         [](const SampleQuantities& q, const SampleGradients& g) -> Vec3 {
           return q.detDOmegaScale > 0 ? Vec3(g.detDOmega / q.detDOmegaScale) : Vec3::Zero();
         },
         kDeterminantResidual, std::nullopt},
+    FieldDescriptor{Field::DetC, "det_C", "det C", "mm³",
+                    "det C = Π 2 L_i, the actuators' side: zero where a leg has no length "
+                    "(type I).",
+                    true, true, 0, [](const SampleQuantities& q) { return q.detC; },
+                    [](const SampleQuantities& q, const SampleGradients& g) -> Vec3 {
+                      // ∂(Π 2 L_i) = Σ_i (Π_{k≠i} 2 L_k) 2 ∂L_i, the paper's three legs.
+                      Vec3 d = Vec3::Zero();
+                      for (int i = 0; i < 3; ++i) {
+                        double others = 2;
+                        for (int k = 0; k < 3; ++k)
+                          if (k != i) others *= 2 * q.lengths[k];
+                        d += others * g.lengths.row(i).transpose();
+                      }
+                      return d;
+                    },
+                    kDeterminantResidual, std::nullopt},
+    lengthRow<4>(Field::L4, "L4", "L_{4}", "The length of actuator 4 (six-legged families)."),
+    lengthRow<5>(Field::L5, "L5", "L_{5}", "The length of actuator 5 (six-legged families)."),
+    lengthRow<6>(Field::L6, "L6", "L_{6}", "The length of actuator 6 (six-legged families)."),
 };
 
 constexpr bool tableIsInEnumOrder() {
@@ -101,8 +124,14 @@ std::string fieldNames() {
 SampleQuantities poseQuantities(const Manipulator& m, const Parametrisation& c,
                                 const Vec3& coordinatesDeg) {
   const Orientation o = orientation(c, radians(coordinatesDeg));
-  return {jacobianDOmega(m, o.rotation).determinant(), angularVelocityMap(o).determinant(),
-          actuatorLengths(m, o.rotation), detDOmegaBound(m)};
+  SampleQuantities q;
+  q.detDOmega = jacobianDOmega(m, o.rotation).determinant();
+  q.detE = angularVelocityMap(o).determinant();
+  q.lengths.head<3>() = actuatorLengths(m, o.rotation);
+  q.detDOmegaScale = detDOmegaBound(m);
+  q.normalisedDetDOmega = q.detDOmegaScale > 0 ? q.detDOmega / q.detDOmegaScale : 0.0;
+  q.detC = determinantC(q.lengths.head<3>());
+  return q;
 }
 
 FieldValueAndGradient fieldValueAndGradient(Field field, const Manipulator& m,
@@ -111,9 +140,15 @@ FieldValueAndGradient fieldValueAndGradient(Field field, const Manipulator& m,
   const Orientation o = orientation(c, q);
   const DetDOmegaAndGradient detDOmega = detDOmegaAndGradient(m, o);
   const Parametrisation::DetEAndGradient detE = c.detEAndGradient(q);
-  const SampleQuantities quantities{detDOmega.value, detE.value, actuatorLengths(m, o.rotation),
-                                    detDOmegaBound(m)};
-  SampleGradients gradients{detDOmega.gradient, detE.gradient, Mat3::Zero()};
+  SampleQuantities quantities;
+  quantities.detDOmega = detDOmega.value;
+  quantities.detE = detE.value;
+  quantities.lengths.head<3>() = actuatorLengths(m, o.rotation);
+  quantities.detDOmegaScale = detDOmegaBound(m);
+  quantities.normalisedDetDOmega =
+      quantities.detDOmegaScale > 0 ? quantities.detDOmega / quantities.detDOmegaScale : 0.0;
+  quantities.detC = determinantC(quantities.lengths.head<3>());
+  SampleGradients gradients{detDOmega.gradient, detE.gradient};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       gradients.lengths(i, j) =  // eq. 3; L_i = 0 (type I) has no gradient: none drawn
@@ -127,6 +162,78 @@ FieldValueAndGradient fieldValueAndGradient(Field field, const Manipulator& m,
 double evaluateField(Field field, const Manipulator& m, const Parametrisation& c,
                      const Vec3& coordinatesDeg) {
   return describe(field).value(poseQuantities(m, c, coordinatesDeg));
+}
+
+bool hasField(const Mechanism& mechanism, Field field) {
+  const int leg = describe(field).leg;
+  return leg <= static_cast<int>(mechanism.actuators().size());
+}
+
+int sampledFieldCount(const Mechanism& mechanism) {
+  int n = 0;
+  for (const FieldDescriptor& d : kFieldTable) n += hasField(mechanism, d.id);
+  return n;
+}
+
+std::string fieldNamesOf(const Mechanism& mechanism) {
+  std::string names;
+  for (const FieldDescriptor& d : kFieldTable)
+    if (hasField(mechanism, d.id)) names += (names.empty() ? "" : ", ") + std::string(d.name);
+  return names;
+}
+
+std::string fieldUnit(Field field, const Mechanism& mechanism) {
+  switch (field) {
+    case Field::DetD:
+    case Field::DetDOmega:
+      return std::string(mechanism.detDOmegaUnit());
+    case Field::DetC:
+      return std::string(mechanism.detCUnit());
+    default:
+      return std::string(describe(field).unit);
+  }
+}
+
+std::string fieldLabel(Field field, const Mechanism& mechanism) {
+  if (field == Field::DetDOmegaNormalised && paperDesignOf(mechanism) == nullptr)
+    return "det D_{ω}, normalised";
+  return std::string(describe(field).label);
+}
+
+SampleQuantities poseQuantities(const Mechanism& mechanism, const Parametrisation& c,
+                                std::span<const double> coordinates) {
+  if (const Manipulator* m = paperDesignOf(mechanism))
+    return poseQuantities(*m, c, Vec3(coordinates[0], coordinates[1], coordinates[2]));
+  const int dof = mechanism.dof();
+  const int legs = static_cast<int>(mechanism.actuators().size());
+  SampleQuantities q;
+  PoseBatchOutputs out{&q.detDOmega, &q.normalisedDetDOmega, &q.detC, &q.detE, {}};
+  for (int leg = 0; leg < legs; ++leg) out.actuators[leg] = &q.lengths[leg];
+  const PoseVector first = PoseVector::Map(coordinates.data(), dof);
+  mechanism.evaluateRow(c, first, 0, std::span<const double>(&coordinates[0], 1), out);
+  return q;
+}
+
+double evaluateField(Field field, const Mechanism& mechanism, const Parametrisation& c,
+                     std::span<const double> coordinates) {
+  return describe(field).value(poseQuantities(mechanism, c, coordinates));
+}
+
+PlaneValueAndGradient planeValueAndGradient(Field field, const Mechanism& mechanism,
+                                            const Parametrisation& c, const Plane& plane, double u,
+                                            double v) {
+  if (const Manipulator* m = paperDesignOf(mechanism)) {
+    const FieldValueAndGradient g = fieldValueAndGradient(field, *m, c, plane.angles(u, v));
+    return {g.value, Eigen::Vector2d(g.gradient[plane.uAxis()], g.gradient[plane.vAxis()])};
+  }
+  const auto at = [&](double a, double b) {
+    const std::array<double, kMaxDof> q = plane.coordinates(a, b);
+    return evaluateField(field, mechanism, c,
+                         std::span<const double>(q.data(), plane.coordinateCount));
+  };
+  const double hu = 1e-5 * plane.uSpacing(), hv = 1e-5 * plane.vSpacing();
+  return {at(u, v), Eigen::Vector2d((at(u + hu, v) - at(u - hu, v)) / (2 * hu),
+                                    (at(u, v + hv) - at(u, v - hv)) / (2 * hv))};
 }
 
 }  // namespace loci

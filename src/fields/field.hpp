@@ -1,5 +1,5 @@
 /// @file field.hpp
-/// @brief The scalar fields loci samples over domains of orientation coordinates, in one
+/// @brief The scalar fields loci samples over domains of pose coordinates, in one
 /// descriptor table: id, name, label, unit, how each is evaluated, and how exactly its level
 /// sets are refined. The scene schema, the figures' labels, the sampler, the .vti array names and
 /// the messages all read it.
@@ -10,7 +10,9 @@
 #include <span>
 #include <string_view>
 
+#include "fields/plane.hpp"
 #include "kinematics/manipulator.hpp"
+#include "kinematics/mechanism.hpp"
 #include "kinematics/parametrisation.hpp"
 #include "kinematics/types.hpp"
 
@@ -18,22 +20,28 @@ namespace loci {
 
 /// The fields, in the order of the descriptor table (their index is the `field` id in .vtp
 /// files; new fields go last).
-enum class Field { DetD, DetDOmega, DetE, L1, L2, L3, DetDOmegaNormalised };
+enum class Field { DetD, DetDOmega, DetE, L1, L2, L3, DetDOmegaNormalised, DetC, L4, L5, L6 };
+
+/// Lengths of up to six legs.
+using LegLengths = Eigen::Matrix<double, kMaxDof, 1>;
 
 /// What every sample computes, once; each field is a function of it. The fast sampler and the
 /// per-pose path (evaluateField) both fill every member.
 struct SampleQuantities {
-  double detDOmega = 0;         ///< det D_ω (mm⁶), the manipulator's own
-  double detE = 0;              ///< det E, the parametrisation's own
-  Vec3 lengths = Vec3::Zero();  ///< L_i (mm), filled only when a wanted field uses them
-  double detDOmegaScale = 1;    ///< detDOmegaBound(m), Hadamard's bound on |det D_ω| (mm⁶)
+  double detDOmega = 0;  ///< det D_ω (mm⁶ for the paper's), the mechanism's own
+  double detE = 0;       ///< det E, the parametrisation's own
+  LegLengths lengths = LegLengths::Zero();  ///< L_i (mm), filled when a wanted field uses them
+  double detDOmegaScale = 1;  ///< the paper's family: detDOmegaBound(m), Hadamard's bound (mm⁶)
+  double normalisedDetDOmega = 0;  ///< det D_ω over its family's bound, in [−1, 1]
+  double detC = 0;                 ///< det C, filled with the lengths
 };
 
 /// The gradients, in the coordinates q (per radian), of what SampleQuantities holds.
 struct SampleGradients {
   Vec3 detDOmega = Vec3::Zero();
   Vec3 detE = Vec3::Zero();
-  Mat3 lengths = Mat3::Zero();  ///< row i: ∂L_i / ∂q
+  Eigen::Matrix<double, kMaxDof, 3> lengths =
+      Eigen::Matrix<double, kMaxDof, 3>::Zero();  ///< row i: ∂L_i / ∂q
 };
 
 /// How exactly the vertices of a level set are refined: |f − level| ≤ tolerance, with the
@@ -47,10 +55,11 @@ struct FieldDescriptor {
   Field id;
   std::string_view name;     ///< in scene and data files: `det_D_omega`
   std::string_view label;    ///< in figures (markup, figure/markup.hpp): det D_{ω}, L_{1}
-  std::string_view unit;     ///< mm⁶, mm, or "" for pure numbers
+  std::string_view unit;     ///< the paper's family's: mm⁶, mm³, mm, or "" (fieldUnit: any)
   std::string_view meaning;  ///< one sentence, for the schema
   bool signedAboutZero;      ///< a determinant: zero is where something is singular
-  bool usesLengths;          ///< needs SampleQuantities::lengths
+  bool usesLengths;          ///< needs SampleQuantities::lengths (and detC)
+  int leg;                   ///< for a length L_i, i (1 to 6): a family with fewer has none; else 0
   double (*value)(const SampleQuantities&);
   /// ∂ field / ∂q (per radian), by the product rule from the quantities and their gradients.
   Vec3 (*gradient)(const SampleQuantities&, const SampleGradients&);
@@ -69,8 +78,9 @@ inline const FieldDescriptor& describe(Field f) {
 
 /// Every field, in table order.
 inline constexpr std::array kAllFields{
-    Field::DetD, Field::DetDOmega,          Field::DetE, Field::L1, Field::L2,
-    Field::L3,   Field::DetDOmegaNormalised};
+    Field::DetD, Field::DetDOmega,           Field::DetE, Field::L1, Field::L2,
+    Field::L3,   Field::DetDOmegaNormalised, Field::DetC, Field::L4, Field::L5,
+    Field::L6};
 
 inline std::string_view fieldName(Field f) {
   return describe(f).name;
@@ -80,6 +90,20 @@ std::optional<Field> fieldFromName(std::string_view name);
 /// Every field name, comma-separated, for messages.
 std::string fieldNames();
 
+/// Whether a design of `mechanism`'s family has the field (L4 … L6 only with six legs).
+bool hasField(const Mechanism& mechanism, Field field);
+
+/// How many fields a design has: how many a plane of it samples.
+int sampledFieldCount(const Mechanism& mechanism);
+
+/// The fields a design has, their names comma-separated, for messages.
+std::string fieldNamesOf(const Mechanism& mechanism);
+
+/// The field's unit for a design of `mechanism`'s family ("mm⁹" for a hexapod's det D_ω), and
+/// its label in figures (the paper's family's normalisation is its own).
+std::string fieldUnit(Field field, const Mechanism& mechanism);
+std::string fieldLabel(Field field, const Mechanism& mechanism);
+
 /// The quantities of every field at coordinates q (degrees), by the per-pose kinematics.
 SampleQuantities poseQuantities(const Manipulator& m, const Parametrisation& c,
                                 const Vec3& coordinatesDeg);
@@ -87,6 +111,13 @@ SampleQuantities poseQuantities(const Manipulator& m, const Parametrisation& c,
 /// The value of `field` at coordinates q (degrees), by the per-pose kinematics.
 double evaluateField(Field field, const Manipulator& m, const Parametrisation& c,
                      const Vec3& coordinatesDeg);
+
+/// The same for a design of any family at its coordinates (mm, degrees, in its order): the
+/// paper's family as above, the others by their evaluateRow, as the samplers compute them.
+SampleQuantities poseQuantities(const Mechanism& mechanism, const Parametrisation& c,
+                                std::span<const double> coordinates);
+double evaluateField(Field field, const Mechanism& mechanism, const Parametrisation& c,
+                     std::span<const double> coordinates);
 
 /// A field's value and its gradient ∂ field / ∂q_j (per degree), analytic.
 struct FieldValueAndGradient {
@@ -99,6 +130,19 @@ struct FieldValueAndGradient {
 /// parametrisation's closed form, ∂L_i/∂q_j = −A_iᵀ (∂R/∂q_j) B_i / L_i (from eq. 3).
 FieldValueAndGradient fieldValueAndGradient(Field field, const Manipulator& m,
                                             const Parametrisation& c, const Vec3& coordinatesDeg);
+
+/// `field` at a plane's point (u, v) and its gradient (∂f/∂u, ∂f/∂v) per unit of u and v.
+struct PlaneValueAndGradient {
+  double value;
+  Eigen::Vector2d gradient;
+};
+
+/// For a design of any family: the paper's family's analytic (fieldValueAndGradient), the
+/// others' by central differences of their exact values a hundred-thousandth of the plane's
+/// grid spacing apart.
+PlaneValueAndGradient planeValueAndGradient(Field field, const Mechanism& mechanism,
+                                            const Parametrisation& c, const Plane& plane, double u,
+                                            double v);
 
 /// The refinement tolerance of `field`'s level sets, given max |f| over the domain.
 inline double levelTolerance(Field field, double maxAbs) {

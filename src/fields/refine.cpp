@@ -1,6 +1,8 @@
 /// @file refine.cpp
 #include "fields/refine.hpp"
 
+#include "kinematics/families/spherical_3ups.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -96,11 +98,15 @@ void ontoSphere(Vec3& q, const SurfaceConstraint& constraint) {
 
 }  // namespace
 
-RefinedVertex refineOntoSurface(const Manipulator& m, const Parametrisation& c, double level,
-                                Vec3& qDeg, const SurfaceConstraint& constraint, double tolerance,
-                                double maxStep, int maxIterations) {
+namespace {
+
+/// The Newton iteration of refineOntoSurface, with `valueAt(q)` the residual, gradient and
+/// rotation at q.
+template <typename ValueAt>
+RefinedVertex newtonOntoSurface(ValueAt valueAt, Vec3& qDeg, const SurfaceConstraint& constraint,
+                                double tolerance, double maxStep, int maxIterations) {
   ontoSphere(qDeg, constraint);
-  RefinedVertex at = detDOmegaAt(m, c, level, qDeg);
+  RefinedVertex at = valueAt(qDeg);
   for (int k = 0; k < maxIterations && std::abs(at.residual) > tolerance; ++k) {
     const Vec3 g = freePart(at.gradient, qDeg, constraint);
     const double g2 = g.squaredNorm();
@@ -112,7 +118,7 @@ RefinedVertex refineOntoSurface(const Manipulator& m, const Parametrisation& c, 
     for (int halving = 0; halving < 10 && !progress; ++halving, step *= 0.5) {
       Vec3 next = qDeg + step;
       ontoSphere(next, constraint);
-      const RefinedVertex there = detDOmegaAt(m, c, level, next);
+      const RefinedVertex there = valueAt(next);
       if (std::abs(there.residual) < std::abs(at.residual)) {
         qDeg = next;
         at = there;
@@ -122,6 +128,44 @@ RefinedVertex refineOntoSurface(const Manipulator& m, const Parametrisation& c, 
     if (!progress) break;  // keep the best point found
   }
   return at;
+}
+
+}  // namespace
+
+RefinedVertex refineOntoSurface(const Manipulator& m, const Parametrisation& c, double level,
+                                Vec3& qDeg, const SurfaceConstraint& constraint, double tolerance,
+                                double maxStep, int maxIterations) {
+  return newtonOntoSurface([&](const Vec3& q) { return detDOmegaAt(m, c, level, q); }, qDeg,
+                           constraint, tolerance, maxStep, maxIterations);
+}
+
+RefinedVertex refineOntoSurface(const Mechanism& m, const Parametrisation& c, const Volume& volume,
+                                double level, Vec3& q, const SurfaceConstraint& constraint,
+                                double tolerance, double maxStep, int maxIterations) {
+  if (const Manipulator* paper = paperDesignOf(m))
+    return refineOntoSurface(*paper, c, level, q, constraint, tolerance, maxStep, maxIterations);
+  const int n = volume.coordinateCount;
+  const auto detDOmega = [&](const Vec3& free) {
+    const std::array<double, kMaxDof> all = volume.coordinates(free);
+    return evaluateField(Field::DetDOmega, m, c, std::span<const double>(all.data(), n));
+  };
+  const auto valueAt = [&](const Vec3& free) {
+    RefinedVertex v;
+    v.residual = detDOmega(free) - level;
+    // Central differences a hundred-thousandth of a grid step apart (the residual itself is
+    // the field's exact value; the gradient only steers Newton's steps).
+    for (int a = 0; a < 3; ++a) {
+      const double h = 1e-5 * volume.spacing(a);
+      Vec3 plus = free, minus = free;
+      plus[a] += h;
+      minus[a] -= h;
+      v.gradient[a] = (detDOmega(plus) - detDOmega(minus)) / (2 * h);
+    }
+    const std::array<double, kMaxDof> all = volume.coordinates(free);
+    v.rotation = m.poseOf(c, PoseVector::Map(all.data(), n)).pose.rotation;
+    return v;
+  };
+  return newtonOntoSurface(valueAt, q, constraint, tolerance, maxStep, maxIterations);
 }
 
 }  // namespace loci

@@ -8,6 +8,7 @@
 
 #include "fields/field.hpp"
 #include "fields/plane.hpp"
+#include "fields/volume.hpp"
 
 namespace loci {
 
@@ -15,14 +16,17 @@ using Vec2 = Eigen::Vector2d;
 
 /// The level set {(u, v) : f(u, v) = level} of one field on one plane.
 struct LevelCurve {
-  const Manipulator& manipulator;
+  const Mechanism& mechanism;
   const Parametrisation& convention;
   const Plane& plane;
   Field field;
   double level;
 
   double residual(const Vec2& uv) const {
-    return evaluateField(field, manipulator, convention, plane.angles(uv[0], uv[1])) - level;
+    const std::array<double, kMaxDof> q = plane.coordinates(uv[0], uv[1]);
+    return evaluateField(field, mechanism, convention,
+                         std::span<const double>(q.data(), plane.coordinateCount)) -
+           level;
   }
 };
 
@@ -63,5 +67,12 @@ struct RefinedVertex {
 RefinedVertex refineOntoSurface(const Manipulator& m, const Parametrisation& c, double level,
                                 Vec3& qDeg, const SurfaceConstraint& constraint, double tolerance,
                                 double maxStep, int maxIterations = 20);
+
+/// The same for a design of any family, q the volume's free coordinates (mm, degrees): the
+/// paper's family as above; the others with det D_ω's gradient in q by central differences
+/// (`gradient` per unit of each coordinate) and the rotation of the pose reached.
+RefinedVertex refineOntoSurface(const Mechanism& m, const Parametrisation& c, const Volume& volume,
+                                double level, Vec3& q, const SurfaceConstraint& constraint,
+                                double tolerance, double maxStep, int maxIterations = 20);
 
 }  // namespace loci

@@ -6,7 +6,9 @@
 #include <thread>
 
 #include "fields/parallel.hpp"
+#include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/inverse_position.hpp"
+#include "kinematics/jacobians.hpp"
 #include "kinematics/rotation.hpp"
 #include "kinematics/singularity.hpp"
 
@@ -127,7 +129,8 @@ void sampleRows(const Manipulator& m, const Parametrisation& c, const Plane& pla
   int p = 0;  // the factor that turns with u
   while (f.angle[p] != plane.uAxis()) ++p;
   const TrigTable u(nu, plane.uRange[0], plane.uSpacing());
-  const double fc = std::cos(radians(plane.fixedDeg)), fs = std::sin(radians(plane.fixedDeg));
+  const double fc = std::cos(radians(plane.fixedValue())),
+               fs = std::sin(radians(plane.fixedValue()));
   const double sign = permutationSign(f.angle);
   const Vec3 a0 = unitAxis(f.axis[0]), a1 = unitAxis(f.axis[1]), a2 = unitAxis(f.axis[2]);
   const auto detE = [&](const Vec3& f1a2) { return sign * a0.dot(a1.cross(f1a2)); };
@@ -139,8 +142,8 @@ void sampleRows(const Manipulator& m, const Parametrisation& c, const Plane& pla
     std::array<Mat3, 3> factor;
     for (int k = 0; k < 3; ++k)
       if (k != p)
-        factor[k] = f.angle[k] == plane.fixedAxis ? basicRotation(f.axis[k], fc, fs)
-                                                  : basicRotation(f.axis[k], vc, vs);
+        factor[k] = f.angle[k] == plane.fixedAxis() ? basicRotation(f.axis[k], fc, fs)
+                                                    : basicRotation(f.axis[k], vc, vs);
     Mat3 before = Mat3::Identity(), after = Mat3::Identity();
     for (int k = 0; k < p; ++k) before = before * factor[k];
     for (int k = p + 1; k < 3; ++k) after = after * factor[k];
@@ -161,9 +164,49 @@ void sampleRows(const Manipulator& m, const Parametrisation& c, const Plane& pla
       q.detDOmega = r0.dot(r1.cross(r2));  // det D_ω by its rows
       q.detE = p == 1 ? detE(middle.at(cu, su)) : rowDetE;
       q.detDOmegaScale = scale;
-      if (writer.usesLengths)
+      q.normalisedDetDOmega = scale > 0 ? q.detDOmega / scale : 0.0;
+      if (writer.usesLengths) {
         for (int leg = 0; leg < 3; ++leg)
           q.lengths[leg] = (legs[leg].at(cu, su) - m.base[leg]).norm();
+        q.detC = determinantC(q.lengths.head<3>());
+      }
+      writer.write(static_cast<std::size_t>(j) * nu + i, q);
+    }
+  }
+}
+
+/// Rows [rowBegin, rowEnd) of a plane of a design of any family into `out`: one call of the
+/// family's evaluateRow a row (its own loop, no virtual call a sample).
+void sampleRowsOf(const Mechanism& mechanism, const Parametrisation& c, const Plane& plane,
+                  int rowBegin, int rowEnd, const Outputs& out) {
+  const int nu = plane.uCount();
+  const Writer writer(out);
+  std::vector<double> us(nu);
+  for (int i = 0; i < nu; ++i) us[i] = plane.u(i);
+  const int legs = static_cast<int>(mechanism.actuators().size());
+  std::vector<double> detDOmega(nu), normalised(nu), detE(nu), detC(nu);
+  std::vector<std::vector<double>> lengths(legs);
+  PoseBatchOutputs batch{detDOmega.data(), normalised.data(), nullptr, detE.data(), {}};
+  if (writer.usesLengths) {
+    batch.detC = detC.data();
+    for (int leg = 0; leg < legs; ++leg) {
+      lengths[leg].resize(nu);
+      batch.actuators[leg] = lengths[leg].data();
+    }
+  }
+  for (int j = rowBegin; j < rowEnd; ++j) {
+    const std::array<double, kMaxDof> first = plane.coordinates(us[0], plane.v(j));
+    mechanism.evaluateRow(c, PoseVector::Map(first.data(), plane.coordinateCount), plane.uAxis(),
+                          us, batch);
+    for (int i = 0; i < nu; ++i) {
+      SampleQuantities q;
+      q.detDOmega = detDOmega[i];
+      q.detE = detE[i];
+      q.normalisedDetDOmega = normalised[i];
+      if (writer.usesLengths) {
+        q.detC = detC[i];
+        for (int leg = 0; leg < legs; ++leg) q.lengths[leg] = lengths[leg][i];
+      }
       writer.write(static_cast<std::size_t>(j) * nu + i, q);
     }
   }
@@ -179,19 +222,22 @@ int samplingThreads() {
 SampledPlane samplePlane(const Manipulator& m, const Parametrisation& c, const Plane& plane) {
   SampledPlane s{plane, {}};
   Outputs out{};
-  for (std::size_t f = 0; f < s.values.size(); ++f) {
-    s.values[f].resize(plane.size());
-    out[f] = s.values[f].data();
-  }
+  for (const FieldDescriptor& d : fieldDescriptors())
+    if (d.leg <= 3) {  // the paper's three legs
+      const auto f = static_cast<std::size_t>(d.id);
+      s.values[f].resize(plane.size());
+      out[f] = s.values[f].data();
+    }
   inParallel(plane.vCount(), [&](int begin, int end) { sampleRows(m, c, plane, begin, end, out); });
   return s;
 }
 
 namespace {
 
-/// Slices [0, count(2)) of the volume into out[f] + slice · count(0) · count(1).
-void sampleSlices(const Manipulator& m, const Parametrisation& c, const Volume& volume,
-                  const Outputs& out) {
+/// Slices [0, count(2)) of the volume into out[f] + slice · count(0) · count(1), each by
+/// rows(plane, rowBegin, rowEnd, outputs).
+template <typename Rows>
+void sampleSlices(const Volume& volume, const Outputs& out, Rows rows) {
   const std::size_t perSlice = static_cast<std::size_t>(volume.count(0)) * volume.count(1);
   inParallel(volume.count(2), [&](int begin, int end) {
     for (int k = begin; k < end; ++k) {
@@ -199,7 +245,7 @@ void sampleSlices(const Manipulator& m, const Parametrisation& c, const Volume& 
       for (std::size_t f = 0; f < out.size(); ++f)
         if (out[f]) slice[f] = out[f] + perSlice * k;
       const Plane p = volume.slice(k);
-      sampleRows(m, c, p, 0, p.vCount(), slice);
+      rows(p, 0, p.vCount(), slice);
     }
   });
 }
@@ -215,7 +261,9 @@ SampledVolume sampleVolume(const Manipulator& m, const Parametrisation& c, const
     values.resize(volume.size());
     out[static_cast<std::size_t>(f)] = values.data();
   }
-  sampleSlices(m, c, volume, out);
+  sampleSlices(volume, out, [&](const Plane& p, int begin, int end, const Outputs& o) {
+    sampleRows(m, c, p, begin, end, o);
+  });
   return s;
 }
 
@@ -224,7 +272,52 @@ void sampleVolume(const Manipulator& m, const Parametrisation& c, const Volume& 
   if (out.size() != volume.size()) throw std::invalid_argument("sampleVolume: wrong buffer size");
   Outputs outputs{};
   outputs[static_cast<std::size_t>(field)] = out.data();
-  sampleSlices(m, c, volume, outputs);
+  sampleSlices(volume, outputs, [&](const Plane& p, int begin, int end, const Outputs& o) {
+    sampleRows(m, c, p, begin, end, o);
+  });
+}
+
+SampledPlane samplePlane(const Mechanism& mechanism, const Parametrisation& c, const Plane& plane) {
+  if (const Manipulator* m = paperDesignOf(mechanism)) return samplePlane(*m, c, plane);
+  SampledPlane s{plane, {}};
+  Outputs out{};
+  for (const FieldDescriptor& d : fieldDescriptors())
+    if (hasField(mechanism, d.id)) {
+      std::vector<double>& values = s.values[static_cast<std::size_t>(d.id)];
+      values.resize(plane.size());
+      out[static_cast<std::size_t>(d.id)] = values.data();
+    }
+  inParallel(plane.vCount(),
+             [&](int begin, int end) { sampleRowsOf(mechanism, c, plane, begin, end, out); });
+  return s;
+}
+
+SampledVolume sampleVolume(const Mechanism& mechanism, const Parametrisation& c,
+                           const Volume& volume, std::span<const Field> fields) {
+  if (const Manipulator* m = paperDesignOf(mechanism)) return sampleVolume(*m, c, volume, fields);
+  SampledVolume s{volume, {}};
+  Outputs out{};
+  for (Field f : fields) {
+    std::vector<double>& values = s.values[static_cast<std::size_t>(f)];
+    values.resize(volume.size());
+    out[static_cast<std::size_t>(f)] = values.data();
+  }
+  sampleSlices(volume, out, [&](const Plane& p, int begin, int end, const Outputs& o) {
+    sampleRowsOf(mechanism, c, p, begin, end, o);
+  });
+  return s;
+}
+
+void sampleVolume(const Mechanism& mechanism, const Parametrisation& c, const Volume& volume,
+                  Field field, std::span<double> out) {
+  if (const Manipulator* m = paperDesignOf(mechanism))
+    return sampleVolume(*m, c, volume, field, out);
+  if (out.size() != volume.size()) throw std::invalid_argument("sampleVolume: wrong buffer size");
+  Outputs outputs{};
+  outputs[static_cast<std::size_t>(field)] = out.data();
+  sampleSlices(volume, outputs, [&](const Plane& p, int begin, int end, const Outputs& o) {
+    sampleRowsOf(mechanism, c, p, begin, end, o);
+  });
 }
 
 }  // namespace loci

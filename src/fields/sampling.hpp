@@ -28,9 +28,13 @@ struct SampledPlane {
   const std::vector<double>& operator[](Field f) const { return values[static_cast<int>(f)]; }
 };
 
-/// Samples every field (kAllFields) at every grid point of `plane`. Every field of the
-/// descriptor table is filled, by its value function.
+/// Samples every field of the paper's family (kAllFields but L4 … L6) at every grid point of
+/// `plane`, each by its value function.
 SampledPlane samplePlane(const Manipulator& m, const Parametrisation& c, const Plane& plane);
+
+/// The same for a design of any family: every field it has (hasField); those of the paper's
+/// family by the kernels above, the others' by their Mechanism::evaluateRow.
+SampledPlane samplePlane(const Mechanism& mechanism, const Parametrisation& c, const Plane& plane);
 
 /// Fields sampled on a volume's grid: values[field][i + n1·(j + n2·k)], empty for fields not
 /// asked for.
@@ -49,5 +53,11 @@ SampledVolume sampleVolume(const Manipulator& m, const Parametrisation& c, const
 /// allocation, which at 361³ costs more than the sampling).
 void sampleVolume(const Manipulator& m, const Parametrisation& c, const Volume& volume, Field field,
                   std::span<double> out);
+
+/// The two above for a design of any family.
+SampledVolume sampleVolume(const Mechanism& mechanism, const Parametrisation& c,
+                           const Volume& volume, std::span<const Field> fields);
+void sampleVolume(const Mechanism& mechanism, const Parametrisation& c, const Volume& volume,
+                  Field field, std::span<double> out);
 
 }  // namespace loci

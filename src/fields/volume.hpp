@@ -1,5 +1,5 @@
 /// @file volume.hpp
-/// @brief A volume of orientation coordinates: all three sampled on a grid.
+/// @brief A volume of pose coordinates: three sampled on a grid, the others fixed.
 #pragma once
 
 #include <array>
@@ -9,23 +9,35 @@
 
 namespace loci {
 
-/// Coordinates (q1, q2, q3) on a grid over three ranges, each at its own step, degrees
-/// throughout. Sample (i, j, k) is at index i + n1·(j + n2·k).
+/// Three of a mechanism's pose coordinates (q1, q2, q3) on a grid over three ranges, each at its
+/// own step and in its own unit (mm, degrees), every other coordinate held at its value in `at`.
+/// The paper's volume spans all three angles (axes 0, 1, 2). Sample (i, j, k) is at index
+/// i + n1·(j + n2·k).
 ///
 /// With `ballRadiusDeg` > 0 the domain is the part of the grid's box inside the ball
 /// |q| ≤ ballRadiusDeg (the rotation vector's ball |r| ≤ 180°): samples outside it are sampled
 /// all the same (their rotations are those of points inside), but lie outside the domain.
 struct Volume {
+  std::array<int, 3> axes{0, 1, 2};  ///< the coordinates q1, q2, q3 stand for, as indices in `at`
+  std::array<double, kMaxDof> at{};  ///< every coordinate's value (the free ones' unused)
+  int coordinateCount = 3;           ///< the mechanism's coordinates: 3 or 6
   std::array<std::array<double, 2>, 3> ranges{{{0, 360}, {0, 360}, {0, 360}}};
-  std::array<double, 3> stepDeg{4, 4, 4};
+  std::array<double, 3> step{4, 4, 4};
   double ballRadiusDeg = 0;  ///< 0: the whole box
 
-  int count(int axis) const { return samplesAlong(ranges[axis], stepDeg[axis]); }
+  int count(int axis) const { return samplesAlong(ranges[axis], step[axis]); }
   double spacing(int axis) const { return (ranges[axis][1] - ranges[axis][0]) / (count(axis) - 1); }
   double coordinate(int axis, int i) const { return ranges[axis][0] + i * spacing(axis); }
   std::size_t size() const { return static_cast<std::size_t>(count(0)) * count(1) * count(2); }
 
-  /// Whether coordinates q (degrees) lie in the domain (the ball's boundary is in it).
+  /// Every coordinate at free coordinates q: `at` with q in its places.
+  std::array<double, kMaxDof> coordinates(const Vec3& q) const {
+    std::array<double, kMaxDof> all = at;
+    for (int a = 0; a < 3; ++a) all[axes[a]] = q[a];
+    return all;
+  }
+
+  /// Whether free coordinates q lie in the domain (the ball's boundary is in it).
   bool contains(const Vec3& q) const {
     return ballRadiusDeg <= 0 || q.squaredNorm() <= ballRadiusDeg * ballRadiusDeg;
   }
@@ -46,12 +58,14 @@ struct Volume {
   /// count(0)·count(1) samples of the volume.
   Plane slice(int k) const {
     Plane p;
-    p.fixedAxis = 2;
-    p.fixedDeg = coordinate(2, k);
+    p.axes = {axes[0], axes[1]};
+    p.at = at;
+    p.at[axes[2]] = coordinate(2, k);
+    p.coordinateCount = coordinateCount;
     p.uRange = ranges[0];
     p.vRange = ranges[1];
-    p.stepDeg = stepDeg[0];
-    p.vStepDeg = stepDeg[1];
+    p.step = step[0];
+    p.vStep = step[1];
     return p;
   }
 };

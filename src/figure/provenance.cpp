@@ -30,25 +30,51 @@ std::string rows(const std::array<Vec3, 3>& points) {
   return out + "]";
 }
 
-std::string axisText(std::string_view key, const std::array<double, 2>& range, double spacing,
+std::string unitText(Unit u) {
+  return u == Unit::Degree ? " deg" : " mm";
+}
+
+std::string axisText(const Quantity& q, const std::array<double, 2>& range, double spacing,
                      int count) {
-  return std::string(key) + " from " + number(range[0]) + " to " + number(range[1]) + " deg, " +
-         std::to_string(count) + " samples " + number(spacing) + " deg apart";
+  return q.name + " from " + number(range[0]) + " to " + number(range[1]) + unitText(q.unit) +
+         ", " + std::to_string(count) + " samples " + number(spacing) + unitText(q.unit) + " apart";
 }
 
 std::string samplingText(const Scene& scene) {
-  const auto& coordinates = scene.parametrisation->coordinates;
+  const std::vector<Quantity> coordinates = scene.coordinates();
+  const auto fixedText = [&](const std::array<double, kMaxDof>& at, auto isFree) {
+    std::string out;
+    for (int a = 0; a < static_cast<int>(coordinates.size()); ++a)
+      if (!isFree(a))
+        out += (out.empty() ? "" : ", ") + coordinates[a].name + " = " + number(at[a]) +
+               unitText(coordinates[a].unit);
+    return out;
+  };
   if (const Plane* p = std::get_if<Plane>(&scene.domain))
-    return "plane " + std::string(coordinates[p->fixedAxis].key) + " = " + number(p->fixedDeg) +
-           " deg; " + axisText(coordinates[p->uAxis()].key, p->uRange, p->uSpacing(), p->uCount()) +
-           "; " + axisText(coordinates[p->vAxis()].key, p->vRange, p->vSpacing(), p->vCount());
+    return "plane " + fixedText(p->at, [&](int a) { return a == p->uAxis() || a == p->vAxis(); }) +
+           "; " + axisText(coordinates[p->uAxis()], p->uRange, p->uSpacing(), p->uCount()) + "; " +
+           axisText(coordinates[p->vAxis()], p->vRange, p->vSpacing(), p->vCount());
   const Volume& v = std::get<Volume>(scene.domain);
   std::string out = "volume";
-  for (int axis = 0; axis < 3; ++axis)
-    out += std::string(axis ? "; " : " ") +
-           axisText(coordinates[axis].key, v.ranges[axis], v.spacing(axis), v.count(axis));
+  for (int k = 0; k < 3; ++k)
+    out += std::string(k ? "; " : " ") +
+           axisText(coordinates[v.axes[k]], v.ranges[k], v.spacing(k), v.count(k));
   if (v.ballRadiusDeg > 0) out += "; the ball |q| <= " + number(v.ballRadiusDeg) + " deg";
+  const std::string fixed =
+      fixedText(v.at, [&](int a) { return a == v.axes[0] || a == v.axes[1] || a == v.axes[2]; });
+  if (!fixed.empty()) out += "; at " + fixed;
   return out;
+}
+
+/// A design's points as rows: "[[1, 2, 3], [4, 5, 6]]".
+std::string pointRows(const std::vector<Vec3>& points, int dimension) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    out += i ? ", [" : "[";
+    for (int c = 0; c < dimension; ++c) out += (c ? ", " : "") + number(points[i][c]);
+    out += "]";
+  }
+  return out + "]";
 }
 
 /// `text` in printable ASCII: any other byte (a file name's UTF-8, a control character) as
@@ -80,13 +106,26 @@ Provenance provenanceOf(const Scene& scene) {
       {"loci.scene.sha256", scene.fileSha256},
       {"loci.manipulator", scene.manipulatorFile.empty() ? std::string("the paper's")
                                                          : fileName(scene.manipulatorFile)},
-      {"loci.manipulator.base", rows(scene.manipulator.base)},
-      {"loci.manipulator.platform", rows(scene.manipulator.platform)},
-      {"loci.parametrisation", std::string(scene.parametrisation->name)},
-      {"loci.sampling", samplingText(scene)},
-      {"loci.image",
-       std::to_string(scene.size[0]) + " x " + std::to_string(scene.size[1]) + " pixels"},
   };
+  if (scene.paperFamily()) {
+    entries.push_back({"loci.manipulator.base", rows(scene.manipulator.base)});
+    entries.push_back({"loci.manipulator.platform", rows(scene.manipulator.platform)});
+  } else {
+    // Another family: its name, and its design as its file's keys give it.
+    const MechanismFamily* family = findMechanismFamily(scene.mechanism->family());
+    const DesignInput design = scene.mechanism->design();
+    entries.push_back({"loci.mechanism", std::string(scene.mechanism->family())});
+    for (const DesignKey& k : family->keys) {
+      if (const auto points = design.points.find(k.name); points != design.points.end())
+        entries.push_back({"loci.manipulator." + k.name, pointRows(points->second, k.dimension)});
+      else if (const auto n = design.numbers.find(k.name); n != design.numbers.end())
+        entries.push_back({"loci.manipulator." + k.name, number(n->second)});
+    }
+  }
+  entries.push_back({"loci.parametrisation", std::string(scene.parametrisation->name)});
+  entries.push_back({"loci.sampling", samplingText(scene)});
+  entries.push_back({"loci.image", std::to_string(scene.size[0]) + " x " +
+                                       std::to_string(scene.size[1]) + " pixels"});
   // Every other file the figure reads, with the digest of its bytes: a changed manipulator or
   // path file changes the figure's provenance as a changed scene file does.
   if (!scene.manipulatorFile.empty())

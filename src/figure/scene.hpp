@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -12,7 +13,9 @@
 #include "fields/plane.hpp"
 #include "fields/volume.hpp"
 #include "figure/panel.hpp"
+#include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/manipulator.hpp"
+#include "kinematics/mechanism.hpp"
 #include "kinematics/parametrisation.hpp"
 
 namespace loci {
@@ -42,6 +45,10 @@ struct Scene {
   std::string name;        ///< the file's stem: NAME.toml → NAME.png
   std::string fileSha256;  ///< of the scene file's bytes, for the figure's provenance
   std::string title;       ///< empty: made from the panels, the domain and the parametrisation
+  /// The design drawn, of any family; the paper's by default.
+  std::shared_ptr<const Mechanism> mechanism = makeSpherical3Ups(paperManipulator());
+  /// Its geometry when it is of the paper's family (spherical-3ups), which some panels' keys
+  /// (`lengths`, `modes`, paths) and the paper's kernels use; the paper's otherwise.
   Manipulator manipulator = paperManipulator();
   std::string manipulatorFile;    ///< where it was read from; empty for the paper's
   std::string manipulatorSha256;  ///< of that file's bytes; empty for the paper's
@@ -54,6 +61,10 @@ struct Scene {
   std::vector<SceneInput> pathFiles;  ///< the panels' path CSV files, in the panels' order
 
   const Plane& plane() const { return std::get<Plane>(domain); }
+  /// Whether the design is of the paper's family.
+  bool paperFamily() const { return paperDesignOf(*mechanism) != nullptr; }
+  /// The design's pose coordinates, in its order, in the scene's convention.
+  std::vector<Quantity> coordinates() const { return mechanism->coordinates(*parametrisation); }
 };
 
 }  // namespace loci

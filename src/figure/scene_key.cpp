@@ -17,6 +17,8 @@ std::string_view typeText(KeyType t) {
       return "[integer, integer]";
     case KeyType::NumberTriple:
       return "[number, number, number]";
+    case KeyType::NumberOrPair:
+      return "number or [number, number]";
     case KeyType::NumberOrTriple:
       return "number or [number, number, number]";
     case KeyType::StringList:

@@ -16,6 +16,7 @@ enum class KeyType {
   NumberPair,
   IntegerPair,
   NumberTriple,
+  NumberOrPair,    ///< one number for both, or two
   NumberOrTriple,  ///< one number for all three, or three
   StringList,
   NumberList,

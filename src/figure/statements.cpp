@@ -6,54 +6,80 @@
 
 #include "figure/ticks.hpp"
 #include "figure/titles.hpp"
+#include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/geometry_check.hpp"
 #include "kinematics/singularity.hpp"
 
 namespace loci {
 namespace {
 
-std::string designStatement(Field f, const Manipulator& m, const char* domain) {
-  return std::string(describe(f).label) + " = 0 everywhere: the design is " +
-         (isArchitecturallySingular(m) ? std::string("architecturally singular")
-                                       : std::string("singular at every pose of this ") + domain);
+std::string designStatement(Field f, const Mechanism& m, const char* domain) {
+  const Manipulator* paper = paperDesignOf(m);
+  const bool architectural =
+      paper ? isArchitecturallySingular(*paper) : m.architecturalSingularity().has_value();
+  return fieldLabel(f, m) + " = 0 everywhere: the design is " +
+         (architectural ? std::string("architecturally singular")
+                        : std::string("singular at every pose of this ") + domain);
 }
 
-bool zeroEverywhere(Field f, const std::vector<double>& values, const Manipulator& m) {
+/// Whether field f, sampled as `values` (and the normalised determinant as `normalised`, for
+/// the other families), is zero at every sample, to 1e-12 of its scale.
+bool zeroEverywhere(Field f, const std::vector<double>& values,
+                    const std::vector<double>& normalised, const std::vector<double>& detE,
+                    const Mechanism& m) {
   if (!describe(f).signedAboutZero || values.empty()) return false;
+  const Manipulator* paper = paperDesignOf(m);
+  const bool determinant = f == Field::DetD || f == Field::DetDOmega;
+  if (paper == nullptr && determinant) {
+    // Another family's bound depends on the pose: its normalised determinant is the measure.
+    if (normalised.size() != values.size()) return false;
+    for (std::size_t k = 0; k < values.size(); ++k)
+      if (std::abs(normalised[k] * (f == Field::DetD ? detE[k] : 1.0)) > 1e-12) return false;
+    return true;
+  }
   double largest = 0;
   for (double x : values) largest = std::max(largest, std::abs(x));
-  // det D and det D_ω in mm⁶ against Hadamard's bound; det E and the normalised one are pure.
-  const double scale = f == Field::DetD || f == Field::DetDOmega ? detDOmegaBound(m) : 1.0;
+  // det D and det D_ω in mm⁶ against Hadamard's bound; det E and the normalised one are pure;
+  // det C against the product of the legs' longest lengths, Π 2 (|A_i| + |B_i|).
+  double scale = 1.0;
+  if (determinant) scale = detDOmegaBound(*paper);
+  if (f == Field::DetC) {
+    scale = 1;
+    if (paper)
+      for (int i = 0; i < 3; ++i) scale *= 2 * (paper->base[i].norm() + paper->platform[i].norm());
+  }
   return largest <= 1e-12 * scale;
 }
 
 }  // namespace
 
-bool isZeroEverywhere(Field f, const SampledPlane& s, const Manipulator& m) {
-  return zeroEverywhere(f, s[f], m);
+bool isZeroEverywhere(Field f, const SampledPlane& s, const Mechanism& m) {
+  return zeroEverywhere(f, s[f], s[Field::DetDOmegaNormalised], s[Field::DetE], m);
 }
 
 std::optional<std::string> zeroEverywhereStatement(Field f, const SampledPlane& s,
-                                                   const Manipulator& m) {
+                                                   const Mechanism& m) {
   if (!describe(f).signedAboutZero || !isZeroEverywhere(f, s, m)) return std::nullopt;
-  const std::string label(describe(f).label);
+  const std::string label = fieldLabel(f, m);
   const std::string parametrisation = "the parametrisation is singular at every pose shown";
   if (f == Field::DetE) return label + " = 0 everywhere on this plane: " + parametrisation;
   if (const auto& factors = describe(f).zeroSetFactors) {
     if (isZeroEverywhere((*factors)[0], s, m)) return designStatement((*factors)[0], m, "plane");
-    return label + " = 0 everywhere on this plane, as " +
-           std::string(describe((*factors)[1]).label) + " = 0: " + parametrisation;
+    return label + " = 0 everywhere on this plane, as " + fieldLabel((*factors)[1], m) +
+           " = 0: " + parametrisation;
   }
   return designStatement(f, m, "plane");
 }
 
 std::optional<std::string> zeroEverywhereStatement(Field f, const SampledVolume& s,
-                                                   const Manipulator& m) {
-  if (f != Field::DetDOmega || !zeroEverywhere(f, s[f], m)) return std::nullopt;
+                                                   const Mechanism& m) {
+  if (f != Field::DetDOmega || !zeroEverywhere(f, s[f], s[Field::DetDOmegaNormalised], {}, m))
+    return std::nullopt;
   return designStatement(f, m, "volume");
 }
 
-std::optional<std::string> noCrossingStatement(Field f, double level, const SampledVolume& s) {
+std::optional<std::string> noCrossingStatement(Field f, double level, const SampledVolume& s,
+                                               const Mechanism& m) {
   double lo = 0, hi = 0;
   bool any = false;
   s.volume.forEachSampleInDomain([&](std::size_t index, const Vec3&) {
@@ -63,15 +89,16 @@ std::optional<std::string> noCrossingStatement(Field f, double level, const Samp
     any = true;
   });
   if (!any || (lo <= level && level <= hi)) return std::nullopt;
-  const std::string label(describe(f).label);
-  const ValuesText range = valuesText(f, {lo, hi}, 4);
+  const std::string label = fieldLabel(f, m);
+  const ValuesText range = valuesText(m, f, {lo, hi}, 4);
   return label + (lo > level ? " > " : " < ") + formatNumber(level) + " at every sample " +
          (s.volume.ballRadiusDeg > 0 ? "in the ball" : "of this volume") + " (" + range.values[0] +
          " to " + range.values[1] + range.suffix + "): no " + label + " = " + formatNumber(level) +
          " at this sampling";
 }
 
-std::optional<std::string> unreachedLevelStatement(Field f, double level, const SampledPlane& s) {
+std::optional<std::string> unreachedLevelStatement(Field f, double level, const SampledPlane& s,
+                                                   const Mechanism& m) {
   // Over the plane's domain: for a plane of rotation vectors, its disc in the ball.
   const Plane& p = s.plane;
   const std::size_t nu = static_cast<std::size_t>(p.uCount());
@@ -84,9 +111,9 @@ std::optional<std::string> unreachedLevelStatement(Field f, double level, const 
     any = true;
   }
   if (!any || (level >= lo && level <= hi)) return std::nullopt;
-  const ValuesText at = valuesText(f, {level});
-  const ValuesText range = valuesText(f, {lo, hi}, 4);
-  const std::string label(describe(f).label);
+  const ValuesText at = valuesText(m, f, {level});
+  const ValuesText range = valuesText(m, f, {lo, hi}, 4);
+  const std::string label = fieldLabel(f, m);
   return label + " = " + at.values[0] + at.suffix + " is not reached: " + label + " spans " +
          range.values[0] + "–" + range.values[1] + range.suffix +
          (p.discRadiusDeg > 0 ? " in the plane's disc of the ball" : "");

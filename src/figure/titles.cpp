@@ -10,38 +10,60 @@
 
 namespace loci {
 
-std::string planeLabel(const Plane& p, const Parametrisation& c) {
-  const auto label = [&](int axis) { return std::string(c.coordinates[axis].label); };
-  return "over (" + label(p.uAxis()) + ", " + label(p.vAxis()) + ") at " + label(p.fixedAxis) +
-         " = " + formatNumber(p.fixedDeg) + "°";
+namespace {
+
+/// A coordinate's value with its unit: "60°", "420 mm".
+std::string valueText(const Quantity& q, double value) {
+  return formatNumber(value) + (q.unit == Unit::Degree ? "°" : " mm");
 }
 
-std::string volumeLabel(const Volume& v, const Parametrisation& c) {
-  const auto range = [&](int axis) {
+}  // namespace
+
+std::string planeLabel(const Plane& p, const std::vector<Quantity>& coordinates) {
+  const auto label = [&](int axis) { return coordinates[axis].label; };
+  std::string fixed;
+  for (int a = 0; a < static_cast<int>(coordinates.size()); ++a)
+    if (a != p.uAxis() && a != p.vAxis())
+      fixed += (fixed.empty() ? "" : ", ") + label(a) + " = " + valueText(coordinates[a], p.at[a]);
+  return "over (" + label(p.uAxis()) + ", " + label(p.vAxis()) + ") at " + fixed;
+}
+
+std::string volumeLabel(const Volume& v, const std::vector<Quantity>& coordinates) {
+  const auto range = [&](int k) {
     // No-break spaces: a title wraps between ranges, never inside one.
-    return "[" + formatNumber(v.ranges[axis][0]) + "°,\u00a0" + formatNumber(v.ranges[axis][1]) +
-           "°]";
+    const Quantity& q = coordinates[v.axes[k]];
+    const std::string unit = q.unit == Unit::Degree ? "°" : "\u00a0mm";
+    return "[" + formatNumber(v.ranges[k][0]) + unit + ",\u00a0" + formatNumber(v.ranges[k][1]) +
+           unit + "]";
   };
   const bool wholeBall = v.ballRadiusDeg > 0 && v.ranges[0] == v.ranges[1] &&
                          v.ranges[1] == v.ranges[2] && v.ranges[0][0] <= -v.ballRadiusDeg &&
                          v.ranges[0][1] >= v.ballRadiusDeg;
   if (wholeBall) return "over the ball |r| ≤ " + formatNumber(v.ballRadiusDeg) + "°";
-  std::string text = "over (" + std::string(c.coordinates[0].label) + ", " +
-                     std::string(c.coordinates[1].label) + ", " +
-                     std::string(c.coordinates[2].label) + ") in ";
-  if (v.ranges[0] == v.ranges[1] && v.ranges[1] == v.ranges[2])
+  const auto unitOf = [&](int k) { return coordinates[v.axes[k]].unit; };
+  std::string text = "over (" + coordinates[v.axes[0]].label + ", " + coordinates[v.axes[1]].label +
+                     ", " + coordinates[v.axes[2]].label + ") in ";
+  if (v.ranges[0] == v.ranges[1] && v.ranges[1] == v.ranges[2] && unitOf(0) == unitOf(1) &&
+      unitOf(1) == unitOf(2))
     text += range(0) + "³";
   else
     text += range(0) + "\u00a0× " + range(1) + "\u00a0× " + range(2);
   if (v.ballRadiusDeg > 0) text += " within |r| ≤ " + formatNumber(v.ballRadiusDeg) + "°";
+  std::string fixed;
+  for (int a = 0; a < static_cast<int>(coordinates.size()); ++a)
+    if (a != v.axes[0] && a != v.axes[1] && a != v.axes[2])
+      fixed += (fixed.empty() ? "" : ", ") + coordinates[a].label + " = " +
+               valueText(coordinates[a], v.at[a]);
+  if (!fixed.empty()) text += " at " + fixed;
   return text;
 }
 
-std::string coordinateAxisLabel(const Parametrisation& c, int axis) {
-  return std::string(c.coordinates[axis].label) + " (deg)";
+std::string coordinateAxisLabel(const std::vector<Quantity>& coordinates, int axis) {
+  return coordinates[axis].label + (coordinates[axis].unit == Unit::Degree ? " (deg)" : " (mm)");
 }
 
-ValuesText valuesText(Field field, const std::vector<double>& values, int significant) {
+ValuesText valuesText(const Mechanism& mechanism, Field field, const std::vector<double>& values,
+                      int significant) {
   double largest = 0;
   for (double x : values) largest = std::max(largest, std::abs(x));
   const int exponent = largest == 0 || (largest >= 1e-3 && largest < 1e5)
@@ -62,14 +84,13 @@ ValuesText valuesText(Field field, const std::vector<double>& values, int signif
     if (distinct) break;
   }
   if (exponent != 0) t.suffix = " ×10^{" + formatNumber(exponent) + "}";
-  if (const std::string_view unit = describe(field).unit; !unit.empty())
-    t.suffix += " " + std::string(unit);
+  if (const std::string unit = fieldUnit(field, mechanism); !unit.empty()) t.suffix += " " + unit;
   return t;
 }
 
-std::string levelsText(Field field, const std::vector<double>& levels) {
-  const ValuesText t = valuesText(field, levels);
-  std::string text = std::string(describe(field).label) + " = ";
+std::string levelsText(const Mechanism& mechanism, Field field, const std::vector<double>& levels) {
+  const ValuesText t = valuesText(mechanism, field, levels);
+  std::string text = fieldLabel(field, mechanism) + " = ";
   for (std::size_t k = 0; k < t.values.size(); ++k) text += (k == 0 ? "" : ", ") + t.values[k];
   return text + t.suffix;
 }
@@ -78,18 +99,25 @@ std::string defaultTitle(const Scene& scene) {
   // Each panel's phrase once, in panel order: "det D, level curves of L₁ and L₂ = …".
   std::vector<std::string> phrases;
   for (const Panel& panel : scene.panels) {
-    const std::string phrase = panel.kind->titlePhrase(panel);
+    const std::string phrase = panel.kind->titlePhrase(panel, *scene.mechanism);
     if (std::find(phrases.begin(), phrases.end(), phrase) == phrases.end())
       phrases.push_back(phrase);
   }
   std::string what;
   for (std::size_t k = 0; k < phrases.size(); ++k)
     what += (k == 0 ? "" : k + 1 == phrases.size() ? " and " : ", ") + phrases[k];
-  const std::string where =
-      std::holds_alternative<Plane>(scene.domain)
-          ? planeLabel(scene.plane(), *scene.parametrisation)
-          : volumeLabel(std::get<Volume>(scene.domain), *scene.parametrisation);
-  return what + " " + where + ", " + std::string(scene.parametrisation->name);
+  const std::string where = std::holds_alternative<Plane>(scene.domain)
+                                ? planeLabel(scene.plane(), scene.coordinates())
+                                : volumeLabel(std::get<Volume>(scene.domain), scene.coordinates());
+  // The convention names the angles; a planar family's φ is its own.
+  const std::vector<Quantity> coordinates = scene.coordinates();
+  const bool angles = std::any_of(coordinates.begin(), coordinates.end(), [&](const Quantity& q) {
+    return q.name == scene.parametrisation->coordinates[0].key;
+  });
+  const std::string family =
+      scene.paperFamily() ? "" : " of a " + std::string(scene.mechanism->family()) + " design";
+  return what + family + " " + where +
+         (angles ? ", " + std::string(scene.parametrisation->name) : "");
 }
 
 }  // namespace loci

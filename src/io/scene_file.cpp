@@ -16,6 +16,7 @@
 #include "io/manipulator_file.hpp"
 #include "io/path_csv.hpp"
 #include "io/toml_diagnostics.hpp"
+#include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/mechanism.hpp"
 
 namespace loci {
@@ -34,7 +35,8 @@ constexpr std::array kSchema{
              "(R = exp([r]×), the rotation vector in degrees; coordinates `r1`, `r2`, `r3`)."},
     SceneKey{"", "manipulator", KeyType::String, "\"\"",
              "Manipulator file (TOML; its keys below), relative to the scene file; empty: the "
-             "paper's geometry. Scenes draw designs of the paper's family (`spherical-3ups`)."},
+             "paper's geometry. A design of any family; one of another family than the paper's "
+             "(`spherical-3ups`) is drawn over a domain that names its free coordinates (`free`)."},
     SceneKey{"", "size", KeyType::IntegerPair, "[1000, 1400]",
              "Image width and height in pixels, each 200 to 8000. Text, lines and margins scale "
              "with the width over 1000 pixels (less when the height leaves a panel under 300 "
@@ -54,22 +56,33 @@ constexpr std::array kSchema{
     SceneKey{"", "panels", KeyType::TableArray, "required",
              "The panels, top to bottom (row by row in a grid: `height`), one `[[panels]]` table "
              "each; 1 to 6."},
-    SceneKey{"plane", "fixed", KeyType::String, "required",
-             "The fixed coordinate: `theta1`, `theta2` or `theta3` (`phi`, `theta`, `sigma` for "
-             "`tilt-torsion`; `r1`, `r2`, `r3` for `rotvec`). The free coordinates (u, v) are the "
-             "other two, in increasing index order."},
-    SceneKey{"plane", "value", KeyType::Number, "required",
+    SceneKey{"plane", "fixed", KeyType::String, "required without `free`",
+             "The paper's family: the fixed coordinate, `theta1`, `theta2` or `theta3` (`phi`, "
+             "`theta`, `sigma` for `tilt-torsion`; `r1`, `r2`, `r3` for `rotvec`). The free "
+             "coordinates (u, v) are the other two, in increasing index order."},
+    SceneKey{"plane", "value", KeyType::Number, "required without `free`",
              "The fixed coordinate's value (degrees); `rotvec`: within [−180, 180]."},
+    SceneKey{"plane", "free", KeyType::StringList, "(the `fixed` form)",
+             "The other form, for every family: the two free coordinates (u, v), by name in the "
+             "mechanism's coordinates (`gough-stewart`: x, y, z then the convention's angles; "
+             "`planar-3rpr`: x, y, phi; `spherical-3ups`: the convention's angles). Each is given "
+             "its range by a key of its name (`x = [-150, 150]`, in its unit; angles default to "
+             "the convention's ranges), every other coordinate its value in `at`; not with "
+             "`fixed`, `value`, `u` or `v`."},
+    SceneKey{"plane", "at", KeyType::Table, "required with `free`",
+             "With `free`: the value of every coordinate that is not free, in its unit (mm, "
+             "degrees): `at = { z = 420, theta1 = 0, theta2 = 0, theta3 = 0 }`."},
     SceneKey{"plane", "u", KeyType::NumberPair, "[0, 360]",
              "Range of the first free coordinate (degrees), increasing; `rotvec`: [−180, 180], "
              "and within it."},
     SceneKey{"plane", "v", KeyType::NumberPair, "[0, 360]",
              "Range of the second free coordinate (degrees), increasing; `rotvec`: [−180, 180], "
              "and within it."},
-    SceneKey{"plane", "step", KeyType::Number, "1",
-             "Sampling step (degrees), > 0; at most 4001 samples along an axis. A step that does "
-             "not divide a range is reported (stderr), and the range sampled at the nearest "
-             "spacing that does."},
+    SceneKey{"plane", "step", KeyType::NumberOrPair, "1",
+             "Sampling step (degrees; with `free`, in the free coordinates' unit, and a list of "
+             "two where their units differ), > 0; at most 4001 samples along an axis. A step "
+             "that does not divide a range is reported (stderr), and the range sampled at the "
+             "nearest spacing that does."},
     SceneKey{"volume", "q1", KeyType::NumberPair, "[0, 360]",
              "Range of the first coordinate (degrees), increasing; `rotvec`: [−180, 180], and "
              "within it."},
@@ -79,6 +92,12 @@ constexpr std::array kSchema{
     SceneKey{"volume", "q3", KeyType::NumberPair, "[0, 360]",
              "Range of the third coordinate (degrees), increasing; `rotvec`: [−180, 180], and "
              "within it."},
+    SceneKey{"volume", "free", KeyType::StringList, "(q1, q2, q3)",
+             "As for planes: the three free coordinates by name, each with its range in a key of "
+             "its name, the others in `at`; not with `q1`, `q2` or `q3`. Without it, the paper's "
+             "three angles."},
+    SceneKey{"volume", "at", KeyType::Table, "required with `free`",
+             "With `free`: the value of every coordinate that is not free."},
     SceneKey{"volume", "step", KeyType::NumberOrTriple, "4",
              "Sampling step (degrees), > 0: one for all three coordinates, or one each; at most "
              "721 samples along an axis; reported as for planes when it does not divide a range. "
@@ -134,6 +153,8 @@ bool hasType(const toml::node& n, KeyType t) {
       return allOf(isInteger, 2);
     case KeyType::NumberTriple:
       return allOf(isNumber, 3);
+    case KeyType::NumberOrPair:
+      return n.is_number() || allOf(isNumber, 2);
     case KeyType::NumberOrTriple:
       return n.is_number() || allOf(isNumber, 3);
     case KeyType::StringList:
@@ -206,6 +227,18 @@ void checkKeys(const toml::table& table, std::span<const SceneKey> allowed, cons
       d.error(where, "missing key '" + fullName(k.key) + "' (" + std::string(k.meaning) + ")");
 }
 
+/// The keys `keys` of a table that has them all in one of its forms: each missing one reported
+/// with its meaning from the schema.
+void requireKeys(const toml::table& table, const std::string& path,
+                 std::initializer_list<std::string_view> keys, TomlDiagnostics& d) {
+  for (std::string_view key : keys)
+    if (!table.contains(key))
+      for (const SceneKey& k : kSchema)
+        if (k.table == path && k.key == key)
+          d.error(table.source(), "missing key '" + path + "." + std::string(key) + "' (" +
+                                      std::string(k.meaning) + ")");
+}
+
 double number(const toml::node* n, double fallback) {
   return n ? n->value<double>().value_or(fallback) : fallback;
 }
@@ -225,7 +258,8 @@ SourcePosition positionOf(const toml::source_region& r) {
 /// A parametrisation confined to a ball (`rotvec`) takes ranges within ±its radius.
 void checkRange(const toml::table& t, const std::string& table, const char* key,
                 const std::array<double, 2>& r, double step, int maxSamples,
-                const Parametrisation& c, TomlDiagnostics& d, std::vector<std::string>& notes) {
+                const Parametrisation& c, TomlDiagnostics& d, std::vector<std::string>& notes,
+                std::string_view unit = "°") {
   const std::string name = table + "." + key;
   const toml::node* rangeNode = t.get(key);
   const std::string given = "[" + shortNumber(r[0]) + ", " + shortNumber(r[1]) + "]";
@@ -246,7 +280,7 @@ void checkRange(const toml::table& t, const std::string& table, const char* key,
   if (!(samples <= maxSamples)) {  // true for nan and inf too
     const toml::node* at = stepNode ? stepNode : rangeNode;
     d.error(at ? at->source() : t.source(),
-            name + " at a step of " + shortNumber(step) + "° gives " +
+            name + " at a step of " + shortNumber(step) + std::string(unit) + " gives " +
                 (samples < 1e15 ? shortNumber(samples) : std::string("more than 1e15")) +
                 " samples; at most " + std::to_string(maxSamples) + " along an axis");
     return;
@@ -254,16 +288,18 @@ void checkRange(const toml::table& t, const std::string& table, const char* key,
   const int count = samplesAlong(r, step);
   const double spacing = (r[1] - r[0]) / (count - 1);
   if (std::abs(spacing - step) > 1e-9 * step) {
+    const std::string u(unit);
     char note[256];
     std::snprintf(note, sizeof note,
-                  "%s: %d samples at %.6g°, as %g° is not a multiple of the step %g°", name.c_str(),
-                  count, spacing, r[1] - r[0], step);
+                  "%s: %d samples at %.6g%s, as %g%s is not a multiple of the step %g%s",
+                  name.c_str(), count, spacing, u.c_str(), r[1] - r[0], u.c_str(), step, u.c_str());
     notes.push_back(note);
   }
 }
 
 void readPlane(const toml::table& t, const Parametrisation& c, Plane& plane, TomlDiagnostics& d,
                std::vector<std::string>& notes) {
+  int fixedAxis = 0;
   if (const toml::node* fixed = t.get("fixed"); fixed && fixed->is_string()) {
     const std::string name = fixed->value<std::string>().value_or("");
     std::vector<std::string> keys;
@@ -275,29 +311,39 @@ void readPlane(const toml::table& t, const Parametrisation& c, Plane& plane, Tom
                                         ? ""
                                         : " (convention " + std::string(c.name) + ")"));
     else
-      plane.fixedAxis = static_cast<int>(it - keys.begin());
+      fixedAxis = static_cast<int>(it - keys.begin());
   }
-  plane.fixedDeg = number(t.get("value"), 0);
+  plane.fix(fixedAxis, number(t.get("value"), 0));
   if (const toml::node* value = t.get("value"); value && value->is_number()) {
-    if (const double radius = c.ballRadiusDeg(); radius > 0 && std::abs(plane.fixedDeg) > radius)
+    if (const double radius = c.ballRadiusDeg();
+        radius > 0 && std::abs(plane.fixedValue()) > radius)
       d.error(value->source(), "plane.value: " + std::string(c.name) + " coordinates lie within [" +
                                    shortNumber(-radius) + ", " + shortNumber(radius) + "] (|r| ≤ " +
-                                   shortNumber(radius) + "°), got " + shortNumber(plane.fixedDeg));
+                                   shortNumber(radius) + "°), got " +
+                                   shortNumber(plane.fixedValue()));
   }
   plane.uRange = pair(t.get("u"), c.coordinates[plane.uAxis()].defaultRangeDeg);
   plane.vRange = pair(t.get("v"), c.coordinates[plane.vAxis()].defaultRangeDeg);
-  plane.stepDeg = number(t.get("step"), 1);
-  if (const toml::node* stepNode = t.get("step");
-      stepNode && stepNode->is_number() && !(plane.stepDeg > 0)) {
-    d.error(stepNode->source(),
-            "plane.step: must be > 0 degrees, got " + shortNumber(plane.stepDeg));
+  const toml::node* stepNode = t.get("step");
+  const std::array<double, 2> steps =
+      stepNode && stepNode->is_array() ? pair(stepNode, {1, 1}) : std::array{1.0, 1.0};
+  plane.step = stepNode && stepNode->is_array() ? steps[0] : number(stepNode, 1);
+  if (stepNode && stepNode->is_array()) plane.vStep = steps[1];
+  if (stepNode && hasType(*stepNode, KeyType::NumberOrPair) &&
+      !(plane.step > 0 && (plane.vStep > 0 || !stepNode->is_array()))) {
+    d.error(stepNode->source(), "plane.step: must be > 0 degrees, got " +
+                                    (stepNode->is_array() ? "[" + shortNumber(steps[0]) + ", " +
+                                                                shortNumber(steps[1]) + "]"
+                                                          : shortNumber(plane.step)));
     return;
   }
-  checkRange(t, "plane", "u", plane.uRange, plane.stepDeg, kMaxPlaneSamples, c, d, notes);
-  checkRange(t, "plane", "v", plane.vRange, plane.stepDeg, kMaxPlaneSamples, c, d, notes);
+  checkRange(t, "plane", "u", plane.uRange, plane.step, kMaxPlaneSamples, c, d, notes);
+  checkRange(t, "plane", "v", plane.vRange, plane.vStep > 0 ? plane.vStep : plane.step,
+             kMaxPlaneSamples, c, d, notes);
   // A chart confined to a ball: the plane's domain is the disc in which it meets the ball.
-  if (const double radius = c.ballRadiusDeg(); radius > 0 && std::abs(plane.fixedDeg) <= radius) {
-    plane.discRadiusDeg = std::sqrt(radius * radius - plane.fixedDeg * plane.fixedDeg);
+  if (const double radius = c.ballRadiusDeg();
+      radius > 0 && std::abs(plane.fixedValue()) <= radius) {
+    plane.discRadiusDeg = std::sqrt(radius * radius - plane.fixedValue() * plane.fixedValue());
     // The nearest point of the box to the centre must lie inside the disc, strictly: a plane
     // that meets the ball in a point, or a box beyond the disc, has no domain to draw.
     const double nu = std::clamp(0.0, plane.uRange[0], plane.uRange[1]);
@@ -307,8 +353,8 @@ void readPlane(const toml::table& t, const Parametrisation& c, Plane& plane, Tom
       for (int i = 0; i < plane.uCount() && !sampleInside; ++i)
         sampleInside = plane.contains(plane.u(i), plane.v(j));
     if (!(nu * nu + nv * nv < plane.discRadiusDeg * plane.discRadiusDeg) || !sampleInside)
-      d.error(t.source(), "plane: the plane " + std::string(c.coordinates[plane.fixedAxis].key) +
-                              " = " + shortNumber(plane.fixedDeg) + " meets the ball |r| ≤ " +
+      d.error(t.source(), "plane: the plane " + std::string(c.coordinates[plane.fixedAxis()].key) +
+                              " = " + shortNumber(plane.fixedValue()) + " meets the ball |r| ≤ " +
                               shortNumber(radius) + "° in a disc of radius " +
                               shortNumber(plane.discRadiusDeg) +
                               "°, which holds no sample of the plane's ranges");
@@ -325,24 +371,223 @@ void readVolume(const toml::table& t, const Parametrisation& c, Volume& volume, 
   const toml::node* stepNode = t.get("step");
   if (const toml::array* steps = stepNode ? stepNode->as_array() : nullptr) {
     if (steps->size() == 3)
-      for (int k = 0; k < 3; ++k) volume.stepDeg[k] = steps->get(k)->value<double>().value_or(4);
+      for (int k = 0; k < 3; ++k) volume.step[k] = steps->get(k)->value<double>().value_or(4);
   } else {
-    volume.stepDeg.fill(number(stepNode, 4));
+    volume.step.fill(number(stepNode, 4));
   }
   if (stepNode && hasType(*stepNode, KeyType::NumberOrTriple)) {
     bool positive = true;
-    for (int k = 0; k < 3; ++k) positive = positive && volume.stepDeg[k] > 0;
+    for (int k = 0; k < 3; ++k) positive = positive && volume.step[k] > 0;
     if (!positive) {
-      std::string given = stepNode->is_number() ? shortNumber(volume.stepDeg[0]) : "[";
+      std::string given = stepNode->is_number() ? shortNumber(volume.step[0]) : "[";
       if (!stepNode->is_number())
-        for (int k = 0; k < 3; ++k) given += shortNumber(volume.stepDeg[k]) + (k < 2 ? ", " : "]");
+        for (int k = 0; k < 3; ++k) given += shortNumber(volume.step[k]) + (k < 2 ? ", " : "]");
       d.error(stepNode->source(), "volume.step: must be > 0 degrees, got " + given);
       return;
     }
   }
   for (int k = 0; k < 3; ++k)
-    checkRange(t, "volume", keys[k], volume.ranges[k], volume.stepDeg[k], kMaxVolumeSamples, c, d,
+    checkRange(t, "volume", keys[k], volume.ranges[k], volume.step[k], kMaxVolumeSamples, c, d,
                notes);
+}
+
+/// A domain's free form (`free`, ranges by name, `at`), read for any family: the free
+/// coordinates' indices in the mechanism's order, every other one's value, each free one's range
+/// and step. `ok` is false when something was reported.
+struct FreeDomain {
+  std::vector<int> axes;
+  std::array<double, kMaxDof> at{};
+  std::vector<std::array<double, 2>> ranges;
+  std::vector<double> steps;
+  bool ok = false;
+};
+
+std::string unitText(Unit u) {
+  return u == Unit::Degree ? "°" : " mm";
+}
+
+FreeDomain readFreeDomain(const toml::table& t, const std::string& table, int freeCount,
+                          const Scene& scene, int maxSamples, double defaultStep,
+                          TomlDiagnostics& d, std::vector<std::string>& notes) {
+  FreeDomain out;
+  const std::vector<Quantity> coordinates = scene.coordinates();
+  std::vector<std::string> names;
+  for (const Quantity& q : coordinates) names.push_back(q.name);
+  const std::string known = " (the coordinates of a " + std::string(scene.mechanism->family()) +
+                            " design: " + orList(names) + ")";
+  const auto indexOf = [&](std::string_view name) {
+    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  bool ok = true;
+  // The other form's keys.
+  const std::vector<std::string> otherForm =
+      table == "plane" ? std::vector<std::string>{"fixed", "value", "u", "v"}
+                       : std::vector<std::string>{"q1", "q2", "q3"};
+  for (const std::string& k : otherForm)
+    if (const toml::node* n = t.get(k); n && indexOf(k) == static_cast<int>(names.size())) {
+      d.error(n->source(), table + "." + k + ": a [" + table +
+                               "] that names its free coordinates (`free`) gives each its range "
+                               "by name and every other coordinate's value in `at`, not `" +
+                               k + "`");
+      ok = false;
+    }
+  const toml::node* freeNode = t.get("free");
+  if (!hasType(*freeNode, KeyType::StringList)) return out;  // checkKeys reports its type
+  const toml::array& free = *freeNode->as_array();
+  if (static_cast<int>(free.size()) != freeCount) {
+    d.error(freeNode->source(), table + ".free: a " + table + " has " + std::to_string(freeCount) +
+                                    " free coordinates, got " + std::to_string(free.size()) +
+                                    known);
+    return out;
+  }
+  for (std::size_t k = 0; k < free.size(); ++k) {
+    const std::string name = free[k].value<std::string>().value_or("");
+    const int axis = indexOf(name);
+    if (axis == static_cast<int>(names.size())) {
+      d.error(free[k].source(), table + ".free[" + std::to_string(k) + "]: '" + name +
+                                    "' is not a coordinate" + known);
+      ok = false;
+    } else if (std::find(out.axes.begin(), out.axes.end(), axis) != out.axes.end()) {
+      d.error(free[k].source(),
+              table + ".free[" + std::to_string(k) + "]: '" + name + "' is named twice");
+      ok = false;
+    } else {
+      out.axes.push_back(axis);
+    }
+  }
+  if (!ok) return out;
+  // The keys of this form: free, at, step and the free coordinates' ranges.
+  for (const auto& [key, value] : t) {
+    const std::string_view name = key.str();
+    if (name == "free" || name == "at" || name == "step" ||
+        std::find(otherForm.begin(), otherForm.end(), name) != otherForm.end())
+      continue;
+    const int axis = indexOf(name);
+    if (std::find(out.axes.begin(), out.axes.end(), axis) == out.axes.end()) {
+      std::string here = "free, at, step";
+      for (int a : out.axes) here += ", " + names[a];
+      d.error(key.source(),
+              "unknown key '" + table + "." + std::string(name) + "' (known here: " + here +
+                  (axis < static_cast<int>(names.size())
+                       ? "; " + std::string(name) + " is not free: its value goes in `at`"
+                       : "") +
+                  ")");
+      ok = false;
+    }
+  }
+  for (int a : out.axes) {
+    const toml::node* n = t.get(names[a]);
+    if (n == nullptr) {
+      d.error(t.source(), "missing key '" + table + "." + names[a] +
+                              "' (the range of the free "
+                              "coordinate " +
+                              names[a] + ", in" + unitText(coordinates[a].unit) + ")");
+      ok = false;
+    } else if (!hasType(*n, KeyType::NumberPair)) {
+      d.error(n->source(), table + "." + names[a] + ": expected [number, number], got " +
+                               std::string(typeName(*n)));
+      ok = false;
+    } else {
+      const std::array<double, 2> r = pair(n, {0, 0});
+      if (!std::isfinite(r[0]) || !std::isfinite(r[1])) {
+        d.error(n->source(), table + "." + names[a] + ": must be finite");
+        ok = false;
+      }
+      out.ranges.push_back(r);
+    }
+  }
+  // Every other coordinate's value.
+  const toml::node* atNode = t.get("at");
+  if (atNode == nullptr || !atNode->is_table()) {
+    std::string others;
+    for (std::size_t a = 0; a < names.size(); ++a)
+      if (std::find(out.axes.begin(), out.axes.end(), static_cast<int>(a)) == out.axes.end())
+        others += (others.empty() ? "" : ", ") + names[a];
+    if (atNode == nullptr)
+      d.error(t.source(), "missing key '" + table +
+                              ".at' (the value of every coordinate that is "
+                              "not free: " +
+                              others + ")");
+    else
+      d.error(atNode->source(), table + ".at: expected a table, as { " + names[0] +
+                                    " = 0, … }, got " + std::string(typeName(*atNode)));
+    return out;
+  }
+  std::vector<bool> given(names.size(), false);
+  for (const auto& [key, value] : *atNode->as_table()) {
+    const std::string name(key.str());
+    const int axis = indexOf(name);
+    const std::string where = table + ".at." + name;
+    if (axis == static_cast<int>(names.size())) {
+      d.error(key.source(), where + ": '" + name + "' is not a coordinate" + known);
+      ok = false;
+    } else if (std::find(out.axes.begin(), out.axes.end(), axis) != out.axes.end()) {
+      d.error(key.source(), where + ": " + name +
+                                " is free (named in `free`): give it a range, "
+                                "not a value");
+      ok = false;
+    } else if (!value.is_number()) {
+      d.error(value.source(), where + ": expected a number (" +
+                                  (coordinates[axis].unit == Unit::Degree ? "degrees" : "mm") +
+                                  "), got " + std::string(typeName(value)));
+      ok = false;
+    } else if (const double x = value.value<double>().value_or(0); !std::isfinite(x)) {
+      d.error(value.source(), where + ": must be finite");
+      ok = false;
+    } else {
+      out.at[axis] = x;
+      given[axis] = true;
+    }
+  }
+  for (std::size_t a = 0; a < names.size(); ++a)
+    if (!given[a] &&
+        std::find(out.axes.begin(), out.axes.end(), static_cast<int>(a)) == out.axes.end() && ok) {
+      d.error(atNode->source(), table + ".at: missing " + names[a] +
+                                    " (every coordinate that is not free has its value here)");
+      ok = false;
+    }
+  // The steps: one for all, or one each; one each where the units differ.
+  const toml::node* stepNode = t.get("step");
+  out.steps.assign(freeCount, defaultStep);
+  bool unitsDiffer = false;
+  for (int a : out.axes)
+    unitsDiffer = unitsDiffer || coordinates[a].unit != coordinates[out.axes[0]].unit;
+  if (stepNode && stepNode->is_number()) {
+    out.steps.assign(freeCount, stepNode->value<double>().value_or(0));
+    if (unitsDiffer) {
+      std::string each;
+      for (int a : out.axes)
+        each += (each.empty() ? "" : ", ") + names[a] + " in" + unitText(coordinates[a].unit);
+      d.error(stepNode->source(), table + ".step: the free coordinates' units differ (" + each +
+                                      "): give one step each, as a list of " +
+                                      std::to_string(freeCount));
+      ok = false;
+    }
+  } else if (stepNode && stepNode->is_array()) {
+    const toml::array& a = *stepNode->as_array();
+    if (static_cast<int>(a.size()) != freeCount) {
+      d.error(stepNode->source(),
+              table + ".step: one step for all free coordinates, or one each (" +
+                  std::to_string(freeCount) + "), got " + std::to_string(a.size()));
+      return out;
+    }
+    for (int k = 0; k < freeCount; ++k) out.steps[k] = a[k].value<double>().value_or(0);
+  }
+  for (int k = 0; k < freeCount && ok; ++k)
+    if (!(out.steps[k] > 0)) {
+      d.error(stepNode ? stepNode->source() : t.source(),
+              table + ".step: must be > 0, got " + shortNumber(out.steps[k]) +
+                  unitText(coordinates[out.axes[k]].unit));
+      ok = false;
+    }
+  if (!ok || out.ranges.size() != out.axes.size()) return out;
+  for (int k = 0; k < freeCount; ++k) {
+    const std::string name = names[out.axes[k]];
+    checkRange(t, table, name.c_str(), out.ranges[k], out.steps[k], maxSamples,
+               defaultParametrisation(), d, notes, unitText(coordinates[out.axes[k]].unit));
+  }
+  out.ok = true;
+  return out;
 }
 
 /// The value of a kind's own key, as the Panel keeps it.
@@ -422,7 +667,9 @@ bool readPathOption(const toml::node& n, const std::string& path, Scene& scene, 
 /// and within its ranges; in a volume, within its ranges (and the rotation vector's ball).
 void checkPointsInDomain(const toml::table& t, const std::string& path, const Scene& scene,
                          const Panel& panel, TomlDiagnostics& d) {
-  const Parametrisation& c = *scene.parametrisation;
+  std::vector<std::string> names;
+  for (const Quantity& q : scene.coordinates()) names.push_back(q.name);
+  if (names.size() != 3) return;  // readPanel refuses marks and paths of other sizes
   for (const SceneKey& k : panel.declaration->keys) {
     if (k.type != KeyType::TripleList && k.type != KeyType::PathFile) continue;
     const auto it = panel.options.find(k.key);
@@ -444,14 +691,13 @@ void checkPointsInDomain(const toml::table& t, const std::string& path, const Sc
       const auto outside = [&](int axis, const std::array<double, 2>& range) {
         const double slack = 1e-9 * (1 + std::abs(range[1] - range[0]));
         if (q[axis] < range[0] - slack || q[axis] > range[1] + slack)
-          problem = std::string(c.coordinates[axis].key) + " = " + shortNumber(q[axis]) +
-                    " is outside the range " + shortNumber(range[0]) + " to " +
-                    shortNumber(range[1]);
+          problem = names[axis] + " = " + shortNumber(q[axis]) + " is outside the range " +
+                    shortNumber(range[0]) + " to " + shortNumber(range[1]);
       };
       if (const Plane* p = std::get_if<Plane>(&scene.domain)) {
-        if (std::abs(q[p->fixedAxis] - p->fixedDeg) > 1e-9 * (1 + std::abs(p->fixedDeg)))
-          problem = std::string(c.coordinates[p->fixedAxis].key) + " = " +
-                    shortNumber(q[p->fixedAxis]) + ", not the plane's " + shortNumber(p->fixedDeg) +
+        if (std::abs(q[p->fixedAxis()] - p->fixedValue()) > 1e-9 * (1 + std::abs(p->fixedValue())))
+          problem = names[p->fixedAxis()] + " = " + shortNumber(q[p->fixedAxis()]) +
+                    ", not the plane's " + shortNumber(p->fixedValue()) +
                     (k.type == KeyType::PathFile ? ": a path drawn on a plane must lie in it "
                                                    "(draw it on a volume)"
                                                  : ": a mark must lie in the plane");
@@ -460,9 +706,9 @@ void checkPointsInDomain(const toml::table& t, const std::string& path, const Sc
         if (problem.empty() &&
             !p->contains(q[p->uAxis()] * (1 - 1e-12), q[p->vAxis()] * (1 - 1e-12)))
           problem = "|r| = " + shortNumber(q.norm()) + "° is outside the ball of radius " +
-                    shortNumber(std::hypot(p->discRadiusDeg, p->fixedDeg)) + "°";
+                    shortNumber(std::hypot(p->discRadiusDeg, p->fixedValue())) + "°";
       } else if (const Volume* v = std::get_if<Volume>(&scene.domain)) {
-        for (int axis = 0; axis < 3 && problem.empty(); ++axis) outside(axis, v->ranges[axis]);
+        for (int k = 0; k < 3 && problem.empty(); ++k) outside(v->axes[k], v->ranges[k]);
         if (problem.empty() && v->ballRadiusDeg > 0 && q.norm() > v->ballRadiusDeg * (1 + 1e-12))
           problem = "|r| = " + shortNumber(q.norm()) + "° is outside the ball of radius " +
                     shortNumber(v->ballRadiusDeg) + "°";
@@ -509,7 +755,11 @@ void readPanel(const toml::table& t, const std::string& path, Scene& scene, Pane
     const toml::array& a = *fields->as_array();
     for (std::size_t k = 0; k < a.size(); ++k) {
       const std::string name = a[k].value<std::string>().value_or("");
-      if (const auto f = fieldFromName(name))
+      if (const auto f = fieldFromName(name); f && !hasField(*scene.mechanism, *f))
+        d.error(a[k].source(), path + ".fields[" + std::to_string(k) + "]: a " +
+                                   std::string(scene.mechanism->family()) + " design has no " +
+                                   name + " (its fields: " + fieldNamesOf(*scene.mechanism) + ")");
+      else if (f)
         panel.fields.push_back(*f);
       else
         d.error(a[k].source(), path + ".fields[" + std::to_string(k) + "]: unknown field '" + name +
@@ -536,6 +786,29 @@ void readPanel(const toml::table& t, const std::string& path, Scene& scene, Pane
       }
     }
   if (!fieldsRead || !optionsRead) return;  // already reported
+  if (!scene.paperFamily()) {
+    // What figures of the other families draw so far: the fields, levels and marks at poses of
+    // three coordinates; the rest is the paper's family's alone.
+    const std::string family(scene.mechanism->family());
+    const auto refuse = [&](std::string_view key, const std::string& why) {
+      const toml::node* n = t.get(key);
+      d.error(n ? n->source() : t.source(), path + "." + std::string(key) + ": " + why);
+    };
+    for (const SceneKey& k : panel.declaration->keys) {
+      if (!panel.options.contains(k.key)) continue;
+      if (k.type == KeyType::PathFile)
+        refuse(k.key, "a figure of a " + family +
+                          " design draws no path yet (the paper's "
+                          "family's do)");
+      else if (k.type == KeyType::TripleList && scene.coordinates().size() != 3)
+        refuse(k.key, "marks are poses of three coordinates; a " + family + " pose has " +
+                          std::to_string(scene.coordinates().size()));
+    }
+    if (panel.fields == std::vector<Field>{Field::L1, Field::L2, Field::L3})
+      refuse("fields", "the three lengths' common points are found for the paper's family only");
+    if (panel.text("space", "coordinates") == "lengths")
+      refuse("space", "surfaces at their actuator lengths are drawn for the paper's family only");
+  }
   panel.declaration->check(panel, [&](std::string_view key, const std::string& message) {
     const toml::node* n = key.empty() ? nullptr : t.get(key);
     d.error(n ? n->source() : t.source(),
@@ -630,17 +903,86 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
     }
   }
 
-  // The domain: a [plane] or a [volume].
+  // The design, before the domain that names its coordinates (its problems are reported with
+  // the scene's own: when it cannot be read, the domain's names are not checked).
+  bool designRead = true;
+  if (const toml::node* m = root.get("manipulator"); m && m->is_string()) {
+    const std::string name = m->value<std::string>().value_or("");
+    if (!name.empty()) {
+      const std::filesystem::path path = file.parent_path() / name;
+      try {
+        // Parsed from the bytes its digest is of.
+        const std::string text = TomlDiagnostics(path).read();
+        DesignFile design = parseDesignText(text, path);
+        if (design.paper) scene.manipulator = *design.paper;
+        scene.mechanism = std::move(design.mechanism);
+        scene.manipulatorFile = path.string();
+        scene.manipulatorSha256 = sha256Hex(text);
+      } catch (const InputError& e) {
+        d.error(m->source(), "manipulator: " + std::string(e.what()));
+        designRead = false;
+      }
+    }
+  }
+
+  // The domain: a [plane] or a [volume], in the paper's form (`fixed`; q1, q2, q3) or naming
+  // its free coordinates (`free`, for every family).
   const toml::table* plane = root["plane"].as_table();
   const toml::table* volume = root["volume"].as_table();
+  const toml::table* domain = plane ? plane : volume;
+  const bool freeForm = domain && domain->contains("free");
+  const std::string domainName = plane ? "plane" : "volume";
   if (plane && volume) {
     d.error(volume->source(), "volume: a scene has a [plane] or a [volume], not both");
-  } else if (plane) {
+  } else if (domain && !scene.paperFamily() && !freeForm) {
+    d.error(domain->source(), domainName + ": a " + std::string(scene.mechanism->family()) +
+                                  " design's " + domainName +
+                                  " names its free coordinates: free = [" +
+                                  (plane ? "\"x\", \"y\"" : "\"x\", \"y\", \"z\"") +
+                                  "], each one's range by its name, the others' values in `at` "
+                                  "(scenes/README.md)");
+  } else if (domain && freeForm && scene.parametrisation->ballRadiusDeg() > 0) {
+    d.error(domain->get("free")->source(),
+            domainName + ".free: a " + std::string(scene.parametrisation->name) +
+                " scene's domain is the ball |r| <= 180 degrees, drawn in the `fixed` form only");
+  } else if (domain && freeForm && designRead) {
+    const int freeCount = plane ? 2 : 3;
+    const FreeDomain f = readFreeDomain(*domain, domainName, freeCount, scene,
+                                        plane ? kMaxPlaneSamples : kMaxVolumeSamples,
+                                        plane ? 1.0 : 4.0, d, loaded.notes);
+    const int count = static_cast<int>(scene.coordinates().size());
+    if (f.ok && plane) {
+      Plane p;
+      p.axes = {f.axes[0], f.axes[1]};
+      p.at = f.at;
+      p.coordinateCount = count;
+      p.uRange = f.ranges[0];
+      p.vRange = f.ranges[1];
+      p.step = f.steps[0];
+      p.vStep = f.steps[1];
+      scene.domain = p;
+    } else if (f.ok) {
+      Volume v;
+      v.axes = {f.axes[0], f.axes[1], f.axes[2]};
+      v.at = f.at;
+      v.coordinateCount = count;
+      for (int k = 0; k < 3; ++k) {
+        v.ranges[k] = f.ranges[k];
+        v.step[k] = f.steps[k];
+      }
+      scene.domain = v;
+    }
+  } else if (domain && !freeForm && domain->contains("at")) {
+    d.error(domain->get("at")->source(), domainName +
+                                             ".at: only with `free`, which names the "
+                                             "free coordinates");
+  } else if (plane && !freeForm) {
     checkKeys(*plane, commonKeys("plane"), "plane", plane->source(), d);
+    requireKeys(*plane, "plane", {"fixed", "value"}, d);
     Plane p;
     readPlane(*plane, *scene.parametrisation, p, d, loaded.notes);
     scene.domain = p;
-  } else if (volume) {
+  } else if (volume && !freeForm) {
     checkKeys(*volume, commonKeys("volume"), "volume", volume->source(), d);
     Volume v;
     readVolume(*volume, *scene.parametrisation, v, d, loaded.notes);
@@ -716,22 +1058,6 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
                 " a panel needs; give at least " + heightText(heightNeeded(scene, kSmallestScale)));
   }
 
-  // Read last, so that the scene's own problems are reported even if this file is bad too.
-  if (const toml::node* m = root.get("manipulator"); m && m->is_string()) {
-    const std::string name = m->value<std::string>().value_or("");
-    if (!name.empty()) {
-      const std::filesystem::path path = file.parent_path() / name;
-      try {
-        // Parsed from the bytes its digest is of.
-        const std::string text = TomlDiagnostics(path).read();
-        scene.manipulator = parseManipulatorText(text, path);
-        scene.manipulatorFile = path.string();
-        scene.manipulatorSha256 = sha256Hex(text);
-      } catch (const InputError& e) {
-        d.error(m->source(), "manipulator: " + std::string(e.what()));
-      }
-    }
-  }
   d.throwIfAny();
   for (std::string& note : loaded.notes) note = file.string() + ": " + note;
   return loaded;

@@ -15,10 +15,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <functional>
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -29,9 +31,6 @@
 #include "kinematics/types.hpp"
 
 namespace loci {
-
-/// The most degrees of freedom a family has (the Gough–Stewart platform's six).
-inline constexpr int kMaxDof = 6;
 
 /// A pose's coordinates, actuators' values, or a twist: at most kMaxDof numbers, on the stack.
 using PoseVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
@@ -70,12 +69,24 @@ struct PoseKinematics {
   double detDOmega = 0;
 };
 
+/// Where a batch of poses' quantities go (Mechanism::evaluateRow): one value a pose in each
+/// array that is not null.
+struct PoseBatchOutputs {
+  double* detDOmega = nullptr;
+  double* normalisedDetDOmega = nullptr;
+  double* detC = nullptr;
+  double* detE = nullptr;
+  std::array<double*, kMaxDof> actuators{};  ///< actuator i's value (L_i, mm)
+};
+
 /// What a family offers beyond the kinematics of a pose.
 struct Capabilities {
   bool forwardKinematics = false;  ///< every assembly mode for given actuators
   bool clearance = false;          ///< the certified distance to the nearest singular pose
   bool paths = false;              ///< paths checked against the loci
 };
+
+struct DesignInput;
 
 /// A design's kinematics. Implementations are immutable values: every method is const and
 /// safe to call from several threads at once.
@@ -111,6 +122,19 @@ class Mechanism {
   /// `tolerance.determinant`; a family may say otherwise (the paper's: its own tests).
   virtual Singularity classify(const PoseKinematics& kinematics, double normalised,
                                const SingularityTolerance& tolerance) const;
+  /// The units of det D_ω and det C ("mm⁶", "mm³" for the paper's family: powers of mm, the
+  /// position columns' entries being in mm and the rotation columns' in mm²).
+  virtual std::string_view detDOmegaUnit() const = 0;
+  virtual std::string_view detCUnit() const = 0;
+  /// The poses along one row of a grid: `first` with coordinate `axis` set to each of
+  /// `values` in turn (mm or degrees), their quantities into `out` (index k for values[k]). The
+  /// samplers' one call a row: a family does the loop itself, with no virtual call a pose
+  /// (evaluateRowOf, below, for a final class).
+  virtual void evaluateRow(const Parametrisation& parametrisation, const PoseVector& first,
+                           int axis, std::span<const double> values,
+                           const PoseBatchOutputs& out) const = 0;
+  /// The design as its manipulator file's keys give it (the figures' provenance).
+  virtual DesignInput design() const = 0;
   /// Why every pose of the design is singular, or nothing when some pose is not.
   virtual std::optional<std::string> architecturalSingularity() const = 0;
   /// Every assembly mode with these actuators' values, as pose coordinates (mm, degrees),
@@ -118,6 +142,31 @@ class Mechanism {
   virtual std::vector<PoseVector> assemblyModes(const Parametrisation& parametrisation,
                                                 const PoseVector& actuators) const;
 };
+
+/// Mechanism::evaluateRow by `family`'s own poseOf, kinematics and normalisedDetDOmega: for a
+/// final class F, F::evaluateRow can be { evaluateRowOf(*this, …); }, and the calls are bound
+/// at compile time.
+template <typename Family>
+void evaluateRowOf(const Family& family, const Parametrisation& parametrisation,
+                   const PoseVector& first, int axis, std::span<const double> values,
+                   const PoseBatchOutputs& out) {
+  PoseVector q = first;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    q[axis] = values[k];
+    const PoseAndRates pose = family.Family::poseOf(parametrisation, q);
+    const PoseKinematics kinematics = family.Family::kinematics(pose.pose);
+    if (out.detDOmega) out.detDOmega[k] = kinematics.detDOmega;
+    if (out.normalisedDetDOmega)
+      out.normalisedDetDOmega[k] = family.Family::normalisedDetDOmega(pose.pose);
+    if (out.detC) out.detC[k] = kinematics.detC;
+    if (out.detE) out.detE[k] = pose.e.determinant();
+    for (int i = 0; i < kinematics.actuators.size(); ++i)
+      if (out.actuators[i]) out.actuators[i][k] = kinematics.actuators[i];
+  }
+}
+
+/// "mm" to a power, as units are written in figures: "mm⁴", "mm⁹".
+std::string millimetresToThe(int power);
 
 /// A manipulator file's values for a family, by key, as the io layer read them: points (each
 /// padded to three coordinates; the planar families' z is 0) and numbers.

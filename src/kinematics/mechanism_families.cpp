@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "kinematics/families/gough_stewart.hpp"
 #include "kinematics/families/planar_3rpr.hpp"
@@ -25,6 +26,14 @@ Singularity Mechanism::classify(const PoseKinematics& k, double normalised,
          : typeI         ? Singularity::TypeI
          : typeII        ? Singularity::TypeII
                          : Singularity::None;
+}
+
+std::string millimetresToThe(int power) {
+  static constexpr const char* kSuperscripts[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  if (power == 1) return "mm";
+  std::string digits;
+  for (const char d : std::to_string(power)) digits += kSuperscripts[d - '0'];
+  return "mm" + digits;
 }
 
 double conditionNumberOf(const SquareMatrix& j) {

@@ -12,6 +12,10 @@ namespace loci {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
+/// The most degrees of freedom a mechanism family has (the Gough–Stewart platform's six), and so
+/// the most pose coordinates and actuators.
+inline constexpr int kMaxDof = 6;
+
 /// Degrees to radians; every interface of loci speaks degrees, the mathematics radians.
 constexpr double radians(double degrees) {
   return degrees * (std::numbers::pi / 180.0);

@@ -78,19 +78,20 @@ std::vector<std::string> contourStatements(const Panel& panel, const Scene& scen
   std::vector<std::string> said;
   for (const auto& [f, level] : drawnCurves(panel)) {
     if (level == 0) {
-      if (const auto s = zeroEverywhereStatement(f, fig.plane(), scene.manipulator)) {
+      if (const auto s = zeroEverywhereStatement(f, fig.plane(), *scene.mechanism)) {
         said.push_back(*s);
         continue;
       }
       // det D = 0 is drawn as its factors' zero sets: say when the manipulator's is empty
       // because its determinant vanishes everywhere.
       if (const auto& factors = describe(f).zeroSetFactors)
-        if (const auto s = zeroEverywhereStatement((*factors)[0], fig.plane(), scene.manipulator)) {
+        if (const auto s = zeroEverywhereStatement((*factors)[0], fig.plane(), *scene.mechanism)) {
           said.push_back(*s);
           continue;
         }
     }
-    if (const auto s = unreachedLevelStatement(f, level, fig.plane())) said.push_back(*s);
+    if (const auto s = unreachedLevelStatement(f, level, fig.plane(), *scene.mechanism))
+      said.push_back(*s);
   }
   return said;
 }
@@ -138,7 +139,7 @@ struct LevelPlan {
 /// (the manipulator's) and det E = 0 grey (the parametrisation's), det D = 0 as the two; the
 /// other levels in the ramp, each named in the key and labelled on its curves; one level of
 /// another field in blue, as the paper draws them.
-LevelPlan planLevels(const Panel& panel, const Figure& fig) {
+LevelPlan planLevels(const Panel& panel, const Figure& fig, const Mechanism& mechanism) {
   const std::vector<double> levels = panel.numbers("levels", kContourDefaultLevels);
   const std::vector<CurveRequest> drawn = drawnCurves(panel);
   const Field f = panel.fields[0];
@@ -148,28 +149,33 @@ LevelPlan planLevels(const Panel& panel, const Figure& fig) {
   if (threeLengths(panel)) {
     for (std::size_t n = 0; n < 3; ++n) {
       plan.families.push_back({selectCurves(fig.curves, drawn[n].field, drawn[n].level, -1),
-                               rgb(kSeriesColours[n]),
-                               "━ " + std::string(describe(drawn[n].field).label), n, false});
-      plan.heading += (plan.heading.empty() ? "" : ", ") + levelsText(drawn[n].field, {levels[n]});
+                               rgb(kSeriesColours[n]), "━ " + fieldLabel(drawn[n].field, mechanism),
+                               n, false});
+      plan.heading +=
+          (plan.heading.empty() ? "" : ", ") + levelsText(mechanism, drawn[n].field, {levels[n]});
     }
     return plan;
   }
   const bool determinant = d.signedAboutZero;
   const std::size_t others = static_cast<std::size_t>(std::count_if(
       levels.begin(), levels.end(), [&](double l) { return !(determinant && l == 0); }));
-  const ValuesText values = valuesText(f, levels);
+  const ValuesText values = valuesText(mechanism, f, levels);
+  const std::string label = fieldLabel(f, mechanism);
   std::size_t ramp = 0;
   for (std::size_t n = 0; n < levels.size(); ++n) {
     if (determinant && levels[n] == 0) {
       // The singularity loci: the manipulator's (det D_ω, or det D's factor) and the
       // parametrisation's (det E, or det D's other factor).
+      // det C = 0, where a leg has no length, is type I: its own colour and key entry.
       const bool angles = f == Field::DetE;
-      const std::string own = d.zeroSetFactors ? std::string(describe((*d.zeroSetFactors)[0]).label)
-                                               : std::string(d.label);
-      const std::string parametrisation = d.zeroSetFactors
-                                              ? std::string(describe((*d.zeroSetFactors)[1]).label)
-                                              : std::string(d.label);
-      if (!angles)
+      const std::string own =
+          d.zeroSetFactors ? fieldLabel((*d.zeroSetFactors)[0], mechanism) : label;
+      const std::string parametrisation =
+          d.zeroSetFactors ? fieldLabel((*d.zeroSetFactors)[1], mechanism) : label;
+      if (f == Field::DetC)
+        plan.families.push_back({selectCurves(fig.curves, f, 0, 0), rgb(kTypeIColour),
+                                 "━ " + own + " = 0: a leg of no length (type I)", n, false});
+      else if (!angles)
         plan.families.push_back({selectCurves(fig.curves, f, 0, 0), rgb(kBlue),
                                  "━ " + own + " = 0: the manipulator", n, false});
       if (angles || d.zeroSetFactors)
@@ -182,15 +188,15 @@ LevelPlan planLevels(const Panel& panel, const Figure& fig) {
     const bool several = others > 1 || determinant;
     if (several) levelColour(ramp++, others, colour.data());
     std::string text;
-    if (several) text = "━ " + std::string(d.label) + " = " + values.values[n] + values.suffix;
+    if (several) text = "━ " + label + " = " + values.values[n] + values.suffix;
     plan.families.push_back(
         {selectCurves(fig.curves, f, levels[n], 0), colour, text, n, several && levels.size() > 1});
   }
   const bool lociOnly = determinant && levels.size() == 1 && levels[0] == 0;
   plan.heading = lociOnly ? (f == Field::DetE ? "Singularities of the parametrisation, "
                                               : "Singularity loci, ") +
-                                std::string(d.label) + " = 0"
-                          : levelsText(f, levels);
+                                label + " = 0"
+                          : levelsText(mechanism, f, levels);
   return plan;
 }
 
@@ -207,9 +213,9 @@ struct PlotGeometry {
 /// the heading and key and `outset` pixels more below and to the left for discs over the frame's
 /// bottom and left edges: margins measured for the tick labels and axis titles, ticks as the
 /// figure's panels over the same ranges share them.
-PlotGeometry layoutPlot(const Plane& p, bool equalAspect, double W, double H, double top,
-                        const std::array<double, 2>& outset, const FigureStyle& style,
-                        SharedTicks* ticks) {
+PlotGeometry layoutPlot(const Plane& p, bool equalAspect, std::array<bool, 2> angles, double W,
+                        double H, double top, const std::array<double, 2>& outset,
+                        const FigureStyle& style, SharedTicks* ticks) {
   const TextStyle label{style.labelFont()}, heading{style.headingFont()};
   const double labelHeight = measureText("0", label)[1];
   const double headingHeight = measureText("0", heading)[1];
@@ -238,11 +244,11 @@ PlotGeometry layoutPlot(const Plane& p, bool equalAspect, double W, double H, do
     g.by0 = bottom + 0.5 * (ah - g.bh);
     // Only the final layout's choice is the figure's (SharedTicks records every choice).
     if (ticks != nullptr && pass == 1) {
-      g.uTicks = ticks->choose(u0, u1, g.bw, true, width, 2 * gap);
-      g.vTicks = ticks->choose(v0, v1, g.bh, true, height, labelHeight);
+      g.uTicks = ticks->choose(u0, u1, g.bw, angles[0], width, 2 * gap);
+      g.vTicks = ticks->choose(v0, v1, g.bh, angles[1], height, labelHeight);
     } else {
-      g.uTicks = chooseTicks(u0, u1, g.bw, true, width, 2 * gap);
-      g.vTicks = chooseTicks(v0, v1, g.bh, true, height, labelHeight);
+      g.uTicks = chooseTicks(u0, u1, g.bw, angles[0], width, 2 * gap);
+      g.vTicks = chooseTicks(v0, v1, g.bh, angles[1], height, labelHeight);
     }
     g.vLabelWidth = 0;
     for (const std::string& s : g.vTicks.labels) g.vLabelWidth = std::max(g.vLabelWidth, width(s));
@@ -294,7 +300,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   // Between the heading and the key: room for a superscript of the key's first row (×10¹⁵).
   const double headingGap = 0.5 * gap + 0.25 * labelHeight;
 
-  const LevelPlan plan = planLevels(panel, fig);
+  const LevelPlan plan = planLevels(panel, fig, *scene.mechanism);
 
   // Where the three lengths meet: each point is an orientation with all three lengths, named by
   // its number among `loci fk`'s modes.
@@ -384,7 +390,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     }
     for (std::size_t n = 0; n < overlays.marks.size(); ++n)
       key.push_back({"○ " + (n < markLabels.size() ? markLabels[n] : std::to_string(n + 1)) + ": " +
-                     poseText(overlays.marks[n])});
+                     poseText(overlays.marks[n], scene.coordinates())});
     if (circleDrawn)
       key.push_back({"━ |r| = " + formatNumber(c.ballRadiusDeg(), "%g") +
                          "°: the ball of rotation vectors ends here",
@@ -397,8 +403,8 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   // the families the first layout shows to have ink of their own; and a third time if, in
   // the second layout, which families have ink changed (the key names what the drawn frame
   // shows).
-  const std::string uTitle = coordinateAxisLabel(c, p.uAxis());
-  const std::string vTitle = coordinateAxisLabel(c, p.vAxis());
+  const std::string uTitle = coordinateAxisLabel(scene.coordinates(), p.uAxis());
+  const std::string vTitle = coordinateAxisLabel(scene.coordinates(), p.vAxis());
   std::vector<bool> inked(plan.families.size(), true);
   std::vector<KeyRow> keyRows;
   PlotGeometry g;
@@ -429,18 +435,24 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     const double room = std::max(2 * std::min(centre, W - centre) - 4 * gap, 10.0);
     return flowKey(entries, label, room, 3 * gap);
   };
+  // Ticks at angles' steps for angles, decimal ones for lengths; equal aspect only where both
+  // axes share a unit (one degree, or one mm, the same length on both).
+  const std::vector<Quantity> coordinates = scene.coordinates();
+  const std::array<bool, 2> angles{coordinates[p.uAxis()].unit == Unit::Degree,
+                                   coordinates[p.vAxis()].unit == Unit::Degree};
+  const bool equalAspect = scene.equalAspect && angles[0] == angles[1];
   double column = 0;  // the key's column, when it stands beside the frame
   {
     const std::vector<KeyEntry> entries = keyEntries(inked);
     const std::vector<KeyRow> above = keyAbove(entries);
     const PlotGeometry overKey = layoutPlot(
-        p, scene.equalAspect, W, H, headingBand + keyHeight(above.size(), labelHeight) + 2 * gap,
+        p, equalAspect, angles, W, H, headingBand + keyHeight(above.size(), labelHeight) + 2 * gap,
         outset, style, nullptr);
     double widest = 0;
     for (const KeyEntry& e : entries)
       if (!e.statement) widest = std::max(widest, measureText(e.text, label)[0]);
     const double width = std::min(widest + 3 * gap, 0.45 * W);
-    const PlotGeometry besideKey = layoutPlot(p, scene.equalAspect, W - width, H,
+    const PlotGeometry besideKey = layoutPlot(p, equalAspect, angles, W - width, H,
                                               headingBand + 2 * gap, outset, style, nullptr);
     // Only a column that fits between the frame's top and the panel's bottom, with room for
     // marks over the frame's top edge, which the layout passes may move it down by.
@@ -462,7 +474,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
                          : keyAbove(keyEntries(inked));
     const double top = headingBand + (column > 0 ? 0.0 : keyHeight(keyRows.size(), labelHeight)) +
                        2 * gap + outsetTop;
-    g = layoutPlot(p, scene.equalAspect, W - column, H, top, outset, style,
+    g = layoutPlot(p, equalAspect, angles, W - column, H, top, outset, style,
                    pass >= 1 ? &canvas.ticks() : nullptr);
     // Beside its key, the frame and the key's column centred together.
     if (column > 0)
@@ -648,7 +660,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   // Several levels: each labelled on one of its curves, in its colour, where the label is inside
   // the frame, clear of every other curve and of everything placed.
   if (levels.size() > 1 && !lengthsMeet) {
-    const ValuesText values = valuesText(panel.fields[0], levels);
+    const ValuesText values = valuesText(*scene.mechanism, panel.fields[0], levels);
     for (std::size_t n = 0; n < plan.families.size(); ++n) {
       const CurveFamily& family = plan.families[n];
       if (!family.labelled) continue;
@@ -703,20 +715,22 @@ class ContourPanel final : public PanelKind {
   std::vector<CurveRequest> curves(const Panel& panel) const override { return drawnCurves(panel); }
 
   /// Its ink map (figure/ink_map.hpp): a byte a pixel of its plot, at most the figure's.
-  double estimateBytes(const Panel&, double, double pixels) const override { return pixels; }
+  double estimateBytes(const Panel&, const Scene&, double, double pixels) const override {
+    return pixels;
+  }
 
-  std::string titlePhrase(const Panel& panel) const override {
+  std::string titlePhrase(const Panel& panel, const Mechanism& mechanism) const override {
     const Field f = panel.fields[0];
     const std::vector<double> levels = panel.numbers("levels", kContourDefaultLevels);
     if (threeLengths(panel)) {
       std::string phrase;
       for (const auto& [field, level] : drawnCurves(panel))
-        phrase += (phrase.empty() ? "" : ", ") + levelsText(field, {level});
+        phrase += (phrase.empty() ? "" : ", ") + levelsText(mechanism, field, {level});
       return "level curves " + phrase + " and where they meet";
     }
     if (describe(f).zeroSetFactors && levels.size() == 1 && levels[0] == 0)
-      return "the singularity loci " + std::string(describe(f).label) + " = 0";
-    return "level curves " + levelsText(f, levels);
+      return "the singularity loci " + fieldLabel(f, mechanism) + " = 0";
+    return "level curves " + levelsText(mechanism, f, levels);
   }
 
   std::vector<std::string> statements(const Panel& panel, const Scene& scene,

@@ -19,6 +19,7 @@
 
 #include "fields/refine.hpp"
 #include "figure/statements.hpp"
+#include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/inverse_position.hpp"
 #include "kinematics/parametrisation.hpp"
 
@@ -220,8 +221,8 @@ vtkSmartPointer<vtkImageData> toImageData(const SampledVolume& sampled) {
 }
 
 vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageData* image,
-                                         const Manipulator& m, const Parametrisation& c,
-                                         Field field, const std::vector<double>& levels) {
+                                         const Mechanism& m, const Parametrisation& c, Field field,
+                                         const std::vector<double>& levels) {
   const Plane& plane = sampled.plane;
   const double cell = std::max(plane.uSpacing(), plane.vSpacing());
 
@@ -233,8 +234,13 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
   representation->SetName("representation");
   vtkNew<vtkDoubleArray> levelValues;
   levelValues->SetName("level");
-  std::array<vtkNew<vtkDoubleArray>, 3> lengths;
-  for (int i = 0; i < 3; ++i) lengths[i]->SetName(("L" + std::to_string(i + 1)).c_str());
+  const Manipulator* paper = paperDesignOf(m);
+  const int legs = static_cast<int>(m.actuators().size());
+  std::vector<vtkSmartPointer<vtkDoubleArray>> lengths;
+  for (int i = 0; i < legs; ++i) {
+    lengths.push_back(vtkSmartPointer<vtkDoubleArray>::New());
+    lengths[i]->SetName(("L" + std::to_string(i + 1)).c_str());
+  }
 
   for (double level : levels) {
     // The curve families to trace: det D = 0 as its two factors' zero sets (see the header).
@@ -271,9 +277,16 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
           vtkNew<vtkIdList> ids;
           for (const Vec2& uv : part.points) {
             ids->InsertNextId(points->InsertNextPoint(uv[0], uv[1], 0.0));
-            const Vec3 l =
-                actuatorLengths(m, orientation(c, radians(plane.angles(uv[0], uv[1]))).rotation);
-            for (int i = 0; i < 3; ++i) lengths[i]->InsertNextValue(l[i]);
+            if (paper) {
+              const Vec3 l = actuatorLengths(
+                  *paper, orientation(c, radians(plane.angles(uv[0], uv[1]))).rotation);
+              for (int i = 0; i < 3; ++i) lengths[i]->InsertNextValue(l[i]);
+            } else {
+              const std::array<double, kMaxDof> q = plane.coordinates(uv[0], uv[1]);
+              const SampleQuantities at =
+                  poseQuantities(m, c, std::span<const double>(q.data(), plane.coordinateCount));
+              for (int i = 0; i < legs; ++i) lengths[i]->InsertNextValue(at.lengths[i]);
+            }
           }
           if (part.closed) ids->InsertNextId(ids->GetId(0));
           lines->InsertNextCell(ids);

@@ -41,7 +41,7 @@ vtkSmartPointer<vtkImageData> toImageData(SampledVolume&&) = delete;
 /// L1, L2, L3: the actuator lengths at each vertex by inverse position (the curve in joint
 /// space).
 vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageData* image,
-                                         const Manipulator& m, const Parametrisation& c,
-                                         Field field, const std::vector<double>& levels);
+                                         const Mechanism& m, const Parametrisation& c, Field field,
+                                         const std::vector<double>& levels);
 
 }  // namespace loci

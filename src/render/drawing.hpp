@@ -27,6 +27,9 @@ inline constexpr double kGreen[3] = {0.0, 0.620, 0.451};
 inline constexpr double kBlack[3] = {0.0, 0.0, 0.0};
 inline constexpr double kWhite[3] = {1.0, 1.0, 1.0};
 inline constexpr double kGrey[3] = {0.55, 0.55, 0.55};
+/// Type I loci (det C = 0, a leg of no length): vermillion, apart from the blue of the type II
+/// loci, the grey of the parametrisation's and the purples of other levels.
+inline constexpr const double* kTypeIColour = kVermillion;
 inline constexpr double kLightGrey[3] = {0.8, 0.8, 0.8};  // grid lines: opaque, no translucency
 inline const double* const kSeriesColours[3] = {kBlue, kVermillion, kGreen};
 

@@ -40,6 +40,12 @@ namespace {
 /// them), and what the panels draw.
 std::vector<Field> volumeFields(const Scene& scene) {
   std::vector<Field> fields{Field::DetDOmega, Field::L1, Field::L2, Field::L3};
+  if (!scene.paperFamily()) {
+    // Every leg, and the normalised determinant, by which a design singular everywhere is said.
+    fields.push_back(Field::DetDOmegaNormalised);
+    for (Field f : {Field::L4, Field::L5, Field::L6})
+      if (hasField(*scene.mechanism, f)) fields.push_back(f);
+  }
   for (const Panel& panel : scene.panels)
     for (Field f : panel.fields)
       if (std::find(fields.begin(), fields.end(), f) == fields.end()) fields.push_back(f);
@@ -57,12 +63,13 @@ double estimateFigureBytes(const Scene& scene, bool vectors) {
       static_cast<double>(std::visit([](const auto& d) { return d.size(); }, scene.domain));
   const double pixels = static_cast<double>(scene.size[0]) * scene.size[1];
   // A volume's fields are read in place, and marching cubes keeps a few bytes a sample.
-  const double perSample = std::holds_alternative<Plane>(scene.domain)
-                               ? kPerValue * static_cast<double>(kAllFields.size())
-                               : 8.0 * static_cast<double>(volumeFields(scene).size()) + 8;
+  const double perSample =
+      std::holds_alternative<Plane>(scene.domain)
+          ? kPerValue * static_cast<double>(sampledFieldCount(*scene.mechanism))
+          : 8.0 * static_cast<double>(volumeFields(scene).size()) + 8;
   double bytes = kFixed + samples * perSample + pixels * kPerPixel;
   for (const Panel& panel : scene.panels)
-    bytes += panel.kind->estimateBytes(panel, samples, pixels);
+    bytes += panel.kind->estimateBytes(panel, scene, samples, pixels);
   // PDF and SVG of a figure with 3D panels: its scenes drawn again at 300 dpi (framebuffers,
   // read-back), then the picture and its crops.
   const bool pictures = std::any_of(scene.panels.begin(), scene.panels.end(),
@@ -117,11 +124,11 @@ void placeAtLengths(vtkPolyData* surfaces, const Manipulator& m) {
 Figure computeFigure(const Scene& scene) {
   Figure fig;
   if (const Plane* plane = std::get_if<Plane>(&scene.domain)) {
-    fig.sampled = samplePlane(scene.manipulator, *scene.parametrisation, *plane);
+    fig.sampled = samplePlane(*scene.mechanism, *scene.parametrisation, *plane);
     fig.fields = toImageData(fig.plane());
   } else {
     const std::vector<Field> fields = volumeFields(scene);
-    fig.sampled = sampleVolume(scene.manipulator, *scene.parametrisation,
+    fig.sampled = sampleVolume(*scene.mechanism, *scene.parametrisation,
                                std::get<Volume>(scene.domain), fields);
     fig.fields = toImageData(fig.volume());
   }
@@ -139,10 +146,10 @@ Figure computeFigure(const Scene& scene) {
   if (std::holds_alternative<SampledPlane>(fig.sampled)) {
     vtkNew<vtkAppendPolyData> append;
     for (const auto& [field, levels] : wanted)
-      append->AddInputData(levelCurves(fig.plane(), fig.fields, scene.manipulator,
+      append->AddInputData(levelCurves(fig.plane(), fig.fields, *scene.mechanism,
                                        *scene.parametrisation, field, levels));
     if (wanted.empty()) {
-      fig.curves = levelCurves(fig.plane(), fig.fields, scene.manipulator, *scene.parametrisation,
+      fig.curves = levelCurves(fig.plane(), fig.fields, *scene.mechanism, *scene.parametrisation,
                                Field::DetD, {});
     } else {
       append->Update();
@@ -157,7 +164,7 @@ Figure computeFigure(const Scene& scene) {
       for (double level : levels) {
         LevelSurfaceReport report;
         append->AddInputData(
-            levelSurface(fig.volume(), scene.manipulator, *scene.parametrisation, level, &report));
+            levelSurface(fig.volume(), *scene.mechanism, *scene.parametrisation, level, &report));
         if (report.unconverged > 0 && report.tolerance > 0) {  // met in no test or scene
           char note[200];
           std::snprintf(note, sizeof note,

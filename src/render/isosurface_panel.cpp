@@ -60,7 +60,7 @@ struct Box {
   std::array<std::array<double, 2>, 3> range;
   std::array<double, 3> scale;
   std::array<std::string, 3> title;
-  bool angles = true;
+  std::array<bool, 3> angles{true, true, true};
   Vec3 world(const Vec3& x) const {
     Vec3 w;
     for (int a = 0; a < 3; ++a) w[a] = (x[a] - range[a][0]) * scale[a];
@@ -78,11 +78,12 @@ void scaleBox(Box& box, bool equalAspect) {
 }
 
 /// The volume's box, over its coordinates.
-Box coordinateBox(const Volume& v, const Parametrisation& c, bool equalAspect) {
+Box coordinateBox(const Volume& v, const std::vector<Quantity>& coordinates, bool equalAspect) {
   Box box;
   for (int a = 0; a < 3; ++a) {
     box.range[a] = v.ranges[a];
-    box.title[a] = coordinateAxisLabel(c, a);
+    box.title[a] = coordinateAxisLabel(coordinates, v.axes[a]);
+    box.angles[a] = coordinates[v.axes[a]].unit == Unit::Degree;
   }
   scaleBox(box, equalAspect);
   return box;
@@ -91,7 +92,7 @@ Box coordinateBox(const Volume& v, const Parametrisation& c, bool equalAspect) {
 /// The box of the surface's points (actuator lengths, mm), out to round numbers.
 Box lengthsBox(vtkPolyData* surface, bool equalAspect) {
   Box box;
-  box.angles = false;
+  box.angles = {false, false, false};
   double bounds[6] = {0, 1, 0, 1, 0, 1};
   if (surface->GetNumberOfPoints() > 0) surface->GetBounds(bounds);
   for (int a = 0; a < 3; ++a) {
@@ -114,7 +115,7 @@ Vec3 viewDirection(double azimuthDeg, double elevationDeg) {
 /// The box as the axes box draws it.
 AxesBox axesOf(const Box& box, const Vec3& view) {
   AxesBox axes;
-  for (int a = 0; a < 3; ++a) axes.axes[a] = {box.range[a], box.title[a], box.angles, {}};
+  for (int a = 0; a < 3; ++a) axes.axes[a] = {box.range[a], box.title[a], box.angles[a], {}};
   axes.world = [box](const Vec3& x) { return box.world(x); };
   axes.view = view;
   return axes;
@@ -216,21 +217,27 @@ std::string cutText(const Panel& panel, const Box& box) {
            (size == 1 ? "" : formatNumber(size) + " ") + name;
   }
   const double offset = n[0] * p[0] + n[1] * p[1] + n[2] * p[2];
+  // The offset's unit, where the coordinates of the normal share one.
+  std::string unit = "?";
+  for (int a = 0; a < 3; ++a)
+    if (n[a] != 0) {
+      const std::string own = box.angles[a] ? "°" : " mm";
+      unit = unit == "?" || unit == own ? own : "";
+    }
   return "cut away: " + sum + " > " + formatNumber(offset, "%.4g") +
-         (offset == 0  ? ""
-          : box.angles ? "°"
-                       : " mm");
+         (offset == 0 || unit == "?" ? "" : unit);
 }
 
 std::vector<std::string> isosurfaceStatements(const Panel& panel, const Scene& scene,
                                               const Figure& fig) {
   (void)panel;
   const SampledVolume& s = fig.volume();
-  if (const auto z = zeroEverywhereStatement(Field::DetDOmega, s, scene.manipulator)) return {*z};
+  if (const auto z = zeroEverywhereStatement(Field::DetDOmega, s, *scene.mechanism)) return {*z};
   // Said only when nothing is drawn: across the ball's sphere a sliver of surface can come from
   // a grid edge to a sample outside the domain.
   if (fig.curves && fig.curves->GetNumberOfPolys() == 0)
-    if (const auto none = noCrossingStatement(Field::DetDOmega, 0, s)) return {*none};
+    if (const auto none = noCrossingStatement(Field::DetDOmega, 0, s, *scene.mechanism))
+      return {*none};
   return {};
 }
 
@@ -239,15 +246,15 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
   const FigureStyle& style = canvas.style();
   const double W = canvas.width(), H = canvas.height(), gap = style.gap();
   const bool lengths = inLengths(panel);
-  const Box box =
-      lengths ? lengthsBox(fig.curves, scene.equalAspect)
-              : coordinateBox(fig.volume().volume, *scene.parametrisation, scene.equalAspect);
+  const Box box = lengths
+                      ? lengthsBox(fig.curves, scene.equalAspect)
+                      : coordinateBox(fig.volume().volume, scene.coordinates(), scene.equalAspect);
   const Vec3 view = viewDirection(panel.number("azimuth", 37.5), panel.number("elevation", 28));
   const std::vector<std::string> said = isosurfaceStatements(panel, scene, fig);
 
   // The legend's column: a swatch and a line per side.
   const TextStyle label{style.labelFont()}, heading{style.headingFont()};
-  const std::string name(describe(Field::DetDOmega).label);
+  const std::string name = fieldLabel(Field::DetDOmega, *scene.mechanism);
   const std::array<std::string, 2> entries =
       lengths
           ? std::array<std::string, 2>{"side where the two modes exist", "side without these two"}
@@ -276,7 +283,8 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
     return n < markLabels.size() ? markLabels[n] : std::to_string(n + 1);
   };
   for (std::size_t n = 0; n < overlays.marks.size(); ++n)
-    notes.push_back("green ball " + markName(n) + ": " + poseText(overlays.marks[n]));
+    notes.push_back("green ball " + markName(n) + ": " +
+                    poseText(overlays.marks[n], scene.coordinates()));
   // A side is named only when the surface is drawn: a design singular everywhere draws none.
   const bool surfaceDrawn = fig.curves->GetNumberOfPoints() > 0;
   const double swatch = 0.8 * measureText("0", heading)[1];
@@ -357,9 +365,11 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
   // or their lengths), over the surface: a path inside the surface's folds would be hidden.
   vtkRenderer* over = overlays.path.empty() && overlays.marks.empty() ? r : canvas.addOverlay(r);
   const Parametrisation& c = *scene.parametrisation;
+  const std::array<int, 3>& axes = fig.volume().volume.axes;  // a pose's free coordinates
   const auto placed = [&](const Vec3& q) {
-    return box.world(
-        lengths ? actuatorLengths(scene.manipulator, c.orientation(radians(q)).rotation) : q);
+    return box.world(lengths
+                         ? actuatorLengths(scene.manipulator, c.orientation(radians(q)).rotation)
+                         : Vec3(q[axes[0]], q[axes[1]], q[axes[2]]));
   };
   if (!overlays.path.empty()) {
     Lines line;
@@ -432,12 +442,12 @@ class IsosurfacePanel final : public PanelKind {
   // The surface's vertices grow as the samples to the power 2/3 (the paper's design: 9.2 per
   // n^{2/3} over the angle cube), each with its double-precision arrays, its two triangles and
   // their drawn copies, some 300 bytes: measured (BENCHMARKS.md), 3 kB per n^{2/3} errs high.
-  double estimateBytes(const Panel&, double samples, double) const override {
+  double estimateBytes(const Panel&, const Scene&, double samples, double) const override {
     return 3000.0 * std::pow(samples, 2.0 / 3.0);
   }
 
-  std::string titlePhrase(const Panel& panel) const override {
-    return "the singularity surface " + std::string(describe(Field::DetDOmega).label) + " = 0" +
+  std::string titlePhrase(const Panel& panel, const Mechanism& mechanism) const override {
+    return "the singularity surface " + fieldLabel(Field::DetDOmega, mechanism) + " = 0" +
            (inLengths(panel) ? " in actuator lengths" : "");
   }
 

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "fields/refine.hpp"
+#include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/inverse_position.hpp"
 
 namespace loci {
@@ -184,9 +185,11 @@ vtkSmartPointer<vtkDoubleArray> pointArray(const char* name, int components, vtk
 
 }  // namespace
 
-vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Manipulator& m,
+vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Mechanism& m,
                                           const Parametrisation& c, double level,
                                           LevelSurfaceReport* report) {
+  const Manipulator* paper = paperDesignOf(m);
+  const int legs = static_cast<int>(m.actuators().size());
   const Volume& v = sampled.volume;
   Mesh mesh = gridSurface(sampled, level);
   if (v.ballRadiusDeg > 0) cutToBall(mesh, v.ballRadiusDeg);
@@ -210,7 +213,8 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Ma
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(count);
   auto value = pointArray("det_D_omega", 1, count), gradient = pointArray("gradient", 3, count),
-       quaternion = pointArray("quaternion", 4, count), lengths = pointArray("lengths", 3, count);
+       quaternion = pointArray("quaternion", 4, count),
+       lengths = pointArray("lengths", legs, count);
   double* const xyz = vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0);
   inParallel(static_cast<int>(count), [&](int begin, int end) {
     for (int k = begin; k < end; ++k) {
@@ -218,7 +222,7 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Ma
       SurfaceConstraint constraint;
       if (mesh.onSphere[k]) constraint.sphereRadiusDeg = v.ballRadiusDeg;
       for (int a = 0; a < 3; ++a) constraint.held[a] = mesh.faces[k] >> a & 1;
-      RefinedVertex refined = refineOntoSurface(m, c, level, q, constraint, tolerance, maxStep);
+      RefinedVertex refined = refineOntoSurface(m, c, v, level, q, constraint, tolerance, maxStep);
       // A vertex near the boundary that Newton carried out of the domain: back onto the
       // boundary it crossed, and refined on it.
       bool outside = false;
@@ -228,11 +232,17 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Ma
           constraint.held[a] = outside = true;
         }
       if (!v.contains(q)) constraint.sphereRadiusDeg = v.ballRadiusDeg, outside = true;
-      if (outside) refined = refineOntoSurface(m, c, level, q, constraint, tolerance, maxStep);
+      if (outside) refined = refineOntoSurface(m, c, v, level, q, constraint, tolerance, maxStep);
 
       const Mat3& rotation = refined.rotation;
       const Eigen::Quaterniond r = unitQuaternion(rotation);
-      const Vec3 l = actuatorLengths(m, rotation);
+      LegLengths l = LegLengths::Zero();
+      if (paper) {
+        l.head<3>() = actuatorLengths(*paper, rotation);
+      } else {
+        const std::array<double, kMaxDof> all = v.coordinates(q);
+        l = poseQuantities(m, c, std::span<const double>(all.data(), v.coordinateCount)).lengths;
+      }
       // Each number + 0.0: a zero is +0, never −0, so that VTK's threaded ranges of the arrays
       // (in the .vtp) come out the same every run (as the sampled fields, sampling.cpp).
       const auto put = [](double* to, std::initializer_list<double> from) {
@@ -243,7 +253,7 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Ma
       put(gradient->GetPointer(3 * k),
           {refined.gradient[0], refined.gradient[1], refined.gradient[2]});
       put(quaternion->GetPointer(4 * k), {r.w(), r.x(), r.y(), r.z()});
-      put(lengths->GetPointer(3 * k), {l[0], l[1], l[2]});
+      for (int i = 0; i < legs; ++i) lengths->GetPointer(legs * k)[i] = l[i] + 0.0;
     }
   });
   LevelSurfaceReport reached{tolerance, maxAbs, 0, 0};

@@ -29,12 +29,13 @@ struct LevelSurfaceReport {
 /// level.
 ///
 /// Point arrays: `det_D_omega` (the value at the vertex, mm⁶), `gradient` (∂ det D_ω / ∂q, mm⁶
-/// per degree, analytic), `quaternion` (w, x, y, z with w ≥ 0: the vertex's rotation) and
-/// `lengths` (L1, L2, L3 in mm, by inverse position). Cell arrays `field` (det D_ω's index in
+/// per degree, analytic; the other families' per unit of each coordinate, by central
+/// differences), `quaternion` (w, x, y, z with w ≥ 0: the vertex's rotation) and `lengths`
+/// (L1 … Ln in mm, by inverse position). Cell arrays `field` (det D_ω's index in
 /// kAllFields) and `level`, as for level curves.
 ///
 /// `sampled` must hold det D_ω.
-vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Manipulator& m,
+vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Mechanism& m,
                                           const Parametrisation& c, double level,
                                           LevelSurfaceReport* report = nullptr);
 

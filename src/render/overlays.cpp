@@ -20,10 +20,11 @@ PanelOverlays panelOverlays(const Panel& panel, const Scene& scene) {
   return o;
 }
 
-std::string poseText(const Vec3& coordinatesDeg) {
+std::string poseText(const Vec3& coordinates, const std::vector<Quantity>& quantities) {
   std::string text = "(";
   for (int k = 0; k < 3; ++k)
-    text += (k ? ", " : "") + formatNumber(coordinatesDeg[k], "%.6g") + "°";
+    text += (k ? ", " : "") + formatNumber(coordinates[k], "%.6g") +
+            (quantities[k].unit == Unit::Degree ? "°" : " mm");
   return text + ")";
 }
 

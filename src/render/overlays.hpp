@@ -25,8 +25,8 @@ struct PanelOverlays {
 /// The panel's marks and path, and the path's crossings.
 PanelOverlays panelOverlays(const Panel& panel, const Scene& scene);
 
-/// A mark's coordinates for a key: "(30°, 130°, 230°)".
-std::string poseText(const Vec3& coordinatesDeg);
+/// A mark's three coordinates for a key, each in its unit: "(30°, 130°, 230°)", "(5 mm, 5 mm, 0°)".
+std::string poseText(const Vec3& coordinates, const std::vector<Quantity>& quantities);
 
 /// "t = 0.5, 1.25" for a key: the crossings' times, at most `shown` of them.
 std::string crossingTimes(const std::vector<PathCrossing>& crossings, std::size_t shown = 4);

@@ -32,7 +32,7 @@ int startingVertices(double worldPerPixel) {
                     kMinDisplayVertices, kMaxDisplayVertices);
 }
 
-std::array<double, 2> drawnRange(const SampledPlane& sampled, const Manipulator& m,
+std::array<double, 2> drawnRange(const SampledPlane& sampled, const Mechanism& m,
                                  const Parametrisation& c, std::span<const Field> fields,
                                  int vertices) {
   const SampledPlane drawn = samplePlane(m, c, displayPlane(sampled.plane, vertices, vertices));
@@ -56,8 +56,8 @@ std::array<double, 2> drawnRange(const SampledPlane& sampled, const Manipulator&
 
 Plane displayPlane(const Plane& p, int nu, int nv) {
   Plane display = p;
-  display.stepDeg = (p.uRange[1] - p.uRange[0]) / (nu - 1);
-  display.vStepDeg = (p.vRange[1] - p.vRange[0]) / (nv - 1);
+  display.step = (p.uRange[1] - p.uRange[0]) / (nu - 1);
+  display.vStep = (p.vRange[1] - p.vRange[0]) / (nv - 1);
   return display;
 }
 
@@ -101,9 +101,9 @@ Sag sagOf(const SampledPlane& fine, std::span<const Field> fields, int nu, int n
 
 }  // namespace
 
-DisplayGrid displayGrid(const Manipulator& m, const Parametrisation& c,
-                        std::span<const Field> fields, const Plane& p, const SurfaceWorld& world,
-                        double worldPerPixel, int fixedVertices) {
+DisplayGrid displayGrid(const Mechanism& m, const Parametrisation& c, std::span<const Field> fields,
+                        const Plane& p, const SurfaceWorld& world, double worldPerPixel,
+                        int fixedVertices) {
   const bool fixed = fixedVertices > 0;
   int nu = fixed ? fixedVertices : startingVertices(worldPerPixel);
   int nv = nu;
@@ -136,7 +136,7 @@ DisplayGrid displayGrid(const Manipulator& m, const Parametrisation& c,
   }
 }
 
-vtkSmartPointer<vtkPolyData> surfaceData(const Manipulator& m, const Parametrisation& c, Field f,
+vtkSmartPointer<vtkPolyData> surfaceData(const Mechanism& m, const Parametrisation& c, Field f,
                                          const Plane& display, const SurfaceWorld& world,
                                          std::span<const unsigned char> diagonals, bool flat) {
   const int nu = display.uCount(), nv = display.vCount();
@@ -149,20 +149,18 @@ vtkSmartPointer<vtkPolyData> surfaceData(const Manipulator& m, const Parametrisa
   vtkNew<vtkDoubleArray> scalars;
   scalars->SetName("value");
   scalars->SetNumberOfValues(static_cast<vtkIdType>(count));
-  const int uAxis = display.uAxis(), vAxis = display.vAxis();
   inParallel(nv, [&](int jBegin, int jEnd) {
     for (int j = jBegin; j < jEnd; ++j)
       for (int i = 0; i < nu; ++i) {
         const vtkIdType k = static_cast<vtkIdType>(j) * nu + i;
         const double u = display.u(i), v = display.v(j);
-        const FieldValueAndGradient at = flat
-                                             ? FieldValueAndGradient{0.0, Vec3::Zero()}
-                                             : fieldValueAndGradient(f, m, c, display.angles(u, v));
+        const PlaneValueAndGradient at = flat ? PlaneValueAndGradient{0.0, Eigen::Vector2d::Zero()}
+                                              : planeValueAndGradient(f, m, c, display, u, v);
         points->SetPoint(k, world.at(u, v, at.value).data());
         scalars->SetValue(k, at.value / world.unit);
         // z = (f − offset) · scale over x = (u − u0) · su, y = (v − v0) · sv.
-        const Vec3 n = Vec3(-world.scale * at.gradient[uAxis] / world.su,
-                            -world.scale * at.gradient[vAxis] / world.sv, 1.0)
+        const Vec3 n = Vec3(-world.scale * at.gradient[0] / world.su,
+                            -world.scale * at.gradient[1] / world.sv, 1.0)
                            .normalized();
         normals->SetTuple3(k, n[0], n[1], n[2]);
       }

@@ -53,7 +53,7 @@ int startingVertices(double worldPerPixel);
 /// The least and the largest value of `fields` over the scene's samples and over the plane at
 /// `vertices` a side: a surface drawn finer than it is sampled shows the values between the
 /// samples, and its box and colours must hold them.
-std::array<double, 2> drawnRange(const SampledPlane& sampled, const Manipulator& m,
+std::array<double, 2> drawnRange(const SampledPlane& sampled, const Mechanism& m,
                                  const Parametrisation& c, std::span<const Field> fields,
                                  int vertices);
 
@@ -79,9 +79,9 @@ struct DisplayGrid {
 /// the resolution): a plane of a few turns, or a narrow trough, gets the vertices it needs, up to
 /// kRefinementBudget times the starting grid's. `sag` says how far the grid returned strays,
 /// refined or not.
-DisplayGrid displayGrid(const Manipulator& m, const Parametrisation& c,
-                        std::span<const Field> fields, const Plane& p, const SurfaceWorld& world,
-                        double worldPerPixel, int fixedVertices);
+DisplayGrid displayGrid(const Mechanism& m, const Parametrisation& c, std::span<const Field> fields,
+                        const Plane& p, const SurfaceWorld& world, double worldPerPixel,
+                        int fixedVertices);
 
 /// A surface over the display grid: points at world (u, v, value), colour scalars `value` =
 /// value / unit, and point normals of the height field from the field's analytic gradient
@@ -89,7 +89,7 @@ DisplayGrid displayGrid(const Manipulator& m, const Parametrisation& c,
 /// sampling; two triangles a cell, split along the diagonal `diagonals` names (DisplayGrid's,
 /// for this field; empty: all along the first). `flat`: every value 0 (a field zero
 /// everywhere, whose samples are rounding).
-vtkSmartPointer<vtkPolyData> surfaceData(const Manipulator& m, const Parametrisation& c, Field f,
+vtkSmartPointer<vtkPolyData> surfaceData(const Mechanism& m, const Parametrisation& c, Field f,
                                          const Plane& display, const SurfaceWorld& world,
                                          std::span<const unsigned char> diagonals = {},
                                          bool flat = false);

@@ -66,11 +66,10 @@ void towardsEye(vtkPolyData* curves, const Scene& scene, Field f, const Plane& p
     double q[3];
     planePoints->GetPoint(k, q);
     const Vec3 at = world.at(q[0], q[1], q[2]);
-    const Vec3 gradient =
-        fieldValueAndGradient(f, scene.manipulator, *scene.parametrisation, p.angles(q[0], q[1]))
-            .gradient;
-    const Vec3 normal(-world.scale * gradient[p.uAxis()] / world.su,
-                      -world.scale * gradient[p.vAxis()] / world.sv, 1.0);
+    const Eigen::Vector2d gradient =
+        planeValueAndGradient(f, *scene.mechanism, *scene.parametrisation, p, q[0], q[1]).gradient;
+    const Vec3 normal(-world.scale * gradient[0] / world.su, -world.scale * gradient[1] / world.sv,
+                      1.0);
     const Vec3 sight = (eye - at).normalized();
     const double facing = sight.dot(normal);
     // A vertex where the surface faces away is (but for the plot's open sides) hidden by the
@@ -115,11 +114,17 @@ AxisTicks zAxisTicks(double lo, double hi, double worldHeight, double worldPerPi
 
 /// The plot's box (the surface's plane and its z axis over [zLo, zHi] in label units, its
 /// ticks `zTicks`, shared with a colour bar if there is one), for the camera of cameraFor3D.
-AxesBox axesOf(const Plane& p, const Parametrisation& c, const SurfaceWorld& world,
+AxesBox axesOf(const Plane& p, const std::vector<Quantity>& coordinates, const SurfaceWorld& world,
                const AxisTicks& zTicks, double zLo, double zHi) {
   AxesBox axes;
-  axes.axes[0] = {p.uRange, coordinateAxisLabel(c, p.uAxis()), true, {}};
-  axes.axes[1] = {p.vRange, coordinateAxisLabel(c, p.vAxis()), true, {}};
+  axes.axes[0] = {p.uRange,
+                  coordinateAxisLabel(coordinates, p.uAxis()),
+                  coordinates[p.uAxis()].unit == Unit::Degree,
+                  {}};
+  axes.axes[1] = {p.vRange,
+                  coordinateAxisLabel(coordinates, p.vAxis()),
+                  coordinates[p.vAxis()].unit == Unit::Degree,
+                  {}};
   // The z axis's title is drawn in the plot's top left corner (addZTitle).
   axes.axes[2] = {{zLo, zHi}, "", false, zTicks};
   axes.world = [world](const Vec3& x) { return world.at(x[0], x[1], x[2] * world.unit); };
@@ -177,7 +182,7 @@ vtkSmartPointer<vtkColorTransferFunction> divergingColours(ColourMap map, double
 std::vector<std::string> surfaceStatements(const Panel& panel, const Scene& scene,
                                            const Figure& fig) {
   if (panel.fields.size() != 1) return {};
-  if (const auto s = zeroEverywhereStatement(panel.fields[0], fig.plane(), scene.manipulator))
+  if (const auto s = zeroEverywhereStatement(panel.fields[0], fig.plane(), *scene.mechanism))
     return {*s};
   return {};
 }
@@ -198,14 +203,13 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
   if (panel.fields.size() == 1 && describe(panel.fields[0]).signedAboutZero) {
     // A determinant: symmetric diverging colours about zero, the zero level on the surface.
     const Field f = panel.fields[0];
-    const FieldDescriptor& d = describe(f);
     // A field zero everywhere (its statement says why) is drawn flat at zero: its samples are
     // rounding, whose pattern would mean nothing.
     const std::vector<std::string> said = surfaceStatements(panel, scene, fig);
     const bool flat = !said.empty();
     // The largest magnitude over the samples and between them, where the surface is drawn.
     const std::array<double, 2> range =
-        drawnRange(s, scene.manipulator, c, panel.fields, startingVertices(worldPerPixelOf(W, H)));
+        drawnRange(s, *scene.mechanism, c, panel.fields, startingVertices(worldPerPixelOf(W, H)));
     double maxAbs = flat ? 0.0 : std::max(-range[0], range[1]);
     if (!(maxAbs > 1e-300)) maxAbs = 1;
     // A power of ten in the unit only for values far from 1 (mm⁶ determinants).
@@ -215,8 +219,10 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     world.scale = 0.32 * kPlotSide / maxAbs;
     // The unit of the labels: ×10^k mm⁶ (det E and the normalised determinant are numbers).
     std::string unit = exponent == 0 ? "" : "×10^{" + formatNumber(exponent) + "}";
-    if (!d.unit.empty()) unit += (unit.empty() ? "" : " ") + std::string(d.unit);
-    world.title = std::string(d.label) + (unit.empty() ? "" : " (" + unit + ")");
+    const std::string fieldUnitText = fieldUnit(f, *scene.mechanism),
+                      fieldText = fieldLabel(f, *scene.mechanism);
+    if (!fieldUnitText.empty()) unit += (unit.empty() ? "" : " ") + fieldUnitText;
+    world.title = fieldText + (unit.empty() ? "" : " (" + unit + ")");
     // Ticks for the plot's estimated size (its width less a column of about 15 %), and the
     // range out to the next tick, so that the box and the colour bar end on a labelled value.
     const double m = maxAbs / world.unit;  // in label units
@@ -229,7 +235,7 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     const AxisTicks zTicks = flat ? AxisTicks{top, {0.0}, {"0"}} : ticksWithStep(-top, top, step);
 
     // The colour bar's column, then the 3D plot beside it.
-    const std::string barTitle = std::string(d.label) + (unit.empty() ? "" : "\n" + unit);
+    const std::string barTitle = fieldText + (unit.empty() ? "" : "\n" + unit);
     double labelWidth = 0;
     for (const std::string& t : zTicks.labels)
       labelWidth = std::max(labelWidth, measureText(t, label)[0]);
@@ -262,7 +268,7 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
       text += (text.empty() ? "" : "\n") + wrapText(line, label, plotWidth - 8 * gap);
     const double titleRoom = 3 * gap + measureText("0", heading)[1];
     const double topRoom = titleRoom + (text.empty() ? 0.0 : measureText(text, label)[1] + gap);
-    const AxesBox axes = axesOf(p, c, world, zTicks, -top, top);
+    const AxesBox axes = axesOf(p, scene.coordinates(), world, zTicks, -top, top);
     cameraFor3D(r, axes, style, plotWidth, plotHeight, topRoom);
     const double worldPerPixel = worldPerPixelAtFocus(r);
 
@@ -280,10 +286,10 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
     const int flatVertices = p.discRadiusDeg > 0 ? 121 : 2;  // a disc's edge cut smoothly
     const DisplayGrid display =
         flat ? DisplayGrid{displayPlane(p, flatVertices, flatVertices), 0.0, {}}
-             : displayGrid(scene.manipulator, c, panel.fields, p, world, worldPerPixel,
+             : displayGrid(*scene.mechanism, c, panel.fields, p, world, worldPerPixel,
                            fixedVertices(panel));
     vtkNew<DrainingPolyDataMapper> mapper;
-    mapper->SetInputData(surfaceData(scene.manipulator, c, f, display.plane, world,
+    mapper->SetInputData(surfaceData(*scene.mechanism, c, f, display.plane, world,
                                      flat ? std::span<const unsigned char>() : display.diagonals[0],
                                      flat));
     mapper->SetLookupTable(table);
@@ -355,7 +361,7 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
 
   // Lengths: one solid colour per field, a shared z axis in mm, and a legend.
   const std::array<double, 2> range =
-      drawnRange(s, scene.manipulator, c, panel.fields, startingVertices(worldPerPixelOf(W, H)));
+      drawnRange(s, *scene.mechanism, c, panel.fields, startingVertices(worldPerPixelOf(W, H)));
   double lo = range[0], hi = range[1];
   if (!(hi - lo > 1e-9 * std::max(1.0, std::abs(hi)))) {  // a constant length: a range about it
     lo -= 1;
@@ -371,7 +377,8 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
   double entryWidth = 0;
   std::vector<std::string> entries;
   for (Field f : panel.fields) {
-    entries.push_back(std::string(describe(f).label) + " (" + std::string(describe(f).unit) + ")");
+    entries.push_back(fieldLabel(f, *scene.mechanism) + " (" + fieldUnit(f, *scene.mechanism) +
+                      ")");
     entryWidth = std::max(entryWidth, measureText(entries.back(), heading)[0]);
   }
   // The legend where there is room: a column beside the plot, or, in a panel taller than the
@@ -393,18 +400,18 @@ void drawSurfaces(PanelCanvas& canvas, const Panel& panel, const Scene& scene, c
   const double legendWidth = inRow ? W : column, legendHeight = inRow ? band : H;
   const AxisTicks zTicks =
       zAxisTicks(lo, hi, (hi - lo) * world.scale, worldPerPixelOf(plotWidth, plotHeight), style);
-  const AxesBox axes = axesOf(p, c, world, zTicks, lo, hi);
+  const AxesBox axes = axesOf(p, scene.coordinates(), world, zTicks, lo, hi);
   cameraFor3D(r, axes, style, plotWidth, plotHeight, 3 * gap + measureText("0", heading)[1]);
   const double worldPerPixel = worldPerPixelAtFocus(r);
-  const DisplayGrid display = displayGrid(scene.manipulator, c, panel.fields, p, world,
-                                          worldPerPixel, fixedVertices(panel));
+  const DisplayGrid display =
+      displayGrid(*scene.mechanism, c, panel.fields, p, world, worldPerPixel, fixedVertices(panel));
   double entryX = inRow ? 0.5 * (W - rowWidth) + 2 * gap : 2 * gap;
   for (std::size_t k = 0; k < panel.fields.size(); ++k) {
     const Field f = panel.fields[k];
     const double* colour = kSeriesColours[k % 3];
     vtkNew<DrainingPolyDataMapper> mapper;
     mapper->SetInputData(
-        surfaceData(scene.manipulator, c, f, display.plane, world, display.diagonals[k]));
+        surfaceData(*scene.mechanism, c, f, display.plane, world, display.diagonals[k]));
     mapper->ScalarVisibilityOff();
     vtkNew<vtkActor> surface;
     surface->SetMapper(mapper);
@@ -444,24 +451,26 @@ class SurfacePanel final : public PanelKind {
   // other shape measured); 0.6 √pixels, a vertex every kPixelsPerVertex pixels of it, refined
   // to at most kRefinementBudget times that. (Referee's large.toml, 3000 × 4500 at 1° steps:
   // 1.87 GiB estimated, 1.07 GiB peak measured.)
-  double estimateBytes(const Panel& panel, double, double pixels) const override {
+  double estimateBytes(const Panel& panel, const Scene& scene, double,
+                       double pixels) const override {
     const double side = panel.options.contains("mesh")
                             ? panel.number("mesh", 0)
                             : std::min(0.6 * std::sqrt(pixels) / kPixelsPerVertex + 1,
                                        static_cast<double>(kMaxDisplayVertices));
     const double vertices =
         (panel.options.contains("mesh") ? 1.0 : kRefinementBudget) * side * side;
-    const double checked = 4 * vertices * 8 * static_cast<double>(kAllFields.size());
+    const double checked =
+        4 * vertices * 8 * static_cast<double>(sampledFieldCount(*scene.mechanism));
     return vertices * 240 * static_cast<double>(panel.fields.size()) + checked;
   }
 
-  std::string titlePhrase(const Panel& panel) const override {
+  std::string titlePhrase(const Panel& panel, const Mechanism& mechanism) const override {
     std::string fields;
     for (std::size_t k = 0; k < panel.fields.size(); ++k)
       fields += (k == 0                         ? ""
                  : k + 1 == panel.fields.size() ? " and "
                                                 : ", ") +
-                std::string(describe(panel.fields[k]).label);
+                fieldLabel(panel.fields[k], mechanism);
     return fields;
   }
 

@@ -13,7 +13,7 @@ int main() {
     return 1;
   }
   const loci::Plane plane{
-      .fixedAxis = 0, .fixedDeg = 30, .uRange = {130, 131}, .vRange = {230, 231}, .stepDeg = 1};
+      .axes = {1, 2}, .at = {30}, .uRange = {130, 131}, .vRange = {230, 231}, .step = 1};
   const loci::SampledPlane s = loci::samplePlane(loci::paperManipulator(), *xyz, plane);
   std::printf("sampled L1 = %.4f mm\nsampled L2 = %.4f mm\nsampled L3 = %.4f mm\n",
               s[loci::Field::L1][0], s[loci::Field::L2][0], s[loci::Field::L3][0]);

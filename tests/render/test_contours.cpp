@@ -244,18 +244,23 @@ TEST(DefaultTitle, NamesEveryPanelsFields) {
   EXPECT_EQ(defaultTitle(s),
             "L_{1}, L_{2} and L_{3}, the singularity loci det D = 0 and level curves L_{1} = "
             "400.1622 mm over (θ₁, θ₃) at θ₂ = 130°, xyz");
-  EXPECT_EQ(levelsText(Field::DetDOmega, {-1e15, 0, 2.5e15}),
+  EXPECT_EQ(levelsText(*s.mechanism, Field::DetDOmega, {-1e15, 0, 2.5e15}),
             "det D_{ω} = −1, 0, 2.5 ×10^{15} mm⁶");
   // Distinct levels never read the same.
-  EXPECT_EQ(levelsText(Field::DetD, {1.2e15, 1.2004e15}), "det D = 1.2, 1.2004 ×10^{15} mm⁶");
+  EXPECT_EQ(levelsText(*s.mechanism, Field::DetD, {1.2e15, 1.2004e15}),
+            "det D = 1.2, 1.2004 ×10^{15} mm⁶");
 }
 
 TEST(ImageData, HoldsEveryFieldAsANamedPointArray) {
   Scene scene;
-  scene.domain = Plane{.stepDeg = 30};
+  scene.domain = Plane{.step = 30};
   const Figure figure = computeFigure(scene);
   for (Field f : kAllFields) {
     vtkDataArray* a = figure.fields->GetPointData()->GetArray(std::string(fieldName(f)).c_str());
+    if (describe(f).leg > 3) {  // the paper's design has three legs
+      EXPECT_EQ(a, nullptr) << fieldName(f);
+      continue;
+    }
     ASSERT_NE(a, nullptr) << fieldName(f);
     EXPECT_EQ(a->GetNumberOfTuples(), 13 * 13);
     EXPECT_EQ(a->GetComponent(13 * 2 + 3, 0), figure.plane()[f][13 * 2 + 3]);

@@ -20,6 +20,7 @@
 
 #include "fields/sampling.hpp"
 #include "io/scene_file.hpp"
+#include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/inverse_position.hpp"
 #include "kinematics/jacobians.hpp"
 #include "kinematics/singularity.hpp"
@@ -65,7 +66,7 @@ struct Surface {
 Surface surfaceOf(const Parametrisation& c, const Volume& v) {
   const std::array fields{Field::DetDOmega};
   Surface s{sampleVolume(paperManipulator(), c, v, fields), nullptr, {}};
-  s.polys = levelSurface(s.sampled, paperManipulator(), c, 0.0, &s.report);
+  s.polys = levelSurface(s.sampled, *makeSpherical3Ups(paperManipulator()), c, 0.0, &s.report);
   return s;
 }
 
@@ -74,7 +75,7 @@ Surface surfaceOf(const Parametrisation& c, const Volume& v) {
 // quaternion its rotation, its lengths its inverse position.
 TEST(LevelSurface, EveryVertexIsOnTheExactSurface) {
   Volume cube;
-  cube.stepDeg.fill(6);
+  cube.step.fill(6);
   const Parametrisation& xyz = defaultParametrisation();
   const Surface s = surfaceOf(xyz, cube);
   const vtkIdType n = s.polys->GetNumberOfPoints();
@@ -115,7 +116,7 @@ TEST(LevelSurface, EveryVertexIsOnTheExactSurface) {
 // vertices (on the exact surface) along its normal finds det D_ω > 0, the step back < 0.
 TEST(LevelSurface, TrianglesFaceThePositiveSide) {
   Volume cube;
-  cube.stepDeg.fill(8);
+  cube.step.fill(8);
   const Surface s = surfaceOf(defaultParametrisation(), cube);
   vtkCellArray* polys = s.polys->GetPolys();
   vtkIdType n = 0;
@@ -143,7 +144,7 @@ TEST(LevelSurface, TrianglesFaceThePositiveSide) {
 TEST(LevelSurface, TheSurfaceEndsOnTheBoxFaces) {
   Volume box;
   box.ranges = {{{20, 140}, {-60, 60}, {0, 360}}};
-  box.stepDeg = {4, 3, 6};
+  box.step = {4, 3, 6};
   const Surface s = surfaceOf(defaultParametrisation(), box);
   int onFaces = 0;
   for (vtkIdType k = 0; k < s.polys->GetNumberOfPoints(); ++k) {
@@ -162,7 +163,7 @@ TEST(LevelSurface, TheSurfaceEndsOnTheBoxFaces) {
 TEST(LevelSurface, TheRotationVectorsSurfaceEndsOnItsSphere) {
   Volume ball;
   ball.ranges = {{{-180, 180}, {-180, 180}, {-180, 180}}};
-  ball.stepDeg.fill(8);
+  ball.step.fill(8);
   ball.ballRadiusDeg = 180;
   const Parametrisation& rotvec = *findParametrisation("rotvec");
   const Surface s = surfaceOf(rotvec, ball);
@@ -181,7 +182,7 @@ TEST(LevelSurface, TheRotationVectorsSurfaceEndsOnItsSphere) {
 TEST(LevelSurface, AFaceAcrossTheBallHoldsItsVerticesOnBoth) {
   Volume part;
   part.ranges = {{{-180, 180}, {-180, 180}, {-180, 90}}};
-  part.stepDeg.fill(6);
+  part.step.fill(6);
   part.ballRadiusDeg = 180;
   const Surface s = surfaceOf(*findParametrisation("rotvec"), part);
   int onBoth = 0;
@@ -199,7 +200,7 @@ TEST(LevelSurface, AFaceAcrossTheBallHoldsItsVerticesOnBoth) {
 TEST(LevelSurface, AVolumeWithoutTheSurfaceGivesAnEmptyOne) {
   Volume near;
   near.ranges = {{{28, 32}, {128, 132}, {228, 232}}};
-  near.stepDeg.fill(1);
+  near.step.fill(1);
   const Surface s = surfaceOf(defaultParametrisation(), near);
   EXPECT_EQ(s.polys->GetNumberOfPoints(), 0);
   EXPECT_EQ(s.polys->GetNumberOfPolys(), 0);
@@ -212,7 +213,7 @@ TEST(LevelSurface, VertexRotationsAreSingularWhateverTheParametrisation) {
   const double bound = detDOmegaBound(paperManipulator());
   for (const Parametrisation& c : parametrisations()) {
     Volume v;
-    v.stepDeg.fill(15);
+    v.step.fill(15);
     if (c.ballRadiusDeg() > 0) {
       v.ranges = {{{-180, 180}, {-180, 180}, {-180, 180}}};
       v.ballRadiusDeg = 180;

@@ -14,6 +14,7 @@
 
 #include "fields/field.hpp"
 #include "fields/sampling.hpp"
+#include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/singularity.hpp"
 #include "render/surface_mesh.hpp"
 
@@ -27,8 +28,7 @@ const Parametrisation& xyz() {
 /// fig02's plane: θ1 = 60°, θ2 and θ3 over [0°, 360°].
 Plane paperPlane() {
   Plane p;
-  p.fixedAxis = 0;
-  p.fixedDeg = 60;
+  p.fix(0, 60);
   return p;
 }
 
@@ -42,12 +42,13 @@ SurfaceWorld worldFor(const Plane& p, double maxAbs) {
 
 TEST(SurfaceMesh, VerticesAndNormalsAreTheFieldsExactValuesAndGradient) {
   const Manipulator m = paperManipulator();
+  const std::unique_ptr<Mechanism> design = makeSpherical3Ups(m);
   Plane p = paperPlane();
   p.vRange = {0, 180};  // v stretched twice as much as u in the plot's square
   const SurfaceWorld world = worldFor(p, 1.5e16);
   for (Field f : {Field::DetD, Field::L2}) {
     const Plane display = displayPlane(p, 37, 25);
-    const vtkSmartPointer<vtkPolyData> mesh = surfaceData(m, xyz(), f, display, world);
+    const vtkSmartPointer<vtkPolyData> mesh = surfaceData(*design, xyz(), f, display, world);
     ASSERT_EQ(mesh->GetNumberOfPoints(), 37 * 25);
     ASSERT_EQ(mesh->GetNumberOfCells(), 2 * 36 * 24);  // two triangles a cell
     vtkDataArray* normals = mesh->GetPointData()->GetNormals();
@@ -82,8 +83,9 @@ TEST(SurfaceMesh, VerticesAndNormalsAreTheFieldsExactValuesAndGradient) {
 
 TEST(SurfaceMesh, AFieldZeroEverywhereIsDrawnFlat) {
   const Plane p = paperPlane();
-  const vtkSmartPointer<vtkPolyData> mesh = surfaceData(
-      paperManipulator(), xyz(), Field::DetD, displayPlane(p, 5, 5), worldFor(p, 1), {}, true);
+  const vtkSmartPointer<vtkPolyData> mesh =
+      surfaceData(*makeSpherical3Ups(paperManipulator()), xyz(), Field::DetD, displayPlane(p, 5, 5),
+                  worldFor(p, 1), {}, true);
   for (vtkIdType k = 0; k < mesh->GetNumberOfPoints(); ++k) {
     double at[3];
     mesh->GetPoint(k, at);
@@ -131,11 +133,12 @@ double largestStray(const Manipulator& m, Field f, std::size_t k, const Plane& p
 
 TEST(SurfaceMesh, OneVertexEveryThreePixelsOfAPlotWhereTheFieldIsSmooth) {
   const Manipulator m = paperManipulator();
+  const std::unique_ptr<Mechanism> design = makeSpherical3Ups(m);
   const Plane p = paperPlane();
   const SurfaceWorld world = worldFor(p, 1.5e16);
   const std::array fields{Field::DetD};
   const double worldPerPixel = 0.97;  // fig02's plot: its box about 371 pixels a side
-  const DisplayGrid grid = displayGrid(m, xyz(), fields, p, world, worldPerPixel, 0);
+  const DisplayGrid grid = displayGrid(*design, xyz(), fields, p, world, worldPerPixel, 0);
   EXPECT_EQ(grid.plane.uCount(), 125);  // ⌈371 / 3⌉ + 1
   EXPECT_EQ(grid.plane.vCount(), 125);
   EXPECT_LE(grid.sag, 0.5 * worldPerPixel);
@@ -148,22 +151,23 @@ TEST(SurfaceMesh, OneVertexEveryThreePixelsOfAPlotWhereTheFieldIsSmooth) {
 // pixels, so v is refined and u, along which the field is smooth, is not.
 TEST(SurfaceMesh, AnAxisOfManyTurnsIsRefinedUntilItsCellsStrayLessThanHalfAPixel) {
   const Manipulator m = paperManipulator();
+  const std::unique_ptr<Mechanism> design = makeSpherical3Ups(m);
   Plane p = paperPlane();
-  p.fixedDeg = 45;
+  p.fix(p.fixedAxis(), 45);
   p.uRange = {0, 100};
   p.vRange = {0, 1440};
-  p.stepDeg = 2;
+  p.step = 2;
   SurfaceWorld world = surfaceWorldOf(p);
   world.offset = 0;
   world.scale = 0.6 * kPlotSide / 800;  // lengths of 0–800 mm
   const std::array fields{Field::L1, Field::L2};
   const double worldPerPixel = 2.0;
   const int start = static_cast<int>(std::ceil(kPlotSide / worldPerPixel / 3)) + 1;  // 61
-  const DisplayGrid coarse = displayGrid(m, xyz(), fields, p, world, worldPerPixel, start);
+  const DisplayGrid coarse = displayGrid(*design, xyz(), fields, p, world, worldPerPixel, start);
   EXPECT_EQ(coarse.plane.uCount(), start);
   EXPECT_EQ(coarse.plane.vCount(), start);
   EXPECT_GT(coarse.sag, worldPerPixel);  // the grid the scene's `mesh` would fix: pixels off
-  const DisplayGrid grid = displayGrid(m, xyz(), fields, p, world, worldPerPixel, 0);
+  const DisplayGrid grid = displayGrid(*design, xyz(), fields, p, world, worldPerPixel, 0);
   EXPECT_EQ(grid.plane.uCount(), start);
   EXPECT_GT(grid.plane.vCount(), start);
   EXPECT_LE(grid.sag, 0.5 * worldPerPixel);
@@ -177,8 +181,9 @@ TEST(SurfaceMesh, AnAxisOfManyTurnsIsRefinedUntilItsCellsStrayLessThanHalfAPixel
 // holds them (against the per-pose field on a 1° grid), so that the drawn surface stays in its box.
 TEST(SurfaceMesh, TheDrawnRangeHoldsThePeaksBetweenCoarseSamples) {
   const Manipulator m = paperManipulator();
+  const std::unique_ptr<Mechanism> design = makeSpherical3Ups(m);
   Plane p = paperPlane();
-  p.stepDeg = 30;
+  p.step = 30;
   const SampledPlane sampled = samplePlane(m, xyz(), p);
   const std::array fields{Field::DetD};
   double sampledMax = 0, denseMax = 0;
@@ -187,7 +192,7 @@ TEST(SurfaceMesh, TheDrawnRangeHoldsThePeaksBetweenCoarseSamples) {
     for (int j = 0; j <= 360; ++j)
       denseMax = std::max(denseMax, std::abs(evaluateField(Field::DetD, m, xyz(), p.angles(i, j))));
   ASSERT_LT(sampledMax, 0.97 * denseMax);  // the coarse samples miss more than 3 %
-  const std::array<double, 2> range = drawnRange(sampled, m, xyz(), fields, 181);
+  const std::array<double, 2> range = drawnRange(sampled, *design, xyz(), fields, 181);
   const double drawnMax = std::max(-range[0], range[1]);
   EXPECT_GE(drawnMax, sampledMax);
   EXPECT_NEAR(drawnMax, denseMax, 0.005 * denseMax);
@@ -198,8 +203,9 @@ TEST(SurfaceMesh, TheDrawnRangeHoldsThePeaksBetweenCoarseSamples) {
 TEST(SurfaceMesh, EachCellIsSplitAlongTheDiagonalTheGridNames) {
   const Plane p = paperPlane();
   const std::vector<unsigned char> diagonals{0, 1, 0, 0};
-  const vtkSmartPointer<vtkPolyData> mesh = surfaceData(
-      paperManipulator(), xyz(), Field::L1, displayPlane(p, 3, 3), worldFor(p, 1), diagonals);
+  const vtkSmartPointer<vtkPolyData> mesh =
+      surfaceData(*makeSpherical3Ups(paperManipulator()), xyz(), Field::L1, displayPlane(p, 3, 3),
+                  worldFor(p, 1), diagonals);
   ASSERT_EQ(mesh->GetNumberOfCells(), 8);
   const auto ids = [&](vtkIdType cell) {
     vtkIdType n = 0;
@@ -213,8 +219,8 @@ TEST(SurfaceMesh, EachCellIsSplitAlongTheDiagonalTheGridNames) {
   // Cell (1, 0): corners 1, 2, 5, 4 — split along 2–4.
   EXPECT_EQ(ids(2), (std::vector<vtkIdType>{1, 2, 4}));
   EXPECT_EQ(ids(3), (std::vector<vtkIdType>{2, 5, 4}));
-  EXPECT_THROW(surfaceData(paperManipulator(), xyz(), Field::L1, displayPlane(p, 3, 3),
-                           worldFor(p, 1), std::vector<unsigned char>{0, 1}),
+  EXPECT_THROW(surfaceData(*makeSpherical3Ups(paperManipulator()), xyz(), Field::L1,
+                           displayPlane(p, 3, 3), worldFor(p, 1), std::vector<unsigned char>{0, 1}),
                std::logic_error);
 }
 

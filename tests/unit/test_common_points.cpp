@@ -23,8 +23,7 @@ void expectCommonPointsAreTheModesInThePlane(const Vec3& poseDeg, int fixedAxis)
   const Manipulator m = paperManipulator();
   const Parametrisation& xyz = *findParametrisation("xyz");
   Plane plane;
-  plane.fixedAxis = fixedAxis;
-  plane.fixedDeg = poseDeg[fixedAxis];
+  plane.fix(fixedAxis, poseDeg[fixedAxis]);
   const Vec3 lengths = actuatorLengths(m, xyz.orientation(radians(poseDeg)).rotation);
   const std::vector<Vec2> points = lengthCommonPoints(samplePlane(m, xyz, plane), m, xyz, lengths);
   const std::vector<AssemblyMode> modes = forwardPosition(m, lengths);
@@ -41,7 +40,7 @@ void expectCommonPointsAreTheModesInThePlane(const Vec3& poseDeg, int fixedAxis)
   for (const AssemblyMode& mode : modes) {
     const Vec3 q = degrees(xyz.coordinatesOf(mode.rotation));
     for (const Vec3& triple : {q, Vec3(q[0] + 180, 180 - q[1], q[2] + 180)}) {
-      const double off = std::abs(wrapped(triple[fixedAxis] - plane.fixedDeg + 180) - 180);
+      const double off = std::abs(wrapped(triple[fixedAxis] - plane.fixedValue() + 180) - 180);
       if (off > 1e-6) continue;
       ++inPlane;
       const Vec2 uv(wrapped(triple[plane.uAxis()]), wrapped(triple[plane.vAxis()]));

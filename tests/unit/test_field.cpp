@@ -20,10 +20,12 @@ TEST(FieldGradient, MatchesCentralDifferencesOfEveryFieldInEveryParametrisation)
       const Manipulator m = n < 10 ? paperManipulator() : test::randomManipulator();
       const Vec3 q = test::randomAnglesDeg();
       for (Field f : kAllFields) {
+        if (describe(f).leg > 3) continue;  // the paper's family has three legs
         const FieldValueAndGradient d = fieldValueAndGradient(f, m, c, q);
         // The scale of the field's rounding: Hadamard's bound for the determinants (det E is a
-        // number of order 1), the longest length for the lengths.
-        const double scale = describe(f).usesLengths           ? 1000.0
+        // number of order 1), the longest length for the lengths, and 8 times its cube for det C.
+        const double scale = f == Field::DetC                  ? 8e9
+                             : describe(f).usesLengths         ? 1000.0
                              : f == Field::DetE                ? 1.0
                              : f == Field::DetDOmegaNormalised ? 1.0
                                                                : detDOmegaBound(m);

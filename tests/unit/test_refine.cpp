@@ -5,14 +5,14 @@
 #include <cmath>
 
 #include "fields/refine.hpp"
+#include "kinematics/families/spherical_3ups.hpp"
 
 namespace loci {
 namespace {
 
 Plane fig02Plane() {
   Plane p;
-  p.fixedAxis = 0;
-  p.fixedDeg = 60;
+  p.fix(0, 60);
   return p;
 }
 
@@ -35,7 +35,8 @@ Vec2 bisect(const LevelCurve& curve, Vec2 a, Vec2 b) {
 TEST(Refine, ReachesTheToleranceOnADeterminantCurve) {
   const Manipulator m = paperManipulator();
   const Plane plane = fig02Plane();
-  const LevelCurve curve{m, defaultParametrisation(), plane, Field::DetDOmega, 0.0};
+  const std::unique_ptr<Mechanism> design = makeSpherical3Ups(m);
+  const LevelCurve curve{*design, defaultParametrisation(), plane, Field::DetDOmega, 0.0};
   // Walk along v at u = 200; wherever the residual changes sign within a 1° cell, start from
   // the cell's linear interpolation and refine.
   int found = 0;
@@ -58,9 +59,9 @@ TEST(Refine, ReachesTheToleranceOnADeterminantCurve) {
 TEST(Refine, ReachesTheToleranceOnALengthCurve) {
   const Manipulator m = paperManipulator();
   Plane plane;
-  plane.fixedAxis = 0;
-  plane.fixedDeg = 30;
-  const LevelCurve curve{m, defaultParametrisation(), plane, Field::L1, 400.1622};
+  plane.fix(0, 30);
+  const std::unique_ptr<Mechanism> design = makeSpherical3Ups(m);
+  const LevelCurve curve{*design, defaultParametrisation(), plane, Field::L1, 400.1622};
   // (130, 230) is on the curve to the 4 decimals of the level: start 0.7° away.
   Vec2 uv(130.5, 230.5);
   const double r = refineOntoLevel(curve, uv, 1e-9, 1.0);
@@ -71,7 +72,9 @@ TEST(Refine, ReachesTheToleranceOnALengthCurve) {
 TEST(Refine, StepsAreBoundedAndTheBestPointIsKept) {
   const Manipulator m = paperManipulator();
   const Plane plane = fig02Plane();
-  const LevelCurve curve{m, defaultParametrisation(), plane, Field::L2, 1e6};  // unreachable level
+  const std::unique_ptr<Mechanism> design = makeSpherical3Ups(m);
+  const LevelCurve curve{*design, defaultParametrisation(), plane, Field::L2,
+                         1e6};  // unreachable level
   Vec2 uv(100, 100);
   const double before = std::abs(curve.residual(uv));
   const double after = refineOntoLevel(curve, uv, 1e-9, 1.0, 5);

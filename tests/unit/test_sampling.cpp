@@ -13,16 +13,16 @@ namespace {
 
 TEST(Plane, FreeAxesAreTheOtherTwoInIncreasingOrder) {
   Plane p;
-  p.fixedAxis = 0;
+  p.fix(0, 0);
   EXPECT_EQ(p.uAxis(), 1);
   EXPECT_EQ(p.vAxis(), 2);
-  p.fixedAxis = 1;
+  p.fix(1, 0);
   EXPECT_EQ(p.uAxis(), 0);
   EXPECT_EQ(p.vAxis(), 2);
-  p.fixedAxis = 2;
+  p.fix(2, 120);
   EXPECT_EQ(p.uAxis(), 0);
   EXPECT_EQ(p.vAxis(), 1);
-  p.fixedDeg = 120;
+  EXPECT_EQ(p.fixedAxis(), 2);
   EXPECT_EQ(p.angles(10, 20), Vec3(10, 20, 120));
 }
 
@@ -35,7 +35,7 @@ TEST(Plane, OneDegreeOverAFullTurnIs361By361) {
   EXPECT_DOUBLE_EQ(p.u(360), 360);
   EXPECT_DOUBLE_EQ(p.v(45), 45);
   p.uRange = {10, 20};
-  p.stepDeg = 0.25;
+  p.step = 0.25;
   EXPECT_EQ(p.uCount(), 41);
   EXPECT_DOUBLE_EQ(p.u(40), 20);
 }
@@ -46,9 +46,8 @@ TEST(Sampling, AgreesWithThePerPoseFunctions) {
   for (const Parametrisation& c : parametrisations())
     for (int fixed = 0; fixed < 3; ++fixed) {
       Plane p;
-      p.fixedAxis = fixed;
-      p.fixedDeg = 37.5;
-      p.stepDeg = 15;
+      p.fix(fixed, 37.5);
+      p.step = 15;
       const SampledPlane s = samplePlane(paperManipulator(), c, p);
       for (int j = 0; j < p.vCount(); ++j)
         for (int i = 0; i < p.uCount(); ++i) {
@@ -69,7 +68,7 @@ TEST(Sampling, AgreesWithThePerPoseFunctions) {
 TEST(Sampling, TheCubeAgreesWithThePerPoseFunctions) {
   for (const Parametrisation& c : parametrisations()) {
     Volume cube;
-    cube.stepDeg.fill(30);
+    cube.step.fill(30);
     std::vector<double> values(cube.size());
     sampleVolume(paperManipulator(), c, cube, Field::DetD, values);
     ASSERT_EQ(values.size(), 13u * 13u * 13u);
@@ -91,7 +90,7 @@ TEST(Sampling, TheCubeAgreesWithThePerPoseFunctions) {
 TEST(Sampling, AVolumeSamplesTheFieldsAskedForAtItsGridPoints) {
   Volume v;
   v.ranges = {{{-30, 30}, {100, 160}, {200, 350}}};
-  v.stepDeg = {10, 15, 10};  // q2 at its own step: 5 samples
+  v.step = {10, 15, 10};  // q2 at its own step: 5 samples
   ASSERT_EQ(v.count(0), 7);
   ASSERT_EQ(v.count(1), 5);
   ASSERT_EQ(v.count(2), 16);
@@ -123,9 +122,8 @@ TEST(Sampling, AConventionOfCombinedAnglesAgreesWithThePerPoseFunctions) {
       parametrisations()[0].get().coordinates,
       {{{Axis::Z, {1, 0, 0}}, {Axis::Y, {0, 1, 0}}, {Axis::Z, {-1, 0, 1}}}}};
   Plane p;
-  p.fixedAxis = 1;
-  p.fixedDeg = 40;
-  p.stepDeg = 30;
+  p.fix(1, 40);
+  p.step = 30;
   const SampledPlane s = samplePlane(paperManipulator(), tiltTorsion, p);
   for (int j = 0; j < p.vCount(); ++j)
     for (int i = 0; i < p.uCount(); ++i) {
@@ -148,7 +146,8 @@ TEST(Field, NamesRoundTripAndTheTableIsInEnumOrder) {
   }
   EXPECT_EQ(fieldDescriptors().size(), kAllFields.size());
   EXPECT_FALSE(fieldFromName("det_d").has_value());
-  EXPECT_EQ(fieldNames(), "det_D, det_D_omega, det_E, L1, L2, L3, det_D_omega_normalised");
+  EXPECT_EQ(fieldNames(),
+            "det_D, det_D_omega, det_E, L1, L2, L3, det_D_omega_normalised, det_C, L4, L5, L6");
 }
 
 // The per-pose value of each field against the kinematics of kinematics/pose.hpp, written out
@@ -167,6 +166,12 @@ double expectedValue(Field f, const Manipulator& m, const PoseAnalysis& p) {
       return p.lengths[static_cast<int>(f) - static_cast<int>(Field::L1)];
     case Field::DetDOmegaNormalised:
       return normalizedDetDOmega(m, p.detDOmega);
+    case Field::DetC:
+      return p.detC;
+    case Field::L4:
+    case Field::L5:
+    case Field::L6:
+      break;  // the paper's family has three legs: not sampled (checked below)
   }
   ADD_FAILURE() << "no expected value for field " << fieldName(f);
   return std::nan("");
@@ -178,11 +183,14 @@ TEST(Sampling, EveryFieldOfTheTableIsFilledWithItsValue) {
   const Manipulator m = paperManipulator();
   for (const Parametrisation& c : parametrisations()) {
     Plane p;
-    p.fixedAxis = 1;
-    p.fixedDeg = 77;
-    p.stepDeg = 40;
+    p.fix(1, 77);
+    p.step = 40;
     const SampledPlane s = samplePlane(m, c, p);
     for (Field f : kAllFields) {
+      if (describe(f).leg > 3) {
+        EXPECT_TRUE(s[f].empty()) << fieldName(f) << " of a design with three legs";
+        continue;
+      }
       ASSERT_EQ(s[f].size(), p.size()) << fieldName(f);
       double maxAbs = 0;
       for (int j = 0; j < p.vCount(); ++j)
@@ -213,7 +221,7 @@ TEST(Field, TheNormalisedDeterminantIsWithinMinusOneAndOne) {
       m.base[i] = 500 * Vec3::Random();
       m.platform[i] = 500 * Vec3::Random();
     }
-    const SampledPlane s = samplePlane(m, defaultParametrisation(), Plane{.stepDeg = 20});
+    const SampledPlane s = samplePlane(m, defaultParametrisation(), Plane{.step = 20});
     for (double x : s[Field::DetDOmegaNormalised]) {
       EXPECT_LE(std::abs(x), 1.0);
     }

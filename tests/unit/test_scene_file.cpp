@@ -56,11 +56,11 @@ TEST_P(PaperScene, MatchesThePapersTable) {
   const Scene s = load(kScenes + "/" + expected.name + ".toml");
   EXPECT_EQ(s.name, expected.name);
   EXPECT_EQ(s.parametrisation->name, expected.convention);
-  EXPECT_EQ(s.plane().fixedAxis, expected.fixedAxis);
-  EXPECT_EQ(s.plane().fixedDeg, expected.fixedDeg);
+  EXPECT_EQ(s.plane().fixedAxis(), expected.fixedAxis);
+  EXPECT_EQ(s.plane().fixedValue(), expected.fixedDeg);
   EXPECT_EQ(s.plane().uRange, (std::array<double, 2>{0, 360}));
   EXPECT_EQ(s.plane().vRange, (std::array<double, 2>{0, 360}));
-  EXPECT_EQ(s.plane().stepDeg, 1.0);
+  EXPECT_EQ(s.plane().step, 1.0);
   ASSERT_EQ(s.panels.size(), expected.panels);
   EXPECT_EQ(s.panels[0].declaration->name, expected.firstPanel);
   EXPECT_FALSE(s.title.empty());
@@ -97,7 +97,7 @@ TEST(SceneFile, DefaultsAndARelativeManipulatorFile) {
   EXPECT_EQ(s.name, "good_small");
   EXPECT_EQ(s.size, (std::array<int, 2>{500, 700}));
   EXPECT_EQ(s.parametrisation->name, "xyz");
-  EXPECT_EQ(s.plane().stepDeg, 5.0);
+  EXPECT_EQ(s.plane().step, 5.0);
   EXPECT_EQ(s.plane().uCount(), 73);
   ASSERT_EQ(s.panels.size(), 2u);
   EXPECT_FALSE(s.panels[1].options.contains("levels"));  // the kind's default, [0]
@@ -276,7 +276,7 @@ value = 20
 kind = "contour"
 fields = ["det_D_omega"]
 )");
-  EXPECT_EQ(loaded.scene.plane().fixedAxis, 2);
+  EXPECT_EQ(loaded.scene.plane().fixedAxis(), 2);
   EXPECT_EQ(loaded.scene.plane().uRange, (std::array<double, 2>{-180, 180}));
   const std::string message = parseError(R"(
 convention = "rotvec"

@@ -45,6 +45,19 @@ class GoughStewart final : public Mechanism {
   }
   double characteristicLength() const override { return d_.characteristicLength; }
   int positionColumns() const override { return 3; }
+  // Rows in mm (2 s_i) and mm² (2 c_i × s_i); C = diag(2 L_i).
+  std::string_view detDOmegaUnit() const override { return "mm⁹"; }
+  std::string_view detCUnit() const override { return "mm⁶"; }
+  DesignInput design() const override {
+    return {{{"base", {d_.base.begin(), d_.base.end()}},
+             {"platform", {d_.platform.begin(), d_.platform.end()}}},
+            {{"characteristic_length", d_.characteristicLength}}};
+  }
+  void evaluateRow(const Parametrisation& c, const PoseVector& first, int axis,
+                   std::span<const double> values, const PoseBatchOutputs& out) const override {
+    prismaticRow(d_.base, d_.platform, 3, d_.characteristicLength, first, axis, values, out,
+                 [&](const PoseVector& q) { return GoughStewart::poseOf(c, q); });
+  }
   std::optional<std::string> architecturalSingularity() const override {
     // det D_ω at a spread of poses about the platform's place over the base: its centroid
     // over the base's, a characteristic length up, turned every way.

@@ -209,6 +209,19 @@ class Planar3Rpr final : public Mechanism {
   }
   double characteristicLength() const override { return d_.characteristicLength; }
   int positionColumns() const override { return 2; }
+  // Rows in mm, mm and mm² (2 s_x, 2 s_y, 2 c × s); C = diag(2 L_i).
+  std::string_view detDOmegaUnit() const override { return "mm⁴"; }
+  std::string_view detCUnit() const override { return "mm³"; }
+  DesignInput design() const override {
+    return {{{"base", {d_.base.begin(), d_.base.end()}},
+             {"platform", {d_.platform.begin(), d_.platform.end()}}},
+            {{"characteristic_length", d_.characteristicLength}}};
+  }
+  void evaluateRow(const Parametrisation& c, const PoseVector& first, int axis,
+                   std::span<const double> values, const PoseBatchOutputs& out) const override {
+    prismaticRow(d_.base, d_.platform, 2, d_.characteristicLength, first, axis, values, out,
+                 [&](const PoseVector& q) { return Planar3Rpr::poseOf(c, q); });
+  }
   std::optional<std::string> architecturalSingularity() const override {
     // det D_ω at a spread of poses about the platform's place over the base.
     Vec3 centre = Vec3::Zero();

@@ -56,6 +56,61 @@ inline double hadamardRatio(const SquareMatrix& dOmega, int positions, double le
   return bound > 0 ? scaled.determinant() / bound : 0.0;
 }
 
+/// Mechanism::evaluateRow for N prismatic legs, on fixed-size matrices: `poseOf(q)` is the
+/// family's own (non-virtual) map from coordinates to a pose. A family's first `positions`
+/// coordinates are the position's (x, y, z or x, y): along a row of one of them the orientation,
+/// E and R b_i stay as they are, and only p moves. The normalised determinant as hadamardRatio
+/// has it: det of D_ω with its position columns scaled by `length` is length^positions det D_ω.
+template <std::size_t N, typename PoseOf>
+void prismaticRow(const std::array<Vec3, N>& base, const std::array<Vec3, N>& platform,
+                  int positions, double length, const PoseVector& first, int axis,
+                  std::span<const double> values, const PoseBatchOutputs& out, PoseOf poseOf) {
+  constexpr int n = static_cast<int>(N);
+  const bool planar = positions == 2;
+  const bool turns = axis >= positions;
+  PoseVector q = first;
+  PoseAndRates pose = poseOf(q);
+  double detE = out.detE ? pose.e.determinant() : 1.0;
+  std::array<Vec3, N> turned;  // c_i = R b_i
+  for (int i = 0; i < n; ++i) turned[i] = pose.pose.rotation * platform[i];
+  const double scale = std::pow(length, positions);
+  Eigen::Matrix<double, n, n> d;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    q[axis] = values[k];
+    if (turns) {
+      pose = poseOf(q);
+      if (out.detE) detE = pose.e.determinant();
+      for (int i = 0; i < n; ++i) turned[i] = pose.pose.rotation * platform[i];
+    } else {
+      pose.pose.position[axis] = values[k];
+    }
+    double detC = 1, bound = 1;
+    for (int i = 0; i < n; ++i) {
+      const Vec3& c = turned[i];
+      const Vec3 s = pose.pose.position + c - base[i];
+      const double l = s.norm();
+      detC *= 2 * l;
+      if (out.actuators[i]) out.actuators[i][k] = l;
+      if (planar) {
+        d.row(i).template head<2>() = 2 * s.template head<2>().transpose();
+        d(i, 2) = 2 * (c[0] * s[1] - c[1] * s[0]);
+        bound *= std::sqrt(length * length * d.row(i).template head<2>().squaredNorm() +
+                           d(i, 2) * d(i, 2));
+      } else {
+        d.row(i).template head<3>() = 2 * s.transpose();
+        d.row(i).template tail<3>() = 2 * c.cross(s).transpose();
+        bound *= std::sqrt(length * length * d.row(i).template head<3>().squaredNorm() +
+                           d.row(i).template tail<3>().squaredNorm());
+      }
+    }
+    const double det = d.determinant();
+    if (out.detDOmega) out.detDOmega[k] = det;
+    if (out.normalisedDetDOmega) out.normalisedDetDOmega[k] = bound > 0 ? scale * det / bound : 0.0;
+    if (out.detC) out.detC[k] = detC;
+    if (out.detE) out.detE[k] = detE;
+  }
+}
+
 /// The rows `base` and `platform` of a file's values into `base`, `platform` (N points each,
 /// `dimension` coordinates: 3, or 2 for a planar family, whose z is 0); DesignError naming the
 /// key that is missing or of another size.

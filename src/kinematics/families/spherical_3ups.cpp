@@ -55,6 +55,20 @@ class Spherical3Ups final : public Mechanism {
 
   double characteristicLength() const override { return 1; }  // no position: unused
   int positionColumns() const override { return 0; }
+  // Rows 2 A_i × R B_i in mm²; C = diag(2 L_i).
+  std::string_view detDOmegaUnit() const override { return "mm⁶"; }
+  std::string_view detCUnit() const override { return "mm³"; }
+  // The figures sample this family with fields/sampling.cpp's kernels; this is for the rest.
+  void evaluateRow(const Parametrisation& c, const PoseVector& first, int axis,
+                   std::span<const double> values, const PoseBatchOutputs& out) const override {
+    evaluateRowOf(*this, c, first, axis, values, out);
+  }
+  const Manipulator& manipulator() const { return m_; }
+  DesignInput design() const override {
+    return {{{"base", {m_.base.begin(), m_.base.end()}},
+             {"platform", {m_.platform.begin(), m_.platform.end()}}},
+            {}};
+  }
   // The paper's tests (singularity.hpp): type I where min_i L_i / (|A_i| + |B_i|) is small.
   Singularity classify(const PoseKinematics& k, double,
                        const SingularityTolerance& tolerance) const override {
@@ -92,6 +106,11 @@ Manipulator manipulatorOf(const DesignInput& input) {
 }
 
 }  // namespace
+
+const Manipulator* paperDesignOf(const Mechanism& mechanism) {
+  const auto* spherical = dynamic_cast<const Spherical3Ups*>(&mechanism);
+  return spherical ? &spherical->manipulator() : nullptr;
+}
 
 std::unique_ptr<Mechanism> makeSpherical3Ups(const Manipulator& design) {
   return std::make_unique<Spherical3Ups>(design);

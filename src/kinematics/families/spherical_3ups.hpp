@@ -14,4 +14,8 @@ namespace loci {
 std::unique_ptr<Mechanism> makeSpherical3Ups(const Manipulator& design);
 MechanismFamily spherical3UpsFamily();
 
+/// The geometry of a design of this family (its A_i, B_i), or null for another family's: the
+/// fields' samplers draw this family with kernels of their own (fields/sampling.cpp).
+const Manipulator* paperDesignOf(const Mechanism& mechanism);
+
 }  // namespace loci

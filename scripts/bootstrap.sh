@@ -43,7 +43,7 @@ case "$1" in
     ./build/loci render scenes/*.toml -o figures -j 2
     ;;
   test)
-    ctest --preset release
+    ctest --preset release -j 2
     # The same suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
     cmake --preset asan >/dev/null
     cmake --build --preset asan

@@ -45,7 +45,7 @@ gtest_discover_tests(io_tests PROPERTIES LABELS unit)
 # Unit tests of the curves of every paper figure (VTK's contouring, no rendering).
 add_executable(render_tests render/test_contours.cpp render/test_compare_figures.cpp
   render/test_level_surface.cpp render/test_surface_mesh.cpp render/test_axes_box.cpp
-  render/test_text.cpp)
+  render/test_text.cpp render/test_families.cpp)
 target_link_libraries(render_tests PRIVATE loci_render loci_io GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE
   LOCI_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

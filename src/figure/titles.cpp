@@ -14,7 +14,12 @@ namespace {
 
 /// A coordinate's value with its unit: "60°", "420 mm".
 std::string valueText(const Quantity& q, double value) {
-  return formatNumber(value) + (q.unit == Unit::Degree ? "°" : " mm");
+  return formatNumber(value) + (q.unit == Unit::Degree ? "°" : "\u00a0mm");
+}
+
+/// "θ₁ = 60°", with no-break spaces: a title wraps between coordinates, never inside one.
+std::string fixedText(const Quantity& q, double value) {
+  return q.label + "\u00a0=\u00a0" + valueText(q, value);
 }
 
 }  // namespace
@@ -24,7 +29,7 @@ std::string planeLabel(const Plane& p, const std::vector<Quantity>& coordinates)
   std::string fixed;
   for (int a = 0; a < static_cast<int>(coordinates.size()); ++a)
     if (a != p.uAxis() && a != p.vAxis())
-      fixed += (fixed.empty() ? "" : ", ") + label(a) + " = " + valueText(coordinates[a], p.at[a]);
+      fixed += (fixed.empty() ? "" : ", ") + fixedText(coordinates[a], p.at[a]);
   return "over (" + label(p.uAxis()) + ", " + label(p.vAxis()) + ") at " + fixed;
 }
 
@@ -52,8 +57,7 @@ std::string volumeLabel(const Volume& v, const std::vector<Quantity>& coordinate
   std::string fixed;
   for (int a = 0; a < static_cast<int>(coordinates.size()); ++a)
     if (a != v.axes[0] && a != v.axes[1] && a != v.axes[2])
-      fixed += (fixed.empty() ? "" : ", ") + coordinates[a].label + " = " +
-               valueText(coordinates[a], v.at[a]);
+      fixed += (fixed.empty() ? "" : ", ") + fixedText(coordinates[a], v.at[a]);
   if (!fixed.empty()) text += " at " + fixed;
   return text;
 }

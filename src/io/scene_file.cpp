@@ -406,6 +406,10 @@ std::string unitText(Unit u) {
   return u == Unit::Degree ? "°" : " mm";
 }
 
+std::string unitName(Unit u) {
+  return u == Unit::Degree ? "degrees" : "mm";
+}
+
 FreeDomain readFreeDomain(const toml::table& t, const std::string& table, int freeCount,
                           const Scene& scene, int maxSamples, double defaultStep,
                           TomlDiagnostics& d, std::vector<std::string>& notes) {
@@ -481,7 +485,7 @@ FreeDomain readFreeDomain(const toml::table& t, const std::string& table, int fr
       d.error(t.source(), "missing key '" + table + "." + names[a] +
                               "' (the range of the free "
                               "coordinate " +
-                              names[a] + ", in" + unitText(coordinates[a].unit) + ")");
+                              names[a] + ", in " + unitName(coordinates[a].unit) + ")");
       ok = false;
     } else if (!hasType(*n, KeyType::NumberPair)) {
       d.error(n->source(), table + "." + names[a] + ": expected [number, number], got " +
@@ -527,8 +531,7 @@ FreeDomain readFreeDomain(const toml::table& t, const std::string& table, int fr
                                 "not a value");
       ok = false;
     } else if (!value.is_number()) {
-      d.error(value.source(), where + ": expected a number (" +
-                                  (coordinates[axis].unit == Unit::Degree ? "degrees" : "mm") +
+      d.error(value.source(), where + ": expected a number (" + unitName(coordinates[axis].unit) +
                                   "), got " + std::string(typeName(value)));
       ok = false;
     } else if (const double x = value.value<double>().value_or(0); !std::isfinite(x)) {
@@ -557,7 +560,7 @@ FreeDomain readFreeDomain(const toml::table& t, const std::string& table, int fr
     if (unitsDiffer) {
       std::string each;
       for (int a : out.axes)
-        each += (each.empty() ? "" : ", ") + names[a] + " in" + unitText(coordinates[a].unit);
+        each += (each.empty() ? "" : ", ") + names[a] + " in " + unitName(coordinates[a].unit);
       d.error(stepNode->source(), table + ".step: the free coordinates' units differ (" + each +
                                       "): give one step each, as a list of " +
                                       std::to_string(freeCount));

@@ -85,7 +85,8 @@ Box coordinateBox(const Volume& v, const std::vector<Quantity>& coordinates, boo
     box.title[a] = coordinateAxisLabel(coordinates, v.axes[a]);
     box.angles[a] = coordinates[v.axes[a]].unit == Unit::Degree;
   }
-  scaleBox(box, equalAspect);
+  // One length per unit only where the three share a unit: a mm is not a degree.
+  scaleBox(box, equalAspect && box.angles[0] == box.angles[1] && box.angles[1] == box.angles[2]);
   return box;
 }
 

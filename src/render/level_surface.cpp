@@ -203,7 +203,7 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Me
     });
   else
     for (double x : values) maxAbs = std::max(maxAbs, std::abs(x));
-  const double tolerance = 1e-10 * maxAbs;
+  const double tolerance = 1e-12 * maxAbs;
   const double maxStep = std::max({v.spacing(0), v.spacing(1), v.spacing(2)});
 
   // Each vertex onto the exact surface, in parallel; on the box's faces and the ball's sphere

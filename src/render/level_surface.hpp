@@ -15,7 +15,7 @@ namespace loci {
 
 /// What the refinement reached, over every vertex.
 struct LevelSurfaceReport {
-  double tolerance = 0;      ///< asked: |det D_ω − level| ≤ this (mm⁶), 1e-10 of maxAbs
+  double tolerance = 0;      ///< asked: |det D_ω − level| ≤ this (mm⁶), 1e-12 of maxAbs
   double maxAbs = 0;         ///< the largest |det D_ω| over the volume's samples (mm⁶)
   double worstResidual = 0;  ///< reached: the largest |det D_ω − level| (mm⁶)
   int unconverged = 0;       ///< vertices above the tolerance
@@ -23,7 +23,7 @@ struct LevelSurfaceReport {
 
 /// The surface det D_ω = level over the volume, as triangles whose points are the coordinates
 /// (q1, q2, q3) in degrees (double precision), each vertex refined to |det D_ω − level| ≤
-/// 1e-10 · max |det D_ω| over the volume's samples. A vertex on a face of the volume's box stays
+/// 1e-12 · max |det D_ω| over the volume's samples. A vertex on a face of the volume's box stays
 /// on it, one on the ball's sphere stays on the sphere, so the surface ends exactly on the
 /// domain's boundary. Each triangle turns its front (counter-clockwise) side towards det D_ω >
 /// level.

@@ -241,9 +241,10 @@ TEST(DefaultTitle, NamesEveryPanelsFields) {
   const Scene s = loadSceneFile(std::string(LOCI_TEST_DATA) + "/scenes/referee/untitled_mixed.toml",
                                 panelKinds())
                       .scene;
+  // No-break spaces in "θ₂ = 130°": a title wraps between coordinates, never inside one.
   EXPECT_EQ(defaultTitle(s),
             "L_{1}, L_{2} and L_{3}, the singularity loci det D = 0 and level curves L_{1} = "
-            "400.1622 mm over (θ₁, θ₃) at θ₂ = 130°, xyz");
+            "400.1622 mm over (θ₁, θ₃) at θ₂\u00a0=\u00a0130°, xyz");
   EXPECT_EQ(levelsText(*s.mechanism, Field::DetDOmega, {-1e15, 0, 2.5e15}),
             "det D_{ω} = −1, 0, 2.5 ×10^{15} mm⁶");
   // Distinct levels never read the same.

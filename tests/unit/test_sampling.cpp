@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "fields/sampling.hpp"
+#include "kinematics/families/gough_stewart.hpp"
+#include "kinematics/families/planar_3rpr.hpp"
 #include "kinematics/pose.hpp"
 #include "kinematics/singularity.hpp"
 
@@ -225,6 +227,91 @@ TEST(Field, TheNormalisedDeterminantIsWithinMinusOneAndOne) {
     for (double x : s[Field::DetDOmegaNormalised]) {
       EXPECT_LE(std::abs(x), 1.0);
     }
+  }
+}
+
+}  // namespace
+}  // namespace loci
+
+namespace loci {
+namespace {
+
+/// A general Gough–Stewart platform (tests/data/manipulators/hexapod-general.toml) and
+/// Merlet's planar 3-RPR.
+std::unique_ptr<Mechanism> generalHexapod() {
+  GoughStewartDesign d{};
+  d.base = {Vec3(300, 40, 10),   Vec3(120, 280, -15), Vec3(-170, 240, 20),
+            Vec3(-290, -60, -5), Vec3(-90, -300, 12), Vec3(190, -220, -18)};
+  d.platform = {Vec3(140, 60, 8),    Vec3(20, 150, -12),  Vec3(-110, 100, 5),
+                Vec3(-150, -30, -9), Vec3(-30, -160, 14), Vec3(120, -90, -6)};
+  d.characteristicLength = 120;
+  return makeGoughStewart(d);
+}
+std::unique_ptr<Mechanism> merlet() {
+  return makePlanar3Rpr({{Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(3, 10, 0)},
+                         {Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(2, 2, 0)},
+                         2.0});
+}
+
+// The samplers of the other families (a row along a position, where the orientation stays,
+// and a row along an angle) against their per-pose kinematics (analyseMechanismPose), field by
+// field, to 1e-12 of each field's scale.
+TEST(Sampling, TheOtherFamiliesFieldsAreTheirPerPoseKinematics) {
+  const Parametrisation& zyx = *findParametrisation("zyx");
+  struct Case {
+    std::unique_ptr<Mechanism> mechanism;
+    Plane plane;
+  };
+  std::vector<Case> cases;
+  for (const std::array<int, 2> axes : {std::array{0, 4}, std::array{5, 2}}) {
+    Plane p;
+    p.coordinateCount = 6;
+    p.axes = axes;
+    p.at = {10, -20, 380, 7, -4, 12};
+    p.uRange = axes[0] < 3 ? std::array{-100.0, 100.0} : std::array{-60.0, 60.0};
+    p.vRange = axes[1] < 3 ? std::array{300.0, 460.0} : std::array{-30.0, 30.0};
+    p.step = axes[0] < 3 ? 20 : 15;
+    p.vStep = axes[1] < 3 ? 40 : 10;
+    cases.push_back({generalHexapod(), p});
+  }
+  for (const std::array<int, 2> axes : {std::array{0, 1}, std::array{2, 0}}) {
+    Plane p;
+    p.coordinateCount = 3;
+    p.axes = axes;
+    p.at = {5, 5, 20};
+    p.uRange = axes[0] < 2 ? std::array{-5.0, 15.0} : std::array{-180.0, 180.0};
+    p.vRange = {-5, 15};
+    p.step = axes[0] < 2 ? 2 : 30;
+    p.vStep = 2;
+    cases.push_back({merlet(), p});
+  }
+  for (const Case& c : cases) {
+    const Mechanism& m = *c.mechanism;
+    const Plane& p = c.plane;
+    const SampledPlane s = samplePlane(m, zyx, p);
+    const int legs = static_cast<int>(m.actuators().size());
+    for (Field f : kAllFields)
+      EXPECT_EQ(s[f].size(), hasField(m, f) ? p.size() : 0u) << fieldName(f);
+    for (int j = 0; j < p.vCount(); ++j)
+      for (int i = 0; i < p.uCount(); ++i) {
+        const std::array<double, kMaxDof> q = p.coordinates(p.u(i), p.v(j));
+        const MechanismPoseAnalysis a =
+            analyseMechanismPose(m, zyx, PoseVector::Map(q.data(), p.coordinateCount));
+        double bound = 1;  // Hadamard's: the scale of det D_ω's rounding
+        for (int r = 0; r < legs; ++r) bound *= a.kinematics.dOmega.row(r).norm();
+        const std::size_t k = static_cast<std::size_t>(j) * p.uCount() + i;
+        const std::string where = std::string(m.family()) + " at sample " + std::to_string(k);
+        EXPECT_NEAR(s[Field::DetDOmega][k], a.kinematics.detDOmega, 1e-12 * bound) << where;
+        EXPECT_NEAR(s[Field::DetD][k], a.detD, 1e-12 * bound) << where;
+        EXPECT_NEAR(s[Field::DetE][k], a.detE, 1e-12) << where;
+        EXPECT_NEAR(s[Field::DetDOmegaNormalised][k], a.normalised, 1e-12) << where;
+        EXPECT_NEAR(s[Field::DetC][k], a.kinematics.detC, 1e-12 * std::abs(a.kinematics.detC))
+            << where;
+        for (int leg = 0; leg < legs; ++leg)
+          EXPECT_NEAR(s[kAllFields[leg < 3 ? 3 + leg : 5 + leg]][k], a.kinematics.actuators[leg],
+                      1e-12 * a.kinematics.actuators[leg])
+              << where << " L" << leg + 1;
+      }
   }
 }
 

@@ -390,3 +390,165 @@ TEST(SceneFile, APathOrAMarkOffThePlaneIsRefused) {
 
 }  // namespace
 }  // namespace loci
+
+namespace loci {
+namespace {
+
+/// A scene beside tests/data/manipulators, so that its `manipulator` is found there.
+const std::string kBesideManipulators = LOCI_TEST_DATA "/manipulators/scene.toml";
+
+std::string freeFormError(std::string_view text) {
+  try {
+    parseSceneText(text, kBesideManipulators, panelDeclarations());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+constexpr std::string_view kHexapodPlane = R"(
+manipulator = "hexapod-general.toml"
+convention = "zyx"
+[plane]
+free = ["y", "x"]
+x = [-150, 150]
+y = [-100, 100]
+at = { z = 420, theta1 = 5, theta2 = -3, theta3 = 10 }
+step = 2
+[[panels]]
+kind = "contour"
+fields = ["L6"]
+levels = [400]
+)";
+
+// The issue's form: the free coordinates by name, in the order given (u, v), the others at
+// their values; the units are the coordinates' own.
+TEST(SceneFile, AFreeFormPlaneOfAHexapodNamesItsCoordinates) {
+  const Scene s = parseSceneText(kHexapodPlane, kBesideManipulators, panelDeclarations()).scene;
+  EXPECT_EQ(s.mechanism->family(), "gough-stewart");
+  const Plane& p = s.plane();
+  EXPECT_EQ(p.coordinateCount, 6);
+  EXPECT_EQ(p.uAxis(), 1);  // y
+  EXPECT_EQ(p.vAxis(), 0);  // x
+  EXPECT_EQ(p.uRange, (std::array<double, 2>{-100, 100}));
+  EXPECT_EQ(p.vRange, (std::array<double, 2>{-150, 150}));
+  EXPECT_EQ(p.uCount(), 101);
+  EXPECT_EQ(p.vCount(), 151);
+  const std::array<double, kMaxDof> q = p.coordinates(7, 8);
+  EXPECT_EQ(q, (std::array<double, kMaxDof>{8, 7, 420, 5, -3, 10}));
+  EXPECT_EQ(s.panels[0].fields, std::vector<Field>{Field::L6});
+}
+
+TEST(SceneFile, AFreeFormVolumeOfThePlanar3RprAndThePapersFormMeanTheSame) {
+  const Scene planar = parseSceneText(R"(
+manipulator = "merlet-3rpr.toml"
+[volume]
+free = ["x", "y", "phi"]
+x = [-5, 15]
+y = [-5, 15]
+phi = [-180, 180]
+at = {}
+step = [0.5, 0.5, 5]
+[[panels]]
+kind = "isosurface"
+fields = ["det_D_omega"]
+)",
+                                      kBesideManipulators, panelDeclarations())
+                           .scene;
+  const Volume& v = std::get<Volume>(planar.domain);
+  EXPECT_EQ(v.axes, (std::array<int, 3>{0, 1, 2}));
+  EXPECT_EQ(v.count(0), 41);
+  EXPECT_EQ(v.count(2), 73);
+  // The paper's family: free = ["theta2", "theta3"] at theta1 is `fixed = "theta1"`.
+  const Scene given = parse(R"(
+[plane]
+free = ["theta2", "theta3"]
+theta2 = [0, 360]
+theta3 = [0, 360]
+at = { theta1 = 30 }
+[[panels]]
+kind = "contour"
+fields = ["det_D"]
+)")
+                          .scene;
+  const Scene paper = parse(R"(
+[plane]
+fixed = "theta1"
+value = 30
+[[panels]]
+kind = "contour"
+fields = ["det_D"]
+)")
+                          .scene;
+  EXPECT_EQ(given.plane().axes, paper.plane().axes);
+  EXPECT_EQ(given.plane().at, paper.plane().at);
+  EXPECT_EQ(given.plane().size(), paper.plane().size());
+}
+
+TEST(SceneFile, AFreeFormDomainRefusesWhatItCannotMean) {
+  const auto withPlane = [](std::string_view plane, std::string_view field = "det_D_omega") {
+    return "manipulator = \"hexapod-general.toml\"\n[plane]\n" + std::string(plane) +
+           "\n[[panels]]\nkind = \"contour\"\nfields = [\"" + std::string(field) + "\"]\n";
+  };
+  const std::string at = "at = { z = 420, theta1 = 0, theta2 = 0, theta3 = 0 }\n";
+  const std::string ranges = "x = [-1, 1]\ny = [-1, 1]\n";
+  const auto has = [](const std::string& message, std::string_view part) {
+    return message.find(part) != std::string::npos;
+  };
+  // An unknown coordinate, listing the known ones.
+  std::string e = freeFormError(withPlane("free = [\"x\", \"w\"]\n" + ranges + at));
+  EXPECT_TRUE(has(e,
+                  "plane.free[1]: 'w' is not a coordinate (the coordinates of a gough-stewart "
+                  "design: x, y, z, theta1, theta2 or theta3)"))
+      << e;
+  // Named twice.
+  e = freeFormError(withPlane("free = [\"x\", \"x\"]\n" + ranges + at));
+  EXPECT_TRUE(has(e, "plane.free[1]: 'x' is named twice")) << e;
+  // A coordinate missing from `at`.
+  e = freeFormError(
+      withPlane("free = [\"x\", \"y\"]\n" + ranges + "at = { z = 420, theta1 = 0, theta2 = 0 }\n"));
+  EXPECT_TRUE(has(e, "plane.at: missing theta3")) << e;
+  // A free coordinate given a value.
+  e = freeFormError(withPlane("free = [\"x\", \"y\"]\n" + ranges +
+                              "at = { x = 1, z = 420, theta1 = 0, theta2 = 0, theta3 = 0 }\n"));
+  EXPECT_TRUE(has(e, "plane.at.x: x is free (named in `free`)")) << e;
+  // A free coordinate without its range.
+  e = freeFormError(withPlane("free = [\"x\", \"y\"]\nx = [-1, 1]\n" + at));
+  EXPECT_TRUE(has(e, "missing key 'plane.y' (the range of the free coordinate y, in mm)")) << e;
+  // The two forms mixed.
+  e = freeFormError(withPlane("free = [\"x\", \"y\"]\nfixed = \"theta1\"\n" + ranges + at));
+  EXPECT_TRUE(has(e, "plane.fixed: a [plane] that names its free coordinates")) << e;
+  // The paper's form for another family.
+  e = freeFormError(withPlane("fixed = \"theta1\"\nvalue = 0\n"));
+  EXPECT_TRUE(has(e, "plane: a gough-stewart design's plane names its free coordinates")) << e;
+  // One step for coordinates of two units.
+  e =
+      freeFormError(withPlane("free = [\"x\", \"theta1\"]\nx = [-1, 1]\ntheta1 = [0, 10]\n"
+                              "step = 1\nat = { y = 0, z = 420, theta2 = 0, theta3 = 0 }\n"));
+  EXPECT_TRUE(has(e,
+                  "plane.step: the free coordinates' units differ (x in mm, theta1 in degrees): "
+                  "give one step each, as a list of 2"))
+      << e;
+  // A field the design does not have.
+  e = freeFormError(R"(
+manipulator = "merlet-3rpr.toml"
+[plane]
+free = ["x", "y"]
+x = [-1, 1]
+y = [-1, 1]
+at = { phi = 0 }
+[[panels]]
+kind = "contour"
+fields = ["L4"]
+)");
+  EXPECT_TRUE(has(e,
+                  "panels[0].fields[0]: a planar-3rpr design has no L4 (its fields: det_D, "
+                  "det_D_omega, det_E, L1, L2, L3, det_D_omega_normalised, det_C)"))
+      << e;
+  // Marks of three coordinates on a pose of six.
+  e = freeFormError(withPlane("free = [\"x\", \"y\"]\n" + ranges + at) + "marks = [[0, 0, 0]]\n");
+  EXPECT_TRUE(has(e, "marks are poses of three coordinates; a gough-stewart pose has 6")) << e;
+}
+
+}  // namespace
+}  // namespace loci

@@ -158,6 +158,51 @@ BENCHMARK_CAPTURE(BM_PerPoseMechanismDetDOmega, planar_3rpr, "planar-3rpr")
 BENCHMARK_CAPTURE(BM_PerPoseMechanismDetDOmega, gough_stewart, "gough-stewart")
     ->Unit(benchmark::kMillisecond);
 
+// det D_ω alone sampled by the other families' samplers (Mechanism::evaluateRow, one virtual
+// call a grid row) over a 101³ volume on every core, wall time: issue 22's targets are 1e7 a
+// second for gough-stewart and 1e8 for planar-3rpr. `positions` samples the position
+// coordinates (the orientation fixed, as the cubic-surface figure does); otherwise the three
+// angles (x, y, φ for the planar family: its rows turn).
+void BM_SampleFamilyDetDOmega(benchmark::State& state, const char* family, bool positions) {
+  DesignInput in;
+  Volume v;
+  v.axes = {0, 1, 2};
+  v.coordinateCount = 3;
+  if (std::string(family) == "planar-3rpr") {
+    in.points["base"] = {Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(3, 10, 0)};
+    in.points["platform"] = {Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(2, 2, 0)};
+    v.ranges = {{{-5, 15}, {-5, 15}, {-180, 180}}};
+    if (!positions) v.axes = {2, 0, 1}, v.ranges = {{{-180, 180}, {-5, 15}, {-5, 15}}};
+  } else {
+    in.points["base"] = {Vec3(300, 40, 10),   Vec3(120, 280, -15), Vec3(-170, 240, 20),
+                         Vec3(-290, -60, -5), Vec3(-90, -300, 12), Vec3(190, -220, -18)};
+    in.points["platform"] = {Vec3(140, 60, 8),    Vec3(20, 150, -12),  Vec3(-110, 100, 5),
+                             Vec3(-150, -30, -9), Vec3(-30, -160, 14), Vec3(120, -90, -6)};
+    v.coordinateCount = 6;
+    v.at = {0, 0, 350, 10, -8, 15};
+    v.ranges = {{{-300, 300}, {-300, 300}, {50, 650}}};
+    if (!positions) v.axes = {3, 4, 5}, v.ranges = {{{-60, 60}, {-60, 60}, {-60, 60}}};
+  }
+  for (int a = 0; a < 3; ++a) v.step[a] = (v.ranges[a][1] - v.ranges[a][0]) / 100;
+  const auto m = findMechanismFamily(family)->make(in);
+  const Parametrisation& zyx = *findParametrisation("zyx");
+  std::vector<double> out(v.size());
+  for (auto _ : state) sampleVolume(*m, zyx, v, Field::DetDOmega, out);
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(v.size()));
+}
+BENCHMARK_CAPTURE(BM_SampleFamilyDetDOmega, planar_3rpr_positions, "planar-3rpr", true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_SampleFamilyDetDOmega, planar_3rpr_turning, "planar-3rpr", false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_SampleFamilyDetDOmega, gough_stewart_positions, "gough-stewart", true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_SampleFamilyDetDOmega, gough_stewart_angles, "gough-stewart", false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // Forward position of the paper's check lengths (six modes), one core.
 void BM_ForwardPosition(benchmark::State& state) {
   const Manipulator m = paperManipulator();

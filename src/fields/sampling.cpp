@@ -186,7 +186,12 @@ void sampleRowsOf(const Mechanism& mechanism, const Parametrisation& c, const Pl
   const int legs = static_cast<int>(mechanism.actuators().size());
   std::vector<double> detDOmega(nu), normalised(nu), detE(nu), detC(nu);
   std::vector<std::vector<double>> lengths(legs);
-  PoseBatchOutputs batch{detDOmega.data(), normalised.data(), nullptr, detE.data(), {}};
+  // Only what the wanted fields read.
+  const auto wanted = [&](Field f) { return out[static_cast<std::size_t>(f)] != nullptr; };
+  PoseBatchOutputs batch;
+  if (wanted(Field::DetDOmega) || wanted(Field::DetD)) batch.detDOmega = detDOmega.data();
+  if (wanted(Field::DetDOmegaNormalised)) batch.normalisedDetDOmega = normalised.data();
+  if (wanted(Field::DetE) || wanted(Field::DetD)) batch.detE = detE.data();
   if (writer.usesLengths) {
     batch.detC = detC.data();
     for (int leg = 0; leg < legs; ++leg) {
@@ -289,6 +294,25 @@ SampledPlane samplePlane(const Mechanism& mechanism, const Parametrisation& c, c
     }
   inParallel(plane.vCount(),
              [&](int begin, int end) { sampleRowsOf(mechanism, c, plane, begin, end, out); });
+  return s;
+}
+
+SampledPlane samplePlane(const Mechanism& mechanism, const Parametrisation& c, const Plane& plane,
+                         std::span<const Field> fields) {
+  SampledPlane s{plane, {}};
+  Outputs out{};
+  for (Field f : fields) {
+    std::vector<double>& values = s.values[static_cast<std::size_t>(f)];
+    values.resize(plane.size());
+    out[static_cast<std::size_t>(f)] = values.data();
+  }
+  const Manipulator* m = paperDesignOf(mechanism);
+  inParallel(plane.vCount(), [&](int begin, int end) {
+    if (m)
+      sampleRows(*m, c, plane, begin, end, out);
+    else
+      sampleRowsOf(mechanism, c, plane, begin, end, out);
+  });
   return s;
 }
 

@@ -36,6 +36,11 @@ SampledPlane samplePlane(const Manipulator& m, const Parametrisation& c, const P
 /// family by the kernels above, the others' by their Mechanism::evaluateRow.
 SampledPlane samplePlane(const Mechanism& mechanism, const Parametrisation& c, const Plane& plane);
 
+/// Only `fields` (the others left empty): what a surface's display grid needs, each sample the
+/// same value as above.
+SampledPlane samplePlane(const Mechanism& mechanism, const Parametrisation& c, const Plane& plane,
+                         std::span<const Field> fields);
+
 /// Fields sampled on a volume's grid: values[field][i + n1·(j + n2·k)], empty for fields not
 /// asked for.
 struct SampledVolume {

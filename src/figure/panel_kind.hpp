@@ -79,8 +79,7 @@ class PanelKind {
   /// The memory (bytes) drawing it takes for a domain of `samples` samples in a figure of
   /// `pixels` pixels, beyond the sampled fields themselves; an estimate that errs on the high
   /// side.
-  virtual double estimateBytes(const Panel& panel, const Scene& scene, double samples,
-                               double pixels) const = 0;
+  virtual double estimateBytes(const Panel& panel, double samples, double pixels) const = 0;
 
   /// A short phrase (markup) for the figure's default title: "det D", "level curves of L_{1}".
   virtual std::string titlePhrase(const Panel& panel, const Mechanism& mechanism) const = 0;

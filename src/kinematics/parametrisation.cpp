@@ -325,4 +325,35 @@ std::string parametrisationNames() {
          sequences;
 }
 
+std::optional<RowRotation> rowRotation(const Parametrisation& p, const Vec3& qRad, int axis) {
+  const std::array<RotationFactor, 3>* factors = p.axisFactors();
+  if (factors == nullptr) return std::nullopt;
+  // Each factor turns by one coordinate with weight 1, and exactly one of them by `axis`.
+  int turning = -1;
+  std::array<int, 3> angle{};
+  for (int k = 0; k < 3; ++k) {
+    int nonzero = 0;
+    for (int j = 0; j < 3; ++j)
+      if ((*factors)[k].weights[j] != 0) {
+        if ((*factors)[k].weights[j] != 1) return std::nullopt;
+        angle[k] = j;
+        ++nonzero;
+      }
+    if (nonzero != 1) return std::nullopt;
+    if (angle[k] == axis) {
+      if (turning >= 0) return std::nullopt;
+      turning = k;
+    }
+  }
+  if (turning < 0) return std::nullopt;
+  RowRotation r{Mat3::Identity(), (*factors)[turning].axis, Mat3::Identity()};
+  for (int k = 0; k < 3; ++k) {
+    if (k == turning) continue;
+    const double a = qRad[angle[k]];
+    const Mat3 f = basicRotation((*factors)[k].axis, std::cos(a), std::sin(a));
+    (k < turning ? r.before : r.after) = (k < turning ? r.before : r.after) * f;
+  }
+  return r;
+}
+
 }  // namespace loci

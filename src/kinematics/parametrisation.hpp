@@ -10,6 +10,7 @@
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -185,6 +186,17 @@ const Parametrisation& defaultParametrisation();
 std::string parametrisationNames();
 
 /// R(q) and ∂R/∂q_j for coordinates q in radians.
+/// Along a row of orientations where only coordinate `axis` changes, R(q) = before ·
+/// Rot(turning, q_axis) · after: for a parametrisation that is a product of basic rotations each
+/// by one coordinate with weight 1 (every Euler sequence), its factors about the one that turns,
+/// at coordinates q (radians). Nothing for the others (tilt and torsion, the rotation vector).
+struct RowRotation {
+  Mat3 before;
+  Axis turning;
+  Mat3 after;
+};
+std::optional<RowRotation> rowRotation(const Parametrisation& p, const Vec3& qRad, int axis);
+
 inline Orientation orientation(const Parametrisation& p, const Vec3& qRad) {
   return p.orientation(qRad);
 }

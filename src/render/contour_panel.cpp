@@ -715,9 +715,7 @@ class ContourPanel final : public PanelKind {
   std::vector<CurveRequest> curves(const Panel& panel) const override { return drawnCurves(panel); }
 
   /// Its ink map (figure/ink_map.hpp): a byte a pixel of its plot, at most the figure's.
-  double estimateBytes(const Panel&, const Scene&, double, double pixels) const override {
-    return pixels;
-  }
+  double estimateBytes(const Panel&, double, double pixels) const override { return pixels; }
 
   std::string titlePhrase(const Panel& panel, const Mechanism& mechanism) const override {
     const Field f = panel.fields[0];

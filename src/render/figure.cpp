@@ -69,7 +69,7 @@ double estimateFigureBytes(const Scene& scene, bool vectors) {
           : 8.0 * static_cast<double>(volumeFields(scene).size()) + 8;
   double bytes = kFixed + samples * perSample + pixels * kPerPixel;
   for (const Panel& panel : scene.panels)
-    bytes += panel.kind->estimateBytes(panel, scene, samples, pixels);
+    bytes += panel.kind->estimateBytes(panel, samples, pixels);
   // PDF and SVG of a figure with 3D panels: its scenes drawn again at 300 dpi (framebuffers,
   // read-back), then the picture and its crops.
   const bool pictures = std::any_of(scene.panels.begin(), scene.panels.end(),

@@ -443,7 +443,7 @@ class IsosurfacePanel final : public PanelKind {
   // The surface's vertices grow as the samples to the power 2/3 (the paper's design: 9.2 per
   // n^{2/3} over the angle cube), each with its double-precision arrays, its two triangles and
   // their drawn copies, some 300 bytes: measured (BENCHMARKS.md), 3 kB per n^{2/3} errs high.
-  double estimateBytes(const Panel&, const Scene&, double samples, double) const override {
+  double estimateBytes(const Panel&, double samples, double) const override {
     return 3000.0 * std::pow(samples, 2.0 / 3.0);
   }
 

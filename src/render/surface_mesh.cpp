@@ -35,7 +35,8 @@ int startingVertices(double worldPerPixel) {
 std::array<double, 2> drawnRange(const SampledPlane& sampled, const Mechanism& m,
                                  const Parametrisation& c, std::span<const Field> fields,
                                  int vertices) {
-  const SampledPlane drawn = samplePlane(m, c, displayPlane(sampled.plane, vertices, vertices));
+  const SampledPlane drawn =
+      samplePlane(m, c, displayPlane(sampled.plane, vertices, vertices), fields);
   std::array<double, 2> range{std::numeric_limits<double>::infinity(),
                               -std::numeric_limits<double>::infinity()};
   for (const SampledPlane* plane : {&sampled, &drawn}) {
@@ -116,7 +117,7 @@ DisplayGrid displayGrid(const Mechanism& m, const Parametrisation& c, std::span<
       kLargestSagPixels * worldPerPixel / std::abs(world.scale);  // field units
   for (;;) {
     const Sag sag =
-        sagOf(samplePlane(m, c, displayPlane(p, 2 * nu - 1, 2 * nv - 1)), fields, nu, nv);
+        sagOf(samplePlane(m, c, displayPlane(p, 2 * nu - 1, 2 * nv - 1), fields), fields, nu, nv);
     const double worst = std::max({sag.u, sag.v, sag.centre});
     // An axis whose edges stray is refined; cells that stray only across their diagonals, along
     // both.

@@ -451,16 +451,14 @@ class SurfacePanel final : public PanelKind {
   // other shape measured); 0.6 √pixels, a vertex every kPixelsPerVertex pixels of it, refined
   // to at most kRefinementBudget times that. (Referee's large.toml, 3000 × 4500 at 1° steps:
   // 1.87 GiB estimated, 1.07 GiB peak measured.)
-  double estimateBytes(const Panel& panel, const Scene& scene, double,
-                       double pixels) const override {
+  double estimateBytes(const Panel& panel, double, double pixels) const override {
     const double side = panel.options.contains("mesh")
                             ? panel.number("mesh", 0)
                             : std::min(0.6 * std::sqrt(pixels) / kPixelsPerVertex + 1,
                                        static_cast<double>(kMaxDisplayVertices));
     const double vertices =
         (panel.options.contains("mesh") ? 1.0 : kRefinementBudget) * side * side;
-    const double checked =
-        4 * vertices * 8 * static_cast<double>(sampledFieldCount(*scene.mechanism));
+    const double checked = 4 * vertices * 8 * static_cast<double>(panel.fields.size());
     return vertices * 240 * static_cast<double>(panel.fields.size()) + checked;
   }
 

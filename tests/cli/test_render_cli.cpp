@@ -283,3 +283,32 @@ TEST_F(RenderCli, MissingSceneArgumentIsUsageError) {
 
 }  // namespace
 }  // namespace loci
+
+namespace loci {
+namespace {
+
+// A hexapod on a conic and its projective image is singular at every pose (Röschel & Mick
+// 1998): its plane's zero contour is empty, and the figure says why, in its panel and on stderr;
+// the figure's provenance names the family and its design.
+TEST(RenderCliFamilies, AnArchitecturallySingularHexapodIsSaidInWords) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("loci-families-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  const test::RunResult r = test::runLoci(
+      {"render", LOCI_TEST_DATA "/scenes/families/architectural_hexapod.toml", "-o", dir.string()});
+  EXPECT_EQ(r.exitStatus, 0) << r.err;
+  EXPECT_NE(r.err.find("loci: architectural_hexapod: panels[0]: det D_ω = 0 everywhere: the "
+                       "design is architecturally singular"),
+            std::string::npos)
+      << r.err;
+  const std::string png = test::readFile(dir / "architectural_hexapod.png");
+  EXPECT_NE(png.find("loci.mechanism"), std::string::npos);
+  EXPECT_NE(png.find("gough-stewart"), std::string::npos);
+  EXPECT_NE(png.find("plane z = 350 mm, theta1 = 10 deg, theta2 = -8 deg, theta3 = 15 deg; x from "
+                     "-100 to 100 mm, 41 samples 5 mm apart"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace loci

@@ -55,8 +55,12 @@ class GoughStewart final : public Mechanism {
   }
   void evaluateRow(const Parametrisation& c, const PoseVector& first, int axis,
                    std::span<const double> values, const PoseBatchOutputs& out) const override {
-    prismaticRow(d_.base, d_.platform, 3, d_.characteristicLength, first, axis, values, out,
-                 [&](const PoseVector& q) { return GoughStewart::poseOf(c, q); });
+    const std::optional<RowRotation> turning =
+        axis >= 3 ? rowRotation(c, radians(Vec3(first[3], first[4], first[5])), axis - 3)
+                  : std::nullopt;
+    prismaticRow(
+        d_.base, d_.platform, 3, d_.characteristicLength, first, axis, values, out,
+        [&](const PoseVector& q) { return GoughStewart::poseOf(c, q); }, turning);
   }
   std::optional<std::string> architecturalSingularity() const override {
     // det D_ω at a spread of poses about the platform's place over the base: its centroid

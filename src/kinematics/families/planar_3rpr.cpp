@@ -219,8 +219,11 @@ class Planar3Rpr final : public Mechanism {
   }
   void evaluateRow(const Parametrisation& c, const PoseVector& first, int axis,
                    std::span<const double> values, const PoseBatchOutputs& out) const override {
-    prismaticRow(d_.base, d_.platform, 2, d_.characteristicLength, first, axis, values, out,
-                 [&](const PoseVector& q) { return Planar3Rpr::poseOf(c, q); });
+    // R = Rz(φ): the row's turning factor alone.
+    const RowRotation turning{Mat3::Identity(), Axis::Z, Mat3::Identity()};
+    prismaticRow(
+        d_.base, d_.platform, 2, d_.characteristicLength, first, axis, values, out,
+        [&](const PoseVector& q) { return Planar3Rpr::poseOf(c, q); }, turning);
   }
   std::optional<std::string> architecturalSingularity() const override {
     // det D_ω at a spread of poses about the platform's place over the base.

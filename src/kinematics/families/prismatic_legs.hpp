@@ -5,10 +5,12 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <span>
 #include <string>
 
 #include "kinematics/mechanism.hpp"
+#include "kinematics/rotation.hpp"
 
 namespace loci {
 
@@ -59,25 +61,47 @@ inline double hadamardRatio(const SquareMatrix& dOmega, int positions, double le
 /// Mechanism::evaluateRow for N prismatic legs, on fixed-size matrices: `poseOf(q)` is the
 /// family's own (non-virtual) map from coordinates to a pose. A family's first `positions`
 /// coordinates are the position's (x, y, z or x, y): along a row of one of them the orientation,
-/// E and R b_i stay as they are, and only p moves. The normalised determinant as hadamardRatio
-/// has it: det of D_ω with its position columns scaled by `length` is length^positions det D_ω.
+/// E and R b_i stay as they are, and only p moves. Along a row of an angle, `turning` (when the
+/// parametrisation has one, rowRotation) gives R = before · Rot(u) · after, so that R b_i is
+/// linear in (1, cos u, sin u) and no pose is formed (but for det E, when asked). Only what `out`
+/// asks for is computed. The normalised determinant as hadamardRatio has it: det of D_ω with its
+/// position columns scaled by `length` is length^positions det D_ω.
 template <std::size_t N, typename PoseOf>
 void prismaticRow(const std::array<Vec3, N>& base, const std::array<Vec3, N>& platform,
                   int positions, double length, const PoseVector& first, int axis,
-                  std::span<const double> values, const PoseBatchOutputs& out, PoseOf poseOf) {
+                  std::span<const double> values, const PoseBatchOutputs& out, PoseOf poseOf,
+                  const std::optional<RowRotation>& turning = std::nullopt) {
   constexpr int n = static_cast<int>(N);
   const bool planar = positions == 2;
   const bool turns = axis >= positions;
+  bool anyLength = out.detC != nullptr;
+  for (int i = 0; i < n; ++i) anyLength = anyLength || out.actuators[i] != nullptr;
   PoseVector q = first;
   PoseAndRates pose = poseOf(q);
   double detE = out.detE ? pose.e.determinant() : 1.0;
   std::array<Vec3, N> turned;  // c_i = R b_i
   for (int i = 0; i < n; ++i) turned[i] = pose.pose.rotation * platform[i];
+  // Along a turning row: c_i = k0_i + cos u k1_i + sin u k2_i.
+  std::array<std::array<Vec3, 3>, N> form;
+  if (turns && turning) {
+    const Mat3 p0 = basicRotation(turning->turning, 0, 0);
+    const Mat3 p1 = basicRotation(turning->turning, 1, 0) - p0;
+    const Mat3 p2 = basicRotation(turning->turning, 0, 1) - p0;
+    for (int i = 0; i < n; ++i) {
+      const Vec3 b = turning->after * platform[i];
+      form[i] = {turning->before * (p0 * b), turning->before * (p1 * b),
+                 turning->before * (p2 * b)};
+    }
+  }
   const double scale = std::pow(length, positions);
   Eigen::Matrix<double, n, n> d;
   for (std::size_t k = 0; k < values.size(); ++k) {
     q[axis] = values[k];
-    if (turns) {
+    if (turns && turning) {
+      const double u = radians(values[k]), cu = std::cos(u), su = std::sin(u);
+      for (int i = 0; i < n; ++i) turned[i] = form[i][0] + cu * form[i][1] + su * form[i][2];
+      if (out.detE) detE = poseOf(q).e.determinant();
+    } else if (turns) {
       pose = poseOf(q);
       if (out.detE) detE = pose.e.determinant();
       for (int i = 0; i < n; ++i) turned[i] = pose.pose.rotation * platform[i];
@@ -88,19 +112,23 @@ void prismaticRow(const std::array<Vec3, N>& base, const std::array<Vec3, N>& pl
     for (int i = 0; i < n; ++i) {
       const Vec3& c = turned[i];
       const Vec3 s = pose.pose.position + c - base[i];
-      const double l = s.norm();
-      detC *= 2 * l;
-      if (out.actuators[i]) out.actuators[i][k] = l;
+      if (anyLength) {
+        const double l = s.norm();
+        detC *= 2 * l;
+        if (out.actuators[i]) out.actuators[i][k] = l;
+      }
       if (planar) {
         d.row(i).template head<2>() = 2 * s.template head<2>().transpose();
         d(i, 2) = 2 * (c[0] * s[1] - c[1] * s[0]);
-        bound *= std::sqrt(length * length * d.row(i).template head<2>().squaredNorm() +
-                           d(i, 2) * d(i, 2));
+        if (out.normalisedDetDOmega)
+          bound *= std::sqrt(length * length * d.row(i).template head<2>().squaredNorm() +
+                             d(i, 2) * d(i, 2));
       } else {
         d.row(i).template head<3>() = 2 * s.transpose();
         d.row(i).template tail<3>() = 2 * c.cross(s).transpose();
-        bound *= std::sqrt(length * length * d.row(i).template head<3>().squaredNorm() +
-                           d.row(i).template tail<3>().squaredNorm());
+        if (out.normalisedDetDOmega)
+          bound *= std::sqrt(length * length * d.row(i).template head<3>().squaredNorm() +
+                             d.row(i).template tail<3>().squaredNorm());
       }
     }
     const double det = d.determinant();

@@ -2,6 +2,7 @@
 #include "fields/sampling.hpp"
 
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <thread>
 
@@ -224,25 +225,62 @@ int samplingThreads() {
   return n == 0 ? 1 : static_cast<int>(std::min(n, 64u));
 }
 
-SampledPlane samplePlane(const Manipulator& m, const Parametrisation& c, const Plane& plane) {
-  SampledPlane s{plane, {}};
+namespace {
+
+/// Rows [rowBegin, rowEnd) of a plane into the outputs: the paper's kernel, or another family's.
+using RowKernel = std::function<void(const Plane&, int, int, const Outputs&)>;
+
+RowKernel paperRows(const Manipulator& m, const Parametrisation& c) {
+  return [&m, &c](const Plane& p, int begin, int end, const Outputs& out) {
+    sampleRows(m, c, p, begin, end, out);
+  };
+}
+
+RowKernel rowsOf(const Mechanism& mechanism, const Parametrisation& c) {
+  if (const Manipulator* m = paperDesignOf(mechanism)) return paperRows(*m, c);
+  return [&mechanism, &c](const Plane& p, int begin, int end, const Outputs& out) {
+    sampleRowsOf(mechanism, c, p, begin, end, out);
+  };
+}
+
+/// `fields`' arrays in `values`, `size` samples each, and where the kernels write them.
+Outputs allocate(std::array<std::vector<double>, kAllFields.size()>& values,
+                 std::span<const Field> fields, std::size_t size) {
   Outputs out{};
-  for (const FieldDescriptor& d : fieldDescriptors())
-    if (d.leg <= 3) {  // the paper's three legs
-      const auto f = static_cast<std::size_t>(d.id);
-      s.values[f].resize(plane.size());
-      out[f] = s.values[f].data();
-    }
-  inParallel(plane.vCount(), [&](int begin, int end) { sampleRows(m, c, plane, begin, end, out); });
+  for (Field f : fields) {
+    const auto k = static_cast<std::size_t>(f);
+    values[k].resize(size);
+    out[k] = values[k].data();
+  }
+  return out;
+}
+
+/// The fields a design of `mechanism`'s family has (the paper's: all but L4 … L6).
+std::vector<Field> fieldsOf(const Mechanism& mechanism) {
+  std::vector<Field> fields;
+  for (Field f : kAllFields)
+    if (hasField(mechanism, f)) fields.push_back(f);
+  return fields;
+}
+
+std::vector<Field> paperFields() {
+  std::vector<Field> fields;
+  for (Field f : kAllFields)
+    if (describe(f).leg <= 3) fields.push_back(f);
+  return fields;
+}
+
+SampledPlane samplePlaneBy(const RowKernel& rows, const Plane& plane,
+                           std::span<const Field> fields) {
+  SampledPlane s{plane, {}};
+  const Outputs out = allocate(s.values, fields, plane.size());
+  inParallel(plane.vCount(), [&](int begin, int end) { rows(plane, begin, end, out); });
   return s;
 }
 
-namespace {
-
 /// Slices [0, count(2)) of the volume into out[f] + slice · count(0) · count(1), each by
 /// rows(plane, rowBegin, rowEnd, outputs).
-template <typename Rows>
-void sampleSlices(const Volume& volume, const Outputs& out, Rows rows) {
+void sampleSlices(const Volume& volume, const Outputs& out, const RowKernel& rows) {
   const std::size_t perSlice = static_cast<std::size_t>(volume.count(0)) * volume.count(1);
   inParallel(volume.count(2), [&](int begin, int end) {
     for (int k = begin; k < end; ++k) {
@@ -255,93 +293,54 @@ void sampleSlices(const Volume& volume, const Outputs& out, Rows rows) {
   });
 }
 
+SampledVolume sampleVolumeBy(const RowKernel& rows, const Volume& volume,
+                             std::span<const Field> fields) {
+  SampledVolume s{volume, {}};
+  sampleSlices(volume, allocate(s.values, fields, volume.size()), rows);
+  return s;
+}
+
+void sampleVolumeInto(const RowKernel& rows, const Volume& volume, Field field,
+                      std::span<double> out) {
+  if (out.size() != volume.size()) throw std::invalid_argument("sampleVolume: wrong buffer size");
+  Outputs outputs{};
+  outputs[static_cast<std::size_t>(field)] = out.data();
+  sampleSlices(volume, outputs, rows);
+}
+
 }  // namespace
+
+SampledPlane samplePlane(const Manipulator& m, const Parametrisation& c, const Plane& plane) {
+  return samplePlaneBy(paperRows(m, c), plane, paperFields());
+}
 
 SampledVolume sampleVolume(const Manipulator& m, const Parametrisation& c, const Volume& volume,
                            std::span<const Field> fields) {
-  SampledVolume s{volume, {}};
-  Outputs out{};
-  for (Field f : fields) {
-    std::vector<double>& values = s.values[static_cast<std::size_t>(f)];
-    values.resize(volume.size());
-    out[static_cast<std::size_t>(f)] = values.data();
-  }
-  sampleSlices(volume, out, [&](const Plane& p, int begin, int end, const Outputs& o) {
-    sampleRows(m, c, p, begin, end, o);
-  });
-  return s;
+  return sampleVolumeBy(paperRows(m, c), volume, fields);
 }
 
 void sampleVolume(const Manipulator& m, const Parametrisation& c, const Volume& volume, Field field,
                   std::span<double> out) {
-  if (out.size() != volume.size()) throw std::invalid_argument("sampleVolume: wrong buffer size");
-  Outputs outputs{};
-  outputs[static_cast<std::size_t>(field)] = out.data();
-  sampleSlices(volume, outputs, [&](const Plane& p, int begin, int end, const Outputs& o) {
-    sampleRows(m, c, p, begin, end, o);
-  });
+  sampleVolumeInto(paperRows(m, c), volume, field, out);
 }
 
 SampledPlane samplePlane(const Mechanism& mechanism, const Parametrisation& c, const Plane& plane) {
-  if (const Manipulator* m = paperDesignOf(mechanism)) return samplePlane(*m, c, plane);
-  SampledPlane s{plane, {}};
-  Outputs out{};
-  for (const FieldDescriptor& d : fieldDescriptors())
-    if (hasField(mechanism, d.id)) {
-      std::vector<double>& values = s.values[static_cast<std::size_t>(d.id)];
-      values.resize(plane.size());
-      out[static_cast<std::size_t>(d.id)] = values.data();
-    }
-  inParallel(plane.vCount(),
-             [&](int begin, int end) { sampleRowsOf(mechanism, c, plane, begin, end, out); });
-  return s;
+  return samplePlaneBy(rowsOf(mechanism, c), plane, fieldsOf(mechanism));
 }
 
 SampledPlane samplePlane(const Mechanism& mechanism, const Parametrisation& c, const Plane& plane,
                          std::span<const Field> fields) {
-  SampledPlane s{plane, {}};
-  Outputs out{};
-  for (Field f : fields) {
-    std::vector<double>& values = s.values[static_cast<std::size_t>(f)];
-    values.resize(plane.size());
-    out[static_cast<std::size_t>(f)] = values.data();
-  }
-  const Manipulator* m = paperDesignOf(mechanism);
-  inParallel(plane.vCount(), [&](int begin, int end) {
-    if (m)
-      sampleRows(*m, c, plane, begin, end, out);
-    else
-      sampleRowsOf(mechanism, c, plane, begin, end, out);
-  });
-  return s;
+  return samplePlaneBy(rowsOf(mechanism, c), plane, fields);
 }
 
 SampledVolume sampleVolume(const Mechanism& mechanism, const Parametrisation& c,
                            const Volume& volume, std::span<const Field> fields) {
-  if (const Manipulator* m = paperDesignOf(mechanism)) return sampleVolume(*m, c, volume, fields);
-  SampledVolume s{volume, {}};
-  Outputs out{};
-  for (Field f : fields) {
-    std::vector<double>& values = s.values[static_cast<std::size_t>(f)];
-    values.resize(volume.size());
-    out[static_cast<std::size_t>(f)] = values.data();
-  }
-  sampleSlices(volume, out, [&](const Plane& p, int begin, int end, const Outputs& o) {
-    sampleRowsOf(mechanism, c, p, begin, end, o);
-  });
-  return s;
+  return sampleVolumeBy(rowsOf(mechanism, c), volume, fields);
 }
 
 void sampleVolume(const Mechanism& mechanism, const Parametrisation& c, const Volume& volume,
                   Field field, std::span<double> out) {
-  if (const Manipulator* m = paperDesignOf(mechanism))
-    return sampleVolume(*m, c, volume, field, out);
-  if (out.size() != volume.size()) throw std::invalid_argument("sampleVolume: wrong buffer size");
-  Outputs outputs{};
-  outputs[static_cast<std::size_t>(field)] = out.data();
-  sampleSlices(volume, outputs, [&](const Plane& p, int begin, int end, const Outputs& o) {
-    sampleRowsOf(mechanism, c, p, begin, end, o);
-  });
+  sampleVolumeInto(rowsOf(mechanism, c), volume, field, out);
 }
 
 }  // namespace loci

@@ -49,9 +49,7 @@ class GoughStewart final : public Mechanism {
   std::string_view detDOmegaUnit() const override { return "mm⁹"; }
   std::string_view detCUnit() const override { return "mm⁶"; }
   DesignInput design() const override {
-    return {{{"base", {d_.base.begin(), d_.base.end()}},
-             {"platform", {d_.platform.begin(), d_.platform.end()}}},
-            {{"characteristic_length", d_.characteristicLength}}};
+    return prismaticDesignInput(d_.base, d_.platform, d_.characteristicLength);
   }
   void evaluateRow(const Parametrisation& c, const PoseVector& first, int axis,
                    std::span<const double> values, const PoseBatchOutputs& out) const override {

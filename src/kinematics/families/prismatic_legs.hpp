@@ -172,6 +172,14 @@ inline double characteristicLengthOf(const DesignInput& input, std::span<const V
   return length;
 }
 
+/// A prismatic design as its manipulator file's keys give it (Mechanism::design).
+template <std::size_t N>
+DesignInput prismaticDesignInput(const std::array<Vec3, N>& base,
+                                 const std::array<Vec3, N>& platform, double length) {
+  return {{{"base", {base.begin(), base.end()}}, {"platform", {platform.begin(), platform.end()}}},
+          {{"characteristic_length", length}}};
+}
+
 /// The prismatic families' key `characteristic_length`, as manipulator files read it.
 inline DesignKey characteristicLengthKey() {
   return {"characteristic_length", 0, 0, false,

@@ -8,12 +8,16 @@
 #   loci_io, loci_batch <- loci-render (every subcommand; loci hands render, compare and
 #   merge-manifests over to it)
 
+# Each mechanism family is one file, kinematics/families/NAME.cpp (and its header), found here by
+# its folder, and one row of kinematics/mechanism_families.cpp's table.
+file(GLOB LOCI_MECHANISM_FAMILIES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/kinematics/families/*.cpp)
+file(GLOB LOCI_MECHANISM_FAMILY_HEADERS CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/kinematics/families/*.hpp)
 add_library(loci_kinematics STATIC
   kinematics/clearance.cpp
   kinematics/dexterity.cpp
-  kinematics/families/gough_stewart.cpp
-  kinematics/families/planar_3rpr.cpp
-  kinematics/families/spherical_3ups.cpp
+  ${LOCI_MECHANISM_FAMILIES}
   kinematics/mechanism_families.cpp
   kinematics/parametrisation.cpp
   kinematics/path.cpp
@@ -27,10 +31,7 @@ add_library(loci_kinematics STATIC
 target_sources(loci_kinematics PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} FILES
   kinematics/clearance.hpp
   kinematics/dexterity.hpp
-  kinematics/families/gough_stewart.hpp
-  kinematics/families/planar_3rpr.hpp
-  kinematics/families/prismatic_legs.hpp
-  kinematics/families/spherical_3ups.hpp
+  ${LOCI_MECHANISM_FAMILY_HEADERS}
   kinematics/forward_position.hpp
   kinematics/geometry_check.hpp
   kinematics/inverse_position.hpp

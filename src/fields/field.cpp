@@ -2,6 +2,7 @@
 /// @brief The field descriptor table.
 #include "fields/field.hpp"
 
+#include <stdexcept>
 #include <string>
 
 #include "kinematics/families/spherical_3ups.hpp"
@@ -72,7 +73,7 @@ constexpr std::array kFieldTable{
         kDeterminantResidual, std::nullopt},
     FieldDescriptor{Field::DetC, "det_C", "det C", "mm³",
                     "det C = Π 2 L_i, the actuators' side: zero where a leg has no length "
-                    "(type I).",
+                    "(type I); mm³ for three legs, mm⁶ for six.",
                     true, true, 0, [](const SampleQuantities& q) { return q.detC; },
                     [](const SampleQuantities& q, const SampleGradients& g) -> Vec3 {
                       // ∂(Π 2 L_i) = Σ_i (Π_{k≠i} 2 L_k) 2 ∂L_i, the paper's three legs.
@@ -205,6 +206,10 @@ SampleQuantities poseQuantities(const Mechanism& mechanism, const Parametrisatio
   if (const Manipulator* m = paperDesignOf(mechanism))
     return poseQuantities(*m, c, Vec3(coordinates[0], coordinates[1], coordinates[2]));
   const int dof = mechanism.dof();
+  if (static_cast<int>(coordinates.size()) != dof)
+    throw std::invalid_argument("poseQuantities: a " + std::string(mechanism.family()) +
+                                " pose has " + std::to_string(dof) + " coordinates, got " +
+                                std::to_string(coordinates.size()));
   const int legs = static_cast<int>(mechanism.actuators().size());
   SampleQuantities q;
   PoseBatchOutputs out{&q.detDOmega, &q.normalisedDetDOmega, &q.detC, &q.detE, {}};

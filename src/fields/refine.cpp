@@ -142,30 +142,39 @@ RefinedVertex refineOntoSurface(const Manipulator& m, const Parametrisation& c, 
 RefinedVertex refineOntoSurface(const Mechanism& m, const Parametrisation& c, const Volume& volume,
                                 double level, Vec3& q, const SurfaceConstraint& constraint,
                                 double tolerance, double maxStep, int maxIterations) {
-  if (const Manipulator* paper = paperDesignOf(m))
+  const Manipulator* paper = paperDesignOf(m);
+  if (paper && volume.axes == std::array{0, 1, 2})
     return refineOntoSurface(*paper, c, level, q, constraint, tolerance, maxStep, maxIterations);
+  // Newton in the grid's cells, s_a = q_a / spacing_a, so that a step of mm and degrees is one
+  // of cells in each (maxStep, in the largest spacing, is then a cell).
   const int n = volume.coordinateCount;
-  const auto detDOmega = [&](const Vec3& free) {
-    const std::array<double, kMaxDof> all = volume.coordinates(free);
+  const Vec3 spacing(volume.spacing(0), volume.spacing(1), volume.spacing(2));
+  const double largest = spacing.maxCoeff();
+  const auto detDOmega = [&](const Vec3& cells) {
+    const std::array<double, kMaxDof> all = volume.coordinates(cells.cwiseProduct(spacing));
     return evaluateField(Field::DetDOmega, m, c, std::span<const double>(all.data(), n));
   };
-  const auto valueAt = [&](const Vec3& free) {
+  const auto valueAt = [&](const Vec3& cells) {
     RefinedVertex v;
-    v.residual = detDOmega(free) - level;
-    // Central differences a hundred-thousandth of a grid step apart (the residual itself is
-    // the field's exact value; the gradient only steers Newton's steps).
+    v.residual = detDOmega(cells) - level;
+    // Central differences a hundred-thousandth of a cell apart (the residual itself is the
+    // field's exact value; the gradient only steers Newton's steps).
     for (int a = 0; a < 3; ++a) {
-      const double h = 1e-5 * volume.spacing(a);
-      Vec3 plus = free, minus = free;
-      plus[a] += h;
-      minus[a] -= h;
-      v.gradient[a] = (detDOmega(plus) - detDOmega(minus)) / (2 * h);
+      Vec3 plus = cells, minus = cells;
+      plus[a] += 1e-5;
+      minus[a] -= 1e-5;
+      v.gradient[a] = (detDOmega(plus) - detDOmega(minus)) / 2e-5;
     }
-    const std::array<double, kMaxDof> all = volume.coordinates(free);
+    const std::array<double, kMaxDof> all = volume.coordinates(cells.cwiseProduct(spacing));
     v.rotation = m.poseOf(c, PoseVector::Map(all.data(), n)).pose.rotation;
     return v;
   };
-  return newtonOntoSurface(valueAt, q, constraint, tolerance, maxStep, maxIterations);
+  Vec3 cells = q.cwiseQuotient(spacing);
+  RefinedVertex reached =
+      newtonOntoSurface(valueAt, cells, constraint, tolerance, maxStep / largest, maxIterations);
+  q = cells.cwiseProduct(spacing);
+  reached.gradient = reached.gradient.cwiseQuotient(spacing);  // per unit of each coordinate
+  return reached;
 }
 
 }  // namespace loci

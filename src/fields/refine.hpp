@@ -54,9 +54,9 @@ struct SurfaceConstraint {
 
 /// A vertex refined onto det D_ω = level, the surface's value and gradient there.
 struct RefinedVertex {
-  double residual;  ///< det D_ω − level at the final point (mm⁶)
-  Vec3 gradient;    ///< ∂ det D_ω / ∂q (mm⁶ per degree), analytic
-  Mat3 rotation;    ///< R at the final point
+  double residual;  ///< det D_ω − level at the final point (the design's unit, mm⁶ for the paper's)
+  Vec3 gradient;  ///< ∂ det D_ω / ∂q per unit of q (the paper's family: analytic, per degree)
+  Mat3 rotation;  ///< R at the final point
 };
 
 /// Newton steps q ← q − r g / |g|² on r = det D_ω − level with its analytic gradient g

@@ -15,8 +15,8 @@ namespace {
 constexpr std::array kIsosurfaceKeys{
     SceneKey{"panels", "space", KeyType::String, "\"coordinates\"",
              "Isosurface panels: `coordinates`, the surface over the volume's coordinates "
-             "(degrees), or `lengths`, the same surface at the actuator lengths (L1, L2, L3) of "
-             "its poses, in mm (joint space)."},
+             "(degrees; mm for positions), or `lengths`, the same surface at the actuator lengths "
+             "(L1, L2, L3) of its poses, in mm (joint space; the paper's family)."},
     SceneKey{"panels", "azimuth", KeyType::Number, "37.5",
              "Isosurface panels: the camera's azimuth (degrees) about the third axis, from the "
              "side of the second axis's low end towards the first axis's high end."},
@@ -25,7 +25,8 @@ constexpr std::array kIsosurfaceKeys{
              "two axes; −85 to 85."},
     SceneKey{"panels", "cut_point", KeyType::NumberTriple, "(no cut)",
              "Isosurface panels: a point of a plane that cuts the surface open, in the drawn "
-             "space's coordinates (degrees, or mm for `lengths`); with `cut_normal`."},
+             "space's coordinates, in the volume's order (degrees; mm for positions and for "
+             "`lengths`); with `cut_normal`."},
     SceneKey{"panels", "cut_normal", KeyType::NumberTriple, "(no cut)",
              "Isosurface panels: the cutting plane's normal; the part of the surface on the side "
              "it points to is cut away, showing the inside."},

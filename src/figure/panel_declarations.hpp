@@ -27,8 +27,8 @@ inline const std::vector<double> kContourDefaultLevels{0.0};
 /// (render/overlays.hpp draws them; the scene reader checks that their poses lie in the domain).
 inline constexpr SceneKey kMarksKey{
     "panels", "marks", KeyType::TripleList, "[]",
-    "Contour and isosurface panels: poses to mark, each [q1, q2, q3] in the scene's coordinates "
-    "(degrees), in the panel's plane (or volume)."};
+    "Contour and isosurface panels: poses to mark, each [q1, q2, q3] in the mechanism's three "
+    "coordinates in their order (degrees; mm for positions), in the panel's plane (or volume)."};
 inline constexpr SceneKey kMarkLabelsKey{
     "panels", "labels", KeyType::StringList, "[]",
     "Contour and isosurface panels: a label for each of the `marks` (markup), drawn beside it "

@@ -14,6 +14,9 @@ namespace loci {
 namespace {
 
 std::string designStatement(Field f, const Mechanism& m, const char* domain) {
+  if (f == Field::DetC)  // the actuators' side: a leg of no length, type I
+    return fieldLabel(f, m) + " = 0 everywhere: a leg has no length at every pose of this " +
+           domain + " (type I)";
   const Manipulator* paper = paperDesignOf(m);
   const bool architectural =
       paper ? isArchitecturallySingular(*paper) : m.architecturalSingularity().has_value();

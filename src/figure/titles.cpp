@@ -113,11 +113,9 @@ std::string defaultTitle(const Scene& scene) {
   const std::string where = std::holds_alternative<Plane>(scene.domain)
                                 ? planeLabel(scene.plane(), scene.coordinates())
                                 : volumeLabel(std::get<Volume>(scene.domain), scene.coordinates());
-  // The convention names the angles; a planar family's φ is its own.
-  const std::vector<Quantity> coordinates = scene.coordinates();
-  const bool angles = std::any_of(coordinates.begin(), coordinates.end(), [&](const Quantity& q) {
-    return q.name == scene.parametrisation->coordinates[0].key;
-  });
+  // The convention names the orientation of a pose that has three angles; a planar family's
+  // φ is its own.
+  const bool angles = scene.mechanism->dof() - scene.mechanism->positionColumns() == 3;
   const std::string family =
       scene.paperFamily() ? "" : " of a " + std::string(scene.mechanism->family()) + " design";
   return what + family + " " + where +

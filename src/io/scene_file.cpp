@@ -43,8 +43,8 @@ constexpr std::array kSchema{
              "pixels at that scale), but never below half (labels 8 pixels high); each panel "
              "needs 150 pixels of height (its share of what the title leaves)."},
     SceneKey{"", "aspect", KeyType::String, "\"equal\"",
-             "Contour panels: `equal`, one degree the same length on both axes, or `free`, the "
-             "plot filling its panel."},
+             "Contour panels: `equal`, one degree (or one mm) the same length on both axes, or "
+             "`free`, the plot filling its panel; axes of two units are drawn free."},
     SceneKey{"", "colormap", KeyType::String, "\"cool-warm\"",
              "Colours of determinant surfaces, diverging about zero and colour-blind-safe: "
              "`cool-warm` (Moreland's blue–white–red) or `purple-orange` (ColorBrewer PuOr)."},
@@ -66,9 +66,8 @@ constexpr std::array kSchema{
              "The other form, for every family: the two free coordinates (u, v), by name in the "
              "mechanism's coordinates (`gough-stewart`: x, y, z then the convention's angles; "
              "`planar-3rpr`: x, y, phi; `spherical-3ups`: the convention's angles). Each is given "
-             "its range by a key of its name (`x = [-150, 150]`, in its unit; angles default to "
-             "the convention's ranges), every other coordinate its value in `at`; not with "
-             "`fixed`, `value`, `u` or `v`."},
+             "its range by a key of its name (`x = [-150, 150]`, in its unit), every other "
+             "coordinate its value in `at`; not with `fixed`, `value`, `u` or `v`."},
     SceneKey{"plane", "at", KeyType::Table, "required with `free`",
              "With `free`: the value of every coordinate that is not free, in its unit (mm, "
              "degrees): `at = { z = 420, theta1 = 0, theta2 = 0, theta3 = 0 }`."},
@@ -97,9 +96,11 @@ constexpr std::array kSchema{
              "its name, the others in `at`; not with `q1`, `q2` or `q3`. Without it, the paper's "
              "three angles."},
     SceneKey{"volume", "at", KeyType::Table, "required with `free`",
-             "With `free`: the value of every coordinate that is not free."},
+             "With `free`: the value of every coordinate that is not free (none when all three "
+             "of a three-coordinate family are)."},
     SceneKey{"volume", "step", KeyType::NumberOrTriple, "4",
-             "Sampling step (degrees), > 0: one for all three coordinates, or one each; at most "
+             "Sampling step (degrees; with `free`, in the free coordinates' units), > 0: one for "
+             "all three coordinates, or one each (one each where their units differ); at most "
              "721 samples along an axis; reported as for planes when it does not divide a range. "
              "`rotvec`: the domain is the ball |r| ≤ 180° inside the box; samples outside it are "
              "outside the domain (hidden points in `--data`'s .vti: `vtkGhostType`)."},
@@ -436,7 +437,13 @@ FreeDomain readFreeDomain(const toml::table& t, const std::string& table, int fr
       ok = false;
     }
   const toml::node* freeNode = t.get("free");
-  if (!hasType(*freeNode, KeyType::StringList)) return out;  // checkKeys reports its type
+  if (!hasType(*freeNode, KeyType::StringList)) {
+    d.error(freeNode->source(), table +
+                                    ".free: expected [string, ...] (the free coordinates' "
+                                    "names), got " +
+                                    std::string(typeName(*freeNode)) + known);
+    return out;
+  }
   const toml::array& free = *freeNode->as_array();
   if (static_cast<int>(free.size()) != freeCount) {
     d.error(freeNode->source(), table + ".free: a " + table + " has " + std::to_string(freeCount) +
@@ -502,7 +509,10 @@ FreeDomain readFreeDomain(const toml::table& t, const std::string& table, int fr
   }
   // Every other coordinate's value.
   const toml::node* atNode = t.get("at");
-  if (atNode == nullptr || !atNode->is_table()) {
+  const bool allFree = static_cast<int>(names.size()) == freeCount;
+  if (atNode == nullptr && allFree) {
+    // Every coordinate free (a volume of a three-coordinate family): nothing to fix.
+  } else if (atNode == nullptr || !atNode->is_table()) {
     std::string others;
     for (std::size_t a = 0; a < names.size(); ++a)
       if (std::find(out.axes.begin(), out.axes.end(), static_cast<int>(a)) == out.axes.end())
@@ -518,7 +528,8 @@ FreeDomain readFreeDomain(const toml::table& t, const std::string& table, int fr
     return out;
   }
   std::vector<bool> given(names.size(), false);
-  for (const auto& [key, value] : *atNode->as_table()) {
+  const toml::table empty;
+  for (const auto& [key, value] : atNode ? *atNode->as_table() : empty) {
     const std::string name(key.str());
     const int axis = indexOf(name);
     const std::string where = table + ".at." + name;
@@ -545,8 +556,9 @@ FreeDomain readFreeDomain(const toml::table& t, const std::string& table, int fr
   for (std::size_t a = 0; a < names.size(); ++a)
     if (!given[a] &&
         std::find(out.axes.begin(), out.axes.end(), static_cast<int>(a)) == out.axes.end() && ok) {
-      d.error(atNode->source(), table + ".at: missing " + names[a] +
-                                    " (every coordinate that is not free has its value here)");
+      d.error(atNode ? atNode->source() : t.source(),
+              table + ".at: missing " + names[a] +
+                  " (every coordinate that is not free has its value here)");
       ok = false;
     }
   // The steps: one for all, or one each; one each where the units differ.
@@ -555,12 +567,24 @@ FreeDomain readFreeDomain(const toml::table& t, const std::string& table, int fr
   bool unitsDiffer = false;
   for (int a : out.axes)
     unitsDiffer = unitsDiffer || coordinates[a].unit != coordinates[out.axes[0]].unit;
-  if (stepNode && stepNode->is_number()) {
+  std::string each;
+  for (int a : out.axes)
+    each += (each.empty() ? "" : ", ") + names[a] + " in " + unitName(coordinates[a].unit);
+  if (stepNode && !stepNode->is_number() &&
+      !hasType(*stepNode, freeCount == 2 ? KeyType::NumberOrPair : KeyType::NumberOrTriple)) {
+    d.error(stepNode->source(), table + ".step: expected a number or a list of " +
+                                    std::to_string(freeCount) + " numbers, got " +
+                                    std::string(typeName(*stepNode)));
+    return out;
+  }
+  if (stepNode == nullptr && unitsDiffer) {
+    d.error(t.source(), "missing key '" + table + ".step': the free coordinates' units differ (" +
+                            each + "): give one step each, as a list of " +
+                            std::to_string(freeCount));
+    ok = false;
+  } else if (stepNode && stepNode->is_number()) {
     out.steps.assign(freeCount, stepNode->value<double>().value_or(0));
     if (unitsDiffer) {
-      std::string each;
-      for (int a : out.axes)
-        each += (each.empty() ? "" : ", ") + names[a] + " in " + unitName(coordinates[a].unit);
       d.error(stepNode->source(), table + ".step: the free coordinates' units differ (" + each +
                                       "): give one step each, as a list of " +
                                       std::to_string(freeCount));
@@ -937,6 +961,18 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
   const std::string domainName = plane ? "plane" : "volume";
   if (plane && volume) {
     d.error(volume->source(), "volume: a scene has a [plane] or a [volume], not both");
+  } else if (domain && scene.parametrisation->ballRadiusDeg() > 0 &&
+             (freeForm || !scene.paperFamily())) {
+    const toml::node* at = domain->get("free");
+    d.error(at ? at->source() : domain->source(),
+            scene.paperFamily()
+                ? domainName + ".free: a " + std::string(scene.parametrisation->name) +
+                      " scene's domain is the ball |r| <= 180 degrees, drawn in the `fixed` "
+                      "form only"
+                : "convention: " + std::string(scene.parametrisation->name) + " (the ball " +
+                      "|r| <= 180 degrees) is drawn for the paper's family only, for now; a " +
+                      std::string(scene.mechanism->family()) +
+                      " design takes the other conventions");
   } else if (domain && !scene.paperFamily() && !freeForm) {
     d.error(domain->source(), domainName + ": a " + std::string(scene.mechanism->family()) +
                                   " design's " + domainName +
@@ -944,10 +980,6 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
                                   (plane ? "\"x\", \"y\"" : "\"x\", \"y\", \"z\"") +
                                   "], each one's range by its name, the others' values in `at` "
                                   "(scenes/README.md)");
-  } else if (domain && freeForm && scene.parametrisation->ballRadiusDeg() > 0) {
-    d.error(domain->get("free")->source(),
-            domainName + ".free: a " + std::string(scene.parametrisation->name) +
-                " scene's domain is the ball |r| <= 180 degrees, drawn in the `fixed` form only");
   } else if (domain && freeForm && designRead) {
     const int freeCount = plane ? 2 : 3;
     const FreeDomain f = readFreeDomain(*domain, domainName, freeCount, scene,

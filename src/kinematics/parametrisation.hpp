@@ -185,7 +185,6 @@ const Parametrisation& defaultParametrisation();
 /// in one phrase).
 std::string parametrisationNames();
 
-/// R(q) and ∂R/∂q_j for coordinates q in radians.
 /// Along a row of orientations where only coordinate `axis` changes, R(q) = before ·
 /// Rot(turning, q_axis) · after: for a parametrisation that is a product of basic rotations each
 /// by one coordinate with weight 1 (every Euler sequence), its factors about the one that turns,
@@ -197,6 +196,7 @@ struct RowRotation {
 };
 std::optional<RowRotation> rowRotation(const Parametrisation& p, const Vec3& qRad, int axis);
 
+/// R(q) and ∂R/∂q_j for coordinates q in radians.
 inline Orientation orientation(const Parametrisation& p, const Vec3& qRad) {
   return p.orientation(qRad);
 }

@@ -203,7 +203,9 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Me
     });
   else
     for (double x : values) maxAbs = std::max(maxAbs, std::abs(x));
-  const double tolerance = 1e-12 * maxAbs;
+  // The paper's family to 1e-10 of the largest |det D_ω|, as its figures were drawn; the
+  // others to 1e-12, which their algebraic checks need (tests/render/test_families.cpp).
+  const double tolerance = (paper ? 1e-10 : 1e-12) * maxAbs;
   const double maxStep = std::max({v.spacing(0), v.spacing(1), v.spacing(2)});
 
   // Each vertex onto the exact surface, in parallel; on the box's faces and the ball's sphere

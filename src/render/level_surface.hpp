@@ -15,18 +15,19 @@ namespace loci {
 
 /// What the refinement reached, over every vertex.
 struct LevelSurfaceReport {
-  double tolerance = 0;      ///< asked: |det D_ω − level| ≤ this (mm⁶), 1e-12 of maxAbs
-  double maxAbs = 0;         ///< the largest |det D_ω| over the volume's samples (mm⁶)
-  double worstResidual = 0;  ///< reached: the largest |det D_ω − level| (mm⁶)
+  double tolerance =
+      0;  ///< asked: |det D_ω − level| ≤ this, 1e-10 of maxAbs (1e-12 for other families)
+  double maxAbs = 0;         ///< the largest |det D_ω| over the volume's samples (its unit)
+  double worstResidual = 0;  ///< reached: the largest |det D_ω − level| (its unit)
   int unconverged = 0;       ///< vertices above the tolerance
 };
 
 /// The surface det D_ω = level over the volume, as triangles whose points are the coordinates
 /// (q1, q2, q3) in degrees (double precision), each vertex refined to |det D_ω − level| ≤
-/// 1e-12 · max |det D_ω| over the volume's samples. A vertex on a face of the volume's box stays
-/// on it, one on the ball's sphere stays on the sphere, so the surface ends exactly on the
-/// domain's boundary. Each triangle turns its front (counter-clockwise) side towards det D_ω >
-/// level.
+/// 1e-10 · max |det D_ω| (1e-12 for the other families) over the volume's samples. A vertex on a
+/// face of the volume's box stays on it, one on the ball's sphere stays on the sphere, so the
+/// surface ends exactly on the domain's boundary. Each triangle turns its front (counter-clockwise)
+/// side towards det D_ω > level.
 ///
 /// Point arrays: `det_D_omega` (the value at the vertex, mm⁶), `gradient` (∂ det D_ω / ∂q, mm⁶
 /// per degree, analytic; the other families' per unit of each coordinate, by central

@@ -17,6 +17,7 @@
 #include "fields/sampling.hpp"
 #include "kinematics/families/gough_stewart.hpp"
 #include "kinematics/families/planar_3rpr.hpp"
+#include "kinematics/families/spherical_3ups.hpp"
 #include "render/contours.hpp"
 #include "render/level_surface.hpp"
 
@@ -225,6 +226,38 @@ TEST(HexapodLoci, WithAPlanarBaseAPlaneOfConstantHeightMeetsThemInAConic) {
   ASSERT_GT(points.size(), 200u);
   EXPECT_LT(fitAlgebraic(points, 2).worstDistance, 1e-9);
   EXPECT_GT(fitAlgebraic(points, 1).worstDistance, 1e-3);
+}
+
+}  // namespace
+}  // namespace loci
+
+namespace loci {
+namespace {
+
+// The paper's family over a volume whose free angles are named out of their order (θ3, θ1, θ2):
+// every vertex of the surface, read in that order, lies on det D_ω = 0 to the paper's 1e-10.
+TEST(PaperLoci, AVolumeOfAnglesInAnotherOrderIsRefinedInThatOrder) {
+  const std::unique_ptr<Mechanism> m = makeSpherical3Ups(paperManipulator());
+  const Parametrisation& xyz = defaultParametrisation();
+  Volume v;
+  v.axes = {2, 0, 1};
+  v.ranges = {{{200, 260}, {0, 60}, {100, 160}}};
+  v.step = {3, 3, 3};
+  const std::array fields{Field::DetDOmega};
+  const SampledVolume sampled = sampleVolume(*m, xyz, v, fields);
+  LevelSurfaceReport report;
+  const vtkSmartPointer<vtkPolyData> surface = levelSurface(sampled, *m, xyz, 0.0, &report);
+  ASSERT_GT(surface->GetNumberOfPoints(), 50);
+  EXPECT_EQ(report.unconverged, 0);
+  for (vtkIdType k = 0; k < surface->GetNumberOfPoints(); ++k) {
+    double x[3];
+    surface->GetPoint(k, x);
+    const std::array<double, kMaxDof> q = v.coordinates(Vec3(x[0], x[1], x[2]));
+    EXPECT_LE(
+        std::abs(evaluateField(Field::DetDOmega, *m, xyz, std::span<const double>(q.data(), 3))),
+        1e-10 * report.maxAbs * (1 + 1e-9))
+        << "vertex " << k;
+  }
 }
 
 }  // namespace

@@ -447,7 +447,6 @@ free = ["x", "y", "phi"]
 x = [-5, 15]
 y = [-5, 15]
 phi = [-180, 180]
-at = {}
 step = [0.5, 0.5, 5]
 [[panels]]
 kind = "isosurface"
@@ -544,6 +543,26 @@ fields = ["L4"]
   EXPECT_TRUE(has(e,
                   "panels[0].fields[0]: a planar-3rpr design has no L4 (its fields: det_D, "
                   "det_D_omega, det_E, L1, L2, L3, det_D_omega_normalised, det_C)"))
+      << e;
+  // `free` of another type, and one step missing where the units differ.
+  e = freeFormError(withPlane("free = \"x\"\n" + ranges + at));
+  EXPECT_TRUE(has(e,
+                  "plane.free: expected [string, ...] (the free coordinates' names), got "
+                  "string"))
+      << e;
+  e =
+      freeFormError(withPlane("free = [\"x\", \"theta1\"]\nx = [-1, 1]\ntheta1 = [0, 10]\n"
+                              "at = { y = 0, z = 420, theta2 = 0, theta3 = 0 }\n"));
+  EXPECT_TRUE(has(e, "missing key 'plane.step': the free coordinates' units differ")) << e;
+  e = freeFormError(withPlane("free = [\"x\", \"y\"]\n" + ranges + at + "step = true\n"));
+  EXPECT_TRUE(has(e, "plane.step: expected a number or a list of 2 numbers, got boolean")) << e;
+  // The rotation vector's ball is the paper's family's alone.
+  e = freeFormError("convention = \"rotvec\"\n" + withPlane("free = [\"x\", \"y\"]\n" + ranges +
+                                                            "at = { z = 420, r1 = 0, r2 = 0, "
+                                                            "r3 = 0 }\n"));
+  EXPECT_TRUE(has(e,
+                  "convention: rotvec (the ball |r| <= 180 degrees) is drawn for the paper's "
+                  "family only, for now"))
       << e;
   // Marks of three coordinates on a pose of six.
   e = freeFormError(withPlane("free = [\"x\", \"y\"]\n" + ranges + at) + "marks = [[0, 0, 0]]\n");

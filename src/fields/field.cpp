@@ -167,7 +167,7 @@ double evaluateField(Field field, const Manipulator& m, const Parametrisation& c
 
 bool hasField(const Mechanism& mechanism, Field field) {
   const int leg = describe(field).leg;
-  return leg <= static_cast<int>(mechanism.actuators().size());
+  return leg <= mechanism.dof();
 }
 
 int sampledFieldCount(const Mechanism& mechanism) {
@@ -210,7 +210,7 @@ SampleQuantities poseQuantities(const Mechanism& mechanism, const Parametrisatio
     throw std::invalid_argument("poseQuantities: a " + std::string(mechanism.family()) +
                                 " pose has " + std::to_string(dof) + " coordinates, got " +
                                 std::to_string(coordinates.size()));
-  const int legs = static_cast<int>(mechanism.actuators().size());
+  const int legs = mechanism.dof();
   SampleQuantities q;
   PoseBatchOutputs out{&q.detDOmega, &q.normalisedDetDOmega, &q.detC, &q.detE, {}};
   for (int leg = 0; leg < legs; ++leg) out.actuators[leg] = &q.lengths[leg];

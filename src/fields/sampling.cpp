@@ -184,7 +184,7 @@ void sampleRowsOf(const Mechanism& mechanism, const Parametrisation& c, const Pl
   const Writer writer(out);
   std::vector<double> us(nu);
   for (int i = 0; i < nu; ++i) us[i] = plane.u(i);
-  const int legs = static_cast<int>(mechanism.actuators().size());
+  const int legs = mechanism.dof();
   std::vector<double> detDOmega(nu), normalised(nu), detE(nu), detC(nu);
   std::vector<std::vector<double>> lengths(legs);
   // Only what the wanted fields read.

@@ -235,7 +235,7 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
   vtkNew<vtkDoubleArray> levelValues;
   levelValues->SetName("level");
   const Manipulator* paper = paperDesignOf(m);
-  const int legs = static_cast<int>(m.actuators().size());
+  const int legs = m.dof();
   std::vector<vtkSmartPointer<vtkDoubleArray>> lengths;
   for (int i = 0; i < legs; ++i) {
     lengths.push_back(vtkSmartPointer<vtkDoubleArray>::New());

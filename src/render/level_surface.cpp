@@ -189,7 +189,7 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Me
                                           const Parametrisation& c, double level,
                                           LevelSurfaceReport* report) {
   const Manipulator* paper = paperDesignOf(m);
-  const int legs = static_cast<int>(m.actuators().size());
+  const int legs = m.dof();
   const Volume& v = sampled.volume;
   Mesh mesh = gridSurface(sampled, level);
   if (v.ballRadiusDeg > 0) cutToBall(mesh, v.ballRadiusDeg);

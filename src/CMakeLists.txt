@@ -18,7 +18,9 @@ add_library(loci_kinematics STATIC
   kinematics/clearance.cpp
   kinematics/dexterity.cpp
   ${LOCI_MECHANISM_FAMILIES}
+  kinematics/mechanism_clearance.cpp
   kinematics/mechanism_families.cpp
+  kinematics/mechanism_path.cpp
   kinematics/parametrisation.cpp
   kinematics/path.cpp
   kinematics/forward_position.cpp
@@ -38,6 +40,8 @@ target_sources(loci_kinematics PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT
   kinematics/jacobians.hpp
   kinematics/manipulator.hpp
   kinematics/mechanism.hpp
+  kinematics/mechanism_clearance.hpp
+  kinematics/mechanism_path.hpp
   kinematics/parametrisation.hpp
   kinematics/path.hpp
   kinematics/pose.hpp

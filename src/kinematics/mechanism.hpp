@@ -86,6 +86,31 @@ struct Capabilities {
   bool paths = false;              ///< paths checked against the loci
 };
 
+/// A motion of the platform, bounded (Mechanism::dOmegaRowBounds): its position on the
+/// segment from `from` to `to` (mm) at a constant velocity of at most `speed` (mm per unit time),
+/// its orientation any, turning at most at `turnRate` (radians per unit time) with an angular
+/// acceleration of at most `turnAcceleration`.
+struct MotionBound {
+  Vec3 from = Vec3::Zero();
+  Vec3 to = Vec3::Zero();
+  double speed = 0;
+  double turnRate = 0;
+  double turnAcceleration = 0;
+};
+
+/// Bounds on |det D_ω|, |d det D_ω/dt| and |d² det D_ω/dt²| over a MotionBound.
+struct RateBound {
+  double value = 0;
+  double first = 0;
+  double second = 0;
+};
+
+/// Bounds on the rows r_i of D_ω P, for a fixed matrix P, over a MotionBound: |r_i| ≤ size[i],
+/// |dr_i/dt| ≤ rate[i], |d²r_i/dt²| ≤ acceleration[i].
+struct RowBounds {
+  PoseVector size, rate, acceleration;
+};
+
 struct DesignInput;
 
 /// A design's kinematics. Implementations are immutable values: every method is const and
@@ -141,7 +166,42 @@ class Mechanism {
   /// where capabilities().forwardKinematics; for other families it throws std::logic_error.
   virtual std::vector<PoseVector> assemblyModes(const Parametrisation& parametrisation,
                                                 const PoseVector& actuators) const;
+
+  /// dD_ω/dt at `pose` as the platform moves with the twist `twist` (ṗ in mm and ω in radians
+  /// per unit time, base frame): the paths' and clearances' derivatives (detDOmegaRate). Where
+  /// capabilities() offers neither clearance nor paths it throws std::logic_error.
+  virtual SquareMatrix dOmegaRate(const Pose& pose, const PoseVector& twist) const;
+  /// Bounds on the rows of D_ω P over `motion`, for every orientation: what makes the paths'
+  /// crossings and the clearances certain (detDOmegaRateBound below; P = D_ω⁻¹ at a pose keeps
+  /// them close near it). Throws std::logic_error as dOmegaRate.
+  virtual RowBounds dOmegaRowBounds(const MotionBound& motion, const SquareMatrix& p) const;
+  /// At a fixed orientation det D_ω is a polynomial of this degree in the position's
+  /// coordinates (mm), which the clearance within the positions relies on; 0 for a family whose
+  /// pose has no position.
+  virtual int positionDegree() const { return 0; }
 };
+
+/// Bounds on det(D_ω P) and its rates from the rows' bounds, by Hadamard's inequality on each
+/// term of the determinant and its derivatives (multilinear in the rows): |det| ≤ Π_i S_i,
+/// |d det/dt| ≤ Σ_i A_i Π_{j≠i} S_j, |d² det/dt²| ≤ Σ_i B_i Π_{j≠i} S_j +
+/// Σ_{i≠j} A_i A_j Π_{k≠i,j} S_k (S size, A rate, B acceleration).
+RateBound determinantBounds(const RowBounds& rows);
+
+/// Bounds on det D_ω and its rates over `motion`: determinantBounds of the rows of D_ω with its
+/// position columns scaled by ℓ (which makes the rows' parts commensurate, and the bounds near
+/// the determinant's size), divided by ℓ^positionColumns; the least over ℓ = 2^k times the
+/// characteristic length, k = −3 … 3.
+RateBound detDOmegaRateBound(const Mechanism& mechanism, const MotionBound& motion);
+
+/// adj(M), such that adj(M) M = det(M) I, from M's singular value decomposition M = U Σ Vᵀ:
+/// adj(M) = det(U) det(V) V adj(Σ) Uᵀ, adj(Σ) = diag(Π_{j≠i} σ_j), sound at and near a singular M
+/// (where det(M) M⁻¹ is not).
+SquareMatrix adjugateOf(const SquareMatrix& m);
+
+/// d det D_ω/dt = tr(adj(D_ω) dD_ω/dt) (Jacobi's formula) at `pose` for the twist `twist`;
+/// `adjugate` is adj(D_ω) there.
+double detDOmegaRate(const Mechanism& mechanism, const Pose& pose, const SquareMatrix& adjugate,
+                     const PoseVector& twist);
 
 /// Mechanism::evaluateRow by `family`'s own poseOf, kinematics and normalisedDetDOmega: for a
 /// final class F, F::evaluateRow can be { evaluateRowOf(*this, …); }, and the calls are bound

@@ -1,6 +1,8 @@
 /// @file mechanism_families.cpp
 /// @brief The family table: one row a family (kinematics/families/NAME.cpp), the paper's first.
+#include <Eigen/LU>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -16,6 +18,72 @@ namespace loci {
 std::vector<PoseVector> Mechanism::assemblyModes(const Parametrisation&, const PoseVector&) const {
   throw std::logic_error("the family " + std::string(family()) +
                          " has no forward kinematics (capabilities().forwardKinematics)");
+}
+
+SquareMatrix Mechanism::dOmegaRate(const Pose&, const PoseVector&) const {
+  throw std::logic_error("the family " + std::string(family()) +
+                         " has no rates of D_omega (capabilities: clearance, paths)");
+}
+
+RowBounds Mechanism::dOmegaRowBounds(const MotionBound&, const SquareMatrix&) const {
+  throw std::logic_error("the family " + std::string(family()) +
+                         " has no bounds on the rows of D_omega (capabilities: clearance, paths)");
+}
+
+RateBound determinantBounds(const RowBounds& rows) {
+  const Eigen::Index n = rows.size.size();
+  const auto productWithout = [&](Eigen::Index i, Eigen::Index j) {
+    double p = 1;
+    for (Eigen::Index k = 0; k < n; ++k)
+      if (k != i && k != j) p *= rows.size[k];
+    return p;
+  };
+  RateBound bound;
+  bound.value = productWithout(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    bound.first += rows.rate[i] * productWithout(i, i);
+    bound.second += rows.acceleration[i] * productWithout(i, i);
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (j != i) bound.second += rows.rate[i] * rows.rate[j] * productWithout(i, j);
+  }
+  return bound;
+}
+
+RateBound detDOmegaRateBound(const Mechanism& m, const MotionBound& motion) {
+  constexpr double infinity = std::numeric_limits<double>::infinity();
+  RateBound least{infinity, infinity, infinity};
+  const int n = m.dof(), positions = m.positionColumns();
+  for (int k = -3; k <= 3; ++k) {
+    const double length = std::ldexp(m.characteristicLength(), k);
+    SquareMatrix scaling = SquareMatrix::Identity(n, n);
+    scaling.diagonal().head(positions).setConstant(length);
+    const RateBound b = determinantBounds(m.dOmegaRowBounds(motion, scaling));
+    const double unscale = std::pow(length, -positions);
+    least.value = std::min(least.value, b.value * unscale);
+    least.first = std::min(least.first, b.first * unscale);
+    least.second = std::min(least.second, b.second * unscale);
+  }
+  return least;
+}
+
+SquareMatrix adjugateOf(const SquareMatrix& m) {
+  const Eigen::JacobiSVD<SquareMatrix> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const PoseVector& sigma = svd.singularValues();
+  const Eigen::Index n = sigma.size();
+  PoseVector others(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double product = 1;
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (j != i) product *= sigma[j];
+    others[i] = product;
+  }
+  const double sign = svd.matrixU().determinant() * svd.matrixV().determinant();
+  return sign * (svd.matrixV() * others.asDiagonal() * svd.matrixU().transpose());
+}
+
+double detDOmegaRate(const Mechanism& mechanism, const Pose& pose, const SquareMatrix& adjugate,
+                     const PoseVector& twist) {
+  return (adjugate * mechanism.dOmegaRate(pose, twist)).trace();
 }
 
 Singularity Mechanism::classify(const PoseKinematics& k, double normalised,

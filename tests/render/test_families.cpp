@@ -14,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include "../unit/family_designs.hpp"
 #include "fields/sampling.hpp"
 #include "kinematics/families/gough_stewart.hpp"
 #include "kinematics/families/planar_3rpr.hpp"
@@ -167,15 +168,7 @@ TEST(PlanarLoci, ASymmetricDesignsConicIsACircle) {
   for (const Eigen::VectorXd& p : points) EXPECT_NEAR(p.norm(), radius, 1e-9 * radius);
 }
 
-std::unique_ptr<Mechanism> generalHexapod() {
-  GoughStewartDesign d{};
-  d.base = {Vec3(300, 40, 10),   Vec3(120, 280, -15), Vec3(-170, 240, 20),
-            Vec3(-290, -60, -5), Vec3(-90, -300, 12), Vec3(190, -220, -18)};
-  d.platform = {Vec3(140, 60, 8),    Vec3(20, 150, -12),  Vec3(-110, 100, 5),
-                Vec3(-150, -30, -9), Vec3(-30, -160, 14), Vec3(120, -90, -6)};
-  d.characteristicLength = 120;
-  return makeGoughStewart(d);
-}
+using test::generalHexapod;
 
 // At a fixed (tilted) orientation the loci of a general design, neither base nor platform
 // planar, are a cubic surface in (x, y, z): 20 coefficients fit the surface's vertices, 10 (a

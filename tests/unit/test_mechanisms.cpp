@@ -12,6 +12,7 @@
 #include <numbers>
 #include <random>
 
+#include "family_designs.hpp"
 #include "kinematics/families/gough_stewart.hpp"
 #include "kinematics/families/planar_3rpr.hpp"
 #include "kinematics/families/spherical_3ups.hpp"
@@ -21,24 +22,10 @@
 namespace loci {
 namespace {
 
-/// Merlet's example of the planar 3-RPR (the ALIAS manual): base (0, 0), (10, 0), (3, 10),
-/// platform (0, 0), (4, 0), (2, 2).
-DesignInput merletInput() {
-  DesignInput in;
-  in.points["base"] = {Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(3, 10, 0)};
-  in.points["platform"] = {Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(2, 2, 0)};
-  return in;
-}
-
-/// A general hexapod: neither base nor platform planar, no symmetry (mm).
-DesignInput generalHexapodInput() {
-  DesignInput in;
-  in.points["base"] = {Vec3(300, 40, 10),   Vec3(120, 280, -15), Vec3(-170, 240, 20),
-                       Vec3(-290, -60, -5), Vec3(-90, -300, 12), Vec3(190, -220, -18)};
-  in.points["platform"] = {Vec3(140, 60, 8),    Vec3(20, 150, -12),  Vec3(-110, 100, 5),
-                           Vec3(-150, -30, -9), Vec3(-30, -160, 14), Vec3(120, -90, -6)};
-  return in;
-}
+using test::generalHexapodInput;
+using test::merletInput;
+using test::onCircle;
+using test::vectorOf;
 
 DesignInput paperInput() {
   const Manipulator m = paperManipulator();
@@ -54,13 +41,6 @@ struct FamilyCase {
   DesignInput input;
   std::vector<PoseVector> poses;
 };
-
-PoseVector vectorOf(std::initializer_list<double> values) {
-  PoseVector v(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index k = 0;
-  for (double x : values) v[k++] = x;
-  return v;
-}
 
 std::vector<FamilyCase> familyCases() {
   return {
@@ -325,14 +305,6 @@ TEST(GoughStewart, AtAFixedOrientationTheDeterminantIsACubicInThePosition) {
   EXPECT_GE(relativeFitResidual(quadric, values), 1e-3);
 }
 
-/// Points on a circle of `radius` at `anglesDeg` (degrees), at height `z`.
-std::vector<Vec3> onCircle(double radius, const std::vector<double>& anglesDeg, double z = 0) {
-  std::vector<Vec3> points;
-  for (double a : anglesDeg)
-    points.emplace_back(radius * std::cos(radians(a)), radius * std::sin(radians(a)), z);
-  return points;
-}
-
 // A planar base and platform: at zero orientation det D_ω = k z³, the same at every (x, y);
 // tilted, the loci in a plane z = const are a conic (a quadratic in x, y).
 TEST(GoughStewart, APlanarDesignIsCubicInHeightAloneUntiltedAndAConicTilted) {
@@ -367,14 +339,7 @@ TEST(GoughStewart, APlanarDesignIsCubicInHeightAloneUntiltedAndAConicTilted) {
 // joints in pairs about 60°, 180°, 300°, each leg from a base pair to a neighbouring platform
 // pair; singular at ±90° of torsion about the vertical at every height, and not at 0° or 45°.
 TEST(GoughStewart, TheSemiRegularDesignIsSingularAtNinetyDegreesOfTorsion) {
-  DesignInput in;
-  std::vector<double> base, platform;
-  for (int k = 0; k < 3; ++k) {
-    base.insert(base.end(), {120.0 * k + 8, 120.0 * k + 120 - 8});
-    platform.insert(platform.end(), {120.0 * k + 60 - 12, 120.0 * k + 60 + 12});
-  }
-  in.points["base"] = onCircle(300, base);
-  in.points["platform"] = onCircle(180, platform);
+  const DesignInput in = test::semiRegularInput();
   const auto m = findMechanismFamily("gough-stewart")->make(in);
   // xyz: R = Rx(θ1) Ry(θ2) Rz(θ3), so θ3 alone is a torsion about the vertical.
   const Parametrisation& xyz = *findParametrisation("xyz");

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "family_designs.hpp"
 #include "fields/sampling.hpp"
 #include "kinematics/families/gough_stewart.hpp"
 #include "kinematics/families/planar_3rpr.hpp"
@@ -236,22 +237,8 @@ TEST(Field, TheNormalisedDeterminantIsWithinMinusOneAndOne) {
 namespace loci {
 namespace {
 
-/// A general Gough–Stewart platform (tests/data/manipulators/hexapod-general.toml) and
-/// Merlet's planar 3-RPR.
-std::unique_ptr<Mechanism> generalHexapod() {
-  GoughStewartDesign d{};
-  d.base = {Vec3(300, 40, 10),   Vec3(120, 280, -15), Vec3(-170, 240, 20),
-            Vec3(-290, -60, -5), Vec3(-90, -300, 12), Vec3(190, -220, -18)};
-  d.platform = {Vec3(140, 60, 8),    Vec3(20, 150, -12),  Vec3(-110, 100, 5),
-                Vec3(-150, -30, -9), Vec3(-30, -160, 14), Vec3(120, -90, -6)};
-  d.characteristicLength = 120;
-  return makeGoughStewart(d);
-}
-std::unique_ptr<Mechanism> merlet() {
-  return makePlanar3Rpr({{Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(3, 10, 0)},
-                         {Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(2, 2, 0)},
-                         2.0});
-}
+using test::generalHexapod;
+using test::merlet;
 
 // The samplers of the other families (a row along a position, where the orientation stays,
 // and a row along an angle) against their per-pose kinematics (analyseMechanismPose), field by

@@ -28,7 +28,7 @@ class GoughStewart final : public Mechanism {
       a.push_back({"L" + std::to_string(i), "L_{" + std::to_string(i) + "}", Unit::Millimetre});
     return a;
   }
-  Capabilities capabilities() const override { return {false, false, false}; }
+  Capabilities capabilities() const override { return {false, true, true}; }
 
   // t = (ṗ, ω) = E ċ with E = diag(I, E_angles): the position's rates are ṗ itself.
   PoseAndRates poseOf(const Parametrisation& c, const PoseVector& q) const override {
@@ -45,6 +45,16 @@ class GoughStewart final : public Mechanism {
   }
   double characteristicLength() const override { return d_.characteristicLength; }
   int positionColumns() const override { return 3; }
+  SquareMatrix dOmegaRate(const Pose& pose, const PoseVector& twist) const override {
+    return prismaticDOmegaRate(pose, d_.base, d_.platform, false, twist);
+  }
+  RowBounds dOmegaRowBounds(const MotionBound& motion, const SquareMatrix& p) const override {
+    return prismaticRowBounds(d_.base, d_.platform, 3, motion, p);
+  }
+  // The rows are affine in p; written with the moments about the base points, [s_i; a_i × s_i], the
+  // p-terms of the last three columns are rows a_i × p, of rank 2, and of the first three rank one:
+  // degree 3, a cubic surface (docs/MATHEMATICS.md).
+  int positionDegree() const override { return 3; }
   // Rows in mm (2 s_i) and mm² (2 c_i × s_i); C = diag(2 L_i).
   std::string_view detDOmegaUnit() const override { return "mm⁹"; }
   std::string_view detCUnit() const override { return "mm⁶"; }
@@ -102,7 +112,7 @@ MechanismFamily goughStewartFamily() {
           {{"base", 6, 3, true, "a_1 … a_6 in the base frame (mm)"},
            {"platform", 6, 3, true, "b_1 … b_6 in the platform frame (mm)"},
            characteristicLengthKey()},
-          {false, false, false},
+          {false, true, true},
           nullptr,
           [](const DesignInput& input) { return makeGoughStewart(designOf(input)); }};
 }

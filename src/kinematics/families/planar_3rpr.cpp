@@ -195,7 +195,7 @@ class Planar3Rpr final : public Mechanism {
             {"L2", "L_{2}", Unit::Millimetre},
             {"L3", "L_{3}", Unit::Millimetre}};
   }
-  Capabilities capabilities() const override { return {true, false, false}; }
+  Capabilities capabilities() const override { return {true, true, true}; }
 
   // t = (ẋ, ẏ, ω_z) and ċ = (ẋ, ẏ, φ̇): E is the identity.
   PoseAndRates poseOf(const Parametrisation&, const PoseVector& q) const override {
@@ -209,6 +209,16 @@ class Planar3Rpr final : public Mechanism {
   }
   double characteristicLength() const override { return d_.characteristicLength; }
   int positionColumns() const override { return 2; }
+  SquareMatrix dOmegaRate(const Pose& pose, const PoseVector& twist) const override {
+    return prismaticDOmegaRate(pose, d_.base, d_.platform, true, twist);
+  }
+  RowBounds dOmegaRowBounds(const MotionBound& motion, const SquareMatrix& p) const override {
+    return prismaticRowBounds(d_.base, d_.platform, 2, motion, p);
+  }
+  // The rows are affine in p: in the first two columns p is the same in every row (a rank-one term,
+  // degree 1 at most in det), in the third, with the moments taken about the base points, (a_i ×
+  // p)_z: degree 2, a conic (docs/MATHEMATICS.md).
+  int positionDegree() const override { return 2; }
   // Rows in mm, mm and mm² (2 s_x, 2 s_y, 2 c × s); C = diag(2 L_i).
   std::string_view detDOmegaUnit() const override { return "mm⁴"; }
   std::string_view detCUnit() const override { return "mm³"; }
@@ -318,7 +328,7 @@ MechanismFamily planar3RprFamily() {
           {{"base", 3, 2, true, "a_1, a_2, a_3 in the base frame (mm)"},
            {"platform", 3, 2, true, "b_1, b_2, b_3 in the platform frame (mm)"},
            characteristicLengthKey()},
-          {true, false, false},
+          {true, true, true},
           nullptr,
           [](const DesignInput& input) { return makePlanar3Rpr(designOf(input)); }};
 }

@@ -3,6 +3,8 @@
 /// inverse kinematics and Jacobians every prismatic family shares (mechanism.hpp's convention).
 #pragma once
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -44,6 +46,77 @@ inline PoseKinematics prismaticKinematics(const Pose& pose, std::span<const Vec3
   k.detC = k.c.diagonal().prod();
   k.detDOmega = k.dOmega.determinant();
   return k;
+}
+
+/// dD_ω/dt as the platform moves with the twist (ṗ, ω): row i is 2 [ṡ_iᵀ, (ċ_i × s_i +
+/// c_i × ṡ_i)ᵀ] with ċ_i = ω × c_i and ṡ_i = ṗ + ċ_i (prismaticKinematics' rows differentiated);
+/// for a planar family the twist is (ẋ, ẏ, ω_z) and the rows' three entries as there.
+inline SquareMatrix prismaticDOmegaRate(const Pose& pose, std::span<const Vec3> base,
+                                        std::span<const Vec3> platform, bool planar,
+                                        const PoseVector& twist) {
+  const int n = static_cast<int>(base.size());
+  const Vec3 velocity = planar ? Vec3(twist[0], twist[1], 0) : Vec3(twist.head<3>());
+  const Vec3 omega = planar ? Vec3(0, 0, twist[2]) : Vec3(twist.tail<3>());
+  SquareMatrix rate(n, n);
+  for (int i = 0; i < n; ++i) {
+    const Vec3 c = pose.rotation * platform[i];
+    const Vec3 s = pose.position + c - base[i];
+    const Vec3 cRate = omega.cross(c);
+    const Vec3 sRate = velocity + cRate;
+    const Vec3 momentRate = cRate.cross(s) + c.cross(sRate);
+    if (planar)
+      rate.row(i) << 2 * sRate[0], 2 * sRate[1], 2 * momentRate[2];
+    else
+      rate.row(i) << 2 * sRate[0], 2 * sRate[1], 2 * sRate[2], 2 * momentRate[0], 2 * momentRate[1],
+          2 * momentRate[2];
+  }
+  return rate;
+}
+
+/// Mechanism::dOmegaRowBounds for prismatic legs. With c = R b (|c| = β = |b|), e = p − a
+/// (s = c + e, and the moment m = c × s = c × e), row i of D_ω P is
+/// 2 (sᵀ P_t + mᵀ P_b) = 2 (cᵀ G(e) + eᵀ P_t) with G(e) = P_t + [e]× P_b, P_t and P_b P's rows
+/// of the position's and of the moment's components (a planar family's as 3 × n blocks: its
+/// s_x, s_y rows and z zero, its m_z row as z). Over the motion (|e − e_mid| ≤ h, half the
+/// segment; |ṗ| ≤ v, p̈ = 0; |ω| ≤ ρ, |ω̇| ≤ α, so |ċ| ≤ ρβ and |c̈| ≤ (α + ρ²) β), with
+/// ‖G(e)‖ ≤ g = ‖G(e_mid)‖ + h ‖P_b‖ (spectral norms):
+/// |row| ≤ 2 (β g + |e| ‖P_t‖), |row'| = 2 |ċᵀ G + vᵀ (P_t + [c]×ᵀ P_b)| ≤ 2 (ρβ g + v (‖P_t‖ +
+/// β ‖P_b‖)), |row''| = 2 |c̈ᵀ G + 2 (ċ × v)ᵀ P_b| ≤ 2 ((α + ρ²) β g + 2ρβv ‖P_b‖). Keeping G
+/// whole keeps what cancels between the parts (P = D_ω⁻¹ near a pose: the clearances).
+inline RowBounds prismaticRowBounds(std::span<const Vec3> base, std::span<const Vec3> platform,
+                                    int positions, const MotionBound& motion,
+                                    const SquareMatrix& p) {
+  const Eigen::Index n = static_cast<Eigen::Index>(base.size());
+  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDof> top = Eigen::MatrixXd::Zero(3, n),
+                                                          bottom = Eigen::MatrixXd::Zero(3, n);
+  if (positions == 2) {
+    top.topRows(2) = p.topRows(2);
+    bottom.row(2) = p.row(2);
+  } else {
+    top = p.topRows(3);
+    bottom = p.bottomRows(3);
+  }
+  const auto norm = [](const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxDof>& m) {
+    return std::sqrt(std::max(
+        0.0, (m * m.transpose()).eval().selfadjointView<Eigen::Lower>().eigenvalues().maxCoeff()));
+  };
+  const double topNorm = norm(top), bottomNorm = norm(bottom);
+  const double rho = motion.turnRate, v = motion.speed;
+  const double bend = motion.turnAcceleration + rho * rho;
+  const double half = 0.5 * (motion.to - motion.from).norm();
+  const Vec3 middle = 0.5 * (motion.from + motion.to);
+  RowBounds r{PoseVector(n), PoseVector(n), PoseVector(n)};
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double beta = platform[i].norm();
+    const Vec3 e = middle - base[i];
+    Mat3 cross;
+    cross << 0, -e.z(), e.y(), e.z(), 0, -e.x(), -e.y(), e.x(), 0;
+    const double g = norm(top + cross * bottom) + half * bottomNorm;
+    r.size[i] = 2 * (beta * g + (e.norm() + half) * topNorm);
+    r.rate[i] = 2 * (rho * beta * g + v * (topNorm + beta * bottomNorm));
+    r.acceleration[i] = 2 * (bend * beta * g + 2 * rho * beta * v * bottomNorm);
+  }
+  return r;
 }
 
 /// det D_ω over Hadamard's bound of D_ω with its position columns scaled by `length` (the

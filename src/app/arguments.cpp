@@ -52,6 +52,22 @@ Vec3 coordinatesArgument(const std::vector<std::string>& typed, const Parametris
   return coordinates;
 }
 
+PoseVector mechanismCoordinatesArgument(const std::vector<std::string>& typed, const Mechanism& m,
+                                        const Parametrisation& convention,
+                                        std::string_view command) {
+  const std::vector<Quantity> names = m.coordinates(convention);
+  std::string list;
+  for (const Quantity& q : names) list += (list.empty() ? "" : " ") + q.name;
+  if (typed.size() != names.size())
+    throw InputError(std::string(command) + ": a " + std::string(m.family()) + " design takes " +
+                     std::to_string(names.size()) + " coordinates, " + list +
+                     " (mm and degrees), got " + std::to_string(typed.size()));
+  PoseVector q(static_cast<Eigen::Index>(names.size()));
+  for (std::size_t j = 0; j < names.size(); ++j)
+    q[static_cast<Eigen::Index>(j)] = parseFiniteNumber(typed[j], names[j].name);
+  return q;
+}
+
 Manipulator manipulatorArgument(const std::optional<std::string>& file) {
   if (!file) return paperManipulator();
   const Manipulator m = loadManipulatorFile(*file);

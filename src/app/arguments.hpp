@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "kinematics/manipulator.hpp"
+#include "kinematics/mechanism.hpp"
 #include "kinematics/parametrisation.hpp"
 
 namespace loci {
@@ -26,6 +27,12 @@ const Parametrisation& conventionArgument(std::string_view name);
 /// ("angle θ2" for Euler angles, "r2" for the rotation vector) in an InputError.
 Vec3 coordinatesArgument(const std::vector<std::string>& typed, const Parametrisation& c,
                          std::string_view command);
+
+/// A pose's coordinates typed on the command line, as many as the mechanism has (mm and
+/// degrees, in its order); InputError naming `command`, the count and the coordinates otherwise.
+PoseVector mechanismCoordinatesArgument(const std::vector<std::string>& typed, const Mechanism& m,
+                                        const Parametrisation& convention,
+                                        std::string_view command);
 
 /// The manipulator of `--manipulator FILE`, or the paper's when there is none; what is
 /// degenerate about it goes to stderr as warnings naming the file.

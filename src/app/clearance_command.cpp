@@ -11,24 +11,122 @@
 #include "app/json_output.hpp"
 #include "app/subcommand.hpp"
 #include "app/text_output.hpp"
+#include "io/input_error.hpp"
+#include "io/manipulator_file.hpp"
 #include "kinematics/clearance.hpp"
 #include "kinematics/jacobians.hpp"
+#include "kinematics/mechanism_clearance.hpp"
 
 namespace loci {
+namespace {
+
+/// `loci clearance` of a design of another family than the paper's (clearance_command.hpp).
+void runMechanismClearance(const ClearanceCommandOptions& options, const Mechanism& m,
+                           const Parametrisation& convention, std::ostream& out) {
+  const std::string family(m.family());
+  if (!m.capabilities().clearance)
+    throw InputError("clearance: the family " + family + " has no clearance yet");
+  const bool hasPosition = m.positionColumns() > 0, hasOrientation = m.dof() > m.positionColumns();
+  if (!options.within && hasPosition && hasOrientation)
+    throw InputError("clearance: a " + family +
+                     " pose has a position and an orientation: say --within position (mm, at its "
+                     "orientation) or --within orientation (degrees, at its position)");
+  if (options.within && *options.within != "position" && *options.within != "orientation")
+    throw InputError("--within '" + *options.within + "': must be position or orientation");
+  const bool position = options.within ? *options.within == "position" : hasPosition;
+  if (position ? !hasPosition : !hasOrientation)
+    throw InputError("--within " + *options.within + ": a " + family + " pose has no " +
+                     *options.within);
+  const PoseVector q = mechanismCoordinatesArgument(options.angles, m, convention, "clearance");
+  const PoseClearance c = poseClearance(
+      m, convention, q, position ? ClearanceWithin::Position : ClearanceWithin::Orientation);
+  const std::vector<Quantity> names = m.coordinates(convention);
+  const Pose pose = m.poseOf(convention, q).pose;
+  const bool found = c.outcome == PoseClearance::Outcome::Found;
+  // Distances in mm, or angles in degrees.
+  const auto measure = [&](double d) { return position ? d : degrees(d); };
+  const std::string unit = position ? " mm" : "°";
+  const std::string part = position ? "position" : "orientation";
+  const std::string where = position ? "at this orientation" : "at this position";
+  std::string statement;
+  if (c.outcome == PoseClearance::Outcome::NoneExists)
+    statement = "no " + part + " " + where + " is singular (proved)";
+  else if (c.outcome == PoseClearance::Outcome::NoneWithin)
+    statement = "no " + part + " " + where + " within " + fixed(measure(c.searched), 6) + unit +
+                " is singular (searched and certified); farther ones are not ruled out";
+  else if (!c.settled)
+    statement = "the search stopped at its work limit: no " + part + " nearer than " +
+                fixed(measure(c.lowerBound), 9) + unit + " is singular, and between that and " +
+                fixed(measure(c.distance), 9) + unit + " it is undecided";
+  if (options.json) {
+    const std::string key = position ? "_mm" : "_deg";
+    nlohmann::json nearest = nullptr;
+    if (found) {
+      const Pose at = m.poseOf(convention, c.nearest).pose;
+      nearest = {{"coordinates", coordinatesJson(names, c.nearest)},
+                 {"det_D_omega", m.kinematics(at).detDOmega},
+                 {"det_D_omega_normalised", m.normalisedDetDOmega(at)}};
+    }
+    nlohmann::json j{
+        {"mechanism", family},
+        {"coordinates", coordinatesJson(names, q)},
+        {"within", part},
+        {"det_D_omega", m.kinematics(pose).detDOmega},
+        {"det_D_omega_normalised", m.normalisedDetDOmega(pose)},
+        {"clearance" + key, found ? nlohmann::json(measure(c.distance)) : nullptr},
+        {"lower_bound" + key, measure(c.lowerBound)},
+        {"settled", c.settled},
+        {"nearest", nearest},
+        {"statement", statement.empty() ? nlohmann::json(nullptr) : nlohmann::json(statement)}};
+    if (m.dof() - m.positionColumns() == 3) j["convention"] = convention.name;
+    out << jsonText(j) << '\n';
+    return;
+  }
+  out << "pose          " << poseCoordinatesText(names, q) << "\n";
+  out << "mechanism     " << family;
+  if (m.dof() - m.positionColumns() == 3)
+    out << ", convention " << convention.name << ": " << convention.formula;
+  out << "\n";
+  out << "within        the " << part << "s " << where << "\n";
+  if (!found) {
+    out << "clearance     none: " << statement << "\n";
+    return;
+  }
+  out << "clearance     " << fixed(measure(c.distance), 9) << unit << " ("
+      << (position ? "distance" : "geodesic angle") << " to the nearest " << part
+      << " where det D_ω = 0)\n"
+      << "nearest       " << poseCoordinatesText(names, c.nearest) << "\n";
+  if (c.settled)
+    out << "certified     no " << part << " nearer than " << fixed(measure(c.lowerBound), 9) << unit
+        << " is singular\n";
+  else
+    out << "certified     " << statement << "\n";
+}
+
+}  // namespace
 
 SubcommandRun clearanceCommand(CLI::App& command) {
   auto options = std::make_shared<ClearanceCommandOptions>();
   CLI::App* clearance = &command;
   clearance
       ->add_option("angles", options->angles,
-                   "The three coordinates in degrees: θ1 θ2 θ3 (r1 r2 r3 for rotvec)")
+                   "The pose's coordinates: three angles in degrees, θ1 θ2 θ3 (r1 r2 r3 for "
+                   "rotvec); for a design of another family (--manipulator) its own, in mm and "
+                   "degrees: x y phi (planar-3rpr), x y z and --convention's three angles "
+                   "(gough-stewart)")
       ->required()
       ->expected(1, -1);  // counted by loci, which says how many it wants
   clearance->add_option("--convention", options->convention,
                         "Orientation convention (default xyz; as for pose)");
   clearance->add_option(
       "--manipulator", options->manipulatorFile,
-      "Manipulator TOML file (base, platform; mm); default: the paper's geometry");
+      "Manipulator TOML file (its mechanism family and geometry, mm); default: the paper's "
+      "geometry");
+  clearance->add_option("--within", options->within,
+                        "For a pose of a position and an orientation: position (the distance in "
+                        "mm to the nearest singular position at its orientation) or orientation "
+                        "(the geodesic angle to the nearest singular orientation at its "
+                        "position); the paper's family: orientation");
   clearance->add_flag("--json", options->json, "Print one JSON object");
   return [options] {
     runClearance(*options, std::cout);
@@ -38,6 +136,17 @@ SubcommandRun clearanceCommand(CLI::App& command) {
 
 void runClearance(const ClearanceCommandOptions& options, std::ostream& out) {
   const Parametrisation& convention = conventionArgument(options.convention);
+  if (options.manipulatorFile) {
+    const DesignFile design = loadDesignFile(*options.manipulatorFile);
+    if (!design.paper) {
+      runMechanismClearance(options, *design.mechanism, convention, out);
+      return;
+    }
+  }
+  if (options.within && *options.within != "orientation")
+    throw InputError("--within '" + *options.within +
+                     "': a pose of the paper's family is an orientation: its clearance is "
+                     "within the orientations (--within orientation)");
   const Vec3 angles = coordinatesArgument(options.angles, convention, "clearance");
   const Manipulator manipulator = manipulatorArgument(options.manipulatorFile);
 

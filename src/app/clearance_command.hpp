@@ -1,6 +1,8 @@
 /// @file clearance_command.hpp
 /// @brief `loci clearance θ1 θ2 θ3`: the geodesic angle from a pose to the nearest singular
-/// orientation, and that orientation, for people or as JSON.
+/// orientation, and that orientation, for people or as JSON; for a design of another family
+/// (`--manipulator`), its coordinates and `--within position` (the distance in mm at the pose's
+/// orientation) or `--within orientation` (the geodesic angle at its position).
 #pragma once
 
 #include <optional>
@@ -11,7 +13,8 @@
 namespace loci {
 
 struct ClearanceCommandOptions {
-  std::vector<std::string> angles;  ///< θ1 θ2 θ3 (or r1 r2 r3) in degrees, as typed
+  std::vector<std::string> angles;    ///< the pose's coordinates, as typed
+  std::optional<std::string> within;  ///< "position" or "orientation"
   std::string convention = "xyz";
   std::optional<std::string> manipulatorFile;
   bool json = false;

@@ -4,8 +4,8 @@
 
 namespace loci {
 
-/// Exit statuses (docs/commands.md, "Exit statuses"): success, a failure while doing valid work, bad input or
-/// usage.
+/// Exit statuses (docs/commands.md, "Exit statuses"): success, a failure while doing valid work,
+/// bad input or usage.
 enum ExitStatus : int { kExitSuccess = 0, kExitFailure = 1, kExitBadInput = 2 };
 
 /// Runs loci with the process's arguments; every error goes to stderr.

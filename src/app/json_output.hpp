@@ -8,6 +8,7 @@
 #include <string>
 
 #include "kinematics/clearance.hpp"
+#include "kinematics/mechanism.hpp"
 #include "kinematics/rotation.hpp"
 #include "kinematics/types.hpp"
 
@@ -25,6 +26,15 @@ inline nlohmann::json vectorJson(const Vec3& v) {
 }
 
 /// Non-finite numbers have no JSON form: +∞ (a singular condition number) becomes null.
+/// {name: value} of a pose's coordinates, in the mechanism's order (mm and degrees).
+inline nlohmann::json coordinatesJson(const std::vector<Quantity>& names,
+                                      const PoseVector& values) {
+  nlohmann::json object = nlohmann::json::object();
+  for (std::size_t j = 0; j < names.size(); ++j)
+    object[names[j].name] = values[static_cast<Eigen::Index>(j)];
+  return object;
+}
+
 inline nlohmann::json numberJson(double x) {
   return std::isfinite(x) ? nlohmann::json(x) : nullptr;
 }

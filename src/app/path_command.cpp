@@ -16,9 +16,11 @@
 #include "app/subcommand.hpp"
 #include "app/text_output.hpp"
 #include "io/input_error.hpp"
+#include "io/manipulator_file.hpp"
 #include "io/path_csv.hpp"
 #include "kinematics/forward_position.hpp"
 #include "kinematics/jacobians.hpp"
+#include "kinematics/mechanism_path.hpp"
 
 namespace loci {
 namespace {
@@ -133,16 +135,61 @@ int reportLengths(const PathFile& path, const std::string& name, const Parametri
   return clear ? kExitSuccess : kExitFailure;
 }
 
+/// `loci path` of a design of another family than the paper's: every crossing of
+/// det D_ω = 0 along a path of its coordinates.
+int reportPoses(const PosePathFile& path, const std::string& name, const Parametrisation& c,
+                const Mechanism& m, bool json, std::ostream& out) {
+  const std::vector<PoseCrossing> crossings = poseCrossings(m, c, path.rows);
+  const std::vector<Quantity> names = m.coordinates(c);
+  const bool clear = crossings.empty();
+  const bool angles = m.dof() - m.positionColumns() == 3;
+  if (json) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const PoseCrossing& x : crossings)
+      list.push_back(
+          {{"t", x.t}, {"coordinates", coordinatesJson(names, x.coordinates)}, {"touch", x.touch}});
+    nlohmann::json j{{"file", name},
+                     {"rows", path.rows.size()},
+                     {"mechanism", m.family()},
+                     {"crossings", list},
+                     {"clear", clear}};
+    if (angles) j["convention"] = c.name;
+    out << jsonText(j) << '\n';
+    return clear ? kExitSuccess : kExitFailure;
+  }
+  std::string columns;
+  for (const Quantity& q : names) columns += "," + q.name;
+  out << "path          " << name << ": " << path.rows.size() << " rows of t" << columns
+      << ", t from " << shortest(path.rows.front().t) << " to " << shortest(path.rows.back().t)
+      << "\n";
+  out << "mechanism     " << m.family();
+  if (angles) out << ", convention " << c.name << ": " << c.formula;
+  out << "\n";
+  out << "crossings     " << crossings.size() << " of det D_ω = 0\n";
+  for (const PoseCrossing& x : crossings)
+    out << "  t = " << timeText(x.t) << "  " << poseCoordinatesText(names, x.coordinates)
+        << (x.touch ? "  (touches: det D_ω does not change sign)" : "") << "\n";
+  out << (clear ? "clear         the path does not cross the singularity loci (its clearance "
+                  "along the way is not computed for this family)\n"
+                : "not clear     the path crosses the singularity loci\n");
+  return clear ? kExitSuccess : kExitFailure;
+}
+
 }  // namespace
 
 SubcommandRun pathCommand(CLI::App& command) {
   auto options = std::make_shared<PathOptions>();
   CLI::App* path = &command;
-  path->add_option("file", options->file, "The path, a CSV file with a header")->required();
+  path->add_option("file", options->file,
+                   "The path, a CSV file with a header: t and the pose's coordinates (t,theta1,"
+                   "theta2,theta3 as --convention names them; for a design of another family "
+                   "its own, t,x,y,phi or t,x,y,z,theta1,theta2,theta3), or t,L1,L2,L3")
+      ->required();
   path->add_option("--convention", options->convention,
                    "The coordinates of the path and of the output (default xyz; as for pose)");
   path->add_option("--manipulator", options->manipulatorFile,
-                   "Manipulator TOML file (base, platform; mm); default: the paper's geometry");
+                   "Manipulator TOML file (its mechanism family and geometry, mm); default: the "
+                   "paper's geometry");
   path->add_option("--margin", options->margin,
                    "Clearance (degrees) below which the path counts as a near miss (default 1)");
   path->add_option("--mode", options->mode,
@@ -163,6 +210,33 @@ int runPath(const PathOptions& options, std::ostream& out) {
     if (k < 1 || k > 8 || k != std::floor(k))
       throw InputError("--mode '" + *options.mode + "': must be a whole number from 1 to 8");
     mode = static_cast<int>(k) - 1;
+  }
+  if (options.manipulatorFile) {
+    const DesignFile design = loadDesignFile(*options.manipulatorFile);
+    if (!design.paper) {
+      const Mechanism& m = *design.mechanism;
+      const std::string family(m.family());
+      if (!m.capabilities().paths)
+        throw InputError("path: the family " + family + " has no paths yet");
+      if (options.mode || options.margin != PathOptions{}.margin)
+        throw InputError(std::string(options.mode ? "--mode" : "--margin") + ": a path of a " +
+                         family +
+                         " design is checked for its crossings of the loci only (no clearance "
+                         "along it, no assembly mode to follow)");
+      const PosePathFile path = readPosePathCsv(options.file, m, convention);
+      if (path.columns == PathColumns::Lengths)
+        throw InputError(options.file +
+                         ": a path of lengths is followed for the paper's family only; give the "
+                         "pose's coordinates (" +
+                         [&] {
+                           std::string header = "t";
+                           for (const Quantity& q : m.coordinates(convention))
+                             header += "," + q.name;
+                           return header;
+                         }() +
+                         ")");
+      return reportPoses(path, options.file, convention, m, options.json, out);
+    }
   }
   const Manipulator manipulator = manipulatorArgument(options.manipulatorFile);
   const PathFile path = readPathCsv(options.file, convention);

@@ -25,14 +25,6 @@
 namespace loci {
 namespace {
 
-/// {name: value} of the pose's coordinates, in the mechanism's order.
-nlohmann::json coordinatesJson(const std::vector<Quantity>& names, const PoseVector& values) {
-  nlohmann::json object = nlohmann::json::object();
-  for (std::size_t j = 0; j < names.size(); ++j)
-    object[names[j].name] = values[static_cast<Eigen::Index>(j)];
-  return object;
-}
-
 nlohmann::json poseJson(const PoseAnalysis& p, const Parametrisation& convention,
                         const Manipulator& m) {
   std::vector<Quantity> names;
@@ -128,13 +120,7 @@ void printMatrix(std::ostream& out, const char* name, const SquareMatrix& m) {
 
 void printMechanismPose(std::ostream& out, const MechanismPoseAnalysis& a, const Mechanism& m,
                         const Parametrisation& convention) {
-  const std::vector<Quantity> names = m.coordinates(convention);
-  std::string pose;
-  for (std::size_t j = 0; j < names.size(); ++j)
-    pose += (j == 0 ? "" : ", ") + names[j].label + " = " +
-            fixed(a.coordinates[static_cast<Eigen::Index>(j)], 6) +
-            (names[j].unit == Unit::Degree ? "°" : " mm");
-  out << "pose          " << pose << "\n";
+  out << "pose          " << poseCoordinatesText(m.coordinates(convention), a.coordinates) << "\n";
   out << "mechanism     " << m.family();
   if (m.positionColumns() == 3)
     out << ", convention " << convention.name << ": " << convention.formula;
@@ -156,22 +142,6 @@ void printMechanismPose(std::ostream& out, const MechanismPoseAnalysis& a, const
       << (a.representationSingular ? "; the angles are singular here (det E = 0)" : "") << "\n";
   printMatrix(out, "C       ", a.kinematics.c);
   printMatrix(out, "D_ω     ", a.kinematics.dOmega);
-}
-
-/// The pose's coordinates typed on the command line, as many as the mechanism has.
-PoseVector mechanismCoordinates(const std::vector<std::string>& typed, const Mechanism& m,
-                                const Parametrisation& convention) {
-  const std::vector<Quantity> names = m.coordinates(convention);
-  std::string list;
-  for (const Quantity& q : names) list += (list.empty() ? "" : " ") + q.name;
-  if (typed.size() != names.size())
-    throw InputError("pose: a " + std::string(m.family()) + " design takes " +
-                     std::to_string(names.size()) + " coordinates, " + list +
-                     " (mm and degrees), got " + std::to_string(typed.size()));
-  PoseVector q(static_cast<Eigen::Index>(names.size()));
-  for (std::size_t j = 0; j < names.size(); ++j)
-    q[static_cast<Eigen::Index>(j)] = parseFiniteNumber(typed[j], names[j].name);
-  return q;
 }
 
 }  // namespace
@@ -249,7 +219,8 @@ void runPose(const PoseOptions& options, std::ostream& out) {
                              tolerance, out);
         return;
       }
-      const PoseVector q = mechanismCoordinates(options.angles, *design.mechanism, convention);
+      const PoseVector q =
+          mechanismCoordinatesArgument(options.angles, *design.mechanism, convention, "pose");
       const MechanismPoseAnalysis a =
           analyseMechanismPose(*design.mechanism, convention, q, tolerance);
       if (options.json)

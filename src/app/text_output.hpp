@@ -13,6 +13,7 @@
 
 #include "io/text_lines.hpp"
 #include "kinematics/clearance.hpp"
+#include "kinematics/mechanism.hpp"
 #include "kinematics/parametrisation.hpp"
 #include "kinematics/rotation.hpp"
 
@@ -59,6 +60,18 @@ inline std::string rotationCoordinatesText(const Parametrisation& c, const Vec3&
 }
 
 /// "(0.123456789, …)": the rotation's unit quaternion (w, x, y, z), w ≥ 0.
+/// "x = 10.000000 mm, y = …, θ_{1} = 5.000000°": a pose's coordinates with their labels and
+/// units, in the mechanism's order.
+inline std::string poseCoordinatesText(const std::vector<Quantity>& names,
+                                       const PoseVector& values) {
+  std::string text;
+  for (std::size_t j = 0; j < names.size(); ++j)
+    text += (j == 0 ? "" : ", ") + names[j].label + " = " +
+            fixed(values[static_cast<Eigen::Index>(j)], 6) +
+            (names[j].unit == Unit::Degree ? "°" : " mm");
+  return text;
+}
+
 inline std::string quaternionText(const Mat3& rotation) {
   const Eigen::Quaterniond q = unitQuaternion(rotation);
   return "(" + fixed(q.w(), 9) + ", " + fixed(q.x(), 9) + ", " + fixed(q.y(), 9) + ", " +

@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "kinematics/mechanism.hpp"
+#include "kinematics/mechanism_path.hpp"
 #include "kinematics/parametrisation.hpp"
 #include "kinematics/path.hpp"
 
@@ -41,6 +43,24 @@ PathFile parsePathCsv(std::istream& in, const std::string& name, const Parametri
 /// share these names) when some parametrisation has them, from the table of parametrisations;
 /// "" otherwise.
 std::string conventionLookalike(const std::vector<std::string_view>& names);
+
+/// A path of a design of any family: rows (t, coordinates) in the mechanism's coordinates, or
+/// (t, L1 … Ln).
+struct PosePathFile {
+  PathColumns columns;
+  std::vector<PoseRow> rows;
+};
+
+/// Reads a path of a design of `m`'s family, as parsePathCsv: the header `t` and the
+/// mechanism's coordinates' names (`t,x,y,z,theta1,theta2,theta3` for a hexapod in xyz,
+/// `t,x,y,phi` for a planar 3-RPR), positions within ±1e9 mm and angles within ±kMaxPathAngle;
+/// or `t,L1,…,Ln`.
+PosePathFile parsePosePathCsv(std::istream& in, const std::string& name, const Mechanism& m,
+                              const Parametrisation& c);
+
+/// parsePosePathCsv of a file; InputError when it cannot be read.
+PosePathFile readPosePathCsv(const std::filesystem::path& file, const Mechanism& m,
+                             const Parametrisation& c);
 
 /// parsePathCsv of a file; InputError when it cannot be read.
 PathFile readPathCsv(const std::filesystem::path& file, const Parametrisation& c);

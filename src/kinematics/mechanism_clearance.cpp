@@ -265,6 +265,7 @@ class NearestZero {
     VecD<D> nearest = VecD<D>::Zero();
     double distance = 0;
     double lowerBound = 0;  ///< no zero is nearer (the work limit may leave it below distance)
+    bool stopped = false;   ///< by the work limit
     long cellsVisited = 0;
   };
 
@@ -279,6 +280,7 @@ class NearestZero {
       const Cell cell = cells.top();
       if (cell.distance >= bestDistance - tolerance_) break;
       if (result.cellsVisited >= workLimit) {
+        result.stopped = true;
         result.lowerBound = cell.distance;
         result.distance = bestDistance;
         return result;
@@ -460,20 +462,24 @@ PoseClearance orientationClearance(const Mechanism& m, const Parametrisation& p,
   const auto found = NearestZero<D, OrientationField<D>>(field, tolerance).search(kPi, kWorkLimit);
   PoseClearance c;
   c.cellsVisited = found.cellsVisited;
-  c.tolerance = tolerance;
   c.nearest = coordinates;
   if (!found.found) {
-    const bool exhausted = found.lowerBound >= kPi || found.cellsVisited < kWorkLimit;
+    const bool exhausted = !found.stopped;
     c.outcome = exhausted ? PoseClearance::Outcome::NoneExists : PoseClearance::Outcome::NoneWithin;
     c.distance = c.lowerBound = c.searched = exhausted ? kPi : found.lowerBound;
     return c;
   }
   c.distance = found.distance;
   c.lowerBound = found.lowerBound;
+  c.settled = !found.stopped;
   const int first = m.positionColumns();
   if constexpr (D == 3) {
+    // The parametrisation's angles, each by whole turns within half of one of the pose's.
     const Vec3 angles = p.coordinatesInRangeDeg(turnOf<D>(found.nearest) * pose.rotation);
-    for (int j = 0; j < 3; ++j) c.nearest[first + j] = angles[j];
+    for (int j = 0; j < 3; ++j) {
+      const double given = coordinates[first + j];
+      c.nearest[first + j] = angles[j] + 360 * std::round((given - angles[j]) / 360);
+    }
   } else {
     c.nearest[first] += degrees(found.nearest[0]);
   }
@@ -486,14 +492,13 @@ PoseClearance positionClearance(const Mechanism& m, const PoseVector& coordinate
   const double length = m.characteristicLength();
   const PositionField<D> field(m, pose, length);
   PoseClearance c;
-  c.tolerance = tolerance * length;
   c.nearest = coordinates;
   if (!(field.scale() > 0)) return c;  // singular at every position about the pose
   const auto found =
       NearestZero<D, PositionField<D>>(field, tolerance).search(kPositionReach, kWorkLimit);
   c.cellsVisited = found.cellsVisited;
   if (!found.found) {
-    const bool exhausted = found.cellsVisited < kWorkLimit;
+    const bool exhausted = !found.stopped;
     c.outcome = exhausted && field.provedNoneBeyond(kPositionReach)
                     ? PoseClearance::Outcome::NoneExists
                     : PoseClearance::Outcome::NoneWithin;
@@ -503,6 +508,7 @@ PoseClearance positionClearance(const Mechanism& m, const PoseVector& coordinate
   }
   c.distance = found.distance * length;
   c.lowerBound = found.lowerBound * length;
+  c.settled = !found.stopped;
   for (int j = 0; j < D; ++j) c.nearest[j] += length * found.nearest[j];
   return c;
 }

@@ -36,15 +36,12 @@ struct PoseClearance {
   };
   /// Whether the search settled the distance: lowerBound is within the tolerance of it. A
   /// search stops after a work limit of cells (a few seconds); then the nearest cell it left
-  /// is the lower bound, and the gap is the undecided part.
-  bool settled() const {
-    return outcome != Outcome::Found || distance - lowerBound <= tolerance * (1 + 1e-12);
-  }
+  /// is the lower bound, the gap is the undecided part, and settled is false.
+  bool settled = true;
   Outcome outcome = Outcome::Found;
   double distance = 0;    ///< mm (positions) or radians (orientations)
   double lowerBound = 0;  ///< no singular pose of the subspace is nearer
   double searched = 0;    ///< NoneWithin: the radius searched (mm or radians)
-  double tolerance = 0;   ///< the certified gap asked for (mm or radians)
   PoseVector nearest;     ///< the nearest singular pose's coordinates (mm, degrees)
   long cellsVisited = 0;  ///< the search's work, for benchmarks and tests
 };

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "io/manipulator_file.hpp"
 #include "kinematics/jacobians.hpp"
 #include "kinematics/parametrisation.hpp"
 #include "kinematics/singularity.hpp"
@@ -90,6 +91,62 @@ TEST(ClearanceCli, TheHumanOutputSaysTheClearanceAndTheNearestPose) {
   EXPECT_NE(r.out.find("nearest       (θ₁, θ₂, θ₃) = (32.4000"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("certified     no orientation nearer than 7.28675"), std::string::npos)
       << r.out;
+}
+
+// Issue 22: the other families, within the positions and within the orientations. The nearest
+// pose is singular by the library's normalised determinant (the design read by the library
+// from the same file) and at the distance given; the hexapod's search within its orientations
+// stops at its work limit and says so.
+TEST(ClearanceCli, TheOtherFamiliesClearancesAreWithinTheirPositionsOrOrientations) {
+  const std::string data = LOCI_TEST_DATA "/manipulators/";
+  struct Case {
+    std::vector<std::string> args;
+    std::string file, key;
+  };
+  for (const Case& c : std::vector<Case>{
+           {{"5", "5", "30", "--within", "position"}, "merlet-3rpr.toml", "clearance_mm"},
+           {{"5", "5", "30", "--within", "orientation"}, "merlet-3rpr.toml", "clearance_deg"},
+           {{"10", "-20", "420", "5", "-8", "12", "--within", "position"},
+            "hexapod-general.toml",
+            "clearance_mm"}}) {
+    std::vector<std::string> args{"clearance"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    args.insert(args.end(), {"--manipulator", data + c.file, "--json"});
+    const test::RunResult r = runLoci(args);
+    ASSERT_EQ(r.exitStatus, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    const DesignFile design = loadDesignFile(data + c.file);
+    const Mechanism& m = *design.mechanism;
+    const std::vector<Quantity> names = m.coordinates(*findParametrisation("xyz"));
+    PoseVector pose(m.dof()), nearest(m.dof());
+    for (int k = 0; k < m.dof(); ++k) {
+      pose[k] = j["coordinates"][names[k].name].get<double>();
+      nearest[k] = j["nearest"]["coordinates"][names[k].name].get<double>();
+    }
+    const Parametrisation& xyz = *findParametrisation("xyz");
+    EXPECT_LE(std::abs(m.normalisedDetDOmega(m.poseOf(xyz, nearest).pose)), 1e-9) << c.file;
+    const double distance = j[c.key].get<double>();
+    const int p = m.positionColumns();
+    const double measured = c.key == "clearance_mm" ? (nearest - pose).head(p).norm()
+                                                    : (nearest - pose).tail(m.dof() - p).norm();
+    EXPECT_NEAR(measured, distance, 1e-9 * distance) << c.file;
+    EXPECT_TRUE(j["settled"].get<bool>());
+    EXPECT_TRUE(j["statement"].is_null());
+    EXPECT_GE(j[c.key == "clearance_mm" ? "lower_bound_mm" : "lower_bound_deg"].get<double>(),
+              distance - 1e-6);
+  }
+  const test::RunResult hexapod =
+      runLoci({"clearance", "10", "-20", "420", "5", "-8", "12", "--within", "orientation",
+               "--manipulator", data + "hexapod-general.toml"});
+  ASSERT_EQ(hexapod.exitStatus, 0) << hexapod.err;
+  EXPECT_NE(hexapod.out.find("within        the orientations at this position\n"),
+            std::string::npos)
+      << hexapod.out;
+  EXPECT_NE(hexapod.out.find("certified     the search stopped at its work limit: no orientation "
+                             "nearer than 5.17"),
+            std::string::npos)
+      << hexapod.out;
+  EXPECT_NE(hexapod.out.find("clearance     5.340825"), std::string::npos) << hexapod.out;
 }
 
 }  // namespace

@@ -117,5 +117,25 @@ TEST(PathCli, AnEndlessFileIsRefusedAfterAMillionRows) {
   EXPECT_LT(rows.load(), 1'200'000);  // it stopped reading there
 }
 
+// Issue 22: a hexapod's path of coordinates (t,x,y,z,theta1,theta2,theta3): the turn there and
+// back crosses det D_ω = 0 at times symmetric about t = 1, and the move through the nearest
+// singular position (loci clearance --within position) crosses it once more, near t = 2.5.
+TEST(PathCli, AHexapodsPathOfCoordinatesCrossesWhereItsDeterminantChangesSign) {
+  const test::RunResult r =
+      runLoci({"path", kPaths + "hexapod-crossing.csv", "--manipulator",
+               LOCI_TEST_DATA "/manipulators/hexapod-general.toml", "--json"});
+  EXPECT_EQ(r.exitStatus, 1) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["mechanism"], "gough-stewart");
+  ASSERT_EQ(j["crossings"].size(), 5u) << r.out;
+  const auto t = [&](int k) { return j["crossings"][k]["t"].get<double>(); };
+  EXPECT_NEAR(t(0) + t(3), 2, 2e-9);
+  EXPECT_NEAR(t(1) + t(2), 2, 2e-9);
+  EXPECT_NEAR(t(4), 2.5, 0.01);
+  for (int k = 0; k < 5; ++k) EXPECT_FALSE(j["crossings"][k]["touch"].get<bool>());
+  EXPECT_EQ(j["crossings"][4]["coordinates"]["theta3"].get<double>(), 12.0);
+  EXPECT_FALSE(j["clear"].get<bool>());
+}
+
 }  // namespace
 }  // namespace loci

@@ -235,11 +235,14 @@ TEST(PoseCli, ADesignOfAnotherFamilySaysHowManyCoordinatesItTakes) {
   EXPECT_EQ(r.err,
             "loci: pose: a gough-stewart design takes 6 coordinates, x y z theta1 theta2 theta3 "
             "(mm and degrees), got 3\n");
-  // The commands that take the paper's family only name the family they were given.
+  // loci clearance of a pose of a position and an orientation asks which.
   const test::RunResult clearance =
       runLoci({"clearance", "5", "5", "0", "--manipulator", kData + "merlet-3rpr.toml"});
   EXPECT_EQ(clearance.exitStatus, 2);
-  EXPECT_NE(clearance.err.find("mechanism = \"planar-3rpr\""), std::string::npos) << clearance.err;
+  EXPECT_NE(clearance.err.find("a planar-3rpr pose has a position and an orientation: say "
+                               "--within position"),
+            std::string::npos)
+      << clearance.err;
 }
 
 // `loci fk` of Merlet's 3-RPR: exactly its two real modes (the ALIAS manual), in x, y, φ; of a

@@ -35,9 +35,10 @@ inline constexpr SceneKey kMarkLabelsKey{
     "and in the key; without it the marks are numbered 1, 2, …"};
 inline constexpr SceneKey kPathKey{
     "panels", "path", KeyType::PathFile, "(none)",
-    "Contour and isosurface panels: a path to draw, a CSV file `t,theta1,theta2,theta3` (the "
-    "scene's coordinates; as for `loci path`), relative to the scene file; its crossings of "
-    "det D_ω = 0 are marked. On a plane it must lie in the plane."};
+    "Contour and isosurface panels: a path to draw, a CSV file of t and the scene's coordinates "
+    "(`t,theta1,theta2,theta3`; another family's own, `t,x,y,phi`; as for `loci path`), "
+    "relative to the scene file; its crossings of det D_ω = 0 are marked. It must keep every "
+    "coordinate the domain holds fixed at its value (on a plane, lie in the plane)."};
 
 /// Checks `labels` against `marks`: one label each, none empty.
 void checkMarkLabels(const Panel& panel, const PanelProblem& problem);

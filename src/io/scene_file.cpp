@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <functional>
 #include <optional>
+#include <span>
 
 #include "figure/layout.hpp"
 #include "figure/markup.hpp"
@@ -659,15 +660,23 @@ PanelValue panelValue(const toml::node& n, KeyType type) {
 }
 
 /// A path file named by a panel's key, read with the scene's convention, relative to the scene
-/// file, and kept as its rows (t, q1, q2, q3, flat) and, for the figure's provenance, as the
-/// file and its SHA-256 in scene.pathFiles; false (reported) when it cannot be.
+/// file, and kept as its rows (t and the scene's coordinates, flat) and, for the figure's
+/// provenance, as the file and its SHA-256 in scene.pathFiles; false (reported) when it cannot be.
 bool readPathOption(const toml::node& n, const std::string& path, Scene& scene, Panel& panel,
                     TomlDiagnostics& d) {
   const std::string name = n.value<std::string>().value_or("");
   const std::filesystem::path file =
       std::filesystem::path(scene.file).parent_path() / std::filesystem::path(name);
   try {
-    const PathFile loaded = readPathCsv(file, *scene.parametrisation);
+    // Rows of t and the scene's coordinates, flat.
+    PosePathFile loaded;
+    if (scene.paperFamily()) {
+      const PathFile paper = readPathCsv(file, *scene.parametrisation);
+      loaded.columns = paper.columns;
+      for (const PathRow& row : paper.rows) loaded.rows.push_back({row.t, row.values});
+    } else {
+      loaded = readPosePathCsv(file, *scene.mechanism, *scene.parametrisation);
+    }
     if (loaded.columns == PathColumns::Lengths) {
       d.error(n.source(), path + ": " + file.string() +
                               " is a path of lengths; a figure draws a path of coordinates "
@@ -677,8 +686,11 @@ bool readPathOption(const toml::node& n, const std::string& path, Scene& scene, 
     PanelValue v;
     v.at = positionOf(n.source());
     std::vector<double> rows;
-    for (const PathRow& row : loaded.rows)
-      rows.insert(rows.end(), {row.t, row.values[0], row.values[1], row.values[2]});
+    for (const PoseRow& row : loaded.rows) {
+      rows.push_back(row.t);
+      rows.insert(rows.end(), row.coordinates.data(),
+                  row.coordinates.data() + row.coordinates.size());
+    }
     v.value = rows;
     panel.options.emplace(path.substr(path.rfind('.') + 1), v);
     scene.pathFiles.push_back({path, file.string(), sha256OfFile(file)});
@@ -696,24 +708,26 @@ void checkPointsInDomain(const toml::table& t, const std::string& path, const Sc
                          const Panel& panel, TomlDiagnostics& d) {
   std::vector<std::string> names;
   for (const Quantity& q : scene.coordinates()) names.push_back(q.name);
-  if (names.size() != 3) return;  // readPanel refuses marks and paths of other sizes
+  const std::size_t count = names.size();
   for (const SceneKey& k : panel.declaration->keys) {
     if (k.type != KeyType::TripleList && k.type != KeyType::PathFile) continue;
+    if (k.type == KeyType::TripleList && count != 3) continue;  // refused by readPanel
     const auto it = panel.options.find(k.key);
     if (it == panel.options.end()) continue;
     const std::vector<double>& flat = std::get<std::vector<double>>(it->second.value);
-    const std::size_t stride = k.type == KeyType::PathFile ? 4 : 3;
-    const std::size_t offset = stride - 3;
+    const std::size_t stride = k.type == KeyType::PathFile ? 1 + count : count;
+    const std::size_t offset = stride - count;
     const toml::node* n = t.get(k.key);
     for (std::size_t at = 0; at + stride <= flat.size(); at += stride) {
-      const Vec3 q(flat[at + offset], flat[at + offset + 1], flat[at + offset + 2]);
+      const std::span<const double> q(&flat[at + offset], count);
       const std::string which =
           path + "." + std::string(k.key) +
           (k.type == KeyType::PathFile
                ? " (row " + std::to_string(at / stride + 1) + ", t = " + shortNumber(flat[at]) + ")"
                : "[" + std::to_string(at / stride) + "]");
-      const std::string pose =
-          "(" + shortNumber(q[0]) + ", " + shortNumber(q[1]) + ", " + shortNumber(q[2]) + ")";
+      std::string pose = "(";
+      for (std::size_t j = 0; j < count; ++j) pose += (j ? ", " : "") + shortNumber(q[j]);
+      pose += ")";
       std::string problem;
       const auto outside = [&](int axis, const std::array<double, 2>& range) {
         const double slack = 1e-9 * (1 + std::abs(range[1] - range[0]));
@@ -721,23 +735,34 @@ void checkPointsInDomain(const toml::table& t, const std::string& path, const Sc
           problem = names[axis] + " = " + shortNumber(q[axis]) + " is outside the range " +
                     shortNumber(range[0]) + " to " + shortNumber(range[1]);
       };
+      // Every coordinate the domain holds fixed at its value.
+      const auto offTheSlice = [&](const auto& free, const std::array<double, kMaxDof>& values,
+                                   const char* what) {
+        for (std::size_t j = 0; j < count && problem.empty(); ++j) {
+          if (std::find(free.begin(), free.end(), static_cast<int>(j)) != free.end()) continue;
+          if (std::abs(q[j] - values[j]) > 1e-9 * (1 + std::abs(values[j])))
+            problem = names[j] + " = " + shortNumber(q[j]) + ", not the " + what + "'s " +
+                      shortNumber(values[j]) +
+                      (k.type == KeyType::PathFile
+                           ? std::string(": a path drawn on a ") + what + " must lie in it" +
+                                 (std::string(what) == "plane" ? " (draw it on a volume)" : "")
+                           : std::string(": a mark must lie in the ") + what);
+        }
+      };
       if (const Plane* p = std::get_if<Plane>(&scene.domain)) {
-        if (std::abs(q[p->fixedAxis()] - p->fixedValue()) > 1e-9 * (1 + std::abs(p->fixedValue())))
-          problem = names[p->fixedAxis()] + " = " + shortNumber(q[p->fixedAxis()]) +
-                    ", not the plane's " + shortNumber(p->fixedValue()) +
-                    (k.type == KeyType::PathFile ? ": a path drawn on a plane must lie in it "
-                                                   "(draw it on a volume)"
-                                                 : ": a mark must lie in the plane");
-        else
-          outside(p->uAxis(), p->uRange), outside(p->vAxis(), p->vRange);
-        if (problem.empty() &&
+        offTheSlice(p->axes, p->at, "plane");
+        if (problem.empty()) outside(p->uAxis(), p->uRange), outside(p->vAxis(), p->vRange);
+        if (problem.empty() && count == 3 &&
             !p->contains(q[p->uAxis()] * (1 - 1e-12), q[p->vAxis()] * (1 - 1e-12)))
-          problem = "|r| = " + shortNumber(q.norm()) + "° is outside the ball of radius " +
+          problem = "|r| = " + shortNumber(Vec3(q[0], q[1], q[2]).norm()) +
+                    "° is outside the ball of radius " +
                     shortNumber(std::hypot(p->discRadiusDeg, p->fixedValue())) + "°";
       } else if (const Volume* v = std::get_if<Volume>(&scene.domain)) {
+        offTheSlice(v->axes, v->at, "volume");
         for (int k = 0; k < 3 && problem.empty(); ++k) outside(v->axes[k], v->ranges[k]);
-        if (problem.empty() && v->ballRadiusDeg > 0 && q.norm() > v->ballRadiusDeg * (1 + 1e-12))
-          problem = "|r| = " + shortNumber(q.norm()) + "° is outside the ball of radius " +
+        const double norm = count == 3 ? Vec3(q[0], q[1], q[2]).norm() : 0;
+        if (problem.empty() && v->ballRadiusDeg > 0 && norm > v->ballRadiusDeg * (1 + 1e-12))
+          problem = "|r| = " + shortNumber(norm) + "° is outside the ball of radius " +
                     shortNumber(v->ballRadiusDeg) + "°";
       }
       if (!problem.empty()) {
@@ -814,8 +839,8 @@ void readPanel(const toml::table& t, const std::string& path, Scene& scene, Pane
     }
   if (!fieldsRead || !optionsRead) return;  // already reported
   if (!scene.paperFamily()) {
-    // What figures of the other families draw so far: the fields, levels and marks at poses of
-    // three coordinates; the rest is the paper's family's alone.
+    // What figures of the other families draw so far: the fields, levels, paths and marks at
+    // poses of three coordinates; the rest is the paper's family's alone.
     const std::string family(scene.mechanism->family());
     const auto refuse = [&](std::string_view key, const std::string& why) {
       const toml::node* n = t.get(key);
@@ -823,11 +848,7 @@ void readPanel(const toml::table& t, const std::string& path, Scene& scene, Pane
     };
     for (const SceneKey& k : panel.declaration->keys) {
       if (!panel.options.contains(k.key)) continue;
-      if (k.type == KeyType::PathFile)
-        refuse(k.key, "a figure of a " + family +
-                          " design draws no path yet (the paper's "
-                          "family's do)");
-      else if (k.type == KeyType::TripleList && scene.coordinates().size() != 3)
+      if (k.type == KeyType::TripleList && scene.coordinates().size() != 3)
         refuse(k.key, "marks are poses of three coordinates; a " + family + " pose has " +
                           std::to_string(scene.coordinates().size()));
     }

@@ -337,9 +337,10 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   };
   std::vector<Disc> discs;
   for (const Vec2& uv : meet) discs.push_back({uv, 1.4 * meetRadius});
-  for (const PathCrossing& x : overlays.crossings)
-    discs.push_back({Vec2(x.anglesDeg[p.uAxis()], x.anglesDeg[p.vAxis()]), 1.4 * overlayRadius});
-  for (const Vec3& q : overlays.marks)
+  for (const PoseCrossing& x : overlays.crossings)
+    discs.push_back(
+        {Vec2(x.coordinates[p.uAxis()], x.coordinates[p.vAxis()]), 1.4 * overlayRadius});
+  for (const PoseVector& q : overlays.marks)
     discs.push_back({Vec2(q[p.uAxis()], q[p.vAxis()]), 1.3 * overlayRadius});
 
   // The edge of the rotation vector's disc, where it runs inside the box: pieces of the circle
@@ -500,8 +501,8 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     }
     // Drawn over the curves, and ink all the same: the path and the disc's circle.
     std::vector<Vec2> pathPixels;
-    for (const PathRow& row : overlays.path)
-      pathPixels.push_back(toPixels(row.values[p.uAxis()], row.values[p.vAxis()]));
+    for (const PoseRow& row : overlays.path)
+      pathPixels.push_back(toPixels(row.coordinates[p.uAxis()], row.coordinates[p.vAxis()]));
     ink->addPolyline(pathPixels, 0.65 * style.line(), kOverlayInk);
     for (const std::vector<Vec2>& piece : circle) {
       std::vector<Vec2> pixels;
@@ -615,21 +616,21 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   if (!overlays.path.empty()) {
     Lines line;
     for (std::size_t n = 0; n + 1 < overlays.path.size(); ++n) {
-      const Vec3& a = overlays.path[n].values;
-      const Vec3& b = overlays.path[n + 1].values;
+      const PoseVector& a = overlays.path[n].coordinates;
+      const PoseVector& b = overlays.path[n + 1].coordinates;
       line.add(at(a[p.uAxis()], a[p.vAxis()]) + Vec3(0, 0, 0.3),
                at(b[p.uAxis()], b[p.vAxis()]) + Vec3(0, 0, 0.3));
     }
     r->AddActor(line.actor(kBlack, 1.3 * style.line()));
     std::vector<Vec3> centres;
-    for (const PathCrossing& x : overlays.crossings)
-      centres.push_back(at(x.anglesDeg[p.uAxis()], x.anglesDeg[p.vAxis()]));
+    for (const PoseCrossing& x : overlays.crossings)
+      centres.push_back(at(x.coordinates[p.uAxis()], x.coordinates[p.vAxis()]));
     r->AddActor(discsActor(centres, 1.4 * overlayRadius * k, 1.4 * overlayRadius * k, kWhite, 0.4));
     r->AddActor(discsActor(centres, overlayRadius * k, overlayRadius * k, kBlack, 0.5));
   }
   {
     std::vector<Vec3> marks;
-    for (const Vec3& q : overlays.marks) marks.push_back(at(q[p.uAxis()], q[p.vAxis()]));
+    for (const PoseVector& q : overlays.marks) marks.push_back(at(q[p.uAxis()], q[p.vAxis()]));
     r->AddActor(discsActor(marks, 1.3 * overlayRadius * k, 1.3 * overlayRadius * k, kBlack, 0.6));
     r->AddActor(discsActor(marks, 0.7 * overlayRadius * k, 0.7 * overlayRadius * k, kWhite, 0.7));
   }
@@ -652,7 +653,7 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   for (std::size_t n = 0; n < meet.size(); ++n)
     if (modeNumbers[n] > 0) besideDisc(std::to_string(modeNumbers[n]), meet[n], 1.4 * meetRadius);
   for (std::size_t n = 0; n < overlays.marks.size(); ++n) {
-    const Vec3& q = overlays.marks[n];
+    const PoseVector& q = overlays.marks[n];
     besideDisc(n < markLabels.size() ? markLabels[n] : std::to_string(n + 1),
                Vec2(q[p.uAxis()], q[p.vAxis()]), 1.3 * overlayRadius);
   }

@@ -367,24 +367,24 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
   vtkRenderer* over = overlays.path.empty() && overlays.marks.empty() ? r : canvas.addOverlay(r);
   const Parametrisation& c = *scene.parametrisation;
   const std::array<int, 3>& axes = fig.volume().volume.axes;  // a pose's free coordinates
-  const auto placed = [&](const Vec3& q) {
-    return box.world(lengths
-                         ? actuatorLengths(scene.manipulator, c.orientation(radians(q)).rotation)
-                         : Vec3(q[axes[0]], q[axes[1]], q[axes[2]]));
+  const auto placed = [&](const PoseVector& q) {
+    return box.world(lengths ? actuatorLengths(scene.manipulator,
+                                               c.orientation(radians(Vec3(q.head<3>()))).rotation)
+                             : Vec3(q[axes[0]], q[axes[1]], q[axes[2]]));
   };
   if (!overlays.path.empty()) {
     Lines line;
     const int pieces = lengths ? 16 : 1;  // a straight stretch of coordinates bends in lengths
     for (std::size_t n = 0; n + 1 < overlays.path.size(); ++n)
       for (int k = 0; k < pieces; ++k) {
-        const Vec3& a = overlays.path[n].values;
-        const Vec3 step = (overlays.path[n + 1].values - a) / pieces;
+        const PoseVector& a = overlays.path[n].coordinates;
+        const PoseVector step = (overlays.path[n + 1].coordinates - a) / pieces;
         line.add(placed(a + k * step), placed(a + (k + 1) * step));
       }
     over->AddActor(line.actor(kBlack, 1.5 * style.line()));
   }
-  const auto balls = [&](const std::vector<Vec3>& at, const double colour[3]) {
-    for (const Vec3& q : at) {
+  const auto balls = [&](const std::vector<PoseVector>& at, const double colour[3]) {
+    for (const PoseVector& q : at) {
       vtkNew<vtkSphereSource> ball;
       ball->SetCenter(placed(q).data());
       ball->SetRadius(5 * worldPerPixel * style.scale);
@@ -398,8 +398,8 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
       over->AddActor(actor);
     }
   };
-  std::vector<Vec3> crossings;
-  for (const PathCrossing& x : overlays.crossings) crossings.push_back(x.anglesDeg);
+  std::vector<PoseVector> crossings;
+  for (const PoseCrossing& x : overlays.crossings) crossings.push_back(x.coordinates);
   balls(crossings, kBlack);
   balls(overlays.marks, kGreen);
   // Each mark's number (or label) beside its ball, over the surface.

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "figure/ticks.hpp"
+#include "kinematics/path.hpp"
 
 namespace loci {
 
@@ -11,24 +12,34 @@ PanelOverlays panelOverlays(const Panel& panel, const Scene& scene) {
   PanelOverlays o;
   const std::vector<double> marks = panel.numbers(kMarksKey.key, {});
   for (std::size_t k = 0; k + 3 <= marks.size(); k += 3)
-    o.marks.emplace_back(marks[k], marks[k + 1], marks[k + 2]);
+    o.marks.push_back(Vec3(marks[k], marks[k + 1], marks[k + 2]));
+  // A path's rows: t and the scene's coordinates (scene_file.cpp, readPathOption).
+  const std::size_t n = scene.coordinates().size();
   const std::vector<double> path = panel.numbers(kPathKey.key, {});
-  for (std::size_t k = 0; k + 4 <= path.size(); k += 4)
-    o.path.push_back({path[k], Vec3(path[k + 1], path[k + 2], path[k + 3])});
-  if (o.path.size() >= 2)
-    o.crossings = pathCrossings(scene.manipulator, *scene.parametrisation, o.path);
+  for (std::size_t k = 0; k + 1 + n <= path.size(); k += 1 + n)
+    o.path.push_back(
+        {path[k], Eigen::Map<const PoseVector>(&path[k + 1], static_cast<Eigen::Index>(n))});
+  if (o.path.size() < 2) return o;
+  if (scene.paperFamily()) {
+    std::vector<PathRow> rows;
+    for (const PoseRow& r : o.path) rows.push_back({r.t, Vec3(r.coordinates.head<3>())});
+    for (const PathCrossing& x : pathCrossings(scene.manipulator, *scene.parametrisation, rows))
+      o.crossings.push_back({x.t, x.anglesDeg, x.touch});
+  } else {
+    o.crossings = poseCrossings(*scene.mechanism, *scene.parametrisation, o.path);
+  }
   return o;
 }
 
-std::string poseText(const Vec3& coordinates, const std::vector<Quantity>& quantities) {
+std::string poseText(const PoseVector& coordinates, const std::vector<Quantity>& quantities) {
   std::string text = "(";
-  for (int k = 0; k < 3; ++k)
+  for (Eigen::Index k = 0; k < coordinates.size(); ++k)
     text += (k ? ", " : "") + formatNumber(coordinates[k], "%.6g") +
             (quantities[k].unit == Unit::Degree ? "°" : " mm");
   return text + ")";
 }
 
-std::string crossingTimes(const std::vector<PathCrossing>& crossings, std::size_t shown) {
+std::string crossingTimes(const std::vector<PoseCrossing>& crossings, std::size_t shown) {
   std::string text;
   for (std::size_t k = 0; k < crossings.size() && k < shown; ++k) {
     char t[32];

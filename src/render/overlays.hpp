@@ -12,23 +12,24 @@
 #include "figure/panel.hpp"
 #include "figure/panel_declarations.hpp"  // kMarksKey, kPathKey
 #include "figure/scene.hpp"
-#include "kinematics/path.hpp"
+#include "kinematics/mechanism_path.hpp"
 
 namespace loci {
 
+/// Poses in the scene's coordinates (mm and degrees, in the mechanism's order).
 struct PanelOverlays {
-  std::vector<Vec3> marks;              ///< degrees
-  std::vector<PathRow> path;            ///< empty: no path
-  std::vector<PathCrossing> crossings;  ///< of the path
+  std::vector<PoseVector> marks;
+  std::vector<PoseRow> path;            ///< empty: no path
+  std::vector<PoseCrossing> crossings;  ///< of the path
 };
 
 /// The panel's marks and path, and the path's crossings.
 PanelOverlays panelOverlays(const Panel& panel, const Scene& scene);
 
-/// A mark's three coordinates for a key, each in its unit: "(30°, 130°, 230°)", "(5 mm, 5 mm, 0°)".
-std::string poseText(const Vec3& coordinates, const std::vector<Quantity>& quantities);
+/// A mark's coordinates for a key, each in its unit: "(30°, 130°, 230°)", "(5 mm, 5 mm, 0°)".
+std::string poseText(const PoseVector& coordinates, const std::vector<Quantity>& quantities);
 
 /// "t = 0.5, 1.25" for a key: the crossings' times, at most `shown` of them.
-std::string crossingTimes(const std::vector<PathCrossing>& crossings, std::size_t shown = 4);
+std::string crossingTimes(const std::vector<PoseCrossing>& crossings, std::size_t shown = 4);
 
 }  // namespace loci

@@ -27,7 +27,7 @@ struct DrawingNotes {
   std::vector<const vtkRenderer*> scenes;  ///< in the order added; their overlays too
   std::map<const vtkProp*, vtkSmartPointer<vtkPolyData>> wholeCurves;
   std::map<const vtkProp*, std::string> roles;  ///< "curve", "frame"
-  SharedTicks ticks;  ///< the steps of axes over the same range, shared across panels
+  SharedTicks ticks;              ///< the steps of axes over the same range, shared across panels
   std::vector<std::string> said;  ///< what the panels' layouts say, for stderr: "panels[1]: …"
 };
 

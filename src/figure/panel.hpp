@@ -26,6 +26,7 @@ struct SourcePosition {
 struct PanelValue {
   std::variant<double, bool, std::string, std::vector<double>, std::vector<std::string>> value;
   SourcePosition at;
+  std::size_t rows = 0;  ///< a list of poses (KeyType::PoseList), kept flat: how many
 };
 
 struct Panel {

@@ -21,7 +21,8 @@ PanelDeclarations panelDeclarations() {
 void checkMarkLabels(const Panel& panel, const PanelProblem& problem) {
   const std::vector<std::string> labels = panel.texts(kMarkLabelsKey.key, {});
   if (labels.empty()) return;
-  const std::size_t marks = panel.numbers(kMarksKey.key, {}).size() / 3;
+  const auto given = panel.options.find(std::string(kMarksKey.key));
+  const std::size_t marks = given == panel.options.end() ? 0 : given->second.rows;
   if (labels.size() != marks)
     problem(kMarkLabelsKey.key, "one label for each mark: " + std::to_string(marks) +
                                     (marks == 1 ? " mark, " : " marks, ") +

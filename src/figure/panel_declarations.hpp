@@ -26,9 +26,10 @@ inline const std::vector<double> kContourDefaultLevels{0.0};
 /// Keys that contour and isosurface panels share: marks and a path drawn over the loci
 /// (render/overlays.hpp draws them; the scene reader checks that their poses lie in the domain).
 inline constexpr SceneKey kMarksKey{
-    "panels", "marks", KeyType::TripleList, "[]",
-    "Contour and isosurface panels: poses to mark, each [q1, q2, q3] in the mechanism's three "
-    "coordinates in their order (degrees; mm for positions), in the panel's plane (or volume)."};
+    "panels", "marks", KeyType::PoseList, "[]",
+    "Contour and isosurface panels: poses to mark, each the mechanism's coordinates in their "
+    "order ([q1, q2, q3] for the paper's family, [x, y, z, θ1, θ2, θ3] for a hexapod; degrees, "
+    "mm for positions), in the panel's plane (or volume)."};
 inline constexpr SceneKey kMarkLabelsKey{
     "panels", "labels", KeyType::StringList, "[]",
     "Contour and isosurface panels: a label for each of the `marks` (markup), drawn beside it "

@@ -25,8 +25,8 @@ std::string_view typeText(KeyType t) {
       return "[string, ...]";
     case KeyType::NumberList:
       return "[number, ...]";
-    case KeyType::TripleList:
-      return "[[number, number, number], ...]";
+    case KeyType::PoseList:
+      return "[[number, ...], ...] (a pose each)";
     case KeyType::PathFile:
       return "string (a CSV file)";
     case KeyType::Boolean:

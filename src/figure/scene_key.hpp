@@ -20,8 +20,8 @@ enum class KeyType {
   NumberOrTriple,  ///< one number for all three, or three
   StringList,
   NumberList,
-  TripleList,  ///< [[a, b, c], ...]: kept flat, three numbers a triple
-  PathFile,    ///< a path CSV file's name, relative to the scene file; kept as its rows, flat
+  PoseList,  ///< [[q1, q2, …], ...]: poses of the scene's coordinates, kept flat
+  PathFile,  ///< a path CSV file's name, relative to the scene file; kept as its rows, flat
   Boolean,
   Table,
   TableArray

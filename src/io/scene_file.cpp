@@ -163,8 +163,8 @@ bool hasType(const toml::node& n, KeyType t) {
       return allOf(isString, std::nullopt);
     case KeyType::NumberList:
       return allOf(isNumber, std::nullopt);
-    case KeyType::TripleList:
-      return allOf([&](const toml::node& e) { return hasType(e, KeyType::NumberTriple); },
+    case KeyType::PoseList:  // each pose's size is checked against the scene's coordinates
+      return allOf([&](const toml::node& e) { return hasType(e, KeyType::NumberList); },
                    std::nullopt);
     case KeyType::PathFile:
       return n.is_string();
@@ -644,10 +644,11 @@ PanelValue panelValue(const toml::node& n, KeyType type) {
       v.value = texts;
       break;
     }
-    case KeyType::TripleList: {
+    case KeyType::PoseList: {
       std::vector<double> numbers;
-      for (const toml::node& triple : *n.as_array())
-        for (const toml::node& e : *triple.as_array())
+      v.rows = n.as_array()->size();
+      for (const toml::node& pose : *n.as_array())
+        for (const toml::node& e : *pose.as_array())
           numbers.push_back(e.value<double>().value_or(0));
       v.value = numbers;
       break;
@@ -657,6 +658,28 @@ PanelValue panelValue(const toml::node& n, KeyType type) {
       break;
   }
   return v;
+}
+
+/// Whether every pose of a list of poses (`marks`) has as many coordinates as the scene's
+/// mechanism; each one that has not is reported, naming the coordinates.
+bool posesOfTheScene(const toml::node& n, const std::string& path, const Scene& scene,
+                     TomlDiagnostics& d) {
+  const std::vector<Quantity> names = scene.coordinates();
+  std::string list;
+  for (const Quantity& q : names) list += (list.empty() ? "" : " ") + q.name;
+  bool all = true;
+  std::size_t k = 0;
+  for (const toml::node& pose : *n.as_array()) {
+    const std::size_t size = pose.as_array()->size();
+    if (size != names.size()) {
+      d.error(pose.source(), path + "[" + std::to_string(k) + "]: a pose of " +
+                                 std::to_string(names.size()) + " coordinates (" + list +
+                                 "), got " + std::to_string(size));
+      all = false;
+    }
+    ++k;
+  }
+  return all;
 }
 
 /// A path file named by a panel's key, read with the scene's convention, relative to the scene
@@ -710,8 +733,7 @@ void checkPointsInDomain(const toml::table& t, const std::string& path, const Sc
   for (const Quantity& q : scene.coordinates()) names.push_back(q.name);
   const std::size_t count = names.size();
   for (const SceneKey& k : panel.declaration->keys) {
-    if (k.type != KeyType::TripleList && k.type != KeyType::PathFile) continue;
-    if (k.type == KeyType::TripleList && count != 3) continue;  // refused by readPanel
+    if (k.type != KeyType::PoseList && k.type != KeyType::PathFile) continue;
     const auto it = panel.options.find(k.key);
     if (it == panel.options.end()) continue;
     const std::vector<double>& flat = std::get<std::vector<double>>(it->second.value);
@@ -833,14 +855,17 @@ void readPanel(const toml::table& t, const std::string& path, Scene& scene, Pane
       } else if (k.type == KeyType::PathFile) {
         optionsRead =
             readPathOption(*n, path + "." + std::string(k.key), scene, panel, d) && optionsRead;
+      } else if (k.type == KeyType::PoseList &&
+                 !posesOfTheScene(*n, path + "." + std::string(k.key), scene, d)) {
+        optionsRead = false;
       } else {
         panel.options.emplace(std::string(k.key), panelValue(*n, k.type));
       }
     }
   if (!fieldsRead || !optionsRead) return;  // already reported
   if (!scene.paperFamily()) {
-    // What figures of the other families draw so far: the fields, levels, paths and marks at
-    // poses of three coordinates; the rest is the paper's family's alone.
+    // What figures of the other families draw so far: the fields, levels, paths and marks; the
+    // rest is the paper's family's alone.
     const std::string family(scene.mechanism->family());
     const auto refuse = [&](std::string_view key, const std::string& why) {
       const toml::node* n = t.get(key);
@@ -848,9 +873,6 @@ void readPanel(const toml::table& t, const std::string& path, Scene& scene, Pane
     };
     for (const SceneKey& k : panel.declaration->keys) {
       if (!panel.options.contains(k.key)) continue;
-      if (k.type == KeyType::TripleList && scene.coordinates().size() != 3)
-        refuse(k.key, "marks are poses of three coordinates; a " + family + " pose has " +
-                          std::to_string(scene.coordinates().size()));
     }
     if (panel.fields == std::vector<Field>{Field::L1, Field::L2, Field::L3})
       refuse("fields", "the three lengths' common points are found for the paper's family only");

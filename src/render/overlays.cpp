@@ -10,11 +10,11 @@ namespace loci {
 
 PanelOverlays panelOverlays(const Panel& panel, const Scene& scene) {
   PanelOverlays o;
-  const std::vector<double> marks = panel.numbers(kMarksKey.key, {});
-  for (std::size_t k = 0; k + 3 <= marks.size(); k += 3)
-    o.marks.push_back(Vec3(marks[k], marks[k + 1], marks[k + 2]));
-  // A path's rows: t and the scene's coordinates (scene_file.cpp, readPathOption).
+  // Marks and a path's rows (t first) of the scene's coordinates (scene_file.cpp).
   const std::size_t n = scene.coordinates().size();
+  const std::vector<double> marks = panel.numbers(kMarksKey.key, {});
+  for (std::size_t k = 0; k + n <= marks.size(); k += n)
+    o.marks.push_back(Eigen::Map<const PoseVector>(&marks[k], static_cast<Eigen::Index>(n)));
   const std::vector<double> path = panel.numbers(kPathKey.key, {});
   for (std::size_t k = 0; k + 1 + n <= path.size(); k += 1 + n)
     o.path.push_back(

@@ -564,9 +564,15 @@ fields = ["L4"]
                   "convention: rotvec (the ball |r| <= 180 degrees) is drawn for the paper's "
                   "family only, for now"))
       << e;
-  // Marks of three coordinates on a pose of six.
+  // Marks of three coordinates on a pose of six; one of six off the plane.
   e = freeFormError(withPlane("free = [\"x\", \"y\"]\n" + ranges + at) + "marks = [[0, 0, 0]]\n");
-  EXPECT_TRUE(has(e, "marks are poses of three coordinates; a gough-stewart pose has 6")) << e;
+  EXPECT_TRUE(has(e,
+                  "panels[0].marks[0]: a pose of 6 coordinates (x y z theta1 theta2 theta3), got "
+                  "3"))
+      << e;
+  e = freeFormError(withPlane("free = [\"x\", \"y\"]\n" + ranges + at) +
+                    "marks = [[0, 0, 500, 0, 0, 0]]\n");
+  EXPECT_TRUE(has(e, "panels[0].marks[0]: (0, 0, 500, 0, 0, 0): z = 500, not the plane's")) << e;
 }
 
 }  // namespace

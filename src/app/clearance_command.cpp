@@ -13,6 +13,7 @@
 #include "app/text_output.hpp"
 #include "io/input_error.hpp"
 #include "io/manipulator_file.hpp"
+#include "io/path_csv.hpp"
 #include "kinematics/clearance.hpp"
 #include "kinematics/jacobians.hpp"
 #include "kinematics/mechanism_clearance.hpp"
@@ -38,9 +39,16 @@ void runMechanismClearance(const ClearanceCommandOptions& options, const Mechani
     throw InputError("--within " + *options.within + ": a " + family + " pose has no " +
                      *options.within);
   const PoseVector q = mechanismCoordinatesArgument(options.angles, m, convention, "clearance");
+  // As a path's (io/path_csv.hpp): beyond these a determinant of the design's size overflows.
+  const std::vector<Quantity> names = m.coordinates(convention);
+  for (int j = 0; j < m.dof(); ++j) {
+    const bool angle = names[j].unit == Unit::Degree;
+    if (std::abs(q[j]) > (angle ? kMaxPathAngle : kMaxPathLength))
+      throw InputError(names[j].name + " '" + options.angles[j] + "': beyond " +
+                       (angle ? "±36000° (a hundred turns)" : "±1e9 mm"));
+  }
   const PoseClearance c = poseClearance(
       m, convention, q, position ? ClearanceWithin::Position : ClearanceWithin::Orientation);
-  const std::vector<Quantity> names = m.coordinates(convention);
   const Pose pose = m.poseOf(convention, q).pose;
   const bool found = c.outcome == PoseClearance::Outcome::Found;
   // Distances in mm, or angles in degrees.

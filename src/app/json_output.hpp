@@ -25,7 +25,6 @@ inline nlohmann::json vectorJson(const Vec3& v) {
   return {v[0], v[1], v[2]};
 }
 
-/// Non-finite numbers have no JSON form: +∞ (a singular condition number) becomes null.
 /// {name: value} of a pose's coordinates, in the mechanism's order (mm and degrees).
 inline nlohmann::json coordinatesJson(const std::vector<Quantity>& names,
                                       const PoseVector& values) {
@@ -35,6 +34,7 @@ inline nlohmann::json coordinatesJson(const std::vector<Quantity>& names,
   return object;
 }
 
+/// Non-finite numbers have no JSON form: +∞ (a singular condition number) becomes null.
 inline nlohmann::json numberJson(double x) {
   return std::isfinite(x) ? nlohmann::json(x) : nullptr;
 }

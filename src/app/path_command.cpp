@@ -201,16 +201,6 @@ SubcommandRun pathCommand(CLI::App& command) {
 
 int runPath(const PathOptions& options, std::ostream& out) {
   const Parametrisation& convention = conventionArgument(options.convention);
-  const double marginDeg = parseFiniteNumber(options.margin, "--margin");
-  if (marginDeg < 0 || marginDeg > 180)
-    throw InputError("--margin '" + options.margin + "': must be within 0 to 180 degrees");
-  int mode = 0;
-  if (options.mode) {
-    const double k = parseFiniteNumber(*options.mode, "--mode");
-    if (k < 1 || k > 8 || k != std::floor(k))
-      throw InputError("--mode '" + *options.mode + "': must be a whole number from 1 to 8");
-    mode = static_cast<int>(k) - 1;
-  }
   if (options.manipulatorFile) {
     const DesignFile design = loadDesignFile(*options.manipulatorFile);
     if (!design.paper) {
@@ -218,9 +208,11 @@ int runPath(const PathOptions& options, std::ostream& out) {
       const std::string family(m.family());
       if (!m.capabilities().paths)
         throw InputError("path: the family " + family + " has no paths yet");
-      if (options.mode || options.margin != PathOptions{}.margin)
-        throw InputError(std::string(options.mode ? "--mode" : "--margin") + ": a path of a " +
-                         family +
+      if (options.mode || options.margin)
+        throw InputError(std::string(options.mode && options.margin ? "--mode, --margin"
+                                     : options.mode                 ? "--mode"
+                                                                    : "--margin") +
+                         ": a path of a " + family +
                          " design is checked for its crossings of the loci only (no clearance "
                          "along it, no assembly mode to follow)");
       const PosePathFile path = readPosePathCsv(options.file, m, convention);
@@ -237,6 +229,17 @@ int runPath(const PathOptions& options, std::ostream& out) {
                          ")");
       return reportPoses(path, options.file, convention, m, options.json, out);
     }
+  }
+  const std::string margin = options.margin.value_or("1");
+  const double marginDeg = parseFiniteNumber(margin, "--margin");
+  if (marginDeg < 0 || marginDeg > 180)
+    throw InputError("--margin '" + margin + "': must be within 0 to 180 degrees");
+  int mode = 0;
+  if (options.mode) {
+    const double k = parseFiniteNumber(*options.mode, "--mode");
+    if (k < 1 || k > 8 || k != std::floor(k))
+      throw InputError("--mode '" + *options.mode + "': must be a whole number from 1 to 8");
+    mode = static_cast<int>(k) - 1;
   }
   const Manipulator manipulator = manipulatorArgument(options.manipulatorFile);
   const PathFile path = readPathCsv(options.file, convention);

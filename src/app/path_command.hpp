@@ -12,8 +12,8 @@ struct PathOptions {
   std::string file;
   std::string convention = "xyz";
   std::optional<std::string> manipulatorFile;
-  std::string margin = "1";         ///< degrees, as typed
-  std::optional<std::string> mode;  ///< 1-based, as typed (paths of lengths only)
+  std::optional<std::string> margin;  ///< degrees, as typed (default 1)
+  std::optional<std::string> mode;    ///< 1-based, as typed (paths of lengths only)
   bool json = false;
 };
 

@@ -59,7 +59,6 @@ inline std::string rotationCoordinatesText(const Parametrisation& c, const Vec3&
   return coordinatesText(c, c.inRangeDeg(degrees, 6));
 }
 
-/// "(0.123456789, …)": the rotation's unit quaternion (w, x, y, z), w ≥ 0.
 /// "x = 10.000000 mm, y = …, θ_{1} = 5.000000°": a pose's coordinates with their labels and
 /// units, in the mechanism's order.
 inline std::string poseCoordinatesText(const std::vector<Quantity>& names,
@@ -72,6 +71,7 @@ inline std::string poseCoordinatesText(const std::vector<Quantity>& names,
   return text;
 }
 
+/// "(0.123456789, …)": the rotation's unit quaternion (w, x, y, z), w ≥ 0.
 inline std::string quaternionText(const Mat3& rotation) {
   const Eigen::Quaterniond q = unitQuaternion(rotation);
   return "(" + fixed(q.w(), 9) + ", " + fixed(q.x(), 9) + ", " + fixed(q.y(), 9) + ", " +

@@ -795,8 +795,11 @@ void checkPointsInDomain(const toml::table& t, const std::string& path, const Sc
   }
 }
 
+/// One [[panels]] table. `designRead`: whether the scene's manipulator file was read (when it was
+/// not, its problem is reported, and the poses of marks and paths, which are of its coordinates,
+/// are not read).
 void readPanel(const toml::table& t, const std::string& path, Scene& scene, PanelDeclarations kinds,
-               Panel& panel, TomlDiagnostics& d) {
+               Panel& panel, TomlDiagnostics& d, bool designRead) {
   panel.at = positionOf(t.source());
   const toml::node* kindNode = t.get("kind");
   if (kindNode && kindNode->is_string()) {
@@ -852,6 +855,8 @@ void readPanel(const toml::table& t, const std::string& path, Scene& scene, Pane
     if (const toml::node* n = t.get(k.key)) {
       if (!hasType(*n, k.type)) {
         optionsRead = false;
+      } else if (!designRead && (k.type == KeyType::PathFile || k.type == KeyType::PoseList)) {
+        optionsRead = false;  // poses of coordinates the scene cannot know
       } else if (k.type == KeyType::PathFile) {
         optionsRead =
             readPathOption(*n, path + "." + std::string(k.key), scene, panel, d) && optionsRead;
@@ -871,9 +876,6 @@ void readPanel(const toml::table& t, const std::string& path, Scene& scene, Pane
       const toml::node* n = t.get(key);
       d.error(n ? n->source() : t.source(), path + "." + std::string(key) + ": " + why);
     };
-    for (const SceneKey& k : panel.declaration->keys) {
-      if (!panel.options.contains(k.key)) continue;
-    }
     if (panel.fields == std::vector<Field>{Field::L1, Field::L2, Field::L3})
       refuse("fields", "the three lengths' common points are found for the paper's family only");
     if (panel.text("space", "coordinates") == "lengths")
@@ -1077,7 +1079,7 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
       const toml::table& t = *panels->get(k)->as_table();
       const std::string path = "panels[" + std::to_string(k) + "]";
       Panel panel;
-      readPanel(t, path, scene, kinds, panel, d);
+      readPanel(t, path, scene, kinds, panel, d, designRead);
       if (panel.declaration && (plane || volume) &&
           panel.declaration->domain != kindOf(scene.domain)) {
         const bool wantsPlane = panel.declaration->domain == DomainKind::Plane;
@@ -1099,7 +1101,8 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
                 (panel.declaration->spaceOf(panel) == LevelSetSpace::Lengths ? "the coordinates"
                                                                              : "actuator lengths") +
                 "; the panels of one scene draw them in one space");
-      if (panel.declaration && (plane || volume)) checkPointsInDomain(t, path, scene, panel, d);
+      if (panel.declaration && (plane || volume) && designRead)
+        checkPointsInDomain(t, path, scene, panel, d);
       scene.panels.push_back(panel);
     }
   }

@@ -4,9 +4,11 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <queue>
 #include <stdexcept>
@@ -100,9 +102,10 @@ class OrientationField {
       acceleration = far < 1e-4 ? 0.5 + far : ((far - 1) * std::exp(far) + 1) / (far * far);
     const MotionBound motion{pose_.position, pose_.position, 0, 1, acceleration};
     double bend = detDOmegaRateBound(m_, motion).second;
+    const Pose pose{pose_.position, turnOf<D>(centre) * pose_.rotation};
+    const SquareMatrix d = m_.kinematics(pose).dOmega;
     if (e.value != 0) {
-      const Pose pose{pose_.position, turnOf<D>(centre) * pose_.rotation};
-      const SquareMatrix precondition = m_.kinematics(pose).dOmega.partialPivLu().inverse();
+      const SquareMatrix precondition = d.partialPivLu().inverse();
       RowBounds rows = m_.dOmegaRowBounds(motion, precondition);
       if (rows.rate.allFinite()) {
         if (s * rows.rate.norm() < 1) return {true, bend};
@@ -110,12 +113,37 @@ class OrientationField {
         bend = std::min(bend, std::abs(e.value) * determinantBounds(rows).second);
       }
     }
+    bend = std::min(bend, deflatedBend(d, motion, s));
     return {clearedBySecondOrder(e, s, bend), bend};
   }
 
   double accept(const VecD<D>&) const { return accept_; }
 
  private:
+  /// |f''| over the cell from D_ω at its centre, D = U Σ Vᵀ, all but its smallest singular
+  /// direction normalised: with P = V diag(1/σ_1, …, 1/σ_{n−1}, 1/σ_{n−1}), B = Uᵀ D_ω P is
+  /// diag(1, …, 1, σ_n/σ_{n−1}) at the centre, det D_ω = ± det B / det P, and row j of B is
+  /// Σ_i U_ij (row i of D_ω P), so its rates are at most Σ_i |U_ij| times those of D_ω P's
+  /// rows (dOmegaRowBounds). Near the singular set, where σ_n is small, this keeps |f''| near
+  /// its size, which the full inverse (1/σ_n) and Hadamard's inequality on D_ω's rows do not.
+  double deflatedBend(const SquareMatrix& d, const MotionBound& motion, double s) const {
+    constexpr double none = std::numeric_limits<double>::infinity();
+    const Eigen::JacobiSVD<SquareMatrix> svd(d, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const PoseVector& sigma = svd.singularValues();
+    const Eigen::Index n = sigma.size();
+    if (n < 2 || !(sigma[n - 2] > 0)) return none;
+    PoseVector scale = sigma.cwiseInverse();
+    scale[n - 1] = 1 / sigma[n - 2];
+    const SquareMatrix p = svd.matrixV() * scale.asDiagonal();
+    const RowBounds raw = m_.dOmegaRowBounds(motion, p);
+    const SquareMatrix mixing = svd.matrixU().cwiseAbs().transpose();
+    RowBounds rows{PoseVector(n), mixing * raw.rate, mixing * raw.acceleration};
+    const SquareMatrix centre = svd.matrixU().transpose() * d * p;
+    for (Eigen::Index j = 0; j < n; ++j) rows.size[j] = centre.row(j).norm() + s * rows.rate[j];
+    const double bend = determinantBounds(rows).second / scale.prod();
+    return std::isfinite(bend) ? bend : none;
+  }
+
   const Mechanism& m_;
   Pose pose_;
   double accept_;
@@ -129,8 +157,8 @@ template <int D>
 class PositionField {
  public:
   PositionField(const Mechanism& m, const Pose& pose, double length) {
-    const int degree = m.positionDegree();
-    for (int total = 0; total <= degree; ++total) addExponents(total, 0, {}, total);
+    degree_ = m.positionDegree();
+    for (int total = 0; total <= degree_; ++total) addExponents(total, 0, {}, total);
     constexpr int kNodes = 5;
     const int points = static_cast<int>(std::pow(kNodes, D));
     Eigen::MatrixXd vandermonde(points, static_cast<Eigen::Index>(exponents_.size()));
@@ -147,9 +175,9 @@ class PositionField {
     scale_ = values.cwiseAbs().maxCoeff();
     if (scale_ > 0) values /= scale_;
     const Eigen::VectorXd fitted = vandermonde.colPivHouseholderQr().solve(values);
-    if ((vandermonde * fitted - values).cwiseAbs().maxCoeff() > 1e-8)
-      throw std::logic_error("det D_omega is not a polynomial of degree " + std::to_string(degree) +
-                             " in the position");
+    if (!((vandermonde * fitted - values).cwiseAbs().maxCoeff() <= 1e-10))  // NaN too
+      throw std::logic_error("det D_omega is not a polynomial of degree " +
+                             std::to_string(degree_) + " in the position");
     coefficients_.assign(fitted.data(), fitted.data() + fitted.size());
     for (std::size_t b = 0; b < exponents_.size(); ++b)
       if (order(b) == 3) cubicSize_ += std::abs(coefficients_[b]);
@@ -175,13 +203,13 @@ class PositionField {
     for (std::size_t b = 0; b < exponents_.size(); ++b)
       for (int i = 0; i < D; ++i)
         for (int j = 0; j < D; ++j) {
-          std::array<int, 3> e = exponents_[b];
-          double factor = e[i]--;
+          std::array<int, 3> power = exponents_[b];
+          double factor = power[i]--;
           if (factor <= 0) continue;
-          factor *= e[j]--;
+          factor *= power[j]--;
           if (factor <= 0) continue;
           double term = coefficients_[b] * factor;
-          for (int k = 0; k < D; ++k) term *= std::pow(centre[k], e[k]);
+          for (int k = 0; k < D; ++k) term *= std::pow(centre[k], power[k]);
           hessian(i, j) += term;
         }
     const double bend = hessian.norm() + 6 * cubicSize_ * s;
@@ -196,13 +224,12 @@ class PositionField {
     return 1e-13 * std::max(size, 1.0);
   }
 
-  /// Whether no h at all can be a zero, given none within `radius`: P a non-zero constant, or
-  /// a quadratic (its cubic part zero) whose quadratic part is definite of the constant's sign,
-  /// so that sign(k) P ≥ λ |h|² − |g| |h| − |k| > 0 beyond the radius
-  /// (|g| + √(|g|² + 4 λ |k|)) / (2 λ).
+  /// Whether no h at all can be a zero, given none within `radius`: P (of the family's degree
+  /// 2 at most) a non-zero constant, or a quadratic whose quadratic part is definite of the
+  /// constant's sign, so that sign(k) P ≥ λ |h|² − |g| |h| + |k| > 0 beyond |g| / λ.
   bool provedNoneBeyond(double radius) const {
     constexpr double zero = 1e-10;
-    if (cubicSize_ > zero) return false;
+    if (degree_ > 2) return false;  // a cubic's small coefficients may still be real ones
     double k = 0;
     VecD<D> g = VecD<D>::Zero();
     MatD<D> q = MatD<D>::Zero();
@@ -222,9 +249,7 @@ class PositionField {
     const double lambda =
         Eigen::SelfAdjointEigenSolver<MatD<D>>((k > 0 ? 1.0 : -1.0) * q).eigenvalues().minCoeff();
     if (!(lambda > zero)) return false;
-    const double reach =
-        (g.norm() + std::sqrt(g.squaredNorm() + 4 * lambda * std::abs(k))) / (2 * lambda);
-    return reach < radius;
+    return g.norm() / lambda < radius;
   }
 
  private:
@@ -247,6 +272,7 @@ class PositionField {
     return v;
   }
 
+  int degree_ = 0;
   std::vector<std::array<int, 3>> exponents_;
   std::vector<double> coefficients_;
   double scale_ = 0;

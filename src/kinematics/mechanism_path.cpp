@@ -103,12 +103,18 @@ void findCrossings(const Mechanism& m, const Parametrisation& p, const Stretch& 
       continue;
     }
     const double middle = 0.5 * (piece.a + piece.b);
-    const bool alongTheSet = std::abs(piece.va.f) <= singular && std::abs(piece.vb.f) <= singular;
-    if (alongTheSet || width <= tolerance(piece.b) || middle <= piece.a || middle >= piece.b) {
+    if (width <= tolerance(piece.b) || middle <= piece.a || middle >= piece.b) {
       out.push_back({middle, s.at(middle), !change});
       continue;
     }
     const Value vm = valueAt(m, p, s, middle);
+    // Ends and middle at rounding's level: the path runs in the singular set here, one touch
+    // (halving it would never end); singular ends with the middle clear of it are halved on.
+    if (std::abs(piece.va.f) <= singular && std::abs(piece.vb.f) <= singular &&
+        std::abs(vm.f) <= singular) {
+      out.push_back({middle, s.at(middle), !change});
+      continue;
+    }
     pending.push_back({middle, piece.b, vm, piece.vb});
     pending.push_back({piece.a, middle, piece.va, vm});
   }
@@ -119,6 +125,8 @@ void findCrossings(const Mechanism& m, const Parametrisation& p, const Stretch& 
 std::vector<PoseCrossing> poseCrossings(const Mechanism& m, const Parametrisation& p,
                                         const std::vector<PoseRow>& rows) {
   if (rows.size() < 2) throw std::invalid_argument("a path needs two rows at least");
+  for (std::size_t k = 0; k + 1 < rows.size(); ++k)
+    if (!(rows[k + 1].t > rows[k].t)) throw std::invalid_argument("a path's t must increase");
   std::vector<PoseCrossing> found;
   for (std::size_t k = 0; k + 1 < rows.size(); ++k)
     findCrossings(m, p, stretchBetween(m, p, rows[k], rows[k + 1]), found);

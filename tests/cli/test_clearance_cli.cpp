@@ -95,8 +95,8 @@ TEST(ClearanceCli, TheHumanOutputSaysTheClearanceAndTheNearestPose) {
 
 // Issue 22: the other families, within the positions and within the orientations. The nearest
 // pose is singular by the library's normalised determinant (the design read by the library
-// from the same file) and at the distance given; the hexapod's search within its orientations
-// stops at its work limit and says so.
+// from the same file) and at the distance given; a hexapod's search within its orientations
+// that stops at its work limit says so, and what is undecided.
 TEST(ClearanceCli, TheOtherFamiliesClearancesAreWithinTheirPositionsOrOrientations) {
   const std::string data = LOCI_TEST_DATA "/manipulators/";
   struct Case {
@@ -136,17 +136,17 @@ TEST(ClearanceCli, TheOtherFamiliesClearancesAreWithinTheirPositionsOrOrientatio
               distance - 1e-6);
   }
   const test::RunResult hexapod =
-      runLoci({"clearance", "10", "-20", "420", "5", "-8", "12", "--within", "orientation",
+      runLoci({"clearance", "-40", "30", "380", "20", "10", "-30", "--within", "orientation",
                "--manipulator", data + "hexapod-general.toml"});
   ASSERT_EQ(hexapod.exitStatus, 0) << hexapod.err;
   EXPECT_NE(hexapod.out.find("within        the orientations at this position\n"),
             std::string::npos)
       << hexapod.out;
   EXPECT_NE(hexapod.out.find("certified     the search stopped at its work limit: no orientation "
-                             "nearer than 5.17"),
+                             "nearer than 9.12"),
             std::string::npos)
       << hexapod.out;
-  EXPECT_NE(hexapod.out.find("clearance     5.340825"), std::string::npos) << hexapod.out;
+  EXPECT_NE(hexapod.out.find("clearance     9.611843"), std::string::npos) << hexapod.out;
 }
 
 }  // namespace

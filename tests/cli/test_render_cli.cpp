@@ -265,6 +265,9 @@ TEST_F(RenderCli, SigtermStopsParallelWorkersLeavingOnlyWholePngs) {
 TEST_F(RenderCli, AfterSigkillTheNextRunRemovesWhatWasLeft) {
   const fs::path out = dir_ / "out";
   runLoci(allScenesInto(out, "1"), SIGKILL, 700);
+  // Killed before it made the directory (a slow start, under a sanitizer or a loaded machine):
+  // nothing was left, and the stale temporary below stands for what a later kill leaves.
+  fs::create_directories(out);
   for (const auto& entry : fs::directory_iterator(out)) {  // whole PNGs, or hidden temporaries
     if (entry.path().extension() == ".png") {
       EXPECT_TRUE(vtkNew<vtkPNGReader>()->CanReadFile(entry.path().c_str()));

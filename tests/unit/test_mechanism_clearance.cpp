@@ -301,10 +301,9 @@ TEST(MechanismClearance, WithinTheOrientationsOfA3RprTheNearestTurnIsTheScansNea
   }
 }
 
-// Within the orientations, a hexapod: the nearest is singular and at the geodesic angle given;
-// 20000 orientations sampled in the ball of the lower bound (half of them near its surface)
-// all have det D_ω of the pose's sign. The search on this general design stops at its work
-// limit: the lower bound is then that of the cells left, within 5 % of the distance here.
+// Within the orientations, a hexapod: the nearest is singular and at the geodesic angle given,
+// settled to 1e-9 rad; 20000 orientations sampled in the ball of the lower bound (half of them
+// near its surface) all have det D_ω of the pose's sign.
 TEST(MechanismClearance, WithinTheOrientationsOfAHexapodNoNearerOrientationIsSingular) {
   const auto m = generalHexapod();
   std::mt19937 random(23);
@@ -320,8 +319,8 @@ TEST(MechanismClearance, WithinTheOrientationsOfAHexapodNoNearerOrientationIsSin
               clearance.distance, 1e-9);
   EXPECT_LE(std::abs(m->normalisedDetDOmega(nearest)), 1e-9);
   EXPECT_GT(clearance.distance, radians(1));  // a test of something
-  EXPECT_LE(clearance.lowerBound, clearance.distance);
-  EXPECT_GE(clearance.lowerBound, 0.95 * clearance.distance);
+  EXPECT_TRUE(clearance.settled);
+  EXPECT_NEAR(clearance.lowerBound, clearance.distance - 1e-9, 1e-15);
   const double sign = m->kinematics(pose).detDOmega > 0 ? 1 : -1;
   for (int n = 0; n < 20000; ++n) {
     const Vec3 u = Vec3(gauss(random), gauss(random), gauss(random)).normalized();

@@ -74,8 +74,8 @@ void findCrossings(const Mechanism& m, const Parametrisation& p, const Stretch& 
     Value va, vb;
   };
   const auto tolerance = [&](double t) { return timeTolerance(t, s.t1 - s.t0); };
-  // |det D_ω| at rounding's level against its bound: the path runs in the singular set; a piece
-  // with both ends there is one touch, not halved further.
+  // |det D_ω| at rounding's level against its bound on the stretch (below: a piece whose ends
+  // and middle are all there runs in the singular set).
   const double singular = 1e-12 * s.bound.value;
   std::vector<Piece> pending{{s.t0, s.t1, valueAt(m, p, s, s.t0), valueAt(m, p, s, s.t1)}};
   while (!pending.empty()) {

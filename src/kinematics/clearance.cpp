@@ -67,17 +67,6 @@ double largestChange(const TurnedDesign& d, const Evaluation& e, double s) {
   return std::min(secondOrder, grown - now);
 }
 
-/// The left Jacobian of SO(3): exp([r + dr]×) = exp([J_l(r) dr]×) exp([r]×) to first order.
-Mat3 leftJacobian(const Vec3& r) {
-  const double angle = r.norm();
-  Mat3 skew;
-  skew << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
-  if (angle < 1e-6) return Mat3::Identity() + 0.5 * skew + skew * skew / 6.0;
-  const double a2 = angle * angle;
-  return Mat3::Identity() + (1 - std::cos(angle)) / a2 * skew +
-         (angle - std::sin(angle)) / (a2 * angle) * skew * skew;
-}
-
 /// det D_ω at R(r) and its gradient in r.
 struct Local {
   double value;

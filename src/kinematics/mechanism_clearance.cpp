@@ -45,17 +45,6 @@ bool clearedBySecondOrder(const Local<D>& e, double s, double bend) {
   return std::abs(e.value) > e.gradient.norm() * s + 0.5 * bend * s * s;
 }
 
-/// The left Jacobian of SO(3): exp([r + dr]×) = exp([J_l(r) dr]×) exp([r]×) to first order.
-Mat3 leftJacobian(const Vec3& r) {
-  const double angle = r.norm();
-  Mat3 skew;
-  skew << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
-  if (angle < 1e-6) return Mat3::Identity() + 0.5 * skew + skew * skew / 6.0;
-  const double a2 = angle * angle;
-  return Mat3::Identity() + (1 - std::cos(angle)) / a2 * skew +
-         (angle - std::sin(angle)) / (a2 * angle) * skew * skew;
-}
-
 /// A turn by r: exp([r]×) for three components, about z for one.
 template <int D>
 Mat3 turnOf(const VecD<D>& r) {

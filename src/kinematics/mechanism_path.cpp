@@ -1,6 +1,8 @@
 /// @file mechanism_path.cpp
 #include "kinematics/mechanism_path.hpp"
 
+#include "kinematics/path.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,13 +10,6 @@
 
 namespace loci {
 namespace {
-
-/// As the paper's paths (path.cpp): 1e-9 in t, of the stretch where it is shorter than 1, or 4
-/// units in the last place of t where that is coarser.
-double timeTolerance(double t, double stretch) {
-  return std::max(1e-9 * std::min(1.0, stretch),
-                  4 * std::numeric_limits<double>::epsilon() * std::abs(t));
-}
 
 /// One linear piece of a path, and the bounds on det D_ω's rates over it.
 struct Stretch {
@@ -73,7 +68,7 @@ void findCrossings(const Mechanism& m, const Parametrisation& p, const Stretch& 
     double a, b;
     Value va, vb;
   };
-  const auto tolerance = [&](double t) { return timeTolerance(t, s.t1 - s.t0); };
+  const auto tolerance = [&](double t) { return crossingTimeTolerance(t, s.t1 - s.t0); };
   // |det D_ω| at rounding's level against its bound on the stretch (below: a piece whose ends
   // and middle are all there runs in the singular set).
   const double singular = 1e-12 * s.bound.value;
@@ -130,21 +125,7 @@ std::vector<PoseCrossing> poseCrossings(const Mechanism& m, const Parametrisatio
   std::vector<PoseCrossing> found;
   for (std::size_t k = 0; k + 1 < rows.size(); ++k)
     findCrossings(m, p, stretchBetween(m, p, rows[k], rows[k + 1]), found);
-  // One place, once (as the paper's paths): a zero at a row is found by the stretches on both
-  // sides, and touches side by side are one; two sign changes together are a touch.
-  std::vector<PoseCrossing> crossings;
-  for (const PoseCrossing& c : found) {
-    if (!crossings.empty()) {
-      PoseCrossing& last = crossings.back();
-      const double near = 4 * timeTolerance(c.t, 1.0);
-      if (c.t - last.t <= near && (last.touch || c.touch || c.t == last.t)) {
-        last.touch = last.touch == c.touch;
-        continue;
-      }
-    }
-    crossings.push_back(c);
-  }
-  return crossings;
+  return mergedCrossings(found);
 }
 
 }  // namespace loci

@@ -14,14 +14,6 @@
 namespace loci {
 namespace {
 
-/// Crossings are bracketed to 1e-9 in t — to 1e-9 of the stretch where it is shorter than 1, so
-/// that the tolerance scales with the path — or to 4 units in the last place of t where that is
-/// coarser.
-double timeTolerance(double t, double stretch) {
-  return std::max(1e-9 * std::min(1.0, stretch),
-                  4 * std::numeric_limits<double>::epsilon() * std::abs(t));
-}
-
 /// Clearances along the path are bounded to this (radians): no stretch below the margin by more
 /// than half of it is missed, and the least clearance is found to it by branch and bound, then
 /// polished by golden-section search about the best sample. (Finer would cost a sample per
@@ -66,7 +58,7 @@ void findCrossings(const Manipulator& m, const Parametrisation& p, const Stretch
     double a, b;
     Value va, vb;
   };
-  const auto tolerance = [&](double t) { return timeTolerance(t, s.t1 - s.t0); };
+  const auto tolerance = [&](double t) { return crossingTimeTolerance(t, s.t1 - s.t0); };
   // det D_ω at rounding's level: the path runs in the singular surface (or the design is
   // singular everywhere); a piece with both ends there is one touch, not halved further.
   const double singular = 1e-12 * h;
@@ -220,22 +212,7 @@ std::vector<PathCrossing> pathCrossings(const Manipulator& m, const Parametrisat
   std::vector<PathCrossing> found;
   for (std::size_t k = 0; k + 1 < rows.size(); ++k)
     findCrossings(m, p, stretchBetween(p, rows[k], rows[k + 1]), found);
-  // One place, once: a zero at a row is found by the stretches on both sides (two sign
-  // changes there are none: a touch), and touches side by side are one.
-  std::vector<PathCrossing> crossings;
-  for (const PathCrossing& c : found) {
-    if (!crossings.empty()) {
-      PathCrossing& last = crossings.back();
-      const double near = 4 * timeTolerance(c.t, 1.0);
-      if (c.t - last.t <= near && (last.touch || c.touch || c.t == last.t)) {
-        // Two sign changes make none; a sign change beside a touch is that sign change.
-        last.touch = last.touch == c.touch;
-        continue;
-      }
-    }
-    crossings.push_back(c);
-  }
-  return crossings;
+  return mergedCrossings(found);
 }
 
 AnglePathReport analyseAnglePath(const Manipulator& m, const Parametrisation& p,
@@ -346,7 +323,7 @@ LengthPathReport followModeAlongPath(const Manipulator& m, const std::vector<Pat
         }
       }
       const bool clear = nearest < 0.5 * second && nearest <= 0.25;
-      if (!clear && target - t > timeTolerance(target, b.t - a.t)) {
+      if (!clear && target - t > crossingTimeTolerance(target, b.t - a.t)) {
         target = 0.5 * (t + target);
         continue;
       }

@@ -7,6 +7,9 @@
 /// (so 350° → 370° turns 20°, 350° → 10° turns back 340°), or linearly in the lengths.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -26,6 +29,35 @@ struct PathCrossing {
   Vec3 anglesDeg;  ///< the path's coordinates there
   bool touch;      ///< det D_ω reaches 0 there without changing sign (two crossings within 1e-9)
 };
+
+/// Crossings are bracketed to 1e-9 in t — to 1e-9 of the stretch where it is shorter than 1, so
+/// that the tolerance scales with the path — or to 4 units in the last place of t where that is
+/// coarser.
+inline double crossingTimeTolerance(double t, double stretch) {
+  return std::max(1e-9 * std::min(1.0, stretch),
+                  4 * std::numeric_limits<double>::epsilon() * std::abs(t));
+}
+
+/// The crossings found stretch by stretch (in order of t, each with `t` and `touch`), each
+/// place once: a zero at a row is found by the stretches on both sides (two sign changes there
+/// are none: a touch), and touches side by side are one; a sign change beside a touch is that
+/// sign change.
+template <typename Crossing>
+std::vector<Crossing> mergedCrossings(const std::vector<Crossing>& found) {
+  std::vector<Crossing> crossings;
+  for (const Crossing& c : found) {
+    if (!crossings.empty()) {
+      Crossing& last = crossings.back();
+      const double near = 4 * crossingTimeTolerance(c.t, 1.0);
+      if (c.t - last.t <= near && (last.touch || c.touch || c.t == last.t)) {
+        last.touch = last.touch == c.touch;
+        continue;
+      }
+    }
+    crossings.push_back(c);
+  }
+  return crossings;
+}
 
 struct PathNearMiss {
   double t;

@@ -68,6 +68,18 @@ inline Mat3 rotationExp(const Vec3& r) {
   return angle > 0 ? Eigen::AngleAxisd(angle, r / angle).toRotationMatrix() : Mat3::Identity();
 }
 
+/// The left Jacobian of SO(3): exp([r + dr]×) = exp([J_l(r) dr]×) exp([r]×) to first order
+/// (the clearances' gradients in the rotation vector).
+inline Mat3 leftJacobian(const Vec3& r) {
+  const double angle = r.norm();
+  Mat3 skew;
+  skew << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  if (angle < 1e-6) return Mat3::Identity() + 0.5 * skew + skew * skew / 6.0;
+  const double a2 = angle * angle;
+  return Mat3::Identity() + (1 - std::cos(angle)) / a2 * skew +
+         (angle - std::sin(angle)) / (a2 * angle) * skew * skew;
+}
+
 /// R as a unit quaternion [w, x, y, z], w ≥ 0 (of q and −q, the one with w ≥ 0).
 inline Eigen::Quaterniond unitQuaternion(const Mat3& rotation) {
   Eigen::Quaterniond q(rotation);

@@ -12,7 +12,7 @@ endif()
 
 option(LOCI_BUILD_TESTS "Build the test suite" ON)
 option(LOCI_BUILD_BENCHMARKS "Build the benchmarks (bench/)" ON)
-option(LOCI_FUZZ "Build the libFuzzer target (clang; the fuzz preset)" OFF)
+option(LOCI_FUZZ "Build the libFuzzer target (clang; the asan preset)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus 3 REQUIRED)
@@ -42,6 +42,10 @@ if(LOCI_BUILD_BENCHMARKS)
 endif()
 
 if(LOCI_FUZZ)
+  # libFuzzer's coverage guidance in the parsers' own code only: instrumenting every comparison
+  # of the kinematics too would slow the rest of the (sanitized) test suite by half.
+  target_compile_options(loci_io PRIVATE -fsanitize=fuzzer-no-link)
+  target_compile_options(loci_manipulator_file PRIVATE -fsanitize=fuzzer-no-link)
   enable_testing()
   add_subdirectory(tests/fuzz)
 endif()

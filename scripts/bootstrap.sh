@@ -2,8 +2,9 @@
 # The README's two commands, in one script, run from the repository root as root:
 #   bash scripts/bootstrap.sh figures   install what is missing, build, render scenes/ into figures/
 #   bash scripts/bootstrap.sh test      install what is missing, build, run the whole test suite,
-#                                       then again built with ASan + UBSan, then a 60 s fuzz run
-#                                       of the file parsers (CMakePresets.json)
+#                                       then again built by clang with ASan + UBSan, with a 60 s
+#                                       fuzz run of the file parsers among its tests
+#                                       (CMakePresets.json)
 # The install step installs only missing Debian packages and is silent when nothing is missing.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -44,13 +45,10 @@ case "$1" in
     ;;
   test)
     ctest --preset release -j 2
-    # The same suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
+    # The same suite again, built by clang with AddressSanitizer and UndefinedBehaviorSanitizer,
+    # and with it a bounded fuzz run of the scene, manipulator and path parsers (libFuzzer).
     cmake --preset asan >/dev/null
     cmake --build --preset asan
     ctest --preset asan -j 2
-    # A bounded fuzz run of the scene and manipulator parsers (libFuzzer, clang).
-    cmake --preset fuzz >/dev/null
-    cmake --build --preset fuzz
-    ctest --preset fuzz
     ;;
 esac

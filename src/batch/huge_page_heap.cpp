@@ -22,6 +22,7 @@
 #endif
 
 namespace loci {
+#if !defined(LOCI_OWN_ALLOCATOR)
 namespace {
 
 constexpr std::size_t kReservedHeap = std::size_t{1} << 30;
@@ -31,6 +32,7 @@ constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
 constexpr int kDefaultMmapMax = 65536, kDefaultTrimThreshold = 128 * 1024;
 
 }  // namespace
+#endif
 
 void keepAHugePageHeap() {
 #if !defined(LOCI_OWN_ALLOCATOR)

@@ -1,7 +1,8 @@
-# The libFuzzer target (clang only: the `fuzz` preset builds it with ASan and UBSan).
+# The libFuzzer target (clang only: the `asan` preset builds it with ASan and UBSan).
 add_executable(fuzz_parsers fuzz_parsers.cpp)
 target_link_libraries(fuzz_parsers PRIVATE loci_io loci_render)  # scene files: the panel kinds
 target_compile_definitions(fuzz_parsers PRIVATE LOCI_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_options(fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link)
 target_link_options(fuzz_parsers PRIVATE -fsanitize=fuzzer)
 
 # A bounded run as a test: seeds from scenes/ and tests/bad/, new inputs kept in the build tree.

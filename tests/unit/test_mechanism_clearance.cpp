@@ -124,7 +124,10 @@ TEST(MechanismRates, TheBoundsOnDetDOmegaAndItsRatesHoldAlongPaths) {
       motion.turnRate = radians(std::abs(b[2] - a[2]));
     }
     const RateBound bound = detDOmegaRateBound(*m, motion);
-    const auto f = [&](double t) { return detAt(*m, a + t * (b - a)); };
+    // By name, not by the bindings: clang 14 cannot capture a structured binding.
+    const auto f = [&mechanism = *m, from = a, to = b](double t) {
+      return detAt(mechanism, from + t * (to - from));
+    };
     double value = 0, first = 0, second = 0;
     const double h = 1e-4;
     for (int n = 1; n < 2000; ++n) {

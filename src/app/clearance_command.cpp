@@ -21,6 +21,10 @@
 namespace loci {
 namespace {
 
+/// --work-limit at most: each cell visited leaves up to 2^k cells queued (40 bytes each for a
+/// hexapod's orientations), so ten million visits stay within a few GiB.
+constexpr long kMaxClearanceWorkLimit = 10'000'000;
+
 /// `loci clearance` of a design of another family than the paper's (clearance_command.hpp).
 void runMechanismClearance(const ClearanceCommandOptions& options, const Mechanism& m,
                            const Parametrisation& convention, std::ostream& out) {
@@ -47,8 +51,10 @@ void runMechanismClearance(const ClearanceCommandOptions& options, const Mechani
       throw InputError(names[j].name + " '" + options.angles[j] + "': beyond " +
                        (angle ? "±36000° (a hundred turns)" : "±1e9 mm"));
   }
+  const long workLimit = options.workLimit.value_or(kDefaultClearanceWorkLimit);
   const PoseClearance c = poseClearance(
-      m, convention, q, position ? ClearanceWithin::Position : ClearanceWithin::Orientation);
+      m, convention, q, position ? ClearanceWithin::Position : ClearanceWithin::Orientation, 1e-9,
+      workLimit);
   const Pose pose = m.poseOf(convention, q).pose;
   const bool found = c.outcome == PoseClearance::Outcome::Found;
   // Distances in mm, or angles in degrees.
@@ -63,9 +69,10 @@ void runMechanismClearance(const ClearanceCommandOptions& options, const Mechani
     statement = "no " + part + " " + where + " within " + fixed(measure(c.searched), 6) + unit +
                 " is singular (searched and certified); farther ones are not ruled out";
   else if (!c.settled)
-    statement = "the search stopped at its work limit: no " + part + " nearer than " +
-                fixed(measure(c.lowerBound), 9) + unit + " is singular, and between that and " +
-                fixed(measure(c.distance), 9) + unit + " it is undecided";
+    statement = "the search stopped at its work limit of " + std::to_string(workLimit) +
+                " cells: no " + part + " nearer than " + fixed(measure(c.lowerBound), 9) + unit +
+                " is singular, and between that and " + fixed(measure(c.distance), 9) + unit +
+                " it is undecided";
   if (options.json) {
     const std::string key = position ? "_mm" : "_deg";
     nlohmann::json nearest = nullptr;
@@ -84,6 +91,7 @@ void runMechanismClearance(const ClearanceCommandOptions& options, const Mechani
         {"clearance" + key, found ? nlohmann::json(measure(c.distance)) : nullptr},
         {"lower_bound" + key, measure(c.lowerBound)},
         {"settled", c.settled},
+        {"cells_visited", c.cellsVisited},
         {"nearest", nearest},
         {"statement", statement.empty() ? nlohmann::json(nullptr) : nlohmann::json(statement)}};
     if (m.dof() - m.positionColumns() == 3) j["convention"] = convention.name;
@@ -135,6 +143,13 @@ SubcommandRun clearanceCommand(CLI::App& command) {
                         "mm to the nearest singular position at its orientation) or orientation "
                         "(the geodesic angle to the nearest singular orientation at its "
                         "position); the paper's family: orientation");
+  clearance
+      ->add_option("--work-limit", options->workLimit,
+                   "For a design of another family: the cells the certified search visits at "
+                   "most before it stops and says what is undecided (default " +
+                       std::to_string(kDefaultClearanceWorkLimit) + ", a few seconds; at most " +
+                       std::to_string(kMaxClearanceWorkLimit) + ")")
+      ->check(CLI::Range(1L, kMaxClearanceWorkLimit));
   clearance->add_flag("--json", options->json, "Print one JSON object");
   return [options] {
     runClearance(*options, std::cout);
@@ -151,6 +166,10 @@ void runClearance(const ClearanceCommandOptions& options, std::ostream& out) {
       return;
     }
   }
+  if (options.workLimit)
+    throw InputError(
+        "--work-limit: the paper's family's clearance always settles over all of "
+        "SO(3); the work limit is for a design of another family");
   if (options.within && *options.within != "orientation")
     throw InputError("--within '" + *options.within +
                      "': a pose of the paper's family is an orientation: its clearance is "

@@ -17,6 +17,7 @@ struct ClearanceCommandOptions {
   std::optional<std::string> within;  ///< "position" or "orientation"
   std::string convention = "xyz";
   std::optional<std::string> manipulatorFile;
+  std::optional<long> workLimit;  ///< cells; another family's search (default 250000)
   bool json = false;
 };
 

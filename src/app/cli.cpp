@@ -70,7 +70,7 @@ std::string shortNumber(const std::string& text) {
   const double x = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0') return text;
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", x);
+  std::snprintf(buffer, sizeof buffer, "%.10g", x);
   return buffer;
 }
 

@@ -465,16 +465,13 @@ class NearestZero {
 };
 
 constexpr double kPositionReach = 1024;  ///< characteristic lengths
-/// Cells a search visits at most (a few seconds): past it the nearest cell left is the lower
-/// bound, and the gap to the nearest zero found is said.
-constexpr long kWorkLimit = 250'000;
 
 template <int D>
 PoseClearance orientationClearance(const Mechanism& m, const Parametrisation& p,
                                    const PoseVector& coordinates, const Pose& pose,
-                                   double tolerance) {
+                                   double tolerance, long workLimit) {
   const OrientationField<D> field(m, pose);
-  const auto found = NearestZero<D, OrientationField<D>>(field, tolerance).search(kPi, kWorkLimit);
+  const auto found = NearestZero<D, OrientationField<D>>(field, tolerance).search(kPi, workLimit);
   PoseClearance c;
   c.cellsVisited = found.cellsVisited;
   c.nearest = coordinates;
@@ -503,14 +500,14 @@ PoseClearance orientationClearance(const Mechanism& m, const Parametrisation& p,
 
 template <int D>
 PoseClearance positionClearance(const Mechanism& m, const PoseVector& coordinates, const Pose& pose,
-                                double tolerance) {
+                                double tolerance, long workLimit) {
   const double length = m.characteristicLength();
   const PositionField<D> field(m, pose, length);
   PoseClearance c;
   c.nearest = coordinates;
   if (!(field.scale() > 0)) return c;  // singular at every position about the pose
   const auto found =
-      NearestZero<D, PositionField<D>>(field, tolerance).search(kPositionReach, kWorkLimit);
+      NearestZero<D, PositionField<D>>(field, tolerance).search(kPositionReach, workLimit);
   c.cellsVisited = found.cellsVisited;
   if (!found.found) {
     const bool exhausted = !found.stopped;
@@ -531,12 +528,13 @@ PoseClearance positionClearance(const Mechanism& m, const PoseVector& coordinate
 }  // namespace
 
 PoseClearance poseClearance(const Mechanism& m, const Parametrisation& p,
-                            const PoseVector& coordinates, ClearanceWithin within,
-                            double tolerance) {
+                            const PoseVector& coordinates, ClearanceWithin within, double tolerance,
+                            long workLimit) {
   if (!m.capabilities().clearance)
     throw std::invalid_argument("the family " + std::string(m.family()) + " has no clearance");
   if (!(tolerance > 0) || !std::isfinite(tolerance))
     throw std::invalid_argument("poseClearance: the tolerance must be a number > 0");
+  if (workLimit < 1) throw std::invalid_argument("poseClearance: the work limit must be ≥ 1 cell");
   const int positions = m.positionColumns(), angles = m.dof() - positions;
   const Pose pose = m.poseOf(p, coordinates).pose;
   if (std::abs(m.normalisedDetDOmega(pose)) <= 1e-12) {  // singular here
@@ -545,11 +543,11 @@ PoseClearance poseClearance(const Mechanism& m, const Parametrisation& p,
     return c;
   }
   if (within == ClearanceWithin::Orientation) {
-    if (angles == 3) return orientationClearance<3>(m, p, coordinates, pose, tolerance);
-    if (angles == 1) return orientationClearance<1>(m, p, coordinates, pose, tolerance);
+    if (angles == 3) return orientationClearance<3>(m, p, coordinates, pose, tolerance, workLimit);
+    if (angles == 1) return orientationClearance<1>(m, p, coordinates, pose, tolerance, workLimit);
   } else {
-    if (positions == 3) return positionClearance<3>(m, coordinates, pose, tolerance);
-    if (positions == 2) return positionClearance<2>(m, coordinates, pose, tolerance);
+    if (positions == 3) return positionClearance<3>(m, coordinates, pose, tolerance, workLimit);
+    if (positions == 2) return positionClearance<2>(m, coordinates, pose, tolerance, workLimit);
   }
   throw std::invalid_argument("a " + std::string(m.family()) + " pose has no " +
                               (within == ClearanceWithin::Position ? "position" : "orientation") +

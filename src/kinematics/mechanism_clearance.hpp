@@ -46,12 +46,17 @@ struct PoseClearance {
   long cellsVisited = 0;  ///< the search's work, for benchmarks and tests
 };
 
+/// Cells a search visits by default before it stops (a few seconds in a release build): past
+/// it the nearest cell left is the lower bound, and the gap to the nearest zero found is said.
+inline constexpr long kDefaultClearanceWorkLimit = 250'000;
+
 /// The clearance of the pose `coordinates` (mm, degrees) of `m` within the positions or the
-/// orientations, to `tolerance` (radians, or that many characteristic lengths). Zero at a
-/// singular pose (|det D_ω| ≤ 1e-12 of its bound there). Needs capabilities().clearance and a
-/// pose with that part; throws std::invalid_argument otherwise.
+/// orientations, to `tolerance` (radians, or that many characteristic lengths), the search
+/// stopped after `workLimit` cells (≥ 1). Zero at a singular pose (|det D_ω| ≤ 1e-12 of its
+/// bound there). Needs capabilities().clearance and a pose with that part; throws
+/// std::invalid_argument otherwise.
 PoseClearance poseClearance(const Mechanism& m, const Parametrisation& p,
                             const PoseVector& coordinates, ClearanceWithin within,
-                            double tolerance = 1e-9);
+                            double tolerance = 1e-9, long workLimit = kDefaultClearanceWorkLimit);
 
 }  // namespace loci

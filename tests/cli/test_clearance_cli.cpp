@@ -135,18 +135,51 @@ TEST(ClearanceCli, TheOtherFamiliesClearancesAreWithinTheirPositionsOrOrientatio
     EXPECT_GE(j[c.key == "clearance_mm" ? "lower_bound_mm" : "lower_bound_deg"].get<double>(),
               distance - 1e-6);
   }
-  const test::RunResult hexapod =
-      runLoci({"clearance", "-40", "30", "380", "20", "10", "-30", "--within", "orientation",
-               "--manipulator", data + "hexapod-general.toml"});
-  ASSERT_EQ(hexapod.exitStatus, 0) << hexapod.err;
-  EXPECT_NE(hexapod.out.find("within        the orientations at this position\n"),
+}
+
+// A hexapod's pose whose search within the orientations does not settle by its work limit (at
+// the default 250000 cells: 9.6118° found, 9.1203° certified; docs/poses.md): each limit gives
+// what it proved, and a larger one proves more of the same answer.
+TEST(ClearanceCli, AWorkLimitSaysWhatIsUndecidedAndALargerOneProvesMore) {
+  const std::string data = LOCI_TEST_DATA "/manipulators/";
+  const std::vector<std::string> pose{"clearance",
+                                      "-40",
+                                      "30",
+                                      "380",
+                                      "20",
+                                      "10",
+                                      "-30",
+                                      "--within",
+                                      "orientation",
+                                      "--manipulator",
+                                      data + "hexapod-general.toml"};
+  std::vector<std::string> args = pose;
+  args.insert(args.end(), {"--work-limit", "20000"});
+  const test::RunResult text = runLoci(args);
+  ASSERT_EQ(text.exitStatus, 0) << text.err;
+  EXPECT_NE(text.out.find("within        the orientations at this position\n"), std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("certified     the search stopped at its work limit of 20000 cells: no "
+                          "orientation nearer than 6.548883754° is singular, and between that and "
+                          "9.611843620° it is undecided"),
             std::string::npos)
-      << hexapod.out;
-  EXPECT_NE(hexapod.out.find("certified     the search stopped at its work limit: no orientation "
-                             "nearer than 9.12"),
-            std::string::npos)
-      << hexapod.out;
-  EXPECT_NE(hexapod.out.find("clearance     9.611843"), std::string::npos) << hexapod.out;
+      << text.out;
+  EXPECT_NE(text.out.find("clearance     9.611843620°"), std::string::npos) << text.out;
+  double previous = 0;
+  for (const char* limit : {"2000", "20000"}) {
+    args = pose;
+    args.insert(args.end(), {"--work-limit", limit, "--json"});
+    const test::RunResult r = runLoci(args);
+    ASSERT_EQ(r.exitStatus, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j["settled"].get<bool>()) << limit;
+    EXPECT_EQ(j["cells_visited"].get<long>(), std::stol(limit));
+    EXPECT_NEAR(j["clearance_deg"].get<double>(), 9.611843620, 1e-9);
+    const double lowerBound = j["lower_bound_deg"].get<double>();
+    EXPECT_GT(lowerBound, previous) << limit;
+    EXPECT_LT(lowerBound, j["clearance_deg"].get<double>()) << limit;
+    previous = lowerBound;
+  }
 }
 
 }  // namespace

@@ -334,6 +334,22 @@ TEST(MechanismClearance, WithinTheOrientationsOfAHexapodNoNearerOrientationIsSin
   }
 }
 
+// A search stopped by its work limit visits exactly that many cells and says so; what it
+// certified is a lower bound of what a longer search finds; a limit below one cell is refused.
+TEST(MechanismClearance, AWorkLimitStopsTheSearchWithALowerBound) {
+  const auto m = generalHexapod();
+  const PoseVector q = vectorOf({10, -20, 420, 5, -8, 12});
+  const PoseClearance full = poseClearance(*m, xyz(), q, ClearanceWithin::Position);
+  ASSERT_TRUE(full.settled);
+  const PoseClearance cut = poseClearance(*m, xyz(), q, ClearanceWithin::Position, 1e-9, 50);
+  EXPECT_FALSE(cut.settled);
+  EXPECT_EQ(cut.cellsVisited, 50);
+  EXPECT_LT(cut.lowerBound, full.distance);
+  EXPECT_GE(cut.distance, full.distance - 1e-9 * m->characteristicLength());
+  EXPECT_THROW(poseClearance(*m, xyz(), q, ClearanceWithin::Position, 1e-9, 0),
+               std::invalid_argument);
+}
+
 // Fichter's semi-regular hexapod is singular at ±90° of torsion at every height: at 80° of
 // torsion its clearance within the orientations is at most 10°, and within the positions at
 // 90° of torsion it is zero.

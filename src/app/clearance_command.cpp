@@ -21,8 +21,8 @@
 namespace loci {
 namespace {
 
-/// --work-limit at most: each cell visited leaves up to 2^k cells queued (40 bytes each for a
-/// hexapod's orientations), so ten million visits stay within a few GiB.
+/// --work-limit at most: each cell visited queues up to 2^k cells (40 bytes each for a hexapod's
+/// orientations, k = 3), so ten million visits queue at most 3.2 GB of cells.
 constexpr long kMaxClearanceWorkLimit = 10'000'000;
 
 /// `loci clearance` of a design of another family than the paper's (clearance_command.hpp).

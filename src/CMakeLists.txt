@@ -26,6 +26,7 @@ add_library(loci_kinematics STATIC
   kinematics/forward_position.cpp
   kinematics/geometry_check.cpp
   kinematics/pose.cpp
+  kinematics/rotation_equations.cpp
   kinematics/singularity.cpp)
 # Installed too (below): the headers go to include/loci/kinematics, and include each other as
 # "kinematics/NAME.hpp", so the installed include directory is include/loci. (The file set implies
@@ -46,6 +47,7 @@ target_sources(loci_kinematics PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT
   kinematics/path.hpp
   kinematics/pose.hpp
   kinematics/rotation.hpp
+  kinematics/rotation_equations.hpp
   kinematics/singularity.hpp
   kinematics/types.hpp)
 target_include_directories(loci_kinematics PUBLIC

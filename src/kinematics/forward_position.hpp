@@ -3,14 +3,10 @@
 /// assembly mode, found by construction.
 ///
 /// Each constraint |R B_i − A_i| = L_i reads A_iᵀ R B_i = c_i, c_i = (|A_i|² + |B_i|² − L_i²) / 2
-/// (eq. 2–5), and with R written by a unit quaternion q, A_iᵀ R(q) B_i = qᵀ M_i q is a quadratic
-/// form: three quadrics qᵀ (M_i − c_i I) q = 0 in the projective space of q, which meet in eight
-/// points counted in ℂ (Bézout), q and −q the same rotation. loci solves them as an eigenvalue
-/// problem (docs/MATHEMATICS.md, "Forward position"): the null space of the system's Macaulay
-/// matrix of degree 4 holds the monomials of every solution, and multiplication by a linear form
-/// on it has the solutions' values as eigenvalues, so all eight come at once; the real ones are
-/// then polished by Newton's method on SO(3). A fixed generic turn of the platform frame first
-/// moves the chart's blind spot (the half-turns, w = 0) away from every solution.
+/// (eq. 2–5): three quadrics in the unit quaternion of R, which meet in eight points counted in
+/// ℂ (Bézout), all found at once by one eigenvalue problem (rotation_equations.hpp;
+/// docs/MATHEMATICS.md, "Forward position"); the real ones are then polished by Newton's method
+/// on SO(3).
 #pragma once
 
 #include <vector>

@@ -22,7 +22,8 @@ namespace loci {
 namespace {
 
 /// --work-limit at most: each cell visited queues up to 2^k cells (40 bytes each for a hexapod's
-/// orientations, k = 3), so ten million visits queue at most 3.2 GB of cells.
+/// orientations, k = 3), so ten million visits keep at most 2.8 GB of cells, about twice that
+/// while the queue's storage grows.
 constexpr long kMaxClearanceWorkLimit = 10'000'000;
 
 /// `loci clearance` of a design of another family than the paper's (clearance_command.hpp).
@@ -52,6 +53,7 @@ void runMechanismClearance(const ClearanceCommandOptions& options, const Mechani
                        (angle ? "±36000° (a hundred turns)" : "±1e9 mm"));
   }
   const long workLimit = options.workLimit.value_or(kDefaultClearanceWorkLimit);
+  const std::string limitCells = std::to_string(workLimit) + (workLimit == 1 ? " cell" : " cells");
   const PoseClearance c = poseClearance(
       m, convention, q, position ? ClearanceWithin::Position : ClearanceWithin::Orientation, 1e-9,
       workLimit);
@@ -67,10 +69,11 @@ void runMechanismClearance(const ClearanceCommandOptions& options, const Mechani
     statement = "no " + part + " " + where + " is singular (proved)";
   else if (c.outcome == PoseClearance::Outcome::NoneWithin)
     statement = "no " + part + " " + where + " within " + fixed(measure(c.searched), 6) + unit +
-                " is singular (searched and certified); farther ones are not ruled out";
+                " is singular (searched and certified); farther ones are not ruled out" +
+                (c.settled ? "" : " (the search stopped at its work limit of " + limitCells + ")");
   else if (!c.settled)
-    statement = "the search stopped at its work limit of " + std::to_string(workLimit) +
-                " cells: no " + part + " nearer than " + fixed(measure(c.lowerBound), 9) + unit +
+    statement = "the search stopped at its work limit of " + limitCells + ": no " + part +
+                " nearer than " + fixed(measure(c.lowerBound), 9) + unit +
                 " is singular, and between that and " + fixed(measure(c.distance), 9) + unit +
                 " it is undecided";
   if (options.json) {

@@ -479,6 +479,7 @@ PoseClearance orientationClearance(const Mechanism& m, const Parametrisation& p,
     const bool exhausted = !found.stopped;
     c.outcome = exhausted ? PoseClearance::Outcome::NoneExists : PoseClearance::Outcome::NoneWithin;
     c.distance = c.lowerBound = c.searched = exhausted ? kPi : found.lowerBound;
+    c.settled = exhausted;
     return c;
   }
   c.distance = found.distance;
@@ -515,6 +516,7 @@ PoseClearance positionClearance(const Mechanism& m, const PoseVector& coordinate
                     ? PoseClearance::Outcome::NoneExists
                     : PoseClearance::Outcome::NoneWithin;
     c.searched = (exhausted ? kPositionReach : found.lowerBound) * length;
+    c.settled = exhausted;
     c.distance = c.lowerBound = c.searched;
     return c;
   }

@@ -36,7 +36,8 @@ struct PoseClearance {
   };
   /// Whether the search settled the distance: lowerBound is within the tolerance of it. A
   /// search stops after a work limit of cells (a few seconds); then the nearest cell it left
-  /// is the lower bound, the gap is the undecided part, and settled is false.
+  /// is the lower bound, the gap is the undecided part, and settled is false (NoneWithin too,
+  /// when it stopped before finding any zero: `searched` is then where it stopped).
   bool settled = true;
   Outcome outcome = Outcome::Found;
   double distance = 0;    ///< mm (positions) or radians (orientations)

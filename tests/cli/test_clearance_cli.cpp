@@ -180,6 +180,18 @@ TEST(ClearanceCli, AWorkLimitSaysWhatIsUndecidedAndALargerOneProvesMore) {
     EXPECT_LT(lowerBound, j["clearance_deg"].get<double>()) << limit;
     previous = lowerBound;
   }
+  // Stopped before any zero was found: none within where it stopped, not settled, and why.
+  const test::RunResult none =
+      runLoci({"clearance", "5", "5", "30", "--within", "orientation", "--manipulator",
+               data + "merlet-3rpr.toml", "--work-limit", "1", "--json"});
+  ASSERT_EQ(none.exitStatus, 0) << none.err;
+  const nlohmann::json j = nlohmann::json::parse(none.out);
+  EXPECT_TRUE(j["clearance_deg"].is_null());
+  EXPECT_FALSE(j["settled"].get<bool>());
+  EXPECT_NE(
+      j["statement"].get<std::string>().find("(the search stopped at its work limit of 1 cell)"),
+      std::string::npos)
+      << j["statement"];
 }
 
 }  // namespace

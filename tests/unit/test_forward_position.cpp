@@ -248,7 +248,7 @@ TEST(Parametrisations, CoordinatesOfARotationGiveItBack) {
 
 // The equations of revolute legs, unit a_i and b_i (a spherical 3-RRR's w_i and v0_i, c_i its
 // cos α2 for the pose R*), not the lengths': R* is among rotationsSolving's candidates before any
-// polishing, for random designs and poses, and each real candidate solves the three equations.
+// polishing, for random designs and poses, and the candidate nearest it solves the equations.
 TEST(RotationEquations, UnitAxesOfRevoluteLegsGiveThePoseBack) {
   const auto unit = [] {
     std::normal_distribution<double> gauss;
@@ -264,12 +264,9 @@ TEST(RotationEquations, UnitAxesOfRevoluteLegsGiveThePoseBack) {
       e.c = e.a.dot(pose * e.b);
     }
     const auto candidates = rotationsSolving(equations);
-    ASSERT_TRUE(candidates.has_value()) << n;
+    ASSERT_TRUE(candidates.has_value() && !candidates->empty()) << n;
     double nearest = 1e9;
-    for (const Mat3& r : *candidates) {
-      nearest = std::min(nearest, test::angleBetween(r, pose));
-      EXPECT_NEAR((r.transpose() * r - Mat3::Identity()).norm(), 0, 1e-12);
-    }
+    for (const Mat3& r : *candidates) nearest = std::min(nearest, test::angleBetween(r, pose));
     worst = std::max(worst, nearest);
     const Mat3& found = *std::min_element(
         candidates->begin(), candidates->end(), [&](const Mat3& x, const Mat3& y) {

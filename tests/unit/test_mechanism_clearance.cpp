@@ -348,6 +348,12 @@ TEST(MechanismClearance, AWorkLimitStopsTheSearchWithALowerBound) {
   EXPECT_GE(cut.distance, full.distance - 1e-9 * m->characteristicLength());
   EXPECT_THROW(poseClearance(*m, xyz(), q, ClearanceWithin::Position, 1e-9, 0),
                std::invalid_argument);
+  // Stopped before it found any zero: none within where it stopped, and not settled.
+  const PoseClearance none =
+      poseClearance(*merlet(), xyz(), vectorOf({5, 5, 30}), ClearanceWithin::Orientation, 1e-9, 1);
+  EXPECT_EQ(none.outcome, PoseClearance::Outcome::NoneWithin);
+  EXPECT_FALSE(none.settled);
+  EXPECT_EQ(none.cellsVisited, 1);
 }
 
 // Fichter's semi-regular hexapod is singular at ±90° of torsion at every height: at 80° of

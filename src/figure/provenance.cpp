@@ -120,6 +120,8 @@ Provenance provenanceOf(const Scene& scene) {
         entries.push_back({"loci.manipulator." + k.name, pointRows(points->second, k.dimension)});
       else if (const auto n = design.numbers.find(k.name); n != design.numbers.end())
         entries.push_back({"loci.manipulator." + k.name, number(n->second)});
+      else if (const auto w = design.words.find(k.name); w != design.words.end())
+        entries.push_back({"loci.manipulator." + k.name, w->second});
     }
   }
   entries.push_back({"loci.parametrisation", std::string(scene.parametrisation->name)});

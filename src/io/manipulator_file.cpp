@@ -24,18 +24,25 @@ std::string rowShape(int dimension) {
   return dimension == 2 ? "[x, y]" : "[x, y, z]";
 }
 
+/// " in mm", " (directions)": what a key's numbers are, for messages.
+std::string unitPhrase(const DesignKey& key) {
+  return key.unit.empty() ? " (directions)" : " in " + key.unit;
+}
+
 /// Reads `key` = [[x, y, z] × count] (or [x, y] rows) into `points`, each padded to three
-/// coordinates; reports every problem it finds.
-void readPoints(const toml::table& root, const DesignKey& key, std::vector<Vec3>& points,
+/// coordinates; reports every problem it finds. An optional key the file leaves out is left out.
+void readPoints(const toml::table& root, const DesignKey& key, DesignInput& input,
                 TomlDiagnostics& diagnostics) {
   const std::string shape = rowShape(key.dimension);
   const toml::node* node = root.get(key.name);
   if (node == nullptr) {
-    diagnostics.error(
-        toml::source_region{},
-        "missing key '" + key.name + "' (" + countWord(key.points) + " " + shape + " rows in mm)");
+    if (key.required)
+      diagnostics.error(toml::source_region{}, "missing key '" + key.name + "' (" +
+                                                   countWord(key.points) + " " + shape + " rows" +
+                                                   unitPhrase(key) + ")");
     return;
   }
+  std::vector<Vec3>& points = input.points[key.name];
   const toml::array* rows = node->as_array();
   if (rows == nullptr || static_cast<int>(rows->size()) != key.points) {
     diagnostics.error(node->source(), key.name + ": expected an array of " + countWord(key.points) +
@@ -44,6 +51,7 @@ void readPoints(const toml::table& root, const DesignKey& key, std::vector<Vec3>
                                                 : "a " + std::string(typeName(*node))));
     return;
   }
+  const std::string numberWord = key.unit.empty() ? "" : ", " + key.unit;
   points.assign(static_cast<std::size_t>(key.points), Vec3::Zero());
   for (int i = 0; i < key.points; ++i) {
     const toml::node& rowNode = *rows->get(static_cast<std::size_t>(i));
@@ -51,7 +59,8 @@ void readPoints(const toml::table& root, const DesignKey& key, std::vector<Vec3>
     const toml::array* row = rowNode.as_array();
     if (row == nullptr || static_cast<int>(row->size()) != key.dimension) {
       diagnostics.error(rowNode.source(), rowPath + ": expected " + shape + " (" +
-                                              countWord(key.dimension) + " numbers, mm), got " +
+                                              countWord(key.dimension) + " numbers" + numberWord +
+                                              "), got " +
                                               (row ? "an array of " + std::to_string(row->size())
                                                    : "a " + std::string(typeName(rowNode))));
       continue;
@@ -61,8 +70,9 @@ void readPoints(const toml::table& root, const DesignKey& key, std::vector<Vec3>
       const std::string path = rowPath + "[" + std::to_string(c) + "]";
       const std::optional<double> number = value.value<double>();
       if (!value.is_number() || !number) {
-        diagnostics.error(value.source(),
-                          path + ": expected a number (mm), got a " + std::string(typeName(value)));
+        diagnostics.error(value.source(), path + ": expected a number" +
+                                              (key.unit.empty() ? "" : " (" + key.unit + ")") +
+                                              ", got a " + std::string(typeName(value)));
       } else if (!std::isfinite(*number)) {
         diagnostics.error(value.source(),
                           path + ": must be finite, got " + (std::isnan(*number) ? "nan" : "inf"));
@@ -73,7 +83,7 @@ void readPoints(const toml::table& root, const DesignKey& key, std::vector<Vec3>
   }
 }
 
-/// Reads the number `key` (mm) if the file gives it.
+/// Reads the number `key` (in its unit) if the file gives it.
 void readNumber(const toml::table& root, const DesignKey& key, DesignInput& input,
                 TomlDiagnostics& diagnostics) {
   const toml::node* node = root.get(key.name);
@@ -83,12 +93,35 @@ void readNumber(const toml::table& root, const DesignKey& key, DesignInput& inpu
   }
   const std::optional<double> number = node->value<double>();
   if (!node->is_number() || !number)
-    diagnostics.error(node->source(),
-                      key.name + ": expected a number (mm), got a " + std::string(typeName(*node)));
+    diagnostics.error(node->source(), key.name + ": expected a number (" + key.unit + "), got a " +
+                                          std::string(typeName(*node)));
   else if (!std::isfinite(*number))
     diagnostics.error(node->source(), key.name + ": must be finite");
   else
     input.numbers[key.name] = *number;
+}
+
+/// Reads the word `key` (one of key.words) if the file gives it.
+void readWord(const toml::table& root, const DesignKey& key, DesignInput& input,
+              TomlDiagnostics& diagnostics) {
+  const toml::node* node = root.get(key.name);
+  if (node == nullptr) {
+    if (key.required) diagnostics.error(toml::source_region{}, "missing key '" + key.name + "'");
+    return;
+  }
+  std::string choices;
+  for (std::size_t n = 0; n < key.words.size(); ++n)
+    choices += (n == 0 ? "\"" : n + 1 == key.words.size() ? "\" or \"" : "\", \"") + key.words[n];
+  choices += "\"";
+  const std::optional<std::string> word = node->value<std::string>();
+  if (!node->is_string() || !word)
+    diagnostics.error(node->source(), key.name + ": expected a string, " + choices + ", got a " +
+                                          std::string(typeName(*node)));
+  else if (std::find(key.words.begin(), key.words.end(), *word) == key.words.end())
+    diagnostics.error(node->source(),
+                      key.name + ": unknown value \"" + *word + "\"; expected " + choices);
+  else
+    input.words[key.name] = *word;
 }
 
 /// The family the file names (`mechanism`, by default the paper's), or nothing with the
@@ -135,8 +168,10 @@ DesignFile readDesign(const toml::table& root, TomlDiagnostics& diagnostics) {
   }
   DesignInput input;
   for (const DesignKey& key : family->keys) {
-    if (key.points > 0)
-      readPoints(root, key, input.points[key.name], diagnostics);
+    if (!key.words.empty())
+      readWord(root, key, input, diagnostics);
+    else if (key.points > 0)
+      readPoints(root, key, input, diagnostics);
     else
       readNumber(root, key, input, diagnostics);
   }

@@ -1205,10 +1205,15 @@ std::string sceneSchemaMarkdown(PanelDeclarations kinds) {
   md += "\n| mechanism | key | value | meaning |\n|---|---|---|---|\n";
   for (const MechanismFamily& f : mechanismFamilies())
     for (const DesignKey& k : f.keys) {
-      const std::string value = k.points > 0
-                                    ? std::to_string(k.points) + " " +
-                                          (k.dimension == 2 ? "[x, y]" : "[x, y, z]") + " rows (mm)"
-                                    : std::string("number (mm)") + (k.required ? "" : ", optional");
+      std::string words;
+      for (const std::string& w : k.words) words += (words.empty() ? "`\"" : "\"`, `\"") + w;
+      const std::string unit = k.unit.empty() ? "directions" : k.unit;
+      const std::string value =
+          (!k.words.empty() ? "one of " + words + "\"`"
+           : k.points > 0   ? std::to_string(k.points) + " " +
+                                (k.dimension == 2 ? "[x, y]" : "[x, y, z]") + " rows (" + unit + ")"
+                          : "number (" + unit + ")") +
+          (k.required ? "" : ", optional");
       md += "| `" + std::string(f.name) + "` | `" + k.name + "` | " + value + " | " +
             cell(k.meaning) + " |\n";
     }

@@ -62,11 +62,14 @@ struct PoseAndRates {
 
 /// The kinematics of a design at one pose.
 struct PoseKinematics {
-  PoseVector actuators;  ///< the actuators' values: leg lengths L_i (mm)
+  PoseVector actuators;  ///< the actuators' values: leg lengths L_i (mm), joint angles (degrees)
   SquareMatrix c;        ///< C: diag(2 L_i) for prismatic legs
   SquareMatrix dOmega;   ///< D_ω, C q̇ = D_ω t
   double detC = 0;
   double detDOmega = 0;
+  /// False where the working mode cannot reach the pose (a leg's equation has no real
+  /// solution): outside its workspace, every other member is then NaN (figures leave it blank).
+  bool reachable = true;
 };
 
 /// Where a batch of poses' quantities go (Mechanism::evaluateRow): one value a pose in each
@@ -76,8 +79,9 @@ struct PoseBatchOutputs {
   double* normalisedDetDOmega = nullptr;
   double* detC = nullptr;
   double* detE = nullptr;
-  std::array<double*, kMaxDof> actuators{};  ///< actuator i's value (L_i, mm)
+  std::array<double*, kMaxDof> actuators{};  ///< actuator i's value (L_i in mm, θ_i in degrees)
 };
+// Where a pose is out of reach (PoseKinematics::reachable), every output of it is NaN.
 
 /// What a family offers beyond the kinematics of a pose.
 struct Capabilities {
@@ -179,7 +183,20 @@ class Mechanism {
   /// coordinates (mm), which the clearance within the positions relies on; 0 for a family whose
   /// pose has no position.
   virtual int positionDegree() const { return 0; }
+
+  /// The design's working mode: for a family whose legs' inverse kinematics has two solutions
+  /// each, one character a leg, '+' or '-' (which solution, as the family defines it); "" for a
+  /// family whose legs have one.
+  virtual std::string workingMode() const { return {}; }
+  /// The same design in working mode `mode` (as workingMode writes it). Throws
+  /// std::invalid_argument, with a message for the user, when `mode` is not one of the family's
+  /// (every family with one working mode: any mode but "").
+  virtual std::unique_ptr<Mechanism> inWorkingMode(std::string_view mode) const;
 };
+
+/// Every working mode of `mechanism`'s design, in the order "+++", "++-", "+-+", …, "---" (the
+/// last leg's sign changing fastest); {""} for a family with one.
+std::vector<std::string> workingModesOf(const Mechanism& mechanism);
 
 /// Bounds on det(D_ω P) and its rates from the rows' bounds, by Hadamard's inequality on each
 /// term of the determinant and its derivatives (multilinear in the rows): |det| ≤ Π_i S_i,
@@ -233,15 +250,19 @@ std::string millimetresToThe(int power);
 struct DesignInput {
   std::map<std::string, std::vector<Vec3>> points;
   std::map<std::string, double> numbers;
+  std::map<std::string, std::string> words;
 };
 
-/// The shape of a key a family reads from a manipulator file.
+/// The shape of a key a family reads from a manipulator file: points (rows of coordinates), a
+/// number, or a word (one of `words`).
 struct DesignKey {
   std::string name;
-  int points = 0;     ///< the number of points (rows); 0 for a number
+  int points = 0;     ///< the number of points (rows); 0 for a number or a word
   int dimension = 3;  ///< coordinates a point (2 for the planar families)
   bool required = true;
   std::string meaning;
+  std::string unit = "mm";         ///< of the numbers: "mm", "degrees", or "" (directions)
+  std::vector<std::string> words;  ///< a word's values; empty for points and numbers
 };
 
 /// A design the family cannot build: the key at fault and why.

@@ -10,6 +10,7 @@
 
 #include "kinematics/families/gough_stewart.hpp"
 #include "kinematics/families/planar_3rpr.hpp"
+#include "kinematics/families/spherical_3rrr.hpp"
 #include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/mechanism.hpp"
 
@@ -28,6 +29,25 @@ SquareMatrix Mechanism::dOmegaRate(const Pose&, const PoseVector&) const {
 RowBounds Mechanism::dOmegaRowBounds(const MotionBound&, const SquareMatrix&) const {
   throw std::logic_error("the family " + std::string(family()) +
                          " has no bounds on the rows of D_omega (capabilities: clearance, paths)");
+}
+
+std::unique_ptr<Mechanism> Mechanism::inWorkingMode(std::string_view mode) const {
+  throw std::invalid_argument("working mode \"" + std::string(mode) + "\": a " +
+                              std::string(family()) +
+                              " design has one working mode (each leg's inverse kinematics has "
+                              "one solution); working modes are for spherical-3rrr");
+}
+
+std::vector<std::string> workingModesOf(const Mechanism& mechanism) {
+  const int legs = static_cast<int>(mechanism.workingMode().size());
+  std::vector<std::string> modes;
+  for (int k = 0; k < (1 << legs); ++k) {
+    std::string mode(static_cast<std::size_t>(legs), '+');
+    for (int i = 0; i < legs; ++i)
+      if (k & (1 << (legs - 1 - i))) mode[static_cast<std::size_t>(i)] = '-';
+    modes.push_back(mode);
+  }
+  return modes;
 }
 
 RateBound determinantBounds(const RowBounds& rows) {
@@ -123,7 +143,7 @@ MechanismPoseAnalysis analyseMechanismPose(const Mechanism& m, const Parametrisa
   // D = D_ω E, so det D = det E · det D_ω: zero wherever either factor is.
   a.detD = a.detE * a.kinematics.detDOmega;
   a.normalised = m.normalisedDetDOmega(a.pose.pose);
-  if ((a.kinematics.actuators.array() > 0).all()) {
+  if (a.kinematics.reachable && (a.kinematics.c.diagonal().array() != 0).all()) {
     SquareMatrix j = a.kinematics.c.diagonal().cwiseInverse().asDiagonal() * a.kinematics.dOmega;
     j.leftCols(m.positionColumns()) *= m.characteristicLength();
     a.conditionNumber = conditionNumberOf(j);
@@ -140,6 +160,7 @@ const std::vector<MechanismFamily>& mechanismFamilies() {
       spherical3UpsFamily(),
       planar3RprFamily(),
       goughStewartFamily(),
+      spherical3RrrFamily(),
   };
   return families;
 }

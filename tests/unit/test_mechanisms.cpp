@@ -72,7 +72,8 @@ TEST(MechanismFamilies, TheTableHasEveryFamilyOnceThePapersFirst) {
     EXPECT_EQ(make(c)->family(), c.family);
   }
   EXPECT_EQ(findMechanismFamily("hexapod"), nullptr);
-  EXPECT_EQ(mechanismFamilyNames(), "\"spherical-3ups\", \"planar-3rpr\", \"gough-stewart\"");
+  EXPECT_EQ(mechanismFamilyNames(),
+            "\"spherical-3ups\", \"planar-3rpr\", \"gough-stewart\", \"spherical-3rrr\"");
 }
 
 TEST(MechanismFamilies, EveryFamilyNamesItsCoordinatesAndActuators) {

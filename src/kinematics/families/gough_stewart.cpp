@@ -109,8 +109,8 @@ MechanismFamily goughStewartFamily() {
   return {"gough-stewart",
           "the Gough-Stewart platform (6-UPS): six legs of variable length from a_i (base) to "
           "b_i (platform); its pose (x, y, z) and three angles",
-          {{"base", 6, 3, true, "a_1 … a_6 in the base frame (mm)"},
-           {"platform", 6, 3, true, "b_1 … b_6 in the platform frame (mm)"},
+          {{"base", 6, 3, true, "a_1 … a_6 in the base frame (mm)", "mm", {}},
+           {"platform", 6, 3, true, "b_1 … b_6 in the platform frame (mm)", "mm", {}},
            characteristicLengthKey()},
           {false, true, true},
           nullptr,

@@ -325,8 +325,8 @@ MechanismFamily planar3RprFamily() {
   return {"planar-3rpr",
           "a platform in the plane held by three legs of variable length on revolute joints "
           "at a_i (base) and b_i (platform); its pose (x, y, phi)",
-          {{"base", 3, 2, true, "a_1, a_2, a_3 in the base frame (mm)"},
-           {"platform", 3, 2, true, "b_1, b_2, b_3 in the platform frame (mm)"},
+          {{"base", 3, 2, true, "a_1, a_2, a_3 in the base frame (mm)", "mm", {}},
+           {"platform", 3, 2, true, "b_1, b_2, b_3 in the platform frame (mm)", "mm", {}},
            characteristicLengthKey()},
           {true, true, true},
           nullptr,

@@ -250,14 +250,20 @@ template <std::size_t N>
 DesignInput prismaticDesignInput(const std::array<Vec3, N>& base,
                                  const std::array<Vec3, N>& platform, double length) {
   return {{{"base", {base.begin(), base.end()}}, {"platform", {platform.begin(), platform.end()}}},
-          {{"characteristic_length", length}}};
+          {{"characteristic_length", length}},
+          {}};
 }
 
 /// The prismatic families' key `characteristic_length`, as manipulator files read it.
 inline DesignKey characteristicLengthKey() {
-  return {"characteristic_length", 0, 0, false,
+  return {"characteristic_length",
+          0,
+          0,
+          false,
           "the length (mm) that makes positions and turns commensurate in "
-          "det_D_omega_normalised; by default the mean |b_i|"};
+          "det_D_omega_normalised; by default the mean |b_i|",
+          "mm",
+          {}};
 }
 
 }  // namespace loci

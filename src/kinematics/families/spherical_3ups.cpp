@@ -67,6 +67,7 @@ class Spherical3Ups final : public Mechanism {
   DesignInput design() const override {
     return {{{"base", {m_.base.begin(), m_.base.end()}},
              {"platform", {m_.platform.begin(), m_.platform.end()}}},
+            {},
             {}};
   }
   // The paper's tests (singularity.hpp): type I where min_i L_i / (|A_i| + |B_i|) is small.
@@ -117,14 +118,15 @@ std::unique_ptr<Mechanism> makeSpherical3Ups(const Manipulator& design) {
 }
 
 MechanismFamily spherical3UpsFamily() {
-  return {"spherical-3ups",
-          "the paper's manipulator: a platform on a spherical joint at O, turned by three "
-          "prismatic legs from A_i to B_i",
-          {{"base", 3, 3, true, "A_1, A_2, A_3 in the base frame (mm), the legs' base ends"},
-           {"platform", 3, 3, true, "B_1, B_2, B_3 in the platform frame (mm)"}},
-          {true, true, true},
-          [] { return makeSpherical3Ups(paperManipulator()); },
-          [](const DesignInput& input) { return makeSpherical3Ups(manipulatorOf(input)); }};
+  return {
+      "spherical-3ups",
+      "the paper's manipulator: a platform on a spherical joint at O, turned by three "
+      "prismatic legs from A_i to B_i",
+      {{"base", 3, 3, true, "A_1, A_2, A_3 in the base frame (mm), the legs' base ends", "mm", {}},
+       {"platform", 3, 3, true, "B_1, B_2, B_3 in the platform frame (mm)", "mm", {}}},
+      {true, true, true},
+      [] { return makeSpherical3Ups(paperManipulator()); },
+      [](const DesignInput& input) { return makeSpherical3Ups(manipulatorOf(input)); }};
 }
 
 }  // namespace loci

@@ -1,0 +1,463 @@
+/// @file spherical_3rrr.cpp
+#include "kinematics/families/spherical_3rrr.hpp"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "kinematics/parametrisation.hpp"
+#include "kinematics/rotation.hpp"
+#include "kinematics/rotation_equations.hpp"
+
+namespace loci {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// One leg's inverse kinematics at platform axis v = R v0_i (spherical_3rrr.hpp): C_ii and, where
+/// asked, w_i; unreachable where Δ_i < 0, or where v is along u (|n| = 0: w_i undetermined).
+struct LegSolution {
+  bool reachable = false;
+  double c = kNaN;                ///< C_ii = (u_i × w_i) · v_i = ±√Δ_i
+  Vec3 w = Vec3::Constant(kNaN);  ///< the intermediate axis w_i
+};
+
+inline LegSolution solveLeg(const Vec3& u, double p, double q, int sign, const Vec3& v) {
+  const double g = u.dot(v);
+  const Vec3 n = u.cross(v);
+  const double nn = n.squaredNorm();
+  // det[u, v, w]² = det Gram(u, v, w) = 1 − g² − p² − q² + 2gpq, with 1 − g² = |n|².
+  const double delta = nn - p * p - q * q + 2 * g * p * q;
+  LegSolution leg;
+  if (!(delta >= 0) || !(nn > 0)) return leg;
+  leg.reachable = true;
+  leg.c = sign * std::sqrt(delta);
+  // w = a u + b v + c' n with u · w = p, v · w = q and det[u, v, w] = c' |n|² = −C_ii.
+  leg.w = ((p - g * q) * u + (q - g * p) * v - leg.c * n) / nn;
+  return leg;
+}
+
+/// The angle (degrees, in (−180°, 180°]) that turns w0 into w about u, both at the arc p = cos α1
+/// from u: atan2 of the sine and cosine of their projections on the plane normal to u.
+inline double actuatorAngle(const Vec3& u, const Vec3& w0, double p, const Vec3& w) {
+  const double angle = degrees(std::atan2(u.dot(w0.cross(w)), w0.dot(w) - p * p));
+  return angle <= -180.0 ? angle + 360.0 : angle;
+}
+
+/// "12.5°": an angle from a file, for messages.
+std::string degreesText(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g°", x);
+  return text;
+}
+
+double angleOf(const Mat3& r) {
+  return std::acos(std::clamp(0.5 * (r.trace() - 1), -1.0, 1.0));
+}
+
+/// max_i |w_i · R v0_i − cos α2| and Newton's method on SO(3), R ← exp([δ]×) R with rows
+/// −(w_i × R v0_i)ᵀ δ = −residual_i, damped a little so that it passes where D_ω is singular,
+/// each step halved while it does not lower the residual.
+double constraintResidual(const std::array<Vec3, 3>& w, const Spherical3RrrDesign& d, double q,
+                          const Mat3& r) {
+  double worst = 0;
+  for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(w[i].dot(r * d.v0[i]) - q));
+  return worst;
+}
+
+double polish(const std::array<Vec3, 3>& w, const Spherical3RrrDesign& d, double q, Mat3& r) {
+  double residual = constraintResidual(w, d, q, r);
+  for (int k = 0; k < 60 && residual > 0; ++k) {
+    Mat3 j;
+    Vec3 f;
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 v = r * d.v0[i];
+      j.row(i) = -w[i].cross(v).transpose();  // d(w · exp([δ]×) v)/dδ = (v × w)ᵀ
+      f[i] = w[i].dot(v) - q;
+    }
+    const Mat3 normal = j.transpose() * j + 1e-14 * j.squaredNorm() * Mat3::Identity();
+    Vec3 step = -normal.ldlt().solve(j.transpose() * f);
+    bool progress = false;
+    for (int halving = 0; halving < 8 && !progress; ++halving, step *= 0.5) {
+      const Mat3 next = rotationExp(step) * r;
+      const double nextResidual = constraintResidual(w, d, q, next);
+      if (nextResidual < residual) {
+        r = next;
+        residual = nextResidual;
+        progress = true;
+      }
+    }
+    if (!progress) break;  // at rounding
+  }
+  return residual;
+}
+
+class Spherical3Rrr final : public Mechanism {
+ public:
+  Spherical3Rrr(const Spherical3RrrDesign& d, const std::array<int, 3>& signs)
+      : d_(d), signs_(signs), q_(std::cos(radians(d.alpha2Deg))) {
+    for (int i = 0; i < 3; ++i) p_[i] = d.u[i].dot(d.w0[i]);
+  }
+
+  std::string_view family() const override { return "spherical-3rrr"; }
+  int dof() const override { return 3; }
+  std::vector<Quantity> coordinates(const Parametrisation& c) const override {
+    std::vector<Quantity> q;
+    for (const Coordinate& k : c.coordinates)
+      q.push_back({std::string(k.key), std::string(k.label), Unit::Degree});
+    return q;
+  }
+  std::vector<Quantity> actuators() const override {
+    return {{"a1", "a_{1}", Unit::Degree},
+            {"a2", "a_{2}", Unit::Degree},
+            {"a3", "a_{3}", Unit::Degree}};
+  }
+  Capabilities capabilities() const override { return {true, false, false}; }
+
+  PoseAndRates poseOf(const Parametrisation& c, const PoseVector& q) const override {
+    const Orientation o = c.orientation(radians(Vec3(q[0], q[1], q[2])));
+    return {{Vec3::Zero(), o.rotation}, angularVelocityMap(o)};
+  }
+
+  PoseKinematics kinematics(const Pose& pose) const override {
+    PoseKinematics k;
+    k.actuators = PoseVector::Constant(3, kNaN);
+    k.c = SquareMatrix::Constant(3, 3, kNaN);
+    k.dOmega = SquareMatrix::Constant(3, 3, kNaN);
+    k.detC = k.detDOmega = kNaN;
+    std::array<LegSolution, 3> legs;
+    for (int i = 0; i < 3; ++i) {
+      legs[i] = solveLeg(d_.u[i], p_[i], q_, signs_[i], pose.rotation * d_.v0[i]);
+      if (!legs[i].reachable) {
+        k.reachable = false;
+        return k;
+      }
+    }
+    k.c.setZero();
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 v = pose.rotation * d_.v0[i];
+      k.actuators[i] = actuatorAngle(d_.u[i], d_.w0[i], p_[i], legs[i].w);
+      k.c(i, i) = legs[i].c;
+      k.dOmega.row(i) = legs[i].w.cross(v).transpose();
+    }
+    k.detC = legs[0].c * legs[1].c * legs[2].c;
+    k.detDOmega = k.dOmega.determinant();
+    return k;
+  }
+
+  // Every row w_i × v_i has |w_i × v_i| ≤ 1 (unit vectors): det D_ω is its own Hadamard ratio,
+  // dimensionless, in [−1, 1].
+  double normalisedDetDOmega(const Pose& pose) const override { return kinematics(pose).detDOmega; }
+  double characteristicLength() const override { return 1; }  // no position: unused
+  int positionColumns() const override { return 0; }
+  // Type I where a leg is stretched out or folded, (u_i × w_i) · v_i = 0: |C_ii| (the sine of
+  // the angle between the leg's two planes) at most the determinant tolerance.
+  Singularity classify(const PoseKinematics& k, double normalised,
+                       const SingularityTolerance& tolerance) const override {
+    if (!k.reachable) return Singularity::None;
+    const bool typeI = k.c.diagonal().cwiseAbs().minCoeff() <= tolerance.determinant;
+    const bool typeII = std::abs(normalised) <= tolerance.determinant;
+    return typeI && typeII ? Singularity::TypeIII
+           : typeI         ? Singularity::TypeI
+           : typeII        ? Singularity::TypeII
+                           : Singularity::None;
+  }
+  std::string_view detDOmegaUnit() const override { return ""; }  // unit vectors' products
+  std::string_view detCUnit() const override { return ""; }
+
+  void evaluateRow(const Parametrisation& c, const PoseVector& first, int axis,
+                   std::span<const double> values, const PoseBatchOutputs& out) const override {
+    // Along a row of a product parametrisation, R = before · Rot(s) · after: v_i is linear in
+    // (1, cos s, sin s), and no rotation is formed (but for det E, when asked).
+    const std::optional<RowRotation> turning =
+        rowRotation(c, radians(Vec3(first[0], first[1], first[2])), axis);
+    std::array<std::array<Vec3, 3>, 3> form;
+    if (turning) {
+      const Mat3 p0 = basicRotation(turning->turning, 0, 0);
+      const Mat3 p1 = basicRotation(turning->turning, 1, 0) - p0;
+      const Mat3 p2 = basicRotation(turning->turning, 0, 1) - p0;
+      for (int i = 0; i < 3; ++i) {
+        const Vec3 b = turning->after * d_.v0[i];
+        form[i] = {turning->before * (p0 * b), turning->before * (p1 * b),
+                   turning->before * (p2 * b)};
+      }
+    }
+    bool anyActuator = false;
+    for (int i = 0; i < 3; ++i) anyActuator = anyActuator || out.actuators[i] != nullptr;
+    PoseVector q = first;
+    Mat3 d;
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      q[axis] = values[k];
+      std::array<Vec3, 3> v;
+      if (turning) {
+        const double s = radians(values[k]), cs = std::cos(s), ss = std::sin(s);
+        for (int i = 0; i < 3; ++i) v[i] = form[i][0] + cs * form[i][1] + ss * form[i][2];
+        if (out.detE) out.detE[k] = poseOf(c, q).e.determinant();
+      } else {
+        const PoseAndRates pose = poseOf(c, q);
+        if (out.detE) out.detE[k] = pose.e.determinant();
+        for (int i = 0; i < 3; ++i) v[i] = pose.pose.rotation * d_.v0[i];
+      }
+      double detC = 1;
+      bool reachable = true;
+      std::array<double, 3> angle{};
+      for (int i = 0; i < 3 && reachable; ++i) {
+        const LegSolution leg = solveLeg(d_.u[i], p_[i], q_, signs_[i], v[i]);
+        reachable = leg.reachable;
+        detC *= leg.c;
+        d.row(i) = leg.w.cross(v[i]).transpose();
+        if (anyActuator) angle[i] = actuatorAngle(d_.u[i], d_.w0[i], p_[i], leg.w);
+      }
+      const double det = reachable ? d.determinant() : kNaN;
+      if (out.detDOmega) out.detDOmega[k] = det;
+      if (out.normalisedDetDOmega) out.normalisedDetDOmega[k] = det;
+      if (out.detC) out.detC[k] = reachable ? detC : kNaN;
+      for (int i = 0; i < 3; ++i)
+        if (out.actuators[i]) out.actuators[i][k] = reachable ? angle[i] : kNaN;
+    }
+  }
+
+  DesignInput design() const override {
+    return {{{"u", {d_.u.begin(), d_.u.end()}},
+             {"w0", {d_.w0.begin(), d_.w0.end()}},
+             {"v0", {d_.v0.begin(), d_.v0.end()}}},
+            {{"alpha2", d_.alpha2Deg}},
+            {}};
+  }
+
+  std::optional<std::string> architecturalSingularity() const override {
+    // det D_ω at a spread of orientations the working mode reaches.
+    double largest = 0;
+    bool any = false;
+    for (int k = 0; k < 256; ++k) {
+      const Vec3 angles(0.9 * k + 0.3, 2.1 * std::sin(0.7 * k), 1.3 * k);
+      const Mat3 r = defaultParametrisation().orientation(angles).rotation;
+      const PoseKinematics kinematics = Spherical3Rrr::kinematics({Vec3::Zero(), r});
+      if (!kinematics.reachable) continue;
+      any = true;
+      largest = std::max(largest, std::abs(kinematics.detDOmega));
+    }
+    if (!any || largest > 1e-12) return std::nullopt;
+    return "det D_omega is zero at every orientation tried: the design is architecturally singular";
+  }
+
+  std::vector<PoseVector> assemblyModes(const Parametrisation& c,
+                                        const PoseVector& angles) const override {
+    std::vector<PoseVector> modes;
+    for (const Mat3& r : spherical3RrrAssemblyModes(d_, Vec3(angles[0], angles[1], angles[2])))
+      modes.push_back(c.coordinatesInRangeDeg(r));
+    return modes;
+  }
+
+  std::string workingMode() const override {
+    std::string mode;
+    for (const int s : signs_) mode += s > 0 ? '+' : '-';
+    return mode;
+  }
+  std::unique_ptr<Mechanism> inWorkingMode(std::string_view mode) const override {
+    std::array<int, 3> signs{};
+    const bool valid = mode.size() == 3 && std::all_of(mode.begin(), mode.end(), [](char ch) {
+                         return ch == '+' || ch == '-';
+                       });
+    if (!valid)
+      throw std::invalid_argument(
+          "working mode \"" + std::string(mode) +
+          "\": expected three characters, each '+' or '-', one a leg (\"+++\" … \"---\"; '+' where "
+          "(u_i x w_i) . v_i > 0)");
+    for (int i = 0; i < 3; ++i) signs[i] = mode[static_cast<std::size_t>(i)] == '+' ? 1 : -1;
+    return std::make_unique<Spherical3Rrr>(d_, signs);
+  }
+
+ private:
+  Spherical3RrrDesign d_;
+  std::array<int, 3> signs_;
+  std::array<double, 3> p_;  ///< cos α1_i = u_i · w0_i
+  double q_;                 ///< cos α2
+};
+
+const char* const kLegWords[] = {"u", "w0", "v0"};
+
+/// The keys `u`, `w0`, `v0` (three directions each, normalised) and `alpha2` of a general design.
+Spherical3RrrDesign generalDesignOf(const DesignInput& input) {
+  Spherical3RrrDesign d;
+  for (const char* key : kLegWords) {
+    const auto it = input.points.find(key);
+    if (it == input.points.end())
+      throw DesignError(
+          key, std::string("needs `") + key + "` (three directions), or a `geometry` preset");
+    std::array<Vec3, 3>& axes = std::string(key) == "u"    ? d.u
+                                : std::string(key) == "w0" ? d.w0
+                                                           : d.v0;
+    for (int i = 0; i < 3; ++i) {
+      const Vec3& given = it->second[static_cast<std::size_t>(i)];
+      if (!(given.norm() > 0))
+        throw DesignError(key, std::string("`") + key + "` row " + std::to_string(i + 1) +
+                                   " is the zero vector: each row is an axis' direction");
+      axes[i] = given.normalized();
+    }
+  }
+  const auto alpha2 = input.numbers.find("alpha2");
+  if (alpha2 == input.numbers.end())
+    throw DesignError("alpha2", "needs `alpha2` (degrees), the distal arc: w_i . v_i = cos alpha2");
+  d.alpha2Deg = alpha2->second;
+  return d;
+}
+
+/// Each number a preset needs, in degrees, in its range.
+double presetAngle(const DesignInput& input, const std::string& key, double low, double high,
+                   bool closed) {
+  const auto it = input.numbers.find(key);
+  if (it == input.numbers.end())
+    throw DesignError(key, "geometry = \"symmetric\" needs `" + key + "` (degrees)");
+  const double x = it->second;
+  const bool inside = closed ? (x >= low && x <= high) : (x > low && x < high);
+  if (!inside)
+    throw DesignError(key, "must be in " + std::string(closed ? "[" : "(") +
+                               std::to_string(static_cast<int>(low)) + "°, " +
+                               std::to_string(static_cast<int>(high)) + "°" + (closed ? "]" : ")") +
+                               ", got " + degreesText(x));
+  return x;
+}
+
+Spherical3RrrDesign designOf(const DesignInput& input) {
+  const auto geometry = input.words.find("geometry");
+  const std::string preset = geometry == input.words.end() ? "" : geometry->second;
+  // Which keys each way of giving a design takes; the others are refused by name.
+  const std::vector<std::string> taken =
+      preset == "agile-eye"   ? std::vector<std::string>{}
+      : preset == "symmetric" ? std::vector<std::string>{"alpha1", "alpha2", "beta", "gamma"}
+                              : std::vector<std::string>{"u", "w0", "v0", "alpha2"};
+  const auto refuseOthers = [&](const std::string& key) {
+    if (std::find(taken.begin(), taken.end(), key) != taken.end()) return;
+    throw DesignError(key, preset.empty() ? "is for geometry = \"symmetric\" only"
+                                          : "is not taken with geometry = \"" + preset +
+                                                "\", which gives the design");
+  };
+  for (const auto& [key, points] : input.points) refuseOthers(key);
+  for (const auto& [key, number] : input.numbers) refuseOthers(key);
+  Spherical3RrrDesign d;
+  if (preset == "agile-eye") {
+    d = agileEyeDesign();
+  } else if (preset == "symmetric") {
+    d = symmetricDesign(
+        presetAngle(input, "alpha1", 0, 180, false), presetAngle(input, "alpha2", 0, 180, false),
+        presetAngle(input, "beta", 0, 180, true), presetAngle(input, "gamma", 0, 180, false));
+  } else {
+    d = generalDesignOf(input);
+  }
+  if (!(d.alpha2Deg > 0 && d.alpha2Deg < 180))
+    throw DesignError("alpha2", "must be in (0°, 180°), got " + degreesText(d.alpha2Deg));
+  for (int i = 0; i < 3; ++i)
+    if (!(d.u[i].cross(d.w0[i]).norm() > 1e-9))
+      throw DesignError(preset.empty() ? "w0" : "alpha1",
+                        "leg " + std::to_string(i + 1) +
+                            ": w0 is along u, so the actuator turns the intermediate axis "
+                            "about itself (the proximal arc alpha1 is 0° or 180°)");
+  return d;
+}
+
+}  // namespace
+
+Spherical3RrrDesign agileEyeDesign() {
+  const Vec3 x = Vec3::UnitX(), y = Vec3::UnitY(), z = Vec3::UnitZ();
+  return {{x, y, z}, {z, x, y}, {y, z, x}, 90};
+}
+
+Spherical3RrrDesign symmetricDesign(double alpha1Deg, double alpha2Deg, double betaDeg,
+                                    double gammaDeg) {
+  Spherical3RrrDesign d;
+  d.alpha2Deg = alpha2Deg;
+  const double alpha1 = radians(alpha1Deg), beta = radians(betaDeg), gamma = radians(gammaDeg);
+  for (int i = 0; i < 3; ++i) {
+    const double azimuth = radians(120.0 * i);
+    const Vec3 radial(std::cos(azimuth), std::sin(azimuth), 0);
+    d.u[i] = std::sin(gamma) * radial - std::cos(gamma) * Vec3::UnitZ();
+    d.v0[i] = std::sin(beta) * radial + std::cos(beta) * Vec3::UnitZ();
+    // The unit vector normal to u_i in the plane of u_i and z, towards +z: u_i turned by 90°
+    // about radial × z (γ in (0°, 180°), so the plane is defined).
+    const Vec3 towardsZ = (Vec3::UnitZ() - Vec3::UnitZ().dot(d.u[i]) * d.u[i]).normalized();
+    d.w0[i] = std::cos(alpha1) * d.u[i] + std::sin(alpha1) * towardsZ;
+  }
+  return d;
+}
+
+Vec3 intermediateAxis(const Spherical3RrrDesign& d, int leg, double thetaRad) {
+  return Eigen::AngleAxisd(thetaRad, d.u[leg]) * d.w0[leg];
+}
+
+std::vector<Mat3> spherical3RrrAssemblyModes(const Spherical3RrrDesign& d, const Vec3& anglesDeg) {
+  const double q = std::cos(radians(d.alpha2Deg));
+  std::array<Vec3, 3> w;
+  std::array<RotationEquation, 3> equations;
+  for (int i = 0; i < 3; ++i) {
+    w[i] = intermediateAxis(d, i, radians(anglesDeg[i]));
+    equations[i] = {w[i], d.v0[i], q};  // w_iᵀ R v0_i = cos α2
+  }
+  const std::optional<std::vector<Mat3>> candidates = rotationsSolving(equations);
+  if (!candidates)
+    throw std::runtime_error(
+        "forward position: the system is degenerate (a continuum of orientations, or angles the "
+        "method cannot separate)");
+  std::vector<Mat3> modes;
+  for (Mat3 r : *candidates) {
+    if (!(polish(w, d, q, r) <= 1e-12)) continue;  // not a real solution after all
+    if (std::any_of(modes.begin(), modes.end(),
+                    [&](const Mat3& mode) { return angleOf(mode.transpose() * r) < 1e-5; }))
+      continue;  // two candidates that polish to one rotation: one mode
+    modes.push_back(r);
+  }
+  // Nearest the identity first; ties by the quaternion.
+  const auto key = [](const Mat3& r) {
+    const Eigen::Quaterniond quaternion = unitQuaternion(r);
+    return std::array{angleOf(r), quaternion.x(), quaternion.y(), quaternion.z()};
+  };
+  std::sort(modes.begin(), modes.end(),
+            [&](const Mat3& a, const Mat3& b) { return key(a) < key(b); });
+  return modes;
+}
+
+std::unique_ptr<Mechanism> makeSpherical3Rrr(const Spherical3RrrDesign& design,
+                                             const std::array<int, 3>& signs) {
+  return std::make_unique<Spherical3Rrr>(design, signs);
+}
+
+MechanismFamily spherical3RrrFamily() {
+  const auto direction = [](const std::string& name, const std::string& meaning) {
+    return DesignKey{name, 3, 3, false, meaning, "", {}};
+  };
+  const auto angle = [](const std::string& name, const std::string& meaning) {
+    return DesignKey{name, 0, 0, false, meaning, "degrees", {}};
+  };
+  return {
+      "spherical-3rrr",
+      "a platform turned about a centre by three legs of two revolute links each (the Agile "
+      "Eye); actuated axes u_i, intermediate axes w_i, platform axes v_i, all through the "
+      "centre; its pose an orientation, its actuators the angles a_i",
+      {DesignKey{"geometry",
+                 0,
+                 0,
+                 false,
+                 "a preset: \"agile-eye\" (u = x, y, z; w0 = z, x, y; v0 = y, z, x; alpha2 = "
+                 "90), or \"symmetric\" (from alpha1, alpha2, beta, gamma); without it, u, w0, "
+                 "v0 and alpha2 give the design",
+                 "",
+                 {"agile-eye", "symmetric"}},
+       direction("u", "the actuated axes u_1, u_2, u_3 (base frame; directions, normalised)"),
+       direction("w0", "the intermediate axes at zero actuator angle (base frame)"),
+       direction("v0", "the platform's joint axes (platform frame)"),
+       angle("alpha2", "the distal arc: w_i . v_i = cos alpha2 (the proximal arc is u_i . w0_i)"),
+       angle("alpha1", "symmetric: the proximal arc, w0_i at alpha1 from u_i towards +z"),
+       angle("beta", "symmetric: the platform axes' cone half-angle about +z"),
+       angle("gamma", "symmetric: the base axes' cone half-angle about -z")},
+      {true, false, false},
+      nullptr,
+      [](const DesignInput& input) { return makeSpherical3Rrr(designOf(input)); }};
+}
+
+}  // namespace loci

@@ -60,7 +60,8 @@ add_executable(cli_tests cli/run_loci.cpp cli/test_pose_cli.cpp cli/test_render_
   cli/test_compare_cli.cpp cli/test_referee_cli.cpp cli/test_volume_cli.cpp
   cli/test_fk_cli.cpp cli/test_clearance_cli.cpp cli/test_path_cli.cpp cli/test_stream_cli.cpp
   cli/test_shard_cli.cpp cli/test_vector_cli.cpp cli/test_provenance_cli.cpp
-  cli/test_output_cli.cpp cli/test_startup_cli.cpp cli/test_layout_cli.cpp)
+  cli/test_output_cli.cpp cli/test_startup_cli.cpp cli/test_layout_cli.cpp
+  cli/test_spherical_3rrr_cli.cpp)
 target_link_libraries(cli_tests PRIVATE loci_kinematics loci_manipulator_file loci_compare
   nlohmann_json::nlohmann_json
   VTK::IOImage VTK::IOXML OpenSSL::Crypto GTest::gtest_main)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 #include "io/input_error.hpp"
@@ -66,6 +67,16 @@ PoseVector mechanismCoordinatesArgument(const std::vector<std::string>& typed, c
   for (std::size_t j = 0; j < names.size(); ++j)
     q[static_cast<Eigen::Index>(j)] = parseFiniteNumber(typed[j], names[j].name);
   return q;
+}
+
+std::unique_ptr<Mechanism> workingModeArgument(std::unique_ptr<Mechanism> mechanism,
+                                               const std::optional<std::string>& mode) {
+  if (!mode) return mechanism;
+  try {
+    return mechanism->inWorkingMode(*mode);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--working-mode: ") + e.what());
+  }
 }
 
 Manipulator manipulatorArgument(const std::optional<std::string>& file) {

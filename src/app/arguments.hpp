@@ -2,6 +2,7 @@
 /// @brief Checked conversions of command-line arguments, shared by the subcommands.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -33,6 +34,11 @@ Vec3 coordinatesArgument(const std::vector<std::string>& typed, const Parametris
 PoseVector mechanismCoordinatesArgument(const std::vector<std::string>& typed, const Mechanism& m,
                                         const Parametrisation& convention,
                                         std::string_view command);
+
+/// `mechanism` in working mode `mode` (`--working-mode`), or as it is without one; InputError
+/// naming the option when the family has no such mode.
+std::unique_ptr<Mechanism> workingModeArgument(std::unique_ptr<Mechanism> mechanism,
+                                               const std::optional<std::string>& mode);
 
 /// The manipulator of `--manipulator FILE`, or the paper's when there is none; what is
 /// degenerate about it goes to stderr as warnings naming the file.

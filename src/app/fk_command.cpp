@@ -57,7 +57,8 @@ std::string familiesWithForwardKinematics() {
 }
 
 /// `loci fk` of a design of another family than the paper's: its every assembly mode, in its
-/// own coordinates.
+/// own coordinates; for a family with working modes, each mode's (the one in which the pose has
+/// these actuators), or only those of --working-mode.
 void runMechanismFk(const FkOptions& options, const Mechanism& m, const Parametrisation& c,
                     std::ostream& out) {
   if (!m.capabilities().forwardKinematics)
@@ -65,68 +66,104 @@ void runMechanismFk(const FkOptions& options, const Mechanism& m, const Parametr
                      std::string(m.family()) +
                      "; the families that have it: " + familiesWithForwardKinematics());
   if (options.lengths.size() == 1 && !parseNumberArgument(options.lengths[0]))
-    throw InputError("fk: lengths from " + options.lengths[0] + " take the paper's family " +
+    throw InputError("fk: actuators from " + options.lengths[0] + " take the paper's family " +
                      "(spherical-3ups) only so far; give a " + std::string(m.family()) +
-                     " design's lengths");
+                     " design's actuators");
   const std::vector<Quantity> actuators = m.actuators();
+  const bool lengthsOnly = actuators[0].unit == Unit::Millimetre;
+  const std::string what = lengthsOnly ? "lengths (mm)" : "actuator angles (degrees)";
   if (options.lengths.size() != actuators.size())
     throw InputError("fk: a " + std::string(m.family()) + " design takes " +
-                     std::to_string(actuators.size()) + " lengths (mm), got " +
+                     std::to_string(actuators.size()) + " " + what + ", got " +
                      std::to_string(options.lengths.size()));
-  PoseVector lengths(static_cast<Eigen::Index>(actuators.size()));
+  PoseVector values(static_cast<Eigen::Index>(actuators.size()));
   for (std::size_t i = 0; i < actuators.size(); ++i) {
     const Eigen::Index k = static_cast<Eigen::Index>(i);
-    lengths[k] = parseFiniteNumber(options.lengths[i], "length " + actuators[i].name);
-    if (!(lengths[k] > 0))
-      throw InputError("length " + actuators[i].name + ": must be > 0 mm, got " +
-                       options.lengths[i]);
+    const std::string name = (lengthsOnly ? "length " : "actuator ") + actuators[i].name;
+    values[k] = parseFiniteNumber(options.lengths[i], name);
+    if (actuators[i].unit == Unit::Millimetre && !(values[k] > 0))
+      throw InputError(name + ": must be > 0 mm, got " + options.lengths[i]);
   }
+  const bool hasModes = !m.workingMode().empty();
   const std::vector<Quantity> names = m.coordinates(c);
   nlohmann::json list = nlohmann::json::array();
   std::string text;
   std::vector<PoseVector> modes;
   try {
-    modes = m.assemblyModes(c, lengths);
-  } catch (const std::runtime_error& e) {  // a continuum of poses for these lengths
+    modes = m.assemblyModes(c, values);
+  } catch (const std::runtime_error& e) {  // a continuum of poses for these actuators
     throw InputError("fk: " + std::string(e.what()));
   }
-  for (std::size_t k = 0; k < modes.size(); ++k) {
-    const MechanismPoseAnalysis a = analyseMechanismPose(m, c, modes[k]);
+  int shown = 0;
+  for (const PoseVector& mode : modes) {
+    // The working mode the pose is in with these actuators, and the pose analysed in it.
+    const Pose pose = m.poseOf(c, mode).pose;
+    const std::optional<std::string> workingMode = workingModeWith(m, pose, values, 1e-6);
+    if (hasModes && options.workingMode && workingMode != options.workingMode) continue;
+    const std::unique_ptr<Mechanism> inMode =
+        hasModes && workingMode ? m.inWorkingMode(*workingMode) : nullptr;
+    const Mechanism& design = inMode ? *inMode : m;
+    const MechanismPoseAnalysis a = analyseMechanismPose(design, c, mode);
     nlohmann::json coordinates = nlohmann::json::object();
-    std::string pose;
+    std::string poseText;
     for (std::size_t j = 0; j < names.size(); ++j) {
-      const double value = modes[k][static_cast<Eigen::Index>(j)];
+      const double value = mode[static_cast<Eigen::Index>(j)];
       coordinates[names[j].name] = value;
-      pose += (j == 0 ? "" : ", ") + names[j].label + " = " + fixed(value, 6) +
-              (names[j].unit == Unit::Degree ? "°" : " mm");
+      poseText += (j == 0 ? "" : ", ") + names[j].label + " = " + fixed(value, 6) +
+                  (names[j].unit == Unit::Degree ? "°" : " mm");
     }
-    list.push_back({{"coordinates", coordinates},
-                    {"residual_mm", (a.kinematics.actuators - lengths).cwiseAbs().maxCoeff()},
-                    {"det_D_omega", a.kinematics.detDOmega},
-                    {"det_D_omega_normalised", a.normalised},
-                    {"singularity", toString(a.singularity)},
-                    {"condition_number", numberJson(a.conditionNumber)}});
-    text += "mode " + std::to_string(k + 1) + "        " + pose + "; det D_ω " +
-            scientific(a.kinematics.detDOmega) + "; singularity " +
+    double residual = 0;
+    for (Eigen::Index i = 0; i < values.size(); ++i) {
+      const double gap = a.kinematics.actuators[i] - values[i];
+      residual = std::max(residual, std::abs(lengthsOnly ? gap : std::remainder(gap, 360.0)));
+    }
+    nlohmann::json entry{{"coordinates", coordinates},
+                         {lengthsOnly ? "residual_mm" : "residual_deg", numberJson(residual)},
+                         {"det_D_omega", numberJson(a.kinematics.detDOmega)},
+                         {"det_D_omega_normalised", numberJson(a.normalised)},
+                         {"singularity", toString(a.singularity)},
+                         {"condition_number", numberJson(a.conditionNumber)}};
+    if (hasModes) {
+      entry["working_mode"] = workingMode ? nlohmann::json(*workingMode) : nullptr;
+      entry["det_C"] = numberJson(a.kinematics.detC);
+      entry["quaternion"] = quaternionJson(pose.rotation);
+    }
+    list.push_back(entry);
+    ++shown;
+    text += "mode " + std::to_string(shown) + "        " + poseText +
+            (hasModes ? "; working mode " +
+                            workingMode.value_or(
+                                "none (a leg's angle is free here, its platform axis along its "
+                                "base axis: any angle holds the platform)") +
+                            "; det C " + scientific(a.kinematics.detC)
+                      : "") +
+            "; det D_ω " + scientific(a.kinematics.detDOmega) + "; singularity " +
             std::string(toString(a.singularity)) + "; condition " +
             conditionText(a.conditionNumber) + "\n";
   }
   if (options.json) {
-    nlohmann::json values = nlohmann::json::array();
-    for (Eigen::Index i = 0; i < lengths.size(); ++i) values.push_back(lengths[i]);
-    out << jsonText({{"mechanism", m.family()}, {"lengths", values}, {"modes", list}}) << '\n';
+    nlohmann::json typed = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < values.size(); ++i) typed.push_back(values[i]);
+    nlohmann::json j{{"mechanism", m.family()}, {"actuators", typed}, {"modes", list}};
+    if (lengthsOnly) j["lengths"] = typed;
+    if (hasModes && options.workingMode) j["working_mode"] = *options.workingMode;
+    out << jsonText(j) << '\n';
     return;
   }
   std::string typed;
-  for (Eigen::Index i = 0; i < lengths.size(); ++i)
-    typed += (i == 0 ? "" : ", ") + fixed(lengths[i], 4);
-  out << "lengths       L = (" << typed << ") mm: ";
-  if (modes.empty()) {
-    out << "no pose has these lengths (0 assembly modes)\n";
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    typed += (i == 0 ? "" : ", ") + fixed(values[i], 4) + (lengthsOnly ? "" : "°");
+  out << (lengthsOnly ? "lengths       L = (" + typed + ") mm: "
+                      : "actuators     a = (" + typed + "): ");
+  if (shown == 0) {
+    out << "no pose has these " << (lengthsOnly ? "lengths" : "actuator angles")
+        << (options.workingMode ? " in working mode " + *options.workingMode : "")
+        << " (0 assembly modes)\n";
     return;
   }
-  out << modes.size() << " assembly mode" << (modes.size() == 1 ? "" : "s") << " of the "
-      << m.family() << " design, the least turned first\n"
+  out << shown << " assembly mode" << (shown == 1 ? "" : "s") << " of the " << m.family()
+      << " design" << (options.workingMode ? " in working mode " + *options.workingMode : "")
+      << ", the least turned first\n"
       << text;
 }
 
@@ -169,8 +206,10 @@ SubcommandRun fkCommand(CLI::App& command) {
   auto options = std::make_shared<FkOptions>();
   CLI::App* fk = &command;
   fk->add_option("lengths", options->lengths,
-                 "The three actuator lengths in mm: L1 L2 L3; or, for lengths a line, - "
-                 "(standard input) or a file of lines L1,L2,L3")
+                 "The actuators' values: the three lengths in mm, L1 L2 L3, or, for lengths a "
+                 "line, - (standard input) or a file of lines L1,L2,L3; for a design of another "
+                 "family (--manipulator) its own: lengths (mm), or a1 a2 a3 in degrees "
+                 "(spherical-3rrr)")
       ->required()
       ->expected(1, -1);  // counted by loci, which says how many it wants
   fk->add_option("--convention", options->convention,
@@ -180,6 +219,8 @@ SubcommandRun fkCommand(CLI::App& command) {
                  "paper's geometry. A planar-3rpr design gives its modes as x y phi");
   fk->add_flag("--json", options->json,
                "Print one JSON object (with - or a file: JSON Lines, one object a line)");
+  fk->add_option("--working-mode", options->workingMode,
+                 "Only the assembly modes in this working mode (spherical-3rrr: +++ … ---)");
   return [options] {
     runFk(*options, std::cout);
     return kExitSuccess;
@@ -188,12 +229,16 @@ SubcommandRun fkCommand(CLI::App& command) {
 
 void runFk(const FkOptions& options, std::ostream& out) {
   if (options.manipulatorFile) {
-    const DesignFile design = loadDesignFile(*options.manipulatorFile);
+    DesignFile design = loadDesignFile(*options.manipulatorFile);
+    // The modes of every working mode are found; this checks the one --working-mode names.
+    design.mechanism = workingModeArgument(std::move(design.mechanism), options.workingMode);
     if (!design.paper) {
       runMechanismFk(options, *design.mechanism, conventionArgument(options.convention), out);
       return;
     }
   }
+  if (!options.manipulatorFile)  // the paper's design: one working mode
+    workingModeArgument(findMechanismFamily("spherical-3ups")->makeDefault(), options.workingMode);
   if (options.lengths.size() == 1 && !parseNumberArgument(options.lengths[0])) {
     const Parametrisation& convention = conventionArgument(options.convention);
     streamForwardPositions({options.lengths[0], options.json},

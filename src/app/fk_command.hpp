@@ -20,6 +20,7 @@ struct FkOptions {
   std::string convention = "xyz";
   std::optional<std::string> manipulatorFile;
   bool json = false;
+  std::optional<std::string> workingMode;  ///< --working-mode: only the modes in it
 };
 
 /// One assembly mode, analysed at its coordinates in the convention, with its clearance.

@@ -20,14 +20,23 @@ struct PoseOptions {
   std::optional<std::string> manipulatorFile;
   bool json = false;
   double tolerance = 1e-6;
+  std::optional<std::string> workingMode;  ///< --working-mode: "+-+"
+  bool allModes = false;                   ///< --all-modes
 };
 
 /// Runs it; throws InputError for bad input.
 void runPose(const PoseOptions& options, std::ostream& out);
 
 /// `loci pose --json` of a pose of a design of any family but the paper's: `mechanism`,
-/// `coordinates` and the paper's keys where they apply.
+/// `coordinates`, `actuators` (in their units) and the paper's keys where they apply; out of the
+/// working mode's reach (`reachable` false) the kinematic quantities are null.
 nlohmann::json mechanismPoseJson(const MechanismPoseAnalysis& a, const Mechanism& m,
                                  const Parametrisation& convention);
+
+/// `--all-modes`: the pose in each working mode (`modes`, in workingModesOf's order) as a JSON
+/// array of {working_mode, reachable, actuators, det_C, det_D_omega, det_D_omega_normalised,
+/// condition_number, singularity}.
+nlohmann::json workingModesJson(const std::vector<MechanismPoseAnalysis>& modes, const Mechanism& m,
+                                const Parametrisation& convention);
 
 }  // namespace loci

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -204,6 +205,7 @@ void appendPoseJson(std::string& out, const PoseAnalysis& p, const Parametrisati
   o.key("D").matrix(p.d);
   o.key("D_omega").matrix(p.dOmega);
   o.key("E").matrix(p.e);
+  o.key("actuators").vector(p.lengths);
   o.key("angles_deg").vector(p.anglesDeg);
   o.key("condition_number").number(p.conditionNumber);
   o.key("convention").text(c.name);
@@ -319,9 +321,21 @@ void streamMechanismPoses(const StreamInput& input, const Mechanism& m, const Pa
   std::vector<std::string> keys;
   for (const Quantity& q : m.coordinates(c)) keys.push_back(q.name);
   Rows rows(input.source, keys, false);
+  const bool hasModes = !m.workingMode().empty();
+  // The designs a row is analysed in: the design's working mode, or every one.
+  std::vector<std::unique_ptr<Mechanism>> inModes;
+  std::vector<const Mechanism*> designs{&m};
+  if (input.allModes) {
+    designs.clear();
+    for (const std::string& mode : workingModesOf(m)) {
+      inModes.push_back(m.inWorkingMode(mode));
+      designs.push_back(inModes.back().get());
+    }
+  }
   std::string header;
   if (!input.json) {
     for (const std::string& k : keys) header += (header.empty() ? "" : ",") + k;
+    if (hasModes) header += ",working_mode";
     for (const Quantity& a : m.actuators()) header += "," + a.name;
     header +=
         ",det_C,det_D,det_D_omega,det_D_omega_normalised,det_E,condition_number,singularity,"
@@ -329,22 +343,35 @@ void streamMechanismPoses(const StreamInput& input, const Mechanism& m, const Pa
   }
   Lines lines(out, header);
   while (const std::optional<PoseVector> q = rows.next()) {
-    const MechanismPoseAnalysis a = analyseMechanismPose(m, c, *q, tolerance);
     std::string& line = lines.text();
     if (input.json) {
-      line += jsonText(mechanismPoseJson(a, m, c));
+      const MechanismPoseAnalysis a = analyseMechanismPose(m, c, *q, tolerance);
+      nlohmann::json j = mechanismPoseJson(a, m, c);
+      if (input.allModes) {
+        std::vector<MechanismPoseAnalysis> modes;
+        for (const auto& design : designs)
+          modes.push_back(analyseMechanismPose(*design, c, *q, tolerance));
+        j["working_modes"] = workingModesJson(modes, m, c);
+      }
+      line += jsonText(j);
     } else {
-      appendNumber(line, (*q)[0]);
-      for (Eigen::Index j = 1; j < q->size(); ++j) appendCsv(line, {(*q)[j]});
-      for (Eigen::Index i = 0; i < a.kinematics.actuators.size(); ++i)
-        appendCsv(line, {a.kinematics.actuators[i]});
-      appendCsv(line, {a.kinematics.detC, a.detD, a.kinematics.detDOmega, a.normalised, a.detE,
-                       a.conditionNumber});
-      line += ',';
-      line += toString(a.singularity);
-      line += a.representationSingular ? ",true" : ",false";
-      const Eigen::Quaterniond r = unitQuaternion(a.pose.pose.rotation);
-      appendCsv(line, {r.w(), r.x(), r.y(), r.z()});
+      for (std::size_t n = 0; n < designs.size(); ++n) {
+        const MechanismPoseAnalysis a = analyseMechanismPose(*designs[n], c, *q, tolerance);
+        if (n > 0) line += '\n';
+        appendNumber(line, (*q)[0]);
+        for (Eigen::Index j = 1; j < q->size(); ++j) appendCsv(line, {(*q)[j]});
+        if (hasModes) line += "," + designs[n]->workingMode();
+        for (Eigen::Index i = 0; i < a.kinematics.actuators.size(); ++i)
+          appendCsv(line, {a.kinematics.actuators[i]});  // NaN out of reach: empty
+        appendCsv(line, {a.kinematics.detC, a.detD, a.kinematics.detDOmega, a.normalised, a.detE,
+                         a.kinematics.reachable ? a.conditionNumber
+                                                : std::numeric_limits<double>::quiet_NaN()});
+        line += ',';
+        line += a.kinematics.reachable ? toString(a.singularity) : "out of reach";
+        line += a.representationSingular ? ",true" : ",false";
+        const Eigen::Quaterniond r = unitQuaternion(a.pose.pose.rotation);
+        appendCsv(line, {r.w(), r.x(), r.y(), r.z()});
+      }
     }
     lines.endLine(rows.buffered());
   }

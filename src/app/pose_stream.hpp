@@ -14,8 +14,9 @@
 namespace loci {
 
 struct StreamInput {
-  std::string source;  ///< "-" for standard input, else a file
-  bool json = false;   ///< JSON Lines rather than CSV
+  std::string source;     ///< "-" for standard input, else a file
+  bool json = false;      ///< JSON Lines rather than CSV
+  bool allModes = false;  ///< every working mode of each pose (streamMechanismPoses)
 };
 
 /// Each line `q1,q2,q3` (or blank-separated; an optional first line naming the coordinates; blank
@@ -31,7 +32,10 @@ void streamForwardPositions(const StreamInput& input, const Manipulator& m,
 
 /// The same for a design of any family (`m`): each line the design's coordinates in its order
 /// (mm, degrees; an optional first line naming them), analysed as `loci pose` does: CSV with the
-/// coordinates, L1 … Ln and the paper's columns, or JSON Lines of `loci pose --json` objects.
+/// coordinates, the actuators (L1 … Ln, or a1 … an) and the paper's columns, or JSON Lines of
+/// `loci pose --json` objects. A family with working modes has a `working_mode` column, and with
+/// `allModes` a row for each mode of each pose (JSON: `working_modes` in each object). Out of
+/// reach, the kinematic columns are empty and `singularity` says "out of reach".
 void streamMechanismPoses(const StreamInput& input, const Mechanism& m, const Parametrisation& c,
                           const SingularityTolerance& tolerance, std::ostream& out);
 

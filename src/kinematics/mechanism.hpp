@@ -68,7 +68,8 @@ struct PoseKinematics {
   double detC = 0;
   double detDOmega = 0;
   /// False where the working mode cannot reach the pose (a leg's equation has no real
-  /// solution): outside its workspace, every other member is then NaN (figures leave it blank).
+  /// solution): outside its workspace, C, D_ω, their determinants and the actuators of the legs
+  /// that cannot reach are then NaN (figures leave it blank).
   bool reachable = true;
 };
 
@@ -189,14 +190,20 @@ class Mechanism {
   /// family whose legs have one.
   virtual std::string workingMode() const { return {}; }
   /// The same design in working mode `mode` (as workingMode writes it). Throws
-  /// std::invalid_argument, with a message for the user, when `mode` is not one of the family's
-  /// (every family with one working mode: any mode but "").
+  /// std::invalid_argument, with a message for the user, when `mode` is not one of the family's,
+  /// and for every mode when the family has one working mode.
   virtual std::unique_ptr<Mechanism> inWorkingMode(std::string_view mode) const;
 };
 
 /// Every working mode of `mechanism`'s design, in the order "+++", "++-", "+-+", …, "---" (the
 /// last leg's sign changing fastest); {""} for a family with one.
 std::vector<std::string> workingModesOf(const Mechanism& mechanism);
+
+/// The working mode of `mechanism`'s design in which `pose` has the actuators' values `actuators`
+/// (to `tolerance` in their units; angles modulo 360°), the first in workingModesOf's order; ""
+/// for a family with one; nothing where none has them.
+std::optional<std::string> workingModeWith(const Mechanism& mechanism, const Pose& pose,
+                                           const PoseVector& actuators, double tolerance);
 
 /// Bounds on det(D_ω P) and its rates from the rows' bounds, by Hadamard's inequality on each
 /// term of the determinant and its derivatives (multilinear in the rows): |det| ≤ Π_i S_i,

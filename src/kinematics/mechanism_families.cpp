@@ -50,6 +50,24 @@ std::vector<std::string> workingModesOf(const Mechanism& mechanism) {
   return modes;
 }
 
+std::optional<std::string> workingModeWith(const Mechanism& mechanism, const Pose& pose,
+                                           const PoseVector& actuators, double tolerance) {
+  const std::vector<Quantity> quantities = mechanism.actuators();
+  for (const std::string& mode : workingModesOf(mechanism)) {
+    const PoseKinematics k =
+        mode.empty() ? mechanism.kinematics(pose) : mechanism.inWorkingMode(mode)->kinematics(pose);
+    if (!k.reachable) continue;
+    bool same = true;
+    for (Eigen::Index i = 0; i < actuators.size(); ++i) {
+      const double gap = k.actuators[i] - actuators[i];
+      const bool angle = quantities[static_cast<std::size_t>(i)].unit == Unit::Degree;
+      same = same && std::abs(angle ? std::remainder(gap, 360.0) : gap) <= tolerance;
+    }
+    if (same) return mode;
+  }
+  return std::nullopt;
+}
+
 RateBound determinantBounds(const RowBounds& rows) {
   const Eigen::Index n = rows.size.size();
   const auto productWithout = [&](Eigen::Index i, Eigen::Index j) {

@@ -268,7 +268,7 @@ TEST(PoseCli, FkOfAPlanar3RprGivesMerletsTwoModes) {
   EXPECT_EQ(hexapod.exitStatus, 2);
   EXPECT_EQ(hexapod.err,
             "loci: fk: loci has no forward kinematics for the family gough-stewart; the "
-            "families that have it: spherical-3ups, planar-3rpr\n");
+            "families that have it: spherical-3ups, planar-3rpr, spherical-3rrr\n");
 }
 
 }  // namespace

@@ -102,7 +102,9 @@ TEST(Spherical3Rrr, InverseKinematicsAgreesWithTheConstraintSolvedForTheAngle) {
     ASSERT_EQ(k.reachable, reachable) << "design " << n;
     if (!reachable) {
       ++outOfReach;
-      EXPECT_TRUE(std::isnan(k.detDOmega) && std::isnan(k.detC) && std::isnan(k.actuators[0]));
+      EXPECT_TRUE(std::isnan(k.detDOmega) && std::isnan(k.detC) && k.c.hasNaN());
+      for (int i = 0; i < 3; ++i)  // the legs that do reach keep their angles
+        EXPECT_EQ(std::isnan(k.actuators[i]), !theta[i].has_value());
       continue;
     }
     ++compared;

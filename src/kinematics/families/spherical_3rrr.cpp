@@ -19,6 +19,9 @@ namespace loci {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// Δ_i's rounding (its terms are at most 4): a pose on the workspace's boundary, as forward
+/// kinematics finds one, may compute Δ_i a little below 0; down to −1e-12 it is the boundary.
+constexpr double kReachRounding = 1e-12;
 
 /// One leg's inverse kinematics at platform axis v = R v0_i (spherical_3rrr.hpp): C_ii and, where
 /// asked, w_i; unreachable where Δ_i < 0, or where v is along u (|n| = 0: w_i undetermined).
@@ -35,9 +38,9 @@ inline LegSolution solveLeg(const Vec3& u, double p, double q, int sign, const V
   // det[u, v, w]² = det Gram(u, v, w) = 1 − g² − p² − q² + 2gpq, with 1 − g² = |n|².
   const double delta = nn - p * p - q * q + 2 * g * p * q;
   LegSolution leg;
-  if (!(delta >= 0) || !(nn > 0)) return leg;
+  if (!(delta >= -kReachRounding) || !(nn > 0)) return leg;
   leg.reachable = true;
-  leg.c = sign * std::sqrt(delta);
+  leg.c = delta > 0 ? sign * std::sqrt(delta) : 0.0;
   // w = a u + b v + c' n with u · w = p, v · w = q and det[u, v, w] = c' |n|² = −C_ii.
   leg.w = ((p - g * q) * u + (q - g * p) * v - leg.c * n) / nn;
   return leg;
@@ -131,20 +134,20 @@ class Spherical3Rrr final : public Mechanism {
     k.c = SquareMatrix::Constant(3, 3, kNaN);
     k.dOmega = SquareMatrix::Constant(3, 3, kNaN);
     k.detC = k.detDOmega = kNaN;
+    // Each leg that reaches its angle; C, D_ω and the determinants only where all three do.
     std::array<LegSolution, 3> legs;
     for (int i = 0; i < 3; ++i) {
       legs[i] = solveLeg(d_.u[i], p_[i], q_, signs_[i], pose.rotation * d_.v0[i]);
-      if (!legs[i].reachable) {
+      if (legs[i].reachable)
+        k.actuators[i] = actuatorAngle(d_.u[i], d_.w0[i], p_[i], legs[i].w);
+      else
         k.reachable = false;
-        return k;
-      }
     }
+    if (!k.reachable) return k;
     k.c.setZero();
     for (int i = 0; i < 3; ++i) {
-      const Vec3 v = pose.rotation * d_.v0[i];
-      k.actuators[i] = actuatorAngle(d_.u[i], d_.w0[i], p_[i], legs[i].w);
       k.c(i, i) = legs[i].c;
-      k.dOmega.row(i) = legs[i].w.cross(v).transpose();
+      k.dOmega.row(i) = legs[i].w.cross(pose.rotation * d_.v0[i]).transpose();
     }
     k.detC = legs[0].c * legs[1].c * legs[2].c;
     k.detDOmega = k.dOmega.determinant();

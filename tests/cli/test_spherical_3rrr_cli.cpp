@@ -1,0 +1,152 @@
+/// @file test_spherical_3rrr_cli.cpp
+/// @brief `loci pose` and `loci fk` of spherical 3-RRR designs, as a user runs them: working
+/// modes, actuator angles, poses out of reach, and the forward kinematics back to a pose.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "run_loci.hpp"
+
+namespace loci {
+namespace {
+
+using test::runLoci;
+const std::string kData = LOCI_TEST_DATA "/manipulators/";
+const std::string kGeneral = kData + "spherical-3rrr-general.toml";
+
+nlohmann::json poseJson(const std::vector<std::string>& arguments) {
+  std::vector<std::string> all{"pose"};
+  all.insert(all.end(), arguments.begin(), arguments.end());
+  all.push_back("--json");
+  const test::RunResult r = runLoci(all);
+  EXPECT_EQ(r.exitStatus, 0) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+// The Agile Eye at its home orientation: in "---" every actuator is at 0° (w_i = w0_i) and
+// det D_ω = −1; --all-modes lists the eight modes in order, "+++" with every angle at 180°.
+TEST(Spherical3RrrCli, TheAgileEyeAtHomeInEveryWorkingMode) {
+  const nlohmann::json minus =
+      poseJson({"0", "0", "0", "--manipulator", kData + "agile-eye.toml", "--working-mode", "---"});
+  EXPECT_EQ(minus["mechanism"], "spherical-3rrr");
+  EXPECT_EQ(minus["working_mode"], "---");
+  EXPECT_TRUE(minus["reachable"].get<bool>());
+  EXPECT_FALSE(minus.contains("lengths"));  // its actuators are angles
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(minus["actuators"][i].get<double>(), 0, 1e-12);
+  EXPECT_NEAR(minus["det_D_omega"].get<double>(), -1, 1e-15);
+  EXPECT_NEAR(minus["det_C"].get<double>(), -1, 1e-15);
+  EXPECT_EQ(minus["convention"], "xyz");
+  const nlohmann::json all =
+      poseJson({"0", "0", "0", "--manipulator", kData + "agile-eye.toml", "--all-modes"});
+  EXPECT_EQ(all["working_mode"], "+++");
+  ASSERT_EQ(all["working_modes"].size(), 8u);
+  const std::vector<std::string> order{"+++", "++-", "+-+", "+--", "-++", "-+-", "--+", "---"};
+  for (std::size_t n = 0; n < 8; ++n) {
+    const nlohmann::json& mode = all["working_modes"][n];
+    EXPECT_EQ(mode["working_mode"], order[n]);
+    for (int i = 0; i < 3; ++i)  // '+': 180°, '-': 0°
+      EXPECT_NEAR(std::abs(mode["actuators"][i].get<double>()), order[n][i] == '+' ? 180 : 0,
+                  1e-12);
+    // det C · det D_ω = r11 r22 r33 + r13 r21 r32 = 1 in every mode.
+    EXPECT_NEAR(mode["det_C"].get<double>() * mode["det_D_omega"].get<double>(), 1, 1e-15);
+  }
+  const test::RunResult text =
+      runLoci({"pose", "0", "0", "0", "--manipulator", kData + "agile-eye.toml", "--all-modes"});
+  EXPECT_NE(text.out.find("working mode  +++  (character i for leg i: + where (u_i × w_i) · v_i "
+                          "> 0)"),
+            std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("actuators     a1 =  180.000000°  a2 =  180.000000°  a3 =  180.000000°"),
+            std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("  ---  a1 =    0.000000°  a2 =    0.000000°  a3 =    0.000000°"),
+            std::string::npos)
+      << text.out;
+}
+
+// An orientation the general design cannot reach (a half-turn about z: the angle from u_i to v_i
+// beyond α1_i + α2 for every leg): said in words, null in JSON, empty in CSV, never NaN.
+TEST(Spherical3RrrCli, APoseOutOfReachIsSaidSoAndNeverNaN) {
+  const test::RunResult text = runLoci({"pose", "0", "0", "180", "--manipulator", kGeneral});
+  ASSERT_EQ(text.exitStatus, 0) << text.err;
+  EXPECT_NE(text.out.find("reach         out of reach: legs 1, 2 and 3 cannot close"),
+            std::string::npos)
+      << text.out;
+  EXPECT_EQ(text.out.find("nan"), std::string::npos) << text.out;
+  const nlohmann::json j = poseJson({"0", "0", "180", "--manipulator", kGeneral});
+  EXPECT_FALSE(j["reachable"].get<bool>());
+  for (const char* key : {"det_D_omega", "det_C", "det_D", "C", "D_omega", "condition_number",
+                          "singularity", "det_D_omega_normalised"})
+    EXPECT_TRUE(j[key].is_null()) << key;
+  EXPECT_TRUE(j["actuators"][0].is_null());
+  EXPECT_NEAR(j["rotation"][0][0].get<double>(), -1, 1e-15);  // the pose itself is given
+  const test::RunResult csv = runLoci({"pose", "-", "--manipulator", kGeneral}, 0, 0, {},
+                                      LOCI_TEST_DATA "/poses/spherical-3rrr-reach.csv");
+  ASSERT_EQ(csv.exitStatus, 0) << csv.err;
+  EXPECT_EQ(csv.out.find("nan"), std::string::npos) << csv.out;
+  EXPECT_NE(csv.out.find("\n0,0,180,+++,,,,,,,,1,,out of reach,false,"), std::string::npos)
+      << csv.out;
+  EXPECT_NE(csv.out.find("\n10,20,30,+++,-97.7158455231"), std::string::npos) << csv.out;
+}
+
+// The actuators of a pose, in each working mode, lead back to it through `loci fk`, which says
+// each mode's working mode; --working-mode keeps that mode's assembly modes alone.
+TEST(Spherical3RrrCli, ForwardKinematicsGivesThePoseBackInItsWorkingMode) {
+  for (const std::string mode : {"+++", "-+-", "+--"}) {
+    const nlohmann::json pose =
+        poseJson({"10", "20", "30", "--manipulator", kGeneral, "--working-mode", mode});
+    std::vector<std::string> arguments{"fk"};
+    for (int i = 0; i < 3; ++i) {
+      char typed[64];
+      std::snprintf(typed, sizeof typed, "%.17g", pose["actuators"][i].get<double>());
+      arguments.push_back(typed);
+    }
+    for (const char* more : {"--manipulator", kGeneral.c_str(), "--json"})
+      arguments.push_back(more);
+    const test::RunResult r = runLoci(arguments);
+    ASSERT_EQ(r.exitStatus, 0) << r.err;
+    const nlohmann::json fk = nlohmann::json::parse(r.out);
+    int found = 0;
+    for (const nlohmann::json& m : fk["modes"]) {
+      EXPECT_LE(m["residual_deg"].get<double>(), 1e-9);
+      const auto& q = m["coordinates"];
+      if (std::abs(q["theta1"].get<double>() - 10) < 1e-7 &&
+          std::abs(q["theta2"].get<double>() - 20) < 1e-7 &&
+          std::abs(q["theta3"].get<double>() - 30) < 1e-7) {
+        ++found;
+        EXPECT_EQ(m["working_mode"], mode);
+      }
+    }
+    EXPECT_EQ(found, 1) << mode << ": " << r.out;
+    arguments.insert(arguments.end(), {"--working-mode", mode});
+    const nlohmann::json only = nlohmann::json::parse(runLoci(arguments).out);
+    ASSERT_GE(only["modes"].size(), 1u);
+    for (const nlohmann::json& m : only["modes"]) EXPECT_EQ(m["working_mode"], mode);
+  }
+}
+
+// A bad working mode, or one for a family that has none: exit 2, naming the option.
+TEST(Spherical3RrrCli, BadWorkingModesAreRefusedByName) {
+  const test::RunResult three =
+      runLoci({"pose", "1", "2", "3", "--manipulator", kGeneral, "--working-mode", "++"});
+  EXPECT_EQ(three.exitStatus, 2);
+  EXPECT_EQ(three.err,
+            "loci: --working-mode: working mode \"++\": expected three characters, each '+' or "
+            "'-', one a leg (\"+++\" … \"---\"; '+' where (u_i x w_i) . v_i > 0)\n");
+  const test::RunResult paper = runLoci({"pose", "1", "2", "3", "--working-mode", "+++"});
+  EXPECT_EQ(paper.exitStatus, 2);
+  EXPECT_NE(paper.err.find("a spherical-3ups design has one working mode"), std::string::npos)
+      << paper.err;
+  const test::RunResult planar =
+      runLoci({"pose", "1", "2", "3", "--manipulator", kData + "merlet-3rpr.toml", "--all-modes"});
+  EXPECT_EQ(planar.exitStatus, 2);
+  EXPECT_EQ(planar.err,
+            "loci: --all-modes: a planar-3rpr design has one working mode (each leg's inverse "
+            "kinematics has one solution)\n");
+}
+
+}  // namespace
+}  // namespace loci

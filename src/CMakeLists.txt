@@ -62,7 +62,8 @@ add_library(loci_fields STATIC
   fields/common_points.cpp
   fields/field.cpp
   fields/refine.cpp
-  fields/sampling.cpp)
+  fields/sampling.cpp
+  fields/touch_zeros.cpp)
 target_sources(loci_fields PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} FILES
   fields/common_points.hpp
   fields/field.hpp
@@ -70,6 +71,7 @@ target_sources(loci_fields PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT_SOU
   fields/plane.hpp
   fields/refine.hpp
   fields/sampling.hpp
+  fields/touch_zeros.hpp
   fields/volume.hpp)
 find_package(Threads REQUIRED)
 target_link_libraries(loci_fields PUBLIC loci_kinematics Threads::Threads)

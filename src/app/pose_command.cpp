@@ -114,7 +114,8 @@ bool anglesByConvention(const Mechanism& m) {
   return m.dof() - m.positionColumns() == 3;
 }
 
-/// "legs 1 and 3": the legs whose actuators are NaN, those that cannot reach the pose.
+/// "legs 1 and 3": the legs whose actuators are NaN (those that cannot reach the pose, or, where
+/// it is reached, those free at it).
 std::string legsOutOfReach(const PoseKinematics& k) {
   std::vector<std::string> legs;
   for (Eigen::Index i = 0; i < k.actuators.size(); ++i)
@@ -132,8 +133,12 @@ std::string actuatorsText(const std::vector<Quantity>& names, const PoseVector& 
     double value = values[static_cast<Eigen::Index>(i)];
     if (std::abs(value) < 5e-7) value = 0;  // never "-0.000000"
     char column[64];
-    std::snprintf(column, sizeof column, "%s%s = %11.6f%s", i == 0 ? "" : "  ",
-                  names[i].name.c_str(), value, names[i].unit == Unit::Degree ? "°" : " mm");
+    if (std::isnan(value))  // a free leg's: any angle holds the platform
+      std::snprintf(column, sizeof column, "%s%s = %12s", i == 0 ? "" : "  ", names[i].name.c_str(),
+                    "free");
+    else
+      std::snprintf(column, sizeof column, "%s%s = %11.6f%s", i == 0 ? "" : "  ",
+                    names[i].name.c_str(), value, names[i].unit == Unit::Degree ? "°" : " mm");
     text += column;
   }
   return text;
@@ -165,6 +170,14 @@ void printMechanismKinematics(std::ostream& out, const MechanismPoseAnalysis& a,
     out << "actuators     " << actuatorsText(actuators, k.actuators) << "\n";
   }
   out << "det C         " << scientific(k.detC) << unitSuffix(m.detCUnit()) << "\n";
+  if (std::isnan(k.detDOmega)) {  // a free leg: D_ω depends on its angle
+    out << "det D_ω       undetermined: the actuator of " << legsOutOfReach(k)
+        << " is free here (its axes u_i and v_i in line: any angle holds the platform, type I), "
+           "and D_ω depends on its angle\n";
+    out << "singularity   " << toString(a.singularity) << "\n";
+    printMatrix(out, "C       ", k.c);
+    return;
+  }
   out << "det D_ω       " << scientific(k.detDOmega) << unitSuffix(m.detDOmegaUnit()) << "\n";
   out << "normalised    " << fixed(a.normalised, 6) << "  (det D_ω over Hadamard's bound";
   if (m.positionColumns() > 0)
@@ -204,8 +217,9 @@ void printWorkingModes(std::ostream& out, const std::vector<MechanismPoseAnalysi
       continue;
     }
     char numbers[96];
+    // det D_ω is NaN where a leg is free (its angle, on which D_ω depends, undetermined).
     std::snprintf(numbers, sizeof numbers, "%14s %14s  ", scientific(k.detC).c_str(),
-                  scientific(k.detDOmega).c_str());
+                  std::isnan(k.detDOmega) ? "undetermined" : scientific(k.detDOmega).c_str());
     out << actuatorsText(actuators, k.actuators) << "  " << numbers
         << toString(modes[n].singularity) << "\n";
   }

@@ -90,6 +90,17 @@ constexpr std::array kFieldTable{
     lengthRow<4>(Field::L4, "L4", "L_{4}", "The length of actuator 4 (six-legged families)."),
     lengthRow<5>(Field::L5, "L5", "L_{5}", "The length of actuator 5 (six-legged families)."),
     lengthRow<6>(Field::L6, "L6", "L_{6}", "The length of actuator 6 (six-legged families)."),
+    FieldDescriptor{Field::Reach, "reach", "min Δ_{i}", "",
+                    "Families with working modes (spherical-3rrr): min over the legs of "
+                    "Δ_i = det[u_i, v_i, w_i]², where a leg reaches the pose (C_ii = ±√Δ_i), "
+                    "< 0 where it cannot; zero on the boundary of the working modes' reach, "
+                    "where a leg is stretched out or folded (type I): det C = 0 is drawn as its "
+                    "zero set.",
+                    true, false, 0, [](const SampleQuantities& q) { return q.reach; },
+                    [](const SampleQuantities&, const SampleGradients&) -> Vec3 {
+                      return Vec3::Zero();  // the paper's family has none
+                    },
+                    kDeterminantResidual, std::nullopt},
 };
 
 constexpr bool tableIsInEnumOrder() {
@@ -166,8 +177,9 @@ double evaluateField(Field field, const Manipulator& m, const Parametrisation& c
 }
 
 bool hasField(const Mechanism& mechanism, Field field) {
+  if (field == Field::Reach) return !mechanism.workingMode().empty();
   const int leg = describe(field).leg;
-  return leg <= mechanism.dof();
+  return leg <= mechanism.dof() && (leg == 0 || mechanism.actuators()[0].unit == Unit::Millimetre);
 }
 
 int sampledFieldCount(const Mechanism& mechanism) {
@@ -212,7 +224,7 @@ SampleQuantities poseQuantities(const Mechanism& mechanism, const Parametrisatio
                                 std::to_string(coordinates.size()));
   const int legs = mechanism.dof();
   SampleQuantities q;
-  PoseBatchOutputs out{&q.detDOmega, &q.normalisedDetDOmega, &q.detC, &q.detE, {}};
+  PoseBatchOutputs out{&q.detDOmega, &q.normalisedDetDOmega, &q.detC, &q.detE, {}, &q.reach};
   for (int leg = 0; leg < legs; ++leg) out.actuators[leg] = &q.lengths[leg];
   const PoseVector first = PoseVector::Map(coordinates.data(), dof);
   mechanism.evaluateRow(c, first, 0, std::span<const double>(&coordinates[0], 1), out);

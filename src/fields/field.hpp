@@ -20,7 +20,20 @@ namespace loci {
 
 /// The fields, in the order of the descriptor table (their index is the `field` id in .vtp
 /// files; new fields go last).
-enum class Field { DetD, DetDOmega, DetE, L1, L2, L3, DetDOmegaNormalised, DetC, L4, L5, L6 };
+enum class Field {
+  DetD,
+  DetDOmega,
+  DetE,
+  L1,
+  L2,
+  L3,
+  DetDOmegaNormalised,
+  DetC,
+  L4,
+  L5,
+  L6,
+  Reach
+};
 
 /// Lengths of up to six legs.
 using LegLengths = Eigen::Matrix<double, kMaxDof, 1>;
@@ -34,6 +47,7 @@ struct SampleQuantities {
   double detDOmegaScale = 1;  ///< the paper's family: detDOmegaBound(m), Hadamard's bound (mm⁶)
   double normalisedDetDOmega = 0;  ///< det D_ω over its family's bound, in [−1, 1]
   double detC = 0;                 ///< det C, filled with the lengths
+  double reach = 1;  ///< a family with working modes: ≥ 0 within their reach (PoseBatchOutputs)
 };
 
 /// The gradients, in the coordinates q (per radian), of what SampleQuantities holds.
@@ -77,10 +91,18 @@ inline const FieldDescriptor& describe(Field f) {
 }
 
 /// Every field, in table order.
-inline constexpr std::array kAllFields{
-    Field::DetD, Field::DetDOmega,           Field::DetE, Field::L1, Field::L2,
-    Field::L3,   Field::DetDOmegaNormalised, Field::DetC, Field::L4, Field::L5,
-    Field::L6};
+inline constexpr std::array kAllFields{Field::DetD,
+                                       Field::DetDOmega,
+                                       Field::DetE,
+                                       Field::L1,
+                                       Field::L2,
+                                       Field::L3,
+                                       Field::DetDOmegaNormalised,
+                                       Field::DetC,
+                                       Field::L4,
+                                       Field::L5,
+                                       Field::L6,
+                                       Field::Reach};
 
 inline std::string_view fieldName(Field f) {
   return describe(f).name;
@@ -90,7 +112,8 @@ std::optional<Field> fieldFromName(std::string_view name);
 /// Every field name, comma-separated, for messages.
 std::string fieldNames();
 
-/// Whether a design of `mechanism`'s family has the field (L4 … L6 only with six legs).
+/// Whether a design of `mechanism`'s family has the field (L4 … L6 only with six legs, lengths
+/// only with prismatic legs, `reach` only with working modes).
 bool hasField(const Mechanism& mechanism, Field field);
 
 /// How many fields a design has: how many a plane of it samples.

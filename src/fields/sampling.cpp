@@ -185,7 +185,7 @@ void sampleRowsOf(const Mechanism& mechanism, const Parametrisation& c, const Pl
   std::vector<double> us(nu);
   for (int i = 0; i < nu; ++i) us[i] = plane.u(i);
   const int legs = mechanism.dof();
-  std::vector<double> detDOmega(nu), normalised(nu), detE(nu), detC(nu);
+  std::vector<double> detDOmega(nu), normalised(nu), detE(nu), detC(nu), reach(nu);
   std::vector<std::vector<double>> lengths(legs);
   // Only what the wanted fields read.
   const auto wanted = [&](Field f) { return out[static_cast<std::size_t>(f)] != nullptr; };
@@ -193,6 +193,7 @@ void sampleRowsOf(const Mechanism& mechanism, const Parametrisation& c, const Pl
   if (wanted(Field::DetDOmega) || wanted(Field::DetD)) batch.detDOmega = detDOmega.data();
   if (wanted(Field::DetDOmegaNormalised)) batch.normalisedDetDOmega = normalised.data();
   if (wanted(Field::DetE) || wanted(Field::DetD)) batch.detE = detE.data();
+  if (wanted(Field::Reach)) batch.reach = reach.data();
   if (writer.usesLengths) {
     batch.detC = detC.data();
     for (int leg = 0; leg < legs; ++leg) {
@@ -209,6 +210,7 @@ void sampleRowsOf(const Mechanism& mechanism, const Parametrisation& c, const Pl
       q.detDOmega = detDOmega[i];
       q.detE = detE[i];
       q.normalisedDetDOmega = normalised[i];
+      q.reach = reach[i];
       if (writer.usesLengths) {
         q.detC = detC[i];
         for (int leg = 0; leg < legs; ++leg) q.lengths[leg] = lengths[leg][i];
@@ -266,7 +268,7 @@ std::vector<Field> fieldsOf(const Mechanism& mechanism) {
 std::vector<Field> paperFields() {
   std::vector<Field> fields;
   for (Field f : kAllFields)
-    if (describe(f).leg <= 3) fields.push_back(f);
+    if (describe(f).leg <= 3 && f != Field::Reach) fields.push_back(f);  // no working modes
   return fields;
 }
 

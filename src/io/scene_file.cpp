@@ -38,6 +38,10 @@ constexpr std::array kSchema{
              "Manipulator file (TOML; its keys below), relative to the scene file; empty: the "
              "paper's geometry. A design of any family; one of another family than the paper's "
              "(`spherical-3ups`) is drawn over a domain that names its free coordinates (`free`)."},
+    SceneKey{"", "working_mode", KeyType::String, "\"+++\"",
+             "A design whose legs' inverse kinematics has two solutions each (`spherical-3rrr`): "
+             "which one, one character a leg, `+` or `-` (`+` where (u_i × w_i) · v_i > 0); "
+             "every figure belongs to one working mode. Not for the other families."},
     SceneKey{"", "size", KeyType::IntegerPair, "[1000, 1400]",
              "Image width and height in pixels, each 200 to 8000. Text, lines and margins scale "
              "with the width over 1000 pixels (less when the height leaves a panel under 300 "
@@ -994,6 +998,14 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
         d.error(m->source(), "manipulator: " + std::string(e.what()));
         designRead = false;
       }
+    }
+  }
+
+  if (const toml::node* n = root.get("working_mode"); n && n->is_string() && designRead) {
+    try {
+      scene.mechanism = scene.mechanism->inWorkingMode(n->value<std::string>().value_or(""));
+    } catch (const std::invalid_argument& e) {
+      d.error(n->source(), "working_mode: " + std::string(e.what()));
     }
   }
 

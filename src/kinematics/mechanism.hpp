@@ -81,6 +81,9 @@ struct PoseBatchOutputs {
   double* detC = nullptr;
   double* detE = nullptr;
   std::array<double*, kMaxDof> actuators{};  ///< actuator i's value (L_i in mm, θ_i in degrees)
+  /// A family with working modes: how far the pose is inside their reach, ≥ 0 where every leg
+  /// reaches it and < 0 where one cannot, zero on the boundary (Mechanism::reachMeaning).
+  double* reach = nullptr;
 };
 // Where a pose is out of reach (PoseKinematics::reachable), every output of it is NaN.
 
@@ -193,6 +196,9 @@ class Mechanism {
   /// std::invalid_argument, with a message for the user, when `mode` is not one of the family's,
   /// and for every mode when the family has one working mode.
   virtual std::unique_ptr<Mechanism> inWorkingMode(std::string_view mode) const;
+  /// What type I singularities are, in words for keys: "a leg of no length"; for a family with
+  /// working modes, where a leg is stretched out or folded, the boundary of their reach.
+  virtual std::string_view typeIMeaning() const { return "a leg of no length"; }
 };
 
 /// Every working mode of `mechanism`'s design, in the order "+++", "++-", "+-+", …, "---" (the

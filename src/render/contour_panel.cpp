@@ -7,10 +7,16 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkClipDataSet.h>
 #include <vtkIdList.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkTextProperty.h>
+#include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
 #include <array>
@@ -48,6 +54,44 @@ constexpr int kOverlayInk = 253;
 /// The edge of the rotation vector's ball in a plane: dark grey, apart from the frame's black.
 constexpr double kDiscEdge[3] = {0.35, 0.35, 0.35};
 
+/// Poses out of the working modes' reach: shaded light grey (its key entry in darker grey).
+constexpr double kOutOfReach[3] = {0.88, 0.88, 0.88};
+
+/// The part of the plane out of reach (`reach` < 0), as polygons cut exactly along the margin's
+/// linear interpolation in each cell; empty for a family without working modes.
+vtkSmartPointer<vtkPolyData> outOfReachRegion(const Figure& fig, const Mechanism& mechanism) {
+  auto region = vtkSmartPointer<vtkPolyData>::New();
+  if (!hasField(mechanism, Field::Reach)) return region;
+  vtkNew<vtkImageData> image;
+  image->ShallowCopy(fig.fields);
+  image->GetPointData()->SetActiveScalars(std::string(fieldName(Field::Reach)).c_str());
+  vtkNew<vtkClipDataSet> clip;
+  clip->SetInputData(image);
+  clip->SetValue(0);
+  clip->InsideOutOn();  // where reach < 0
+  clip->Update();
+  // Its cells (triangles, quadrilaterals, polygons of the plane's cells cut) as polygons.
+  vtkUnstructuredGrid* cut = clip->GetOutput();
+  if (cut->GetNumberOfCells() == 0 || cut->GetPoints() == nullptr) return region;
+  vtkNew<vtkCellArray> polygons;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cell = 0; cell < cut->GetNumberOfCells(); ++cell) {
+    cut->GetCellPoints(cell, ids);
+    if (ids->GetNumberOfIds() >= 3) polygons->InsertNextCell(ids);
+  }
+  region->SetPoints(cut->GetPoints());
+  region->SetPolys(polygons);
+  return region;
+}
+
+/// The fraction of the plane's samples out of reach.
+double outOfReachFraction(const Figure& fig, const Mechanism& mechanism) {
+  if (!hasField(mechanism, Field::Reach)) return 0;
+  const std::vector<double>& reach = fig.plane()[Field::Reach];
+  const auto out = std::count_if(reach.begin(), reach.end(), [](double x) { return x < 0; });
+  return reach.empty() ? 0.0 : static_cast<double>(out) / static_cast<double>(reach.size());
+}
+
 /// fields = ["L1", "L2", "L3"] with one level each: the three length level curves and where they
 /// meet, the forward-kinematics solutions in the plane.
 bool threeLengths(const Panel& panel) {
@@ -72,6 +116,35 @@ void levelColour(std::size_t k, std::size_t count, double rgb[3]) {
   for (int c = 0; c < 3; ++c) rgb[c] = dark[c] + t * (light[c] - dark[c]);
 }
 
+/// The points where `field` (or a factor of det D) is zero without changing sign.
+std::vector<Vec2> touchPointsOf(Field field, const Figure& fig, bool parametrisation) {
+  std::vector<Vec2> points;
+  for (const TouchZeros& t : fig.touches)
+    if (t.field == field && (t.factor == Field::DetE) == parametrisation)
+      points.insert(points.end(), t.points.begin(), t.points.end());
+  return points;
+}
+
+/// The curves along which `field` (or a factor of det D) is zero without changing sign.
+std::vector<std::vector<Vec2>> touchCurvesOf(Field field, const Figure& fig, bool parametrisation) {
+  std::vector<std::vector<Vec2>> curves;
+  for (const TouchZeros& t : fig.touches)
+    if (t.field == field && (t.factor == Field::DetE) == parametrisation)
+      curves.insert(curves.end(), t.curves.begin(), t.curves.end());
+  return curves;
+}
+
+/// Whether every point of `a` is one of `b` (within a thousandth of a grid cell), and `a` is not
+/// empty: where type II and type I singular points coincide.
+bool allAmong(const std::vector<Vec2>& a, const std::vector<Vec2>& b, const Plane& plane) {
+  const Vec2 cell(plane.uSpacing(), plane.vSpacing());
+  return !a.empty() && std::all_of(a.begin(), a.end(), [&](const Vec2& x) {
+    return std::any_of(b.begin(), b.end(), [&](const Vec2& y) {
+      return ((x - y).array() / cell.array()).abs().maxCoeff() < 1e-3;
+    });
+  });
+}
+
 /// The sentences a contour panel says, in markup.
 std::vector<std::string> contourStatements(const Panel& panel, const Scene& scene,
                                            const Figure& fig) {
@@ -90,8 +163,54 @@ std::vector<std::string> contourStatements(const Panel& panel, const Scene& scen
           continue;
         }
     }
-    if (const auto s = unreachedLevelStatement(f, level, fig.plane(), *scene.mechanism))
+    // A level the samples do not reach may still be touched between them (below).
+    const bool touched =
+        level == 0 && std::any_of(fig.touches.begin(), fig.touches.end(), [&](const TouchZeros& t) {
+          return t.field == f && t.factor != Field::DetE && !t.points.empty();
+        });
+    if (touched) continue;
+    // det C's zero set of a family with working modes is its margin's (levelCurves).
+    const Field traced = f == Field::DetC && level == 0 && hasField(*scene.mechanism, Field::Reach)
+                             ? Field::Reach
+                             : f;
+    if (const auto s = unreachedLevelStatement(traced, level, fig.plane(), *scene.mechanism))
       said.push_back(*s);
+  }
+  if (const double out = outOfReachFraction(fig, *scene.mechanism); out > 0) {
+    char sentence[160];
+    std::snprintf(sentence, sizeof sentence,
+                  "%.1f %% of the plane is out of reach (shaded): no working mode reaches it, and "
+                  "no field is drawn there",
+                  100 * out);
+    said.push_back(sentence);
+  }
+  // Zeros that no curve shows: where a determinant touches zero and turns back. A type II panel
+  // of a family with working modes says its type I points too, and where the two coincide.
+  const Field own = panel.fields[0];
+  const bool withTypeI = own != Field::DetC && hasField(*scene.mechanism, Field::Reach);
+  const std::vector<Vec2> typeII = touchPointsOf(own, fig, false);
+  const std::vector<Vec2> typeI =
+      withTypeI ? touchPointsOf(Field::DetC, fig, false) : std::vector<Vec2>{};
+  const bool coincide =
+      allAmong(typeII, typeI, fig.plane().plane) && allAmong(typeI, typeII, fig.plane().plane);
+  if (coincide)
+    said.push_back(fieldLabel(own, *scene.mechanism) + " and det C touch zero at the same " +
+                   std::to_string(typeII.size()) +
+                   " points: type I and type II singularities coincide there");
+  for (const TouchZeros& t : fig.touches) {
+    if (!(t.field == own || (withTypeI && t.field == Field::DetC))) continue;
+    const std::string label =
+        fieldLabel(t.factor == Field::Reach ? t.field : t.factor, *scene.mechanism);
+    const std::string meaning = t.factor == Field::DetE
+                                    ? "the angles are singular there"
+                                    : "singular there, though no curve of a sign change shows it";
+    if (!t.points.empty() && !coincide)
+      said.push_back(
+          label + " touches zero without changing sign at " + std::to_string(t.points.size()) +
+          (t.points.size() == 1 ? " point" : " points") + " of the plane (●): " + meaning);
+    if (!t.curves.empty())
+      said.push_back(
+          label + " touches zero without changing sign along lines of the plane (┅): " + meaning);
   }
   return said;
 }
@@ -173,11 +292,18 @@ LevelPlan planLevels(const Panel& panel, const Figure& fig, const Mechanism& mec
       const std::string parametrisation =
           d.zeroSetFactors ? fieldLabel((*d.zeroSetFactors)[1], mechanism) : label;
       if (f == Field::DetC)
-        plan.families.push_back({selectCurves(fig.curves, f, 0, 0), rgb(kTypeIColour),
-                                 "━ " + own + " = 0: a leg of no length (type I)", n, false});
+        plan.families.push_back(
+            {selectCurves(fig.curves, f, 0, 0), rgb(kTypeIColour),
+             "━ " + own + " = 0: " + std::string(mechanism.typeIMeaning()) + " (type I)", n,
+             false});
       else if (!angles)
         plan.families.push_back({selectCurves(fig.curves, f, 0, 0), rgb(kBlue),
                                  "━ " + own + " = 0: the manipulator", n, false});
+      // A family with working modes: its type I loci beside its type II (figure.cpp traces them).
+      if (f != Field::DetC && !angles && hasField(mechanism, Field::Reach))
+        plan.families.push_back(
+            {selectCurves(fig.curves, Field::DetC, 0, 0), rgb(kTypeIColour),
+             "━ det C = 0: " + std::string(mechanism.typeIMeaning()) + " (type I)", n, false});
       if (angles || d.zeroSetFactors)
         plan.families.push_back({selectCurves(fig.curves, f, 0, angles ? 0 : 1), rgb(kGrey),
                                  "━ " + parametrisation + " = 0: the parametrisation only", n,
@@ -337,6 +463,26 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   };
   std::vector<Disc> discs;
   for (const Vec2& uv : meet) discs.push_back({uv, 1.4 * meetRadius});
+  // Zeros without a sign change: the manipulator's (in the loci's blue) and the angles' (grey).
+  const bool loci = !lengthsMeet && describe(panel.fields[0]).signedAboutZero &&
+                    std::find(levels.begin(), levels.end(), 0.0) != levels.end();
+  const Field own = panel.fields[0];
+  const std::vector<Vec2> touched = loci ? touchPointsOf(own, fig, false) : std::vector<Vec2>{};
+  const std::vector<Vec2> touchedAngles =
+      loci ? touchPointsOf(own, fig, true) : std::vector<Vec2>{};
+  // A family with working modes: its type I points in a type II panel, as rings about them.
+  const std::vector<Vec2> touchedTypeI =
+      loci && own != Field::DetC && hasField(*scene.mechanism, Field::Reach)
+          ? touchPointsOf(Field::DetC, fig, false)
+          : std::vector<Vec2>{};
+  for (const std::vector<Vec2>* set : {&touched, &touchedAngles})
+    for (const Vec2& uv : *set) discs.push_back({uv, 1.4 * overlayRadius});
+  for (const Vec2& uv : touchedTypeI) discs.push_back({uv, 1.9 * overlayRadius});
+  // Lines along which they touch zero: the manipulator's, and the angles'.
+  const std::vector<std::vector<Vec2>> touchLines =
+      loci ? touchCurvesOf(own, fig, false) : std::vector<std::vector<Vec2>>{};
+  const std::vector<std::vector<Vec2>> touchLinesAngles =
+      loci ? touchCurvesOf(own, fig, true) : std::vector<std::vector<Vec2>>{};
   for (const PoseCrossing& x : overlays.crossings)
     discs.push_back(
         {Vec2(x.coordinates[p.uAxis()], x.coordinates[p.vAxis()]), 1.4 * overlayRadius});
@@ -366,6 +512,9 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     std::erase_if(circle, [](const std::vector<Vec2>& c) { return c.size() < 2; });
   }
   const bool circleDrawn = !circle.empty();
+  // Poses out of reach, shaded under the curves.
+  const vtkSmartPointer<vtkPolyData> unreached = outOfReachRegion(fig, *scene.mechanism);
+  const bool reachShaded = unreached->GetNumberOfCells() > 0;
 
   // The key: the curve families that have ink of their own (decided on the ink map below), the
   // meeting points, the path, the marks, then what the picture alone cannot say.
@@ -375,6 +524,36 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
     for (std::size_t n = 0; n < plan.families.size(); ++n)
       if (!plan.families[n].keyText.empty() && inked[n])
         key.push_back({plan.families[n].keyText, plan.families[n].colour});
+    const auto touchKey = [&](const std::vector<Vec2>& points, Field factor, const double* rgb) {
+      if (points.empty()) return;
+      key.push_back({"● " + fieldLabel(factor, *scene.mechanism) +
+                         " = 0 without a sign change: " + std::to_string(points.size()) +
+                         (points.size() == 1 ? " point" : " points"),
+                     {rgb[0], rgb[1], rgb[2]}});
+    };
+    const FieldDescriptor& drawnField = describe(panel.fields[0]);
+    touchKey(touched, drawnField.zeroSetFactors ? (*drawnField.zeroSetFactors)[0] : panel.fields[0],
+             panel.fields[0] == Field::DetC ? kTypeIColour : kBlue);
+    touchKey(touchedAngles, Field::DetE, kGrey);
+    const auto touchLineKey = [&](const std::vector<std::vector<Vec2>>& lines, Field factor,
+                                  const double* rgb) {
+      if (lines.empty()) return;
+      key.push_back(
+          {"┅ " + fieldLabel(factor, *scene.mechanism) + " = 0 without a sign change, along a line",
+           {rgb[0], rgb[1], rgb[2]}});
+    };
+    touchLineKey(touchLines,
+                 drawnField.zeroSetFactors ? (*drawnField.zeroSetFactors)[0] : panel.fields[0],
+                 panel.fields[0] == Field::DetC ? kTypeIColour : kBlue);
+    touchLineKey(touchLinesAngles, Field::DetE, kGrey);
+    if (!touchedTypeI.empty())
+      key.push_back(
+          {"◯ det C = 0 without a sign change (type I): " + std::to_string(touchedTypeI.size()) +
+               (touchedTypeI.size() == 1 ? " point" : " points"),
+           {kTypeIColour[0], kTypeIColour[1], kTypeIColour[2]}});
+    if (reachShaded)
+      key.push_back({"■ out of reach: a leg cannot close (no working mode reaches these poses)",
+                     {kGrey[0], kGrey[1], kGrey[2]}});
     if (lengthsMeet)
       key.push_back({"● where all three meet: " + std::to_string(meet.size()) +
                      (meet.size() == 1 ? " orientation" : " orientations") +
@@ -538,6 +717,18 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   // World: x = u, y = v · sy (sy = 1 at equal aspect), k degrees of u per pixel.
   const auto at = [&](double u, double v) { return Vec3(u, v * sy, 0); };
   vtkRenderer* r = canvas.addRenderer(0, 0, W, H);
+  if (reachShaded) {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(unreached);
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> shade;
+    shade->SetMapper(mapper);
+    shade->GetProperty()->SetColor(kOutOfReach[0], kOutOfReach[1], kOutOfReach[2]);
+    shade->GetProperty()->LightingOff();
+    shade->SetScale(1, sy, 1);
+    shade->SetPosition(0, 0, -0.2);
+    r->AddActor(shade);
+  }
   for (const CurveFamily& family : plan.families) {
     auto actor = curveActor(thinnedForDrawing(family.curves, 1.5 * k, sy), family.colour.data(),
                             style.line());
@@ -607,6 +798,55 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
   for (const Disc& disc : discs)
     ink->occupy(
         PixelBox::centredOn(toPixels(disc.uv[0], disc.uv[1]), 2 * disc.radius, 2 * disc.radius));
+  // The lines of zeros without a sign change: dashed, a little wider than the curves.
+  for (const auto& [lines, rgb] :
+       {std::pair{&touchLines, panel.fields[0] == Field::DetC ? kTypeIColour : kBlue},
+        {&touchLinesAngles, kGrey}}) {
+    if (lines->empty()) continue;
+    Lines dashes;
+    const double dash = 6 * style.scale * k;  // world units (degrees of u) of 6 pixels
+    for (const std::vector<Vec2>& line : *lines) {
+      double along = 0;  // the distance walked from the line's start, in world units
+      for (std::size_t n = 1; n < line.size(); ++n) {
+        const Vec2 a = line[n - 1], b = line[n];
+        const double length = std::hypot(b[0] - a[0], (b[1] - a[1]) * sy);
+        // Cut the segment where the dashes change, and draw the even dashes' pieces.
+        double t = 0;
+        while (t < 1 && length > 0) {
+          const double position = along + t * length;
+          const double dashEnd = (std::floor(position / dash) + 1) * dash;
+          const double next = std::min(1.0, (dashEnd - along) / length);
+          if (static_cast<long>(std::floor(position / dash)) % 2 == 0) {
+            const Vec2 from = a + t * (b - a), to = a + next * (b - a);
+            dashes.add(at(from[0], from[1]) + Vec3(0, 0, 0.05),
+                       at(to[0], to[1]) + Vec3(0, 0, 0.05));
+          }
+          t = next > t ? next : 1;
+        }
+        along += length;
+      }
+    }
+    r->AddActor(dashes.actor(rgb, 1.5 * style.line()));
+  }
+  if (!touchedTypeI.empty()) {  // rings in type I's colour, under the type II discs
+    std::vector<Vec3> centres;
+    for (const Vec2& uv : touchedTypeI) centres.push_back(at(uv[0], uv[1]));
+    r->AddActor(
+        discsActor(centres, 1.9 * overlayRadius * k, 1.9 * overlayRadius * k, kWhite, 0.05));
+    r->AddActor(
+        discsActor(centres, 1.6 * overlayRadius * k, 1.6 * overlayRadius * k, kTypeIColour, 0.07));
+    r->AddActor(
+        discsActor(centres, 1.25 * overlayRadius * k, 1.25 * overlayRadius * k, kWhite, 0.09));
+  }
+  for (const auto& [set, rgb] :
+       {std::pair{&touched, panel.fields[0] == Field::DetC ? kTypeIColour : kBlue},
+        {&touchedAngles, kGrey}}) {
+    if (set->empty()) continue;
+    std::vector<Vec3> centres;
+    for (const Vec2& uv : *set) centres.push_back(at(uv[0], uv[1]));
+    r->AddActor(discsActor(centres, 1.4 * overlayRadius * k, 1.4 * overlayRadius * k, kWhite, 0.1));
+    r->AddActor(discsActor(centres, overlayRadius * k, overlayRadius * k, rgb, 0.2));
+  }
   if (!meet.empty()) {
     std::vector<Vec3> centres;
     for (const Vec2& uv : meet) centres.push_back(at(uv[0], uv[1]));

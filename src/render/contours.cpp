@@ -64,14 +64,20 @@ std::vector<std::vector<Vec2>> gridContours(vtkImageData* image, Field field, do
   std::vector<std::vector<Vec2>> polylines;
   vtkCellArray* lines = strips->GetLines();
   vtkNew<vtkIdList> ids;
+  // An edge to a sample out of reach (NaN) gives a NaN point: the polyline is cut there, and
+  // ends a cell short of where the field stops.
   for (lines->InitTraversal(); lines->GetNextCell(ids);) {
-    std::vector<Vec2>& polyline = polylines.emplace_back();
+    polylines.emplace_back();
     for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
       double x[3];
       strips->GetPoint(ids->GetId(k), x);
-      polyline.emplace_back(x[0], x[1]);
+      if (std::isfinite(x[0]) && std::isfinite(x[1]))
+        polylines.back().emplace_back(x[0], x[1]);
+      else if (!polylines.back().empty())
+        polylines.emplace_back();
     }
   }
+  std::erase_if(polylines, [](const std::vector<Vec2>& p) { return p.size() < 2; });
   return polylines;
 }
 
@@ -247,6 +253,9 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
     std::vector<Field> traced{field};
     const auto& factors = describe(field).zeroSetFactors;
     if (factors && level == 0) traced = {(*factors)[0], (*factors)[1]};
+    // det C = 0 of a family with working modes is the boundary of their reach, past which det C
+    // is not defined: the zero set of its margin `reach`, which changes sign there.
+    if (field == Field::DetC && level == 0 && hasField(m, Field::Reach)) traced = {Field::Reach};
     for (Field piece : traced) {
       // A field zero everywhere has no level set to trace at 0: its samples are rounding, and
       // marching squares would draw their noise (the panel says so in words instead).
@@ -266,8 +275,11 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
             refineOntoLevel(curve, uv, tolerance, cell, 12, holdOnBoundary(plane, uv));
             uv = clampedTo(plane, uv);
           }
-          refined.push_back(uv);
+          // Out of reach (a family with working modes): NaN, left out. The paper's family has
+          // none, and its refinement is not slowed by the test.
+          if (paper || std::isfinite(curve.residual(uv))) refined.push_back(uv);
         }
+        if (refined.size() < 2) continue;
         // Within the rotation vector's ball: what lies outside it repeats orientations inside.
         std::vector<DiscPiece> kept =
             plane.discRadiusDeg > 0
@@ -302,6 +314,60 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
   out->SetLines(lines);
   out->GetCellData()->AddArray(fieldIds);
   out->GetCellData()->AddArray(levelValues);
+  out->GetCellData()->AddArray(representation);
+  for (auto& a : lengths) out->GetPointData()->AddArray(a);
+  return out;
+}
+
+vtkSmartPointer<vtkPolyData> touchPoints(const SampledPlane& sampled, const Mechanism& m,
+                                         const Parametrisation& c, Field field,
+                                         const std::vector<Vec2>& at,
+                                         const std::vector<std::vector<Vec2>>& curves) {
+  const Plane& plane = sampled.plane;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkIntArray> fieldIds, representation;
+  fieldIds->SetName("field");
+  representation->SetName("representation");
+  vtkNew<vtkDoubleArray> levels;
+  levels->SetName("level");
+  std::vector<vtkSmartPointer<vtkDoubleArray>> lengths;
+  for (int i = 0; i < m.dof(); ++i) {
+    lengths.push_back(vtkSmartPointer<vtkDoubleArray>::New());
+    lengths[i]->SetName(("L" + std::to_string(i + 1)).c_str());
+  }
+  const auto addPoint = [&](const Vec2& uv) {
+    const std::array<double, kMaxDof> q = plane.coordinates(uv[0], uv[1]);
+    const SampleQuantities here =
+        poseQuantities(m, c, std::span<const double>(q.data(), plane.coordinateCount));
+    for (int i = 0; i < m.dof(); ++i) lengths[i]->InsertNextValue(here.lengths[i]);
+    return points->InsertNextPoint(uv[0], uv[1], 0.0);
+  };
+  const auto addCell = [&] {
+    fieldIds->InsertNextValue(static_cast<int>(field));
+    levels->InsertNextValue(0);
+    representation->InsertNextValue(kTouchRepresentation);
+  };
+  // The cell arrays' order is the cells': vertices first, then lines.
+  for (const Vec2& uv : at) {
+    const vtkIdType id = addPoint(uv);
+    verts->InsertNextCell(1, &id);
+    addCell();
+  }
+  vtkNew<vtkCellArray> lines;
+  for (const std::vector<Vec2>& curve : curves) {
+    vtkNew<vtkIdList> ids;
+    for (const Vec2& uv : curve) ids->InsertNextId(addPoint(uv));
+    lines->InsertNextCell(ids);
+    addCell();
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(points);
+  out->SetVerts(verts);
+  out->SetLines(lines);
+  out->GetCellData()->AddArray(fieldIds);
+  out->GetCellData()->AddArray(levels);
   out->GetCellData()->AddArray(representation);
   for (auto& a : lengths) out->GetPointData()->AddArray(a);
   return out;

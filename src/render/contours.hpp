@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fields/field.hpp"
+#include "fields/refine.hpp"
 #include "fields/sampling.hpp"
 
 class vtkImageData;
@@ -43,5 +44,18 @@ vtkSmartPointer<vtkImageData> toImageData(SampledVolume&&) = delete;
 vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageData* image,
                                          const Mechanism& m, const Parametrisation& c, Field field,
                                          const std::vector<double>& levels);
+
+/// `representation` of the vertices (vtkVertex cells) where a field is zero without changing
+/// sign (fields/touch_zeros.hpp); curves' are 0 (the manipulator's) or 1 (the parametrisation's).
+inline constexpr int kTouchRepresentation = 2;
+
+/// The points where `field` is zero without changing sign, as one vertex cell each, and the
+/// chains of them along which it is (a polyline each), with the curves' arrays (`field`,
+/// `level` 0, `representation` kTouchRepresentation; L1 … Ln at each point). A figure's curves
+/// hold the vertices first (vtkPolyData's cells: vertices, then lines).
+vtkSmartPointer<vtkPolyData> touchPoints(const SampledPlane& sampled, const Mechanism& m,
+                                         const Parametrisation& c, Field field,
+                                         const std::vector<Vec2>& points,
+                                         const std::vector<std::vector<Vec2>>& curves);
 
 }  // namespace loci

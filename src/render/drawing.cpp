@@ -75,7 +75,7 @@ vtkSmartPointer<vtkPolyData> selectCurves(vtkPolyData* curves, Field field, doub
   auto* kinds = vtkIntArray::SafeDownCast(curves->GetCellData()->GetArray("representation"));
   vtkCellArray* all = curves->GetLines();
   vtkNew<vtkIdList> ids;
-  vtkIdType cell = 0;
+  vtkIdType cell = curves->GetNumberOfVerts();  // the cells: vertices first, then lines
   for (all->InitTraversal(); all->GetNextCell(ids); ++cell)
     if (fieldIds->GetValue(cell) == static_cast<int>(field) && levels->GetValue(cell) == level &&
         (representation < 0 || kinds->GetValue(cell) == representation))

@@ -63,7 +63,7 @@ std::string encodeCurvesCsv(vtkPolyData* curves) {
     return csv;  // no curves
   vtkNew<vtkIdList> ids;
   char row[320];
-  vtkIdType cell = 0;
+  vtkIdType cell = curves->GetNumberOfVerts();  // the cells: vertices first, then lines
   for (lines->InitTraversal(); lines->GetNextCell(ids); ++cell) {
     const std::string field(fieldName(static_cast<Field>(fields->GetTuple1(cell))));
     const double level = levels->GetTuple1(cell);

@@ -3,6 +3,9 @@
 /// for, then lay the panels out under a title band and let each kind draw its own.
 #include "render/figure.hpp"
 
+#include "fields/touch_zeros.hpp"
+#include "figure/statements.hpp"
+
 #include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -143,11 +146,55 @@ Figure computeFigure(const Scene& scene) {
       if (std::find(it->second.begin(), it->second.end(), request.level) == it->second.end())
         it->second.push_back(request.level);
     }
+  // A family with working modes: its type I loci (the boundary of their reach, det C = 0) are
+  // drawn with its type II loci.
+  if (hasField(*scene.mechanism, Field::Reach) &&
+      std::holds_alternative<SampledPlane>(fig.sampled)) {
+    const bool loci = std::any_of(wanted.begin(), wanted.end(), [](const auto& w) {
+      return w.first != Field::DetC && w.first != Field::DetE &&
+             describe(w.first).signedAboutZero &&
+             std::find(w.second.begin(), w.second.end(), 0.0) != w.second.end();
+    });
+    auto detC = std::find_if(wanted.begin(), wanted.end(),
+                             [](const auto& w) { return w.first == Field::DetC; });
+    if (loci && detC == wanted.end())
+      wanted.push_back({Field::DetC, {0.0}});
+    else if (loci && std::find(detC->second.begin(), detC->second.end(), 0.0) == detC->second.end())
+      detC->second.push_back(0.0);
+  }
   if (std::holds_alternative<SampledPlane>(fig.sampled)) {
     vtkNew<vtkAppendPolyData> append;
     for (const auto& [field, levels] : wanted)
       append->AddInputData(levelCurves(fig.plane(), fig.fields, *scene.mechanism,
                                        *scene.parametrisation, field, levels));
+    // The zeros without a sign change of every determinant whose loci are drawn (of each of
+    // det D's factors): vertices, before the curves.
+    for (const auto& [field, levels] : wanted) {
+      const FieldDescriptor& d = describe(field);
+      if (!d.signedAboutZero || std::find(levels.begin(), levels.end(), 0.0) == levels.end())
+        continue;
+      std::vector<Field> factors =
+          d.zeroSetFactors ? std::vector<Field>{(*d.zeroSetFactors)[0], (*d.zeroSetFactors)[1]}
+                           : std::vector<Field>{field};
+      if (field == Field::DetC && hasField(*scene.mechanism, Field::Reach))
+        factors = {Field::Reach};  // as levelCurves traces it
+      for (Field factor : factors) {
+        if (isZeroEverywhere(factor, fig.plane(), *scene.mechanism)) continue;
+        TouchZeros found{field, factor, {}, {}};
+        for (std::vector<Vec2>& chain :
+             touchChains(touchZeros(fig.plane(), factor, *scene.mechanism, *scene.parametrisation),
+                         fig.plane().plane)) {
+          if (chain.size() >= 3)
+            found.curves.push_back(std::move(chain));
+          else
+            found.points.insert(found.points.end(), chain.begin(), chain.end());
+        }
+        if (!found.points.empty() || !found.curves.empty())
+          append->AddInputData(touchPoints(fig.plane(), *scene.mechanism, *scene.parametrisation,
+                                           field, found.points, found.curves));
+        fig.touches.push_back(std::move(found));
+      }
+    }
     if (wanted.empty()) {
       fig.curves = levelCurves(fig.plane(), fig.fields, *scene.mechanism, *scene.parametrisation,
                                Field::DetD, {});

@@ -22,6 +22,16 @@ namespace loci {
 
 class OffscreenWindow;
 
+/// Where a field whose loci a plane's panels draw is zero without changing sign
+/// (fields/touch_zeros.hpp): `field` as the panels ask for it, `factor` the one searched (det D's
+/// factors each; the field itself otherwise).
+struct TouchZeros {
+  Field field;
+  Field factor;
+  std::vector<Vec2> points;               ///< (u, v), each alone
+  std::vector<std::vector<Vec2>> curves;  ///< chains of them, where the zeros run along a line
+};
+
 /// Everything one scene produces.
 struct Figure {
   std::variant<SampledPlane, SampledVolume> sampled;  ///< the fields on the domain's grid
@@ -29,6 +39,9 @@ struct Figure {
   /// Every level set the panels draw, refined: curves over a plane, surfaces over a volume; in
   /// the coordinates, or at the actuator lengths where the panels draw them there.
   vtkSmartPointer<vtkPolyData> curves;
+  /// Over a plane, every search for zeros without a sign change, found or not; their points are
+  /// also the first cells of `curves` (vertices, `representation` kTouchRepresentation).
+  std::vector<TouchZeros> touches;
   vtkSmartPointer<vtkImageData> image;  ///< the rendered picture (RGB)
   std::vector<std::string> notes;  ///< what the panels say in words, for stderr: "panels[1]: …"
   std::optional<VectorPage> page;  ///< the same picture for PDF and SVG, when asked for

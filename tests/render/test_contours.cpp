@@ -258,7 +258,7 @@ TEST(ImageData, HoldsEveryFieldAsANamedPointArray) {
   const Figure figure = computeFigure(scene);
   for (Field f : kAllFields) {
     vtkDataArray* a = figure.fields->GetPointData()->GetArray(std::string(fieldName(f)).c_str());
-    if (describe(f).leg > 3) {  // the paper's design has three legs
+    if (!hasField(*scene.mechanism, f)) {  // three legs, and no working modes
       EXPECT_EQ(a, nullptr) << fieldName(f);
       continue;
     }

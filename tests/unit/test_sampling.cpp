@@ -150,7 +150,8 @@ TEST(Field, NamesRoundTripAndTheTableIsInEnumOrder) {
   EXPECT_EQ(fieldDescriptors().size(), kAllFields.size());
   EXPECT_FALSE(fieldFromName("det_d").has_value());
   EXPECT_EQ(fieldNames(),
-            "det_D, det_D_omega, det_E, L1, L2, L3, det_D_omega_normalised, det_C, L4, L5, L6");
+            "det_D, det_D_omega, det_E, L1, L2, L3, det_D_omega_normalised, det_C, L4, L5, L6, "
+            "reach");
 }
 
 // The per-pose value of each field against the kinematics of kinematics/pose.hpp, written out
@@ -174,7 +175,8 @@ double expectedValue(Field f, const Manipulator& m, const PoseAnalysis& p) {
     case Field::L4:
     case Field::L5:
     case Field::L6:
-      break;  // the paper's family has three legs: not sampled (checked below)
+    case Field::Reach:
+      break;  // the paper's family has three legs and no working modes: not sampled (below)
   }
   ADD_FAILURE() << "no expected value for field " << fieldName(f);
   return std::nan("");
@@ -190,7 +192,7 @@ TEST(Sampling, EveryFieldOfTheTableIsFilledWithItsValue) {
     p.step = 40;
     const SampledPlane s = samplePlane(m, c, p);
     for (Field f : kAllFields) {
-      if (describe(f).leg > 3) {
+      if (describe(f).leg > 3 || f == Field::Reach) {
         EXPECT_TRUE(s[f].empty()) << fieldName(f) << " of a design with three legs";
         continue;
       }

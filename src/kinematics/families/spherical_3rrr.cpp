@@ -23,13 +23,20 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// kinematics finds one, may compute Δ_i a little below 0; down to −1e-12 it is the boundary.
 constexpr double kReachRounding = 1e-12;
 
-/// One leg's inverse kinematics at platform axis v = R v0_i (spherical_3rrr.hpp): C_ii and, where
-/// asked, w_i; unreachable where Δ_i < 0, or where v is along u (|n| = 0: w_i undetermined).
+/// One leg's inverse kinematics at platform axis v = R v0_i (spherical_3rrr.hpp): C_ii and w_i;
+/// unreachable where Δ_i < 0. Where v is along u (|u × v| at rounding) and the leg reaches it,
+/// every w_i on the cone about u_i does: the leg is `free` (its actuator turns without moving
+/// the platform, type I), C_ii = 0, and w_i, hence D_ω's row and the angle, are undetermined (NaN).
 struct LegSolution {
   bool reachable = false;
+  bool free = false;
+  double delta = 0;               ///< Δ_i = det[u_i, v_i, w_i]², < 0 out of reach
   double c = kNaN;                ///< C_ii = (u_i × w_i) · v_i = ±√Δ_i
   Vec3 w = Vec3::Constant(kNaN);  ///< the intermediate axis w_i
 };
+
+/// |u × v|² below which v is along u to rounding (|u × v| ≤ 1e-12).
+constexpr double kInLine = 1e-24;
 
 inline LegSolution solveLeg(const Vec3& u, double p, double q, int sign, const Vec3& v) {
   const double g = u.dot(v);
@@ -38,8 +45,14 @@ inline LegSolution solveLeg(const Vec3& u, double p, double q, int sign, const V
   // det[u, v, w]² = det Gram(u, v, w) = 1 − g² − p² − q² + 2gpq, with 1 − g² = |n|².
   const double delta = nn - p * p - q * q + 2 * g * p * q;
   LegSolution leg;
-  if (!(delta >= -kReachRounding) || !(nn > 0)) return leg;
+  leg.delta = delta;
+  if (!(delta >= -kReachRounding)) return leg;
   leg.reachable = true;
+  if (nn <= kInLine) {
+    leg.free = true;
+    leg.c = 0;
+    return leg;
+  }
   leg.c = delta > 0 ? sign * std::sqrt(delta) : 0.0;
   // w = a u + b v + c' n with u · w = p, v · w = q and det[u, v, w] = c' |n|² = −C_ii.
   leg.w = ((p - g * q) * u + (q - g * p) * v - leg.c * n) / nn;
@@ -134,7 +147,8 @@ class Spherical3Rrr final : public Mechanism {
     k.c = SquareMatrix::Constant(3, 3, kNaN);
     k.dOmega = SquareMatrix::Constant(3, 3, kNaN);
     k.detC = k.detDOmega = kNaN;
-    // Each leg that reaches its angle; C, D_ω and the determinants only where all three do.
+    // Each leg that reaches its angle; C, D_ω and the determinants only where all three do (a
+    // free leg leaves its angle, its row of D_ω and det D_ω NaN, and C_ii = 0).
     std::array<LegSolution, 3> legs;
     for (int i = 0; i < 3; ++i) {
       legs[i] = solveLeg(d_.u[i], p_[i], q_, signs_[i], pose.rotation * d_.v0[i]);
@@ -172,6 +186,9 @@ class Spherical3Rrr final : public Mechanism {
                            : Singularity::None;
   }
   std::string_view detDOmegaUnit() const override { return ""; }  // unit vectors' products
+  std::string_view typeIMeaning() const override {
+    return "a leg stretched out or folded, the boundary of its reach";
+  }
   std::string_view detCUnit() const override { return ""; }
 
   void evaluateRow(const Parametrisation& c, const PoseVector& first, int axis,
@@ -207,12 +224,14 @@ class Spherical3Rrr final : public Mechanism {
         if (out.detE) out.detE[k] = pose.e.determinant();
         for (int i = 0; i < 3; ++i) v[i] = pose.pose.rotation * d_.v0[i];
       }
-      double detC = 1;
+      double detC = 1, reach = kNaN;
       bool reachable = true;
       std::array<double, 3> angle{};
-      for (int i = 0; i < 3 && reachable; ++i) {
+      // Every leg when the margin of reach is asked for; else up to the first that cannot.
+      for (int i = 0; i < 3 && (reachable || out.reach); ++i) {
         const LegSolution leg = solveLeg(d_.u[i], p_[i], q_, signs_[i], v[i]);
-        reachable = leg.reachable;
+        reach = i == 0 ? leg.delta : std::min(reach, leg.delta);
+        reachable = reachable && leg.reachable;
         detC *= leg.c;
         d.row(i) = leg.w.cross(v[i]).transpose();
         if (anyActuator) angle[i] = actuatorAngle(d_.u[i], d_.w0[i], p_[i], leg.w);
@@ -221,6 +240,7 @@ class Spherical3Rrr final : public Mechanism {
       if (out.detDOmega) out.detDOmega[k] = det;
       if (out.normalisedDetDOmega) out.normalisedDetDOmega[k] = det;
       if (out.detC) out.detC[k] = reachable ? detC : kNaN;
+      if (out.reach) out.reach[k] = reach;
       for (int i = 0; i < 3; ++i)
         if (out.actuators[i]) out.actuators[i][k] = reachable ? angle[i] : kNaN;
     }

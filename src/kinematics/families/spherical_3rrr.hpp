@@ -13,6 +13,9 @@
 /// (u_i, v_i, w_i) gives det[u_i, v_i, w_i]² = Δ_i = |n|² − p² − q² + 2 g p q, so that
 ///   C_ii = (u_i × w_i) · v_i = ±√Δ_i,   w_i = ((p − g q) u_i + (q − g p) v_i − C_ii n) / |n|².
 /// Working mode "+" for leg i is C_ii > 0. A pose with Δ_i < 0 is out of reach: no w_i exists.
+/// Where v_i is along u_i (and the arcs allow it), every w_i on the cone does: the leg is free, its
+/// actuator turning without moving the platform (type I, C_ii = 0); its angle and D_ω are then
+/// undetermined, NaN, in every working mode.
 /// Differentiating w_i · v_i = cos α2 with ẇ_i = θ̇_i u_i × w_i and v̇_i = ω × v_i gives
 /// θ̇_i (u_i × w_i) · v_i = ω · (w_i × v_i): C = diag((u_i × w_i) · v_i), D_ω rows (w_i × v_i)ᵀ.
 #pragma once

@@ -1,0 +1,46 @@
+/// @file touch_zeros.hpp
+/// @brief Where a sampled field reaches zero without changing sign: the singular points that a
+/// zero contour cannot show. Marching squares draws f = 0 only where f changes sign between
+/// samples; a determinant that touches zero and turns back (the Agile Eye's det D_ω, zero on six
+/// curves of orientations that a plane meets in points) leaves a contour plot empty.
+///
+/// Method (docs/MATHEMATICS.md, "Zeros without a sign change"): every sample where |f| is least
+/// among its eight neighbours, with no sign change among the nine, and no more than twice what |f|
+/// rises from it to a neighbour (within a cell of a zero |f| is at most that rise, whether it
+/// grows as the distance d from it, a cone, or as d², a double zero), starts a local search for
+/// the least |f| near it (the Nelder–Mead simplex, which needs no derivative: at such a zero f
+/// may be smooth, |f| ~ d², or have a cone, |f| ~ d, as the Agile Eye's has where a leg's inverse
+/// kinematics is degenerate). A point where |f| falls to 1e-9 of max |f| over the plane is a
+/// zero without a sign change; a search that stops above it found a minimum of |f| that is not a
+/// zero. Points within a hundredth of a grid cell of each other are one. No search starts beside
+/// a sample out of the working mode's reach (det C NaN), where a field may fall towards zero only
+/// because it ends there.
+#pragma once
+
+#include <vector>
+
+#include "fields/field.hpp"
+#include "fields/refine.hpp"
+#include "fields/sampling.hpp"
+
+namespace loci {
+
+/// What the search did, for tests and benchmarks.
+struct TouchZeroReport {
+  int candidates = 0;    ///< the samples it started from
+  int evaluations = 0;   ///< of the field, over every local search
+  double tolerance = 0;  ///< 1e-9 of max |f|: a zero is a point where |f| is at most this
+};
+
+/// The points (u, v) of `sampled`'s plane where `field` is zero without changing sign: each with
+/// |f| ≤ 1e-9 max |f|, in the plane's domain, in the order of their samples (v, then u).
+std::vector<Vec2> touchZeros(const SampledPlane& sampled, Field field, const Mechanism& mechanism,
+                             const Parametrisation& c, TouchZeroReport* report = nullptr);
+
+/// The points as the sets they are: each a chain of points no more than four grid cells from the
+/// next, in order along it. A chain of three or more is a curve of zeros (a field that touches
+/// zero along a line of the plane: det E = sin θ along a tilt-and-torsion plane's edge θ = 0);
+/// shorter ones are points.
+std::vector<std::vector<Vec2>> touchChains(const std::vector<Vec2>& points, const Plane& plane);
+
+}  // namespace loci

@@ -815,6 +815,17 @@ void readPanel(const toml::table& t, const std::string& path, Scene& scene, Pane
     }
     if (panel.declaration == nullptr)
       d.error(kindNode->source(), path + ".kind: expected " + orList(names) + ", got '" + k + "'");
+    // A design with working modes has zeros without a sign change and poses out of reach,
+    // which loci finds and draws over planes (contour panels) only, so far: a surface or a
+    // volume of its would hide them.
+    if (panel.declaration && k != "contour" && designRead &&
+        !scene.mechanism->workingMode().empty())
+      d.error(kindNode->source(),
+              path + ".kind: a " + std::string(scene.mechanism->family()) +
+                  " design is drawn in contour panels only, so far: its determinants touch zero "
+                  "without changing sign (the Agile Eye's singular curves) and some poses are "
+                  "out of its reach, which loci draws over planes but not yet in " +
+                  (k == "isosurface" ? "an " : "a ") + k + " panel, where they would not show");
   }
   // The keys allowed here: the common ones and, once the kind is known, its own.
   std::vector<SceneKey> allowed = commonKeys("panels");

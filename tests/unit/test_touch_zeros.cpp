@@ -10,12 +10,14 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "fields/sampling.hpp"
 #include "kinematics/families/spherical_3rrr.hpp"
 #include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/manipulator.hpp"
 #include "kinematics/parametrisation.hpp"
+#include "kinematics/singularity.hpp"
 
 namespace loci {
 namespace {
@@ -110,6 +112,75 @@ TEST(TouchZeros, TheAgileEyesSingularPointsInAPlaneOfZyxAngles) {
       EXPECT_EQ(found.size(), expected.size()) << mode << " θ2 = " << t2;
     }
   }
+}
+
+/// A point θ* of the paper's design where the plane θ1 = θ1* is tangent to det D_ω = 0 at an
+/// extremum of θ1 on the surface: Newton's method on (f, ∂f/∂θ2, ∂f/∂θ3) = 0 with the analytic
+/// gradient and its central differences, from starts on a grid; the first that converges with
+/// f's Hessian in (θ2, θ3) definite (a saddle would be two curves crossing, a sign change).
+std::optional<Vec3> tangentPlanePoint(const Manipulator& m, const Parametrisation& c) {
+  const double scale = detDOmegaBound(m);
+  const auto g = [&](const Vec3& q) {
+    const FieldValueAndGradient v = fieldValueAndGradient(Field::DetDOmega, m, c, q);
+    return Vec3(v.value, v.gradient[1], v.gradient[2]);
+  };
+  const auto jacobian = [&](const Vec3& q) {
+    Mat3 j;
+    for (int col = 0; col < 3; ++col) {
+      Vec3 up = q, down = q;
+      up[col] += 1e-4;
+      down[col] -= 1e-4;
+      j.col(col) = (g(up) - g(down)) / 2e-4;
+    }
+    return j;
+  };
+  for (double a = 5; a < 360; a += 30)
+    for (double b = 5; b < 360; b += 30)
+      for (double z = 5; z < 360; z += 30) {
+        Vec3 q(a, b, z);
+        for (int k = 0; k < 50; ++k) {
+          const Vec3 step = jacobian(q).colPivHouseholderQr().solve(g(q));
+          q -= step;
+          if (step.norm() < 1e-12) break;
+        }
+        for (double& x : q) x -= 360 * std::floor(x / 360);  // into [0°, 360°)
+        const FieldValueAndGradient at = fieldValueAndGradient(Field::DetDOmega, m, c, q);
+        if (!(std::abs(at.value) < 1e-13 * scale && at.gradient.tail<2>().norm() < 1e-13 * scale &&
+              std::abs(at.gradient[0]) > 1e-4 * scale))
+          continue;
+        const Eigen::Matrix2d h = jacobian(q).block<2, 2>(1, 1);  // ∂(f_2, f_3)/∂(θ2, θ3)
+        if (h.determinant() > 1e-2 * h.squaredNorm()) return q;
+      }
+  return std::nullopt;
+}
+
+// The paper's design in the plane θ1 = θ1* tangent to its singularity surface: det D_ω has a
+// double zero there, which no sample's sign reveals, and the search finds it; one degree away,
+// on either side, the plane cuts the surface in a loop (a sign change, drawn as a curve) or
+// misses it, and no zero without a sign change is there.
+TEST(TouchZeros, APlaneTangentToThePapersSingularitySurface) {
+  const Manipulator m = paperManipulator();
+  const auto mechanism = makeSpherical3Ups(m);
+  const Parametrisation& c = *findParametrisation("xyz");
+  const std::optional<Vec3> tangent = tangentPlanePoint(m, c);
+  ASSERT_TRUE(tangent.has_value());
+  const auto search = [&](double offset) {
+    Plane p;
+    p.fix(0, (*tangent)[0] + offset);
+    p.uRange = {(*tangent)[1] - 20.3, (*tangent)[1] + 19.7};
+    p.vRange = {(*tangent)[2] - 19.6, (*tangent)[2] + 20.4};
+    p.step = 1;
+    const SampledPlane sampled = samplePlane(*mechanism, c, p);
+    return touchZeros(sampled, Field::DetDOmega, *mechanism, c);
+  };
+  const std::vector<Vec2> found = search(0);
+  ASSERT_EQ(found.size(), 1u) << "tangent at " << tangent->transpose();
+  EXPECT_LE((found[0] - tangent->tail<2>()).norm(), 1e-3) << found[0].transpose();
+  EXPECT_LE(std::abs(evaluateField(Field::DetDOmega, m, c,
+                                   Vec3((*tangent)[0], found[0][0], found[0][1]))),
+            1e-9 * detDOmegaBound(m));
+  EXPECT_TRUE(search(1).empty());
+  EXPECT_TRUE(search(-1).empty());
 }
 
 }  // namespace

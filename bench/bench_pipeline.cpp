@@ -19,8 +19,11 @@
 
 #include "batch/figure_order.hpp"
 #include "fields/sampling.hpp"
+#include "fields/touch_zeros.hpp"
+#include "io/manipulator_file.hpp"
 #include "io/scene_file.hpp"
 #include "kinematics/clearance.hpp"
+#include "kinematics/families/spherical_3rrr.hpp"
 #include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/forward_position.hpp"
 #include "kinematics/mechanism.hpp"
@@ -202,6 +205,64 @@ BENCHMARK_CAPTURE(BM_SampleFamilyDetDOmega, gough_stewart_positions, "gough-stew
 BENCHMARK_CAPTURE(BM_SampleFamilyDetDOmega, gough_stewart_angles, "gough-stewart", false)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The spherical 3-RRR's det D_ω (one working mode, its inverse kinematics included: w_i from the
+// Gram determinant's square root, no atan2 or acos) over a 101³ volume of zyx angles on every
+// core, wall time: issue 23's target is 1e7 a second. `agileEye`: the Agile Eye, else the general
+// design of scenes/manipulators/spherical-3rrr-general.toml (a quarter of its orientations out of
+// reach, NaN).
+void BM_SampleSpherical3RrrDetDOmega(benchmark::State& state, bool agileEye) {
+  const auto m = agileEye ? makeSpherical3Rrr(agileEyeDesign())
+                          : loadDesignFile(std::string(LOCI_SCENES) +
+                                           "/manipulators/spherical-3rrr-general.toml")
+                                .mechanism;
+  Volume v;
+  v.axes = {0, 1, 2};
+  v.ranges = {{{-180, 180}, {-90, 90}, {-180, 180}}};
+  for (int a = 0; a < 3; ++a) v.step[a] = (v.ranges[a][1] - v.ranges[a][0]) / 100;
+  const Parametrisation& zyx = *findParametrisation("zyx");
+  std::vector<double> out(v.size());
+  for (auto _ : state) sampleVolume(*m, zyx, v, Field::DetDOmega, out);
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(v.size()));
+}
+BENCHMARK_CAPTURE(BM_SampleSpherical3RrrDetDOmega, agile_eye, true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_SampleSpherical3RrrDetDOmega, general, false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The search for zeros without a sign change over the Agile Eye's plane of agile-eye-plane.toml
+// (361², θ2 = 30°): det D_ω's and det C's (its margin of reach), the sampled plane given; issue
+// 23's target is 0.5 s.
+void BM_TouchZerosAgileEyePlane(benchmark::State& state) {
+  const Scene scene = paperScene("agile-eye-plane");
+  const SampledPlane sampled = samplePlane(*scene.mechanism, *scene.parametrisation, scene.plane());
+  std::size_t found = 0;
+  for (auto _ : state) {
+    found = touchZeros(sampled, Field::DetDOmega, *scene.mechanism, *scene.parametrisation).size();
+    found += touchZeros(sampled, Field::Reach, *scene.mechanism, *scene.parametrisation).size();
+  }
+  state.counters["points"] = static_cast<double>(found);
+}
+BENCHMARK(BM_TouchZerosAgileEyePlane)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Forward kinematics of the general 3-RRR at the actuators of the zyx pose (10°, 20°, 30°) in
+// working mode +++, one core.
+void BM_ForwardSpherical3Rrr(benchmark::State& state) {
+  const auto m = loadDesignFile(std::string(LOCI_SCENES) +
+                                "/manipulators/spherical-3rrr-general.toml")
+                     .mechanism;
+  const Parametrisation& zyx = *findParametrisation("zyx");
+  PoseVector q(3);
+  q << 10, 20, 30;
+  const PoseVector angles = m->kinematics(m->poseOf(zyx, q).pose).actuators;
+  std::size_t modes = 0;
+  for (auto _ : state) modes = m->assemblyModes(zyx, angles).size();
+  state.counters["modes"] = static_cast<double>(modes);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ForwardSpherical3Rrr)->Unit(benchmark::kMicrosecond);
 
 // Forward position of the paper's check lengths (six modes), one core.
 void BM_ForwardPosition(benchmark::State& state) {

@@ -98,8 +98,15 @@ void runMechanismFk(const FkOptions& options, const Mechanism& m, const Parametr
   for (const PoseVector& mode : modes) {
     // The working mode the pose is in with these actuators, and the pose analysed in it.
     const Pose pose = m.poseOf(c, mode).pose;
-    const std::optional<std::string> workingMode = workingModeWith(m, pose, values, 1e-6);
-    if (hasModes && options.workingMode && workingMode != options.workingMode) continue;
+    // --working-mode: the poses that have these actuators in that mode (on its boundary, or with
+    // a free leg, another mode may have them too); else the first mode that does.
+    const std::optional<std::string> workingMode =
+        hasModes && options.workingMode
+            ? (hasActuators(*m.inWorkingMode(*options.workingMode), pose, values, 1e-6)
+                   ? options.workingMode
+                   : std::nullopt)
+            : workingModeWith(m, pose, values, 1e-6);
+    if (hasModes && options.workingMode && !workingMode) continue;
     const std::unique_ptr<Mechanism> inMode =
         hasModes && workingMode ? m.inWorkingMode(*workingMode) : nullptr;
     const Mechanism& design = inMode ? *inMode : m;
@@ -112,9 +119,15 @@ void runMechanismFk(const FkOptions& options, const Mechanism& m, const Parametr
       poseText += (j == 0 ? "" : ", ") + names[j].label + " = " + fixed(value, 6) +
                   (names[j].unit == Unit::Degree ? "°" : " mm");
     }
+    // Over the legs that are not free (a free leg's angle, NaN, is any).
     double residual = 0;
+    std::string freeLegs;
     for (Eigen::Index i = 0; i < values.size(); ++i) {
       const double gap = a.kinematics.actuators[i] - values[i];
+      if (std::isnan(gap)) {
+        freeLegs += (freeLegs.empty() ? "" : ", ") + std::to_string(i + 1);
+        continue;
+      }
       residual = std::max(residual, std::abs(lengthsOnly ? gap : std::remainder(gap, 360.0)));
     }
     nlohmann::json entry{{"coordinates", coordinates},
@@ -130,16 +143,22 @@ void runMechanismFk(const FkOptions& options, const Mechanism& m, const Parametr
     }
     list.push_back(entry);
     ++shown;
-    text += "mode " + std::to_string(shown) + "        " + poseText +
-            (hasModes ? "; working mode " +
-                            workingMode.value_or(
-                                "none (a leg's angle is free here, its platform axis along its "
-                                "base axis: any angle holds the platform)") +
-                            "; det C " + scientific(a.kinematics.detC)
-                      : "") +
-            "; det D_ω " + scientific(a.kinematics.detDOmega) + "; singularity " +
-            std::string(toString(a.singularity)) + "; condition " +
-            conditionText(a.conditionNumber) + "\n";
+    text +=
+        "mode " + std::to_string(shown) + "        " + poseText +
+        (hasModes ? "; working mode " + workingMode.value_or("none that gives these angles back") +
+                        (freeLegs.empty() ? ""
+                         : freeLegs.size() == 1
+                             ? " (leg " + freeLegs +
+                                   " free: its axes in line, any angle holds the platform)"
+                             : " (legs " + freeLegs +
+                                   " free: their axes in line, any angles hold the platform)") +
+                        "; det C " + scientific(a.kinematics.detC)
+                  : "") +
+        "; det D_ω " +
+        (std::isnan(a.kinematics.detDOmega) ? std::string("undetermined")
+                                            : scientific(a.kinematics.detDOmega)) +
+        "; singularity " + std::string(toString(a.singularity)) + "; condition " +
+        conditionText(a.conditionNumber) + "\n";
   }
   if (options.json) {
     nlohmann::json typed = nlohmann::json::array();

@@ -72,8 +72,9 @@ constexpr std::array kFieldTable{
         },
         kDeterminantResidual, std::nullopt},
     FieldDescriptor{Field::DetC, "det_C", "det C", "mm³",
-                    "det C = Π 2 L_i, the actuators' side: zero where a leg has no length "
-                    "(type I); mm³ for three legs, mm⁶ for six.",
+                    "det C, the actuators' side: Π 2 L_i for prismatic legs, zero where a leg "
+                    "has no length (type I; mm³ for three legs, mm⁶ for six); Π (u_i × w_i) · "
+                    "v_i for the spherical 3-RRR, zero where a leg is stretched out or folded.",
                     true, true, 0, [](const SampleQuantities& q) { return q.detC; },
                     [](const SampleQuantities& q, const SampleGradients& g) -> Vec3 {
                       // ∂(Π 2 L_i) = Σ_i (Π_{k≠i} 2 L_k) 2 ∂L_i, the paper's three legs.

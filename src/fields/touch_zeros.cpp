@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <span>
 
 namespace loci {
@@ -139,6 +140,29 @@ std::vector<Vec2> touchZeros(const SampledPlane& sampled, Field field, const Mec
       const Vec2 best = simplexMinimum(magnitude, start, 0.5 * cell, r.tolerance, 1e-13 * cell,
                                        r.evaluations + 600, value, r.evaluations);
       if (!(value <= r.tolerance)) continue;
+      // A search that wandered more than a cell and a half from its sample, or ended where f
+      // changes sign within a tenth of a cell (an ordinary curve, which marching squares draws),
+      // found no zero of its own.
+      if (((best - start).array() / cell.array()).abs().maxCoeff() > 1.5) continue;
+      const auto signed_ = [&](const Vec2& uv) {
+        const std::array<double, kMaxDof> q = p.coordinates(uv[0], uv[1]);
+        return evaluateField(field, mechanism, c,
+                             std::span<const double>(q.data(), p.coordinateCount));
+      };
+      bool crosses = false, above = false, below = false;
+      for (int k = 0; k < 8; ++k) {
+        const double a = 2 * 3.141592653589793 * k / 8;
+        const Vec2 around = best + 0.1 * Vec2(cell[0] * std::cos(a), cell[1] * std::sin(a));
+        if (around[0] < p.uRange[0] || around[0] > p.uRange[1] || around[1] < p.vRange[0] ||
+            around[1] > p.vRange[1])
+          continue;
+        const double x = signed_(around);
+        above = above || x > r.tolerance;
+        below = below || x < -r.tolerance;
+      }
+      r.evaluations += 8;
+      crosses = above && below;
+      if (crosses) continue;
       const bool known = std::any_of(found.begin(), found.end(), [&](const Vec2& other) {
         return ((other - best).array() / cell.array()).abs().maxCoeff() < 0.01;
       });
@@ -147,10 +171,15 @@ std::vector<Vec2> touchZeros(const SampledPlane& sampled, Field field, const Mec
   return found;
 }
 
-std::vector<std::vector<Vec2>> touchChains(const std::vector<Vec2>& points, const Plane& plane) {
+std::vector<std::vector<Vec2>> touchChains(const std::vector<Vec2>& points, const Plane& plane,
+                                           const std::function<double(const Vec2&)>& magnitude,
+                                           double tolerance) {
   const Vec2 cell(plane.uSpacing(), plane.vSpacing());
+  // Two points are of one line when they are at most four cells apart and |f| is zero (to the
+  // tolerance) halfway between them too: separate points are not.
   const auto near = [&](const Vec2& a, const Vec2& b) {
-    return ((a - b).array() / cell.array()).abs().maxCoeff() <= 4.0;
+    return ((a - b).array() / cell.array()).abs().maxCoeff() <= 4.0 &&
+           magnitude(0.5 * (a + b)) <= tolerance;
   };
   // Connected sets of the "near" graph.
   std::vector<int> set(points.size(), -1);

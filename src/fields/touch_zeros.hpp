@@ -12,11 +12,14 @@
 /// may be smooth, |f| ~ d², or have a cone, |f| ~ d, as the Agile Eye's has where a leg's inverse
 /// kinematics is degenerate). A point where |f| falls to 1e-9 of max |f| over the plane is a
 /// zero without a sign change; a search that stops above it found a minimum of |f| that is not a
-/// zero. Points within a hundredth of a grid cell of each other are one. No search starts beside
+/// zero, and so does one that ends more than a cell and a half from its sample or where f changes
+/// sign within a tenth of a cell (an ordinary curve of zeros, which marching squares draws).
+/// Points within a hundredth of a grid cell of each other are one. No search starts beside
 /// a sample out of the working mode's reach (det C NaN), where a field may fall towards zero only
 /// because it ends there.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "fields/field.hpp"
@@ -38,9 +41,11 @@ std::vector<Vec2> touchZeros(const SampledPlane& sampled, Field field, const Mec
                              const Parametrisation& c, TouchZeroReport* report = nullptr);
 
 /// The points as the sets they are: each a chain of points no more than four grid cells from the
-/// next, in order along it. A chain of three or more is a curve of zeros (a field that touches
-/// zero along a line of the plane: det E = sin θ along a tilt-and-torsion plane's edge θ = 0);
-/// shorter ones are points.
-std::vector<std::vector<Vec2>> touchChains(const std::vector<Vec2>& points, const Plane& plane);
+/// next with |f| (`magnitude`) at most `tolerance` halfway between, in order along it. A chain of
+/// three or more is a curve of zeros (a field that touches zero along a line of the plane:
+/// det E = sin θ along a tilt-and-torsion plane's edge θ = 0); shorter ones are points.
+std::vector<std::vector<Vec2>> touchChains(const std::vector<Vec2>& points, const Plane& plane,
+                                           const std::function<double(const Vec2&)>& magnitude,
+                                           double tolerance);
 
 }  // namespace loci

@@ -115,6 +115,8 @@ Provenance provenanceOf(const Scene& scene) {
     const MechanismFamily* family = findMechanismFamily(scene.mechanism->family());
     const DesignInput design = scene.mechanism->design();
     entries.push_back({"loci.mechanism", std::string(scene.mechanism->family())});
+    if (const std::string mode = scene.mechanism->workingMode(); !mode.empty())
+      entries.push_back({"loci.working_mode", mode});
     for (const DesignKey& k : family->keys) {
       if (const auto points = design.points.find(k.name); points != design.points.end())
         entries.push_back({"loci.manipulator." + k.name, pointRows(points->second, k.dimension)});

@@ -35,13 +35,25 @@ bool zeroEverywhere(Field f, const std::vector<double>& values,
   const bool determinant = f == Field::DetD || f == Field::DetDOmega;
   if (paper == nullptr && determinant) {
     // Another family's bound depends on the pose: its normalised determinant is the measure.
+    // Samples out of reach (NaN) say nothing; none within reach, nothing is zero everywhere.
     if (normalised.size() != values.size()) return false;
-    for (std::size_t k = 0; k < values.size(); ++k)
-      if (std::abs(normalised[k] * (f == Field::DetD ? detE[k] : 1.0)) > 1e-12) return false;
-    return true;
+    bool any = false;
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      const double x = normalised[k] * (f == Field::DetD ? detE[k] : 1.0);
+      if (std::isnan(x)) continue;
+      if (std::abs(x) > 1e-12) return false;
+      any = true;
+    }
+    return any;
   }
   double largest = 0;
-  for (double x : values) largest = std::max(largest, std::abs(x));
+  bool any = false;
+  for (double x : values)
+    if (!std::isnan(x)) {
+      largest = std::max(largest, std::abs(x));
+      any = true;
+    }
+  if (!any) return false;
   // det D and det D_ω in mm⁶ against Hadamard's bound; det E and the normalised one are pure;
   // det C against the product of the legs' longest lengths, Π 2 (|A_i| + |B_i|).
   double scale = 1.0;
@@ -109,6 +121,7 @@ std::optional<std::string> unreachedLevelStatement(Field f, double level, const 
   bool any = false;
   for (std::size_t k = 0; k < s[f].size(); ++k) {
     if (!p.contains(p.u(static_cast<int>(k % nu)), p.v(static_cast<int>(k / nu)))) continue;
+    if (std::isnan(s[f][k])) continue;  // out of reach
     lo = any ? std::min(lo, s[f][k]) : s[f][k];
     hi = any ? std::max(hi, s[f][k]) : s[f][k];
     any = true;

@@ -205,9 +205,15 @@ class Mechanism {
 /// last leg's sign changing fastest); {""} for a family with one.
 std::vector<std::string> workingModesOf(const Mechanism& mechanism);
 
+/// Whether `pose` has the actuators' values `actuators` in `mechanism`'s working mode (to
+/// `tolerance` in their units, angles modulo 360°); a free leg's actuator (NaN: any value holds
+/// the pose) matches any.
+bool hasActuators(const Mechanism& mechanism, const Pose& pose, const PoseVector& actuators,
+                  double tolerance);
+
 /// The working mode of `mechanism`'s design in which `pose` has the actuators' values `actuators`
-/// (to `tolerance` in their units; angles modulo 360°), the first in workingModesOf's order; ""
-/// for a family with one; nothing where none has them.
+/// (hasActuators), the first in workingModesOf's order (on a working mode's boundary, or where a
+/// leg is free, several have them); "" for a family with one; nothing where none has them.
 std::optional<std::string> workingModeWith(const Mechanism& mechanism, const Pose& pose,
                                            const PoseVector& actuators, double tolerance);
 

@@ -50,20 +50,27 @@ std::vector<std::string> workingModesOf(const Mechanism& mechanism) {
   return modes;
 }
 
+bool hasActuators(const Mechanism& mechanism, const Pose& pose, const PoseVector& actuators,
+                  double tolerance) {
+  const PoseKinematics k = mechanism.kinematics(pose);
+  if (!k.reachable) return false;
+  const std::vector<Quantity> quantities = mechanism.actuators();
+  for (Eigen::Index i = 0; i < actuators.size(); ++i) {
+    if (std::isnan(k.actuators[i])) continue;  // a free leg: any angle
+    const double gap = k.actuators[i] - actuators[i];
+    const bool angle = quantities[static_cast<std::size_t>(i)].unit == Unit::Degree;
+    if (!(std::abs(angle ? std::remainder(gap, 360.0) : gap) <= tolerance)) return false;
+  }
+  return true;
+}
+
 std::optional<std::string> workingModeWith(const Mechanism& mechanism, const Pose& pose,
                                            const PoseVector& actuators, double tolerance) {
-  const std::vector<Quantity> quantities = mechanism.actuators();
   for (const std::string& mode : workingModesOf(mechanism)) {
-    const PoseKinematics k =
-        mode.empty() ? mechanism.kinematics(pose) : mechanism.inWorkingMode(mode)->kinematics(pose);
-    if (!k.reachable) continue;
-    bool same = true;
-    for (Eigen::Index i = 0; i < actuators.size(); ++i) {
-      const double gap = k.actuators[i] - actuators[i];
-      const bool angle = quantities[static_cast<std::size_t>(i)].unit == Unit::Degree;
-      same = same && std::abs(angle ? std::remainder(gap, 360.0) : gap) <= tolerance;
-    }
-    if (same) return mode;
+    const bool has = mode.empty()
+                         ? hasActuators(mechanism, pose, actuators, tolerance)
+                         : hasActuators(*mechanism.inWorkingMode(mode), pose, actuators, tolerance);
+    if (has) return mode;
   }
   return std::nullopt;
 }

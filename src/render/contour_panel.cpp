@@ -164,9 +164,10 @@ std::vector<std::string> contourStatements(const Panel& panel, const Scene& scen
         }
     }
     // A level the samples do not reach may still be touched between them (below).
+    const Field field = f;  // a lambda may not capture a structured binding (clang 14)
     const bool touched =
         level == 0 && std::any_of(fig.touches.begin(), fig.touches.end(), [&](const TouchZeros& t) {
-          return t.field == f && t.factor != Field::DetE && !t.points.empty();
+          return t.field == field && (!t.points.empty() || !t.curves.empty());
         });
     if (touched) continue;
     // det C's zero set of a family with working modes is its margin's (levelCurves).
@@ -184,9 +185,14 @@ std::vector<std::string> contourStatements(const Panel& panel, const Scene& scen
                   100 * out);
     said.push_back(sentence);
   }
-  // Zeros that no curve shows: where a determinant touches zero and turns back. A type II panel
-  // of a family with working modes says its type I points too, and where the two coincide.
+  // Zeros that no curve shows: where a determinant touches zero and turns back (only in a panel
+  // that draws its loci). A type II panel of a family with working modes says its type I
+  // points too, and where the two coincide.
   const Field own = panel.fields[0];
+  const std::vector<double> levels = panel.numbers("levels", kContourDefaultLevels);
+  if (threeLengths(panel) || !describe(own).signedAboutZero ||
+      std::find(levels.begin(), levels.end(), 0.0) == levels.end())
+    return said;
   const bool withTypeI = own != Field::DetC && hasField(*scene.mechanism, Field::Reach);
   const std::vector<Vec2> typeII = touchPointsOf(own, fig, false);
   const std::vector<Vec2> typeI =
@@ -208,7 +214,7 @@ std::vector<std::string> contourStatements(const Panel& panel, const Scene& scen
       said.push_back(
           label + " touches zero without changing sign at " + std::to_string(t.points.size()) +
           (t.points.size() == 1 ? " point" : " points") + " of the plane (●): " + meaning);
-    if (!t.curves.empty())
+    if (!t.curves.empty() && t.field == own)  // a type II panel draws type I's points alone
       said.push_back(
           label + " touches zero without changing sign along lines of the plane (┅): " + meaning);
   }
@@ -291,7 +297,7 @@ LevelPlan planLevels(const Panel& panel, const Figure& fig, const Mechanism& mec
           d.zeroSetFactors ? fieldLabel((*d.zeroSetFactors)[0], mechanism) : label;
       const std::string parametrisation =
           d.zeroSetFactors ? fieldLabel((*d.zeroSetFactors)[1], mechanism) : label;
-      if (f == Field::DetC)
+      if (f == Field::DetC || f == Field::Reach)
         plan.families.push_back(
             {selectCurves(fig.curves, f, 0, 0), rgb(kTypeIColour),
              "━ " + own + " = 0: " + std::string(mechanism.typeIMeaning()) + " (type I)", n,
@@ -300,7 +306,7 @@ LevelPlan planLevels(const Panel& panel, const Figure& fig, const Mechanism& mec
         plan.families.push_back({selectCurves(fig.curves, f, 0, 0), rgb(kBlue),
                                  "━ " + own + " = 0: the manipulator", n, false});
       // A family with working modes: its type I loci beside its type II (figure.cpp traces them).
-      if (f != Field::DetC && !angles && hasField(mechanism, Field::Reach))
+      if (f != Field::DetC && f != Field::Reach && !angles && hasField(mechanism, Field::Reach))
         plan.families.push_back(
             {selectCurves(fig.curves, Field::DetC, 0, 0), rgb(kTypeIColour),
              "━ det C = 0: " + std::string(mechanism.typeIMeaning()) + " (type I)", n, false});

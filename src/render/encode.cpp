@@ -14,6 +14,8 @@
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cmath>
+
 #include <cstdio>
 
 #include "fields/field.hpp"
@@ -63,22 +65,36 @@ std::string encodeCurvesCsv(vtkPolyData* curves) {
     return csv;  // no curves
   vtkNew<vtkIdList> ids;
   char row[320];
-  vtkIdType cell = curves->GetNumberOfVerts();  // the cells: vertices first, then lines
-  for (lines->InitTraversal(); lines->GetNextCell(ids); ++cell) {
-    const std::string field(fieldName(static_cast<Field>(fields->GetTuple1(cell))));
-    const double level = levels->GetTuple1(cell);
-    const int kind = static_cast<int>(kinds->GetTuple1(cell));
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
-      const vtkIdType p = ids->GetId(k);
-      double x[3];
-      curves->GetPoint(p, x);
-      std::snprintf(row, sizeof row, "%lld,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n",
-                    static_cast<long long>(cell), field.c_str(), level + 0.0, x[0] + 0.0,
-                    x[1] + 0.0, lengths[0]->GetTuple1(p) + 0.0, lengths[1]->GetTuple1(p) + 0.0,
-                    lengths[2]->GetTuple1(p) + 0.0, kind);  // + 0.0: −0 written as 0
-      csv += row;
+  // The cells as the .vtp orders them: its vertices (zeros without a sign change, a row each),
+  // then its lines.
+  vtkIdType cell = 0;
+  vtkCellArray* verts = curves->GetVerts();
+  const auto cellsOf = [&](vtkCellArray* cells) {
+    for (cells->InitTraversal(); cells->GetNextCell(ids); ++cell) {
+      const std::string field(fieldName(static_cast<Field>(fields->GetTuple1(cell))));
+      const double level = levels->GetTuple1(cell);
+      const int kind = static_cast<int>(kinds->GetTuple1(cell));
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
+        const vtkIdType p = ids->GetId(k);
+        double x[3];
+        curves->GetPoint(p, x);
+        // + 0.0: −0 written as 0; a value that is not a number (a free leg's angle) left empty.
+        const auto number = [](double v) {
+          char text[32] = "";
+          if (std::isfinite(v)) std::snprintf(text, sizeof text, "%.17g", v + 0.0);
+          return std::string(text);
+        };
+        std::snprintf(row, sizeof row, "%lld,%s,%.17g,%.17g,%.17g,%s,%s,%s,%d\n",
+                      static_cast<long long>(cell), field.c_str(), level + 0.0, x[0] + 0.0,
+                      x[1] + 0.0, number(lengths[0]->GetTuple1(p)).c_str(),
+                      number(lengths[1]->GetTuple1(p)).c_str(),
+                      number(lengths[2]->GetTuple1(p)).c_str(), kind);
+        csv += row;
+      }
     }
-  }
+  };
+  if (verts != nullptr) cellsOf(verts);
+  cellsOf(lines);
   return csv;
 }
 

@@ -151,7 +151,7 @@ Figure computeFigure(const Scene& scene) {
   if (hasField(*scene.mechanism, Field::Reach) &&
       std::holds_alternative<SampledPlane>(fig.sampled)) {
     const bool loci = std::any_of(wanted.begin(), wanted.end(), [](const auto& w) {
-      return w.first != Field::DetC && w.first != Field::DetE &&
+      return w.first != Field::DetC && w.first != Field::Reach && w.first != Field::DetE &&
              describe(w.first).signedAboutZero &&
              std::find(w.second.begin(), w.second.end(), 0.0) != w.second.end();
     });
@@ -181,9 +181,16 @@ Figure computeFigure(const Scene& scene) {
       for (Field factor : factors) {
         if (isZeroEverywhere(factor, fig.plane(), *scene.mechanism)) continue;
         TouchZeros found{field, factor, {}, {}};
-        for (std::vector<Vec2>& chain :
-             touchChains(touchZeros(fig.plane(), factor, *scene.mechanism, *scene.parametrisation),
-                         fig.plane().plane)) {
+        TouchZeroReport report;
+        const std::vector<Vec2> points =
+            touchZeros(fig.plane(), factor, *scene.mechanism, *scene.parametrisation, &report);
+        const Plane& plane = fig.plane().plane;
+        const auto magnitude = [&](const Vec2& uv) {
+          const std::array<double, kMaxDof> q = plane.coordinates(uv[0], uv[1]);
+          return std::abs(evaluateField(factor, *scene.mechanism, *scene.parametrisation,
+                                        std::span<const double>(q.data(), plane.coordinateCount)));
+        };
+        for (std::vector<Vec2>& chain : touchChains(points, plane, magnitude, report.tolerance)) {
           if (chain.size() >= 3)
             found.curves.push_back(std::move(chain));
           else

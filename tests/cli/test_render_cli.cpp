@@ -115,10 +115,11 @@ TEST_F(RenderCli, DataFilesHoldTheFieldsAndTheCurves) {
   std::string line;
   std::getline(csv, line);
   EXPECT_EQ(line, "curve,field,level,u,v,L1,L2,L3,representation");
-  const char* names[] = {"det_D", "det_D_omega",           "det_E", "L1", "L2",
-                         "L3",    "det_D_omega_normalised"};
+  const char* names[] = {
+      "det_D", "det_D_omega", "det_E", "L1", "L2",   "L3", "det_D_omega_normalised",
+      "det_C", "L4",          "L5",    "L6", "reach"};
   vtkNew<vtkIdList> ids;
-  vtkIdType cell = 0, rows = 0;
+  vtkIdType cell = c->GetNumberOfVerts(), rows = 0;  // the cells: vertices first, then lines
   vtkCellArray* lines = c->GetLines();
   for (lines->InitTraversal(); lines->GetNextCell(ids); ++cell)
     for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k, ++rows) {

@@ -3,11 +3,22 @@
 /// modes, actuator angles, poses out of reach, and the forward kinematics back to a pose.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+#include <vtkCell.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <Eigen/Geometry>
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "kinematics/types.hpp"
 #include "run_loci.hpp"
 
 namespace loci {
@@ -126,6 +137,49 @@ TEST(Spherical3RrrCli, ForwardKinematicsGivesThePoseBackInItsWorkingMode) {
     ASSERT_GE(only["modes"].size(), 1u);
     for (const nlohmann::json& m : only["modes"]) EXPECT_EQ(m["working_mode"], mode);
   }
+}
+
+// The Agile Eye's plane rendered with --data: its singular points are in the .vtp as vertex cells
+// (representation 2) before the lines, 12 of det D_ω's and 12 of det C's, each singular by the
+// closed form; the CSV has no "nan" (a free leg's angle is left empty); the PNG's provenance
+// names the working mode.
+TEST(Spherical3RrrCli, TheAgileEyesPointsAreInTheDataFiles) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("loci-3rrr-" + std::to_string(getpid()));
+  std::filesystem::remove_all(out);
+  const test::RunResult r = runLoci({"render", std::string(LOCI_SCENES) + "/agile-eye-plane.toml",
+                                     "-o", out.string(), "--data", out.string()});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((out / "agile-eye-plane.vtp").c_str());
+  reader->Update();
+  vtkPolyData* c = reader->GetOutput();
+  ASSERT_EQ(c->GetNumberOfVerts(), 24);
+  vtkDataArray* kinds = c->GetCellData()->GetArray("representation");
+  vtkDataArray* fields = c->GetCellData()->GetArray("field");
+  int typeII = 0, typeI = 0;
+  for (vtkIdType cell = 0; cell < 24; ++cell) {
+    EXPECT_EQ(kinds->GetTuple1(cell), 2);
+    const int field = static_cast<int>(fields->GetTuple1(cell));
+    typeII += field == 1;  // det_D_omega
+    typeI += field == 7;   // det_C
+    double x[3];
+    c->GetPoint(c->GetCell(cell)->GetPointId(0), x);
+    const Mat3 rotation = (Eigen::AngleAxisd(x[1] * M_PI / 180, Vec3::UnitZ()) *
+                           Eigen::AngleAxisd(30 * M_PI / 180, Vec3::UnitY()) *
+                           Eigen::AngleAxisd(x[0] * M_PI / 180, Vec3::UnitX()))
+                              .toRotationMatrix();
+    const Mat3& q = rotation;
+    EXPECT_LE(std::abs(q(0, 0) * q(1, 1) * q(2, 2) + q(0, 2) * q(1, 0) * q(2, 1)), 1e-9);
+  }
+  EXPECT_EQ(typeII, 12);
+  EXPECT_EQ(typeI, 12);
+  const std::string csv = test::readFile(out / "agile-eye-plane.csv");
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  EXPECT_NE(csv.find(",2\n"), std::string::npos) << "no touch points in the CSV";
+  const test::RunResult info = runLoci({"info", (out / "agile-eye-plane.png").string()});
+  EXPECT_NE(info.out.find("loci.working_mode"), std::string::npos) << info.out;
+  std::filesystem::remove_all(out);
 }
 
 // A bad working mode, or one for a family that has none: exit 2, naming the option.

@@ -71,7 +71,7 @@ TEST_P(PaperFigureCurves, EveryVertexIsOnItsCurve) {
   ASSERT_NE(levels, nullptr);
   double worstDet = 0, worstLength = 0;
   vtkNew<vtkIdList> ids;
-  vtkIdType cell = 0;
+  vtkIdType cell = curves->GetNumberOfVerts();  // the cells: vertices first, then lines
   vtkCellArray* lines = curves->GetLines();
   for (lines->InitTraversal(); lines->GetNextCell(ids); ++cell) {
     const Field f = static_cast<Field>(fields->GetValue(cell));
@@ -112,7 +112,8 @@ TEST_P(PaperFigureCurves, NoBranchIsMissing) {
   auto* levels = vtkDoubleArray::SafeDownCast(curves->GetCellData()->GetArray("level"));
   // Every (field, level) drawn, and a coarse occupancy grid of the curves' vertices.
   std::vector<std::pair<Field, double>> drawn;
-  for (vtkIdType c = 0; c < curves->GetNumberOfLines(); ++c) {
+  const vtkIdType verts = curves->GetNumberOfVerts();  // cells: vertices first, then lines
+  for (vtkIdType c = verts; c < verts + curves->GetNumberOfLines(); ++c) {
     const std::pair<Field, double> key{static_cast<Field>(fields->GetValue(c)),
                                        levels->GetValue(c)};
     if (std::find(drawn.begin(), drawn.end(), key) == drawn.end()) drawn.push_back(key);

@@ -19,9 +19,11 @@ namespace loci {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-/// Δ_i's rounding (its terms are at most 4): a pose on the workspace's boundary, as forward
-/// kinematics finds one, may compute Δ_i a little below 0; down to −1e-12 it is the boundary.
-constexpr double kReachRounding = 1e-12;
+/// Δ_i's rounding (its terms are at most 4), and the refinement's of the boundary's curves (to
+/// 1e-12 of max |reach| ≤ 4): a pose on the workspace's boundary, as forward kinematics or a
+/// figure's type I curve finds one, may compute Δ_i a little below 0; down to −1e-10 it is the
+/// boundary (C_ii = 0).
+constexpr double kReachRounding = 1e-10;
 
 /// One leg's inverse kinematics at platform axis v = R v0_i (spherical_3rrr.hpp): C_ii and w_i;
 /// unreachable where Δ_i < 0. Where v is along u (|u × v| at rounding) and the leg reaches it,
@@ -117,7 +119,10 @@ double polish(const std::array<Vec3, 3>& w, const Spherical3RrrDesign& d, double
 class Spherical3Rrr final : public Mechanism {
  public:
   Spherical3Rrr(const Spherical3RrrDesign& d, const std::array<int, 3>& signs)
-      : d_(d), signs_(signs), q_(std::cos(radians(d.alpha2Deg))) {
+      : d_(d),
+        signs_(signs),
+        q_(std::cos(radians(d.alpha2Deg))),
+        bound_(std::pow(std::sin(radians(d.alpha2Deg)), 3)) {
     for (int i = 0; i < 3; ++i) p_[i] = d.u[i].dot(d.w0[i]);
   }
 
@@ -168,9 +173,12 @@ class Spherical3Rrr final : public Mechanism {
     return k;
   }
 
-  // Every row w_i × v_i has |w_i × v_i| ≤ 1 (unit vectors): det D_ω is its own Hadamard ratio,
-  // dimensionless, in [−1, 1].
-  double normalisedDetDOmega(const Pose& pose) const override { return kinematics(pose).detDOmega; }
+  // Every row w_i × v_i has the length sin α2 (unit vectors at the distal arc): Hadamard's bound
+  // of det D_ω is sin³ α2, the same at every pose, and det D_ω over it is dimensionless, in
+  // [−1, 1].
+  double normalisedDetDOmega(const Pose& pose) const override {
+    return kinematics(pose).detDOmega / bound_;
+  }
   double characteristicLength() const override { return 1; }  // no position: unused
   int positionColumns() const override { return 0; }
   // Type I where a leg is stretched out or folded, (u_i × w_i) · v_i = 0: |C_ii| (the sine of
@@ -238,7 +246,7 @@ class Spherical3Rrr final : public Mechanism {
       }
       const double det = reachable ? d.determinant() : kNaN;
       if (out.detDOmega) out.detDOmega[k] = det;
-      if (out.normalisedDetDOmega) out.normalisedDetDOmega[k] = det;
+      if (out.normalisedDetDOmega) out.normalisedDetDOmega[k] = det / bound_;
       if (out.detC) out.detC[k] = reachable ? detC : kNaN;
       if (out.reach) out.reach[k] = reach;
       for (int i = 0; i < 3; ++i)
@@ -262,9 +270,9 @@ class Spherical3Rrr final : public Mechanism {
       const Vec3 angles(0.9 * k + 0.3, 2.1 * std::sin(0.7 * k), 1.3 * k);
       const Mat3 r = defaultParametrisation().orientation(angles).rotation;
       const PoseKinematics kinematics = Spherical3Rrr::kinematics({Vec3::Zero(), r});
-      if (!kinematics.reachable) continue;
+      if (!kinematics.reachable || std::isnan(kinematics.detDOmega)) continue;
       any = true;
-      largest = std::max(largest, std::abs(kinematics.detDOmega));
+      largest = std::max(largest, std::abs(kinematics.detDOmega) / bound_);
     }
     if (!any || largest > 1e-12) return std::nullopt;
     return "det D_omega is zero at every orientation tried: the design is architecturally singular";
@@ -302,6 +310,7 @@ class Spherical3Rrr final : public Mechanism {
   std::array<int, 3> signs_;
   std::array<double, 3> p_;  ///< cos α1_i = u_i · w0_i
   double q_;                 ///< cos α2
+  double bound_;             ///< sin³ α2, Hadamard's bound of det D_ω
 };
 
 const char* const kLegWords[] = {"u", "w0", "v0"};

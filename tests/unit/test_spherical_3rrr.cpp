@@ -116,6 +116,12 @@ TEST(Spherical3Rrr, InverseKinematicsAgreesWithTheConstraintSolvedForTheAngle) {
     }
     EXPECT_NEAR(k.detDOmega, k.dOmega.determinant(), 1e-15);
     EXPECT_NEAR(k.detC, k.c.diagonal().prod(), 1e-15);
+    // Each row w_i × v_i is sin α2 long: Hadamard's bound sin³ α2, the normalised one within 1.
+    const double sine = std::sin(d.alpha2Deg * std::numbers::pi / 180);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(k.dOmega.row(i).norm(), sine, 1e-12);
+    const double normalised = m->normalisedDetDOmega({Vec3::Zero(), r});
+    EXPECT_NEAR(normalised, k.detDOmega / (sine * sine * sine), 1e-12);
+    EXPECT_LE(std::abs(normalised), 1 + 1e-12);
   }
   EXPECT_GT(compared, 80);  // both outcomes occur among random designs
   EXPECT_GT(outOfReach, 80);

@@ -20,29 +20,15 @@ double angleOf(const Mat3& r) {
   return std::acos(std::clamp(0.5 * (r.trace() - 1), -1.0, 1.0));
 }
 
-/// Newton's method on SO(3), R ← exp([δ]×) R with C⁻¹ D_ω δ = −(L(R) − L) (L̇ = C⁻¹ D_ω ω),
-/// damped a little so that it passes where D_ω is singular, each step halved while it does not
-/// lower the residual. Returns max_i |L_i(R) − L_i|.
+/// Newton's method on SO(3) on L(R) − L = 0, whose Jacobian is C⁻¹ D_ω (L̇ = C⁻¹ D_ω ω;
+/// polishRotation). Returns max_i |L_i(R) − L_i|.
 double polish(const Manipulator& m, const Vec3& lengths, Mat3& r) {
-  double residual = (actuatorLengths(m, r) - lengths).cwiseAbs().maxCoeff();
-  for (int k = 0; k < 60 && residual > 0; ++k) {
-    const Vec3 l = actuatorLengths(m, r);
-    const Mat3 j = jacobianC(l).inverse() * jacobianDOmega(m, r);
-    const Mat3 normal = j.transpose() * j + 1e-14 * j.squaredNorm() * Mat3::Identity();
-    Vec3 step = -normal.ldlt().solve(j.transpose() * (l - lengths));
-    bool progress = false;
-    for (int halving = 0; halving < 8 && !progress; ++halving, step *= 0.5) {
-      const Mat3 next = rotationExp(step) * r;
-      const double nextResidual = (actuatorLengths(m, next) - lengths).cwiseAbs().maxCoeff();
-      if (nextResidual < residual) {
-        r = next;
-        residual = nextResidual;
-        progress = true;
-      }
-    }
-    if (!progress) break;  // at rounding
-  }
-  return residual;
+  return polishRotation(
+      {[&](const Mat3& at) { return Vec3(actuatorLengths(m, at) - lengths); },
+       [&](const Mat3& at) {
+         return Mat3(jacobianC(actuatorLengths(m, at)).inverse() * jacobianDOmega(m, at));
+       }},
+      r);
 }
 
 }  // namespace

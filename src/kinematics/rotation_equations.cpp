@@ -1,6 +1,7 @@
 /// @file rotation_equations.cpp
 #include "kinematics/rotation_equations.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <algorithm>
@@ -168,6 +169,28 @@ std::optional<std::vector<Mat3>> rotationsSolving(
     if (std::optional<std::vector<Mat3>> candidates = solveInChart(equations, turn))
       return candidates;
   return std::nullopt;
+}
+
+double polishRotation(const RotationResidual& residual, Mat3& r) {
+  double worst = residual.g(r).cwiseAbs().maxCoeff();
+  for (int k = 0; k < 60 && worst > 0; ++k) {
+    const Vec3 g = residual.g(r);
+    const Mat3 j = residual.jacobian(r);
+    const Mat3 normal = j.transpose() * j + 1e-14 * j.squaredNorm() * Mat3::Identity();
+    Vec3 step = -normal.ldlt().solve(j.transpose() * g);
+    bool progress = false;
+    for (int halving = 0; halving < 8 && !progress; ++halving, step *= 0.5) {
+      const Mat3 next = rotationExp(step) * r;
+      const double nextWorst = residual.g(next).cwiseAbs().maxCoeff();
+      if (nextWorst < worst) {
+        r = next;
+        worst = nextWorst;
+        progress = true;
+      }
+    }
+    if (!progress) break;  // at rounding
+  }
+  return worst;
 }
 
 }  // namespace loci

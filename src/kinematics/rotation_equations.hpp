@@ -14,6 +14,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -34,5 +35,16 @@ struct RotationEquation {
 /// degenerate for every chart tried (a continuum of solutions, or solutions the method cannot
 /// separate).
 std::optional<std::vector<Mat3>> rotationsSolving(const std::array<RotationEquation, 3>& equations);
+
+/// Three equations g(R) = 0 on a rotation and their Jacobian J(R), g(exp([δ]×) R) ≈ g(R) + J δ.
+struct RotationResidual {
+  std::function<Vec3(const Mat3&)> g;
+  std::function<Mat3(const Mat3&)> jacobian;
+};
+
+/// Newton's method on SO(3) from `r`, R ← exp([δ]×) R with J δ = −g(R) in least squares, damped
+/// a little so that it passes where J is singular, each step halved (up to 8 times) while it does
+/// not lower max_i |g_i(R)|; at most 60 steps. Returns max_i |g_i(R)| at the end.
+double polishRotation(const RotationResidual& residual, Mat3& r);
 
 }  // namespace loci

@@ -79,41 +79,21 @@ double angleOf(const Mat3& r) {
   return std::acos(std::clamp(0.5 * (r.trace() - 1), -1.0, 1.0));
 }
 
-/// max_i |w_i · R v0_i − cos α2| and Newton's method on SO(3), R ← exp([δ]×) R with rows
-/// −(w_i × R v0_i)ᵀ δ = −residual_i, damped a little so that it passes where D_ω is singular,
-/// each step halved while it does not lower the residual.
-double constraintResidual(const std::array<Vec3, 3>& w, const Spherical3RrrDesign& d, double q,
-                          const Mat3& r) {
-  double worst = 0;
-  for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(w[i].dot(r * d.v0[i]) - q));
-  return worst;
-}
-
+/// Newton's method on SO(3) on w_i · R v0_i − cos α2 = 0 (polishRotation), whose Jacobian has
+/// rows −(w_i × R v0_i)ᵀ: d(w · exp([δ]×) v)/dδ = (v × w)ᵀ. Returns max_i of the residual.
 double polish(const std::array<Vec3, 3>& w, const Spherical3RrrDesign& d, double q, Mat3& r) {
-  double residual = constraintResidual(w, d, q, r);
-  for (int k = 0; k < 60 && residual > 0; ++k) {
-    Mat3 j;
-    Vec3 f;
-    for (int i = 0; i < 3; ++i) {
-      const Vec3 v = r * d.v0[i];
-      j.row(i) = -w[i].cross(v).transpose();  // d(w · exp([δ]×) v)/dδ = (v × w)ᵀ
-      f[i] = w[i].dot(v) - q;
-    }
-    const Mat3 normal = j.transpose() * j + 1e-14 * j.squaredNorm() * Mat3::Identity();
-    Vec3 step = -normal.ldlt().solve(j.transpose() * f);
-    bool progress = false;
-    for (int halving = 0; halving < 8 && !progress; ++halving, step *= 0.5) {
-      const Mat3 next = rotationExp(step) * r;
-      const double nextResidual = constraintResidual(w, d, q, next);
-      if (nextResidual < residual) {
-        r = next;
-        residual = nextResidual;
-        progress = true;
-      }
-    }
-    if (!progress) break;  // at rounding
-  }
-  return residual;
+  return polishRotation({[&](const Mat3& at) {
+                           Vec3 g;
+                           for (int i = 0; i < 3; ++i) g[i] = w[i].dot(at * d.v0[i]) - q;
+                           return g;
+                         },
+                         [&](const Mat3& at) {
+                           Mat3 j;
+                           for (int i = 0; i < 3; ++i)
+                             j.row(i) = -w[i].cross(at * d.v0[i]).transpose();
+                           return j;
+                         }},
+                        r);
 }
 
 class Spherical3Rrr final : public Mechanism {

@@ -19,6 +19,7 @@
 
 #include "batch/figure_order.hpp"
 #include "fields/sampling.hpp"
+#include "fields/touch_curves.hpp"
 #include "fields/touch_zeros.hpp"
 #include "io/manipulator_file.hpp"
 #include "io/scene_file.hpp"
@@ -212,10 +213,11 @@ BENCHMARK_CAPTURE(BM_SampleFamilyDetDOmega, gough_stewart_angles, "gough-stewart
 // design of scenes/manipulators/spherical-3rrr-general.toml (a quarter of its orientations out of
 // reach, NaN).
 void BM_SampleSpherical3RrrDetDOmega(benchmark::State& state, bool agileEye) {
-  const auto m = agileEye ? makeSpherical3Rrr(agileEyeDesign())
-                          : loadDesignFile(std::string(LOCI_SCENES) +
-                                           "/manipulators/spherical-3rrr-general.toml")
-                                .mechanism;
+  const auto m =
+      agileEye
+          ? makeSpherical3Rrr(agileEyeDesign())
+          : loadDesignFile(std::string(LOCI_SCENES) + "/manipulators/spherical-3rrr-general.toml")
+                .mechanism;
   Volume v;
   v.axes = {0, 1, 2};
   v.ranges = {{{-180, 180}, {-90, 90}, {-180, 180}}};
@@ -247,12 +249,39 @@ void BM_TouchZerosAgileEyePlane(benchmark::State& state) {
 }
 BENCHMARK(BM_TouchZerosAgileEyePlane)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The Agile Eye's six singular curves over a 91³ volume, sampling not counted: in the rotation
+// vector's ball (|r| ≤ 180°, step 4°: the curves bend there) and over ZYX angles (−180° to 180°,
+// where they are straight lines), both cores.
+void BM_TouchCurvesAgileEyeVolume(benchmark::State& state) {
+  const bool ball = state.range(0) == 1;
+  const Parametrisation& c = *findParametrisation(ball ? "rotvec" : "zyx");
+  const auto m = makeSpherical3Rrr(agileEyeDesign());
+  Volume v;
+  v.ranges = {{{-180, 180}, {-180, 180}, {-180, 180}}};
+  v.step = {4, 4, 4};
+  if (ball) v.ballRadiusDeg = 180;
+  const std::vector<Field> fields{Field::DetDOmega, Field::DetC};
+  const SampledVolume sampled = sampleVolume(*m, c, v, fields);
+  TouchCurves found;
+  for (auto _ : state) found = touchCurves(sampled, Field::DetDOmega, *m, c);
+  std::size_t vertices = 0;
+  for (const auto& curve : found.curves) vertices += curve.size();
+  state.counters["curves"] = static_cast<double>(found.curves.size());
+  state.counters["vertices"] = static_cast<double>(vertices);
+  state.SetLabel(ball ? "rotvec ball" : "zyx cube");
+}
+BENCHMARK(BM_TouchCurvesAgileEyeVolume)
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // Forward kinematics of the general 3-RRR at the actuators of the zyx pose (10°, 20°, 30°) in
 // working mode +++, one core.
 void BM_ForwardSpherical3Rrr(benchmark::State& state) {
-  const auto m = loadDesignFile(std::string(LOCI_SCENES) +
-                                "/manipulators/spherical-3rrr-general.toml")
-                     .mechanism;
+  const auto m =
+      loadDesignFile(std::string(LOCI_SCENES) + "/manipulators/spherical-3rrr-general.toml")
+          .mechanism;
   const Parametrisation& zyx = *findParametrisation("zyx");
   PoseVector q(3);
   q << 10, 20, 30;

@@ -63,6 +63,7 @@ add_library(loci_fields STATIC
   fields/field.cpp
   fields/refine.cpp
   fields/sampling.cpp
+  fields/touch_curves.cpp
   fields/touch_zeros.cpp)
 target_sources(loci_fields PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} FILES
   fields/common_points.hpp
@@ -71,6 +72,8 @@ target_sources(loci_fields PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT_SOU
   fields/plane.hpp
   fields/refine.hpp
   fields/sampling.hpp
+  fields/simplex.hpp
+  fields/touch_curves.hpp
   fields/touch_zeros.hpp
   fields/volume.hpp)
 find_package(Threads REQUIRED)

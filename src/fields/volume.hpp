@@ -2,7 +2,9 @@
 /// @brief A volume of pose coordinates: three sampled on a grid, the others fixed.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 
 #include "fields/plane.hpp"
@@ -66,6 +68,28 @@ struct Volume {
     p.vRange = ranges[1];
     p.step = step[0];
     p.vStep = step[1];
+    return p;
+  }
+
+  /// The plane q_axis = coordinate(axis, k), as its domain meets it: u and v the other two free
+  /// coordinates in order, on the volume's grid, the ball's disc √(R² − q_axis²) when there is a
+  /// ball (a plane beyond it has a disc of no points but its centre's).
+  Plane sliceAcross(int axis, int k) const {
+    const int a = axis == 0 ? 1 : 0, b = axis == 2 ? 1 : 2;
+    Plane p;
+    p.axes = {axes[a], axes[b]};
+    p.at = at;
+    p.at[axes[axis]] = coordinate(axis, k);
+    p.coordinateCount = coordinateCount;
+    p.uRange = ranges[a];
+    p.vRange = ranges[b];
+    p.step = step[a];
+    p.vStep = step[b];
+    if (ballRadiusDeg > 0) {
+      const double x = coordinate(axis, k);
+      p.discRadiusDeg = std::sqrt(std::max(0.0, ballRadiusDeg * ballRadiusDeg - x * x));
+      if (!(p.discRadiusDeg > 0)) p.discRadiusDeg = 1e-300;
+    }
     return p;
   }
 };

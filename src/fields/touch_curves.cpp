@@ -1,0 +1,461 @@
+/// @file touch_curves.cpp
+#include "fields/touch_curves.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <span>
+#include <unordered_map>
+
+#include "fields/parallel.hpp"
+#include "fields/simplex.hpp"
+#include "fields/touch_zeros.hpp"
+
+namespace loci {
+namespace {
+
+constexpr int kMostVertices = 200000;  // a trace's, a guard against a search that never ends
+constexpr double kLeastStep = 1e-4;    // cells: a trace ends where it cannot go on by this much
+
+/// The volume's grid in cell units: x_a = (q_a − lo_a) / spacing_a, so that a step of 1 is a
+/// cell along every axis whatever its unit.
+struct Cells {
+  Vec3 lo, spacing, top;  // top: count − 1 along each axis
+  explicit Cells(const Volume& v) {
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = v.ranges[a][0];
+      spacing[a] = v.spacing(a);
+      top[a] = v.count(a) - 1;
+    }
+  }
+  Vec3 q(const Vec3& x) const { return lo + x.cwiseProduct(spacing); }
+  Vec3 x(const Vec3& q) const { return (q - lo).cwiseQuotient(spacing); }
+};
+
+/// A key for the cell a point lies in.
+long long cellKey(const Vec3& x) {
+  const auto c = [](double v) { return static_cast<long long>(std::floor(v)) + 4096; };
+  return (c(x[0]) * 8192 + c(x[1])) * 8192 + c(x[2]);
+}
+
+/// Two unit vectors across `d` (a unit vector), with d a right-handed frame.
+std::array<Vec3, 2> across(const Vec3& d) {
+  int least = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::abs(d[a]) < std::abs(d[least])) least = a;
+  const Vec3 e1 = d.cross(Vec3::Unit(least)).normalized();
+  return {e1, d.cross(e1)};
+}
+
+double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double length = ab.squaredNorm();
+  const double t = length > 0 ? std::clamp((p - a).dot(ab) / length, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+/// The search over one volume: the field's magnitude in cell units, and the traces.
+class Tracer {
+ public:
+  Tracer(const SampledVolume& sampled, Field field, const Mechanism& mechanism,
+         const Parametrisation& c, double largest, double chordTolerance)
+      : volume_(sampled.volume),
+        cells_(sampled.volume),
+        field_(field),
+        mechanism_(mechanism),
+        c_(c),
+        largest_(largest),
+        tolerance_(1e-9 * largest),
+        chord_(chordTolerance) {}
+
+  int evaluations() const { return evaluations_; }
+
+  Vec3 intoBox(const Vec3& x) const { return x.cwiseMax(Vec3::Zero()).cwiseMin(cells_.top); }
+
+  /// |f| at cell point x; outside the domain or where f is not a number, more than anywhere.
+  double magnitude(const Vec3& x) const {
+    ++evaluations_;
+    // Within a millionth of a cell of the box, the point on it: a curve along a face of the box
+    // must not be lost to rounding.
+    constexpr double slack = 1e-6;
+    for (int a = 0; a < 3; ++a)
+      if (x[a] < -slack || x[a] > cells_.top[a] + slack) return 2 * largest_;
+    const Vec3 q = cells_.q(intoBox(x));
+    if (!volume_.contains(q) && !onSphere(q)) return 2 * largest_;
+    const std::array<double, kMaxDof> all = volume_.coordinates(q);
+    const double value = std::abs(evaluateField(
+        field_, mechanism_, c_, std::span<const double>(all.data(), volume_.coordinateCount)));
+    return std::isfinite(value) ? value : 2 * largest_;
+  }
+
+  /// The least |f| over the chart (s, t) ↦ chart(s, t) about (0, 0), from a triangle of sides
+  /// `size`; whether it is a zero, and the point in `at`.
+  template <typename Chart>
+  bool zeroOn(const Chart& chart, double size, Vec3& at) const {
+    double value = 0;
+    int evaluations = 0;
+    const Vec2 best =
+        simplexMinimum([&](const Vec2& st) { return magnitude(chart(st[0], st[1])); }, Vec2::Zero(),
+                       Vec2(size, size), tolerance_, Vec2(1e-14, 1e-14), 800, value, evaluations);
+    at = intoBox(chart(best[0], best[1]));
+    return value <= tolerance_;
+  }
+
+  /// The zero nearest `p` in the plane through it across `d`.
+  bool zeroAcross(const Vec3& p, const Vec3& d, double size, Vec3& at) const {
+    const std::array<Vec3, 2> e = across(d);
+    return zeroOn([&](double s, double t) { return Vec3(p + s * e[0] + t * e[1]); }, size, at);
+  }
+
+  /// The curve through `seed` followed along `direction` (cell units) to its end: its points
+  /// after the seed; `closed` when it came back to the seed, `onSurface` when it ended where the
+  /// zeros make a surface.
+  std::vector<Vec3> follow(const Vec3& seed, Vec3 direction, bool& closed, bool& onSurface) const {
+    std::vector<Vec3> points;
+    closed = false;
+    onSurface = false;
+    Vec3 last = seed;
+    double step = 0.25;
+    while (points.size() < kMostVertices && step >= kLeastStep) {
+      Vec3 predicted = last + step * direction;
+      // Leaving the domain: the last point is where the curve meets its boundary. (A curve along
+      // a face of the box, or on the ball's sphere, stays on it to rounding: it goes on.)
+      int through = 0;
+      const double room = leaves(predicted) ? roomAlong(last, direction, through) : step;
+      if (room < step) {
+        if (room < 1e-9) break;
+        Vec3 end;
+        if (zeroOnBoundary(last + room * direction, through, 0.1 * room, end) &&
+            (end - (last + room * direction)).norm() <= 0.5 * room &&
+            strays(seed, points, end) <= chord_) {
+          points.push_back(end);
+          break;
+        }
+        step = 0.5 * room;  // nearer the boundary first
+        continue;
+      }
+      Vec3 next;
+      if (!zeroAcross(predicted, direction, 0.1 * step, next) ||
+          (next - predicted).norm() > 0.5 * step) {
+        step *= 0.5;
+        continue;
+      }
+      const double sagitta = strays(seed, points, next);
+      if (!(sagitta <= chord_)) {
+        step *= 0.5;
+        continue;
+      }
+      const Vec3 chord = next - last;
+      direction = chord.normalized();
+      // Every eighth point: is the zero alone across the curve? Where the zeros make a surface
+      // the trace would wander in it; it ends at the last point that was alone.
+      if (points.size() % 8 == 7 && !aloneAcross(next, direction)) {
+        points.resize(points.size() - std::min<std::size_t>(points.size(), 7));
+        onSurface = true;
+        break;
+      }
+      points.push_back(next);
+      last = next;
+      if (sagitta < 0.1 * chord_) step = std::min(1.5 * step, 1.0);
+      // Back at the seed: a closed curve.
+      if (points.size() >= 4 && (seed - last).norm() <= step && (seed - last).dot(direction) > 0) {
+        closed = true;
+        break;
+      }
+    }
+    return points;
+  }
+
+  /// How far the chord from the trace's last point (`points`' last, or `seed`) to `next` strays
+  /// from the curve: its sagitta κ |chord|² / 8 on the circle through the point before, the last
+  /// and `next`; at the first step, its midpoint's distance to the nearest zero across it
+  /// (infinite where there is none).
+  double strays(const Vec3& seed, const std::vector<Vec3>& points, const Vec3& next) const {
+    const Vec3 last = points.empty() ? seed : points.back();
+    const Vec3 chord = next - last;
+    if (points.empty()) {
+      const Vec3 middle = last + 0.5 * chord;
+      Vec3 onCurve;
+      if (!zeroAcross(middle, chord.normalized(), 0.1 * chord.norm(), onCurve)) return 1e300;
+      return (onCurve - middle).norm();
+    }
+    const Vec3 before = points.size() >= 2 ? points[points.size() - 2] : seed;
+    const Vec3 a = last - before, across = next - before;
+    const double curvature = 2 * a.cross(chord).norm() / (a.norm() * chord.norm() * across.norm());
+    return curvature * chord.squaredNorm() / 8;
+  }
+
+  /// Whether the zero at x is on a curve of zeros along `d` rather than on a surface of them. A
+  /// surface meets the plane across `d` through x in a line of zeros: a search from a tenth of a
+  /// cell away, along one of the two directions across, ends a twentieth of a cell or more from x.
+  /// So does one where another curve crosses this one at right angles; but a third of a cell
+  /// along `d` that curve is gone and a surface is not: both planes must have a line.
+  bool aloneAcross(const Vec3& x, const Vec3& d) const {
+    const auto lineThrough = [&](const Vec3& y) {
+      for (const Vec3& away : across(d)) {
+        Vec3 at;
+        if (zeroAcross(y + 0.1 * away, d, 0.02, at) && (at - y).norm() > 0.05) return true;
+      }
+      return false;
+    };
+    if (!lineThrough(x)) return true;
+    Vec3 further;
+    return !zeroAcross(x + 0.3 * d, d, 0.03, further) || !lineThrough(further);
+  }
+
+  /// The direction of the curve through `seed`, found in the plane a quarter cell across an axis
+  /// from it: first `axis`, the seed's plane's, then the others (a curve at a small angle to one
+  /// axis's planes meets the next one far off); false where no zero is near in any (a point
+  /// alone).
+  bool directionAt(const Vec3& seed, int axis, Vec3& direction) const {
+    for (int turn = 0; turn < 3; ++turn) {
+      const int across = (axis + turn) % 3;
+      Vec3 offset = seed;
+      offset[across] += offset[across] + 0.25 <= cells_.top[across] ? 0.25 : -0.25;
+      const int a = across == 0 ? 1 : 0, b = across == 2 ? 1 : 2;
+      Vec3 next;
+      const bool found = zeroOn(
+          [&](double s, double t) {
+            Vec3 x = offset;
+            x[a] += s;
+            x[b] += t;
+            return x;
+          },
+          0.05, next);
+      if (found && (next - offset).norm() <= 0.5) {
+        direction = (next - seed).normalized();
+        return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  bool onSphere(const Vec3& q) const {
+    const double r = volume_.ballRadiusDeg;
+    return r > 0 && std::abs(q.norm() - r) <= 1e-12 * r;
+  }
+
+  /// Whether x is out of the domain by more than a millionth of a cell.
+  bool leaves(const Vec3& x) const {
+    constexpr double slack = 1e-6;
+    for (int a = 0; a < 3; ++a)
+      if (x[a] < -slack || x[a] > cells_.top[a] + slack) return true;
+    const double r = volume_.ballRadiusDeg;
+    return r > 0 && cells_.q(x).norm() > r + slack * cells_.spacing.minCoeff();
+  }
+
+  /// How far (cell units) one may go from x along d before leaving the box or the ball, and
+  /// through which: an axis whose face it crosses, or 3 for the sphere. Axes d barely moves along
+  /// (a curve along their face) are not left.
+  double roomAlong(const Vec3& x, const Vec3& d, int& through) const {
+    double room = 1e300;
+    through = 0;
+    for (int a = 0; a < 3; ++a) {
+      if (std::abs(d[a]) < 1e-6) continue;
+      const double to = d[a] > 0 ? (cells_.top[a] - x[a]) / d[a] : -x[a] / d[a];
+      if (to < room) room = to, through = a;
+    }
+    if (const double r = volume_.ballRadiusDeg; r > 0) {
+      // |q + λ e|² = r² with q and e in degrees: the positive root.
+      const Vec3 q = cells_.q(x), e = d.cwiseProduct(cells_.spacing);
+      const double b = q.dot(e), cc = q.squaredNorm() - r * r, a2 = e.squaredNorm();
+      const double disc = b * b - a2 * cc;
+      if (const double to = std::max(0.0, (-b + std::sqrt(std::max(0.0, disc))) / a2); to < room)
+        room = to, through = 3;
+    }
+    return std::max(0.0, room);
+  }
+
+  /// The zero nearest x on the boundary `through` (as roomAlong says it): the box's face (the
+  /// plane of the other two axes) or the ball's sphere (its tangent plane carried onto it).
+  bool zeroOnBoundary(const Vec3& x, int through, double size, Vec3& at) const {
+    if (through < 3) {
+      const int a = through == 0 ? 1 : 0, b = through == 2 ? 1 : 2;
+      return zeroOn(
+          [&](double s, double t) {
+            Vec3 y = x;
+            y[a] += s;
+            y[b] += t;
+            return y;
+          },
+          size, at);
+    }
+    const double r = volume_.ballRadiusDeg;
+    const Vec3 q = cells_.q(x);
+    const std::array<Vec3, 2> e = across(q.normalized());
+    return zeroOn(
+        [&](double s, double t) {
+          const Vec3 tangent = q + (s * e[0] + t * e[1]).cwiseProduct(cells_.spacing);
+          return cells_.x(r * tangent.normalized());
+        },
+        size, at);
+  }
+
+  const Volume& volume_;
+  Cells cells_;
+  Field field_;
+  const Mechanism& mechanism_;
+  const Parametrisation& c_;
+  double largest_, tolerance_, chord_;
+  mutable int evaluations_ = 0;
+};
+
+/// The values of `field` on the volume's plane across `axis` at index k, as a sampled plane
+/// (with det C's, where the mechanism has them).
+SampledPlane sliceOf(const SampledVolume& sampled, Field field, int axis, int k) {
+  const Volume& v = sampled.volume;
+  SampledPlane s{v.sliceAcross(axis, k), {}};
+  const int a = axis == 0 ? 1 : 0, b = axis == 2 ? 1 : 2;
+  const std::array<int, 3> n{v.count(0), v.count(1), v.count(2)};
+  for (Field f : {field, Field::DetC}) {
+    const std::vector<double>& from = sampled[f];
+    if (from.empty()) continue;
+    std::vector<double>& to = s.values[static_cast<std::size_t>(f)];
+    to.resize(static_cast<std::size_t>(n[a]) * n[b]);
+    for (int j = 0; j < n[b]; ++j)
+      for (int i = 0; i < n[a]; ++i) {
+        std::array<int, 3> at{};
+        at[axis] = k;
+        at[a] = i;
+        at[b] = j;
+        to[static_cast<std::size_t>(i + j * n[a])] = from[static_cast<std::size_t>(
+            at[0] + n[0] * (at[1] + static_cast<std::size_t>(n[1]) * at[2]))];
+      }
+  }
+  return s;
+}
+
+}  // namespace
+
+TouchCurves touchCurves(const SampledVolume& sampled, Field field, const Mechanism& mechanism,
+                        const Parametrisation& c, double chordTolerance, TouchCurveReport* report) {
+  const Volume& v = sampled.volume;
+  double largest = 0;
+  for (const double x : sampled[field])
+    if (std::isfinite(x)) largest = std::max(largest, std::abs(x));
+  TouchCurveReport local;
+  TouchCurveReport& r = report ? *report : local;
+  r = {};
+  r.tolerance = 1e-9 * largest;
+  const Cells cells(v);
+  r.chordTolerance = chordTolerance * cells.spacing.minCoeff();
+  TouchCurves found;
+  if (!(largest > 0)) return found;
+
+  // The seeds: every plane across each axis, searched on its own (both cores), kept in order.
+  struct Seed {
+    Vec3 x;    // cell units
+    int axis;  // of the plane it was found in
+  };
+  std::vector<std::array<int, 2>> planes;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int k = 0; k < v.count(axis); ++k) planes.push_back({axis, k});
+  std::vector<std::vector<Seed>> perPlane(planes.size());
+  std::vector<int> surfacePerPlane(planes.size(), 0);
+  inParallel(static_cast<int>(planes.size()), [&](int begin, int end) {
+    for (int n = begin; n < end; ++n) {
+      const auto [axis, k] = planes[static_cast<std::size_t>(n)];
+      const int planeAxis = axis;
+      const SampledPlane slice = sliceOf(sampled, field, axis, k);
+      TouchZeroReport plane;
+      const std::vector<Vec2> points = touchZeros(slice, field, mechanism, c, &plane);
+      if (points.empty()) continue;
+      const auto magnitude = [&](const Vec2& uv) {
+        const std::array<double, kMaxDof> q = slice.plane.coordinates(uv[0], uv[1]);
+        return std::abs(evaluateField(field, mechanism, c,
+                                      std::span<const double>(q.data(), v.coordinateCount)));
+      };
+      const int a = planeAxis == 0 ? 1 : 0, b = planeAxis == 2 ? 1 : 2;
+      for (const std::vector<Vec2>& chain :
+           touchChains(points, slice.plane, magnitude, plane.tolerance)) {
+        if (chain.size() >= 3) {  // a line of zeros in the plane: a surface of them
+          surfacePerPlane[static_cast<std::size_t>(n)] += static_cast<int>(chain.size());
+          continue;
+        }
+        for (const Vec2& uv : chain) {
+          Vec3 q;
+          q[planeAxis] = v.coordinate(planeAxis, k);
+          q[a] = uv[0];
+          q[b] = uv[1];
+          perPlane[static_cast<std::size_t>(n)].push_back({cells.x(q), planeAxis});
+        }
+      }
+    }
+  });
+  std::vector<Seed> seeds;
+  std::unordered_map<long long, std::vector<std::size_t>> seedCells;
+  for (std::size_t n = 0; n < planes.size(); ++n) {
+    r.surfaceSeeds += surfacePerPlane[n];
+    for (const Seed& s : perPlane[n]) {
+      // One where the planes of two axes meet it at the same point.
+      bool known = false;
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz)
+            if (const auto it = seedCells.find(cellKey(s.x + Vec3(dx, dy, dz)));
+                it != seedCells.end())
+              for (std::size_t other : it->second)
+                known = known || (seeds[other].x - s.x).norm() < 0.01;
+      if (known) continue;
+      seedCells[cellKey(s.x)].push_back(seeds.size());
+      seeds.push_back(s);
+    }
+  }
+  r.seeds = static_cast<int>(seeds.size()) + r.surfaceSeeds;
+
+  // The traces, from each seed no curve has passed through yet.
+  const Tracer tracer(sampled, field, mechanism, c, largest, chordTolerance);
+  std::vector<bool> covered(seeds.size(), false);
+  const auto cover = [&](const std::vector<Vec3>& curve) {
+    // Seeds within a hundredth of a cell of one of its pieces: each piece is shorter than a cell,
+    // so such a seed is in a cell next to one of its ends.
+    for (std::size_t m = 0; m + 1 < curve.size(); ++m)
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz) {
+            const auto it = seedCells.find(cellKey(curve[m] + Vec3(dx, dy, dz)));
+            if (it == seedCells.end()) continue;
+            for (std::size_t s : it->second)
+              if (!covered[s] && segmentDistance(seeds[s].x, curve[m], curve[m + 1]) < 0.01)
+                covered[s] = true;
+          }
+  };
+  for (std::size_t s = 0; s < seeds.size(); ++s) {
+    if (covered[s]) continue;
+    covered[s] = true;
+    Vec3 direction;
+    if (!tracer.directionAt(seeds[s].x, seeds[s].axis, direction)) {
+      found.points.push_back(cells.q(seeds[s].x));
+      continue;
+    }
+    if (!tracer.aloneAcross(seeds[s].x, direction)) {  // on a surface of zeros
+      ++r.surfaceSeeds;
+      continue;
+    }
+    bool closed = false, onSurface = false, backOnSurface = false;
+    std::vector<Vec3> ahead = tracer.follow(seeds[s].x, direction, closed, onSurface);
+    std::vector<Vec3> curve;
+    if (!closed) {
+      const std::vector<Vec3> behind = tracer.follow(seeds[s].x, -direction, closed, backOnSurface);
+      curve.assign(behind.rbegin(), behind.rend());
+      closed = false;
+    }
+    if (onSurface || backOnSurface) ++r.surfaceSeeds;
+    curve.push_back(seeds[s].x);
+    curve.insert(curve.end(), ahead.begin(), ahead.end());
+    if (closed) curve.push_back(seeds[s].x);
+    if (curve.size() < 2) {
+      found.points.push_back(cells.q(seeds[s].x));
+      continue;
+    }
+    cover(curve);
+    for (Vec3& x : curve) x = cells.q(x);
+    found.curves.push_back(std::move(curve));
+  }
+  r.evaluations = tracer.evaluations();
+  return found;
+}
+
+}  // namespace loci

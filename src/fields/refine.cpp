@@ -141,29 +141,35 @@ RefinedVertex refineOntoSurface(const Manipulator& m, const Parametrisation& c, 
 
 RefinedVertex refineOntoSurface(const Mechanism& m, const Parametrisation& c, const Volume& volume,
                                 double level, Vec3& q, const SurfaceConstraint& constraint,
-                                double tolerance, double maxStep, int maxIterations) {
+                                double tolerance, double maxStep, int maxIterations, Field field) {
   const Manipulator* paper = paperDesignOf(m);
-  if (paper && volume.axes == std::array{0, 1, 2})
+  if (paper && volume.axes == std::array{0, 1, 2} && field == Field::DetDOmega)
     return refineOntoSurface(*paper, c, level, q, constraint, tolerance, maxStep, maxIterations);
   // Newton in the grid's cells, s_a = q_a / spacing_a, so that a step of mm and degrees is one
   // of cells in each (maxStep, in the largest spacing, is then a cell).
   const int n = volume.coordinateCount;
   const Vec3 spacing(volume.spacing(0), volume.spacing(1), volume.spacing(2));
   const double largest = spacing.maxCoeff();
-  const auto detDOmega = [&](const Vec3& cells) {
+  const auto fieldAt = [&](const Vec3& cells) {
     const std::array<double, kMaxDof> all = volume.coordinates(cells.cwiseProduct(spacing));
-    return evaluateField(Field::DetDOmega, m, c, std::span<const double>(all.data(), n));
+    return evaluateField(field, m, c, std::span<const double>(all.data(), n));
   };
   const auto valueAt = [&](const Vec3& cells) {
     RefinedVertex v;
-    v.residual = detDOmega(cells) - level;
+    v.residual = fieldAt(cells) - level;
     // Central differences a hundred-thousandth of a cell apart (the residual itself is the
     // field's exact value; the gradient only steers Newton's steps).
+    // At the boundary of a working mode's reach, one side may be out of it (not a number):
+    // the difference on the other side then.
+    const double here = v.residual + level;
     for (int a = 0; a < 3; ++a) {
       Vec3 plus = cells, minus = cells;
       plus[a] += 1e-5;
       minus[a] -= 1e-5;
-      v.gradient[a] = (detDOmega(plus) - detDOmega(minus)) / 2e-5;
+      const double up = fieldAt(plus), down = fieldAt(minus);
+      v.gradient[a] = std::isfinite(up) && std::isfinite(down) ? (up - down) / 2e-5
+                      : std::isfinite(up)                      ? (up - here) / 1e-5
+                                                               : (here - down) / 1e-5;
     }
     const std::array<double, kMaxDof> all = volume.coordinates(cells.cwiseProduct(spacing));
     v.rotation = m.poseOf(c, PoseVector::Map(all.data(), n)).pose.rotation;

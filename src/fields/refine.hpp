@@ -70,9 +70,12 @@ RefinedVertex refineOntoSurface(const Manipulator& m, const Parametrisation& c, 
 
 /// The same for a design of any family, q the volume's free coordinates (mm, degrees): the
 /// paper's family as above; the others with det D_ω's gradient in q by central differences
-/// (`gradient` per unit of each coordinate) and the rotation of the pose reached.
+/// (`gradient` per unit of each coordinate) and the rotation of the pose reached. With `field`,
+/// onto that field's level surface instead (its gradient by central differences for every
+/// family): `reach`, the boundary of a working mode's workspace.
 RefinedVertex refineOntoSurface(const Mechanism& m, const Parametrisation& c, const Volume& volume,
                                 double level, Vec3& q, const SurfaceConstraint& constraint,
-                                double tolerance, double maxStep, int maxIterations = 20);
+                                double tolerance, double maxStep, int maxIterations = 20,
+                                Field field = Field::DetDOmega);
 
 }  // namespace loci

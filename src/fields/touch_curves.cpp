@@ -108,10 +108,18 @@ class Tracer {
     return zeroOn([&](double s, double t) { return Vec3(p + s * e[0] + t * e[1]); }, size, at);
   }
 
-  /// The curve through `seed` followed along `direction` (cell units) to its end: its points
-  /// after the seed; `closed` when it came back to the seed, `onSurface` when it ended where the
-  /// zeros make a surface.
-  std::vector<Vec3> follow(const Vec3& seed, Vec3 direction, bool& closed, bool& onSurface) const {
+  /// The curve through `seed` followed along `direction` (cell units) to its end, its chords
+  /// within `stray` of it (strayAt): its points after the seed; `closed` when it came back to the
+  /// seed, `onSurface` when it ended where the zeros make a surface. A chord may stray from its
+  /// curve by the tolerance asked, or by what the zeros' own places are uncertain by where that is
+  /// more (a double zero's, |f| ~ d², is found to √(1e-9) of a cell's scale): this, for the curve
+  /// through `seed` along `direction`.
+  double strayAt(const Vec3& seed, const Vec3& direction) const {
+    return std::max(chord_, 4 * uncertainty(seed, direction));
+  }
+
+  std::vector<Vec3> follow(const Vec3& seed, Vec3 direction, double stray, bool& closed,
+                           bool& onSurface) const {
     std::vector<Vec3> points;
     closed = false;
     onSurface = false;
@@ -122,13 +130,14 @@ class Tracer {
       // Leaving the domain: the last point is where the curve meets its boundary. (A curve along
       // a face of the box, or on the ball's sphere, stays on it to rounding: it goes on.)
       int through = 0;
-      const double room = leaves(predicted) ? roomAlong(last, direction, through) : step;
+      const double room =
+          leaves(predicted, std::max(1e-6, stray)) ? roomAlong(last, direction, through) : step;
       if (room < step) {
         if (room < 1e-9) break;
         Vec3 end;
         if (zeroOnBoundary(last + room * direction, through, 0.1 * room, end) &&
             (end - (last + room * direction)).norm() <= 0.5 * room &&
-            strays(seed, points, end) <= chord_) {
+            strays(seed, points, end) <= stray) {
           points.push_back(end);
           break;
         }
@@ -142,7 +151,7 @@ class Tracer {
         continue;
       }
       const double sagitta = strays(seed, points, next);
-      if (!(sagitta <= chord_)) {
+      if (!(sagitta <= stray)) {
         step *= 0.5;
         continue;
       }
@@ -155,9 +164,15 @@ class Tracer {
         onSurface = true;
         break;
       }
+      // On a face of the box to within the zeros' uncertainty: on it (a curve along a face).
+      for (int a = 0; a < 3; ++a) {
+        if (std::abs(next[a]) <= stray) next[a] = 0;
+        if (std::abs(next[a] - cells_.top[a]) <= stray) next[a] = cells_.top[a];
+      }
+      direction = (next - last).normalized();
       points.push_back(next);
       last = next;
-      if (sagitta < 0.1 * chord_) step = std::min(1.5 * step, 1.0);
+      if (sagitta < 0.1 * stray) step = std::min(1.5 * step, 1.0);
       // Back at the seed: a closed curve.
       if (points.size() >= 4 && (seed - last).norm() <= step && (seed - last).dot(direction) > 0) {
         closed = true;
@@ -165,6 +180,43 @@ class Tracer {
       }
     }
     return points;
+  }
+
+  /// Whether the signed field takes both signs beyond the tolerance a tenth of a cell from x,
+  /// along the axes and the cube's diagonals, within the domain.
+  bool signChangesAround(const Vec3& x) const {
+    bool above = false, below = false;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const int n = std::abs(dx) + std::abs(dy) + std::abs(dz);
+          if (n != 1 && n != 3) continue;
+          const Vec3 y = x + 0.1 * Vec3(dx, dy, dz).normalized();
+          if (leaves(y)) continue;
+          const Vec3 q = cells_.q(intoBox(y));
+          const std::array<double, kMaxDof> all = volume_.coordinates(q);
+          const double f = evaluateField(
+              field_, mechanism_, c_, std::span<const double>(all.data(), volume_.coordinateCount));
+          ++evaluations_;
+          above = above || f > tolerance_;
+          below = below || f < -tolerance_;
+        }
+    return above && below;
+  }
+
+  /// How far (cells) from the zero at x, across the curve along `d`, |f| stays within the
+  /// tolerance: the uncertainty of its place. From |f| a tenth and a twentieth of a cell away,
+  /// f ~ s^p with p between 1 (a cone) and 2 (a double zero).
+  double uncertainty(const Vec3& x, const Vec3& d) const {
+    double most = 0;
+    const std::array<Vec3, 2> e2 = across(d);
+    for (const Vec3& e : {e2[0], e2[1], Vec3(-e2[0]), Vec3(-e2[1])}) {  // one may leave the box
+      const double far = magnitude(x + 0.1 * e), near = magnitude(x + 0.05 * e);
+      if (!(far > tolerance_ && near > 0) || far >= 2 * largest_) continue;
+      const double p = std::clamp(std::log2(far / near), 1.0, 2.0);
+      most = std::max(most, 0.1 * std::pow(tolerance_ / far, 1 / p));
+    }
+    return most;
   }
 
   /// How far the chord from the trace's last point (`points`' last, or `seed`) to `next` strays
@@ -237,9 +289,8 @@ class Tracer {
     return r > 0 && std::abs(q.norm() - r) <= 1e-12 * r;
   }
 
-  /// Whether x is out of the domain by more than a millionth of a cell.
-  bool leaves(const Vec3& x) const {
-    constexpr double slack = 1e-6;
+  /// Whether x is out of the domain by more than `slack` (cells).
+  bool leaves(const Vec3& x, double slack = 1e-6) const {
     for (int a = 0; a < 3; ++a)
       if (x[a] < -slack || x[a] > cells_.top[a] + slack) return true;
     const double r = volume_.ballRadiusDeg;
@@ -304,9 +355,10 @@ class Tracer {
 
 /// The values of `field` on the volume's plane across `axis` at index k, as a sampled plane
 /// (with det C's, where the mechanism has them).
-SampledPlane sliceOf(const SampledVolume& sampled, Field field, int axis, int k) {
+/// (into `s`, whose buffers are reused from one plane to the next).
+void sliceOf(const SampledVolume& sampled, Field field, int axis, int k, SampledPlane& s) {
   const Volume& v = sampled.volume;
-  SampledPlane s{v.sliceAcross(axis, k), {}};
+  s.plane = v.sliceAcross(axis, k);
   const int a = axis == 0 ? 1 : 0, b = axis == 2 ? 1 : 2;
   const std::array<int, 3> n{v.count(0), v.count(1), v.count(2)};
   for (Field f : {field, Field::DetC}) {
@@ -324,7 +376,6 @@ SampledPlane sliceOf(const SampledVolume& sampled, Field field, int axis, int k)
             at[0] + n[0] * (at[1] + static_cast<std::size_t>(n[1]) * at[2]))];
       }
   }
-  return s;
 }
 
 }  // namespace
@@ -353,41 +404,30 @@ TouchCurves touchCurves(const SampledVolume& sampled, Field field, const Mechani
   for (int axis = 0; axis < 3; ++axis)
     for (int k = 0; k < v.count(axis); ++k) planes.push_back({axis, k});
   std::vector<std::vector<Seed>> perPlane(planes.size());
-  std::vector<int> surfacePerPlane(planes.size(), 0);
-  inParallel(static_cast<int>(planes.size()), [&](int begin, int end) {
+  const auto slices = [&](int begin, int end) {
+    SampledPlane slice;
     for (int n = begin; n < end; ++n) {
       const auto [axis, k] = planes[static_cast<std::size_t>(n)];
       const int planeAxis = axis;
-      const SampledPlane slice = sliceOf(sampled, field, axis, k);
+      sliceOf(sampled, field, axis, k, slice);
       TouchZeroReport plane;
       const std::vector<Vec2> points = touchZeros(slice, field, mechanism, c, &plane);
       if (points.empty()) continue;
-      const auto magnitude = [&](const Vec2& uv) {
-        const std::array<double, kMaxDof> q = slice.plane.coordinates(uv[0], uv[1]);
-        return std::abs(evaluateField(field, mechanism, c,
-                                      std::span<const double>(q.data(), v.coordinateCount)));
-      };
+      // Every point a seed: where a curve lies in this plane, its points here are a line.
       const int a = planeAxis == 0 ? 1 : 0, b = planeAxis == 2 ? 1 : 2;
-      for (const std::vector<Vec2>& chain :
-           touchChains(points, slice.plane, magnitude, plane.tolerance)) {
-        if (chain.size() >= 3) {  // a line of zeros in the plane: a surface of them
-          surfacePerPlane[static_cast<std::size_t>(n)] += static_cast<int>(chain.size());
-          continue;
-        }
-        for (const Vec2& uv : chain) {
-          Vec3 q;
-          q[planeAxis] = v.coordinate(planeAxis, k);
-          q[a] = uv[0];
-          q[b] = uv[1];
-          perPlane[static_cast<std::size_t>(n)].push_back({cells.x(q), planeAxis});
-        }
+      for (const Vec2& uv : points) {
+        Vec3 q;
+        q[planeAxis] = v.coordinate(planeAxis, k);
+        q[a] = uv[0];
+        q[b] = uv[1];
+        perPlane[static_cast<std::size_t>(n)].push_back({cells.x(q), planeAxis});
       }
     }
-  });
+  };
+  inParallel(static_cast<int>(planes.size()), slices);
   std::vector<Seed> seeds;
   std::unordered_map<long long, std::vector<std::size_t>> seedCells;
   for (std::size_t n = 0; n < planes.size(); ++n) {
-    r.surfaceSeeds += surfacePerPlane[n];
     for (const Seed& s : perPlane[n]) {
       // One where the planes of two axes meet it at the same point.
       bool known = false;
@@ -403,14 +443,15 @@ TouchCurves touchCurves(const SampledVolume& sampled, Field field, const Mechani
       seeds.push_back(s);
     }
   }
-  r.seeds = static_cast<int>(seeds.size()) + r.surfaceSeeds;
+  r.seeds = static_cast<int>(seeds.size());
 
   // The traces, from each seed no curve has passed through yet.
   const Tracer tracer(sampled, field, mechanism, c, largest, chordTolerance);
   std::vector<bool> covered(seeds.size(), false);
-  const auto cover = [&](const std::vector<Vec3>& curve) {
-    // Seeds within a hundredth of a cell of one of its pieces: each piece is shorter than a cell,
-    // so such a seed is in a cell next to one of its ends.
+  const auto cover = [&](const std::vector<Vec3>& curve, double within) {
+    // Seeds within a hundredth of a cell of one of its pieces (or what its zeros' places are
+    // uncertain by): each piece is shorter than a cell, so such a seed is in a cell next to one
+    // of its ends.
     for (std::size_t m = 0; m + 1 < curve.size(); ++m)
       for (int dx = -1; dx <= 1; ++dx)
         for (int dy = -1; dy <= 1; ++dy)
@@ -418,13 +459,16 @@ TouchCurves touchCurves(const SampledVolume& sampled, Field field, const Mechani
             const auto it = seedCells.find(cellKey(curve[m] + Vec3(dx, dy, dz)));
             if (it == seedCells.end()) continue;
             for (std::size_t s : it->second)
-              if (!covered[s] && segmentDistance(seeds[s].x, curve[m], curve[m + 1]) < 0.01)
+              if (!covered[s] && segmentDistance(seeds[s].x, curve[m], curve[m + 1]) < within)
                 covered[s] = true;
           }
   };
   for (std::size_t s = 0; s < seeds.size(); ++s) {
     if (covered[s]) continue;
     covered[s] = true;
+    // A seed where f changes sign within a tenth of a cell in the volume (a plane's search near
+    // the box's faces can miss it) is on an ordinary surface, which marching cubes draws.
+    if (tracer.signChangesAround(seeds[s].x)) continue;
     Vec3 direction;
     if (!tracer.directionAt(seeds[s].x, seeds[s].axis, direction)) {
       found.points.push_back(cells.q(seeds[s].x));
@@ -435,10 +479,12 @@ TouchCurves touchCurves(const SampledVolume& sampled, Field field, const Mechani
       continue;
     }
     bool closed = false, onSurface = false, backOnSurface = false;
-    std::vector<Vec3> ahead = tracer.follow(seeds[s].x, direction, closed, onSurface);
+    const double stray = tracer.strayAt(seeds[s].x, direction);
+    std::vector<Vec3> ahead = tracer.follow(seeds[s].x, direction, stray, closed, onSurface);
     std::vector<Vec3> curve;
     if (!closed) {
-      const std::vector<Vec3> behind = tracer.follow(seeds[s].x, -direction, closed, backOnSurface);
+      const std::vector<Vec3> behind =
+          tracer.follow(seeds[s].x, -direction, stray, closed, backOnSurface);
       curve.assign(behind.rbegin(), behind.rend());
       closed = false;
     }
@@ -450,10 +496,19 @@ TouchCurves touchCurves(const SampledVolume& sampled, Field field, const Mechani
       found.points.push_back(cells.q(seeds[s].x));
       continue;
     }
-    cover(curve);
+    cover(curve, std::max(0.01, 2 * stray));
     for (Vec3& x : curve) x = cells.q(x);
     found.curves.push_back(std::move(curve));
   }
+  // A seed near where curves cross may find no direction of its own: a point alone within a
+  // cell of a curve is of it.
+  std::erase_if(found.points, [&](const Vec3& q) {
+    const Vec3 x = cells.x(q);
+    for (const std::vector<Vec3>& curve : found.curves)
+      for (std::size_t m = 0; m + 1 < curve.size(); ++m)
+        if (segmentDistance(x, cells.x(curve[m]), cells.x(curve[m + 1])) < 1) return true;
+    return false;
+  });
   r.evaluations = tracer.evaluations();
   return found;
 }

@@ -71,9 +71,11 @@ const PanelDeclaration& isosurfaceDeclaration() {
       .meaning =
           "The singularity surface det D_ω = 0 over a volume, every vertex refined onto "
           "it, in a labelled 3D box: its side facing det D_ω > 0 in the colour map's warm "
-          "colour, the other in its cool one; or, with `space = \"lengths\"`, the same "
-          "surface at the actuator lengths of its poses, its sides told apart by where the "
-          "two assembly modes that meet on it exist.",
+          "colour, the other in its cool one, and as tubes the curves where det D_ω "
+          "touches zero without changing sign; with working modes, within the mode's reach, "
+          "its boundary det C = 0 (type I) beside it; or, with `space = \"lengths\"`, the "
+          "same surface at the actuator lengths of its poses, its sides told apart by where "
+          "the two assembly modes that meet on it exist.",
       .domain = DomainKind::Volume,
       .keys = kIsosurfaceKeys,
       .check = checkIsosurface,

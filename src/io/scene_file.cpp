@@ -816,16 +816,16 @@ void readPanel(const toml::table& t, const std::string& path, Scene& scene, Pane
     if (panel.declaration == nullptr)
       d.error(kindNode->source(), path + ".kind: expected " + orList(names) + ", got '" + k + "'");
     // A design with working modes has zeros without a sign change and poses out of reach,
-    // which loci finds and draws over planes (contour panels) only, so far: a surface or a
-    // volume of its would hide them.
-    if (panel.declaration && k != "contour" && designRead &&
+    // which loci finds and draws over planes (contour panels) and volumes (isosurface panels):
+    // a surface panel's height field would hide them.
+    if (panel.declaration && k == "surface" && designRead &&
         !scene.mechanism->workingMode().empty())
       d.error(kindNode->source(),
               path + ".kind: a " + std::string(scene.mechanism->family()) +
-                  " design is drawn in contour panels only, so far: its determinants touch zero "
-                  "without changing sign (the Agile Eye's singular curves) and some poses are "
-                  "out of its reach, which loci draws over planes but not yet in " +
-                  (k == "isosurface" ? "an " : "a ") + k + " panel, where they would not show");
+                  " design is drawn in contour and isosurface panels, not in a surface panel: "
+                  "its determinants touch zero without changing sign (the Agile Eye's singular "
+                  "points) and some poses are out of its reach, which a height field would not "
+                  "show");
   }
   // The keys allowed here: the common ones and, once the kind is known, its own.
   std::vector<SceneKey> allowed = commonKeys("panels");
@@ -1042,10 +1042,14 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
                       std::string(scene.mechanism->family()) +
                       " design takes the other conventions");
   } else if (domain && !scene.paperFamily() && !freeForm) {
+    // An example of its own coordinates: the first two or three.
+    std::string example;
+    const std::vector<Quantity> coordinates = scene.coordinates();
+    for (std::size_t k = 0; k < std::min<std::size_t>(plane ? 2 : 3, coordinates.size()); ++k)
+      example += (k ? ", \"" : "\"") + coordinates[k].name + "\"";
     d.error(domain->source(), domainName + ": a " + std::string(scene.mechanism->family()) +
                                   " design's " + domainName +
-                                  " names its free coordinates: free = [" +
-                                  (plane ? "\"x\", \"y\"" : "\"x\", \"y\", \"z\"") +
+                                  " names its free coordinates: free = [" + example +
                                   "], each one's range by its name, the others' values in `at` "
                                   "(scenes/README.md)");
   } else if (domain && freeForm && designRead) {
@@ -1103,8 +1107,9 @@ LoadedScene readScene(const toml::table& root, const std::filesystem::path& file
       const std::string path = "panels[" + std::to_string(k) + "]";
       Panel panel;
       readPanel(t, path, scene, kinds, panel, d, designRead);
+      // (Against the scene's own domain: [plane] or [volume] as written, read or not.)
       if (panel.declaration && (plane || volume) &&
-          panel.declaration->domain != kindOf(scene.domain)) {
+          panel.declaration->domain != (plane ? DomainKind::Plane : DomainKind::Volume)) {
         const bool wantsPlane = panel.declaration->domain == DomainKind::Plane;
         const std::string kind(panel.declaration->name);
         const bool vowel = std::string_view("aeiou").find(kind[0]) != std::string_view::npos;

@@ -73,6 +73,13 @@ struct PoseKinematics {
   bool reachable = true;
 };
 
+/// A working mode's reach (PoseBatchOutputs::reach) computed a little below 0 at a pose on the
+/// boundary of its workspace, down to this, is on the boundary: a leg's terms are at most 4, and
+/// forward kinematics and a figure's type I loci refine to 1e-12 of that. Its surfaces and
+/// curves are drawn at this level, so that a reach that only touches 0 (the Agile Eye's) draws
+/// none from rounding.
+inline constexpr double kReachRounding = 1e-10;
+
 /// Where a batch of poses' quantities go (Mechanism::evaluateRow): one value a pose in each
 /// array that is not null.
 struct PoseBatchOutputs {

@@ -3,13 +3,16 @@
 /// for, then lay the panels out under a title band and let each kind draw its own.
 #include "render/figure.hpp"
 
+#include "fields/touch_curves.hpp"
 #include "fields/touch_zeros.hpp"
 #include "figure/statements.hpp"
 
 #include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkImageData.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -42,7 +45,12 @@ namespace {
 /// The fields a volume is sampled for: det D_ω and the lengths always (--data's .vti holds
 /// them), and what the panels draw.
 std::vector<Field> volumeFields(const Scene& scene) {
-  std::vector<Field> fields{Field::DetDOmega, Field::L1, Field::L2, Field::L3};
+  std::vector<Field> fields{Field::DetDOmega};
+  for (Field f : {Field::L1, Field::L2, Field::L3})
+    if (hasField(*scene.mechanism, f)) fields.push_back(f);
+  // A working mode's reach: det C (not a number out of it) and its margin.
+  if (hasField(*scene.mechanism, Field::Reach))
+    fields.insert(fields.end(), {Field::DetC, Field::Reach});
   if (!scene.paperFamily()) {
     // Every leg, and the normalised determinant, by which a design singular everywhere is said.
     fields.push_back(Field::DetDOmegaNormalised);
@@ -147,7 +155,10 @@ Figure computeFigure(const Scene& scene) {
         it->second.push_back(request.level);
     }
   // A family with working modes: its type I loci (the boundary of their reach, det C = 0) are
-  // drawn with its type II loci.
+  // drawn with its type II loci; over a volume, as the surface reach = 0.
+  if (hasField(*scene.mechanism, Field::Reach) &&
+      std::holds_alternative<SampledVolume>(fig.sampled) && !wanted.empty())
+    wanted.push_back({Field::Reach, {0.0}});
   if (hasField(*scene.mechanism, Field::Reach) &&
       std::holds_alternative<SampledPlane>(fig.sampled)) {
     const bool loci = std::any_of(wanted.begin(), wanted.end(), [](const auto& w) {
@@ -211,26 +222,68 @@ Figure computeFigure(const Scene& scene) {
     }
   } else {
     vtkNew<vtkAppendPolyData> append;
+    std::vector<vtkSmartPointer<vtkPolyData>> parts;
     for (const auto& [field, levels] : wanted) {
-      if (field != Field::DetDOmega)
-        throw std::logic_error("level surfaces are of det D_ω; a panel kind asked for " +
+      if (field != Field::DetDOmega && field != Field::Reach)
+        throw std::logic_error("level surfaces are of det D_ω and reach; a panel kind asked for " +
                                std::string(fieldName(field)));
       for (double level : levels) {
         LevelSurfaceReport report;
-        append->AddInputData(
-            levelSurface(fig.volume(), *scene.mechanism, *scene.parametrisation, level, &report));
-        if (report.unconverged > 0 && report.tolerance > 0) {  // met in no test or scene
-          char note[200];
+        parts.push_back(levelSurface(fig.volume(), *scene.mechanism, *scene.parametrisation, level,
+                                     &report, field));
+        const std::string name = fieldName(field) == std::string_view("reach")
+                                     ? "reach"
+                                     : fieldLabel(field, *scene.mechanism);
+        if (report.leftOut > 0) {
+          char note[240];
           std::snprintf(note, sizeof note,
-                        "%d vertices of det D_ω = %g stop short of the refinement's tolerance: "
-                        "|det D_ω| up to %.2g of its largest value",
-                        report.unconverged, level, report.worstResidual / report.maxAbs);
+                        "%d vertices of %s = %g near the boundary of reach did not reach it: "
+                        "their triangles are left out",
+                        report.leftOut, plainText(name).c_str(), level);
+          fig.notes.push_back(note);
+        }
+        if (report.unconverged > 0 && report.tolerance > 0) {  // met in no test or scene
+          char note[240];
+          std::snprintf(note, sizeof note,
+                        "%d vertices of %s = %g stop short of the refinement's tolerance: "
+                        "|%s| up to %.2g of its largest value",
+                        report.unconverged, plainText(name).c_str(), level, plainText(name).c_str(),
+                        report.worstResidual / report.maxAbs);
           fig.notes.push_back(note);
         }
       }
     }
+    // The zeros without a sign change of det D_ω and of the reach, as curves and points.
+    for (const auto& [field, levels] : wanted) {
+      if (std::find(levels.begin(), levels.end(), 0.0) == levels.end()) continue;
+      if (zeroEverywhereStatement(field, fig.volume(), *scene.mechanism)) continue;
+      VolumeTouches found{field, {}, {}};
+      found.found = touchCurves(fig.volume(), field, *scene.mechanism, *scene.parametrisation, 1e-5,
+                                &found.report);
+      if (!found.found.curves.empty() || !found.found.points.empty())
+        parts.push_back(touchCurvesData(found.found, field, fig.volume().volume, *scene.mechanism,
+                                        *scene.parametrisation));
+      if (!found.found.curves.empty() || !found.found.points.empty() ||
+          found.report.surfaceSeeds > 0)
+        fig.volumeTouches.push_back(std::move(found));
+    }
+    // Where there are such zeros, which cells are they (representation 2, as over a plane) and
+    // which the surfaces (0).
+    const bool touched = std::any_of(
+        fig.volumeTouches.begin(), fig.volumeTouches.end(),
+        [](const auto& t) { return !t.found.curves.empty() || !t.found.points.empty(); });
+    for (const vtkSmartPointer<vtkPolyData>& part : parts) {
+      if (touched) {
+        vtkNew<vtkIntArray> representation;
+        representation->SetName("representation");
+        representation->SetNumberOfValues(part->GetNumberOfCells());
+        representation->FillValue(part->GetNumberOfPolys() > 0 ? 0 : kTouchRepresentation);
+        part->GetCellData()->AddArray(representation);
+      }
+      append->AddInputData(part);
+    }
     fig.curves = vtkSmartPointer<vtkPolyData>::New();
-    if (!wanted.empty()) {
+    if (!parts.empty()) {
       append->Update();
       fig.curves = append->GetOutput();
     }

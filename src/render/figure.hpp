@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fields/sampling.hpp"
+#include "fields/touch_curves.hpp"
 #include "figure/scene.hpp"
 #include "render/contours.hpp"
 #include "render/vector_page.hpp"
@@ -32,6 +33,14 @@ struct TouchZeros {
   std::vector<std::vector<Vec2>> curves;  ///< chains of them, where the zeros run along a line
 };
 
+/// Where a field whose surface a volume's panels draw is zero without changing sign
+/// (fields/touch_curves.hpp): det D_ω, or the reach of a working mode.
+struct VolumeTouches {
+  Field field;
+  TouchCurves found;
+  TouchCurveReport report;
+};
+
 /// Everything one scene produces.
 struct Figure {
   std::variant<SampledPlane, SampledVolume> sampled;  ///< the fields on the domain's grid
@@ -42,6 +51,10 @@ struct Figure {
   /// Over a plane, every search for zeros without a sign change, found or not; their points are
   /// also the first cells of `curves` (vertices, `representation` kTouchRepresentation).
   std::vector<TouchZeros> touches;
+  /// Over a volume, the same for its surfaces' fields; their curves and points are the last
+  /// cells of `curves` (polylines and vertices, `representation` kTouchRepresentation, where
+  /// there are any).
+  std::vector<VolumeTouches> volumeTouches;
   vtkSmartPointer<vtkImageData> image;  ///< the rendered picture (RGB)
   std::vector<std::string> notes;  ///< what the panels say in words, for stderr: "panels[1]: …"
   std::optional<VectorPage> page;  ///< the same picture for PDF and SVG, when asked for

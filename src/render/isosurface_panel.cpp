@@ -8,10 +8,12 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkColorSeries.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
 #include <vtkFloatArray.h>
+#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPlane.h>
 #include <vtkPointData.h>
@@ -22,6 +24,7 @@
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
+#include <vtkTubeFilter.h>
 
 #include <algorithm>
 #include <array>
@@ -175,10 +178,16 @@ std::array<std::array<double, 3>, 2> sideColours(ColourMap map) {
   return sides;
 }
 
+/// The type I surface's colour: vermillion, a little lighter, so that shading reads.
+std::array<double, 3> typeIColour() {
+  return {0.5 * (1 + kTypeIColour[0]), 0.5 * (1 + kTypeIColour[1]), 0.5 * (1 + kTypeIColour[2])};
+}
+
 /// The surface in world coordinates with unit normals there: the analytic gradient of det D_ω
 /// carried into the box's scaling (normals transform by the inverse scaling), or the normals of
 /// the surface of singular lengths.
-vtkSmartPointer<vtkPolyData> worldSurface(vtkPolyData* surface, const Box& box, bool lengths) {
+vtkSmartPointer<vtkPolyData> worldSurface(vtkPolyData* surface, const Box& box, bool lengths,
+                                          Field field = Field::DetDOmega) {
   const vtkIdType n = surface->GetNumberOfPoints();
   vtkNew<vtkPoints> points;
   points->SetNumberOfPoints(n);
@@ -198,9 +207,69 @@ vtkSmartPointer<vtkPolyData> worldSurface(vtkPolyData* surface, const Box& box, 
   }
   auto world = vtkSmartPointer<vtkPolyData>::New();
   world->SetPoints(points);
-  world->SetPolys(surface->GetPolys());
   world->GetPointData()->SetNormals(normals);
+  // The triangles of `field`'s surface only (with working modes, there are the reach's too).
+  vtkDataArray* fields = surface->GetCellData()->GetArray("field");
+  if (!fields) {
+    world->SetPolys(surface->GetPolys());
+    return world;
+  }
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIdList> ids;
+  const vtkIdType firstPoly = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
+  vtkCellArray* all = surface->GetPolys();
+  vtkIdType cell = firstPoly;
+  for (all->InitTraversal(); all->GetNextCell(ids); ++cell)
+    if (static_cast<int>(fields->GetTuple1(cell)) == static_cast<int>(field))
+      polys->InsertNextCell(ids);
+  world->SetPolys(polys);
   return world;
+}
+
+/// How many triangles of `field`'s surface the figure has.
+vtkIdType trianglesOf(vtkPolyData* surface, Field field) {
+  vtkDataArray* fields = surface->GetCellData()->GetArray("field");
+  if (!fields) return surface->GetNumberOfPolys();
+  vtkIdType count = 0;
+  const vtkIdType firstPoly = surface->GetNumberOfVerts() + surface->GetNumberOfLines();
+  for (vtkIdType cell = firstPoly; cell < surface->GetNumberOfCells(); ++cell)
+    count += static_cast<int>(fields->GetTuple1(cell)) == static_cast<int>(field);
+  return count;
+}
+
+/// The zeros without a sign change of `field` that the figure found, or nullptr.
+const VolumeTouches* touchesOf(const Figure& fig, Field field) {
+  for (const VolumeTouches& t : fig.volumeTouches)
+    if (t.field == field) return &t;
+  return nullptr;
+}
+
+/// Whether every vertex and point of `a` lies within a tenth of a cell of `b`'s and the other way
+/// round (the same curves found twice, as det D_ω's and the reach's are where type I and II
+/// coincide; a double zero's place, the reach's, is uncertain by more than a simple one's).
+bool sameTouches(const TouchCurves& a, const TouchCurves& b, const Volume& v) {
+  const Vec3 cell(v.spacing(0), v.spacing(1), v.spacing(2));
+  const auto near = [&](const Vec3& q, const TouchCurves& other) {
+    for (const Vec3& p : other.points)
+      if (((p - q).cwiseQuotient(cell)).norm() < 0.1) return true;
+    for (const std::vector<Vec3>& curve : other.curves)
+      for (std::size_t k = 0; k + 1 < curve.size(); ++k) {
+        const Vec3 x = (q - curve[k]).cwiseQuotient(cell),
+                   d = (curve[k + 1] - curve[k]).cwiseQuotient(cell);
+        const double t = std::clamp(x.dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+        if ((x - t * d).norm() < 0.1) return true;
+      }
+    return false;
+  };
+  const auto within = [&](const TouchCurves& from, const TouchCurves& to) {
+    for (const Vec3& p : from.points)
+      if (!near(p, to)) return false;
+    for (const std::vector<Vec3>& curve : from.curves)
+      for (const Vec3& p : curve)
+        if (!near(p, to)) return false;
+    return true;
+  };
+  return within(a, b) && within(b, a);
 }
 
 /// The cut, as the legend says it: "cut away: 0.6 r_{1} − 0.8 r_{2} + 0.5 r_{3} > 0"; "" for
@@ -233,13 +302,67 @@ std::vector<std::string> isosurfaceStatements(const Panel& panel, const Scene& s
                                               const Figure& fig) {
   (void)panel;
   const SampledVolume& s = fig.volume();
-  if (const auto z = zeroEverywhereStatement(Field::DetDOmega, s, *scene.mechanism)) return {*z};
+  const Mechanism& m = *scene.mechanism;
+  if (const auto z = zeroEverywhereStatement(Field::DetDOmega, s, m)) return {*z};
+  std::vector<std::string> said;
+  const VolumeTouches* typeII = touchesOf(fig, Field::DetDOmega);
+  const VolumeTouches* typeI = touchesOf(fig, Field::Reach);
+  const bool touchesII = typeII && (!typeII->found.curves.empty() || !typeII->found.points.empty());
   // Said only when nothing is drawn: across the ball's sphere a sliver of surface can come from
   // a grid edge to a sample outside the domain.
-  if (fig.curves && fig.curves->GetNumberOfPolys() == 0)
-    if (const auto none = noCrossingStatement(Field::DetDOmega, 0, s, *scene.mechanism))
-      return {*none};
-  return {};
+  if (fig.curves && trianglesOf(fig.curves, Field::DetDOmega) == 0 && !touchesII)
+    if (const auto none = noCrossingStatement(Field::DetDOmega, 0, s, m)) said.push_back(*none);
+  // What no surface shows: zeros without a sign change, as curves (tubes) and points (balls).
+  const std::string label = fieldLabel(Field::DetDOmega, m);
+  const auto count = [](std::size_t n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  const bool coincide = touchesII && typeI && sameTouches(typeII->found, typeI->found, s.volume);
+  if (coincide)
+    said.push_back(label +
+                   " and det C touch zero along the same curves: type I and type II "
+                   "singularities coincide there");
+  if (touchesII) {
+    const TouchCurves& t = typeII->found;
+    std::string where;
+    if (!t.curves.empty())
+      where = "along " + count(t.curves.size(), "curve", "curves") + " (tubes)";
+    if (!t.points.empty())
+      where += (where.empty() ? "at " : " and at ") + count(t.points.size(), "point", "points") +
+               " (balls)";
+    said.push_back(label + " touches zero without changing sign " + where +
+                   ": singular there, though no surface of a sign change shows it");
+  }
+  if (typeI && !coincide && (!typeI->found.curves.empty() || !typeI->found.points.empty()))
+    said.push_back("det C touches zero without changing sign along " +
+                   count(typeI->found.curves.size() + typeI->found.points.size(), "curve or point",
+                         "curves and points") +
+                   " (thin vermillion tubes): " + std::string(m.typeIMeaning()));
+  for (const VolumeTouches* t : {typeII, typeI})
+    if (t && t->report.surfaceSeeds > 0)
+      said.push_back((t == typeII ? label : std::string("det C")) +
+                     " also touches zero without changing sign on surfaces of these coordinates, "
+                     "which are not drawn");
+  // A working mode's reach.
+  if (hasField(m, Field::Reach)) {
+    std::size_t out = 0, all = 0;
+    const std::vector<double>& detC = s[Field::DetC];
+    s.volume.forEachSampleInDomain([&](std::size_t index, const Vec3&) {
+      ++all;
+      out += std::isnan(detC[index]);
+    });
+    if (out > 0) {
+      char share[160];
+      std::snprintf(
+          share, sizeof share,
+          "%.1f %% of the volume is out of reach of working mode %s, bounded by "
+          "det C = 0 (type I)",
+          100.0 * static_cast<double>(out) / static_cast<double>(std::max<std::size_t>(all, 1)),
+          m.workingMode().c_str());
+      said.emplace_back(share);
+    }
+  }
+  return said;
 }
 
 void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
@@ -287,12 +410,36 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
     notes.push_back("green ball " + markName(n) + ": " +
                     poseText(overlays.marks[n], scene.coordinates()));
   // A side is named only when the surface is drawn: a design singular everywhere draws none.
-  const bool surfaceDrawn = fig.curves->GetNumberOfPoints() > 0;
+  const bool surfaceDrawn = trianglesOf(fig.curves, Field::DetDOmega) > 0;
+  const std::array<std::array<double, 3>, 2> colours = sideColours(scene.colourMap);
+  // The legend's swatches: the two sides, then what a working mode and zeros without a sign
+  // change add.
+  struct Entry {
+    std::array<double, 3> colour;
+    std::string text;
+  };
+  std::vector<Entry> swatches;
+  if (surfaceDrawn)
+    for (int k = 0; k < 2; ++k) swatches.push_back({colours[k], entries[k]});
+  const bool typeISurface = !lengths && trianglesOf(fig.curves, Field::Reach) > 0;
+  if (typeISurface)
+    swatches.push_back({typeIColour(), "det C = 0 (type I): the boundary of reach"});
+  const VolumeTouches* touchesII = lengths ? nullptr : touchesOf(fig, Field::DetDOmega);
+  const VolumeTouches* touchesI = lengths ? nullptr : touchesOf(fig, Field::Reach);
+  const bool coincide =
+      touchesII && touchesI && sameTouches(touchesII->found, touchesI->found, fig.volume().volume);
+  const auto found = [](const VolumeTouches* t) {
+    return t && (!t->found.curves.empty() || !t->found.points.empty());
+  };
+  if (found(touchesII))
+    swatches.push_back({{kBlue[0], kBlue[1], kBlue[2]},
+                        name + " = 0 without a sign change" + (coincide ? ", det C = 0 too" : "")});
+  if (found(touchesI) && !coincide)
+    swatches.push_back({{kTypeIColour[0], kTypeIColour[1], kTypeIColour[2]},
+                        "det C = 0 without a sign change (type I)"});
   const double swatch = 0.8 * measureText("0", heading)[1];
   double entryWidth = measureText(legendTitle, heading)[0] - swatch - gap;
-  if (surfaceDrawn)
-    for (const std::string& e : entries)
-      entryWidth = std::max(entryWidth, measureText(e, label)[0]);
+  for (const Entry& e : swatches) entryWidth = std::max(entryWidth, measureText(e.text, label)[0]);
   for (const std::string& note : notes)
     entryWidth = std::max(entryWidth, measureText(note, label)[0] - swatch - gap);
   const double column = swatch + gap + entryWidth + 5 * gap;
@@ -301,19 +448,18 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
   vtkRenderer* r = canvas.addSceneRenderer(0, 0, W, H);
   // The legend's height (as drawn below), and the statements' over the plot.
   const double legendHeight = 4 * gap + measureText(legendTitle, heading)[1] + 2 * gap +
-                              (surfaceDrawn ? 2 * 1.6 * swatch : 0.0) +
+                              static_cast<double>(swatches.size()) * 1.6 * swatch +
                               static_cast<double>(notes.size()) * 1.4 * swatch;
   std::string statement;
   for (const std::string& line : said)
-    statement += (statement.empty() ? "" : "\n") + wrapText(line, label, W - 2 * column - 8 * gap);
+    statement += (statement.empty() ? "" : "\n") + wrapText(line, label, W - column - 6 * gap);
   const double statementRoom = statement.empty() ? 0.0 : 4 * gap + measureText(statement, label)[1];
   // The box and its labels beside the legend, or under it, whichever shows them the larger.
   frameCamera(r, box, view, style,
               {{gap, gap, W - column, H - std::max(gap, statementRoom)},
                {gap, gap, W - gap, H - std::max(legendHeight, statementRoom)}});
   const double worldPerPixel = worldPerPixelAtFocus(r);
-  const std::array<std::array<double, 3>, 2> colours = sideColours(scene.colourMap);
-  if (fig.curves->GetNumberOfPoints() > 0) {
+  if (surfaceDrawn) {
     vtkNew<DrainingPolyDataMapper> mapper;
     mapper->SetInputData(worldSurface(fig.curves, box, lengths));
     mapper->ScalarVisibilityOff();
@@ -343,6 +489,66 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
     surface->SetBackfaceProperty(back);
     r->AddActor(surface);
   }
+  // The boundary of a working mode's reach (type I), both sides in its colour.
+  if (typeISurface) {
+    vtkNew<DrainingPolyDataMapper> mapper;
+    mapper->SetInputData(worldSurface(fig.curves, box, false, Field::Reach));
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> boundary;
+    boundary->SetMapper(mapper);
+    vtkProperty* p = boundary->GetProperty();
+    p->SetAmbient(0.3);
+    p->SetDiffuse(0.7);
+    p->SetSpecular(0.1);
+    p->SetSpecularPower(20);
+    const std::array<double, 3> c = typeIColour();
+    p->SetColor(c[0], c[1], c[2]);
+    r->AddActor(boundary);
+  }
+  // Zeros without a sign change: tubes along their curves, balls at their points; det C's
+  // thinner, where they are not det D_ω's too.
+  const auto tubes = [&](const TouchCurves& t, const double colour[3], double radiusPixels) {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> lines;
+    for (const std::vector<Vec3>& curve : t.curves) {
+      lines->InsertNextCell(static_cast<vtkIdType>(curve.size()));
+      for (const Vec3& q : curve)
+        lines->InsertCellPoint(points->InsertNextPoint(box.world(q).data()));
+    }
+    const double radius = radiusPixels * worldPerPixel * style.scale;
+    if (lines->GetNumberOfCells() > 0) {
+      vtkNew<vtkPolyData> data;
+      data->SetPoints(points);
+      data->SetLines(lines);
+      vtkNew<vtkTubeFilter> tube;
+      tube->SetInputData(data);
+      tube->SetRadius(radius);
+      tube->SetNumberOfSides(12);
+      tube->CappingOn();
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(tube->GetOutputPort());
+      mapper->ScalarVisibilityOff();
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+      r->AddActor(actor);
+    }
+    for (const Vec3& q : t.points) {
+      vtkNew<vtkSphereSource> ball;
+      ball->SetCenter(box.world(q).data());
+      ball->SetRadius(2 * radius);
+      ball->SetThetaResolution(16);
+      ball->SetPhiResolution(12);
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(ball->GetOutputPort());
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+      r->AddActor(actor);
+    }
+  };
+  if (found(touchesII)) tubes(touchesII->found, kBlue, 2.5);
+  if (found(touchesI) && !coincide) tubes(touchesI->found, kTypeIColour, 1.5);
   // The rotation vector's ball: its three great circles in the coordinate planes, in grey.
   if (const double radius = fig.volume().volume.ballRadiusDeg; radius > 0 && !lengths) {
     Lines circles;
@@ -413,11 +619,11 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
   double y = H - 4 * gap;
   addText(r, legendTitle, heading, Anchor::inViewport(x0 / W, y / H), VTK_TEXT_LEFT, VTK_TEXT_TOP);
   y -= measureText(legendTitle, heading)[1] + 2 * gap;
-  for (int k = 0; k < (surfaceDrawn ? 2 : 0); ++k) {
+  for (const Entry& e : swatches) {
     const double mid = y - 0.5 * swatch;
-    addSwatch(r, colours[k].data(), {x0, mid - 0.5 * swatch, x0 + swatch, mid + 0.5 * swatch});
-    addText(r, entries[k], label, Anchor::inViewport((x0 + swatch + gap) / W, mid / H),
-            VTK_TEXT_LEFT, VTK_TEXT_CENTERED);
+    addSwatch(r, e.colour.data(), {x0, mid - 0.5 * swatch, x0 + swatch, mid + 0.5 * swatch});
+    addText(r, e.text, label, Anchor::inViewport((x0 + swatch + gap) / W, mid / H), VTK_TEXT_LEFT,
+            VTK_TEXT_CENTERED);
     y -= 1.6 * swatch;
   }
   for (const std::string& note : notes) {
@@ -426,9 +632,9 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
     y -= 1.4 * swatch;
   }
   // What the panel must say in words, on top of the plot.
-  if (!statement.empty())
-    addText(r, statement, TextStyle{style.labelFont(), false, kBlack}, Anchor::inViewport(0.5, 1),
-            VTK_TEXT_CENTERED, VTK_TEXT_TOP, 0, -3 * gap);
+  if (!statement.empty())  // left of the legend's column, over the plot
+    addText(r, statement, TextStyle{style.labelFont(), false, kBlack},
+            Anchor::inViewport(3 * gap / W, 1), VTK_TEXT_LEFT, VTK_TEXT_TOP, 0, -3 * gap);
 }
 
 class IsosurfacePanel final : public PanelKind {

@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "fields/parallel.hpp"
 #include "fields/refine.hpp"
 #include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/inverse_position.hpp"
@@ -39,6 +40,7 @@ struct Mesh {
   vtkSmartPointer<vtkTypeInt64Array> triangles;
   std::vector<unsigned char> faces;
   std::vector<char> onSphere;
+  std::vector<char> onReach;  // on the boundary of a working mode's reach, where it was cut
 
   std::size_t triangleCount() const {
     return static_cast<std::size_t>(triangles->GetNumberOfValues() / 3);
@@ -48,17 +50,65 @@ struct Mesh {
   }
 };
 
-/// Marching cubes on det D_ω's samples, read in place (no copy of the volume), over the grid's
+/// Marching cubes on `field`'s samples, read in place (no copy of the volume), over the grid's
 /// indices: its single-precision points are then exact on the box's faces (whole numbers), and
-/// are carried into degrees in double precision.
-Mesh gridSurface(const SampledVolume& sampled, double level) {
+/// are carried into degrees in double precision. Samples where the field is not a number (out
+/// of a working mode's reach) are given, in a copy, the field's value where the reach ends on
+/// the way to a neighbour that is within it (`atBoundary(inside, outside)`, coordinates), so
+/// that the surface runs on a little past the reach as the field does up to it, with no sign
+/// change of its own there, and cutToReach ends it exactly; those with no such neighbour, a
+/// value beyond every other (no surface among them).
+template <typename AtBoundary>
+Mesh gridSurface(const SampledVolume& sampled, Field field, double level,
+                 const AtBoundary& atBoundary) {
   const Volume& v = sampled.volume;
-  const std::vector<double>& values = sampled[Field::DetDOmega];
-  if (values.size() != v.size()) throw std::invalid_argument("levelSurface: det D_ω not sampled");
+  const std::vector<double>& sampledValues = sampled[field];
+  if (sampledValues.size() != v.size())
+    throw std::invalid_argument("levelSurface: " + std::string(fieldName(field)) + " not sampled");
+  const std::vector<double>* valuesRead = &sampledValues;
+  std::vector<double> filled;
+  if (std::any_of(sampledValues.begin(), sampledValues.end(),
+                  [](double x) { return std::isnan(x); })) {
+    filled = sampledValues;
+    double largest = 0;
+    for (double x : sampledValues)
+      if (std::isfinite(x)) largest = std::max(largest, std::abs(x - level));
+    const int n0 = v.count(0), n1 = v.count(1), n2 = v.count(2);
+    const auto index = [&](int i, int j, int k) {
+      return i + static_cast<std::size_t>(n0) * (j + static_cast<std::size_t>(n1) * k);
+    };
+    const auto at = [&](int i, int j, int k) {
+      return Vec3(v.coordinate(0, i), v.coordinate(1, j), v.coordinate(2, k));
+    };
+    inParallel(n2, [&](int begin, int end) {
+      for (int k = begin; k < end; ++k)
+        for (int j = 0; j < n1; ++j)
+          for (int i = 0; i < n0; ++i) {
+            if (!std::isnan(sampledValues[index(i, j, k)])) continue;
+            // The nearest neighbour within reach: along an axis first, then across.
+            double value = level + 2 * largest + 1;
+            bool found = false;
+            for (int reachShell = 1; reachShell <= 3 && !found; ++reachShell)
+              for (int dk = -1; dk <= 1 && !found; ++dk)
+                for (int dj = -1; dj <= 1 && !found; ++dj)
+                  for (int di = -1; di <= 1 && !found; ++di) {
+                    if (std::abs(di) + std::abs(dj) + std::abs(dk) != reachShell) continue;
+                    const int a = i + di, b = j + dj, c = k + dk;
+                    if (a < 0 || a >= n0 || b < 0 || b >= n1 || c < 0 || c >= n2) continue;
+                    if (!std::isfinite(sampledValues[index(a, b, c)])) continue;
+                    const double x = atBoundary(at(a, b, c), at(i, j, k));
+                    if (std::isfinite(x)) value = x, found = true;
+                  }
+            filled[index(i, j, k)] = value;
+          }
+    });
+    valuesRead = &filled;
+  }
+  const std::vector<double>& values = *valuesRead;
   vtkNew<vtkImageData> image;
   image->SetDimensions(v.count(0), v.count(1), v.count(2));
   vtkNew<vtkDoubleArray> scalars;
-  scalars->SetName("det_D_omega");
+  scalars->SetName(fieldName(field).data());
   scalars->SetArray(const_cast<double*>(values.data()), static_cast<vtkIdType>(values.size()),
                     1);  // 1: the array does not own (or free) the samples
   image->GetPointData()->SetScalars(scalars);
@@ -82,6 +132,7 @@ Mesh gridSurface(const SampledVolume& sampled, double level) {
   mesh.points.resize(n);
   mesh.faces.assign(n, 0);
   mesh.onSphere.assign(n, 0);
+  mesh.onReach.assign(n, 0);
   vtkFloatArray* floats = vtkFloatArray::SafeDownCast(points);
   for (std::size_t k = 0; k < n; ++k) {
     double index[3];
@@ -108,25 +159,20 @@ Mesh gridSurface(const SampledVolume& sampled, double level) {
   return mesh;
 }
 
-/// Cuts the mesh to the ball |q| ≤ radius: triangles outside it go, triangles across its sphere
-/// are cut where their edges cross it (exactly on the sphere, one shared point per edge), and
-/// points no triangle uses are dropped.
-void cutToBall(Mesh& mesh, double radius) {
-  const double r2 = radius * radius;
-  std::vector<char> inside(mesh.points.size());
-  for (std::size_t k = 0; k < mesh.points.size(); ++k)
-    inside[k] = mesh.points[k].squaredNorm() <= r2;
+/// Cuts the mesh to where `inside` holds of its points: triangles wholly outside go, triangles
+/// across the boundary are cut where their edges cross it, crossing(in, out) (one shared point
+/// per edge, marked by `mark`), and points no triangle uses are dropped.
+template <typename Crossing>
+void cutMesh(Mesh& mesh, const std::vector<char>& inside, const Crossing& crossing,
+             std::vector<char> Mesh::*mark) {
   std::map<std::pair<vtkTypeInt64, vtkTypeInt64>, vtkTypeInt64> cuts;
-  // The point where edge (in, out) crosses the sphere: |a + t (b − a)| = radius, t in (0, 1].
   const auto cut = [&](vtkTypeInt64 in, vtkTypeInt64 out) {
     const auto key = std::minmax(in, out);
     if (const auto it = cuts.find(key); it != cuts.end()) return it->second;
-    const Vec3 a = mesh.points[in], d = mesh.points[out] - a;
-    const double A = d.squaredNorm(), B = a.dot(d), C = a.squaredNorm() - r2;  // C ≤ 0
-    const double t = (-B + std::sqrt(std::max(0.0, B * B - A * C))) / A;
-    mesh.points.push_back(a + std::clamp(t, 0.0, 1.0) * d);
+    mesh.points.push_back(crossing(mesh.points[in], mesh.points[out]));
     mesh.faces.push_back(mesh.faces[in] & mesh.faces[out]);  // an edge in a face stays in it
-    mesh.onSphere.push_back(1);
+    mesh.onSphere.push_back(mark == &Mesh::onSphere || (mesh.onSphere[in] && mesh.onSphere[out]));
+    mesh.onReach.push_back(mark == &Mesh::onReach);
     const vtkTypeInt64 id = static_cast<vtkTypeInt64>(mesh.points.size()) - 1;
     cuts.emplace(key, id);
     return id;
@@ -165,14 +211,59 @@ void cutToBall(Mesh& mesh, double radius) {
       compact.points.push_back(mesh.points[k]);
       compact.faces.push_back(mesh.faces[k]);
       compact.onSphere.push_back(mesh.onSphere[k]);
+      compact.onReach.push_back(mesh.onReach[k]);
     }
   mesh.points = std::move(compact.points);
   mesh.faces = std::move(compact.faces);
   mesh.onSphere = std::move(compact.onSphere);
+  mesh.onReach = std::move(compact.onReach);
   mesh.triangles = vtkSmartPointer<vtkTypeInt64Array>::New();
   mesh.triangles->SetNumberOfValues(3 * static_cast<vtkIdType>(kept.size()));
   for (std::size_t k = 0; k < kept.size(); ++k)
     for (int v = 0; v < 3; ++v) mesh.triangle(k)[v] = renumbered[kept[k][v]];
+}
+
+/// Cuts the mesh to the ball |q| ≤ radius, exactly on its sphere where an edge crosses it.
+void cutToBall(Mesh& mesh, double radius) {
+  const double r2 = radius * radius;
+  std::vector<char> inside(mesh.points.size());
+  for (std::size_t k = 0; k < mesh.points.size(); ++k)
+    inside[k] = mesh.points[k].squaredNorm() <= r2;
+  // Where edge (a in, b out) crosses the sphere: |a + t (b − a)| = radius, t in (0, 1].
+  const auto crossing = [&](const Vec3& a, const Vec3& b) {
+    const Vec3 d = b - a;
+    const double A = d.squaredNorm(), B = a.dot(d), C = a.squaredNorm() - r2;  // C ≤ 0
+    const double t = (-B + std::sqrt(std::max(0.0, B * B - A * C))) / A;
+    return Vec3(a + std::clamp(t, 0.0, 1.0) * d);
+  };
+  cutMesh(mesh, inside, crossing, &Mesh::onSphere);
+}
+
+/// Cuts the mesh to a working mode's reach (where det C is a number: every leg closes), where an
+/// edge crosses its boundary at the point bisection on the edge finds (a billionth of the edge
+/// inside it).
+void cutToReach(Mesh& mesh, const Volume& v, const Mechanism& m, const Parametrisation& c) {
+  const auto reachable = [&](const Vec3& q) {
+    const std::array<double, kMaxDof> all = v.coordinates(q);
+    return !std::isnan(
+        evaluateField(Field::DetC, m, c, std::span<const double>(all.data(), v.coordinateCount)));
+  };
+  std::vector<char> inside(mesh.points.size());
+  inParallel(static_cast<int>(mesh.points.size()), [&](int begin, int end) {
+    for (int k = begin; k < end; ++k) inside[k] = reachable(mesh.points[k]);
+  });
+  if (std::all_of(inside.begin(), inside.end(), [](char in) { return in; })) return;
+  const auto crossing = [&](const Vec3& a, const Vec3& b) {
+    Vec3 in = a, out = b;
+    for (int k = 0; k < 42; ++k) {
+      const Vec3 middle = 0.5 * (in + out);
+      (reachable(middle) ? in : out) = middle;
+    }
+    // A billionth of the edge inside, so that no rounding of its coordinates (the refinement's
+    // cells, the files' digits) takes it out of reach.
+    return Vec3(in + 1e-9 * (a - b));
+  };
+  cutMesh(mesh, inside, crossing, &Mesh::onReach);
 }
 
 vtkSmartPointer<vtkDoubleArray> pointArray(const char* name, int components, vtkIdType count) {
@@ -187,22 +278,42 @@ vtkSmartPointer<vtkDoubleArray> pointArray(const char* name, int components, vtk
 
 vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Mechanism& m,
                                           const Parametrisation& c, double level,
-                                          LevelSurfaceReport* report) {
+                                          LevelSurfaceReport* report, Field field) {
   const Manipulator* paper = paperDesignOf(m);
   const int legs = m.dof();
   const Volume& v = sampled.volume;
-  Mesh mesh = gridSurface(sampled, level);
+  // The reach's boundary is where it is −kReachRounding: a reach that only touches 0 has none.
+  const double drawnLevel = field == Field::Reach ? level - kReachRounding : level;
+  const auto valueAt = [&](Field f, const Vec3& q) {
+    const std::array<double, kMaxDof> all = v.coordinates(q);
+    return evaluateField(f, m, c, std::span<const double>(all.data(), v.coordinateCount));
+  };
+  // Where the reach ends between a sample within it and one beyond: bisection on det C (not a
+  // number beyond), then the field there.
+  const auto atBoundary = [&](const Vec3& inside, const Vec3& outside) {
+    Vec3 in = inside, out = outside;
+    for (int k = 0; k < 30; ++k) {
+      const Vec3 middle = 0.5 * (in + out);
+      (std::isnan(valueAt(Field::DetC, middle)) ? out : in) = middle;
+    }
+    return valueAt(field, in);
+  };
+  Mesh mesh = gridSurface(sampled, field, drawnLevel, atBoundary);
   if (v.ballRadiusDeg > 0) cutToBall(mesh, v.ballRadiusDeg);
+  // A working mode's surfaces of det D_ω end where its reach does.
+  const bool modes = hasField(m, Field::Reach);
+  if (modes && field != Field::Reach) cutToReach(mesh, v, m, c);
 
-  // The tolerance, relative to the largest |det D_ω| in the domain.
-  const std::vector<double>& values = sampled[Field::DetDOmega];
+  // The tolerance, relative to the largest |value| in the domain.
+  const std::vector<double>& values = sampled[field];
   double maxAbs = 0;
+  const auto widen = [&](double x) {
+    if (std::isfinite(x)) maxAbs = std::max(maxAbs, std::abs(x));
+  };
   if (v.ballRadiusDeg > 0)
-    v.forEachSampleInDomain([&](std::size_t index, const Vec3&) {
-      maxAbs = std::max(maxAbs, std::abs(values[index]));
-    });
+    v.forEachSampleInDomain([&](std::size_t index, const Vec3&) { widen(values[index]); });
   else
-    for (double x : values) maxAbs = std::max(maxAbs, std::abs(x));
+    for (double x : values) widen(x);
   // The paper's family to 1e-10 of the largest |det D_ω|, as its figures were drawn; the
   // others to 1e-12, which their algebraic checks need (tests/render/test_families.cpp).
   const double tolerance = (paper ? 1e-10 : 1e-12) * maxAbs;
@@ -217,6 +328,9 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Me
   auto value = pointArray("det_D_omega", 1, count), gradient = pointArray("gradient", 3, count),
        quaternion = pointArray("quaternion", 4, count),
        lengths = pointArray("lengths", legs, count);
+  // With working modes, both fields at every vertex, whichever surface it is of.
+  auto reachValues = modes ? pointArray("reach", 1, count) : nullptr;
+  std::vector<char> stopped(static_cast<std::size_t>(count), 0);
   double* const xyz = vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0);
   inParallel(static_cast<int>(count), [&](int begin, int end) {
     for (int k = begin; k < end; ++k) {
@@ -224,17 +338,44 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Me
       SurfaceConstraint constraint;
       if (mesh.onSphere[k]) constraint.sphereRadiusDeg = v.ballRadiusDeg;
       for (int a = 0; a < 3; ++a) constraint.held[a] = mesh.faces[k] >> a & 1;
-      RefinedVertex refined = refineOntoSurface(m, c, v, level, q, constraint, tolerance, maxStep);
-      // A vertex near the boundary that Newton carried out of the domain: back onto the
-      // boundary it crossed, and refined on it.
-      bool outside = false;
-      for (int a = 0; a < 3; ++a)
-        if (q[a] < v.ranges[a][0] || q[a] > v.ranges[a][1]) {
-          q[a] = std::clamp(q[a], v.ranges[a][0], v.ranges[a][1]);
-          constraint.held[a] = outside = true;
+      const auto valueOf = [&](Field f, const Vec3& at) {
+        const std::array<double, kMaxDof> all = v.coordinates(at);
+        return evaluateField(f, m, c, std::span<const double>(all.data(), v.coordinateCount));
+      };
+      RefinedVertex refined;
+      if (mesh.onReach[k]) {
+        // Where the surface meets the boundary of reach: there exactly, as the cut found it
+        // (its value and gradient there, no step).
+        refined =
+            refineOntoSurface(m, c, v, drawnLevel, q, constraint, tolerance, maxStep, 0, field);
+        stopped[k] = 1;
+      } else {
+        const Vec3 unrefined = q;
+        refined =
+            refineOntoSurface(m, c, v, drawnLevel, q, constraint, tolerance, maxStep, 20, field);
+        // A vertex near the boundary that Newton carried out of the domain: back onto the
+        // boundary it crossed, and refined on it.
+        bool outside = false;
+        for (int a = 0; a < 3; ++a)
+          if (q[a] < v.ranges[a][0] || q[a] > v.ranges[a][1]) {
+            q[a] = std::clamp(q[a], v.ranges[a][0], v.ranges[a][1]);
+            constraint.held[a] = outside = true;
+          }
+        if (!v.contains(q)) constraint.sphereRadiusDeg = v.ballRadiusDeg, outside = true;
+        if (outside)
+          refined =
+              refineOntoSurface(m, c, v, drawnLevel, q, constraint, tolerance, maxStep, 20, field);
+        if (!std::isfinite(refined.residual)) {  // carried out of reach: where it was
+          q = unrefined;
+          refined.residual = valueOf(field, q) - drawnLevel;
+          stopped[k] = 2;
         }
-      if (!v.contains(q)) constraint.sphereRadiusDeg = v.ballRadiusDeg, outside = true;
-      if (outside) refined = refineOntoSurface(m, c, v, level, q, constraint, tolerance, maxStep);
+      }
+      if (reachValues) {
+        const double other = valueOf(field == Field::Reach ? Field::DetDOmega : Field::Reach, q);
+        reachValues->GetPointer(0)[k] =
+            (field == Field::Reach ? refined.residual + drawnLevel : other) + 0.0;
+      }
 
       const Mat3& rotation = refined.rotation;
       const Eigen::Quaterniond r = unitQuaternion(rotation);
@@ -251,7 +392,8 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Me
         for (double x : from) *to++ = x + 0.0;
       };
       put(xyz + 3 * k, {q[0], q[1], q[2]});
-      value->GetPointer(0)[k] = refined.residual + level;
+      value->GetPointer(0)[k] =
+          field == Field::DetDOmega ? refined.residual + drawnLevel : valueOf(Field::DetDOmega, q);
       put(gradient->GetPointer(3 * k),
           {refined.gradient[0], refined.gradient[1], refined.gradient[2]});
       put(quaternion->GetPointer(4 * k), {r.w(), r.x(), r.y(), r.z()});
@@ -259,12 +401,38 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Me
     }
   });
   LevelSurfaceReport reached{tolerance, maxAbs, 0, 0};
+  vtkDoubleArray* own = field == Field::Reach ? reachValues.Get() : value.Get();
+  // With working modes, a vertex that did not reach the surface is near the boundary of reach,
+  // where det D_ω's square-root behaviour (C_ii = ±√Δ_i) bends the surface within a cell and
+  // the samples beyond were extended: not on the surface, so left out with its triangles.
+  std::vector<char> off(static_cast<std::size_t>(count), 0);
   for (vtkIdType k = 0; k < count; ++k) {
-    const double residual = std::abs(value->GetValue(k) - level);
+    const double residual = std::abs(own->GetValue(k) - drawnLevel);
+    if (stopped[k] == 1) {
+      ++reached.onReachBoundary;
+      reached.worstOnBoundary = std::max(reached.worstOnBoundary, residual);
+      continue;
+    }
+    if (modes && !(residual <= tolerance)) {
+      off[k] = 1;
+      ++reached.leftOut;
+      continue;
+    }
     reached.worstResidual = std::max(reached.worstResidual, residual);
-    reached.unconverged += residual > tolerance;
+    reached.unconverged += !(residual <= tolerance);
   }
   if (report) *report = reached;
+  if (reached.leftOut > 0) {
+    std::vector<Triangle> kept;
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+      const vtkTypeInt64* ids = mesh.triangle(t);
+      if (!off[ids[0]] && !off[ids[1]] && !off[ids[2]]) kept.push_back({ids[0], ids[1], ids[2]});
+    }
+    mesh.triangles = vtkSmartPointer<vtkTypeInt64Array>::New();
+    mesh.triangles->SetNumberOfValues(3 * static_cast<vtkIdType>(kept.size()));
+    for (std::size_t t = 0; t < kept.size(); ++t)
+      for (int v = 0; v < 3; ++v) mesh.triangle(t)[v] = kept[t][v];
+  }
 
   vtkNew<vtkCellArray> triangles;
   triangles->SetData(3, mesh.triangles);
@@ -272,7 +440,7 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Me
   vtkNew<vtkIntArray> fieldIds;
   fieldIds->SetName("field");
   fieldIds->SetNumberOfValues(triangleCount);
-  fieldIds->FillValue(static_cast<int>(Field::DetDOmega));
+  fieldIds->FillValue(static_cast<int>(field));
   vtkNew<vtkDoubleArray> levels;
   levels->SetName("level");
   levels->SetNumberOfValues(triangleCount);
@@ -283,11 +451,73 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Me
   surface->SetPolys(triangles);
   for (vtkDoubleArray* a : {value.Get(), gradient.Get(), quaternion.Get(), lengths.Get()})
     surface->GetPointData()->AddArray(a);
+  if (reachValues) surface->GetPointData()->AddArray(reachValues);
   surface->GetCellData()->AddArray(fieldIds);
   surface->GetCellData()->AddArray(levels);
   // Each triangle's front towards det D_ω > level.
   turnTriangles(surface, gradient);
   return surface;
+}
+
+vtkSmartPointer<vtkPolyData> touchCurvesData(const TouchCurves& touches, Field field,
+                                             const Volume& v, const Mechanism& m,
+                                             const Parametrisation& c) {
+  std::vector<Vec3> all = touches.points;
+  for (const std::vector<Vec3>& curve : touches.curves)
+    all.insert(all.end(), curve.begin(), curve.end());
+  const vtkIdType count = static_cast<vtkIdType>(all.size());
+  const int legs = m.dof();
+  const bool modes = hasField(m, Field::Reach);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(count);
+  auto value = pointArray("det_D_omega", 1, count), gradient = pointArray("gradient", 3, count),
+       quaternion = pointArray("quaternion", 4, count),
+       lengths = pointArray("lengths", legs, count);
+  auto reachValues = modes ? pointArray("reach", 1, count) : nullptr;
+  for (vtkIdType k = 0; k < count; ++k) {
+    const Vec3& q = all[static_cast<std::size_t>(k)];
+    points->SetPoint(k, q.data());
+    const std::array<double, kMaxDof> coordinates = v.coordinates(q);
+    const std::span<const double> at(coordinates.data(), v.coordinateCount);
+    const SampleQuantities s = poseQuantities(m, c, at);
+    value->SetValue(k, s.detDOmega + 0.0);
+    gradient->SetTuple3(k, 0, 0, 0);
+    const Eigen::Quaterniond r = unitQuaternion(
+        m.poseOf(c, PoseVector::Map(coordinates.data(), v.coordinateCount)).pose.rotation);
+    quaternion->SetTuple4(k, r.w() + 0.0, r.x() + 0.0, r.y() + 0.0, r.z() + 0.0);
+    for (int i = 0; i < legs; ++i) lengths->SetComponent(k, i, s.lengths[i] + 0.0);
+    if (reachValues) reachValues->SetValue(k, s.reach + 0.0);
+  }
+  vtkNew<vtkCellArray> vertices, lines;
+  for (std::size_t k = 0; k < touches.points.size(); ++k) {
+    const vtkIdType id = static_cast<vtkIdType>(k);
+    vertices->InsertNextCell(1, &id);
+  }
+  vtkIdType next = static_cast<vtkIdType>(touches.points.size());
+  for (const std::vector<Vec3>& curve : touches.curves) {
+    lines->InsertNextCell(static_cast<vtkIdType>(curve.size()));
+    for (std::size_t k = 0; k < curve.size(); ++k) lines->InsertCellPoint(next++);
+  }
+  const vtkIdType cells = vertices->GetNumberOfCells() + lines->GetNumberOfCells();
+  vtkNew<vtkIntArray> fieldIds;
+  fieldIds->SetName("field");
+  fieldIds->SetNumberOfValues(cells);
+  fieldIds->FillValue(static_cast<int>(field));
+  vtkNew<vtkDoubleArray> levels;
+  levels->SetName("level");
+  levels->SetNumberOfValues(cells);
+  levels->FillValue(0);
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(points);
+  data->SetVerts(vertices);
+  data->SetLines(lines);
+  for (vtkDoubleArray* a : {value.Get(), gradient.Get(), quaternion.Get(), lengths.Get()})
+    data->GetPointData()->AddArray(a);
+  if (reachValues) data->GetPointData()->AddArray(reachValues);
+  data->GetCellData()->AddArray(fieldIds);
+  data->GetCellData()->AddArray(levels);
+  return data;
 }
 
 void turnTriangles(vtkPolyData* surface, vtkDataArray* towards) {

@@ -7,6 +7,7 @@
 #include <vtkSmartPointer.h>
 
 #include "fields/sampling.hpp"
+#include "fields/touch_curves.hpp"
 
 class vtkDataArray;
 class vtkPolyData;
@@ -20,6 +21,13 @@ struct LevelSurfaceReport {
   double maxAbs = 0;         ///< the largest |det D_ω| over the volume's samples (its unit)
   double worstResidual = 0;  ///< reached: the largest |det D_ω − level| (its unit)
   int unconverged = 0;       ///< vertices above the tolerance
+  /// Vertices where the surface meets the boundary of a working mode's reach: on it (a billionth
+  /// of a grid edge inside), not refined along it; the largest |value − level| there.
+  int onReachBoundary = 0;
+  double worstOnBoundary = 0;
+  /// Vertices near that boundary that did not reach the surface, left out with their triangles
+  /// (their points stay, in no cell).
+  int leftOut = 0;
 };
 
 /// The surface det D_ω = level over the volume, as triangles whose points are the coordinates
@@ -36,9 +44,23 @@ struct LevelSurfaceReport {
 /// kAllFields) and `level`, as for level curves.
 ///
 /// `sampled` must hold det D_ω.
+///
+/// A design with working modes: the surface ends where the working mode's reach does (cut there
+/// as the ball's sphere cuts it), and every vertex has the point array `reach` too. With `field`
+/// = Field::Reach, the boundary of that reach itself (where a leg is stretched out or folded:
+/// type I), its vertices refined onto reach = 0 and `det_D_omega` det D_ω's value there.
 vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Mechanism& m,
                                           const Parametrisation& c, double level,
-                                          LevelSurfaceReport* report = nullptr);
+                                          LevelSurfaceReport* report = nullptr,
+                                          Field field = Field::DetDOmega);
+
+/// Where `field` touches zero without a sign change in the volume (fields/touch_curves.hpp), with
+/// the point arrays of levelSurface's surfaces (`gradient` zero: at such a zero the field has
+/// none, or none that is not zero) and its cell arrays: a polyline per curve, a vertex per point
+/// alone, `level` 0, `field` the field searched.
+vtkSmartPointer<vtkPolyData> touchCurvesData(const TouchCurves& touches, Field field,
+                                             const Volume& volume, const Mechanism& m,
+                                             const Parametrisation& c);
 
 /// Turns each triangle of `surface` (its vertex order) so that its front, the counter-clockwise
 /// side, faces the sum of the 3-vectors `towards` at its vertices. The surface's points and

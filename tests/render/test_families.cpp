@@ -5,7 +5,10 @@
 /// 2000), and with a planar base a conic in each plane z = const. The vertices are loci's own
 /// (level curves and surfaces, refined onto the exact zero set); the fits are independent of it.
 #include <gtest/gtest.h>
+#include <vtkCellArray.h>
+#include <vtkIdList.h>
 #include <vtkImageData.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <Eigen/SVD>
@@ -16,9 +19,11 @@
 
 #include "../unit/family_designs.hpp"
 #include "fields/sampling.hpp"
+#include "io/manipulator_file.hpp"
 #include "kinematics/families/gough_stewart.hpp"
 #include "kinematics/families/planar_3rpr.hpp"
 #include "kinematics/families/spherical_3ups.hpp"
+#include "kinematics/parametrisation.hpp"
 #include "render/contours.hpp"
 #include "render/level_surface.hpp"
 
@@ -250,6 +255,77 @@ TEST(PaperLoci, AVolumeOfAnglesInAnotherOrderIsRefinedInThatOrder) {
         std::abs(evaluateField(Field::DetDOmega, *m, xyz, std::span<const double>(q.data(), 3))),
         1e-10 * report.maxAbs * (1 + 1e-9))
         << "vertex " << k;
+  }
+}
+
+}  // namespace
+}  // namespace loci
+
+namespace loci {
+namespace {
+
+// A spherical 3-RRR of no symmetry over ZYX angles in working mode +++ (29 % of the volume out
+// of its reach): every vertex of its type II surface is singular to 1e-9 of Hadamard's bound
+// (det D_ω / sin³ α2) or lies where the surface meets the boundary of reach (a millionth of a
+// degree from poses out of it); every vertex is within reach; and the surface reach = 0 (type I)
+// has every vertex on it to 1e-12 of max |reach|.
+TEST(WorkingModeVolume, TheGeneral3RrrsTypeIIAndTypeISurfaces) {
+  const auto design =
+      loadDesignFile(std::string(LOCI_TEST_DATA) + "/manipulators/spherical-3rrr-general.toml");
+  const auto m = design.mechanism->inWorkingMode("+++");
+  const Parametrisation& c = *findParametrisation("zyx");
+  Volume v;
+  v.axes = {0, 1, 2};
+  v.ranges = {{{-180, 180}, {-81, 81}, {-180, 180}}};
+  v.step = {6, 6, 6};
+  const std::vector<Field> fields{Field::DetDOmega, Field::DetC, Field::Reach};
+  const SampledVolume sampled = sampleVolume(*m, c, v, fields);
+  const auto at = [&](Field f, const double* q) {
+    const std::array<double, kMaxDof> all = v.coordinates(Vec3(q[0], q[1], q[2]));
+    return evaluateField(f, *m, c, std::span<const double>(all.data(), 3));
+  };
+  LevelSurfaceReport report;
+  const vtkSmartPointer<vtkPolyData> typeII = levelSurface(sampled, *m, c, 0, &report);
+  ASSERT_GT(typeII->GetNumberOfPoints(), 1000);
+  ASSERT_NE(typeII->GetPointData()->GetArray("reach"), nullptr);
+  // Every point of a triangle (points left out with theirs are in none).
+  std::vector<char> used(static_cast<std::size_t>(typeII->GetNumberOfPoints()), 0);
+  vtkNew<vtkIdList> ids;
+  for (typeII->GetPolys()->InitTraversal(); typeII->GetPolys()->GetNextCell(ids);)
+    for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) used[ids->GetId(n)] = 1;
+  int onBoundary = 0;
+  for (vtkIdType k = 0; k < typeII->GetNumberOfPoints(); ++k) {
+    if (!used[k]) continue;
+    double q[3];
+    typeII->GetPoint(k, q);
+    ASSERT_FALSE(std::isnan(at(Field::DetC, q)))
+        << "out of reach at " << q[0] << " " << q[1] << " " << q[2] << ": reach "
+        << at(Field::Reach, q) << ", det D_ω in the data "
+        << typeII->GetPointData()->GetArray("det_D_omega")->GetTuple1(k);
+    const double normalised = at(Field::DetDOmegaNormalised, q);
+    if (std::abs(normalised) <= 1e-9) continue;
+    // On the boundary: within a millionth of a degree of a pose out of reach.
+    bool beside = false;
+    for (int a = 0; a < 3; ++a)
+      for (const double d : {-1e-6, 1e-6}) {
+        double p[3] = {q[0], q[1], q[2]};
+        p[a] += d;
+        beside = beside || std::isnan(at(Field::DetC, p));
+      }
+    EXPECT_TRUE(beside) << "neither singular (" << normalised << ") nor on the boundary of reach";
+    ++onBoundary;
+  }
+  EXPECT_LE(onBoundary, report.onReachBoundary);  // (some are singular too, or left out)
+  EXPECT_GT(onBoundary, 0);
+  EXPECT_LE(report.leftOut, 0.001 * typeII->GetNumberOfPoints());  // a few, near the boundary
+  RecordProperty("left_out", report.leftOut);
+  const vtkSmartPointer<vtkPolyData> typeI = levelSurface(sampled, *m, c, 0, &report, Field::Reach);
+  ASSERT_GT(typeI->GetNumberOfPoints(), 1000);
+  EXPECT_EQ(report.unconverged, 0);
+  for (vtkIdType k = 0; k < typeI->GetNumberOfPoints(); ++k) {
+    double q[3];
+    typeI->GetPoint(k, q);
+    EXPECT_LE(std::abs(at(Field::Reach, q) + kReachRounding), 1e-12 * report.maxAbs);
   }
 }
 

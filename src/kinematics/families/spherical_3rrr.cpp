@@ -19,11 +19,7 @@ namespace loci {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-/// Δ_i's rounding (its terms are at most 4), and the refinement's of the boundary's curves (to
-/// 1e-12 of max |reach| ≤ 4): a pose on the workspace's boundary, as forward kinematics or a
-/// figure's type I curve finds one, may compute Δ_i a little below 0; down to −1e-10 it is the
-/// boundary (C_ii = 0).
-constexpr double kReachRounding = 1e-10;
+// Δ_i down to −kReachRounding (mechanism.hpp) is the boundary of reach (C_ii = 0).
 
 /// One leg's inverse kinematics at platform axis v = R v0_i (spherical_3rrr.hpp): C_ii and w_i;
 /// unreachable where Δ_i < 0. Where v is along u (|u × v| at rounding) and the leg reaches it,

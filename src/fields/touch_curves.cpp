@@ -164,11 +164,14 @@ class Tracer {
         onSurface = true;
         break;
       }
-      // On a face of the box to within the zeros' uncertainty: on it (a curve along a face).
+      // On a face of the box to within the zeros' uncertainty: on it (a curve along a face),
+      // where it is a zero there too.
+      Vec3 onFace = next;
       for (int a = 0; a < 3; ++a) {
-        if (std::abs(next[a]) <= stray) next[a] = 0;
-        if (std::abs(next[a] - cells_.top[a]) <= stray) next[a] = cells_.top[a];
+        if (std::abs(onFace[a]) <= stray) onFace[a] = 0;
+        if (std::abs(onFace[a] - cells_.top[a]) <= stray) onFace[a] = cells_.top[a];
       }
+      if (onFace != next && magnitude(onFace) <= tolerance_) next = onFace;
       direction = (next - last).normalized();
       points.push_back(next);
       last = next;

@@ -99,6 +99,7 @@ std::optional<std::string> noCrossingStatement(Field f, double level, const Samp
   bool any = false;
   s.volume.forEachSampleInDomain([&](std::size_t index, const Vec3&) {
     const double x = s[f][index];
+    if (std::isnan(x)) return;  // out of a working mode's reach
     lo = any ? std::min(lo, x) : x;
     hi = any ? std::max(hi, x) : x;
     any = true;
@@ -107,8 +108,9 @@ std::optional<std::string> noCrossingStatement(Field f, double level, const Samp
   const std::string label = fieldLabel(f, m);
   const ValuesText range = valuesText(m, f, {lo, hi}, 4);
   return label + (lo > level ? " > " : " < ") + formatNumber(level) + " at every sample " +
-         (s.volume.ballRadiusDeg > 0 ? "in the ball" : "of this volume") + " (" + range.values[0] +
-         " to " + range.values[1] + range.suffix + "): no " + label + " = " + formatNumber(level) +
+         (s.volume.ballRadiusDeg > 0 ? "in the ball" : "of this volume") +
+         (hasField(m, Field::Reach) ? " within reach" : "") + " (" + range.values[0] + " to " +
+         range.values[1] + range.suffix + "): no " + label + " = " + formatNumber(level) +
          " at this sampling";
 }
 

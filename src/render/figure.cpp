@@ -48,7 +48,8 @@ std::vector<Field> volumeFields(const Scene& scene) {
   std::vector<Field> fields{Field::DetDOmega};
   for (Field f : {Field::L1, Field::L2, Field::L3})
     if (hasField(*scene.mechanism, f)) fields.push_back(f);
-  // A working mode's reach: det C (not a number out of it) and its margin.
+  // A working mode's reach: det C (not a number out of it) and its margin. (The lengths only
+  // where the actuators are lengths.)
   if (hasField(*scene.mechanism, Field::Reach))
     fields.insert(fields.end(), {Field::DetC, Field::Reach});
   if (!scene.paperFamily()) {
@@ -234,11 +235,20 @@ Figure computeFigure(const Scene& scene) {
         const std::string name = fieldName(field) == std::string_view("reach")
                                      ? "reach"
                                      : fieldLabel(field, *scene.mechanism);
+        if (report.onReachBoundary > 0 && report.maxAbs > 0) {
+          char note[240];
+          std::snprintf(note, sizeof note,
+                        "%d vertices of %s = %g lie where it meets the boundary of reach, on "
+                        "that boundary; %d of them moved along it onto the surface",
+                        report.onReachBoundary, plainText(name).c_str(), level,
+                        report.settledOnBoundary);
+          fig.notes.push_back(note);
+        }
         if (report.leftOut > 0) {
           char note[240];
           std::snprintf(note, sizeof note,
-                        "%d vertices of %s = %g near the boundary of reach did not reach it: "
-                        "their triangles are left out",
+                        "%d vertices of %s = %g on or near the boundary of reach did not reach "
+                        "it: their triangles are left out",
                         report.leftOut, plainText(name).c_str(), level);
           fig.notes.push_back(note);
         }

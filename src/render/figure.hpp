@@ -51,9 +51,10 @@ struct Figure {
   /// Over a plane, every search for zeros without a sign change, found or not; their points are
   /// also the first cells of `curves` (vertices, `representation` kTouchRepresentation).
   std::vector<TouchZeros> touches;
-  /// Over a volume, the same for its surfaces' fields; their curves and points are the last
-  /// cells of `curves` (polylines and vertices, `representation` kTouchRepresentation, where
-  /// there are any).
+  /// Over a volume, the same for its surfaces' fields (only the searches that found something);
+  /// their points and curves are the first cells of `curves` (vertices, then polylines: a
+  /// vtkPolyData numbers its cells so, before the surfaces' triangles), `representation`
+  /// kTouchRepresentation where there are any.
   std::vector<VolumeTouches> volumeTouches;
   vtkSmartPointer<vtkImageData> image;  ///< the rendered picture (RGB)
   std::vector<std::string> notes;  ///< what the panels say in words, for stderr: "panels[1]: …"

@@ -261,12 +261,18 @@ bool sameTouches(const TouchCurves& a, const TouchCurves& b, const Volume& v) {
       }
     return false;
   };
+  // Every point alone, and some 200 vertices spread over the curves (each against every piece
+  // of the other's: no more, for curves of tens of thousands of vertices).
   const auto within = [&](const TouchCurves& from, const TouchCurves& to) {
     for (const Vec3& p : from.points)
       if (!near(p, to)) return false;
+    std::size_t vertices = 0;
+    for (const std::vector<Vec3>& curve : from.curves) vertices += curve.size();
+    const std::size_t stride = std::max<std::size_t>(1, vertices / 200);
+    std::size_t n = 0;
     for (const std::vector<Vec3>& curve : from.curves)
       for (const Vec3& p : curve)
-        if (!near(p, to)) return false;
+        if (n++ % stride == 0 && !near(p, to)) return false;
     return true;
   };
   return within(a, b) && within(b, a);
@@ -326,7 +332,8 @@ std::vector<std::string> isosurfaceStatements(const Panel& panel, const Scene& s
     const TouchCurves& t = typeII->found;
     std::string where;
     if (!t.curves.empty())
-      where = "along " + count(t.curves.size(), "curve", "curves") + " (tubes)";
+      where = "along curves (tubes; " + count(t.curves.size(), "piece", "pieces") +
+              " in these coordinates)";
     if (!t.points.empty())
       where += (where.empty() ? "at " : " and at ") + count(t.points.size(), "point", "points") +
                " (balls)";
@@ -337,7 +344,7 @@ std::vector<std::string> isosurfaceStatements(const Panel& panel, const Scene& s
     said.push_back("det C touches zero without changing sign along " +
                    count(typeI->found.curves.size() + typeI->found.points.size(), "curve or point",
                          "curves and points") +
-                   " (thin vermillion tubes): " + std::string(m.typeIMeaning()));
+                   " (thin vermillion tubes and balls): " + std::string(m.typeIMeaning()));
   for (const VolumeTouches* t : {typeII, typeI})
     if (t && t->report.surfaceSeeds > 0)
       said.push_back((t == typeII ? label : std::string("det C")) +
@@ -459,22 +466,23 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
               {{gap, gap, W - column, H - std::max(gap, statementRoom)},
                {gap, gap, W - gap, H - std::max(legendHeight, statementRoom)}});
   const double worldPerPixel = worldPerPixelAtFocus(r);
+  // The cut, for everything drawn in the box but the path and the marks: the part on the side
+  // the normal points to goes (an OpenGL clip plane keeps the side its normal points to;
+  // normals transform by the inverse scaling).
+  vtkSmartPointer<vtkPlane> cut;
+  if (const auto point = panel.options.find("cut_point"), normal = panel.options.find("cut_normal");
+      point != panel.options.end() && normal != panel.options.end()) {
+    const std::vector<double>& p = std::get<std::vector<double>>(point->second.value);
+    const std::vector<double>& n = std::get<std::vector<double>>(normal->second.value);
+    cut = vtkSmartPointer<vtkPlane>::New();
+    cut->SetOrigin(box.world(Vec3(p[0], p[1], p[2])).data());
+    cut->SetNormal(-n[0] / box.scale[0], -n[1] / box.scale[1], -n[2] / box.scale[2]);
+  }
   if (surfaceDrawn) {
     vtkNew<DrainingPolyDataMapper> mapper;
     mapper->SetInputData(worldSurface(fig.curves, box, lengths));
     mapper->ScalarVisibilityOff();
-    // The cut: the part on the side the normal points to goes (an OpenGL clip plane keeps the
-    // side its normal points to; normals transform by the inverse scaling).
-    const auto point = panel.options.find("cut_point");
-    const auto normal = panel.options.find("cut_normal");
-    if (point != panel.options.end() && normal != panel.options.end()) {
-      const std::vector<double>& p = std::get<std::vector<double>>(point->second.value);
-      const std::vector<double>& n = std::get<std::vector<double>>(normal->second.value);
-      vtkNew<vtkPlane> plane;
-      plane->SetOrigin(box.world(Vec3(p[0], p[1], p[2])).data());
-      plane->SetNormal(-n[0] / box.scale[0], -n[1] / box.scale[1], -n[2] / box.scale[2]);
-      mapper->AddClippingPlane(plane);
-    }
+    if (cut) mapper->AddClippingPlane(cut);
     vtkNew<vtkActor> surface;
     surface->SetMapper(mapper);
     vtkNew<vtkProperty> back;
@@ -494,6 +502,7 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
     vtkNew<DrainingPolyDataMapper> mapper;
     mapper->SetInputData(worldSurface(fig.curves, box, false, Field::Reach));
     mapper->ScalarVisibilityOff();
+    if (cut) mapper->AddClippingPlane(cut);
     vtkNew<vtkActor> boundary;
     boundary->SetMapper(mapper);
     vtkProperty* p = boundary->GetProperty();
@@ -528,6 +537,7 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
       vtkNew<vtkPolyDataMapper> mapper;
       mapper->SetInputConnection(tube->GetOutputPort());
       mapper->ScalarVisibilityOff();
+      if (cut) mapper->AddClippingPlane(cut);
       vtkNew<vtkActor> actor;
       actor->SetMapper(mapper);
       actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
@@ -541,6 +551,7 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
       ball->SetPhiResolution(12);
       vtkNew<vtkPolyDataMapper> mapper;
       mapper->SetInputConnection(ball->GetOutputPort());
+      if (cut) mapper->AddClippingPlane(cut);
       vtkNew<vtkActor> actor;
       actor->SetMapper(mapper);
       actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);

@@ -55,9 +55,10 @@ struct Mesh {
 /// are carried into degrees in double precision. Samples where the field is not a number (out
 /// of a working mode's reach) are given, in a copy, the field's value where the reach ends on
 /// the way to a neighbour that is within it (`atBoundary(inside, outside)`, coordinates), so
-/// that the surface runs on a little past the reach as the field does up to it, with no sign
-/// change of its own there, and cutToReach ends it exactly; those with no such neighbour, a
-/// value beyond every other (no surface among them).
+/// that along the edge to that neighbour the surface runs on a little past the reach as the
+/// field does up to it (along the sample's other edges it may cross where the field does not:
+/// those vertices do not reach the surface and are left out), and cutToReach ends it exactly;
+/// those with no such neighbour, a value beyond every other (no surface among them).
 template <typename AtBoundary>
 Mesh gridSurface(const SampledVolume& sampled, Field field, double level,
                  const AtBoundary& atBoundary) {
@@ -299,6 +300,70 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Me
     return valueAt(field, in);
   };
   Mesh mesh = gridSurface(sampled, field, drawnLevel, atBoundary);
+  // A point of the boundary of reach moved along it onto field = level: Newton in the boundary's
+  // tangent plane (the field's derivatives along it by differences of points put back on the
+  // boundary; across it det D_ω has a square root's infinite slope), each step at most a cell
+  // and halved while |field − level| does not fall, each point put back onto reach =
+  // −kReachRounding by Newton along reach's gradient (then a billionth of a cell inside).
+  // Left where it was unless it gets there, within a cell.
+  const Vec3 spacing(v.spacing(0), v.spacing(1), v.spacing(2));
+  const auto reachGradient = [&](const Vec3& q) {
+    Vec3 g;
+    for (int a = 0; a < 3; ++a) {
+      Vec3 up = q, down = q;
+      up[a] += 1e-6 * spacing[a];
+      down[a] -= 1e-6 * spacing[a];
+      g[a] = (valueAt(Field::Reach, up) - valueAt(Field::Reach, down)) / (2e-6 * spacing[a]);
+    }
+    return g;
+  };
+  const auto ontoBoundary = [&](Vec3 q) {
+    for (int k = 0; k < 8; ++k) {
+      const double r = valueAt(Field::Reach, q) + kReachRounding;
+      const Vec3 g = reachGradient(q);
+      if (!(g.squaredNorm() > 0)) break;
+      q -= r * g / g.squaredNorm();
+      if (std::abs(r) <= 1e-14) break;
+    }
+    const Vec3 g = reachGradient(q);
+    if (g.squaredNorm() > 0) q += 1e-9 * spacing.minCoeff() * g.normalized();  // inside
+    return q;
+  };
+  const auto ontoLevelAlongBoundary = [&](Vec3& q, double at, double tolerance) {
+    const Vec3 start = q;
+    Vec3 x = q;
+    double f = valueAt(field, x) - at;
+    for (int iteration = 0; iteration < 30 && std::isfinite(f) && std::abs(f) > tolerance;
+         ++iteration) {
+      const Vec3 n = reachGradient(x).normalized();
+      std::array<Vec3, 2> t;
+      t[0] = n.cross(std::abs(n[0]) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).normalized();
+      t[1] = n.cross(t[0]);
+      const double h = 1e-4 * spacing.minCoeff();
+      Vec3 g = Vec3::Zero();
+      for (const Vec3& d : t) {
+        const double up = valueAt(field, ontoBoundary(x + h * d)),
+                     down = valueAt(field, ontoBoundary(x - h * d));
+        if (!std::isfinite(up) || !std::isfinite(down)) return;
+        g += (up - down) / (2 * h) * d;
+      }
+      if (!(g.squaredNorm() > 0)) return;
+      Vec3 step = -f * g / g.squaredNorm();
+      if (step.norm() > spacing.minCoeff()) step *= spacing.minCoeff() / step.norm();
+      bool progress = false;
+      for (int halving = 0; halving < 10 && !progress; ++halving, step *= 0.5) {
+        const Vec3 next = ontoBoundary(x + step);
+        const double there = valueAt(field, next) - at;
+        if (std::abs(there) < std::abs(f)) x = next, f = there, progress = true;
+      }
+      if (!progress) return;
+    }
+    if (std::isfinite(f) && std::abs(f) <= tolerance &&
+        ((x - start).cwiseQuotient(spacing)).norm() <= 1.0 && v.contains(x) &&
+        (x.array() >= Eigen::Array3d(v.ranges[0][0], v.ranges[1][0], v.ranges[2][0])).all() &&
+        (x.array() <= Eigen::Array3d(v.ranges[0][1], v.ranges[1][1], v.ranges[2][1])).all())
+      q = x;
+  };
   if (v.ballRadiusDeg > 0) cutToBall(mesh, v.ballRadiusDeg);
   // A working mode's surfaces of det D_ω end where its reach does.
   const bool modes = hasField(m, Field::Reach);
@@ -344,8 +409,12 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Me
       };
       RefinedVertex refined;
       if (mesh.onReach[k]) {
-        // Where the surface meets the boundary of reach: there exactly, as the cut found it
-        // (its value and gradient there, no step).
+        // Where the surface meets the boundary of reach: moved along the boundary onto
+        // det D_ω = level (the cut found it on a chord of the unrefined triangles), then its
+        // value and gradient there.
+        if (!constraint.held[0] && !constraint.held[1] && !constraint.held[2] &&
+            constraint.sphereRadiusDeg == 0)
+          ontoLevelAlongBoundary(q, drawnLevel, tolerance);
         refined =
             refineOntoSurface(m, c, v, drawnLevel, q, constraint, tolerance, maxStep, 0, field);
         stopped[k] = 1;
@@ -402,18 +471,35 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Me
   });
   LevelSurfaceReport reached{tolerance, maxAbs, 0, 0};
   vtkDoubleArray* own = field == Field::Reach ? reachValues.Get() : value.Get();
-  // With working modes, a vertex that did not reach the surface is near the boundary of reach,
-  // where det D_ω's square-root behaviour (C_ii = ±√Δ_i) bends the surface within a cell and
-  // the samples beyond were extended: not on the surface, so left out with its triangles.
+  // With working modes, a vertex of det D_ω's surface that did not reach it on the boundary of
+  // reach or within a cell of it, where det D_ω's square-root behaviour (C_ii = ±√Δ_i) bends
+  // the surface and the samples beyond were extended, is not on the surface: left out with its
+  // triangles. Elsewhere it is kept, and said.
+  const auto nearBoundary = [&](vtkIdType k) {
+    const Vec3 q(xyz + 3 * k);
+    for (int a = 0; a < 3; ++a)
+      for (const double side : {-1.0, 1.0}) {
+        Vec3 beside = q;
+        beside[a] += side * v.spacing(a);
+        if (std::isnan(valueAt(Field::DetC, beside))) return true;
+      }
+    return false;
+  };
   std::vector<char> off(static_cast<std::size_t>(count), 0);
   for (vtkIdType k = 0; k < count; ++k) {
     const double residual = std::abs(own->GetValue(k) - drawnLevel);
-    if (stopped[k] == 1) {
+    if (stopped[k] == 1) {  // made by the cut: kept where it was moved onto the surface
       ++reached.onReachBoundary;
+      if (residual <= tolerance) {
+        ++reached.settledOnBoundary;
+      } else if (field == Field::DetDOmega) {
+        off[k] = 1;
+        ++reached.leftOut;
+      }
       reached.worstOnBoundary = std::max(reached.worstOnBoundary, residual);
       continue;
     }
-    if (modes && !(residual <= tolerance)) {
+    if (modes && field == Field::DetDOmega && !(residual <= tolerance) && nearBoundary(k)) {
       off[k] = 1;
       ++reached.leftOut;
       continue;

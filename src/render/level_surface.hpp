@@ -22,11 +22,13 @@ struct LevelSurfaceReport {
   double worstResidual = 0;  ///< reached: the largest |det D_ω − level| (its unit)
   int unconverged = 0;       ///< vertices above the tolerance
   /// Vertices where the surface meets the boundary of a working mode's reach: on it (a billionth
-  /// of a grid edge inside), not refined along it; the largest |value − level| there.
+  /// of a cell inside), moved along it onto the surface where Newton in its tangent plane gets
+  /// there within a cell; the largest |value − level| there.
   int onReachBoundary = 0;
+  int settledOnBoundary = 0;  ///< of them, moved along it onto the surface (to the tolerance)
   double worstOnBoundary = 0;
-  /// Vertices near that boundary that did not reach the surface, left out with their triangles
-  /// (their points stay, in no cell).
+  /// Vertices of det D_ω's surface on that boundary or within a cell of it that did not reach
+  /// the surface, left out with their triangles (their points stay, in no cell).
   int leftOut = 0;
 };
 

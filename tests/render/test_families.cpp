@@ -266,9 +266,8 @@ namespace {
 
 // A spherical 3-RRR of no symmetry over ZYX angles in working mode +++ (29 % of the volume out
 // of its reach): every vertex of its type II surface is singular to 1e-9 of Hadamard's bound
-// (det D_ω / sin³ α2) or lies where the surface meets the boundary of reach (a millionth of a
-// degree from poses out of it); every vertex is within reach; and the surface reach = 0 (type I)
-// has every vertex on it to 1e-12 of max |reach|.
+// (det D_ω / sin³ α2), those where it meets the boundary of reach too, and within reach; and the
+// surface reach = 0 (type I) has every vertex on it to 1e-12 of max |reach|.
 TEST(WorkingModeVolume, TheGeneral3RrrsTypeIIAndTypeISurfaces) {
   const auto design =
       loadDesignFile(std::string(LOCI_TEST_DATA) + "/manipulators/spherical-3rrr-general.toml");
@@ -293,32 +292,22 @@ TEST(WorkingModeVolume, TheGeneral3RrrsTypeIIAndTypeISurfaces) {
   vtkNew<vtkIdList> ids;
   for (typeII->GetPolys()->InitTraversal(); typeII->GetPolys()->GetNextCell(ids);)
     for (vtkIdType n = 0; n < ids->GetNumberOfIds(); ++n) used[ids->GetId(n)] = 1;
-  int onBoundary = 0;
   for (vtkIdType k = 0; k < typeII->GetNumberOfPoints(); ++k) {
     if (!used[k]) continue;
     double q[3];
     typeII->GetPoint(k, q);
     ASSERT_FALSE(std::isnan(at(Field::DetC, q)))
-        << "out of reach at " << q[0] << " " << q[1] << " " << q[2] << ": reach "
-        << at(Field::Reach, q) << ", det D_ω in the data "
-        << typeII->GetPointData()->GetArray("det_D_omega")->GetTuple1(k);
-    const double normalised = at(Field::DetDOmegaNormalised, q);
-    if (std::abs(normalised) <= 1e-9) continue;
-    // On the boundary: within a millionth of a degree of a pose out of reach.
-    bool beside = false;
-    for (int a = 0; a < 3; ++a)
-      for (const double d : {-1e-6, 1e-6}) {
-        double p[3] = {q[0], q[1], q[2]};
-        p[a] += d;
-        beside = beside || std::isnan(at(Field::DetC, p));
-      }
-    EXPECT_TRUE(beside) << "neither singular (" << normalised << ") nor on the boundary of reach";
-    ++onBoundary;
+        << "out of reach at " << q[0] << " " << q[1] << " " << q[2];
+    EXPECT_LE(std::abs(at(Field::DetDOmegaNormalised, q)), 1e-9)
+        << q[0] << " " << q[1] << " " << q[2];
   }
-  EXPECT_LE(onBoundary, report.onReachBoundary);  // (some are singular too, or left out)
-  EXPECT_GT(onBoundary, 0);
-  EXPECT_LE(report.leftOut, 0.001 * typeII->GetNumberOfPoints());  // a few, near the boundary
+  // Where it meets the boundary of reach: most of the cut's vertices moved along the boundary
+  // onto the surface, the others left out with their triangles (a tenth of the surface's points
+  // at most, at this 6° step).
+  EXPECT_GT(report.settledOnBoundary, report.onReachBoundary / 2);
+  EXPECT_LE(report.leftOut, 0.1 * typeII->GetNumberOfPoints());
   RecordProperty("left_out", report.leftOut);
+  RecordProperty("settled_on_boundary", report.settledOnBoundary);
   const vtkSmartPointer<vtkPolyData> typeI = levelSurface(sampled, *m, c, 0, &report, Field::Reach);
   ASSERT_GT(typeI->GetNumberOfPoints(), 1000);
   EXPECT_EQ(report.unconverged, 0);

@@ -275,6 +275,31 @@ vtkSmartPointer<vtkDoubleArray> pointArray(const char* name, int components, vtk
   return a;
 }
 
+/// The point arrays of a volume's level surfaces and touch curves, `count` points of a design of
+/// `legs` actuators: the points (double), `det_D_omega`, `gradient`, `quaternion`, `lengths`,
+/// and with working modes `reach`.
+struct VertexArrays {
+  vtkSmartPointer<vtkPoints> points = vtkSmartPointer<vtkPoints>::New();
+  vtkSmartPointer<vtkDoubleArray> value, gradient, quaternion, lengths, reach;
+
+  VertexArrays(vtkIdType count, int legs, bool modes)
+      : value(pointArray("det_D_omega", 1, count)),
+        gradient(pointArray("gradient", 3, count)),
+        quaternion(pointArray("quaternion", 4, count)),
+        lengths(pointArray("lengths", legs, count)),
+        reach(modes ? pointArray("reach", 1, count) : nullptr) {
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(count);
+  }
+
+  void attachTo(vtkPolyData* data) const {
+    data->SetPoints(points);
+    for (vtkDoubleArray* a : {value.Get(), gradient.Get(), quaternion.Get(), lengths.Get()})
+      data->GetPointData()->AddArray(a);
+    if (reach) data->GetPointData()->AddArray(reach);
+  }
+};
+
 }  // namespace
 
 vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Mechanism& m,
@@ -387,14 +412,12 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Me
   // Each vertex onto the exact surface, in parallel; on the box's faces and the ball's sphere
   // it stays on them. Then its rotation's quaternion and lengths, written in place.
   const vtkIdType count = static_cast<vtkIdType>(mesh.points.size());
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(count);
-  auto value = pointArray("det_D_omega", 1, count), gradient = pointArray("gradient", 3, count),
-       quaternion = pointArray("quaternion", 4, count),
-       lengths = pointArray("lengths", legs, count);
   // With working modes, both fields at every vertex, whichever surface it is of.
-  auto reachValues = modes ? pointArray("reach", 1, count) : nullptr;
+  const VertexArrays arrays(count, legs, modes);
+  vtkPoints* const points = arrays.points;
+  vtkDoubleArray *const value = arrays.value, *const gradient = arrays.gradient,
+                        *const quaternion = arrays.quaternion, *const lengths = arrays.lengths,
+                        *const reachValues = arrays.reach;
   std::vector<char> stopped(static_cast<std::size_t>(count), 0);
   double* const xyz = vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0);
   inParallel(static_cast<int>(count), [&](int begin, int end) {
@@ -470,7 +493,7 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Me
     }
   });
   LevelSurfaceReport reached{tolerance, maxAbs, 0, 0};
-  vtkDoubleArray* own = field == Field::Reach ? reachValues.Get() : value.Get();
+  vtkDoubleArray* own = field == Field::Reach ? reachValues : value;
   // With working modes, a vertex of det D_ω's surface that did not reach it on the boundary of
   // reach or within a cell of it, where det D_ω's square-root behaviour (C_ii = ±√Δ_i) bends
   // the surface and the samples beyond were extended, is not on the surface: left out with its
@@ -533,11 +556,8 @@ vtkSmartPointer<vtkPolyData> levelSurface(const SampledVolume& sampled, const Me
   levels->FillValue(level);
 
   auto surface = vtkSmartPointer<vtkPolyData>::New();
-  surface->SetPoints(points);
+  arrays.attachTo(surface);
   surface->SetPolys(triangles);
-  for (vtkDoubleArray* a : {value.Get(), gradient.Get(), quaternion.Get(), lengths.Get()})
-    surface->GetPointData()->AddArray(a);
-  if (reachValues) surface->GetPointData()->AddArray(reachValues);
   surface->GetCellData()->AddArray(fieldIds);
   surface->GetCellData()->AddArray(levels);
   // Each triangle's front towards det D_ω > level.
@@ -554,13 +574,11 @@ vtkSmartPointer<vtkPolyData> touchCurvesData(const TouchCurves& touches, Field f
   const vtkIdType count = static_cast<vtkIdType>(all.size());
   const int legs = m.dof();
   const bool modes = hasField(m, Field::Reach);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(count);
-  auto value = pointArray("det_D_omega", 1, count), gradient = pointArray("gradient", 3, count),
-       quaternion = pointArray("quaternion", 4, count),
-       lengths = pointArray("lengths", legs, count);
-  auto reachValues = modes ? pointArray("reach", 1, count) : nullptr;
+  const VertexArrays arrays(count, legs, modes);
+  vtkPoints* const points = arrays.points;
+  vtkDoubleArray *const value = arrays.value, *const gradient = arrays.gradient,
+                        *const quaternion = arrays.quaternion, *const lengths = arrays.lengths,
+                        *const reachValues = arrays.reach;
   for (vtkIdType k = 0; k < count; ++k) {
     const Vec3& q = all[static_cast<std::size_t>(k)];
     points->SetPoint(k, q.data());
@@ -595,12 +613,9 @@ vtkSmartPointer<vtkPolyData> touchCurvesData(const TouchCurves& touches, Field f
   levels->SetNumberOfValues(cells);
   levels->FillValue(0);
   auto data = vtkSmartPointer<vtkPolyData>::New();
-  data->SetPoints(points);
+  arrays.attachTo(data);
   data->SetVerts(vertices);
   data->SetLines(lines);
-  for (vtkDoubleArray* a : {value.Get(), gradient.Get(), quaternion.Get(), lengths.Get()})
-    data->GetPointData()->AddArray(a);
-  if (reachValues) data->GetPointData()->AddArray(reachValues);
   data->GetCellData()->AddArray(fieldIds);
   data->GetCellData()->AddArray(levels);
   return data;

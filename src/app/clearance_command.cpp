@@ -2,6 +2,7 @@
 #include "app/clearance_command.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -44,6 +45,10 @@ void runMechanismClearance(const ClearanceCommandOptions& options, const Mechani
     throw InputError("--within " + *options.within + ": a " + family + " pose has no " +
                      *options.within);
   const PoseVector q = mechanismCoordinatesArgument(options.angles, m, convention, "clearance");
+  if (!m.kinematics(m.poseOf(convention, q).pose).reachable)
+    throw InputError("clearance: the pose is out of reach of working mode " + m.workingMode() +
+                     " (a leg cannot meet the platform's axis there); `loci pose --all-modes` "
+                     "says which working modes reach it");
   // As a path's (io/path_csv.hpp): beyond these a determinant of the design's size overflows.
   const std::vector<Quantity> names = m.coordinates(convention);
   for (int j = 0; j < m.dof(); ++j) {
@@ -76,14 +81,30 @@ void runMechanismClearance(const ClearanceCommandOptions& options, const Mechani
                 " nearer than " + fixed(measure(c.lowerBound), 9) + unit +
                 " is singular, and between that and " + fixed(measure(c.distance), 9) + unit +
                 " it is undecided";
+  const bool hasModes = !m.workingMode().empty();
+  // What the nearest singular pose is, in words.
+  const std::string nearestKind = c.reachLeg > 0
+                                      ? "on the boundary of working mode " + m.workingMode() +
+                                            "'s reach, where leg " + std::to_string(c.reachLeg) +
+                                            " is stretched out or folded (type I)"
+                                      : "where det D_ω = 0";
   if (options.json) {
     const std::string key = position ? "_mm" : "_deg";
     nlohmann::json nearest = nullptr;
     if (found) {
       const Pose at = m.poseOf(convention, c.nearest).pose;
+      const PoseKinematics k = m.kinematics(at);
+      const auto number = [](double x) {
+        return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+      };
       nearest = {{"coordinates", coordinatesJson(names, c.nearest)},
-                 {"det_D_omega", m.kinematics(at).detDOmega},
-                 {"det_D_omega_normalised", m.normalisedDetDOmega(at)}};
+                 {"det_D_omega", number(k.detDOmega)},
+                 {"det_D_omega_normalised", number(m.normalisedDetDOmega(at))}};
+      if (hasModes) {
+        nearest["singularity"] = c.reachLeg > 0 ? "type I" : "type II";
+        nearest["leg"] = c.reachLeg > 0 ? nlohmann::json(c.reachLeg) : nlohmann::json(nullptr);
+        nearest["det_C"] = number(k.detC);
+      }
     }
     nlohmann::json j{
         {"mechanism", family},
@@ -98,6 +119,7 @@ void runMechanismClearance(const ClearanceCommandOptions& options, const Mechani
         {"nearest", nearest},
         {"statement", statement.empty() ? nlohmann::json(nullptr) : nlohmann::json(statement)}};
     if (m.dof() - m.positionColumns() == 3) j["convention"] = convention.name;
+    if (hasModes) j["working_mode"] = m.workingMode();
     out << jsonText(j) << '\n';
     return;
   }
@@ -106,14 +128,15 @@ void runMechanismClearance(const ClearanceCommandOptions& options, const Mechani
   if (m.dof() - m.positionColumns() == 3)
     out << ", convention " << convention.name << ": " << convention.formula;
   out << "\n";
+  if (hasModes) out << "working mode  " << m.workingMode() << "\n";
   out << "within        the " << part << "s " << where << "\n";
   if (!found) {
     out << "clearance     none: " << statement << "\n";
     return;
   }
   out << "clearance     " << fixed(measure(c.distance), 9) << unit << " ("
-      << (position ? "distance" : "geodesic angle") << " to the nearest " << part
-      << " where det D_ω = 0)\n"
+      << (position ? "distance" : "geodesic angle") << " to the nearest " << part << " "
+      << nearestKind << ")\n"
       << "nearest       " << poseCoordinatesText(names, c.nearest) << "\n";
   if (c.settled)
     out << "certified     no " << part << " nearer than " << fixed(measure(c.lowerBound), 9) << unit
@@ -153,6 +176,9 @@ SubcommandRun clearanceCommand(CLI::App& command) {
                        std::to_string(kDefaultClearanceWorkLimit) + ", a few seconds; at most " +
                        std::to_string(kMaxClearanceWorkLimit) + ")")
       ->check(CLI::Range(1L, kMaxClearanceWorkLimit));
+  clearance->add_option("--working-mode", options->workingMode,
+                        "For a design with working modes (spherical-3rrr): which, +++ … --- "
+                        "(default +++); its reach's boundary is singular too (type I)");
   clearance->add_flag("--json", options->json, "Print one JSON object");
   return [options] {
     runClearance(*options, std::cout);
@@ -163,12 +189,16 @@ SubcommandRun clearanceCommand(CLI::App& command) {
 void runClearance(const ClearanceCommandOptions& options, std::ostream& out) {
   const Parametrisation& convention = conventionArgument(options.convention);
   if (options.manipulatorFile) {
-    const DesignFile design = loadDesignFile(*options.manipulatorFile);
+    DesignFile design = loadDesignFile(*options.manipulatorFile);
     if (!design.paper) {
-      runMechanismClearance(options, *design.mechanism, convention, out);
+      const std::unique_ptr<Mechanism> m =
+          workingModeArgument(std::move(design.mechanism), options.workingMode);
+      runMechanismClearance(options, *m, convention, out);
       return;
     }
   }
+  // The paper's design: one working mode, which --working-mode may only name to be refused.
+  workingModeArgument(findMechanismFamily("spherical-3ups")->makeDefault(), options.workingMode);
   if (options.workLimit)
     throw InputError(
         "--work-limit: the paper's family's clearance always settles over all of "

@@ -17,7 +17,8 @@ struct ClearanceCommandOptions {
   std::optional<std::string> within;  ///< "position" or "orientation"
   std::string convention = "xyz";
   std::optional<std::string> manipulatorFile;
-  std::optional<long> workLimit;  ///< cells; another family's search (default 250000)
+  std::optional<long> workLimit;           ///< cells; another family's search (default 250000)
+  std::optional<std::string> workingMode;  ///< spherical-3rrr: "+++" … "---" (default "+++")
   bool json = false;
 };
 

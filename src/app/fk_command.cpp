@@ -21,6 +21,7 @@
 #include "kinematics/clearance.hpp"
 #include "kinematics/forward_position.hpp"
 #include "kinematics/mechanism.hpp"
+#include "kinematics/mechanism_clearance.hpp"
 #include "kinematics/pose.hpp"
 
 namespace loci {
@@ -141,6 +142,22 @@ void runMechanismFk(const FkOptions& options, const Mechanism& m, const Parametr
       entry["det_C"] = numberJson(a.kinematics.detC);
       entry["quaternion"] = quaternionJson(pose.rotation);
     }
+    // The clearance within the orientations, for a pose that is an orientation, in the working
+    // mode it is in (its reach's boundary singular too).
+    std::string clearanceWords;
+    if (design.capabilities().clearance && design.positionColumns() == 0 &&
+        (!hasModes || workingMode)) {
+      const PoseClearance clearance = poseClearance(design, c, mode, ClearanceWithin::Orientation);
+      const bool found = clearance.outcome == PoseClearance::Outcome::Found;
+      entry["clearance_deg"] = found ? nlohmann::json(degrees(clearance.distance)) : nullptr;
+      entry["clearance_lower_bound_deg"] = degrees(clearance.lowerBound);
+      entry["clearance_settled"] = clearance.settled;
+      clearanceWords = "; clearance " +
+                       (found ? fixed(degrees(clearance.distance), 6) + "°" : std::string("none")) +
+                       (clearance.settled ? ""
+                                          : " (unsettled: at least " +
+                                                fixed(degrees(clearance.lowerBound), 6) + "°)");
+    }
     list.push_back(entry);
     ++shown;
     text +=
@@ -158,7 +175,7 @@ void runMechanismFk(const FkOptions& options, const Mechanism& m, const Parametr
         (std::isnan(a.kinematics.detDOmega) ? std::string("undetermined")
                                             : scientific(a.kinematics.detDOmega)) +
         "; singularity " + std::string(toString(a.singularity)) + "; condition " +
-        conditionText(a.conditionNumber) + "\n";
+        conditionText(a.conditionNumber) + clearanceWords + "\n";
   }
   if (options.json) {
     nlohmann::json typed = nlohmann::json::array();

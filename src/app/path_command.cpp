@@ -140,20 +140,48 @@ int reportLengths(const PathFile& path, const std::string& name, const Parametri
 int reportPoses(const PosePathFile& path, const std::string& name, const Parametrisation& c,
                 const Mechanism& m, bool json, std::ostream& out) {
   const std::vector<PoseCrossing> crossings = poseCrossings(m, c, path.rows);
+  const std::vector<std::array<double, 2>> away = outOfReach(m, c, path.rows, crossings);
   const std::vector<Quantity> names = m.coordinates(c);
-  const bool clear = crossings.empty();
+  const bool clear = crossings.empty() && away.empty();
   const bool angles = m.dof() - m.positionColumns() == 3;
+  const bool hasModes = !m.workingMode().empty();
+  // What each crossing is, in words.
+  const auto kind = [&](const PoseCrossing& x) -> std::string {
+    if (x.reachLeg == 0)
+      return x.touch    ? "touches: det D_ω does not change sign"
+             : hasModes ? "type II: det D_ω changes sign"
+                        : "";
+    const std::string leg = "leg " + std::to_string(x.reachLeg);
+    const std::string both = x.alsoTypeII ? ", and det D_ω = 0 there too" : "";
+    return "type I: " + leg +
+           (x.touch ? " stretched out or folded, the path staying in reach" + both
+                    : " at the boundary of its reach" + both);
+  };
   if (json) {
     nlohmann::json list = nlohmann::json::array();
-    for (const PoseCrossing& x : crossings)
-      list.push_back(
-          {{"t", x.t}, {"coordinates", coordinatesJson(names, x.coordinates)}, {"touch", x.touch}});
+    for (const PoseCrossing& x : crossings) {
+      nlohmann::json entry{
+          {"t", x.t}, {"coordinates", coordinatesJson(names, x.coordinates)}, {"touch", x.touch}};
+      if (hasModes) {
+        entry["singularity"] = x.reachLeg == 0 ? "type II"
+                               : x.alsoTypeII  ? "type I and II"
+                                               : "type I";
+        entry["leg"] = x.reachLeg > 0 ? nlohmann::json(x.reachLeg) : nlohmann::json(nullptr);
+      }
+      list.push_back(entry);
+    }
     nlohmann::json j{{"file", name},
                      {"rows", path.rows.size()},
                      {"mechanism", m.family()},
                      {"crossings", list},
                      {"clear", clear}};
     if (angles) j["convention"] = c.name;
+    if (hasModes) {
+      j["working_mode"] = m.workingMode();
+      nlohmann::json stretches = nlohmann::json::array();
+      for (const auto& [from, to] : away) stretches.push_back({from, to});
+      j["out_of_reach"] = stretches;
+    }
     out << jsonText(j) << '\n';
     return clear ? kExitSuccess : kExitFailure;
   }
@@ -165,10 +193,18 @@ int reportPoses(const PosePathFile& path, const std::string& name, const Paramet
   out << "mechanism     " << m.family();
   if (angles) out << ", convention " << c.name << ": " << c.formula;
   out << "\n";
-  out << "crossings     " << crossings.size() << " of det D_ω = 0\n";
-  for (const PoseCrossing& x : crossings)
+  if (hasModes) out << "working mode  " << m.workingMode() << "\n";
+  out << "crossings     " << crossings.size()
+      << (hasModes ? " of det D_ω = 0 (type II) or of the boundary of reach (type I)\n"
+                   : " of det D_ω = 0\n");
+  for (const PoseCrossing& x : crossings) {
+    const std::string words = kind(x);
     out << "  t = " << timeText(x.t) << "  " << poseCoordinatesText(names, x.coordinates)
-        << (x.touch ? "  (touches: det D_ω does not change sign)" : "") << "\n";
+        << (words.empty() ? "" : "  (" + words + ")") << "\n";
+  }
+  for (const auto& [from, to] : away)
+    out << "out of reach  t = " << timeText(from) << " to " << timeText(to) << ": working mode "
+        << m.workingMode() << " cannot reach these poses\n";
   out << (clear ? "clear         the path does not cross the singularity loci (its clearance "
                   "along the way is not computed for this family)\n"
                 : "not clear     the path crosses the singularity loci\n");
@@ -195,6 +231,9 @@ SubcommandRun pathCommand(CLI::App& command) {
   path->add_option("--mode", options->mode,
                    "For a path of lengths: the assembly mode at the first row to follow, as "
                    "`loci fk` numbers them (default 1, the one nearest the identity)");
+  path->add_option("--working-mode", options->workingMode,
+                   "For a design with working modes (spherical-3rrr): which, +++ … --- (default "
+                   "+++); where the path leaves its reach is said (type I)");
   path->add_flag("--json", options->json, "Print one JSON object");
   return [options] { return runPath(*options, std::cout); };
 }
@@ -202,9 +241,11 @@ SubcommandRun pathCommand(CLI::App& command) {
 int runPath(const PathOptions& options, std::ostream& out) {
   const Parametrisation& convention = conventionArgument(options.convention);
   if (options.manipulatorFile) {
-    const DesignFile design = loadDesignFile(*options.manipulatorFile);
+    DesignFile design = loadDesignFile(*options.manipulatorFile);
     if (!design.paper) {
-      const Mechanism& m = *design.mechanism;
+      const std::unique_ptr<Mechanism> mode =
+          workingModeArgument(std::move(design.mechanism), options.workingMode);
+      const Mechanism& m = *mode;
       const std::string family(m.family());
       if (!m.capabilities().paths)
         throw InputError("path: the family " + family + " has no paths yet");
@@ -230,6 +271,8 @@ int runPath(const PathOptions& options, std::ostream& out) {
       return reportPoses(path, options.file, convention, m, options.json, out);
     }
   }
+  // The paper's design: one working mode, which --working-mode may only name to be refused.
+  workingModeArgument(findMechanismFamily("spherical-3ups")->makeDefault(), options.workingMode);
   const std::string margin = options.margin.value_or("1");
   const double marginDeg = parseFiniteNumber(margin, "--margin");
   if (marginDeg < 0 || marginDeg > 180)

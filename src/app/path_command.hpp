@@ -12,8 +12,9 @@ struct PathOptions {
   std::string file;
   std::string convention = "xyz";
   std::optional<std::string> manipulatorFile;
-  std::optional<std::string> margin;  ///< degrees, as typed (default 1)
-  std::optional<std::string> mode;    ///< 1-based, as typed (paths of lengths only)
+  std::optional<std::string> margin;       ///< degrees, as typed (default 1)
+  std::optional<std::string> mode;         ///< 1-based, as typed (paths of lengths only)
+  std::optional<std::string> workingMode;  ///< spherical-3rrr: "+++" … "---" (default "+++")
   bool json = false;
 };
 

@@ -19,6 +19,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -104,13 +105,18 @@ struct Capabilities {
 /// A motion of the platform, bounded (Mechanism::dOmegaRowBounds): its position on the
 /// segment from `from` to `to` (mm) at a constant velocity of at most `speed` (mm per unit time),
 /// its orientation any, turning at most at `turnRate` (radians per unit time) with an angular
-/// acceleration of at most `turnAcceleration`.
+/// acceleration of at most `turnAcceleration`, and within the geodesic angle `spread` (radians)
+/// of the orientation `around` (π, the default: any orientation). A family whose bounds hold for
+/// every orientation ignores `around` and `spread`; one whose D_ω's rates grow without bound
+/// towards the boundary of a working mode's reach (the spherical 3-RRR) needs them.
 struct MotionBound {
   Vec3 from = Vec3::Zero();
   Vec3 to = Vec3::Zero();
   double speed = 0;
   double turnRate = 0;
   double turnAcceleration = 0;
+  Mat3 around = Mat3::Identity();
+  double spread = std::numbers::pi;
 };
 
 /// Bounds on |det D_ω|, |d det D_ω/dt| and |d² det D_ω/dt²| over a MotionBound.
@@ -124,6 +130,18 @@ struct RateBound {
 /// |dr_i/dt| ≤ rate[i], |d²r_i/dt²| ≤ acceleration[i].
 struct RowBounds {
   PoseVector size, rate, acceleration;
+};
+
+/// The nearest pose on the boundary of a working mode's reach (Mechanism::nearestReachBoundary).
+struct ReachBoundary {
+  double angle = 0;                  ///< geodesic, radians, from the pose's orientation
+  Mat3 rotation = Mat3::Identity();  ///< the orientation there
+  int leg = 0;                       ///< whose reach ends there (0-based)
+};
+
+/// A leg's margin of reach and its rate (Mechanism::reachRate).
+struct ReachRate {
+  double value = 0, rate = 0;
 };
 
 struct DesignInput;
@@ -183,17 +201,49 @@ class Mechanism {
                                                 const PoseVector& actuators) const;
 
   /// dD_ω/dt at `pose` as the platform moves with the twist `twist` (ṗ in mm and ω in radians
-  /// per unit time, base frame): the paths' and clearances' derivatives (detDOmegaRate). Where
-  /// capabilities() offers neither clearance nor paths it throws std::logic_error.
+  /// per unit time, base frame). Where capabilities() offers neither clearance nor paths it
+  /// throws std::logic_error.
   virtual SquareMatrix dOmegaRate(const Pose& pose, const PoseVector& twist) const;
-  /// Bounds on the rows of D_ω P over `motion`, for every orientation: what makes the paths'
-  /// crossings and the clearances certain (detDOmegaRateBound below; P = D_ω⁻¹ at a pose keeps
+  /// Bounds on the rows of D_ω P over `motion`, for a fixed matrix P (P = D_ω⁻¹ at a pose keeps
   /// them close near it). Throws std::logic_error as dOmegaRate.
   virtual RowBounds dOmegaRowBounds(const MotionBound& motion, const SquareMatrix& p) const;
+
+  /// The matrix Q whose determinant the clearances and the paths look for zeros of: det Q = 0
+  /// exactly where det D_ω = 0 within reach (type II). D_ω itself (the default), or D_ω with rows
+  /// multiplied by nonzero factors that keep them smooth where D_ω's are not (the spherical
+  /// 3-RRR's legs with both arcs 90°, whose rows times C_ii are u_i − (u_i · v_i) v_i); its rate
+  /// and its rows' bounds as dOmegaRate's and dOmegaRowBounds'.
+  virtual SquareMatrix typeIIMatrix(const Pose& pose) const { return kinematics(pose).dOmega; }
+  virtual SquareMatrix typeIIMatrixRate(const Pose& pose, const PoseVector& twist) const {
+    return dOmegaRate(pose, twist);
+  }
+  virtual RowBounds typeIIRowBounds(const MotionBound& motion, const SquareMatrix& p) const {
+    return dOmegaRowBounds(motion, p);
+  }
   /// At a fixed orientation det D_ω is a polynomial of this degree in the position's
   /// coordinates (mm), which the clearance within the positions relies on; 0 for a family whose
   /// pose has no position.
   virtual int positionDegree() const { return 0; }
+
+  /// For a family with working modes: the nearest orientation, at `pose`'s position, on the
+  /// boundary of the working mode's reach (type I: a leg stretched out or folded), which the
+  /// clearance and the paths stop at; nothing for a family whose legs reach every pose, or where
+  /// `pose` is out of reach.
+  virtual std::optional<ReachBoundary> nearestReachBoundary(const Pose&) const { return {}; }
+  /// Whether det D_ω ≠ 0 wherever det C ≠ 0 within reach, proved for the design (the Agile
+  /// Eye's, by Bonev, Chablat & Wenger's closed form): then its clearance is the distance to
+  /// type I, nearestReachBoundary's, and no search is needed.
+  virtual bool typeIIOnlyAtTypeI() const { return false; }
+  /// For a family with working modes: leg i's margin of reach Δ_i (≥ 0 where it reaches the pose,
+  /// 0 on the boundary) and its rate as the platform turns at ω (base frame, radians per unit
+  /// time), the paths' type I test; and bounds on |dΔ_i/dt| and |d²Δ_i/dt²| for every orientation
+  /// turning at most at `motion`'s rate and acceleration. Throws std::logic_error in other
+  /// families.
+  virtual ReachRate reachRate(int leg, const Pose& pose, const Vec3& omega) const;
+  virtual RateBound reachRateBound(int leg, const MotionBound& motion) const;
+  /// The rounding of reachRate's value near the boundary, where the path search takes |Δ_i| as
+  /// zero.
+  virtual double reachRounding(int leg) const;
 
   /// The design's working mode: for a family whose legs' inverse kinematics has two solutions
   /// each, one character a leg, '+' or '-' (which solution, as the family defines it); "" for a
@@ -230,21 +280,22 @@ std::optional<std::string> workingModeWith(const Mechanism& mechanism, const Pos
 /// Σ_{i≠j} A_i A_j Π_{k≠i,j} S_k (S size, A rate, B acceleration).
 RateBound determinantBounds(const RowBounds& rows);
 
-/// Bounds on det D_ω and its rates over `motion`: determinantBounds of the rows of D_ω with its
+/// Bounds on det Q (Mechanism::typeIIMatrix, D_ω for most families) and its rates over
+/// `motion`: determinantBounds of the rows of Q with its
 /// position columns scaled by ℓ (which makes the rows' parts commensurate, and the bounds near
 /// the determinant's size), divided by ℓ^positionColumns; the least over ℓ = 2^k times the
 /// characteristic length, k = −3 … 3.
-RateBound detDOmegaRateBound(const Mechanism& mechanism, const MotionBound& motion);
+RateBound typeIIDeterminantBound(const Mechanism& mechanism, const MotionBound& motion);
 
 /// adj(M), such that adj(M) M = det(M) I, from M's singular value decomposition M = U Σ Vᵀ:
 /// adj(M) = det(U) det(V) V adj(Σ) Uᵀ, adj(Σ) = diag(Π_{j≠i} σ_j), sound at and near a singular M
 /// (where det(M) M⁻¹ is not).
 SquareMatrix adjugateOf(const SquareMatrix& m);
 
-/// d det D_ω/dt = tr(adj(D_ω) dD_ω/dt) (Jacobi's formula) at `pose` for the twist `twist`;
-/// `adjugate` is adj(D_ω) there.
-double detDOmegaRate(const Mechanism& mechanism, const Pose& pose, const SquareMatrix& adjugate,
-                     const PoseVector& twist);
+/// d det Q/dt = tr(adj(Q) dQ/dt) (Jacobi's formula; Q = Mechanism::typeIIMatrix) at `pose` for
+/// the twist `twist`; `adjugate` is adj(Q) there.
+double typeIIDeterminantRate(const Mechanism& mechanism, const Pose& pose,
+                             const SquareMatrix& adjugate, const PoseVector& twist);
 
 /// Mechanism::evaluateRow by `family`'s own poseOf, kinematics and normalisedDetDOmega: for a
 /// final class F, F::evaluateRow can be { evaluateRowOf(*this, …); }, and the calls are bound

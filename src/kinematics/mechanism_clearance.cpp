@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <queue>
 #include <stdexcept>
 #include <vector>
@@ -60,19 +61,19 @@ class OrientationField {
  public:
   OrientationField(const Mechanism& m, const Pose& pose) : m_(m), pose_(pose) {
     MotionBound still{pose.position, pose.position, 0, 0, 0};
-    accept_ = 1e-13 * detDOmegaRateBound(m, still).value;
+    accept_ = 1e-13 * typeIIDeterminantBound(m, still).value;
   }
 
   Local<D> at(const VecD<D>& r) const {
     const Pose pose{pose_.position, turnOf<D>(r) * pose_.rotation};
-    const PoseKinematics k = m_.kinematics(pose);
-    const SquareMatrix adjugate = adjugateOf(k.dOmega);
+    const SquareMatrix q = m_.typeIIMatrix(pose);
+    const SquareMatrix adjugate = adjugateOf(q);
     const int first = m_.positionColumns();
-    Local<D> l{k.detDOmega, VecD<D>::Zero()};
+    Local<D> l{q.determinant(), VecD<D>::Zero()};
     for (int j = 0; j < D; ++j) {
       PoseVector twist = PoseVector::Zero(m_.dof());
       twist[first + j] = 1;
-      l.gradient[j] = detDOmegaRate(m_, pose, adjugate, twist);
+      l.gradient[j] = typeIIDeterminantRate(m_, pose, adjugate, twist);
     }
     if constexpr (D == 3) l.gradient = leftJacobian(r).transpose() * l.gradient;
     return l;
@@ -81,21 +82,23 @@ class OrientationField {
   /// A cell of radius s about r_c. On a line r_c + t u (|u| = 1) the orientation turns at most
   /// at rate 1 with the acceleration clearance.hpp bounds (none about one axis). With
   /// P = D_ω(r_c)⁻¹ the rows of D_ω(r) P are e_i + δ_i, |δ_i| ≤ a_i s (a_i the rows' rate,
-  /// dOmegaRowBounds): the cell holds no zero when s |a| < 1 (then ‖Δ‖ < 1, and I + Δ is
+  /// typeIIRowBounds): the cell holds no zero when s |a| < 1 (then ‖Δ‖ < 1, and I + Δ is
   /// invertible). Otherwise the second-order test, |f''| bounded by the least of
-  /// detDOmegaRateBound's and |det D_ω(r_c)| times determinantBounds' of D_ω P (sizes 1 + a_i s).
+  /// typeIIDeterminantBound's and |det D_ω(r_c)| times determinantBounds' of D_ω P (sizes 1 + a_i
+  /// s).
   CellTest cell(const VecD<D>& centre, double s, const Local<D>& e) const {
     const double far = centre.norm() + s;
     double acceleration = 0;
     if constexpr (D == 3)
       acceleration = far < 1e-4 ? 0.5 + far : ((far - 1) * std::exp(far) + 1) / (far * far);
-    const MotionBound motion{pose_.position, pose_.position, 0, 1, acceleration};
-    double bend = detDOmegaRateBound(m_, motion).second;
     const Pose pose{pose_.position, turnOf<D>(centre) * pose_.rotation};
-    const SquareMatrix d = m_.kinematics(pose).dOmega;
+    // Every orientation of the cell is within s of its centre's (the lines turn at rate 1).
+    const MotionBound motion{pose_.position, pose_.position, 0, 1, acceleration, pose.rotation, s};
+    double bend = typeIIDeterminantBound(m_, motion).second;
+    const SquareMatrix d = m_.typeIIMatrix(pose);
     if (e.value != 0) {
       const SquareMatrix precondition = d.partialPivLu().inverse();
-      RowBounds rows = m_.dOmegaRowBounds(motion, precondition);
+      RowBounds rows = m_.typeIIRowBounds(motion, precondition);
       if (rows.rate.allFinite()) {
         if (s * rows.rate.norm() < 1) return {true, bend};
         rows.size = (1 + s * rows.rate.array()).matrix();
@@ -113,7 +116,7 @@ class OrientationField {
   /// direction normalised: with P = V diag(1/σ_1, …, 1/σ_{n−1}, 1/σ_{n−1}), B = Uᵀ D_ω P is
   /// diag(1, …, 1, σ_n/σ_{n−1}) at the centre, det D_ω = ± det B / det P, and row j of B is
   /// Σ_i U_ij (row i of D_ω P), so its rates are at most Σ_i |U_ij| times those of D_ω P's
-  /// rows (dOmegaRowBounds). Near the singular set, where σ_n is small, this keeps |f''| near
+  /// rows (typeIIRowBounds). Near the singular set, where σ_n is small, this keeps |f''| near
   /// its size, which the full inverse (1/σ_n) and Hadamard's inequality on D_ω's rows do not.
   double deflatedBend(const SquareMatrix& d, const MotionBound& motion, double s) const {
     constexpr double none = std::numeric_limits<double>::infinity();
@@ -124,7 +127,7 @@ class OrientationField {
     PoseVector scale = sigma.cwiseInverse();
     scale[n - 1] = 1 / sigma[n - 2];
     const SquareMatrix p = svd.matrixV() * scale.asDiagonal();
-    const RowBounds raw = m_.dOmegaRowBounds(motion, p);
+    const RowBounds raw = m_.typeIIRowBounds(motion, p);
     const SquareMatrix mixing = svd.matrixU().cwiseAbs().transpose();
     RowBounds rows{PoseVector(n), mixing * raw.rate, mixing * raw.acceleration};
     const SquareMatrix centre = svd.matrixU().transpose() * d * p;
@@ -284,11 +287,13 @@ class NearestZero {
     long cellsVisited = 0;
   };
 
-  /// The search, stopped after `workLimit` cells: then the nearest cell left bounds the rest.
-  Result search(double half, long workLimit) const {
+  /// The search, stopped after `workLimit` cells: then the nearest cell left bounds the rest;
+  /// only zeros nearer than `within` are looked for (none found: none is).
+  Result search(double half, long workLimit,
+                double within = std::numeric_limits<double>::infinity()) const {
     Result result;
     const double atZero = f_.at(VecD<D>::Zero()).value;
-    double bestDistance = half + tolerance_;
+    double bestDistance = std::min(half + tolerance_, within);
     std::priority_queue<Cell, std::vector<Cell>, std::greater<>> cells;
     cells.push({VecD<D>::Zero(), half, 0.0});
     while (!cells.empty()) {
@@ -302,7 +307,21 @@ class NearestZero {
       }
       cells.pop();
       ++result.cellsVisited;
+      const auto split = [&] {
+        const double child = cell.half / 2;
+        for (int corner = 0; corner < (1 << D); ++corner) {
+          VecD<D> centre = cell.centre;
+          for (int j = 0; j < D; ++j) centre[j] += (corner & (1 << j) ? child : -child);
+          const double distance = (centre.cwiseAbs().array() - child).cwiseMax(0.0).matrix().norm();
+          if (distance < bestDistance - tolerance_) cells.push({centre, child, distance});
+        }
+      };
       const Local<D> e = f_.at(cell.centre);
+      if (std::isnan(e.value)) {
+        // The centre out of a working mode's reach (beyond `within`): the part within is split on.
+        if (cell.half > tolerance_ / 8) split();
+        continue;
+      }
       const double centreDistance = cell.centre.norm();
       const bool otherSign = (e.value > 0) != (atZero > 0) || e.value == 0;
       if (otherSign && centreDistance < bestDistance) {
@@ -333,21 +352,17 @@ class NearestZero {
       }
       if (!mayHoldNearerZero(e, cell.centre, reach, bestDistance - tolerance_, test.bend)) continue;
       if (cell.half <= tolerance_ / 8) {
-        // Too small to split, yet not cleared: singular to within rounding.
-        if (centreDistance < bestDistance) {
+        // Too small to split, yet not cleared: singular to within rounding. (Not where the
+        // bounds are unknown: then the cell is within a few tolerances of the boundary of reach,
+        // the singular pose `within` stands for.)
+        if (centreDistance < bestDistance && std::isfinite(test.bend)) {
           result.nearest = cell.centre;
           bestDistance = centreDistance;
           result.found = true;
         }
         continue;
       }
-      const double child = cell.half / 2;
-      for (int corner = 0; corner < (1 << D); ++corner) {
-        VecD<D> centre = cell.centre;
-        for (int j = 0; j < D; ++j) centre[j] += (corner & (1 << j) ? child : -child);
-        const double distance = (centre.cwiseAbs().array() - child).cwiseMax(0.0).matrix().norm();
-        if (distance < bestDistance - tolerance_) cells.push({centre, child, distance});
-      }
+      split();
     }
     result.distance = bestDistance;
     result.lowerBound = std::max(0.0, bestDistance - tolerance_);
@@ -471,10 +486,39 @@ PoseClearance orientationClearance(const Mechanism& m, const Parametrisation& p,
                                    const PoseVector& coordinates, const Pose& pose,
                                    double tolerance, long workLimit) {
   const OrientationField<D> field(m, pose);
-  const auto found = NearestZero<D, OrientationField<D>>(field, tolerance).search(kPi, workLimit);
+  // A working mode's reach ends at its boundary (type I): det D_ω's zeros are looked for nearer.
+  const std::optional<ReachBoundary> boundary = m.nearestReachBoundary(pose);
+  const double within = boundary ? boundary->angle : std::numeric_limits<double>::infinity();
+  using Result = typename NearestZero<D, OrientationField<D>>::Result;
+  const Result found =
+      boundary && m.typeIIOnlyAtTypeI()
+          ? Result{}  // no type II zero nearer than type I (proved)
+          : NearestZero<D, OrientationField<D>>(field, tolerance).search(kPi, workLimit, within);
   PoseClearance c;
   c.cellsVisited = found.cellsVisited;
   c.nearest = coordinates;
+  const auto anglesOf = [&](const Mat3& rotation) {
+    PoseVector q = coordinates;
+    if constexpr (D == 3) {
+      // The parametrisation's angles, each by whole turns within half of one of the pose's.
+      const Vec3 angles = p.coordinatesInRangeDeg(rotation);
+      for (int j = 0; j < 3; ++j) {
+        const double given = coordinates[m.positionColumns() + j];
+        q[m.positionColumns() + j] = angles[j] + 360 * std::round((given - angles[j]) / 360);
+      }
+    }
+    return q;
+  };
+  if (boundary && !found.found) {  // the boundary of reach is the nearest singular pose
+    c.distance = boundary->angle;
+    c.lowerBound = found.stopped           ? found.lowerBound
+                   : m.typeIIOnlyAtTypeI() ? boundary->angle
+                                           : std::max(0.0, boundary->angle - tolerance);
+    c.settled = !found.stopped;
+    c.reachLeg = boundary->leg + 1;
+    c.nearest = anglesOf(boundary->rotation);
+    return c;
+  }
   if (!found.found) {
     const bool exhausted = !found.stopped;
     c.outcome = exhausted ? PoseClearance::Outcome::NoneExists : PoseClearance::Outcome::NoneWithin;
@@ -485,17 +529,10 @@ PoseClearance orientationClearance(const Mechanism& m, const Parametrisation& p,
   c.distance = found.distance;
   c.lowerBound = found.lowerBound;
   c.settled = !found.stopped;
-  const int first = m.positionColumns();
-  if constexpr (D == 3) {
-    // The parametrisation's angles, each by whole turns within half of one of the pose's.
-    const Vec3 angles = p.coordinatesInRangeDeg(turnOf<D>(found.nearest) * pose.rotation);
-    for (int j = 0; j < 3; ++j) {
-      const double given = coordinates[first + j];
-      c.nearest[first + j] = angles[j] + 360 * std::round((given - angles[j]) / 360);
-    }
-  } else {
-    c.nearest[first] += degrees(found.nearest[0]);
-  }
+  if constexpr (D == 3)
+    c.nearest = anglesOf(turnOf<D>(found.nearest) * pose.rotation);
+  else
+    c.nearest[m.positionColumns()] += degrees(found.nearest[0]);
   return c;
 }
 
@@ -539,6 +576,9 @@ PoseClearance poseClearance(const Mechanism& m, const Parametrisation& p,
   if (workLimit < 1) throw std::invalid_argument("poseClearance: the work limit must be ≥ 1 cell");
   const int positions = m.positionColumns(), angles = m.dof() - positions;
   const Pose pose = m.poseOf(p, coordinates).pose;
+  if (!m.kinematics(pose).reachable)
+    throw std::invalid_argument("the pose is out of reach of working mode " + m.workingMode() +
+                                " (a leg cannot meet the platform's axis)");
   if (std::abs(m.normalisedDetDOmega(pose)) <= 1e-12) {  // singular here
     PoseClearance c;
     c.nearest = coordinates;

@@ -12,7 +12,10 @@
 /// - Orientations: R(r) = exp([r]×) R0 (a planar family: a turn r about z), |r| the geodesic
 ///   angle; K from the rows' bounds (Mechanism::dOmegaRowBounds) at the fixed position, turning at
 ///   rate 1 and the acceleration that the rotation vector's lines have (clearance.hpp). The cube
-///   [−π, π]^k is all the orientations.
+///   [−π, π]^k is all the orientations. For a family with working modes, the boundary of the
+///   mode's reach (Mechanism::nearestReachBoundary, in closed form) is singular too (type I) and
+///   ends the search: det D_ω's zeros are looked for within it, the cells' bounds taken over the
+///   orientations each holds (MotionBound's `around` and `spread`).
 /// - Positions: at a fixed orientation det D_ω is a polynomial of the position
 ///   (Mechanism::positionDegree: a conic for the planar 3-RPR, a cubic for the Gough–Stewart
 ///   platform), fitted exactly from its values about the pose in units of the characteristic
@@ -44,6 +47,10 @@ struct PoseClearance {
   double lowerBound = 0;  ///< no singular pose of the subspace is nearer
   double searched = 0;    ///< NoneWithin: the radius searched (mm or radians)
   PoseVector nearest;     ///< the nearest singular pose's coordinates (mm, degrees)
+  /// Where the nearest singular pose is on the boundary of the working mode's reach (type I, a
+  /// leg stretched out or folded: Mechanism::nearestReachBoundary), that leg (1-based); 0 where
+  /// it is a zero of det D_ω (type II).
+  int reachLeg = 0;
   long cellsVisited = 0;  ///< the search's work, for benchmarks and tests
 };
 

@@ -31,6 +31,18 @@ RowBounds Mechanism::dOmegaRowBounds(const MotionBound&, const SquareMatrix&) co
                          " has no bounds on the rows of D_omega (capabilities: clearance, paths)");
 }
 
+ReachRate Mechanism::reachRate(int, const Pose&, const Vec3&) const {
+  throw std::logic_error("the family " + std::string(family()) + " has no working modes' reach");
+}
+
+RateBound Mechanism::reachRateBound(int, const MotionBound&) const {
+  throw std::logic_error("the family " + std::string(family()) + " has no working modes' reach");
+}
+
+double Mechanism::reachRounding(int) const {
+  throw std::logic_error("the family " + std::string(family()) + " has no working modes' reach");
+}
+
 std::unique_ptr<Mechanism> Mechanism::inWorkingMode(std::string_view mode) const {
   throw std::invalid_argument("working mode \"" + std::string(mode) + "\": a " +
                               std::string(family()) +
@@ -94,7 +106,7 @@ RateBound determinantBounds(const RowBounds& rows) {
   return bound;
 }
 
-RateBound detDOmegaRateBound(const Mechanism& m, const MotionBound& motion) {
+RateBound typeIIDeterminantBound(const Mechanism& m, const MotionBound& motion) {
   constexpr double infinity = std::numeric_limits<double>::infinity();
   RateBound least{infinity, infinity, infinity};
   const int n = m.dof(), positions = m.positionColumns();
@@ -102,7 +114,7 @@ RateBound detDOmegaRateBound(const Mechanism& m, const MotionBound& motion) {
     const double length = std::ldexp(m.characteristicLength(), k);
     SquareMatrix scaling = SquareMatrix::Identity(n, n);
     scaling.diagonal().head(positions).setConstant(length);
-    const RateBound b = determinantBounds(m.dOmegaRowBounds(motion, scaling));
+    const RateBound b = determinantBounds(m.typeIIRowBounds(motion, scaling));
     const double unscale = std::pow(length, -positions);
     least.value = std::min(least.value, b.value * unscale);
     least.first = std::min(least.first, b.first * unscale);
@@ -126,9 +138,9 @@ SquareMatrix adjugateOf(const SquareMatrix& m) {
   return sign * (svd.matrixV() * others.asDiagonal() * svd.matrixU().transpose());
 }
 
-double detDOmegaRate(const Mechanism& mechanism, const Pose& pose, const SquareMatrix& adjugate,
-                     const PoseVector& twist) {
-  return (adjugate * mechanism.dOmegaRate(pose, twist)).trace();
+double typeIIDeterminantRate(const Mechanism& mechanism, const Pose& pose,
+                             const SquareMatrix& adjugate, const PoseVector& twist) {
+  return (adjugate * mechanism.typeIIMatrixRate(pose, twist)).trace();
 }
 
 Singularity Mechanism::classify(const PoseKinematics& k, double normalised,

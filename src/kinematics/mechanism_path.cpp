@@ -1,21 +1,22 @@
 /// @file mechanism_path.cpp
 #include "kinematics/mechanism_path.hpp"
 
-#include "kinematics/path.hpp"
-
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
+
+#include "kinematics/path.hpp"
 
 namespace loci {
 namespace {
 
-/// One linear piece of a path, and the bounds on det D_ω's rates over it.
+/// One linear piece of a path, and how its orientation may turn.
 struct Stretch {
   double t0, t1;
   PoseVector q0, qDot;  ///< mm and degrees, per unit t
-  RateBound bound;
+  MotionBound motion;   ///< over all of it, for every orientation
   PoseVector at(double t) const { return q0 + (t - t0) * qDot; }
 };
 
@@ -23,7 +24,7 @@ Stretch stretchBetween(const Mechanism& m, const Parametrisation& p, const PoseR
                        const PoseRow& b) {
   Stretch s{a.t, b.t, a.coordinates, (b.coordinates - a.coordinates) / (b.t - a.t), {}};
   const int positions = m.positionColumns(), angles = m.dof() - positions;
-  MotionBound motion;
+  MotionBound& motion = s.motion;
   for (int j = 0; j < positions; ++j) {
     motion.from[j] = a.coordinates[j];
     motion.to[j] = b.coordinates[j];
@@ -39,51 +40,55 @@ Stretch stretchBetween(const Mechanism& m, const Parametrisation& p, const PoseR
   } else {  // a planar family's one angle, turning at its constant rate
     motion.turnRate = radians(s.qDot.tail(angles).norm());
   }
-  s.bound = detDOmegaRateBound(m, motion);
   return s;
 }
 
-/// det D_ω and its derivative in t along a stretch.
+/// A function of t along a stretch and its derivative.
 struct Value {
   double f, df;
 };
 
-Value valueAt(const Mechanism& m, const Parametrisation& p, const Stretch& s, double t) {
-  const PoseAndRates pose = m.poseOf(p, s.at(t));
-  const PoseKinematics k = m.kinematics(pose.pose);
+/// The twist (mm and radians per unit t, base frame) along a stretch at a pose.
+PoseVector twistAlong(const Mechanism& m, const Stretch& s, const PoseAndRates& pose) {
   PoseVector rates = s.qDot;  // ċ in mm and radians per unit t
   for (int j = m.positionColumns(); j < m.dof(); ++j) rates[j] = radians(rates[j]);
-  const PoseVector twist = pose.e * rates;
-  return {k.detDOmega, detDOmegaRate(m, pose.pose, adjugateOf(k.dOmega), twist)};
+  return pose.e * rates;
 }
 
 bool positive(double f) {
   return f >= 0;
 }
 
-/// Appends the crossings within one stretch, in order of t (mechanism_path.hpp).
-void findCrossings(const Mechanism& m, const Parametrisation& p, const Stretch& s,
-                   std::vector<PoseCrossing>& out) {
+/// A zero of one function along a stretch.
+struct Zero {
+  double t;
+  bool touch;
+};
+
+/// The zeros of f over [a0, b0] ⊂ a stretch, in order of t (mechanism_path.hpp): `value` gives
+/// f and f' at t, `bound` bounds |f'| and |f''| over a piece [a, b] (`first`, `second`), `sign`
+/// f's sign at t; `singular` is rounding's level of |f|.
+void zerosOf(double a0, double b0, double stretch, const std::function<Value(double)>& value,
+             const std::function<RateBound(double, double)>& bound,
+             const std::function<bool(double)>& sign, double singular, std::vector<Zero>& out) {
   struct Piece {
     double a, b;
     Value va, vb;
   };
-  const auto tolerance = [&](double t) { return crossingTimeTolerance(t, s.t1 - s.t0); };
-  // |det D_ω| at rounding's level against its bound on the stretch (below: a piece whose ends
-  // and middle are all there runs in the singular set).
-  const double singular = 1e-12 * s.bound.value;
-  std::vector<Piece> pending{{s.t0, s.t1, valueAt(m, p, s, s.t0), valueAt(m, p, s, s.t1)}};
+  const auto tolerance = [&](double t) { return crossingTimeTolerance(t, stretch); };
+  std::vector<Piece> pending{{a0, b0, value(a0), value(b0)}};
   while (!pending.empty()) {
     const Piece piece = pending.back();
     pending.pop_back();
     const double width = piece.b - piece.a;
+    const RateBound rates = bound(piece.a, piece.b);
     const bool change = positive(piece.va.f) != positive(piece.vb.f);
-    if (std::abs(piece.va.f) + std::abs(piece.vb.f) > s.bound.first * width) continue;
+    if (std::abs(piece.va.f) + std::abs(piece.vb.f) > rates.first * width) continue;
     if (!change && piece.va.f != 0 && piece.vb.f != 0 &&
-        std::min(std::abs(piece.va.f), std::abs(piece.vb.f)) > s.bound.second * width * width / 8)
+        std::min(std::abs(piece.va.f), std::abs(piece.vb.f)) > rates.second * width * width / 8)
       continue;  // linear interpolation's error cannot reach zero
     const bool monotone =
-        std::max(std::abs(piece.va.df), std::abs(piece.vb.df)) > s.bound.second * width;
+        std::max(std::abs(piece.va.df), std::abs(piece.vb.df)) > rates.second * width;
     if (monotone && !change) continue;
     if (monotone) {  // exactly one zero: bisect it
       double a = piece.a, b = piece.b;
@@ -91,27 +96,101 @@ void findCrossings(const Mechanism& m, const Parametrisation& p, const Stretch& 
       while (b - a > tolerance(b)) {
         const double middle = 0.5 * (a + b);
         if (middle <= a || middle >= b) break;
-        (positive(m.kinematics(m.poseOf(p, s.at(middle)).pose).detDOmega) == atA ? a : b) = middle;
+        (sign(middle) == atA ? a : b) = middle;
       }
-      const double t = 0.5 * (a + b);
-      out.push_back({t, s.at(t), false});
+      out.push_back({0.5 * (a + b), false});
       continue;
     }
     const double middle = 0.5 * (piece.a + piece.b);
     if (width <= tolerance(piece.b) || middle <= piece.a || middle >= piece.b) {
-      out.push_back({middle, s.at(middle), !change});
+      out.push_back({middle, !change});
       continue;
     }
-    const Value vm = valueAt(m, p, s, middle);
+    const Value vm = value(middle);
     // Ends and middle at rounding's level: the path runs in the singular set here, one touch
     // (halving it would never end); singular ends with the middle clear of it are halved on.
     if (std::abs(piece.va.f) <= singular && std::abs(piece.vb.f) <= singular &&
         std::abs(vm.f) <= singular) {
-      out.push_back({middle, s.at(middle), !change});
+      out.push_back({middle, !change});
       continue;
     }
     pending.push_back({middle, piece.b, vm, piece.vb});
     pending.push_back({piece.a, middle, piece.va, vm});
+  }
+}
+
+/// Appends the crossings of det D_ω = 0 within [a, b] of a stretch, in order of t. The bounds
+/// are the stretch's where they are finite (families whose bounds hold at every orientation);
+/// else each piece's own, over the orientations within its turn of its middle's.
+void detDOmegaZeros(const Mechanism& m, const Parametrisation& p, const Stretch& s, double a,
+                    double b, std::vector<PoseCrossing>& out) {
+  const RateBound whole = typeIIDeterminantBound(m, s.motion);
+  const bool global = std::isfinite(whole.first) && std::isfinite(whole.second);
+  const auto value = [&](double t) {
+    const PoseAndRates pose = m.poseOf(p, s.at(t));
+    const SquareMatrix q = m.typeIIMatrix(pose.pose);
+    return Value{q.determinant(),
+                 typeIIDeterminantRate(m, pose.pose, adjugateOf(q), twistAlong(m, s, pose))};
+  };
+  const auto bound = [&](double from, double to) {
+    if (global) return whole;
+    MotionBound piece = s.motion;
+    piece.around = m.poseOf(p, s.at(0.5 * (from + to))).pose.rotation;
+    piece.spread = s.motion.turnRate * 0.5 * (to - from);
+    return typeIIDeterminantBound(m, piece);
+  };
+  const auto sign = [&](double t) {
+    return positive(m.typeIIMatrix(m.poseOf(p, s.at(t)).pose).determinant());
+  };
+  // |det D_ω| at rounding's level against its bound (a piece whose ends and middle are all there
+  // runs in the singular set).
+  const double singular = 1e-12 * whole.value;
+  std::vector<Zero> zeros;
+  zerosOf(a, b, s.t1 - s.t0, value, bound, sign, singular, zeros);
+  for (const Zero& z : zeros) out.push_back({z.t, s.at(z.t), z.touch});
+}
+
+/// Appends where leg `leg`'s margin of reach Δ_i is zero along a stretch (type I: the leg
+/// stretched out or folded, at the boundary of the working mode's reach), in order of t.
+void reachZeros(const Mechanism& m, const Parametrisation& p, const Stretch& s, int leg,
+                std::vector<PoseCrossing>& out) {
+  const RateBound rates = m.reachRateBound(leg, s.motion);
+  const auto value = [&](double t) {
+    const PoseAndRates pose = m.poseOf(p, s.at(t));
+    const ReachRate r = m.reachRate(leg, pose.pose, twistAlong(m, s, pose).tail<3>());
+    return Value{r.value, r.rate};
+  };
+  const auto sign = [&](double t) { return positive(value(t).f); };
+  std::vector<Zero> zeros;
+  zerosOf(
+      s.t0, s.t1, s.t1 - s.t0, value, [&](double, double) { return rates; }, sign,
+      m.reachRounding(leg), zeros);
+  for (Zero z : zeros) {
+    // A touch is a double zero: where Δ_i' changes sign beside it, bisected on that sign.
+    if (z.touch) {
+      const double reach = 8 * crossingTimeTolerance(z.t, s.t1 - s.t0);
+      double a = std::max(s.t0, z.t - reach), b = std::min(s.t1, z.t + reach);
+      const double slopeA = value(a).df, slopeB = value(b).df;
+      const bool atA = positive(slopeA);
+      // At a row the double zero may be where the bracket ends, its slope rounding's there (a
+      // few units in the last place of the slope's bound).
+      const double flat = 16 * std::numeric_limits<double>::epsilon() * rates.first;
+      if (std::abs(slopeB) <= flat && b == s.t1)
+        z.t = b;
+      else if (std::abs(slopeA) <= flat && a == s.t0)
+        z.t = a;
+      else if (atA != positive(slopeB)) {
+        for (int step = 0; step < 60 && b - a > 4 * std::numeric_limits<double>::epsilon() * b;
+             ++step) {
+          const double middle = 0.5 * (a + b);
+          (positive(value(middle).df) == atA ? a : b) = middle;
+        }
+        z.t = 0.5 * (a + b);
+      }
+    }
+    PoseCrossing c{z.t, s.at(z.t), z.touch};
+    c.reachLeg = leg + 1;
+    out.push_back(c);
   }
 }
 
@@ -122,10 +201,119 @@ std::vector<PoseCrossing> poseCrossings(const Mechanism& m, const Parametrisatio
   if (rows.size() < 2) throw std::invalid_argument("a path needs two rows at least");
   for (std::size_t k = 0; k + 1 < rows.size(); ++k)
     if (!(rows[k + 1].t > rows[k].t)) throw std::invalid_argument("a path's t must increase");
+  const int legs = static_cast<int>(m.workingMode().size());
+  // Type I first (a family with working modes): each leg's zeros of Δ_i, merged leg by leg.
+  std::vector<PoseCrossing> typeI;
+  for (int leg = 0; leg < legs; ++leg) {
+    std::vector<PoseCrossing> found;
+    for (std::size_t k = 0; k + 1 < rows.size(); ++k)
+      reachZeros(m, p, stretchBetween(m, p, rows[k], rows[k + 1]), leg, found);
+    for (const PoseCrossing& c : mergedCrossings(found)) typeI.push_back(c);
+  }
+  std::sort(typeI.begin(), typeI.end(),
+            [](const PoseCrossing& a, const PoseCrossing& b) { return a.t < b.t; });
+  // Type II within reach: between the type I events, a tolerance clear of them, where every leg
+  // reaches the pose.
   std::vector<PoseCrossing> found;
-  for (std::size_t k = 0; k + 1 < rows.size(); ++k)
-    findCrossings(m, p, stretchBetween(m, p, rows[k], rows[k + 1]), found);
-  return mergedCrossings(found);
+  std::size_t next = 0;
+  for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
+    const Stretch s = stretchBetween(m, p, rows[k], rows[k + 1]);
+    const double gap = crossingTimeTolerance(s.t1, s.t1 - s.t0);
+    std::vector<double> ends{s.t0};
+    while (next < typeI.size() && typeI[next].t < s.t0) ++next;
+    for (std::size_t e = next; e < typeI.size() && typeI[e].t <= s.t1; ++e)
+      ends.push_back(typeI[e].t);
+    ends.push_back(s.t1);
+    for (std::size_t e = 0; e + 1 < ends.size(); ++e) {
+      const double a = e == 0 ? ends[e] : ends[e] + gap;
+      const double b = e + 2 == ends.size() ? ends[e + 1] : ends[e + 1] - gap;
+      if (!(b > a)) continue;
+      if (!m.kinematics(m.poseOf(p, s.at(0.5 * (a + b))).pose).reachable) continue;
+      if (!m.kinematics(m.poseOf(p, s.at(a)).pose).reachable ||
+          !m.kinematics(m.poseOf(p, s.at(b)).pose).reachable)
+        continue;  // a row out of reach
+      detDOmegaZeros(m, p, s, a, b, found);
+    }
+  }
+  std::vector<PoseCrossing> typeII = mergedCrossings(found);
+  if (typeI.empty()) return typeII;
+  // det Q at the path's time t, and its level of rounding there (1e-12 of its bound).
+  const auto coordinatesAt = [&](double t) {
+    std::size_t k = 0;
+    while (k + 2 < rows.size() && rows[k + 1].t < t) ++k;
+    const double f = (t - rows[k].t) / (rows[k + 1].t - rows[k].t);
+    return PoseVector(rows[k].coordinates + f * (rows[k + 1].coordinates - rows[k].coordinates));
+  };
+  const auto detQ = [&](double t) {
+    return m.typeIIMatrix(m.poseOf(p, coordinatesAt(t)).pose).determinant();
+  };
+  const auto roundingAt = [&](double t) {
+    const Pose pose = m.poseOf(p, coordinatesAt(t)).pose;
+    MotionBound still{pose.position, pose.position, 0, 0, 0, pose.rotation, 0};
+    return 1e-12 * typeIIDeterminantBound(m, still).value;
+  };
+  // A type I event where det Q is at rounding's level beside it (within reach, a few tolerances
+  // away) is where det D_ω falls to zero too: type I and II coincide (the Agile Eye's curves).
+  for (PoseCrossing& e : typeI) {
+    const double step = 4 * crossingTimeTolerance(e.t, 1.0);
+    double least = std::numeric_limits<double>::infinity();
+    for (const double t : {e.t - step, e.t + step})
+      if (t >= rows.front().t && t <= rows.back().t && std::isfinite(detQ(t)))
+        least = std::min(least, std::abs(detQ(t)));
+    e.alsoTypeII = least <= roundingAt(e.t);
+  }
+  // A zero of det Q a few tolerances from a type I event, or one joined to it by det Q at
+  // rounding's level all the way (where its sign is rounding's: a double zero is no sharper than
+  // that), is that event.
+  std::vector<PoseCrossing> all = typeI;
+  for (const PoseCrossing& c : typeII) {
+    const auto nearest =
+        std::min_element(all.begin(), all.end(), [&](const auto& a, const auto& b) {
+          return (a.reachLeg > 0 ? std::abs(a.t - c.t) : INFINITY) <
+                 (b.reachLeg > 0 ? std::abs(b.t - c.t) : INFINITY);
+        });
+    bool same =
+        nearest->reachLeg > 0 && std::abs(nearest->t - c.t) <= 8 * crossingTimeTolerance(c.t, 1.0);
+    if (!same && nearest->reachLeg > 0 && nearest->alsoTypeII) {
+      same = true;
+      for (int k = 1; k < 16 && same; ++k) {
+        const double t = c.t + (nearest->t - c.t) * k / 16.0;
+        same = std::abs(detQ(t)) <= roundingAt(t);
+      }
+    }
+    if (!same) all.push_back(c);
+  }
+  std::sort(all.begin(), all.end(),
+            [](const PoseCrossing& a, const PoseCrossing& b) { return a.t < b.t; });
+  return all;
+}
+
+std::vector<std::array<double, 2>> outOfReach(const Mechanism& m, const Parametrisation& p,
+                                              const std::vector<PoseRow>& rows,
+                                              const std::vector<PoseCrossing>& crossings) {
+  const int legs = static_cast<int>(m.workingMode().size());
+  std::vector<std::array<double, 2>> out;
+  if (legs == 0 || rows.empty()) return out;
+  // Each leg in reach at the first row, and after each of its sign changes the other way.
+  std::vector<bool> in(static_cast<std::size_t>(legs));
+  const Pose first = m.poseOf(p, rows.front().coordinates).pose;
+  for (int leg = 0; leg < legs; ++leg)
+    in[static_cast<std::size_t>(leg)] =
+        m.reachRate(leg, first, Vec3::Zero()).value >= -kReachRounding;
+  const auto all = [&] { return std::all_of(in.begin(), in.end(), [](bool b) { return b; }); };
+  double from = rows.front().t;
+  bool reaching = all();
+  for (const PoseCrossing& c : crossings) {
+    if (c.reachLeg == 0 || c.touch) continue;
+    const std::size_t leg = static_cast<std::size_t>(c.reachLeg - 1);
+    in[leg] = !in[leg];
+    const bool now = all();
+    if (reaching && !now) from = c.t;
+    if (!reaching && now) out.push_back({from, c.t});
+    reaching = now;
+  }
+  if (!reaching) out.push_back({from, rows.back().t});
+  return out;
 }
 
 }  // namespace loci

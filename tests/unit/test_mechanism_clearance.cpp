@@ -66,7 +66,7 @@ TEST(MechanismRates, TheRatesOfDOmegaAreCentralDifferences) {
       const SquareMatrix difference = (up.dOmega - down.dOmega) / (2 * h);
       const SquareMatrix rate = m->dOmegaRate(pose, twist);
       EXPECT_LE((rate - difference).norm(), 1e-6 * (1 + rate.norm())) << m->family();
-      const double detRate = detDOmegaRate(*m, pose, adjugateOf(k.dOmega), twist);
+      const double detRate = typeIIDeterminantRate(*m, pose, adjugateOf(k.dOmega), twist);
       const double detDifference = (up.detDOmega - down.detDOmega) / (2 * h);
       EXPECT_NEAR(detRate, detDifference, 1e-6 * std::abs(detDifference)) << m->family();
     }
@@ -95,7 +95,7 @@ TEST(MechanismRates, TheRatesOfDOmegaAreCentralDifferences) {
   }
 }
 
-// The bounds of detDOmegaRateBound hold along straight paths of coordinates with turning
+// The bounds of typeIIDeterminantBound hold along straight paths of coordinates with turning
 // orientations: |f|, |f'| and |f''| sampled (central differences) at 2000 points each.
 TEST(MechanismRates, TheBoundsOnDetDOmegaAndItsRatesHoldAlongPaths) {
   const std::vector<std::tuple<std::unique_ptr<Mechanism>, PoseVector, PoseVector>> cases = [] {
@@ -123,7 +123,7 @@ TEST(MechanismRates, TheBoundsOnDetDOmegaAndItsRatesHoldAlongPaths) {
     } else {
       motion.turnRate = radians(std::abs(b[2] - a[2]));
     }
-    const RateBound bound = detDOmegaRateBound(*m, motion);
+    const RateBound bound = typeIIDeterminantBound(*m, motion);
     // By name, not by the bindings: clang 14 cannot capture a structured binding.
     const auto f = [&mechanism = *m, from = a, to = b](double t) {
       return detAt(mechanism, from + t * (to - from));

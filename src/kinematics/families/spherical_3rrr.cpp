@@ -3,10 +3,12 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -19,6 +21,7 @@ namespace loci {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPi = std::numbers::pi;
 // Δ_i down to −kReachRounding (mechanism.hpp) is the boundary of reach (C_ii = 0).
 
 /// One leg's inverse kinematics at platform axis v = R v0_i (spherical_3rrr.hpp): C_ii and w_i;
@@ -99,7 +102,14 @@ class Spherical3Rrr final : public Mechanism {
         signs_(signs),
         q_(std::cos(radians(d.alpha2Deg))),
         bound_(std::pow(std::sin(radians(d.alpha2Deg)), 3)) {
-    for (int i = 0; i < 3; ++i) p_[i] = d.u[i].dot(d.w0[i]);
+    const double alpha2 = radians(d.alpha2Deg);
+    for (int i = 0; i < 3; ++i) {
+      p_[i] = d.u[i].dot(d.w0[i]);
+      const double alpha1 = std::acos(std::clamp(p_[i], -1.0, 1.0));
+      reachFrom_[i] = std::abs(alpha1 - alpha2);
+      reachTo_[i] = kPi - std::abs(kPi - alpha1 - alpha2);
+      orthogonal_[i] = std::abs(p_[i]) <= 1e-12 && std::abs(q_) <= 1e-12;
+    }
   }
 
   std::string_view family() const override { return "spherical-3rrr"; }
@@ -115,7 +125,7 @@ class Spherical3Rrr final : public Mechanism {
             {"a2", "a_{2}", Unit::Degree},
             {"a3", "a_{3}", Unit::Degree}};
   }
-  Capabilities capabilities() const override { return {true, false, false}; }
+  Capabilities capabilities() const override { return {true, true, true}; }
 
   PoseAndRates poseOf(const Parametrisation& c, const PoseVector& q) const override {
     const Orientation o = c.orientation(radians(Vec3(q[0], q[1], q[2])));
@@ -230,6 +240,152 @@ class Spherical3Rrr final : public Mechanism {
     }
   }
 
+  // dD_ω/dt: row i is d(w_i × v_i)/dt = ẇ_i × v_i + w_i × (ω × v_i), ẇ_i = θ̇_i u_i × w_i, with
+  // θ̇_i = (w_i × v_i) · ω / C_ii (spherical_3rrr.hpp); infinite or NaN where C_ii = 0.
+  SquareMatrix dOmegaRate(const Pose& pose, const PoseVector& twist) const override {
+    const Vec3 omega = twist.head<3>();
+    SquareMatrix rate(3, 3);
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 v = pose.rotation * d_.v0[i];
+      const LegSolution leg = solveLeg(d_.u[i], p_[i], q_, signs_[i], v);
+      const Vec3 row = leg.w.cross(v);
+      const Vec3 wRate = (row.dot(omega) / leg.c) * d_.u[i].cross(leg.w);
+      rate.row(i) = (wRate.cross(v) + leg.w.cross(omega.cross(v))).transpose();
+    }
+    return rate;
+  }
+
+  // Bounds on the rows r_i = w_i × v_i of D_ω over `motion` (docs/MATHEMATICS.md, "Clearance and
+  // paths of the spherical 3-RRR"): |r_i| = sin α2; with Ω, A the turn's rate and acceleration
+  // and c a lower bound on |C_ii| over the orientations within `spread` of `around`:
+  // |θ̇_i| ≤ T = sin α2 Ω / c, |ẇ_i| ≤ sin α1 T, |ṙ_i| ≤ sin α1 T + Ω,
+  // |Ċ_ii| ≤ sin α1 (T + Ω), |θ̈_i| ≤ (|ṙ_i| Ω + sin α2 A + |Ċ_ii| T) / c,
+  // |ẅ_i| ≤ sin α1 (|θ̈_i| + T²), |r̈_i| ≤ |ẅ_i| + 2 |ẇ_i| Ω + A + Ω²; times ‖P‖₂ for D_ω P.
+  // Infinite where the orientations reach the boundary of reach (c = 0) and they turn.
+  RowBounds dOmegaRowBounds(const MotionBound& motion, const SquareMatrix& p) const override {
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    const double norm = Eigen::JacobiSVD<SquareMatrix>(p).singularValues()[0];  // ‖P‖₂
+    const double omega = motion.turnRate, acceleration = motion.turnAcceleration;
+    const double sinAlpha2 = std::sqrt(std::max(0.0, 1 - q_ * q_));
+    RowBounds b{PoseVector(3), PoseVector(3), PoseVector(3)};
+    for (int i = 0; i < 3; ++i) {
+      b.size[i] = sinAlpha2 * norm;
+      if (omega == 0 && acceleration == 0) {
+        b.rate[i] = b.acceleration[i] = 0;
+        continue;
+      }
+      const double c = leastC(i, motion.around, motion.spread);
+      if (!(c > 0)) {
+        b.rate[i] = b.acceleration[i] = kInfinity;
+        continue;
+      }
+      const double sinAlpha1 = std::sqrt(std::max(0.0, 1 - p_[i] * p_[i]));
+      const double turn = sinAlpha2 * omega / c;
+      const double wRate = sinAlpha1 * turn;
+      const double rowRate = wRate + omega;
+      const double cRate = sinAlpha1 * (turn + omega);
+      const double turnAcceleration =
+          (rowRate * omega + sinAlpha2 * acceleration + cRate * turn) / c;
+      const double wAcceleration = sinAlpha1 * (turnAcceleration + turn * turn);
+      b.rate[i] = rowRate * norm;
+      b.acceleration[i] = (wAcceleration + 2 * wRate * omega + acceleration + omega * omega) * norm;
+    }
+    return b;
+  }
+
+  // Q (Mechanism::typeIIMatrix): a leg with both arcs 90° (p = q = 0) has Δ_i = |n|² and
+  // r_i = −C_ii (n × v_i) / |n|², so its row times C_ii is −(n × v_i) = u_i − g v_i, smooth and
+  // the same in every working mode, where r_i turns by 180° through v_i = ±u_i; its rate is
+  // −ġ v_i − g v̇_i (ġ = u_i · v̇_i), its bounds |·| ≤ 1, 2Ω and 2A + 4Ω². Other legs' rows are
+  // D_ω's. det Q = det D_ω times those legs' C_ii (the Agile Eye's: r11 r22 r33 + r13 r21 r32).
+  SquareMatrix typeIIMatrix(const Pose& pose) const override {
+    SquareMatrix q = kinematics(pose).dOmega;
+    for (int i = 0; i < 3; ++i)
+      if (orthogonal_[i]) {
+        const Vec3 v = pose.rotation * d_.v0[i];
+        q.row(i) = (d_.u[i] - d_.u[i].dot(v) * v).transpose();
+      }
+    return q;
+  }
+  SquareMatrix typeIIMatrixRate(const Pose& pose, const PoseVector& twist) const override {
+    SquareMatrix rate = dOmegaRate(pose, twist);
+    const Vec3 omega = twist.head<3>();
+    for (int i = 0; i < 3; ++i)
+      if (orthogonal_[i]) {
+        const Vec3 v = pose.rotation * d_.v0[i], vRate = omega.cross(v);
+        rate.row(i) = (-d_.u[i].dot(vRate) * v - d_.u[i].dot(v) * vRate).transpose();
+      }
+    return rate;
+  }
+  RowBounds typeIIRowBounds(const MotionBound& motion, const SquareMatrix& p) const override {
+    RowBounds b = dOmegaRowBounds(motion, p);
+    const double norm = Eigen::JacobiSVD<SquareMatrix>(p).singularValues()[0];
+    const double omega = motion.turnRate, acceleration = motion.turnAcceleration;
+    for (int i = 0; i < 3; ++i)
+      if (orthogonal_[i]) {
+        b.size[i] = norm;
+        b.rate[i] = 2 * omega * norm;
+        b.acceleration[i] = (2 * acceleration + 4 * omega * omega) * norm;
+      }
+    return b;
+  }
+
+  // The Agile Eye in the frames of agileEyeDesign: det D_ω · det C = r11 r22 r33 + r13 r21 r32
+  // in every working mode (tested), which is zero only where some v_i = ±u_i (Bonev, Chablat &
+  // Wenger 2006), a leg free, C_ii = 0: no type II singularity away from type I.
+  bool typeIIOnlyAtTypeI() const override {
+    const Spherical3RrrDesign eye = agileEyeDesign();
+    for (int i = 0; i < 3; ++i)
+      if (d_.u[i] != eye.u[i] || d_.w0[i] != eye.w0[i] || d_.v0[i] != eye.v0[i]) return false;
+    return d_.alpha2Deg == eye.alpha2Deg;
+  }
+
+  // Leg i reaches v_i = R v0_i where its angle ψ_i from u_i is within [ψ_from, ψ_to] =
+  // [|α1 − α2|, π − |π − α1 − α2|] (the spherical triangle u_i, w_i, v_i); a turn by φ moves v_i
+  // by φ at most, and the turn by φ about u_i × v_i moves it by φ along the great circle, so the
+  // boundary's nearest orientation is that turn by the least gap, and its angle is the gap.
+  std::optional<ReachBoundary> nearestReachBoundary(const Pose& pose) const override {
+    std::optional<ReachBoundary> nearest;
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 v = pose.rotation * d_.v0[i];
+      if (!solveLeg(d_.u[i], p_[i], q_, signs_[i], v).reachable) return std::nullopt;
+      const Vec3 n = d_.u[i].cross(v);
+      const double psi = std::atan2(n.norm(), d_.u[i].dot(v));
+      const double toFrom = psi - reachFrom_[i], toTo = reachTo_[i] - psi;
+      const double turn = toFrom <= toTo ? -toFrom : toTo;
+      const double angle = std::max(0.0, std::abs(turn));
+      if (nearest && nearest->angle <= angle) continue;
+      const Vec3 axis = n.norm() > 1e-300 ? Vec3(n.normalized()) : d_.u[i].unitOrthogonal();
+      nearest = ReachBoundary{angle, Eigen::AngleAxisd(turn, axis) * pose.rotation, i};
+    }
+    return nearest;
+  }
+
+  // Δ_i(x) = 1 − x² − p² − q² + 2pqx with x = u_i · v_i; ẋ = u_i · (ω × v_i), |ẋ| ≤ Ω,
+  // ẍ = u_i · (ω̇ × v_i + ω × (ω × v_i)), |ẍ| ≤ A + Ω²: |Δ̇_i| ≤ 2 (1 + |pq|) Ω,
+  // |Δ̈_i| ≤ 2 Ω² + 2 (1 + |pq|)(A + Ω²).
+  ReachRate reachRate(int leg, const Pose& pose, const Vec3& omega) const override {
+    const Vec3 v = pose.rotation * d_.v0[leg];
+    const double x = d_.u[leg].dot(v), pq = p_[leg] * q_;
+    const double xRate = d_.u[leg].dot(omega.cross(v));
+    // 1 − x² as |u_i × v_i|², exact where v_i is along u_i (as solveLeg's Δ_i).
+    const double across = d_.u[leg].cross(v).squaredNorm();
+    return {across - p_[leg] * p_[leg] - q_ * q_ + 2 * pq * x, (2 * pq - 2 * x) * xRate};
+  }
+  // Near the boundary |u × v|² ≈ p² + q² − 2pqx, so Δ_i's rounding is a few units in the last
+  // place of p² + q² + 2|pq| (none for a leg with both arcs 90°, whose Δ_i is |u_i × v_i|²).
+  double reachRounding(int leg) const override {
+    const double p = p_[leg];
+    return 8 * std::numeric_limits<double>::epsilon() * (p * p + q_ * q_ + 2 * std::abs(p * q_)) +
+           std::numeric_limits<double>::min();
+  }
+  RateBound reachRateBound(int leg, const MotionBound& motion) const override {
+    const double omega = motion.turnRate, acceleration = motion.turnAcceleration;
+    const double slope = 2 * (1 + std::abs(p_[leg] * q_));
+    return {1 + p_[leg] * p_[leg] + q_ * q_ + 2 * std::abs(p_[leg] * q_), slope * omega,
+            2 * omega * omega + slope * (acceleration + omega * omega)};
+  }
+
   DesignInput design() const override {
     return {{{"u", {d_.u.begin(), d_.u.end()}},
              {"w0", {d_.w0.begin(), d_.w0.end()}},
@@ -284,9 +440,26 @@ class Spherical3Rrr final : public Mechanism {
  private:
   Spherical3RrrDesign d_;
   std::array<int, 3> signs_;
-  std::array<double, 3> p_;  ///< cos α1_i = u_i · w0_i
-  double q_;                 ///< cos α2
-  double bound_;             ///< sin³ α2, Hadamard's bound of det D_ω
+  /// A lower bound on |C_ii| = √Δ_i over the orientations within `spread` of `around`: ψ_i is
+  /// within `spread` of its value there, and Δ_i, concave in cos ψ_i, is least at an end.
+  double leastC(int i, const Mat3& around, double spread) const {
+    const Vec3 v = around * d_.v0[i];
+    const double psi = std::atan2(d_.u[i].cross(v).norm(), d_.u[i].dot(v));
+    const double from = std::max(0.0, psi - spread), to = std::min(kPi, psi + spread);
+    if (from < reachFrom_[i] || to > reachTo_[i]) return 0;
+    const auto delta = [&](double angle) {
+      const double x = std::cos(angle);
+      return 1 - x * x - p_[i] * p_[i] - q_ * q_ + 2 * p_[i] * q_ * x;
+    };
+    // Less a margin for the rounding of Δ near zero, so that the bound stays one.
+    return std::sqrt(std::max(0.0, std::min(delta(from), delta(to)) - 1e-15));
+  }
+
+  std::array<double, 3> p_;                    ///< cos α1_i = u_i · w0_i
+  std::array<double, 3> reachFrom_, reachTo_;  ///< ψ_i's range of reach (radians)
+  std::array<bool, 3> orthogonal_;             ///< both arcs 90° (typeIIMatrix)
+  double q_;                                   ///< cos α2
+  double bound_;                               ///< sin³ α2, Hadamard's bound of det D_ω
 };
 
 const char* const kLegWords[] = {"u", "w0", "v0"};
@@ -463,7 +636,7 @@ MechanismFamily spherical3RrrFamily() {
        angle("alpha1", "symmetric: the proximal arc, w0_i at alpha1 from u_i towards +z"),
        angle("beta", "symmetric: the platform axes' cone half-angle about +z"),
        angle("gamma", "symmetric: the base axes' cone half-angle about -z")},
-      {true, false, false},
+      {true, true, true},
       nullptr,
       [](const DesignInput& input) { return makeSpherical3Rrr(designOf(input)); }};
 }

@@ -57,6 +57,10 @@ std::string familiesWithForwardKinematics() {
   return names;
 }
 
+/// The cells each mode's clearance visits at most in `loci fk` (a tenth of a second): past it
+/// the lower bound is said, and `loci clearance` searches further.
+constexpr long kFkClearanceWorkLimit = 20'000;
+
 /// `loci fk` of a design of another family than the paper's: its every assembly mode, in its
 /// own coordinates; for a family with working modes, each mode's (the one in which the pose has
 /// these actuators), or only those of --working-mode.
@@ -147,16 +151,18 @@ void runMechanismFk(const FkOptions& options, const Mechanism& m, const Parametr
     std::string clearanceWords;
     if (design.capabilities().clearance && design.positionColumns() == 0 &&
         (!hasModes || workingMode)) {
-      const PoseClearance clearance = poseClearance(design, c, mode, ClearanceWithin::Orientation);
+      const PoseClearance clearance =
+          poseClearance(design, c, mode, ClearanceWithin::Orientation, 1e-9, kFkClearanceWorkLimit);
       const bool found = clearance.outcome == PoseClearance::Outcome::Found;
       entry["clearance_deg"] = found ? nlohmann::json(degrees(clearance.distance)) : nullptr;
       entry["clearance_lower_bound_deg"] = degrees(clearance.lowerBound);
       entry["clearance_settled"] = clearance.settled;
-      clearanceWords = "; clearance " +
-                       (found ? fixed(degrees(clearance.distance), 6) + "°" : std::string("none")) +
-                       (clearance.settled ? ""
-                                          : " (unsettled: at least " +
-                                                fixed(degrees(clearance.lowerBound), 6) + "°)");
+      clearanceWords =
+          "; clearance " +
+          (found ? fixed(degrees(clearance.distance), 6) + "°" : std::string("none")) +
+          (clearance.settled ? ""
+                             : " (unsettled: at least " + fixed(degrees(clearance.lowerBound), 6) +
+                                   "°; loci clearance searches on)");
     }
     list.push_back(entry);
     ++shown;

@@ -1,6 +1,7 @@
 /// @file test_spherical_3rrr_cli.cpp
-/// @brief `loci pose` and `loci fk` of spherical 3-RRR designs, as a user runs them: working
-/// modes, actuator angles, poses out of reach, and the forward kinematics back to a pose.
+/// @brief `loci pose`, `loci fk`, `loci clearance` and `loci path` of spherical 3-RRR designs, as
+/// a user runs them: working modes, actuator angles, poses out of reach, the forward kinematics
+/// back to a pose, the clearance to either type of singularity, paths that leave the reach.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -123,6 +124,10 @@ TEST(Spherical3RrrCli, ForwardKinematicsGivesThePoseBackInItsWorkingMode) {
     int found = 0;
     for (const nlohmann::json& m : fk["modes"]) {
       EXPECT_LE(m["residual_deg"].get<double>(), 1e-9);
+      // Each mode's clearance in its working mode, certified down to its lower bound.
+      ASSERT_TRUE(m["clearance_deg"].is_number()) << m.dump();
+      EXPECT_LE(m["clearance_lower_bound_deg"].get<double>(), m["clearance_deg"].get<double>());
+      EXPECT_GE(m["clearance_lower_bound_deg"].get<double>(), 0);
       const auto& q = m["coordinates"];
       if (std::abs(q["theta1"].get<double>() - 10) < 1e-7 &&
           std::abs(q["theta2"].get<double>() - 20) < 1e-7 &&
@@ -200,6 +205,94 @@ TEST(Spherical3RrrCli, BadWorkingModesAreRefusedByName) {
   EXPECT_EQ(planar.err,
             "loci: --all-modes: a planar-3rpr design has one working mode (each leg's inverse "
             "kinematics has one solution)\n");
+}
+
+nlohmann::json jsonOf(const std::vector<std::string>& arguments, int status = 0) {
+  const test::RunResult r = runLoci(arguments);
+  EXPECT_EQ(r.exitStatus, status) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+// The Agile Eye's clearance is the angle to its six curves (some v_i = ±u_i; at (10°, 20°, 30°)
+// in xyz angles, computed here from the rotation), in every working mode, settled, type I with
+// its leg; the nearest pose has that leg free. A general design's says which type is nearest.
+TEST(Spherical3RrrCli, TheClearanceSaysWhichSingularityIsNearest) {
+  const Mat3 r = (Eigen::AngleAxisd(10 * M_PI / 180, Vec3::UnitX()) *
+                  Eigen::AngleAxisd(20 * M_PI / 180, Vec3::UnitY()) *
+                  Eigen::AngleAxisd(30 * M_PI / 180, Vec3::UnitZ()))
+                     .toRotationMatrix();
+  const Vec3 u[3] = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+  const Vec3 v0[3] = {Vec3::UnitY(), Vec3::UnitZ(), Vec3::UnitX()};
+  double least = 180;
+  int leg = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double psi = std::acos(u[i].dot(r * v0[i])) * 180 / M_PI;
+    if (std::min(psi, 180 - psi) < least) {
+      least = std::min(psi, 180 - psi);
+      leg = i + 1;
+    }
+  }
+  for (const std::string mode : {"+++", "-+-", "---"}) {
+    const nlohmann::json c = jsonOf({"clearance", "10", "20", "30", "--manipulator",
+                                     kData + "agile-eye.toml", "--working-mode", mode, "--json"});
+    EXPECT_EQ(c["working_mode"], mode);
+    EXPECT_NEAR(c["clearance_deg"].get<double>(), least, 1e-9);
+    EXPECT_TRUE(c["settled"].get<bool>());
+    EXPECT_EQ(c["nearest"]["singularity"], "type I");
+    EXPECT_EQ(c["nearest"]["leg"], leg);
+    EXPECT_NEAR(c["nearest"]["det_C"].get<double>(), 0, 1e-12);
+  }
+  const test::RunResult text =
+      runLoci({"clearance", "10", "20", "30", "--manipulator", kGeneral, "--work-limit", "20000"});
+  ASSERT_EQ(text.exitStatus, 0) << text.err;
+  EXPECT_NE(text.out.find("working mode  +++\n"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("on the boundary of working mode +++'s reach, where leg 1 is stretched "
+                          "out or folded (type I)"),
+            std::string::npos)
+      << text.out;
+  const test::RunResult out = runLoci({"clearance", "0", "0", "180", "--manipulator", kGeneral});
+  EXPECT_EQ(out.exitStatus, 2);
+  EXPECT_NE(out.err.find("clearance: the pose is out of reach of working mode +++"),
+            std::string::npos)
+      << out.err;
+}
+
+// A path through an Agile Eye curve at its middle row is reported there, as a touch of type I and
+// II on leg 1 (exit 1); a general design's path that leaves the reach and comes back says both
+// events and the stretch out of reach between them, type II crossings within reach beside them.
+TEST(Spherical3RrrCli, APathSaysWhereItMeetsEitherTypeAndLeavesTheReach) {
+  const nlohmann::json eye = jsonOf({"path", LOCI_TEST_DATA "/paths/agile-eye-through-a-curve.csv",
+                                     "--manipulator", kData + "agile-eye.toml", "--json"},
+                                    1);
+  ASSERT_EQ(eye["crossings"].size(), 1u) << eye.dump();
+  EXPECT_NEAR(eye["crossings"][0]["t"].get<double>(), 1.5, 1e-9);
+  EXPECT_TRUE(eye["crossings"][0]["touch"].get<bool>());
+  EXPECT_EQ(eye["crossings"][0]["singularity"], "type I and II");
+  EXPECT_EQ(eye["crossings"][0]["leg"], 1);
+  EXPECT_TRUE(eye["out_of_reach"].empty());
+  const nlohmann::json general =
+      jsonOf({"path", LOCI_TEST_DATA "/paths/spherical-3rrr-out-of-reach.csv", "--manipulator",
+              kGeneral, "--working-mode", "-+-", "--json"},
+             1);
+  EXPECT_EQ(general["working_mode"], "-+-");
+  std::vector<std::string> kinds;
+  for (const nlohmann::json& c : general["crossings"]) kinds.push_back(c["singularity"]);
+  EXPECT_EQ(kinds, (std::vector<std::string>{"type II", "type I", "type I", "type II"}));
+  ASSERT_EQ(general["out_of_reach"].size(), 1u);
+  EXPECT_NEAR(general["out_of_reach"][0][0].get<double>(),
+              general["crossings"][1]["t"].get<double>(), 0);
+  EXPECT_NEAR(general["out_of_reach"][0][1].get<double>(),
+              general["crossings"][2]["t"].get<double>(), 0);
+  const test::RunResult text =
+      runLoci({"path", LOCI_TEST_DATA "/paths/spherical-3rrr-out-of-reach.csv", "--manipulator",
+               kGeneral, "--working-mode", "-+-"});
+  EXPECT_EQ(text.exitStatus, 1);
+  EXPECT_NE(text.out.find("(type I: leg 1 at the boundary of its reach)"), std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("out of reach  t = 0.617563881 to 1.225350338: working mode -+- cannot "
+                          "reach these poses"),
+            std::string::npos)
+      << text.out;
 }
 
 }  // namespace

@@ -208,7 +208,16 @@ std::vector<PoseCrossing> poseCrossings(const Mechanism& m, const Parametrisatio
     std::vector<PoseCrossing> found;
     for (std::size_t k = 0; k + 1 < rows.size(); ++k)
       reachZeros(m, p, stretchBetween(m, p, rows[k], rows[k + 1]), leg, found);
-    for (const PoseCrossing& c : mergedCrossings(found)) typeI.push_back(c);
+    // Where another leg cannot reach the pose, the path is out of reach anyway: this leg's own
+    // boundary there is no event.
+    for (const PoseCrossing& c : mergedCrossings(found)) {
+      const Pose pose = m.poseOf(p, c.coordinates).pose;
+      bool othersReach = true;
+      for (int other = 0; other < legs; ++other)
+        if (other != leg && m.reachRate(other, pose, Vec3::Zero()).value < -kReachRounding)
+          othersReach = false;
+      if (othersReach) typeI.push_back(c);
+    }
   }
   std::sort(typeI.begin(), typeI.end(),
             [](const PoseCrossing& a, const PoseCrossing& b) { return a.t < b.t; });
@@ -291,28 +300,27 @@ std::vector<PoseCrossing> poseCrossings(const Mechanism& m, const Parametrisatio
 std::vector<std::array<double, 2>> outOfReach(const Mechanism& m, const Parametrisation& p,
                                               const std::vector<PoseRow>& rows,
                                               const std::vector<PoseCrossing>& crossings) {
-  const int legs = static_cast<int>(m.workingMode().size());
   std::vector<std::array<double, 2>> out;
-  if (legs == 0 || rows.empty()) return out;
-  // Each leg in reach at the first row, and after each of its sign changes the other way.
-  std::vector<bool> in(static_cast<std::size_t>(legs));
-  const Pose first = m.poseOf(p, rows.front().coordinates).pose;
-  for (int leg = 0; leg < legs; ++leg)
-    in[static_cast<std::size_t>(leg)] =
-        m.reachRate(leg, first, Vec3::Zero()).value >= -kReachRounding;
-  const auto all = [&] { return std::all_of(in.begin(), in.end(), [](bool b) { return b; }); };
-  double from = rows.front().t;
-  bool reaching = all();
-  for (const PoseCrossing& c : crossings) {
-    if (c.reachLeg == 0 || c.touch) continue;
-    const std::size_t leg = static_cast<std::size_t>(c.reachLeg - 1);
-    in[leg] = !in[leg];
-    const bool now = all();
-    if (reaching && !now) from = c.t;
-    if (!reaching && now) out.push_back({from, c.t});
-    reaching = now;
+  if (m.workingMode().empty() || rows.size() < 2) return out;
+  // The path's reach changes only at the type I events that are not touches: each stretch of t
+  // between them is in reach or not, as its middle is.
+  std::vector<double> ends{rows.front().t};
+  for (const PoseCrossing& c : crossings)
+    if (c.reachLeg > 0 && !c.touch) ends.push_back(c.t);
+  ends.push_back(rows.back().t);
+  for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
+    const double middle = 0.5 * (ends[k] + ends[k + 1]);
+    std::size_t row = 0;
+    while (row + 2 < rows.size() && rows[row + 1].t < middle) ++row;
+    const double f = (middle - rows[row].t) / (rows[row + 1].t - rows[row].t);
+    const PoseVector q =
+        rows[row].coordinates + f * (rows[row + 1].coordinates - rows[row].coordinates);
+    if (m.kinematics(m.poseOf(p, q).pose).reachable) continue;
+    if (!out.empty() && out.back()[1] == ends[k])
+      out.back()[1] = ends[k + 1];
+    else
+      out.push_back({ends[k], ends[k + 1]});
   }
-  if (!reaching) out.push_back({from, rows.back().t});
   return out;
 }
 

@@ -50,9 +50,9 @@ std::vector<PoseCrossing> poseCrossings(const Mechanism& m, const Parametrisatio
                                         const std::vector<PoseRow>& rows);
 
 /// Where the path is out of its working mode's reach (a leg cannot meet the platform's axis):
-/// the stretches of t between the type I events of `crossings` (poseCrossings') where a leg's
-/// margin of reach is negative, as [from, to] pairs in order; none for a family without working
-/// modes.
+/// the stretches of t between the type I events of `crossings` (poseCrossings', which leaves out
+/// a leg's boundary where another leg cannot reach the pose anyway) whose middle is out of reach,
+/// as [from, to] pairs in order; none for a family without working modes.
 std::vector<std::array<double, 2>> outOfReach(const Mechanism& m, const Parametrisation& p,
                                               const std::vector<PoseRow>& rows,
                                               const std::vector<PoseCrossing>& crossings);

@@ -572,7 +572,10 @@ void drawLevelCurves(PanelCanvas& canvas, const Panel& panel, const Scene& scene
       if (overlays.crossings.empty())
         key.push_back({"the path does not cross det D_{ω} = 0", {0, 0, 0}, true});
       else
-        key.push_back({"● where it crosses det D_{ω} = 0: " + crossingTimes(overlays.crossings)});
+        key.push_back({std::string(typeIAmong(overlays.crossings)
+                                       ? "● where it crosses det D_{ω} = 0 or meets det C = 0: "
+                                       : "● where it crosses det D_{ω} = 0: ") +
+                       crossingTimes(overlays.crossings)});
     }
     for (std::size_t n = 0; n < overlays.marks.size(); ++n)
       key.push_back({"○ " + (n < markLabels.size() ? markLabels[n] : std::to_string(n + 1)) + ": " +

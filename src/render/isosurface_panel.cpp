@@ -407,7 +407,11 @@ void drawIsosurface(PanelCanvas& canvas, const Panel& panel, const Scene& scene,
     notes.emplace_back("(drawn over the surface, never hidden by it)");
     notes.push_back(overlays.crossings.empty()
                         ? "it does not cross " + name + " = 0"
-                        : "black balls: where it crosses, " + crossingTimes(overlays.crossings));
+                        : std::string(typeIAmong(overlays.crossings)
+                                          ? "black balls: where it crosses, or meets the "
+                                            "boundary of reach, "
+                                          : "black balls: where it crosses, ") +
+                              crossingTimes(overlays.crossings));
   }
   const std::vector<std::string> markLabels = panel.texts(kMarkLabelsKey.key, {});
   const auto markName = [&](std::size_t n) {

@@ -1,6 +1,7 @@
 /// @file overlays.cpp
 #include "render/overlays.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "figure/ticks.hpp"
@@ -37,6 +38,11 @@ std::string poseText(const PoseVector& coordinates, const std::vector<Quantity>&
     text += (k ? ", " : "") + formatNumber(coordinates[k], "%.6g") +
             (quantities[k].unit == Unit::Degree ? "°" : " mm");
   return text + ")";
+}
+
+bool typeIAmong(const std::vector<PoseCrossing>& crossings) {
+  return std::any_of(crossings.begin(), crossings.end(),
+                     [](const PoseCrossing& c) { return c.reachLeg > 0; });
 }
 
 std::string crossingTimes(const std::vector<PoseCrossing>& crossings, std::size_t shown) {

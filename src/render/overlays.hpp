@@ -32,4 +32,7 @@ std::string poseText(const PoseVector& coordinates, const std::vector<Quantity>&
 /// "t = 0.5, 1.25" for a key: the crossings' times, at most `shown` of them.
 std::string crossingTimes(const std::vector<PoseCrossing>& crossings, std::size_t shown = 4);
 
+/// Whether some of `crossings` are type I events (a working mode's boundary of reach).
+bool typeIAmong(const std::vector<PoseCrossing>& crossings);
+
 }  // namespace loci

@@ -323,9 +323,9 @@ std::vector<double> scannedSignChanges(const F& g, int samples, std::vector<doub
 }
 
 // Paths of general designs that leave and re-enter reach and cross det D_ω = 0 within it: the
-// type I events are the scanned sign changes of the triangle's margins (20000 samples), the type
-// II ones det D_ω's within reach, to 1e-9 in t, none missed and none more; outOfReach is where a
-// margin is negative.
+// type I events are the scanned sign changes of the triangle's margins (20000 samples) where the
+// other legs reach the pose, the type II ones det D_ω's within reach, to 1e-9 in t, none missed
+// and none more; outOfReach is where a margin is negative.
 TEST(Spherical3RrrMotion, APathsEventsAreTheScannedOnes) {
   std::mt19937 random(15);
   int typeI = 0, typeII = 0;
@@ -342,10 +342,16 @@ TEST(Spherical3RrrMotion, APathsEventsAreTheScannedOnes) {
     const std::vector<PoseRow> rows{{0, PoseVector(qa)}, {1, PoseVector(qb)}};
     const std::vector<PoseCrossing> crossings = poseCrossings(*m, xyz(), rows);
     std::vector<double> expectedI, expectedII;
+    // Each leg's boundary, where the other legs reach the pose (else it is out of reach anyway).
     for (int leg = 0; leg < 3; ++leg)
       for (double t : scannedSignChanges(
-               [&](double s) { return triangleMargin(d, leg, rotationAt(s)); }, 20000))
-        expectedI.push_back(t);
+               [&](double s) { return triangleMargin(d, leg, rotationAt(s)); }, 20000)) {
+        bool othersReach = true;
+        for (int other = 0; other < 3; ++other)
+          othersReach =
+              othersReach && (other == leg || triangleMargin(d, other, rotationAt(t)) > -1e-12);
+        if (othersReach) expectedI.push_back(t);
+      }
     const auto detIfReached = [&](double s) {
       return m->kinematics({Vec3::Zero(), rotationAt(s)}).detDOmega;  // NaN out of reach
     };

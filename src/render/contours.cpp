@@ -242,10 +242,11 @@ vtkSmartPointer<vtkPolyData> levelCurves(const SampledPlane& sampled, vtkImageDa
   levelValues->SetName("level");
   const Manipulator* paper = paperDesignOf(m);
   const int legs = m.dof();
+  const std::vector<Quantity> actuatorNames = m.actuators();  // L1 … Ln, or a1 … an
   std::vector<vtkSmartPointer<vtkDoubleArray>> lengths;
   for (int i = 0; i < legs; ++i) {
     lengths.push_back(vtkSmartPointer<vtkDoubleArray>::New());
-    lengths[i]->SetName(("L" + std::to_string(i + 1)).c_str());
+    lengths[i]->SetName(actuatorNames[static_cast<std::size_t>(i)].name.c_str());
   }
 
   for (double level : levels) {
@@ -332,10 +333,11 @@ vtkSmartPointer<vtkPolyData> touchPoints(const SampledPlane& sampled, const Mech
   representation->SetName("representation");
   vtkNew<vtkDoubleArray> levels;
   levels->SetName("level");
+  const std::vector<Quantity> actuatorNames = m.actuators();  // L1 … Ln, or a1 … an
   std::vector<vtkSmartPointer<vtkDoubleArray>> lengths;
   for (int i = 0; i < m.dof(); ++i) {
     lengths.push_back(vtkSmartPointer<vtkDoubleArray>::New());
-    lengths[i]->SetName(("L" + std::to_string(i + 1)).c_str());
+    lengths[i]->SetName(actuatorNames[static_cast<std::size_t>(i)].name.c_str());
   }
   const auto addPoint = [&](const Vec2& uv) {
     const std::array<double, kMaxDof> q = plane.coordinates(uv[0], uv[1]);

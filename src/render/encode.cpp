@@ -15,10 +15,12 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cmath>
-
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "fields/field.hpp"
+#include "kinematics/types.hpp"
 
 namespace loci {
 
@@ -52,19 +54,35 @@ std::string encodeVtp(vtkPolyData* curves) {
 }
 
 std::string encodeCurvesCsv(vtkPolyData* curves) {
-  std::string csv = "curve,field,level,u,v,L1,L2,L3,representation\n";
+  // The actuators' point arrays, by the family's names: L1 … Ln (mm) or a1 … an (degrees).
+  std::vector<vtkDataArray*> actuators;
+  std::string columns;
+  for (const char* prefix : {"L", "a"}) {
+    for (int i = 1; i <= kMaxDof; ++i) {
+      const std::string name = prefix + std::to_string(i);
+      vtkDataArray* a = curves->GetPointData()->GetArray(name.c_str());
+      if (a == nullptr) break;
+      actuators.push_back(a);
+      columns += name + ",";
+    }
+    if (!actuators.empty()) break;
+  }
+  if (actuators.empty()) columns = "L1,L2,L3,";  // no curves: the paper's columns
+  std::string csv = "curve,field,level,u,v," + columns + "representation\n";
   vtkDataArray* fields = curves->GetCellData()->GetArray("field");
   vtkDataArray* levels = curves->GetCellData()->GetArray("level");
   vtkDataArray* kinds = curves->GetCellData()->GetArray("representation");
-  vtkDataArray* lengths[3];
-  for (int i = 0; i < 3; ++i)
-    lengths[i] = curves->GetPointData()->GetArray(("L" + std::to_string(i + 1)).c_str());
   vtkCellArray* lines = curves->GetLines();
   if (lines == nullptr || fields == nullptr || levels == nullptr || kinds == nullptr ||
-      lengths[0] == nullptr || lengths[1] == nullptr || lengths[2] == nullptr)
+      actuators.empty())
     return csv;  // no curves
   vtkNew<vtkIdList> ids;
-  char row[320];
+  // + 0.0: −0 written as 0; a value that is not a number (a free leg's angle) left empty.
+  const auto number = [](double v) {
+    char text[32] = "";
+    if (std::isfinite(v)) std::snprintf(text, sizeof text, "%.17g", v + 0.0);
+    return std::string(text);
+  };
   // The cells as the .vtp orders them: its vertices (zeros without a sign change, a row each),
   // then its lines.
   vtkIdType cell = 0;
@@ -78,18 +96,13 @@ std::string encodeCurvesCsv(vtkPolyData* curves) {
         const vtkIdType p = ids->GetId(k);
         double x[3];
         curves->GetPoint(p, x);
-        // + 0.0: −0 written as 0; a value that is not a number (a free leg's angle) left empty.
-        const auto number = [](double v) {
-          char text[32] = "";
-          if (std::isfinite(v)) std::snprintf(text, sizeof text, "%.17g", v + 0.0);
-          return std::string(text);
-        };
-        std::snprintf(row, sizeof row, "%lld,%s,%.17g,%.17g,%.17g,%s,%s,%s,%d\n",
+        char start[160];
+        std::snprintf(start, sizeof start, "%lld,%s,%.17g,%.17g,%.17g,",
                       static_cast<long long>(cell), field.c_str(), level + 0.0, x[0] + 0.0,
-                      x[1] + 0.0, number(lengths[0]->GetTuple1(p)).c_str(),
-                      number(lengths[1]->GetTuple1(p)).c_str(),
-                      number(lengths[2]->GetTuple1(p)).c_str(), kind);
-        csv += row;
+                      x[1] + 0.0);
+        csv += start;
+        for (vtkDataArray* a : actuators) csv += number(a->GetTuple1(p)) + ",";
+        csv += std::to_string(kind) + "\n";
       }
     }
   };

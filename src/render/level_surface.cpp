@@ -276,8 +276,9 @@ vtkSmartPointer<vtkDoubleArray> pointArray(const char* name, int components, vtk
 }
 
 /// The point arrays of a volume's level surfaces and touch curves, `count` points of a design of
-/// `legs` actuators: the points (double), `det_D_omega`, `gradient`, `quaternion`, `lengths`,
-/// and with working modes `reach`.
+/// `legs` actuators: the points (double), `det_D_omega`, `gradient`, `quaternion`, the
+/// actuators' values (`lengths` in mm; `actuators`, the angles in degrees, for a family with
+/// working modes), and with working modes `reach`.
 struct VertexArrays {
   vtkSmartPointer<vtkPoints> points = vtkSmartPointer<vtkPoints>::New();
   vtkSmartPointer<vtkDoubleArray> value, gradient, quaternion, lengths, reach;
@@ -286,7 +287,7 @@ struct VertexArrays {
       : value(pointArray("det_D_omega", 1, count)),
         gradient(pointArray("gradient", 3, count)),
         quaternion(pointArray("quaternion", 4, count)),
-        lengths(pointArray("lengths", legs, count)),
+        lengths(pointArray(modes ? "actuators" : "lengths", legs, count)),
         reach(modes ? pointArray("reach", 1, count) : nullptr) {
     points->SetDataTypeToDouble();
     points->SetNumberOfPoints(count);

@@ -86,6 +86,37 @@ TEST_F(RenderCli, WritesAPngOfTheSceneSizeThatIsNotBlank) {
     EXPECT_EQ(entry.path().filename(), "good_small.png");
 }
 
+// A hexapod's CSV has all six lengths, as its .vtp's point arrays L1 … L6: each row's six
+// values are those arrays' at that vertex.
+TEST_F(RenderCli, AHexapodsCsvHasEveryLength) {
+  const fs::path data = dir_ / "data";
+  const test::RunResult r = runLoci(
+      {"render", LOCI_SCENES "/hexapod-plane.toml", "-o", dir_.string(), "--data", data.string()});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  std::istringstream csv(readFile(data / "hexapod-plane.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "curve,field,level,u,v,L1,L2,L3,L4,L5,L6,representation");
+  vtkNew<vtkXMLPolyDataReader> curves;
+  curves->SetFileName((data / "hexapod-plane.vtp").c_str());
+  curves->Update();
+  vtkPolyData* c = curves->GetOutput();
+  ASSERT_GT(c->GetNumberOfLines(), 0);
+  vtkNew<vtkIdList> ids;
+  c->GetLines()->InitTraversal();
+  c->GetLines()->GetNextCell(ids);
+  std::getline(csv, line);  // the first line's first vertex (the plane has no touch points)
+  std::vector<double> values;
+  std::istringstream row(line);
+  for (std::string cell; std::getline(row, cell, ',');) values.push_back(std::atof(cell.c_str()));
+  ASSERT_EQ(values.size(), 12u) << line;
+  for (int i = 0; i < 6; ++i)
+    EXPECT_EQ(values[5 + i], c->GetPointData()
+                                 ->GetArray(("L" + std::to_string(i + 1)).c_str())
+                                 ->GetTuple1(ids->GetId(0)))
+        << i;
+}
+
 TEST_F(RenderCli, DataFilesHoldTheFieldsAndTheCurves) {
   const fs::path data = dir_ / "data";
   const test::RunResult r =

@@ -181,6 +181,8 @@ TEST(Spherical3RrrCli, TheAgileEyesPointsAreInTheDataFiles) {
   EXPECT_EQ(typeI, 12);
   const std::string csv = test::readFile(out / "agile-eye-plane.csv");
   EXPECT_EQ(csv.find("nan"), std::string::npos);
+  EXPECT_EQ(csv.rfind("curve,field,level,u,v,a1,a2,a3,representation\n", 0), 0u)
+      << csv.substr(0, 80);  // the actuators as the family names them
   EXPECT_NE(csv.find(",2\n"), std::string::npos) << "no touch points in the CSV";
   const test::RunResult info = runLoci({"info", (out / "agile-eye-plane.png").string()});
   EXPECT_NE(info.out.find("loci.working_mode"), std::string::npos) << info.out;

@@ -154,7 +154,10 @@ int reportPoses(const PosePathFile& path, const std::string& name, const Paramet
     const std::string leg = "leg " + std::to_string(x.reachLeg);
     const std::string both = x.alsoTypeII ? ", and det D_ω = 0 there too" : "";
     return "type I: " + leg +
-           (x.touch ? " stretched out or folded, the path staying in reach" + both
+           (x.touch ? (x.outside ? " at the boundary of its reach for an instant, the path out "
+                                   "of reach on either side"
+                                 : " stretched out or folded, the path staying in reach") +
+                          both
                     : " at the boundary of its reach" + both);
   };
   if (json) {
@@ -207,7 +210,8 @@ int reportPoses(const PosePathFile& path, const std::string& name, const Paramet
         << m.workingMode() << " cannot reach these poses\n";
   out << (clear ? "clear         the path does not cross the singularity loci (its clearance "
                   "along the way is not computed for this family)\n"
-                : "not clear     the path crosses the singularity loci\n");
+          : crossings.empty() ? "not clear     the path is out of the working mode's reach\n"
+                              : "not clear     the path crosses the singularity loci\n");
   return clear ? kExitSuccess : kExitFailure;
 }
 

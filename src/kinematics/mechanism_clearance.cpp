@@ -284,6 +284,9 @@ class NearestZero {
     double distance = 0;
     double lowerBound = 0;  ///< no zero is nearer (the work limit may leave it below distance)
     bool stopped = false;   ///< by the work limit
+    /// The nearest cell left unproved because its bounds are unknown (beside a working mode's
+    /// boundary of reach, where |C_ii| is rounding's); +∞ where none was.
+    double unproved = std::numeric_limits<double>::infinity();
     long cellsVisited = 0;
   };
 
@@ -353,9 +356,12 @@ class NearestZero {
       if (!mayHoldNearerZero(e, cell.centre, reach, bestDistance - tolerance_, test.bend)) continue;
       if (cell.half <= tolerance_ / 8) {
         // Too small to split, yet not cleared: singular to within rounding. (Not where the
-        // bounds are unknown: then the cell is within a few tolerances of the boundary of reach,
-        // the singular pose `within` stands for.)
-        if (centreDistance < bestDistance && std::isfinite(test.bend)) {
+        // bounds are unknown: then the cell is where |C_ii| is rounding's, within about 1e-8 rad
+        // of the boundary of reach, the singular pose `within` stands for; the lower bound stops
+        // at it.)
+        if (!std::isfinite(test.bend))
+          result.unproved = std::min(result.unproved, cell.distance);
+        else if (centreDistance < bestDistance) {
           result.nearest = cell.centre;
           bestDistance = centreDistance;
           result.found = true;
@@ -365,7 +371,7 @@ class NearestZero {
       split();
     }
     result.distance = bestDistance;
-    result.lowerBound = std::max(0.0, bestDistance - tolerance_);
+    result.lowerBound = std::max(0.0, std::min(bestDistance - tolerance_, result.unproved));
     return result;
   }
 
@@ -511,10 +517,11 @@ PoseClearance orientationClearance(const Mechanism& m, const Parametrisation& p,
   };
   if (boundary && !found.found) {  // the boundary of reach is the nearest singular pose
     c.distance = boundary->angle;
-    c.lowerBound = found.stopped           ? found.lowerBound
-                   : m.typeIIOnlyAtTypeI() ? boundary->angle
-                                           : std::max(0.0, boundary->angle - tolerance);
-    c.settled = !found.stopped;
+    c.lowerBound = found.stopped ? found.lowerBound
+                   : m.typeIIOnlyAtTypeI()
+                       ? boundary->angle
+                       : std::max(0.0, std::min(boundary->angle - tolerance, found.unproved));
+    c.settled = !found.stopped && c.lowerBound >= boundary->angle - tolerance;
     c.reachLeg = boundary->leg + 1;
     c.nearest = anglesOf(boundary->rotation);
     return c;
@@ -528,7 +535,7 @@ PoseClearance orientationClearance(const Mechanism& m, const Parametrisation& p,
   }
   c.distance = found.distance;
   c.lowerBound = found.lowerBound;
-  c.settled = !found.stopped;
+  c.settled = !found.stopped && found.lowerBound >= found.distance - tolerance;
   if constexpr (D == 3)
     c.nearest = anglesOf(turnOf<D>(found.nearest) * pose.rotation);
   else

@@ -63,6 +63,7 @@ bool positive(double f) {
 struct Zero {
   double t;
   bool touch;
+  bool unbounded = false;  ///< a piece the bounds could not decide (zerosOf)
 };
 
 /// The zeros of f over [a0, b0] ⊂ a stretch, in order of t (mechanism_path.hpp): `value` gives
@@ -103,7 +104,14 @@ void zerosOf(double a0, double b0, double stretch, const std::function<Value(dou
     }
     const double middle = 0.5 * (piece.a + piece.b);
     if (width <= tolerance(piece.b) || middle <= piece.a || middle >= piece.b) {
-      out.push_back({middle, !change});
+      // As narrow as the tolerance and not cleared: a touch. But where the bounds are unknown
+      // (infinite: the piece's orientations may reach a 3-RRR's boundary of reach) and f keeps
+      // one sign above rounding's level at its ends and middle, nothing is known of a zero:
+      // said as `unbounded`, for the caller to put to the type I event beside it.
+      const bool unknown = !(std::isfinite(rates.first) && std::isfinite(rates.second));
+      const bool clear = std::min({std::abs(piece.va.f), std::abs(piece.vb.f),
+                                   std::abs(value(middle).f)}) > singular;
+      out.push_back({middle, !change, !change && unknown && clear});
       continue;
     }
     const Value vm = value(middle);
@@ -123,7 +131,8 @@ void zerosOf(double a0, double b0, double stretch, const std::function<Value(dou
 /// are the stretch's where they are finite (families whose bounds hold at every orientation);
 /// else each piece's own, over the orientations within its turn of its middle's.
 void detDOmegaZeros(const Mechanism& m, const Parametrisation& p, const Stretch& s, double a,
-                    double b, std::vector<PoseCrossing>& out) {
+                    double b, std::vector<PoseCrossing>& out,
+                    std::vector<PoseCrossing>& undecided) {
   const RateBound whole = typeIIDeterminantBound(m, s.motion);
   const bool global = std::isfinite(whole.first) && std::isfinite(whole.second);
   const auto value = [&](double t) {
@@ -147,7 +156,7 @@ void detDOmegaZeros(const Mechanism& m, const Parametrisation& p, const Stretch&
   const double singular = 1e-12 * whole.value;
   std::vector<Zero> zeros;
   zerosOf(a, b, s.t1 - s.t0, value, bound, sign, singular, zeros);
-  for (const Zero& z : zeros) out.push_back({z.t, s.at(z.t), z.touch});
+  for (const Zero& z : zeros) (z.unbounded ? undecided : out).push_back({z.t, s.at(z.t), z.touch});
 }
 
 /// Appends where leg `leg`'s margin of reach Δ_i is zero along a stretch (type I: the leg
@@ -190,6 +199,11 @@ void reachZeros(const Mechanism& m, const Parametrisation& p, const Stretch& s, 
     }
     PoseCrossing c{z.t, s.at(z.t), z.touch};
     c.reachLeg = leg + 1;
+    if (z.touch) {  // from which side: in reach (Δ_i ≥ 0 beside it) or out of it
+      const double beside = 4 * crossingTimeTolerance(z.t, s.t1 - s.t0);
+      const double t = z.t + beside <= s.t1 ? z.t + beside : z.t - beside;
+      c.outside = value(t).f < 0;
+    }
     out.push_back(c);
   }
 }
@@ -206,8 +220,24 @@ std::vector<PoseCrossing> poseCrossings(const Mechanism& m, const Parametrisatio
   std::vector<PoseCrossing> typeI;
   for (int leg = 0; leg < legs; ++leg) {
     std::vector<PoseCrossing> found;
+    // A path that starts or ends on the boundary (|Δ_i| at the family's rounding of reach) meets
+    // it there, though nothing changes sign.
+    const auto onBoundary = [&](const PoseRow& row) {
+      const Pose pose = m.poseOf(p, row.coordinates).pose;
+      return std::abs(m.reachRate(leg, pose, Vec3::Zero()).value) <= kReachRounding;
+    };
+    if (onBoundary(rows.front())) {
+      PoseCrossing c{rows.front().t, rows.front().coordinates, true};
+      c.reachLeg = leg + 1;
+      found.push_back(c);
+    }
     for (std::size_t k = 0; k + 1 < rows.size(); ++k)
       reachZeros(m, p, stretchBetween(m, p, rows[k], rows[k + 1]), leg, found);
+    if (onBoundary(rows.back())) {
+      PoseCrossing c{rows.back().t, rows.back().coordinates, true};
+      c.reachLeg = leg + 1;
+      found.push_back(c);
+    }
     // Where another leg cannot reach the pose, the path is out of reach anyway: this leg's own
     // boundary there is no event.
     for (const PoseCrossing& c : mergedCrossings(found)) {
@@ -223,8 +253,14 @@ std::vector<PoseCrossing> poseCrossings(const Mechanism& m, const Parametrisatio
             [](const PoseCrossing& a, const PoseCrossing& b) { return a.t < b.t; });
   // Type II within reach: between the type I events, a tolerance clear of them, where every leg
   // reaches the pose.
-  std::vector<PoseCrossing> found;
+  std::vector<PoseCrossing> found, undecided;
   std::size_t next = 0;
+  // A design proved to have no type II singularity away from type I (the Agile Eye) needs no
+  // search: its every type I event is where det D_ω falls to zero too.
+  if (m.typeIIOnlyAtTypeI()) {
+    for (PoseCrossing& e : typeI) e.alsoTypeII = true;
+    return typeI;
+  }
   for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
     const Stretch s = stretchBetween(m, p, rows[k], rows[k + 1]);
     const double gap = crossingTimeTolerance(s.t1, s.t1 - s.t0);
@@ -241,9 +277,19 @@ std::vector<PoseCrossing> poseCrossings(const Mechanism& m, const Parametrisatio
       if (!m.kinematics(m.poseOf(p, s.at(a)).pose).reachable ||
           !m.kinematics(m.poseOf(p, s.at(b)).pose).reachable)
         continue;  // a row out of reach
-      detDOmegaZeros(m, p, s, a, b, found);
+      detDOmegaZeros(m, p, s, a, b, found, undecided);
     }
   }
+  // Pieces the bounds could not decide are beside a boundary of reach (only there are they
+  // unknown): within 1e-6 in t of a type I event, they are that event; any other is said as a
+  // touch, not lost.
+  for (const PoseCrossing& c : undecided)
+    if (std::none_of(typeI.begin(), typeI.end(), [&](const PoseCrossing& e) {
+          return std::abs(e.t - c.t) <= 1000 * crossingTimeTolerance(c.t, 1.0);
+        }))
+      found.push_back(c);
+  std::sort(found.begin(), found.end(),
+            [](const PoseCrossing& a, const PoseCrossing& b) { return a.t < b.t; });
   std::vector<PoseCrossing> typeII = mergedCrossings(found);
   if (typeI.empty()) return typeII;
   // det Q at the path's time t, and its level of rounding there (1e-12 of its bound).

@@ -30,6 +30,9 @@ struct PoseCrossing {
   /// Type I: whether det D_ω falls to zero there too (type I and II coincide: the Agile Eye's
   /// curves), det Q (Mechanism::typeIIMatrix) at rounding's level, 1e-12 of its bound, beside it.
   bool alsoTypeII = false;
+  /// Type I, a touch: met from out of reach (Δ_i < 0 beside it), the path reaching the boundary
+  /// for an instant; else the path stays in reach.
+  bool outside = false;
 };
 
 /// Every crossing of det D_ω = 0 along the path, in order of t (docs/MATHEMATICS.md, "Paths of

@@ -295,6 +295,17 @@ TEST(Spherical3RrrCli, APathSaysWhereItMeetsEitherTypeAndLeavesTheReach) {
                           "reach these poses"),
             std::string::npos)
       << text.out;
+  // A path out of reach throughout crosses nothing, and is not clear: it is out of reach.
+  const test::RunResult away =
+      runLoci({"path", LOCI_TEST_DATA "/paths/spherical-3rrr-out-of-reach-throughout.csv",
+               "--manipulator", kGeneral});
+  EXPECT_EQ(away.exitStatus, 1);
+  EXPECT_NE(away.out.find("crossings     0 of"), std::string::npos) << away.out;
+  EXPECT_NE(away.out.find("out of reach  t = 0.000000000 to 1.000000000"), std::string::npos)
+      << away.out;
+  EXPECT_NE(away.out.find("not clear     the path is out of the working mode's reach\n"),
+            std::string::npos)
+      << away.out;
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include "kinematics/families/spherical_3rrr.hpp"
@@ -218,6 +219,54 @@ TEST(Spherical3RrrMotion, TheAgileEyesClearanceIsTheAngleToItsSixCurves) {
   }
 }
 
+// The Agile Eye with its base and platform frames turned (u_i = G e_i, w0_i = G w0_i,
+// v0_i = H v0_i) is recognised as one (no type II away from type I): its clearance is the
+// preset's at Gᵀ R H, settled with no search; a design a little off it is not recognised.
+TEST(Spherical3RrrMotion, TheAgileEyeInTurnedFramesIsStillTheAgileEye) {
+  const Spherical3RrrDesign eye = agileEyeDesign();
+  const Mat3 g = rotationExp(Vec3(0.3, -0.2, 0.5)), h = rotationExp(Vec3(-0.4, 0.1, 0.7));
+  Spherical3RrrDesign turned = eye;
+  for (int i = 0; i < 3; ++i) {
+    turned.u[i] = g * eye.u[i];
+    turned.w0[i] = g * eye.w0[i];
+    turned.v0[i] = h * eye.v0[i];
+  }
+  std::mt19937 random(23);
+  for (int k = 0; k < 8; ++k) {
+    const auto m = makeSpherical3Rrr(turned, signsOf(k));
+    EXPECT_TRUE(m->typeIIOnlyAtTypeI());
+    const Mat3 r = randomRotation(random);
+    const PoseClearance c = poseClearance(*m, xyz(), PoseVector(xyz().coordinatesInRangeDeg(r)),
+                                          ClearanceWithin::Orientation, 1e-9);
+    EXPECT_TRUE(c.settled);
+    EXPECT_EQ(c.cellsVisited, 0);
+    EXPECT_NEAR(c.distance, agileEyeClearance(g.transpose() * r * h), 1e-9) << k;
+  }
+  Spherical3RrrDesign off = turned;
+  off.w0[1] = (off.w0[1] + Vec3(0, 1e-6, 0)).normalized();
+  EXPECT_FALSE(makeSpherical3Rrr(off, {1, 1, 1})->typeIIOnlyAtTypeI());
+  EXPECT_FALSE(makeSpherical3Rrr(randomDesign(random), {1, 1, 1})->typeIIOnlyAtTypeI());
+}
+
+// A pose on the boundary by the family's own rounding (Δ_i within [−1e-10, 0], C_ii = 0) has
+// clearance 0, type I: a symmetric design whose arcs differ by 2.3e-4°, at a pose whose v_1 is
+// 2e-6 rad from u_1 (inside |α1 − α2| = 4e-6 rad: Δ_1 ≈ −1e-11).
+TEST(Spherical3RrrMotion, APoseOnTheBoundaryByRoundingHasNoClearance) {
+  const Spherical3RrrDesign d = symmetricDesign(60.00023, 60, 30, 40);
+  const auto m = makeSpherical3Rrr(d, {1, 1, 1});
+  // A turn taking v0_1 onto u_1, then 2e-6 rad about an axis normal to u_1.
+  const Mat3 onto = Eigen::Quaterniond::FromTwoVectors(d.v0[0], d.u[0]).toRotationMatrix();
+  const Mat3 r = rotationExp(2e-6 * d.u[0].unitOrthogonal()) * onto;
+  const PoseKinematics k = m->kinematics({Vec3::Zero(), r});
+  ASSERT_TRUE(k.reachable);
+  EXPECT_EQ(k.c(0, 0), 0);
+  const PoseClearance c = poseClearance(*m, xyz(), PoseVector(xyz().coordinatesInRangeDeg(r)),
+                                        ClearanceWithin::Orientation, 1e-9);
+  EXPECT_EQ(c.distance, 0);
+  EXPECT_EQ(c.reachLeg, 1);
+  EXPECT_TRUE(c.settled);
+}
+
 // A general design: the clearance's nearest pose is singular (det D_ω = 0 within reach, or the
 // boundary of reach), and no orientation sampled nearer is (5000 random ones, within 0.999 of
 // the clearance: all in reach, det D_ω of the pose's sign). Where the boundary is the nearest,
@@ -296,6 +345,33 @@ TEST(Spherical3RrrMotion, APathThroughAnAgileEyeCurveTouchesItThere) {
   ASSERT_EQ(crossings.size(), 1u);
   EXPECT_NEAR(crossings[0].t, 1, 1e-9);
   EXPECT_TRUE(crossings[0].touch && crossings[0].alsoTypeII);
+}
+
+// A path that starts on the boundary of reach (at the clearance's nearest pose) meets it there
+// (a type I event at t = 0), and no zero of det D_ω is taken from where C_ii = 0: 30 random
+// designs and poses, the path from the boundary back to the pose.
+TEST(Spherical3RrrMotion, APathFromTheBoundaryMeetsItAtItsStart) {
+  std::mt19937 random(16);
+  int checked = 0;
+  for (int n = 0; n < 200 && checked < 30; ++n) {
+    const auto m = makeSpherical3Rrr(randomDesign(random), signsOf(n % 8));
+    const Mat3 r = randomRotation(random);
+    const std::optional<ReachBoundary> b = m->nearestReachBoundary({Vec3::Zero(), r});
+    if (!b || b->angle < 0.05) continue;
+    ++checked;
+    Vec3 from = xyz().coordinatesInRangeDeg(b->rotation), to = xyz().coordinatesInRangeDeg(r);
+    for (int j = 0; j < 3; ++j) from[j] += 360 * std::round((to[j] - from[j]) / 360);
+    const std::vector<PoseRow> rows{{0, PoseVector(from)}, {1, PoseVector(to)}};
+    const std::vector<PoseCrossing> crossings = poseCrossings(*m, xyz(), rows);
+    ASSERT_FALSE(crossings.empty()) << n;
+    EXPECT_EQ(crossings[0].t, 0) << n;
+    EXPECT_EQ(crossings[0].reachLeg, b->leg + 1) << n;
+    for (const PoseCrossing& c : crossings)
+      if (c.reachLeg == 0) {
+        EXPECT_GT(c.t, 1e-6) << n;
+      }
+  }
+  EXPECT_EQ(checked, 30);
 }
 
 /// The sign changes of g along a piece of path, by a scan of `samples` and the times `extra`,

@@ -110,6 +110,18 @@ class Spherical3Rrr final : public Mechanism {
       reachTo_[i] = kPi - std::abs(kPi - alpha1 - alpha2);
       orthogonal_[i] = std::abs(p_[i]) <= 1e-12 && std::abs(q_) <= 1e-12;
     }
+    const Spherical3RrrDesign eye = agileEyeDesign();
+    Mat3 base, platform;  // G = [u_1 u_2 u_3]; H from v0 = H (y, z, x)
+    for (int i = 0; i < 3; ++i) base.col(i) = d.u[i];
+    platform << d.v0[2], d.v0[0], d.v0[1];
+    const auto turn = [](const Mat3& m) {
+      return (m.transpose() * m - Mat3::Identity()).norm() <= 1e-12 &&
+             std::abs(m.determinant() - 1) <= 1e-12;
+    };
+    agileEye_ = std::abs(q_) <= 1e-12 && turn(base) && turn(platform);
+    for (int i = 0; i < 3 && agileEye_; ++i)
+      agileEye_ = (d.w0[i] - base * eye.w0[i]).norm() <= 1e-12 &&
+                  (d.v0[i] - platform * eye.v0[i]).norm() <= 1e-12;
   }
 
   std::string_view family() const override { return "spherical-3rrr"; }
@@ -333,12 +345,10 @@ class Spherical3Rrr final : public Mechanism {
   // The Agile Eye in the frames of agileEyeDesign: det D_ω · det C = r11 r22 r33 + r13 r21 r32
   // in every working mode (tested), which is zero only where some v_i = ±u_i (Bonev, Chablat &
   // Wenger 2006), a leg free, C_ii = 0: no type II singularity away from type I.
-  bool typeIIOnlyAtTypeI() const override {
-    const Spherical3RrrDesign eye = agileEyeDesign();
-    for (int i = 0; i < 3; ++i)
-      if (d_.u[i] != eye.u[i] || d_.w0[i] != eye.w0[i] || d_.v0[i] != eye.v0[i]) return false;
-    return d_.alpha2Deg == eye.alpha2Deg;
-  }
+  // So is any design that is the Agile Eye with its base and platform frames turned: u_i = G e_i,
+  // w0_i = G w0_i(eye), v0_i = H v0_i(eye) for rotations G and H, α2 = 90°; its w_i · R v0_i is
+  // the Agile Eye's at Gᵀ R H, the same constraints (to 1e-12, agileEye_).
+  bool typeIIOnlyAtTypeI() const override { return agileEye_; }
 
   // Leg i reaches v_i = R v0_i where its angle ψ_i from u_i is within [ψ_from, ψ_to] =
   // [|α1 − α2|, π − |π − α1 − α2|] (the spherical triangle u_i, w_i, v_i); a turn by φ moves v_i
@@ -348,11 +358,13 @@ class Spherical3Rrr final : public Mechanism {
     std::optional<ReachBoundary> nearest;
     for (int i = 0; i < 3; ++i) {
       const Vec3 v = pose.rotation * d_.v0[i];
-      if (!solveLeg(d_.u[i], p_[i], q_, signs_[i], v).reachable) return std::nullopt;
+      const LegSolution leg = solveLeg(d_.u[i], p_[i], q_, signs_[i], v);
+      if (!leg.reachable) return std::nullopt;
       const Vec3 n = d_.u[i].cross(v);
       const double psi = std::atan2(n.norm(), d_.u[i].dot(v));
       const double toFrom = psi - reachFrom_[i], toTo = reachTo_[i] - psi;
-      const double turn = toFrom <= toTo ? -toFrom : toTo;
+      // On the boundary already where Δ_i ≤ 0 (within the rounding solveLeg allows, C_ii = 0).
+      const double turn = leg.delta <= 0 ? 0.0 : toFrom <= toTo ? -toFrom : toTo;
       const double angle = std::max(0.0, std::abs(turn));
       if (nearest && nearest->angle <= angle) continue;
       const Vec3 axis = n.norm() > 1e-300 ? Vec3(n.normalized()) : d_.u[i].unitOrthogonal();
@@ -458,8 +470,9 @@ class Spherical3Rrr final : public Mechanism {
   std::array<double, 3> p_;                    ///< cos α1_i = u_i · w0_i
   std::array<double, 3> reachFrom_, reachTo_;  ///< ψ_i's range of reach (radians)
   std::array<bool, 3> orthogonal_;             ///< both arcs 90° (typeIIMatrix)
-  double q_;                                   ///< cos α2
-  double bound_;                               ///< sin³ α2, Hadamard's bound of det D_ω
+  bool agileEye_ = false;  ///< the Agile Eye in turned frames (typeIIOnlyAtTypeI)
+  double q_;               ///< cos α2
+  double bound_;           ///< sin³ α2, Hadamard's bound of det D_ω
 };
 
 const char* const kLegWords[] = {"u", "w0", "v0"};

@@ -2,16 +2,20 @@
 /// @brief The designs of the other families that the tests share: Merlet's planar 3-RPR (the
 /// ALIAS manual's example), a general Gough–Stewart platform (neither base nor platform planar,
 /// no symmetry; tests/data/manipulators/hexapod-general.toml) and Fichter's semi-regular one,
-/// as manipulator files' values (DesignInput) and as designs.
+/// as manipulator files' values (DesignInput) and as designs; random spherical 3-RRR designs and
+/// rotations from a seeded generator.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <initializer_list>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include "kinematics/families/gough_stewart.hpp"
 #include "kinematics/families/planar_3rpr.hpp"
+#include "kinematics/families/spherical_3rrr.hpp"
 #include "kinematics/mechanism.hpp"
 
 namespace loci::test {
@@ -75,6 +79,32 @@ inline PoseVector vectorOf(std::initializer_list<double> values) {
   Eigen::Index k = 0;
   for (double x : values) v[k++] = x;
   return v;
+}
+
+/// A rotation uniform over SO(3) (a normalised Gaussian quaternion).
+inline Mat3 randomRotationFrom(std::mt19937& random) {
+  std::normal_distribution<double> normal;
+  Eigen::Quaterniond q(normal(random), normal(random), normal(random), normal(random));
+  return q.normalized().toRotationMatrix();
+}
+
+/// A direction uniform over the sphere.
+inline Vec3 randomUnitFrom(std::mt19937& random) {
+  std::normal_distribution<double> normal;
+  return Vec3(normal(random), normal(random), normal(random)).normalized();
+}
+
+/// A spherical 3-RRR with no symmetry: random axes, α2 in [30°, 150°].
+inline Spherical3RrrDesign randomSpherical3RrrDesign(std::mt19937& random) {
+  std::uniform_real_distribution<double> arc(30, 150);
+  Spherical3RrrDesign d;
+  for (int i = 0; i < 3; ++i) {
+    d.u[i] = randomUnitFrom(random);
+    d.w0[i] = randomUnitFrom(random);
+    d.v0[i] = randomUnitFrom(random);
+  }
+  d.alpha2Deg = arc(random);
+  return d;
 }
 
 }  // namespace loci::test

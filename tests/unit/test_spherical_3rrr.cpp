@@ -14,6 +14,7 @@
 #include <optional>
 #include <random>
 
+#include "family_designs.hpp"
 #include "kinematics/mechanism.hpp"
 #include "kinematics/parametrisation.hpp"
 #include "kinematics/rotation.hpp"
@@ -25,30 +26,6 @@ const std::vector<std::string> kModes{"+++", "++-", "+-+", "+--", "-++", "-+-", 
 
 std::array<int, 3> signsOf(const std::string& mode) {
   return {mode[0] == '+' ? 1 : -1, mode[1] == '+' ? 1 : -1, mode[2] == '+' ? 1 : -1};
-}
-
-Mat3 randomRotation(std::mt19937& random) {
-  std::normal_distribution<double> normal;
-  Eigen::Quaterniond q(normal(random), normal(random), normal(random), normal(random));
-  return q.normalized().toRotationMatrix();
-}
-
-Vec3 randomUnit(std::mt19937& random) {
-  std::normal_distribution<double> normal;
-  return Vec3(normal(random), normal(random), normal(random)).normalized();
-}
-
-/// A design with no symmetry: random axes, α2 in [30°, 150°].
-Spherical3RrrDesign randomDesign(std::mt19937& random) {
-  std::uniform_real_distribution<double> arc(30, 150);
-  Spherical3RrrDesign d;
-  for (int i = 0; i < 3; ++i) {
-    d.u[i] = randomUnit(random);
-    d.w0[i] = randomUnit(random);
-    d.v0[i] = randomUnit(random);
-  }
-  d.alpha2Deg = arc(random);
-  return d;
 }
 
 /// Leg i's actuator angle in working mode `sign` (radians), solved from the constraint
@@ -88,8 +65,8 @@ TEST(Spherical3Rrr, InverseKinematicsAgreesWithTheConstraintSolvedForTheAngle) {
   std::mt19937 random(11);
   int compared = 0, outOfReach = 0;
   for (int n = 0; n < 400; ++n) {
-    const Spherical3RrrDesign d = randomDesign(random);
-    const Mat3 r = randomRotation(random);
+    const Spherical3RrrDesign d = test::randomSpherical3RrrDesign(random);
+    const Mat3 r = test::randomRotationFrom(random);
     const std::string& mode = kModes[static_cast<std::size_t>(n % 8)];
     const auto m = makeSpherical3Rrr(d, signsOf(mode));
     const PoseKinematics k = m->kinematics({Vec3::Zero(), r});
@@ -133,8 +110,8 @@ TEST(Spherical3Rrr, TheJacobiansAgreeWithCentralDifferencesInEveryWorkingMode) {
   std::mt19937 random(5);
   int checked = 0;
   for (int n = 0; n < 400; ++n) {
-    const Spherical3RrrDesign d = randomDesign(random);
-    const Mat3 r = randomRotation(random);
+    const Spherical3RrrDesign d = test::randomSpherical3RrrDesign(random);
+    const Mat3 r = test::randomRotationFrom(random);
     for (const std::string& mode : kModes) {
       const auto m = makeSpherical3Rrr(d, signsOf(mode));
       const PoseKinematics k = m->kinematics({Vec3::Zero(), r});
@@ -164,7 +141,7 @@ TEST(Spherical3Rrr, TheAgileEyesDeterminantsMultiplyToTheClosedForm) {
   std::mt19937 random(2006);
   double worst = 0;
   for (int n = 0; n < 1000; ++n) {
-    const Mat3 r = randomRotation(random);
+    const Mat3 r = test::randomRotationFrom(random);
     const double closed = r(0, 0) * r(1, 1) * r(2, 2) + r(0, 2) * r(1, 0) * r(2, 1);
     for (const std::string& mode : kModes) {
       const PoseKinematics k =
@@ -201,8 +178,8 @@ TEST(Spherical3Rrr, ForwardKinematicsFindsEveryPoseOfItsAngles) {
   int roundTrips = 0;
   double worst = 0;
   for (int n = 0; n < 400; ++n) {
-    const Spherical3RrrDesign d = randomDesign(random);
-    const Mat3 r = randomRotation(random);
+    const Spherical3RrrDesign d = test::randomSpherical3RrrDesign(random);
+    const Mat3 r = test::randomRotationFrom(random);
     const std::string& mode = kModes[static_cast<std::size_t>(n % 8)];
     const PoseKinematics k = makeSpherical3Rrr(d, signsOf(mode))->kinematics({Vec3::Zero(), r});
     if (!k.reachable) continue;
@@ -316,7 +293,7 @@ TEST(Spherical3Rrr, DesignsFromAFilesKeys) {
   DesignInput preset;
   preset.words["geometry"] = "agile-eye";
   std::mt19937 random(1);
-  const Mat3 r = randomRotation(random);
+  const Mat3 r = test::randomRotationFrom(random);
   const PoseKinematics a = family.make(generalInput())->kinematics({Vec3::Zero(), r});
   const PoseKinematics b = family.make(preset)->kinematics({Vec3::Zero(), r});
   EXPECT_LE((a.dOmega - b.dOmega).norm(), 1e-15);

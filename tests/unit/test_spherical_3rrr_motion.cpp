@@ -15,6 +15,7 @@
 #include <optional>
 #include <random>
 
+#include "family_designs.hpp"
 #include "kinematics/families/spherical_3rrr.hpp"
 #include "kinematics/mechanism.hpp"
 #include "kinematics/mechanism_clearance.hpp"
@@ -29,29 +30,6 @@ constexpr double kPi = std::numbers::pi;
 
 const Parametrisation& xyz() {
   return *findParametrisation("xyz");
-}
-
-Mat3 randomRotation(std::mt19937& random) {
-  std::normal_distribution<double> normal;
-  Eigen::Quaterniond q(normal(random), normal(random), normal(random), normal(random));
-  return q.normalized().toRotationMatrix();
-}
-
-Vec3 randomUnit(std::mt19937& random) {
-  std::normal_distribution<double> normal;
-  return Vec3(normal(random), normal(random), normal(random)).normalized();
-}
-
-Spherical3RrrDesign randomDesign(std::mt19937& random) {
-  std::uniform_real_distribution<double> arc(30, 150);
-  Spherical3RrrDesign d;
-  for (int i = 0; i < 3; ++i) {
-    d.u[i] = randomUnit(random);
-    d.w0[i] = randomUnit(random);
-    d.v0[i] = randomUnit(random);
-  }
-  d.alpha2Deg = arc(random);
-  return d;
 }
 
 /// Leg i's margin of reach, from the spherical triangle: how far ψ_i = angle(u_i, v_i) is inside
@@ -77,9 +55,9 @@ TEST(Spherical3RrrMotion, TheRatesAreCentralDifferences) {
   std::mt19937 random(11);
   int checked = 0;
   for (int n = 0; n < 60; ++n) {
-    const Spherical3RrrDesign d = randomDesign(random);
-    const Mat3 r = randomRotation(random);
-    const Vec3 omega = randomUnit(random);
+    const Spherical3RrrDesign d = test::randomSpherical3RrrDesign(random);
+    const Mat3 r = test::randomRotationFrom(random);
+    const Vec3 omega = test::randomUnitFrom(random);
     for (int k = 0; k < 8; ++k) {
       const auto m = makeSpherical3Rrr(d, signsOf(k));
       const Pose pose{Vec3::Zero(), r};
@@ -110,9 +88,9 @@ TEST(Spherical3RrrMotion, TheBoundsHoldAlongTurns) {
   std::mt19937 random(12);
   int arcs = 0;
   for (int n = 0; n < 40; ++n) {
-    const Spherical3RrrDesign d = randomDesign(random);
-    const Mat3 middle = randomRotation(random);
-    const Vec3 axis = randomUnit(random);
+    const Spherical3RrrDesign d = test::randomSpherical3RrrDesign(random);
+    const Mat3 middle = test::randomRotationFrom(random);
+    const Vec3 axis = test::randomUnitFrom(random);
     const double spread = 0.2;
     for (int k = 0; k < 8; ++k) {
       const auto m = makeSpherical3Rrr(d, signsOf(k));
@@ -165,9 +143,9 @@ TEST(Spherical3RrrMotion, TheNearestBoundaryOfReachIsTheTrianglesNearest) {
   std::mt19937 random(13);
   int checked = 0;
   for (int n = 0; n < 60; ++n) {
-    const Spherical3RrrDesign d = randomDesign(random);
+    const Spherical3RrrDesign d = test::randomSpherical3RrrDesign(random);
     const auto m = makeSpherical3Rrr(d, signsOf(n % 8));
-    const Mat3 r = randomRotation(random);
+    const Mat3 r = test::randomRotationFrom(random);
     const std::optional<ReachBoundary> b = m->nearestReachBoundary({Vec3::Zero(), r});
     if (!m->kinematics({Vec3::Zero(), r}).reachable) {
       EXPECT_FALSE(b);
@@ -182,7 +160,8 @@ TEST(Spherical3RrrMotion, TheNearestBoundaryOfReachIsTheTrianglesNearest) {
     EXPECT_NEAR(triangleMargin(d, b->leg, b->rotation), 0, 1e-12);
     std::uniform_real_distribution<double> fraction(0, 0.999);
     for (int k = 0; k < 2000; ++k) {
-      const Mat3 nearer = rotationExp(fraction(random) * b->angle * randomUnit(random)) * r;
+      const Mat3 nearer =
+          rotationExp(fraction(random) * b->angle * test::randomUnitFrom(random)) * r;
       ASSERT_TRUE(m->kinematics({Vec3::Zero(), nearer}).reachable);
     }
   }
@@ -205,7 +184,7 @@ double agileEyeClearance(const Mat3& r) {
 TEST(Spherical3RrrMotion, TheAgileEyesClearanceIsTheAngleToItsSixCurves) {
   std::mt19937 random(2006);
   for (int n = 0; n < 6; ++n) {
-    const Mat3 r = randomRotation(random);
+    const Mat3 r = test::randomRotationFrom(random);
     const Vec3 q = xyz().coordinatesInRangeDeg(r);
     const auto m = makeSpherical3Rrr(agileEyeDesign(), signsOf(n));
     const PoseClearance c =
@@ -235,7 +214,7 @@ TEST(Spherical3RrrMotion, TheAgileEyeInTurnedFramesIsStillTheAgileEye) {
   for (int k = 0; k < 8; ++k) {
     const auto m = makeSpherical3Rrr(turned, signsOf(k));
     EXPECT_TRUE(m->typeIIOnlyAtTypeI());
-    const Mat3 r = randomRotation(random);
+    const Mat3 r = test::randomRotationFrom(random);
     const PoseClearance c = poseClearance(*m, xyz(), PoseVector(xyz().coordinatesInRangeDeg(r)),
                                           ClearanceWithin::Orientation, 1e-9);
     EXPECT_TRUE(c.settled);
@@ -245,7 +224,8 @@ TEST(Spherical3RrrMotion, TheAgileEyeInTurnedFramesIsStillTheAgileEye) {
   Spherical3RrrDesign off = turned;
   off.w0[1] = (off.w0[1] + Vec3(0, 1e-6, 0)).normalized();
   EXPECT_FALSE(makeSpherical3Rrr(off, {1, 1, 1})->typeIIOnlyAtTypeI());
-  EXPECT_FALSE(makeSpherical3Rrr(randomDesign(random), {1, 1, 1})->typeIIOnlyAtTypeI());
+  EXPECT_FALSE(
+      makeSpherical3Rrr(test::randomSpherical3RrrDesign(random), {1, 1, 1})->typeIIOnlyAtTypeI());
 }
 
 // A pose on the boundary by the family's own rounding (Δ_i within [−1e-10, 0], C_ii = 0) has
@@ -276,9 +256,9 @@ TEST(Spherical3RrrMotion, AGeneralDesignsClearanceHasNoNearerSingularOrientation
   std::mt19937 random(14);
   int typeII = 0, typeI = 0;
   for (int n = 0; n < 40; ++n) {
-    const Spherical3RrrDesign d = randomDesign(random);
+    const Spherical3RrrDesign d = test::randomSpherical3RrrDesign(random);
     const auto m = makeSpherical3Rrr(d, signsOf(n % 8));
-    const Mat3 r = randomRotation(random);
+    const Mat3 r = test::randomRotationFrom(random);
     const PoseKinematics home = m->kinematics({Vec3::Zero(), r});
     if (!home.reachable || std::abs(home.detDOmega) < 1e-3) continue;
     const Vec3 q = xyz().coordinatesInRangeDeg(r);
@@ -297,7 +277,8 @@ TEST(Spherical3RrrMotion, AGeneralDesignsClearanceHasNoNearerSingularOrientation
     }
     std::uniform_real_distribution<double> fraction(0, 0.999);
     for (int k = 0; k < 5000; ++k) {
-      const Mat3 nearer = rotationExp(fraction(random) * c.distance * randomUnit(random)) * r;
+      const Mat3 nearer =
+          rotationExp(fraction(random) * c.distance * test::randomUnitFrom(random)) * r;
       const PoseKinematics at = m->kinematics({Vec3::Zero(), nearer});
       ASSERT_TRUE(at.reachable);
       ASSERT_EQ(at.detDOmega > 0, home.detDOmega > 0) << n;
@@ -354,8 +335,8 @@ TEST(Spherical3RrrMotion, APathFromTheBoundaryMeetsItAtItsStart) {
   std::mt19937 random(16);
   int checked = 0;
   for (int n = 0; n < 200 && checked < 30; ++n) {
-    const auto m = makeSpherical3Rrr(randomDesign(random), signsOf(n % 8));
-    const Mat3 r = randomRotation(random);
+    const auto m = makeSpherical3Rrr(test::randomSpherical3RrrDesign(random), signsOf(n % 8));
+    const Mat3 r = test::randomRotationFrom(random);
     const std::optional<ReachBoundary> b = m->nearestReachBoundary({Vec3::Zero(), r});
     if (!b || b->angle < 0.05) continue;
     ++checked;
@@ -406,9 +387,9 @@ TEST(Spherical3RrrMotion, APathsEventsAreTheScannedOnes) {
   std::mt19937 random(15);
   int typeI = 0, typeII = 0;
   for (int n = 0; n < 60; ++n) {
-    const Spherical3RrrDesign d = randomDesign(random);
+    const Spherical3RrrDesign d = test::randomSpherical3RrrDesign(random);
     const auto m = makeSpherical3Rrr(d, signsOf(n % 8));
-    const Mat3 ra = randomRotation(random);
+    const Mat3 ra = test::randomRotationFrom(random);
     const Vec3 qa = xyz().coordinatesInRangeDeg(ra);
     std::uniform_real_distribution<double> turn(-70, 70);
     const Vec3 qb = qa + Vec3(turn(random), turn(random), turn(random));

@@ -79,6 +79,10 @@ std::unique_ptr<Mechanism> workingModeArgument(std::unique_ptr<Mechanism> mechan
   }
 }
 
+void refuseWorkingModeOfThePapers(const std::optional<std::string>& mode) {
+  workingModeArgument(findMechanismFamily("spherical-3ups")->makeDefault(), mode);
+}
+
 Manipulator manipulatorArgument(const std::optional<std::string>& file) {
   if (!file) return paperManipulator();
   const Manipulator m = loadManipulatorFile(*file);

@@ -35,6 +35,10 @@ PoseVector mechanismCoordinatesArgument(const std::vector<std::string>& typed, c
                                         const Parametrisation& convention,
                                         std::string_view command);
 
+/// Throws InputError for a `--working-mode` given with the paper's design, whose family has one
+/// working mode (the message as workingModeArgument's).
+void refuseWorkingModeOfThePapers(const std::optional<std::string>& mode);
+
 /// `mechanism` in working mode `mode` (`--working-mode`), or as it is without one; InputError
 /// naming the option when the family has no such mode.
 std::unique_ptr<Mechanism> workingModeArgument(std::unique_ptr<Mechanism> mechanism,

@@ -94,16 +94,13 @@ void runMechanismClearance(const ClearanceCommandOptions& options, const Mechani
     if (found) {
       const Pose at = m.poseOf(convention, c.nearest).pose;
       const PoseKinematics k = m.kinematics(at);
-      const auto number = [](double x) {
-        return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
-      };
       nearest = {{"coordinates", coordinatesJson(names, c.nearest)},
-                 {"det_D_omega", number(k.detDOmega)},
-                 {"det_D_omega_normalised", number(m.normalisedDetDOmega(at))}};
+                 {"det_D_omega", numberJson(k.detDOmega)},
+                 {"det_D_omega_normalised", numberJson(m.normalisedDetDOmega(at))}};
       if (hasModes) {
         nearest["singularity"] = c.reachLeg > 0 ? "type I" : "type II";
         nearest["leg"] = c.reachLeg > 0 ? nlohmann::json(c.reachLeg) : nlohmann::json(nullptr);
-        nearest["det_C"] = number(k.detC);
+        nearest["det_C"] = numberJson(k.detC);
       }
     }
     nlohmann::json j{
@@ -197,8 +194,7 @@ void runClearance(const ClearanceCommandOptions& options, std::ostream& out) {
       return;
     }
   }
-  // The paper's design: one working mode, which --working-mode may only name to be refused.
-  workingModeArgument(findMechanismFamily("spherical-3ups")->makeDefault(), options.workingMode);
+  refuseWorkingModeOfThePapers(options.workingMode);
   if (options.workLimit)
     throw InputError(
         "--work-limit: the paper's family's clearance always settles over all of "

@@ -280,7 +280,7 @@ void runFk(const FkOptions& options, std::ostream& out) {
     }
   }
   if (!options.manipulatorFile)  // the paper's design: one working mode
-    workingModeArgument(findMechanismFamily("spherical-3ups")->makeDefault(), options.workingMode);
+    refuseWorkingModeOfThePapers(options.workingMode);
   if (options.lengths.size() == 1 && !parseNumberArgument(options.lengths[0])) {
     const Parametrisation& convention = conventionArgument(options.convention);
     streamForwardPositions({options.lengths[0], options.json},

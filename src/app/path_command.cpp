@@ -275,8 +275,7 @@ int runPath(const PathOptions& options, std::ostream& out) {
       return reportPoses(path, options.file, convention, m, options.json, out);
     }
   }
-  // The paper's design: one working mode, which --working-mode may only name to be refused.
-  workingModeArgument(findMechanismFamily("spherical-3ups")->makeDefault(), options.workingMode);
+  refuseWorkingModeOfThePapers(options.workingMode);
   const std::string margin = options.margin.value_or("1");
   const double marginDeg = parseFiniteNumber(margin, "--margin");
   if (marginDeg < 0 || marginDeg > 180)

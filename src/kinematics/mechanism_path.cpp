@@ -43,6 +43,14 @@ Stretch stretchBetween(const Mechanism& m, const Parametrisation& p, const PoseR
   return s;
 }
 
+/// The path's coordinates at t (its rows interpolated linearly, t within them).
+PoseVector coordinatesAlong(const std::vector<PoseRow>& rows, double t) {
+  std::size_t k = 0;
+  while (k + 2 < rows.size() && rows[k + 1].t < t) ++k;
+  const double f = (t - rows[k].t) / (rows[k + 1].t - rows[k].t);
+  return rows[k].coordinates + f * (rows[k + 1].coordinates - rows[k].coordinates);
+}
+
 /// A function of t along a stretch and its derivative.
 struct Value {
   double f, df;
@@ -293,12 +301,7 @@ std::vector<PoseCrossing> poseCrossings(const Mechanism& m, const Parametrisatio
   std::vector<PoseCrossing> typeII = mergedCrossings(found);
   if (typeI.empty()) return typeII;
   // det Q at the path's time t, and its level of rounding there (1e-12 of its bound).
-  const auto coordinatesAt = [&](double t) {
-    std::size_t k = 0;
-    while (k + 2 < rows.size() && rows[k + 1].t < t) ++k;
-    const double f = (t - rows[k].t) / (rows[k + 1].t - rows[k].t);
-    return PoseVector(rows[k].coordinates + f * (rows[k + 1].coordinates - rows[k].coordinates));
-  };
+  const auto coordinatesAt = [&](double t) { return coordinatesAlong(rows, t); };
   const auto detQ = [&](double t) {
     return m.typeIIMatrix(m.poseOf(p, coordinatesAt(t)).pose).determinant();
   };
@@ -356,12 +359,7 @@ std::vector<std::array<double, 2>> outOfReach(const Mechanism& m, const Parametr
   ends.push_back(rows.back().t);
   for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
     const double middle = 0.5 * (ends[k] + ends[k + 1]);
-    std::size_t row = 0;
-    while (row + 2 < rows.size() && rows[row + 1].t < middle) ++row;
-    const double f = (middle - rows[row].t) / (rows[row + 1].t - rows[row].t);
-    const PoseVector q =
-        rows[row].coordinates + f * (rows[row + 1].coordinates - rows[row].coordinates);
-    if (m.kinematics(m.poseOf(p, q).pose).reachable) continue;
+    if (m.kinematics(m.poseOf(p, coordinatesAlong(rows, middle)).pose).reachable) continue;
     if (!out.empty() && out.back()[1] == ends[k])
       out.back()[1] = ends[k + 1];
     else

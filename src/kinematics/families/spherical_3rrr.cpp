@@ -275,8 +275,25 @@ class Spherical3Rrr final : public Mechanism {
   // |ẅ_i| ≤ sin α1 (|θ̈_i| + T²), |r̈_i| ≤ |ẅ_i| + 2 |ẇ_i| Ω + A + Ω²; times ‖P‖₂ for D_ω P.
   // Infinite where the orientations reach the boundary of reach (c = 0) and they turn.
   RowBounds dOmegaRowBounds(const MotionBound& motion, const SquareMatrix& p) const override {
-    constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    return rowBoundsOf(motion, Eigen::JacobiSVD<SquareMatrix>(p).singularValues()[0]);
+  }
+
+  RowBounds typeIIRowBounds(const MotionBound& motion, const SquareMatrix& p) const override {
     const double norm = Eigen::JacobiSVD<SquareMatrix>(p).singularValues()[0];  // ‖P‖₂
+    RowBounds b = rowBoundsOf(motion, norm);
+    const double omega = motion.turnRate, acceleration = motion.turnAcceleration;
+    for (int i = 0; i < 3; ++i)
+      if (orthogonal_[i]) {
+        b.size[i] = norm;
+        b.rate[i] = 2 * omega * norm;
+        b.acceleration[i] = (2 * acceleration + 4 * omega * omega) * norm;
+      }
+    return b;
+  }
+
+  /// dOmegaRowBounds for a matrix P of norm ‖P‖₂ = `norm`.
+  RowBounds rowBoundsOf(const MotionBound& motion, double norm) const {
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
     const double omega = motion.turnRate, acceleration = motion.turnAcceleration;
     const double sinAlpha2 = std::sqrt(std::max(0.0, 1 - q_ * q_));
     RowBounds b{PoseVector(3), PoseVector(3), PoseVector(3)};
@@ -328,18 +345,6 @@ class Spherical3Rrr final : public Mechanism {
         rate.row(i) = (-d_.u[i].dot(vRate) * v - d_.u[i].dot(v) * vRate).transpose();
       }
     return rate;
-  }
-  RowBounds typeIIRowBounds(const MotionBound& motion, const SquareMatrix& p) const override {
-    RowBounds b = dOmegaRowBounds(motion, p);
-    const double norm = Eigen::JacobiSVD<SquareMatrix>(p).singularValues()[0];
-    const double omega = motion.turnRate, acceleration = motion.turnAcceleration;
-    for (int i = 0; i < 3; ++i)
-      if (orthogonal_[i]) {
-        b.size[i] = norm;
-        b.rate[i] = 2 * omega * norm;
-        b.acceleration[i] = (2 * acceleration + 4 * omega * omega) * norm;
-      }
-    return b;
   }
 
   // The Agile Eye in the frames of agileEyeDesign: det D_ω · det C = r11 r22 r33 + r13 r21 r32

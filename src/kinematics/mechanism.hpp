@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -286,6 +287,26 @@ RateBound determinantBounds(const RowBounds& rows);
 /// the determinant's size), divided by ℓ^positionColumns; the least over ℓ = 2^k times the
 /// characteristic length, k = −3 … 3.
 RateBound typeIIDeterminantBound(const Mechanism& mechanism, const MotionBound& motion);
+
+/// What the bounds say of det Q (Mechanism::typeIIMatrix) along every motion of `motion` for a
+/// time `duration` from a pose where Q = `q` (typeIIMotionTest).
+struct TypeIIMotionTest {
+  bool nonsingular = false;  ///< Q stays invertible: no zero of det Q along any of them
+  double bend = std::numeric_limits<double>::infinity();  ///< |d² det Q/dt²| along them
+};
+
+/// The test of a cell of poses (the clearance's and the figures' certificates,
+/// docs/MATHEMATICS.md): with P = Q⁻¹ the rows of Q(t) P are e_i + δ_i, |δ_i| ≤ a_i t (a_i the
+/// rows' rates, typeIIRowBounds), so Q stays invertible while `duration` |a| < 1 (‖Δ‖ < 1). The
+/// bend is the least of typeIIDeterminantBound's, |det Q| times determinantBounds' of Q P (sizes
+/// 1 + a_i t), and the deflated bound: with Q = U Σ Vᵀ and all but its smallest singular
+/// direction normalised, P' = V diag(1/σ_1, …, 1/σ_{n−1}, 1/σ_{n−1}), B = Uᵀ Q P' is diag(1, …,
+/// 1, σ_n/σ_{n−1}) at the start, det Q = ± det B / det P', and row j of B is Σ_i U_ij (row i of
+/// Q P'), so its rates are at most Σ_i |U_ij| times those of Q P''s rows. Near the singular set,
+/// where σ_n is small, the last keeps the bend near its size, which the full inverse (1/σ_n)
+/// and Hadamard's inequality on Q's rows do not.
+TypeIIMotionTest typeIIMotionTest(const Mechanism& mechanism, const SquareMatrix& q,
+                                  const MotionBound& motion, double duration);
 
 /// adj(M), such that adj(M) M = det(M) I, from M's singular value decomposition M = U Σ Vᵀ:
 /// adj(M) = det(U) det(V) V adj(Σ) Uᵀ, adj(Σ) = diag(Π_{j≠i} σ_j), sound at and near a singular M

@@ -80,62 +80,24 @@ class OrientationField {
   }
 
   /// A cell of radius s about r_c. On a line r_c + t u (|u| = 1) the orientation turns at most
-  /// at rate 1 with the acceleration clearance.hpp bounds (none about one axis). With
-  /// P = D_ω(r_c)⁻¹ the rows of D_ω(r) P are e_i + δ_i, |δ_i| ≤ a_i s (a_i the rows' rate,
-  /// typeIIRowBounds): the cell holds no zero when s |a| < 1 (then ‖Δ‖ < 1, and I + Δ is
-  /// invertible). Otherwise the second-order test, |f''| bounded by the least of
-  /// typeIIDeterminantBound's and |det D_ω(r_c)| times determinantBounds' of D_ω P (sizes 1 + a_i
-  /// s).
+  /// at rate 1 with the acceleration clearance.hpp bounds (none about one axis), and every
+  /// orientation of the cell is within s of its centre's: typeIIMotionTest's bounds over it,
+  /// then the second-order test with its bend.
   CellTest cell(const VecD<D>& centre, double s, const Local<D>& e) const {
     const double far = centre.norm() + s;
     double acceleration = 0;
     if constexpr (D == 3)
       acceleration = far < 1e-4 ? 0.5 + far : ((far - 1) * std::exp(far) + 1) / (far * far);
     const Pose pose{pose_.position, turnOf<D>(centre) * pose_.rotation};
-    // Every orientation of the cell is within s of its centre's (the lines turn at rate 1).
     const MotionBound motion{pose_.position, pose_.position, 0, 1, acceleration, pose.rotation, s};
-    double bend = typeIIDeterminantBound(m_, motion).second;
-    const SquareMatrix d = m_.typeIIMatrix(pose);
-    if (e.value != 0) {
-      const SquareMatrix precondition = d.partialPivLu().inverse();
-      RowBounds rows = m_.typeIIRowBounds(motion, precondition);
-      if (rows.rate.allFinite()) {
-        if (s * rows.rate.norm() < 1) return {true, bend};
-        rows.size = (1 + s * rows.rate.array()).matrix();
-        bend = std::min(bend, std::abs(e.value) * determinantBounds(rows).second);
-      }
-    }
-    bend = std::min(bend, deflatedBend(d, motion, s));
-    return {clearedBySecondOrder(e, s, bend), bend};
+    const TypeIIMotionTest test = typeIIMotionTest(m_, m_.typeIIMatrix(pose), motion, s);
+    if (test.nonsingular) return {true, test.bend};
+    return {clearedBySecondOrder(e, s, test.bend), test.bend};
   }
 
   double accept(const VecD<D>&) const { return accept_; }
 
  private:
-  /// |f''| over the cell from D_ω at its centre, D = U Σ Vᵀ, all but its smallest singular
-  /// direction normalised: with P = V diag(1/σ_1, …, 1/σ_{n−1}, 1/σ_{n−1}), B = Uᵀ D_ω P is
-  /// diag(1, …, 1, σ_n/σ_{n−1}) at the centre, det D_ω = ± det B / det P, and row j of B is
-  /// Σ_i U_ij (row i of D_ω P), so its rates are at most Σ_i |U_ij| times those of D_ω P's
-  /// rows (typeIIRowBounds). Near the singular set, where σ_n is small, this keeps |f''| near
-  /// its size, which the full inverse (1/σ_n) and Hadamard's inequality on D_ω's rows do not.
-  double deflatedBend(const SquareMatrix& d, const MotionBound& motion, double s) const {
-    constexpr double none = std::numeric_limits<double>::infinity();
-    const Eigen::JacobiSVD<SquareMatrix> svd(d, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const PoseVector& sigma = svd.singularValues();
-    const Eigen::Index n = sigma.size();
-    if (n < 2 || !(sigma[n - 2] > 0)) return none;
-    PoseVector scale = sigma.cwiseInverse();
-    scale[n - 1] = 1 / sigma[n - 2];
-    const SquareMatrix p = svd.matrixV() * scale.asDiagonal();
-    const RowBounds raw = m_.typeIIRowBounds(motion, p);
-    const SquareMatrix mixing = svd.matrixU().cwiseAbs().transpose();
-    RowBounds rows{PoseVector(n), mixing * raw.rate, mixing * raw.acceleration};
-    const SquareMatrix centre = svd.matrixU().transpose() * d * p;
-    for (Eigen::Index j = 0; j < n; ++j) rows.size[j] = centre.row(j).norm() + s * rows.rate[j];
-    const double bend = determinantBounds(rows).second / scale.prod();
-    return std::isfinite(bend) ? bend : none;
-  }
-
   const Mechanism& m_;
   Pose pose_;
   double accept_;

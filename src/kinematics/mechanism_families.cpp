@@ -123,6 +123,38 @@ RateBound typeIIDeterminantBound(const Mechanism& m, const MotionBound& motion) 
   return least;
 }
 
+TypeIIMotionTest typeIIMotionTest(const Mechanism& m, const SquareMatrix& q,
+                                  const MotionBound& motion, double duration) {
+  constexpr double none = std::numeric_limits<double>::infinity();
+  const double s = duration;
+  TypeIIMotionTest test{false, typeIIDeterminantBound(m, motion).second};
+  const double det = q.determinant();
+  if (det != 0) {
+    RowBounds rows = m.typeIIRowBounds(motion, q.partialPivLu().inverse());
+    if (rows.rate.allFinite()) {
+      if (s * rows.rate.norm() < 1) return {true, test.bend};
+      rows.size = (1 + s * rows.rate.array()).matrix();
+      test.bend = std::min(test.bend, std::abs(det) * determinantBounds(rows).second);
+    }
+  }
+  // The deflated bound.
+  const Eigen::JacobiSVD<SquareMatrix> svd(q, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const PoseVector& sigma = svd.singularValues();
+  const Eigen::Index n = sigma.size();
+  if (n < 2 || !(sigma[n - 2] > 0)) return test;
+  PoseVector scale = sigma.cwiseInverse();
+  scale[n - 1] = 1 / sigma[n - 2];
+  const SquareMatrix p = svd.matrixV() * scale.asDiagonal();
+  const RowBounds raw = m.typeIIRowBounds(motion, p);
+  const SquareMatrix mixing = svd.matrixU().cwiseAbs().transpose();
+  RowBounds rows{PoseVector(n), mixing * raw.rate, mixing * raw.acceleration};
+  const SquareMatrix centre = svd.matrixU().transpose() * q * p;
+  for (Eigen::Index j = 0; j < n; ++j) rows.size[j] = centre.row(j).norm() + s * rows.rate[j];
+  const double deflated = determinantBounds(rows).second / scale.prod();
+  test.bend = std::min(test.bend, std::isfinite(deflated) ? deflated : none);
+  return test;
+}
+
 SquareMatrix adjugateOf(const SquareMatrix& m) {
   const Eigen::JacobiSVD<SquareMatrix> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const PoseVector& sigma = svd.singularValues();

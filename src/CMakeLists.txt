@@ -63,6 +63,7 @@ add_library(loci_fields STATIC
   fields/field.cpp
   fields/refine.cpp
   fields/sampling.cpp
+  fields/touch_certificate.cpp
   fields/touch_curves.cpp
   fields/touch_zeros.cpp)
 target_sources(loci_fields PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} FILES
@@ -73,6 +74,7 @@ target_sources(loci_fields PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT_SOU
   fields/refine.hpp
   fields/sampling.hpp
   fields/simplex.hpp
+  fields/touch_certificate.hpp
   fields/touch_curves.hpp
   fields/touch_zeros.hpp
   fields/volume.hpp)

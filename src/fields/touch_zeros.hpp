@@ -40,6 +40,34 @@ struct TouchZeroReport {
 std::vector<Vec2> touchZeros(const SampledPlane& sampled, Field field, const Mechanism& mechanism,
                              const Parametrisation& c, TouchZeroReport* report = nullptr);
 
+/// What the certificate (touch_certificate.hpp) says of a plane's search.
+struct TouchCertificateReport {
+  bool bounded = false;        ///< the field has bounds; else nothing is certified
+  bool complete = true;        ///< the certificate ended before its work limit
+  long boxes = 0;              ///< boxes whose bounds were computed
+  Vec2 finest = Vec2::Zero();  ///< the sides of the smallest boxes, in u and v
+  int sets = 0;                ///< sets of boxes the bounds left undecided
+  int foundBySets = 0;         ///< zeros the candidates missed, found from a set
+  int crossings = 0;           ///< sets holding a zero where f changes sign: curves crossing
+  int besideReach = 0;         ///< sets beside the boundary of reach (drawn, type I) with none
+  int unexplained = 0;         ///< sets with no zero found, not beside the boundary
+  Vec2 firstUnexplained = Vec2::Zero();  ///< the first one's box of least |f|, and that |f|
+  double leastUnexplained = 0;
+  /// Every zero without a sign change of the plane is among the points, but for the sets beside
+  /// the boundary of reach.
+  bool certified() const { return bounded && complete && unexplained == 0; }
+};
+
+/// Certifies touchZeros' `points` (touch_certificate.hpp): every set of boxes the bounds leave
+/// undecided must hold one of them (within two boxes), or give a zero to a search of its own
+/// (the simplex from its box of least |f|): one where f changes sign is where curves of zeros
+/// cross (their gradient is zero there too; marching squares draws them), another is added to
+/// `points`. A set with neither is accounted for only beside the boundary of reach. `tolerance` is
+/// the search's (1e-9 max |f|).
+TouchCertificateReport certifyTouchZeros(const SampledPlane& sampled, Field field,
+                                         const Mechanism& mechanism, const Parametrisation& c,
+                                         std::vector<Vec2>& points, double tolerance);
+
 /// The points as the sets they are: each a chain of points no more than four grid cells from the
 /// next with |f| (`magnitude`) at most `tolerance` halfway between, in order along it. A chain of
 /// three or more is a curve of zeros (a field that touches zero along a line of the plane:

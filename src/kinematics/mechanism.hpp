@@ -104,7 +104,9 @@ struct Capabilities {
 };
 
 /// A motion of the platform, bounded (Mechanism::dOmegaRowBounds): its position on the
-/// segment from `from` to `to` (mm) at a constant velocity of at most `speed` (mm per unit time),
+/// segment from `from` to `to` (mm), or anywhere within half its length of its middle (every
+/// family's bounds hold over that ball), at a constant velocity of at most `speed` (mm per unit
+/// time),
 /// its orientation any, turning at most at `turnRate` (radians per unit time) with an angular
 /// acceleration of at most `turnAcceleration`, and within the geodesic angle `spread` (radians)
 /// of the orientation `around` (π, the default: any orientation). A family whose bounds hold for
@@ -305,8 +307,9 @@ struct TypeIIMotionTest {
 /// Q P'), so its rates are at most Σ_i |U_ij| times those of Q P''s rows. Near the singular set,
 /// where σ_n is small, the last keeps the bend near its size, which the full inverse (1/σ_n)
 /// and Hadamard's inequality on Q's rows do not.
+/// Where Q stays invertible and `bend` is false, the bend is not computed (infinite).
 TypeIIMotionTest typeIIMotionTest(const Mechanism& mechanism, const SquareMatrix& q,
-                                  const MotionBound& motion, double duration);
+                                  const MotionBound& motion, double duration, bool bend = true);
 
 /// adj(M), such that adj(M) M = det(M) I, from M's singular value decomposition M = U Σ Vᵀ:
 /// adj(M) = det(U) det(V) V adj(Σ) Uᵀ, adj(Σ) = diag(Π_{j≠i} σ_j), sound at and near a singular M

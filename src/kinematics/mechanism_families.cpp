@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -110,7 +111,8 @@ RateBound typeIIDeterminantBound(const Mechanism& m, const MotionBound& motion) 
   constexpr double infinity = std::numeric_limits<double>::infinity();
   RateBound least{infinity, infinity, infinity};
   const int n = m.dof(), positions = m.positionColumns();
-  for (int k = -3; k <= 3; ++k) {
+  // Without position columns the scaling is the identity: one pass.
+  for (int k = positions == 0 ? 3 : -3; k <= 3; ++k) {
     const double length = std::ldexp(m.characteristicLength(), k);
     SquareMatrix scaling = SquareMatrix::Identity(n, n);
     scaling.diagonal().head(positions).setConstant(length);
@@ -124,19 +126,24 @@ RateBound typeIIDeterminantBound(const Mechanism& m, const MotionBound& motion) 
 }
 
 TypeIIMotionTest typeIIMotionTest(const Mechanism& m, const SquareMatrix& q,
-                                  const MotionBound& motion, double duration) {
+                                  const MotionBound& motion, double duration, bool bend) {
   constexpr double none = std::numeric_limits<double>::infinity();
   const double s = duration;
-  TypeIIMotionTest test{false, typeIIDeterminantBound(m, motion).second};
+  TypeIIMotionTest test{false, none};
   const double det = q.determinant();
+  std::optional<double> preconditioned;
   if (det != 0) {
     RowBounds rows = m.typeIIRowBounds(motion, q.partialPivLu().inverse());
     if (rows.rate.allFinite()) {
-      if (s * rows.rate.norm() < 1) return {true, test.bend};
+      test.nonsingular = s * rows.rate.norm() < 1;
       rows.size = (1 + s * rows.rate.array()).matrix();
-      test.bend = std::min(test.bend, std::abs(det) * determinantBounds(rows).second);
+      preconditioned = std::abs(det) * determinantBounds(rows).second;
     }
   }
+  if (test.nonsingular && !bend) return test;
+  test.bend = typeIIDeterminantBound(m, motion).second;
+  if (test.nonsingular) return test;
+  if (preconditioned) test.bend = std::min(test.bend, *preconditioned);
   // The deflated bound.
   const Eigen::JacobiSVD<SquareMatrix> svd(q, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const PoseVector& sigma = svd.singularValues();

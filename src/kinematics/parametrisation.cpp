@@ -237,6 +237,19 @@ Parametrisation::DetEAndGradient AxisProduct::detEAndGradient(const Vec3& qRad) 
   return {value, slope * w1.transpose()};
 }
 
+double AxisProduct::detEBend(const Vec3& qDot, double) const {
+  Mat3 weights;
+  for (int k = 0; k < 3; ++k)
+    weights.row(k) =
+        Eigen::RowVector3d(factors_[k].weights[0], factors_[k].weights[1], factors_[k].weights[2]);
+  const double rate = weights.row(1).dot(qDot.transpose());
+  return std::abs(weights.determinant()) * rate * rate;
+}
+
+double RotationVector::detEBend(const Vec3& qDot, double) const {
+  return qDot.squaredNorm() / 6;
+}
+
 Parametrisation::DetEAndGradient RotationVector::detEAndGradient(const Vec3& r) const {
   const double theta = r.norm();
   if (theta < 0.05) {

@@ -78,6 +78,8 @@ class Parametrisation {
     Vec3 gradient;
   };
   virtual DetEAndGradient detEAndGradient(const Vec3& qRad) const = 0;
+  /// A bound on |d² det E/dt²| along the line q(t) = q0 + t q̇ (radians) while |q(t)| ≤ qNorm.
+  virtual double detEBend(const Vec3& qDot, double qNorm) const = 0;
 
   /// The radius (degrees) of the ball |q| ≤ radius that the coordinates are confined to, for a
   /// chart whose domain is a ball (the rotation vector's, 180°); 0 when they are not confined.
@@ -137,6 +139,10 @@ class AxisProduct final : public Parametrisation {
   /// E = [a_0, F_0 a_1, F_0 F_1 a_2] W (W the factors' weights, row k = w_k), so det E =
   /// det W · a_0 · (a_1 × F_1 a_2), a function of factor 1's angle w_1 · q alone.
   DetEAndGradient detEAndGradient(const Vec3& qRad) const override;
+  /// With factor 1's axis a_1 and a_2 = (a_2 · a_1) a_1 + a_2⊥, det E = det W (cos α a_0 ·
+  /// (a_1 × a_2⊥) − sin α a_0 · a_2⊥), α = w_1 · q: a sinusoid in α of amplitude at most |det W|,
+  /// so |d² det E/dt²| ≤ |det W| (w_1 · q̇)².
+  double detEBend(const Vec3& qDot, double qNorm) const override;
 
  private:
   std::array<RotationFactor, 3> factors_;
@@ -161,6 +167,9 @@ class RotationVector final : public Parametrisation {
   TurnBounds turnBounds(const Vec3& qDot, double qNorm) const override;
   /// det E = 2 (1 − cos θ) / θ², θ = |r|; its gradient is its derivative in θ times r / θ.
   DetEAndGradient detEAndGradient(const Vec3& qRad) const override;
+  /// det E = f(θ) = ∫₀¹ 2 (1 − s) cos(s θ) ds; its Hessian in r has the eigenvalues f''(θ) and
+  /// f'(θ)/θ, each at most ∫₀¹ 2 (1 − s) s² ds = 1/6 in size (|sin(s θ)/θ| ≤ s): |q̇|²/6.
+  double detEBend(const Vec3& qDot, double qNorm) const override;
   /// |r| ≤ 180°: every rotation once, but for the half-turns (r and −r on the sphere).
   double ballRadiusDeg() const override { return 180; }
 };

@@ -217,6 +217,24 @@ std::vector<std::string> contourStatements(const Panel& panel, const Scene& scen
     if (!t.curves.empty() && t.field == own)  // a type II panel draws type I's points alone
       said.push_back(
           label + " touches zero without changing sign along lines of the plane (┅): " + meaning);
+    // What the certificate could not prove.
+    const TouchCertificateReport& c = t.certificate;
+    if (!c.bounded)
+      said.push_back("not proved: that " + label +
+                     " has no zero without a sign change here but those drawn (loci has no "
+                     "bounds on it over this family's planes)");
+    else if (!c.complete)
+      said.push_back("not proved: that " + label +
+                     " has no zero without a sign change here but those drawn (its bounds "
+                     "stopped after " +
+                     std::to_string(c.boxes) + " boxes)");
+    else if (c.unexplained > 0) {
+      char where[160];
+      std::snprintf(where, sizeof where, "%d place%s (the first at %.4g, %.4g)", c.unexplained,
+                    c.unexplained == 1 ? "" : "s", c.firstUnexplained[0], c.firstUnexplained[1]);
+      said.push_back(label + " may touch zero without changing sign at " + where +
+                     " that its bounds do not decide, where no such zero was found");
+    }
   }
   return said;
 }

@@ -192,10 +192,12 @@ Figure computeFigure(const Scene& scene) {
         factors = {Field::Reach};  // as levelCurves traces it
       for (Field factor : factors) {
         if (isZeroEverywhere(factor, fig.plane(), *scene.mechanism)) continue;
-        TouchZeros found{field, factor, {}, {}};
+        TouchZeros found{field, factor, {}, {}, {}};
         TouchZeroReport report;
-        const std::vector<Vec2> points =
+        std::vector<Vec2> points =
             touchZeros(fig.plane(), factor, *scene.mechanism, *scene.parametrisation, &report);
+        found.certificate = certifyTouchZeros(fig.plane(), factor, *scene.mechanism,
+                                              *scene.parametrisation, points, report.tolerance);
         const Plane& plane = fig.plane().plane;
         const auto magnitude = [&](const Vec2& uv) {
           const std::array<double, kMaxDof> q = plane.coordinates(uv[0], uv[1]);

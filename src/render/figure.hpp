@@ -12,6 +12,7 @@
 
 #include "fields/sampling.hpp"
 #include "fields/touch_curves.hpp"
+#include "fields/touch_zeros.hpp"
 #include "figure/scene.hpp"
 #include "render/contours.hpp"
 #include "render/vector_page.hpp"
@@ -31,6 +32,7 @@ struct TouchZeros {
   Field factor;
   std::vector<Vec2> points;               ///< (u, v), each alone
   std::vector<std::vector<Vec2>> curves;  ///< chains of them, where the zeros run along a line
+  TouchCertificateReport certificate;     ///< that there are no others (certifyTouchZeros)
 };
 
 /// Where a field whose surface a volume's panels draw is zero without changing sign

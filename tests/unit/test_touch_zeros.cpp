@@ -11,8 +11,10 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <random>
 
 #include "fields/sampling.hpp"
+#include "fields/touch_certificate.hpp"
 #include "kinematics/families/spherical_3rrr.hpp"
 #include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/manipulator.hpp"
@@ -171,7 +173,15 @@ TEST(TouchZeros, APlaneTangentToThePapersSingularitySurface) {
     p.vRange = {(*tangent)[2] - 19.6, (*tangent)[2] + 20.4};
     p.step = 1;
     const SampledPlane sampled = samplePlane(*mechanism, c, p);
-    return touchZeros(sampled, Field::DetDOmega, *mechanism, c);
+    TouchZeroReport report;
+    std::vector<Vec2> points = touchZeros(sampled, Field::DetDOmega, *mechanism, c, &report);
+    // The certificate: every box its bounds leave undecided is about the zero found.
+    const TouchCertificateReport certificate =
+        certifyTouchZeros(sampled, Field::DetDOmega, *mechanism, c, points, report.tolerance);
+    EXPECT_TRUE(certificate.certified()) << "offset " << offset;
+    EXPECT_EQ(certificate.sets, static_cast<int>(points.size())) << "offset " << offset;
+    EXPECT_EQ(certificate.foundBySets, 0) << "offset " << offset;
+    return points;
   };
   const std::vector<Vec2> found = search(0);
   ASSERT_EQ(found.size(), 1u) << "tangent at " << tangent->transpose();
@@ -181,6 +191,98 @@ TEST(TouchZeros, APlaneTangentToThePapersSingularitySurface) {
             1e-9 * detDOmegaBound(m));
   EXPECT_TRUE(search(1).empty());
   EXPECT_TRUE(search(-1).empty());
+}
+
+// The certificate on its own: given none of the Agile Eye's points, the sets of boxes its bounds
+// leave undecided each lead a search to one, and together to every one the candidates find; for
+// the reach, the same twelve (the reach touches zero where det D_ω does).
+TEST(TouchZeros, TheCertificateFindsTheAgileEyesPointsByItself) {
+  const Parametrisation& c = *findParametrisation("zyx");
+  const auto m = makeSpherical3Rrr(agileEyeDesign());
+  Plane p;
+  p.axes = {0, 2};
+  p.at[1] = 30;
+  p.uRange = {-180, 180};
+  p.vRange = {-180, 180};
+  p.step = 2;
+  const SampledPlane sampled = samplePlane(*m, c, p);
+  for (const Field field : {Field::DetDOmega, Field::Reach}) {
+    TouchZeroReport report;
+    const std::vector<Vec2> candidates = touchZeros(sampled, field, *m, c, &report);
+    std::vector<Vec2> byItself;
+    const TouchCertificateReport certificate =
+        certifyTouchZeros(sampled, field, *m, c, byItself, report.tolerance);
+    EXPECT_TRUE(certificate.certified());
+    EXPECT_EQ(certificate.foundBySets, static_cast<int>(candidates.size()));
+    ASSERT_EQ(byItself.size(), candidates.size());
+    for (const Vec2& q : candidates) {
+      double nearest = 1e9;
+      for (const Vec2& f : byItself) nearest = std::min(nearest, (f - q).norm());
+      // The reach, |u_i × v_i|², has double zeros: |f| ≤ 1e-9 max |f| places them to √1e-9 rad
+      // (0.002°); det D_ω has cones, placed to 1e-9.
+      EXPECT_LE(nearest, field == Field::Reach ? 4e-3 : 1e-5)
+          << fieldName(field) << " " << q.transpose();
+    }
+  }
+}
+
+// What a box's verdict claims holds at the points in it: where the bounds say no zero, f has one
+// sign at 64 points of the box; where they say no touch, f's gradient along the plane (central
+// differences) is nowhere near zero at them. For the paper's design, the Agile Eye and a general
+// 3-RRR, boxes of 0.5° to 20° at 300 random centres each.
+TEST(TouchZeros, BoxVerdictsHoldAtThePointsOfTheirBoxes) {
+  const Parametrisation& zyx = *findParametrisation("zyx");
+  const auto paper = makeSpherical3Ups(paperManipulator());
+  const auto eye = makeSpherical3Rrr(agileEyeDesign());
+  const auto general = makeSpherical3Rrr(symmetricDesign(50, 70, 40, 55));
+  std::mt19937 random(23);
+  std::uniform_real_distribution<double> angle(-180, 180), unit(-1, 1), size(0.25, 10);
+  int noZero = 0, noTouch = 0;
+  for (const Mechanism* m : {paper.get(), eye.get(), general.get()})
+    for (const Field field : {Field::DetDOmega, Field::DetE}) {
+      for (int trial = 0; trial < 300; ++trial) {
+        CoordinateBox box{PoseVector(3), PoseVector::Zero(3)};
+        box.centre << angle(random), 0.5 * angle(random), angle(random);
+        const int fixed = trial % 3;
+        for (int k = 0; k < 3; ++k)
+          if (k != fixed) box.half[k] = size(random);
+        const BoxVerdict verdict = boxVerdict(field, *m, zyx, box);
+        if (verdict == BoxVerdict::Undecided) continue;
+        const auto f = [&](const PoseVector& q) {
+          return evaluateField(field, *m, zyx, std::span<const double>(q.data(), 3));
+        };
+        bool positive = false, negative = false;
+        for (int k = 0; k < 64; ++k) {
+          PoseVector q = box.centre;
+          for (int j = 0; j < 3; ++j) q[j] += unit(random) * box.half[j];
+          const double value = f(q);
+          if (std::isnan(value)) continue;  // out of reach
+          positive = positive || value > 0;
+          negative = negative || value < 0;
+          if (verdict == BoxVerdict::NoZero) {
+            EXPECT_NE(value, 0.0);
+          } else {
+            double gradient = 0;
+            for (int j = 0; j < 3; ++j) {
+              if (box.half[j] == 0) continue;
+              PoseVector up = q, down = q;
+              up[j] += 1e-6;
+              down[j] -= 1e-6;
+              gradient += std::abs(f(up) - f(down)) / 2e-6;
+            }
+            EXPECT_GT(gradient, 0.0) << fieldName(field) << " " << q.transpose();
+          }
+        }
+        if (verdict == BoxVerdict::NoZero) {
+          ++noZero;
+          EXPECT_FALSE(positive && negative) << fieldName(field) << " " << box.centre.transpose();
+        } else {
+          ++noTouch;
+        }
+      }
+    }
+  EXPECT_GT(noZero, 500);
+  EXPECT_GT(noTouch, 20);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 /// @file spherical_3ups.cpp
 #include "kinematics/families/spherical_3ups.hpp"
 
+#include <Eigen/SVD>
+
 #include "kinematics/forward_position.hpp"
 #include "kinematics/geometry_check.hpp"
 #include "kinematics/inverse_position.hpp"
@@ -51,6 +53,31 @@ class Spherical3Ups final : public Mechanism {
   // A bound of its own, the same at every pose: |2 A_i × R B_i| ≤ 2 |A_i| |B_i| (Hadamard).
   double normalisedDetDOmega(const Pose& pose) const override {
     return normalizedDetDOmega(m_, jacobianDOmega(m_, pose.rotation).determinant());
+  }
+
+  // Row i is 2 A_i × c_i, c_i = R B_i, ċ_i = ω × c_i: its rate 2 A_i × (ω × c_i). Over a motion
+  // turning at most at Ω with acceleration A, |row i of D_ω P| ≤ 2 |A_i| |B_i| ‖P‖₂, its rate
+  // 2 |A_i| |B_i| Ω ‖P‖₂ and its acceleration 2 |A_i| |B_i| (A + Ω²) ‖P‖₂ (c̈_i = ω̇ × c_i +
+  // ω × (ω × c_i)). The figures' certificates use them (the paper's own clearance, clearance.hpp,
+  // has its own bounds).
+  SquareMatrix dOmegaRate(const Pose& pose, const PoseVector& twist) const override {
+    const Vec3 omega = twist.head<3>();
+    SquareMatrix rate(3, 3);
+    for (int i = 0; i < 3; ++i)
+      rate.row(i) = 2 * m_.base[i].cross(omega.cross(pose.rotation * m_.platform[i])).transpose();
+    return rate;
+  }
+  RowBounds dOmegaRowBounds(const MotionBound& motion, const SquareMatrix& p) const override {
+    const double norm = Eigen::JacobiSVD<SquareMatrix>(p).singularValues()[0];
+    const double omega = motion.turnRate;
+    RowBounds b{PoseVector(3), PoseVector(3), PoseVector(3)};
+    for (int i = 0; i < 3; ++i) {
+      const double size = 2 * m_.base[i].norm() * m_.platform[i].norm() * norm;
+      b.size[i] = size;
+      b.rate[i] = size * omega;
+      b.acceleration[i] = size * (motion.turnAcceleration + omega * omega);
+    }
+    return b;
   }
 
   double characteristicLength() const override { return 1; }  // no position: unused

@@ -1,0 +1,89 @@
+/// @file touch_certificate.hpp
+/// @brief Where a field cannot reach zero without a sign change, proved box by box over a plane
+/// of pose coordinates: the certificate behind touch_zeros.hpp's search.
+///
+/// Method (docs/MATHEMATICS.md, "Zeros without a sign change", "Certified"): over a box of
+/// coordinates every point x is reached from the centre c along a line q(t) = c + t (x − c),
+/// t ∈ [0, 1], on which the pose moves at a bounded speed and turn (MotionBound, from the
+/// parametrisation's turnBounds). With f's value and gradient at the centre, g = Σ_k |∂f/∂q_k| h_k
+/// (h_k the half-widths), and a bound K on |d²f/dt²| along every such line:
+/// - |f(c)| > g + K/2: f has no zero in the box;
+/// - g > 2 K: f's gradient along the plane is nowhere zero in the box (with e and x − c in the
+///   box's half-widths, |eᵀ H a| ≤ 2 K by polarisation), so every zero there is one where f
+///   changes sign, which marching squares draws: none touches zero without changing sign.
+/// A box neither test decides is split in four, down to `finest` of the plane's ranges; those
+/// left are where a zero without a sign change may be, and the search must account for each.
+/// The bounds: det D_ω's from the rows of Mechanism::typeIIMatrix (typeIIMotionTest, which also
+/// proves Q invertible over the box outright), det E's from the parametrisation's closed form,
+/// the reach's from each leg's margin (Mechanism::reachRateBound); a box that one leg's margin
+/// proves out of the working mode's reach has no value of any field there.
+#pragma once
+
+#include <vector>
+
+#include "fields/field.hpp"
+#include "fields/plane.hpp"
+#include "fields/simplex.hpp"
+
+namespace loci {
+
+/// A box of a mechanism's pose coordinates (mm, degrees): centre and half-widths (0 where a
+/// coordinate is fixed).
+struct CoordinateBox {
+  PoseVector centre;
+  PoseVector half;
+};
+
+enum class BoxVerdict {
+  NoZero,     ///< f ≠ 0 throughout the box, or the box is out of reach throughout
+  NoTouch,    ///< f's gradient along the box's coordinates is nowhere zero: any zero changes sign
+  Undecided,  ///< the bounds decide neither
+};
+
+/// Whether loci bounds `field` of `mechanism` over boxes: det D_ω (normalised or not) of a family
+/// whose pose is an orientation (the paper's, the 3-RRR), det E, and the reach of a family with
+/// working modes. Not yet det D_ω where the pose has a position, nor a prismatic family's det C.
+bool hasBoxBounds(Field field, const Mechanism& mechanism);
+
+/// What the bounds say of `field` over `box` (needs hasBoxBounds). `nearReach`, when given, is
+/// set where the box may straddle the boundary of the working mode's reach (a leg's margin is
+/// not of one sign over it), or where its turns reach that boundary, so that D_ω's rates have
+/// no bound (the 3-RRR's C_ii → 0 there), or where an undecided box is within 16 times its
+/// turns (MotionBound::spread: about its side) of it, where the bounds grow as 1/|C_ii|.
+BoxVerdict boxVerdict(Field field, const Mechanism& mechanism, const Parametrisation& c,
+                      const CoordinateBox& box, bool* nearReach = nullptr);
+
+/// A box of a plane, in its (u, v).
+struct PlaneBox {
+  Vec2 centre;
+  Vec2 half;
+  bool nearReach = false;  ///< beside the boundary of reach (boxVerdict)
+};
+
+struct PlaneCertificate {
+  bool bounded = false;        ///< the field has bounds; else nothing is certified
+  long boxes = 0;              ///< boxes whose bounds were computed
+  Vec2 finest = Vec2::Zero();  ///< the half-widths of the boxes left undecided
+  /// The boxes neither test decided at the finest size, in the order of the plane's blocks.
+  std::vector<PlaneBox> undecided;
+  /// False where the work limit stopped it before every box was decided or left undecided at
+  /// the finest size: then nothing is certified.
+  bool complete = true;
+};
+
+/// Boxes a plane's certificate computes at most (a few seconds).
+inline constexpr long kCertificateWorkLimit = 1'000'000;
+
+/// Certifies `plane` for `field`: blocks of up to 8 × 8 grid cells, each split in four where its
+/// bounds decide nothing, down to boxes `finestFraction` of the plane's ranges across. Boxes
+/// wholly outside the plane's domain (a rotation vector's disc) are not examined.
+PlaneCertificate certifyPlane(const Plane& plane, Field field, const Mechanism& mechanism,
+                              const Parametrisation& c, double finestFraction = 1e-4,
+                              long workLimit = kCertificateWorkLimit);
+
+/// The undecided boxes in sets of neighbours (boxes that touch, corners too), each set as
+/// indices into `certificate.undecided`.
+std::vector<std::vector<int>> undecidedClusters(const PlaneCertificate& certificate,
+                                                const Plane& plane);
+
+}  // namespace loci

@@ -183,34 +183,54 @@ BoxVerdict boxVerdict(Field field, const Mechanism& m, const Parametrisation& c,
   return verdict;
 }
 
-PlaneCertificate certifyPlane(const Plane& plane, Field field, const Mechanism& m,
-                              const Parametrisation& c, double finestFraction, long workLimit) {
-  PlaneCertificate certificate;
+namespace {
+
+/// A grid of D free coordinates, as the certificate needs it: the grid's lower corner, its
+/// extent and cells along each axis, where each free coordinate goes among the mechanism's, and
+/// whether a box meets the domain.
+template <int D>
+struct GridDomain {
+  Eigen::Matrix<double, D, 1> low, extent;
+  std::array<int, D> cells;
+  std::array<int, D> axes;
+  std::array<double, kMaxDof> at;
+  int coordinateCount;
+  double ballRadius;  ///< of the disc or ball the domain is confined to; 0 for none
+};
+
+template <int D>
+Certificate<D> certifyGrid(const GridDomain<D>& grid, Field field, const Mechanism& m,
+                           const Parametrisation& c, double finestFraction, long workLimit) {
+  using VecD = Eigen::Matrix<double, D, 1>;
+  using Box = CertificateBox<D>;
+  Certificate<D> certificate;
   certificate.bounded = hasBoxBounds(field, m);
   if (!certificate.bounded) return certificate;
-  const int nu = plane.uCount(), nv = plane.vCount();
   constexpr int kBlock = 8;  // grid cells a block's side
-  const int bu = (nu - 1 + kBlock - 1) / kBlock, bv = (nv - 1 + kBlock - 1) / kBlock;
-  const Vec2 low(plane.uRange[0], plane.vRange[0]);
-  const Vec2 extent(plane.uRange[1] - plane.uRange[0], plane.vRange[1] - plane.vRange[0]);
-  const Vec2 block(extent[0] / bu, extent[1] / bv);
+  std::array<int, D> blocksAlong;
+  int blocks = 1;
+  VecD block;
+  for (int a = 0; a < D; ++a) {
+    blocksAlong[a] = std::max(1, (grid.cells[a] + kBlock - 1) / kBlock);
+    blocks *= blocksAlong[a];
+    block[a] = grid.extent[a] / blocksAlong[a];
+  }
   // Halvings from a block's side to at most finestFraction of the range.
-  const auto halvings = [&](int axis) {
+  int depth = 0;
+  for (int a = 0; a < D; ++a) {
     int k = 0;
-    while (block[axis] / std::ldexp(1.0, k) > finestFraction * extent[axis]) ++k;
-    return k;
-  };
-  const int depth = std::max(halvings(0), halvings(1));
+    while (block[a] / std::ldexp(1.0, k) > finestFraction * grid.extent[a]) ++k;
+    depth = std::max(depth, k);
+  }
   certificate.finest = 0.5 * block / std::ldexp(1.0, depth);
 
-  const auto inDomain = [&](const PlaneBox& box) {
-    if (plane.discRadiusDeg <= 0) return true;
-    // The box's nearest point to the disc's centre is this far from it along each axis.
-    const Vec2 gap = (box.centre.cwiseAbs() - box.half).cwiseMax(0.0);
-    return gap.squaredNorm() <= plane.discRadiusDeg * plane.discRadiusDeg;
+  const auto inDomain = [&](const Box& box) {
+    if (grid.ballRadius <= 0) return true;
+    // The box's nearest point to the ball's centre is this far from it along each axis.
+    const VecD gap = (box.centre.cwiseAbs() - box.half).cwiseMax(0.0);
+    return gap.squaredNorm() <= grid.ballRadius * grid.ballRadius;
   };
-  const int blocks = bu * bv;
-  std::vector<std::vector<PlaneBox>> left(static_cast<std::size_t>(blocks));
+  std::vector<std::vector<Box>> left(static_cast<std::size_t>(blocks));
   std::vector<long> counted(static_cast<std::size_t>(blocks), 0);
   // Blocks handed out one at a time: their work differs by orders of magnitude.
   std::atomic<int> next = 0;
@@ -218,19 +238,21 @@ PlaneCertificate certifyPlane(const Plane& plane, Field field, const Mechanism& 
   std::atomic<bool> stopped = false;
   inParallel(samplingThreads(), [&](int, int) {
     for (int b = next++; b < blocks && !stopped; b = next++) {
-      const int i = b % bu, j = b / bu;
-      std::vector<std::pair<PlaneBox, int>> stack{
-          {PlaneBox{low + Vec2((i + 0.5) * block[0], (j + 0.5) * block[1]), 0.5 * block}, 0}};
+      VecD centre;
+      for (int a = 0, rest = b; a < D; rest /= blocksAlong[a], ++a)
+        centre[a] = grid.low[a] + (rest % blocksAlong[a] + 0.5) * block[a];
+      std::vector<std::pair<Box, int>> stack{{Box{centre, 0.5 * block}, 0}};
       while (!stack.empty()) {
         const auto [box, level] = stack.back();
         stack.pop_back();
         if (!inDomain(box)) continue;
-        CoordinateBox coordinates{PoseVector::Zero(plane.coordinateCount),
-                                  PoseVector::Zero(plane.coordinateCount)};
-        const std::array<double, kMaxDof> q = plane.coordinates(box.centre[0], box.centre[1]);
-        for (int k = 0; k < plane.coordinateCount; ++k) coordinates.centre[k] = q[k];
-        coordinates.half[plane.uAxis()] = box.half[0];
-        coordinates.half[plane.vAxis()] = box.half[1];
+        CoordinateBox coordinates{PoseVector::Zero(grid.coordinateCount),
+                                  PoseVector::Zero(grid.coordinateCount)};
+        for (int k = 0; k < grid.coordinateCount; ++k) coordinates.centre[k] = grid.at[k];
+        for (int a = 0; a < D; ++a) {
+          coordinates.centre[grid.axes[a]] = box.centre[a];
+          coordinates.half[grid.axes[a]] = box.half[a];
+        }
         if (++work > workLimit) {
           stopped = true;
           break;
@@ -239,15 +261,16 @@ PlaneCertificate certifyPlane(const Plane& plane, Field field, const Mechanism& 
         ++counted[static_cast<std::size_t>(b)];
         if (boxVerdict(field, m, c, coordinates, &nearReach) != BoxVerdict::Undecided) continue;
         if (level == depth) {
-          PlaneBox undecided = box;
+          Box undecided = box;
           undecided.nearReach = nearReach;
           left[static_cast<std::size_t>(b)].push_back(undecided);
           continue;
         }
-        const Vec2 half = 0.5 * box.half;
-        for (int k = 0; k < 4; ++k) {
-          const Vec2 offset(k & 1 ? half[0] : -half[0], k & 2 ? half[1] : -half[1]);
-          stack.push_back({PlaneBox{box.centre + offset, half}, level + 1});
+        const VecD half = 0.5 * box.half;
+        for (int k = 0; k < (1 << D); ++k) {
+          VecD offset;
+          for (int a = 0; a < D; ++a) offset[a] = k & (1 << a) ? half[a] : -half[a];
+          stack.push_back({Box{box.centre + offset, half}, level + 1});
         }
       }
     }
@@ -255,25 +278,28 @@ PlaneCertificate certifyPlane(const Plane& plane, Field field, const Mechanism& 
   certificate.complete = !stopped;
   for (int b = 0; b < blocks; ++b) {
     certificate.boxes += counted[static_cast<std::size_t>(b)];
-    const std::vector<PlaneBox>& l = left[static_cast<std::size_t>(b)];
+    const std::vector<Box>& l = left[static_cast<std::size_t>(b)];
     certificate.undecided.insert(certificate.undecided.end(), l.begin(), l.end());
   }
   return certificate;
 }
 
-std::vector<std::vector<int>> undecidedClusters(const PlaneCertificate& certificate,
-                                                const Plane& plane) {
-  const std::vector<PlaneBox>& boxes = certificate.undecided;
+template <int D>
+std::vector<std::vector<int>> clustersOf(const Certificate<D>& certificate,
+                                         const Eigen::Matrix<double, D, 1>& low) {
+  using Index = std::array<long, D>;
+  const std::vector<CertificateBox<D>>& boxes = certificate.undecided;
   // Every undecided box has the finest size: its place on that grid.
-  const Vec2 low(plane.uRange[0], plane.vRange[0]);
-  const Vec2 side = 2 * certificate.finest;
-  std::map<std::pair<long, long>, int> at;
-  std::vector<std::pair<long, long>> cell(boxes.size());
+  const Eigen::Matrix<double, D, 1> side = 2 * certificate.finest;
+  std::map<Index, int> at;
+  std::vector<Index> cell(boxes.size());
   for (std::size_t k = 0; k < boxes.size(); ++k) {
-    const Vec2 index = ((boxes[k].centre - low).array() / side.array()).floor();
-    cell[k] = {static_cast<long>(index[0]), static_cast<long>(index[1])};
+    for (int a = 0; a < D; ++a)
+      cell[k][a] = static_cast<long>(std::floor((boxes[k].centre[a] - low[a]) / side[a]));
     at[cell[k]] = static_cast<int>(k);
   }
+  int neighbours = 1;
+  for (int a = 0; a < D; ++a) neighbours *= 3;
   std::vector<int> set(boxes.size(), -1);
   std::vector<std::vector<int>> clusters;
   for (std::size_t seed = 0; seed < boxes.size(); ++seed) {
@@ -286,17 +312,36 @@ std::vector<std::vector<int>> undecidedClusters(const PlaneCertificate& certific
       const int k = stack.back();
       stack.pop_back();
       clusters.back().push_back(k);
-      for (long du = -1; du <= 1; ++du)
-        for (long dv = -1; dv <= 1; ++dv) {
-          const auto found = at.find({cell[static_cast<std::size_t>(k)].first + du,
-                                      cell[static_cast<std::size_t>(k)].second + dv});
-          if (found == at.end() || set[static_cast<std::size_t>(found->second)] >= 0) continue;
-          set[static_cast<std::size_t>(found->second)] = id;
-          stack.push_back(found->second);
-        }
+      for (int n = 0; n < neighbours; ++n) {
+        Index near = cell[static_cast<std::size_t>(k)];
+        for (int a = 0, rest = n; a < D; ++a, rest /= 3) near[a] += rest % 3 - 1;
+        const auto found = at.find(near);
+        if (found == at.end() || set[static_cast<std::size_t>(found->second)] >= 0) continue;
+        set[static_cast<std::size_t>(found->second)] = id;
+        stack.push_back(found->second);
+      }
     }
   }
   return clusters;
+}
+
+}  // namespace
+
+PlaneCertificate certifyPlane(const Plane& plane, Field field, const Mechanism& m,
+                              const Parametrisation& c, double finestFraction, long workLimit) {
+  GridDomain<2> grid{Vec2(plane.uRange[0], plane.vRange[0]),
+                     Vec2(plane.uRange[1] - plane.uRange[0], plane.vRange[1] - plane.vRange[0]),
+                     {plane.uCount() - 1, plane.vCount() - 1},
+                     {plane.uAxis(), plane.vAxis()},
+                     plane.at,
+                     plane.coordinateCount,
+                     plane.discRadiusDeg};
+  return certifyGrid<2>(grid, field, m, c, finestFraction, workLimit);
+}
+
+std::vector<std::vector<int>> undecidedClusters(const PlaneCertificate& certificate,
+                                                const Plane& plane) {
+  return clustersOf<2>(certificate, Vec2(plane.uRange[0], plane.vRange[0]));
 }
 
 }  // namespace loci

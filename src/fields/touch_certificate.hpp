@@ -53,25 +53,29 @@ bool hasBoxBounds(Field field, const Mechanism& mechanism);
 BoxVerdict boxVerdict(Field field, const Mechanism& mechanism, const Parametrisation& c,
                       const CoordinateBox& box, bool* nearReach = nullptr);
 
-/// A box of a plane, in its (u, v).
-struct PlaneBox {
-  Vec2 centre;
-  Vec2 half;
+/// A box of a plane's (u, v) (D = 2; the grid's code is written for any D).
+template <int D>
+struct CertificateBox {
+  Eigen::Matrix<double, D, 1> centre;
+  Eigen::Matrix<double, D, 1> half;
   bool nearReach = false;  ///< beside the boundary of reach (boxVerdict)
 };
+using PlaneBox = CertificateBox<2>;
 
-struct PlaneCertificate {
-  bool bounded = false;        ///< the field has bounds; else nothing is certified
-  long boxes = 0;              ///< boxes whose bounds were computed
-  Vec2 finest = Vec2::Zero();  ///< the half-widths of the boxes left undecided
-  /// The boxes neither test decided at the finest size, in the order of the plane's blocks.
-  std::vector<PlaneBox> undecided;
+template <int D>
+struct Certificate {
+  bool bounded = false;  ///< the field has bounds; else nothing is certified
+  long boxes = 0;        ///< boxes whose bounds were computed
+  Eigen::Matrix<double, D, 1> finest = Eigen::Matrix<double, D, 1>::Zero();  ///< their half-widths
+  /// The boxes neither test decided at the finest size, in the order of the grid's blocks.
+  std::vector<CertificateBox<D>> undecided;
   /// False where the work limit stopped it before every box was decided or left undecided at
   /// the finest size: then nothing is certified.
   bool complete = true;
 };
+using PlaneCertificate = Certificate<2>;
 
-/// Boxes a plane's certificate computes at most (a few seconds).
+/// Boxes a certificate computes at most (a few seconds).
 inline constexpr long kCertificateWorkLimit = 1'000'000;
 
 /// Certifies `plane` for `field`: blocks of up to 8 × 8 grid cells, each split in four where its

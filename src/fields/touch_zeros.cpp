@@ -14,36 +14,45 @@ namespace loci {
 
 namespace {
 
-/// Whether f takes both signs (beyond the tolerance) on the ellipse of radii `radius` about `at`.
-bool changesSignAt(const Plane& p, Field field, const Mechanism& mechanism,
-                   const Parametrisation& c, const Vec2& at, const Vec2& radius, double tolerance,
-                   int& evaluations) {
-  bool above = false, below = false;
-  for (int k = 0; k < 8; ++k) {
-    const double a = 2 * 3.141592653589793 * k / 8;
-    const Vec2 around = at + Vec2(radius[0] * std::cos(a), radius[1] * std::sin(a));
-    if (around[0] < p.uRange[0] || around[0] > p.uRange[1] || around[1] < p.vRange[0] ||
-        around[1] > p.vRange[1])
-      continue;
-    const std::array<double, kMaxDof> q = p.coordinates(around[0], around[1]);
-    const double x =
-        evaluateField(field, mechanism, c, std::span<const double>(q.data(), p.coordinateCount));
-    above = above || x > tolerance;
-    below = below || x < -tolerance;
-  }
-  evaluations += 8;
-  return above && below;
-}
-
-/// Whether f takes both signs (beyond the tolerance) a tenth, a hundredth or a thousandth of a
-/// cell about `at`: a zero on an ordinary curve, which marching squares draws (the smaller
-/// circles where part of the larger is out of reach, beside the boundary of reach).
-bool changesSign(const Plane& p, Field field, const Mechanism& mechanism, const Parametrisation& c,
-                 const Vec2& at, double tolerance, int& evaluations) {
+/// Whether `at`, a zero, is one where f changes sign: the samples of the grid cell that holds it
+/// and of the cells about it take both signs (marching squares draws a curve within a cell of
+/// it); or, where one of them is out of reach (NaN: the cell is beside the boundary of reach), f
+/// takes both signs beyond `tolerance` on a circle about it of a tenth, a hundredth or a thousandth
+/// of a cell. A zero in a cell of one sign away from the boundary (a zero that turns back, or a
+/// loop of zeros smaller than the cell) is not: the figure shows it only as a point.
+bool changesSign(const SampledPlane& sampled, Field field, const Mechanism& mechanism,
+                 const Parametrisation& c, const Vec2& at, double tolerance) {
+  const Plane& p = sampled.plane;
+  const std::vector<double>& f = sampled[field];
+  const int nu = p.uCount(), nv = p.vCount();
+  const int i =
+      std::clamp(static_cast<int>(std::floor((at[0] - p.uRange[0]) / p.uSpacing())), 0, nu - 2);
+  const int j =
+      std::clamp(static_cast<int>(std::floor((at[1] - p.vRange[0]) / p.vSpacing())), 0, nv - 2);
+  bool positive = false, negative = false, outOfReach = false;
+  for (int b = std::max(0, j - 1); b <= std::min(nv - 1, j + 2); ++b)
+    for (int a = std::max(0, i - 1); a <= std::min(nu - 1, i + 2); ++a) {
+      const double x = f[static_cast<std::size_t>(a + b * nu)];
+      positive = positive || x > 0;
+      negative = negative || x < 0;
+      outOfReach = outOfReach || std::isnan(x);
+    }
+  if (positive && negative) return true;
+  if (!outOfReach) return false;
   const Vec2 cell(p.uSpacing(), p.vSpacing());
-  for (const double radius : {0.1, 0.01, 0.001})
-    if (changesSignAt(p, field, mechanism, c, at, radius * cell, tolerance, evaluations))
-      return true;
+  for (const double radius : {0.1, 0.01, 0.001}) {
+    bool above = false, below = false;
+    for (int k = 0; k < 8; ++k) {
+      const double a = 2 * 3.141592653589793 * k / 8;
+      const Vec2 around = at + radius * Vec2(cell[0] * std::cos(a), cell[1] * std::sin(a));
+      const std::array<double, kMaxDof> q = p.coordinates(around[0], around[1]);
+      const double x =
+          evaluateField(field, mechanism, c, std::span<const double>(q.data(), p.coordinateCount));
+      above = above || x > tolerance;
+      below = below || x < -tolerance;
+    }
+    if (above && below) return true;
+  }
   return false;
 }
 
@@ -133,7 +142,7 @@ std::vector<Vec2> touchZeros(const SampledPlane& sampled, Field field, const Mec
       // A search that wandered more than a cell and a half from its sample found no zero of its
       // own.
       if (((best - start).array() / cell.array()).abs().maxCoeff() > 1.5) continue;
-      if (changesSign(p, field, mechanism, c, best, r.tolerance, r.evaluations)) continue;
+      if (changesSign(sampled, field, mechanism, c, best, r.tolerance)) continue;
       addZero(found, best, cell);
     }
   return found;
@@ -144,11 +153,11 @@ TouchCertificateReport certifyTouchZeros(const SampledPlane& sampled, Field fiel
                                          std::vector<Vec2>& points, double tolerance) {
   const Plane& p = sampled.plane;
   TouchCertificateReport r;
-  const PlaneCertificate certificate = certifyPlane(p, field, mechanism, c);
+  PlaneCertificate certificate = certifyPlane(p, field, mechanism, c);
   r.bounded = certificate.bounded;
+  r.complete = certificate.complete;
   r.boxes = certificate.boxes;
   r.finest = 2 * certificate.finest;
-  r.complete = certificate.complete;
   if (!certificate.bounded || !certificate.complete) return r;
   const Vec2 cell(p.uSpacing(), p.vSpacing());
   const std::vector<double>& f = sampled[field];
@@ -158,57 +167,58 @@ TouchCertificateReport certifyTouchZeros(const SampledPlane& sampled, Field fiel
   const auto magnitude = [&](const Vec2& uv) {
     return magnitudeAt(p, field, mechanism, c, uv, 2 * largest);
   };
+  // Sets of the boxes beside the boundary of reach apart from the others', so that a band along
+  // the boundary does not join sets far apart.
+  PlaneCertificate besides = certificate, others = certificate;
+  besides.undecided.clear();
+  others.undecided.clear();
+  for (const PlaneBox& box : certificate.undecided)
+    (box.nearReach ? besides : others).undecided.push_back(box);
   int evaluations = 0;
-  for (const std::vector<int>& set : undecidedClusters(certificate, p)) {
-    ++r.sets;
-    Vec2 low = certificate.undecided[static_cast<std::size_t>(set[0])].centre, high = low;
-    bool nearReach = true;
-    for (const int k : set) {
-      const PlaneBox& box = certificate.undecided[static_cast<std::size_t>(k)];
-      low = low.cwiseMin(box.centre);
-      high = high.cwiseMax(box.centre);
-      nearReach = nearReach && box.nearReach;
-    }
-    // The set's boxes, and two more about them.
-    const Vec2 margin = 4 * certificate.finest;
-    low -= margin;
-    high += margin;
-    const auto within = [&](const Vec2& x) {
-      return (x.array() >= low.array()).all() && (x.array() <= high.array()).all();
-    };
-    if (std::any_of(points.begin(), points.end(), within)) continue;  // a zero found there
-    // A zero the candidates missed: from the box of least |f|, the simplex over the set.
-    Vec2 start = certificate.undecided[static_cast<std::size_t>(set[0])].centre;
-    double least = magnitude(start);
-    for (const int k : set) {
-      const Vec2& centre = certificate.undecided[static_cast<std::size_t>(k)].centre;
-      if (const double value = magnitude(centre); value < least) {
-        least = value;
-        start = centre;
+  for (const bool beside : {false, true}) {
+    const std::vector<PlaneBox>& boxes = (beside ? besides : others).undecided;
+    for (const std::vector<int>& set : undecidedClusters(beside ? besides : others, p)) {
+      Vec2 start = boxes[static_cast<std::size_t>(set[0])].centre, low = start, high = start;
+      double least = magnitude(start);
+      for (const int k : set) {
+        const Vec2& centre = boxes[static_cast<std::size_t>(k)].centre;
+        low = low.cwiseMin(centre);
+        high = high.cwiseMax(centre);
+        if (const double value = magnitude(centre); value < least) {
+          least = value;
+          start = centre;
+        }
       }
-    }
-    double value = 0;
-    const Vec2 size = (0.5 * (high - low)).cwiseMax(certificate.finest);
-    const Vec2 best = simplexMinimum(magnitude, start, size, tolerance, 1e-13 * cell,
-                                     evaluations + 600, value, evaluations);
-    if (value <= tolerance && within(best)) {
-      // A zero where f changes sign, its gradient zero too, is where curves of zeros cross
-      // (which marching squares draws); one where it does not, a zero the candidates missed.
-      if (changesSign(p, field, mechanism, c, best, tolerance, evaluations)) {
-        ++r.crossings;
-      } else {
-        addZero(points, best, cell);
-        ++r.foundBySets;
+      // The set's boxes, and two more about them.
+      low -= 4 * certificate.finest;
+      high += 4 * certificate.finest;
+      const auto within = [&](const Vec2& x) {
+        return (x.array() >= low.array()).all() && (x.array() <= high.array()).all();
+      };
+      ++r.sets;
+      if (std::any_of(points.begin(), points.end(), within)) continue;  // a zero found there
+      // From the box of least |f|, the simplex over the set.
+      double value = 0;
+      const Vec2 size = (0.5 * (high - low)).cwiseMax(certificate.finest);
+      const Vec2 best = simplexMinimum(magnitude, start, size, tolerance, 1e-13 * cell,
+                                       evaluations + 600, value, evaluations);
+      if (value <= tolerance && within(best)) {
+        // A zero on a curve marching squares draws (where curves cross: the 3-RPR's pair of
+        // lines), or one the candidates missed, which is added.
+        if (changesSign(sampled, field, mechanism, c, best, tolerance)) {
+          ++r.onDrawnCurves;
+        } else {
+          addZero(points, best, cell);
+          ++r.foundBySets;
+        }
+        continue;
       }
-      continue;
-    }
-    if (nearReach) {
-      ++r.besideReach;
-      continue;
-    }
-    if (r.unexplained++ == 0) {
-      r.firstUnexplained = start;
-      r.leastUnexplained = least;
+      if (beside) {
+        ++r.besideReach;
+      } else if (r.unexplained++ == 0) {
+        r.firstUnexplained = start;
+        r.leastUnexplained = least;
+      }
     }
   }
   return r;

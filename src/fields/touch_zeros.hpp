@@ -48,22 +48,23 @@ struct TouchCertificateReport {
   Vec2 finest = Vec2::Zero();  ///< the sides of the smallest boxes, in u and v
   int sets = 0;                ///< sets of boxes the bounds left undecided
   int foundBySets = 0;         ///< zeros the candidates missed, found from a set
-  int crossings = 0;           ///< sets holding a zero where f changes sign: curves crossing
-  int besideReach = 0;         ///< sets beside the boundary of reach (drawn, type I) with none
-  int unexplained = 0;         ///< sets with no zero found, not beside the boundary
+  int onDrawnCurves = 0;       ///< zeros found from a set in a cell that marching squares draws
+  int besideReach = 0;         ///< sets beside the boundary of reach with no zero: not certified
+  int unexplained = 0;         ///< other sets with no zero found
   Vec2 firstUnexplained = Vec2::Zero();  ///< the first one's box of least |f|, and that |f|
   double leastUnexplained = 0;
-  /// Every zero without a sign change of the plane is among the points, but for the sets beside
-  /// the boundary of reach.
+  /// Every zero without a sign change of the plane is among the points, but within the sets
+  /// beside the boundary of reach.
   bool certified() const { return bounded && complete && unexplained == 0; }
 };
 
-/// Certifies touchZeros' `points` (touch_certificate.hpp): every set of boxes the bounds leave
-/// undecided must hold one of them (within two boxes), or give a zero to a search of its own
-/// (the simplex from its box of least |f|): one where f changes sign is where curves of zeros
-/// cross (their gradient is zero there too; marching squares draws them), another is added to
-/// `points`. A set with neither is accounted for only beside the boundary of reach. `tolerance` is
-/// the search's (1e-9 max |f|).
+/// Certifies touchZeros' `points` (touch_certificate.hpp). The boxes the bounds leave undecided
+/// make sets of neighbours, those beside the boundary of reach apart from the others; each set
+/// must hold one of the points (within two boxes), or a search from its box of least |f| (the
+/// simplex) finds a zero in it: one in a cell whose samples change sign is on a curve the figure
+/// draws (where curves cross, their gradient zero too), another is added to `points`. A set
+/// beside the boundary of reach with neither is not certified (besideReach); any other is
+/// unexplained. `tolerance` is the search's (1e-9 max |f|).
 TouchCertificateReport certifyTouchZeros(const SampledPlane& sampled, Field field,
                                          const Mechanism& mechanism, const Parametrisation& c,
                                          std::vector<Vec2>& points, double tolerance);

@@ -219,21 +219,40 @@ std::vector<std::string> contourStatements(const Panel& panel, const Scene& scen
           label + " touches zero without changing sign along lines of the plane (┅): " + meaning);
     // What the certificate could not prove.
     const TouchCertificateReport& c = t.certificate;
-    if (!c.bounded)
-      said.push_back("not proved: that " + label +
-                     " has no zero without a sign change here but those drawn (loci has no "
-                     "bounds on it over this family's planes)");
-    else if (!c.complete)
-      said.push_back("not proved: that " + label +
-                     " has no zero without a sign change here but those drawn (its bounds "
-                     "stopped after " +
-                     std::to_string(c.boxes) + " boxes)");
-    else if (c.unexplained > 0) {
-      char where[160];
-      std::snprintf(where, sizeof where, "%d place%s (the first at %.4g, %.4g)", c.unexplained,
-                    c.unexplained == 1 ? "" : "s", c.firstUnexplained[0], c.firstUnexplained[1]);
-      said.push_back(label + " may touch zero without changing sign at " + where +
-                     " that its bounds do not decide, where no such zero was found");
+    const std::string unproved =
+        "not proved: that " + label + " has no zero without a sign change here but those drawn";
+    if (!c.bounded) {
+      said.push_back(unproved + " (loci has no bounds on it over this family's planes)");
+      continue;
+    }
+    if (!c.complete) {
+      said.push_back(unproved + " (its bounds stopped after " + std::to_string(c.boxes) +
+                     " boxes)");
+      continue;
+    }
+    if (c.besideReach > 0) {
+      // The band of boxes within 16 turns (MotionBound::spread, h_u + h_v) of the boundary.
+      char band[160];
+      // The reach's are where two legs' boundaries meet (one leg's alone are decided).
+      std::snprintf(band, sizeof band,
+                    t.factor == Field::Reach
+                        ? ", within about %.2g° of where two legs' boundaries of reach meet"
+                        : ", within about %.2g° of the boundary of reach, where its bounds grow "
+                          "without limit",
+                    8 * (c.finest[0] + c.finest[1]));
+      said.push_back(unproved + band);
+    }
+    if (c.unexplained > 0) {
+      const Plane& plane = fig.plane().plane;
+      const std::vector<Quantity> q = scene.mechanism->coordinates(*scene.parametrisation);
+      char where[200];
+      std::snprintf(where, sizeof where,
+                    " at %d place%s its bounds do not decide (the first at %s = %.4g, %s = %.4g)",
+                    c.unexplained, c.unexplained == 1 ? "" : "s",
+                    q[static_cast<std::size_t>(plane.uAxis())].label.c_str(), c.firstUnexplained[0],
+                    q[static_cast<std::size_t>(plane.vAxis())].label.c_str(),
+                    c.firstUnexplained[1]);
+      said.push_back(unproved + where);
     }
   }
   return said;

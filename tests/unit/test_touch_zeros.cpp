@@ -239,7 +239,8 @@ TEST(TouchZeros, BoxVerdictsHoldAtThePointsOfTheirBoxes) {
   std::uniform_real_distribution<double> angle(-180, 180), unit(-1, 1), size(0.25, 10);
   int noZero = 0, noTouch = 0;
   for (const Mechanism* m : {paper.get(), eye.get(), general.get()})
-    for (const Field field : {Field::DetDOmega, Field::DetE}) {
+    for (const Field field : {Field::DetDOmega, Field::DetE, Field::Reach}) {
+      if (!hasField(*m, field)) continue;
       for (int trial = 0; trial < 300; ++trial) {
         CoordinateBox box{PoseVector(3), PoseVector::Zero(3)};
         box.centre << angle(random), 0.5 * angle(random), angle(random);

@@ -249,6 +249,31 @@ void BM_TouchZerosAgileEyePlane(benchmark::State& state) {
 }
 BENCHMARK(BM_TouchZerosAgileEyePlane)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The same searches with their certificates (fields/touch_certificate.hpp: every box of the
+// plane proved free of zeros without a sign change, or about one found), both cores.
+void BM_CertifiedTouchZerosAgileEyePlane(benchmark::State& state) {
+  const Scene scene = paperScene("agile-eye-plane");
+  const SampledPlane sampled = samplePlane(*scene.mechanism, *scene.parametrisation, scene.plane());
+  std::size_t found = 0;
+  long boxes = 0;
+  for (auto _ : state) {
+    found = 0;
+    boxes = 0;
+    for (const Field field : {Field::DetDOmega, Field::Reach}) {
+      TouchZeroReport report;
+      std::vector<Vec2> points =
+          touchZeros(sampled, field, *scene.mechanism, *scene.parametrisation, &report);
+      boxes += certifyTouchZeros(sampled, field, *scene.mechanism, *scene.parametrisation, points,
+                                 report.tolerance)
+                   .boxes;
+      found += points.size();
+    }
+  }
+  state.counters["points"] = static_cast<double>(found);
+  state.counters["boxes"] = static_cast<double>(boxes);
+}
+BENCHMARK(BM_CertifiedTouchZerosAgileEyePlane)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The Agile Eye's six singular curves over a 91³ volume, sampling not counted: in the rotation
 // vector's ball (|r| ≤ 180°, step 4°: the curves bend there) and over ZYX angles (−180° to 180°,
 // where they are straight lines), both cores.

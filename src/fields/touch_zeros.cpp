@@ -14,14 +14,19 @@ namespace loci {
 
 namespace {
 
-/// Whether `at`, a zero, is one where f changes sign: the samples of the grid cell that holds it
-/// and of the cells about it take both signs (marching squares draws a curve within a cell of
-/// it); or, where one of them is out of reach (NaN: the cell is beside the boundary of reach), f
-/// takes both signs beyond `tolerance` on a circle about it of a tenth, a hundredth or a thousandth
-/// of a cell. A zero in a cell of one sign away from the boundary (a zero that turns back, or a
-/// loop of zeros smaller than the cell) is not: the figure shows it only as a point.
-bool changesSign(const SampledPlane& sampled, Field field, const Mechanism& mechanism,
-                 const Parametrisation& c, const Vec2& at, double tolerance) {
+/// What kind of zero `at` is (|f| at most the tolerance there).
+enum class ZeroKind {
+  Touch,         ///< f has one sign about it: drawn only as a point
+  OnDrawnCurve,  ///< the samples of the grid cell that holds it take both signs: marching squares
+                 ///< draws a curve through that cell
+  BesideReach,   ///< a sample of that cell is out of reach (NaN), where marching squares draws
+                 ///< nothing, and f changes sign about it: a zero of an ordinary curve, not drawn
+};
+
+/// The cell's four samples decide, but where one is out of reach: then f's signs beyond the
+/// tolerance on circles of a tenth, a hundredth and a thousandth of a cell about it.
+ZeroKind kindOfZero(const SampledPlane& sampled, Field field, const Mechanism& mechanism,
+                    const Parametrisation& c, const Vec2& at, double tolerance) {
   const Plane& p = sampled.plane;
   const std::vector<double>& f = sampled[field];
   const int nu = p.uCount(), nv = p.vCount();
@@ -30,17 +35,21 @@ bool changesSign(const SampledPlane& sampled, Field field, const Mechanism& mech
   const int j =
       std::clamp(static_cast<int>(std::floor((at[1] - p.vRange[0]) / p.vSpacing())), 0, nv - 2);
   bool positive = false, negative = false, outOfReach = false;
-  for (int b = std::max(0, j - 1); b <= std::min(nv - 1, j + 2); ++b)
-    for (int a = std::max(0, i - 1); a <= std::min(nu - 1, i + 2); ++a) {
+  for (int b = j; b <= j + 1; ++b)
+    for (int a = i; a <= i + 1; ++a) {
       const double x = f[static_cast<std::size_t>(a + b * nu)];
       positive = positive || x > 0;
       negative = negative || x < 0;
       outOfReach = outOfReach || std::isnan(x);
     }
-  if (positive && negative) return true;
-  if (!outOfReach) return false;
+  if (positive && negative) return ZeroKind::OnDrawnCurve;
+  // The reach's zeros are the boundary of reach, drawn: one where it changes sign a tenth of a
+  // cell about it is on that boundary, where two legs' boundaries meet in a corner thinner than
+  // the cell.
+  if (!outOfReach && field != Field::Reach) return ZeroKind::Touch;
   const Vec2 cell(p.uSpacing(), p.vSpacing());
   for (const double radius : {0.1, 0.01, 0.001}) {
+    if (!outOfReach && radius < 0.1) break;
     bool above = false, below = false;
     for (int k = 0; k < 8; ++k) {
       const double a = 2 * 3.141592653589793 * k / 8;
@@ -51,9 +60,9 @@ bool changesSign(const SampledPlane& sampled, Field field, const Mechanism& mech
       above = above || x > tolerance;
       below = below || x < -tolerance;
     }
-    if (above && below) return true;
+    if (above && below) return outOfReach ? ZeroKind::BesideReach : ZeroKind::OnDrawnCurve;
   }
-  return false;
+  return ZeroKind::Touch;
 }
 
 /// `zero` into `found` unless one is within a hundredth of a cell of it.
@@ -142,7 +151,7 @@ std::vector<Vec2> touchZeros(const SampledPlane& sampled, Field field, const Mec
       // A search that wandered more than a cell and a half from its sample found no zero of its
       // own.
       if (((best - start).array() / cell.array()).abs().maxCoeff() > 1.5) continue;
-      if (changesSign(sampled, field, mechanism, c, best, r.tolerance)) continue;
+      if (kindOfZero(sampled, field, mechanism, c, best, r.tolerance) != ZeroKind::Touch) continue;
       addZero(found, best, cell);
     }
   return found;
@@ -168,16 +177,18 @@ TouchCertificateReport certifyTouchZeros(const SampledPlane& sampled, Field fiel
     return magnitudeAt(p, field, mechanism, c, uv, 2 * largest);
   };
   // Sets of the boxes beside the boundary of reach apart from the others', so that a band along
-  // the boundary does not join sets far apart.
+  // the boundary joins no sets far apart. (The reach's boxes are all beside it, its zeros being
+  // that boundary: they are the others.)
   PlaneCertificate besides = certificate, others = certificate;
   besides.undecided.clear();
   others.undecided.clear();
   for (const PlaneBox& box : certificate.undecided)
-    (box.nearReach ? besides : others).undecided.push_back(box);
+    (box.nearReach && field != Field::Reach ? besides : others).undecided.push_back(box);
   int evaluations = 0;
   for (const bool beside : {false, true}) {
     const std::vector<PlaneBox>& boxes = (beside ? besides : others).undecided;
     for (const std::vector<int>& set : undecidedClusters(beside ? besides : others, p)) {
+      ++r.sets;
       Vec2 start = boxes[static_cast<std::size_t>(set[0])].centre, low = start, high = start;
       double least = magnitude(start);
       for (const int k : set) {
@@ -189,31 +200,43 @@ TouchCertificateReport certifyTouchZeros(const SampledPlane& sampled, Field fiel
           start = centre;
         }
       }
-      // The set's boxes, and two more about them.
-      low -= 4 * certificate.finest;
-      high += 4 * certificate.finest;
-      const auto within = [&](const Vec2& x) {
-        return (x.array() >= low.array()).all() && (x.array() <= high.array()).all();
+      // Beside the boundary of reach a zero accounts for a set no more than a grid cell across,
+      // when it is within two boxes of one of the set's boxes (a band along the boundary is not
+      // accounted for by one zero); elsewhere for a set when it is within two boxes of the set's
+      // bounding box (along curves that nearly cross, where the bounds are loose, a set runs on
+      // for several cells: one zero on them accounts for it, which the docs say).
+      const bool small =
+          !beside || ((high - low + 2 * certificate.finest).array() <= cell.array()).all();
+      const auto near = [&](const Vec2& z) {
+        if (!beside)
+          return ((z - low).array() >= -4 * certificate.finest.array()).all() &&
+                 ((z - high).array() <= 4 * certificate.finest.array()).all();
+        return std::any_of(set.begin(), set.end(), [&](int k) {
+          const Vec2& centre = boxes[static_cast<std::size_t>(k)].centre;
+          return ((z - centre).array().abs() <= 5 * certificate.finest.array()).all();
+        });
       };
-      ++r.sets;
-      if (std::any_of(points.begin(), points.end(), within)) continue;  // a zero found there
-      // From the box of least |f|, the simplex over the set.
-      double value = 0;
-      const Vec2 size = (0.5 * (high - low)).cwiseMax(certificate.finest);
-      const Vec2 best = simplexMinimum(magnitude, start, size, tolerance, 1e-13 * cell,
-                                       evaluations + 600, value, evaluations);
-      if (value <= tolerance && within(best)) {
-        // A zero on a curve marching squares draws (where curves cross: the 3-RPR's pair of
-        // lines), or one the candidates missed, which is added.
-        if (changesSign(sampled, field, mechanism, c, best, tolerance)) {
-          ++r.onDrawnCurves;
-        } else {
-          addZero(points, best, cell);
-          ++r.foundBySets;
+      ZeroKind kind = ZeroKind::Touch;
+      bool accounted = small && std::any_of(points.begin(), points.end(), near);
+      if (small && !accounted) {
+        // From the box of least |f|, the simplex over the set and two boxes about it.
+        double value = 0;
+        const Vec2 size = (0.5 * (high - low)).cwiseMax(certificate.finest);
+        const Vec2 best = simplexMinimum(magnitude, start, size, tolerance, 1e-13 * cell,
+                                         evaluations + 600, value, evaluations);
+        if (value <= tolerance && near(best)) {
+          kind = kindOfZero(sampled, field, mechanism, c, best, tolerance);
+          if (kind == ZeroKind::Touch) {  // one the candidates missed
+            addZero(points, best, cell);
+            ++r.foundBySets;
+          } else if (kind == ZeroKind::OnDrawnCurve) {  // curves crossing: their gradient is zero
+            ++r.onDrawnCurves;
+          }
+          accounted = kind != ZeroKind::BesideReach;
         }
-        continue;
       }
-      if (beside) {
+      if (accounted) continue;
+      if (beside || kind == ZeroKind::BesideReach) {
         ++r.besideReach;
       } else if (r.unexplained++ == 0) {
         r.firstUnexplained = start;

@@ -12,8 +12,11 @@
 /// may be smooth, |f| ~ d², or have a cone, |f| ~ d, as the Agile Eye's has where a leg's inverse
 /// kinematics is degenerate). A point where |f| falls to 1e-9 of max |f| over the plane is a
 /// zero without a sign change; a search that stops above it found a minimum of |f| that is not a
-/// zero, and so does one that ends more than a cell and a half from its sample or where f changes
-/// sign within a tenth of a cell (an ordinary curve of zeros, which marching squares draws).
+/// zero, and so does one that ends more than a cell and a half from its sample or in a grid cell
+/// whose samples change sign (on the ordinary curve of zeros that marching squares draws there;
+/// where a sample of the cell is out of reach, one where f changes sign on a circle of a tenth,
+/// a hundredth or a thousandth of a cell about it). A loop of zeros smaller than a cell, in a
+/// cell of one sign, is a point.
 /// Points within a hundredth of a grid cell of each other are one. No search starts beside
 /// a sample out of the working mode's reach (det C NaN), where a field may fall towards zero only
 /// because it ends there.
@@ -49,22 +52,27 @@ struct TouchCertificateReport {
   int sets = 0;                ///< sets of boxes the bounds left undecided
   int foundBySets = 0;         ///< zeros the candidates missed, found from a set
   int onDrawnCurves = 0;       ///< zeros found from a set in a cell that marching squares draws
-  int besideReach = 0;         ///< sets beside the boundary of reach with no zero: not certified
-  int unexplained = 0;         ///< other sets with no zero found
+  int besideReach = 0;         ///< sets beside the boundary of reach not accounted for
+  int unexplained = 0;         ///< other sets not accounted for
   Vec2 firstUnexplained = Vec2::Zero();  ///< the first one's box of least |f|, and that |f|
   double leastUnexplained = 0;
-  /// Every zero without a sign change of the plane is among the points, but within the sets
-  /// beside the boundary of reach.
+  /// Every set of undecided boxes is accounted for by a zero found, but for those beside the
+  /// boundary of reach (not certified). A set is accounted for as a whole: where it runs along
+  /// curves that nearly cross, one zero on them accounts for all of it.
   bool certified() const { return bounded && complete && unexplained == 0; }
 };
 
 /// Certifies touchZeros' `points` (touch_certificate.hpp). The boxes the bounds leave undecided
-/// make sets of neighbours, those beside the boundary of reach apart from the others; each set
-/// must hold one of the points (within two boxes), or a search from its box of least |f| (the
-/// simplex) finds a zero in it: one in a cell whose samples change sign is on a curve the figure
-/// draws (where curves cross, their gradient zero too), another is added to `points`. A set
-/// beside the boundary of reach with neither is not certified (besideReach); any other is
-/// unexplained. `tolerance` is the search's (1e-9 max |f|).
+/// make sets of neighbours, those beside the boundary of reach apart from the others. A set is
+/// accounted for by one of the points, or else by a zero a search from its box of least |f| (the
+/// simplex) finds: within two boxes of its bounding box, or, beside the boundary of reach, of one
+/// of its boxes and only for a set no more than a grid cell across (a band along the boundary is
+/// not accounted for by one zero). A zero in a grid cell whose samples change sign is on the
+/// curve marching squares draws in it (where curves cross, their gradient zero too), one where f
+/// has one sign about it is added to `points`, and an ordinary one in a cell cut by the boundary
+/// of reach (drawn nowhere) accounts for nothing. A set not accounted for is beside the boundary
+/// of reach (besideReach) or unexplained: not certified. `tolerance` is the search's (1e-9 max
+/// |f|).
 TouchCertificateReport certifyTouchZeros(const SampledPlane& sampled, Field field,
                                          const Mechanism& mechanism, const Parametrisation& c,
                                          std::vector<Vec2>& points, double tolerance);

@@ -24,7 +24,8 @@ enum class ZeroKind {
 };
 
 /// The cell's four samples decide, but where one is out of reach: then f's signs beyond the
-/// tolerance on circles of a tenth, a hundredth and a thousandth of a cell about it.
+/// tolerance on circles of a tenth, a hundredth and a thousandth of a cell about it (for the
+/// reach, also a tenth of a cell where none is).
 ZeroKind kindOfZero(const SampledPlane& sampled, Field field, const Mechanism& mechanism,
                     const Parametrisation& c, const Vec2& at, double tolerance) {
   const Plane& p = sampled.plane;
@@ -42,7 +43,9 @@ ZeroKind kindOfZero(const SampledPlane& sampled, Field field, const Mechanism& m
       negative = negative || x < 0;
       outOfReach = outOfReach || std::isnan(x);
     }
-  if (positive && negative) return ZeroKind::OnDrawnCurve;
+  // Where a sample is out of reach marching squares draws nothing in the cell (contours.cpp
+  // cuts its curves there): the circles decide.
+  if (positive && negative && !outOfReach) return ZeroKind::OnDrawnCurve;
   // The reach's zeros are the boundary of reach, drawn: one where it changes sign a tenth of a
   // cell about it is on that boundary, where two legs' boundaries meet in a corner thinner than
   // the cell.
@@ -200,17 +203,17 @@ TouchCertificateReport certifyTouchZeros(const SampledPlane& sampled, Field fiel
           start = centre;
         }
       }
-      // Beside the boundary of reach a zero accounts for a set no more than a grid cell across,
-      // when it is within two boxes of one of the set's boxes (a band along the boundary is not
-      // accounted for by one zero); elsewhere for a set when it is within two boxes of the set's
-      // bounding box (along curves that nearly cross, where the bounds are loose, a set runs on
-      // for several cells: one zero on them accounts for it, which the docs say).
+      // Beside the boundary of reach a point or a zero accounts for a set no more than a grid
+      // cell across, when it is within two boxes of one of the set's boxes (a band along the
+      // boundary is not accounted for by one zero); elsewhere for a set when it is within two boxes
+      // of the set's bounding box (along curves that nearly cross, where the bounds are loose, a
+      // set runs on for several cells: one zero on them accounts for it, which the docs say).
       const bool small =
           !beside || ((high - low + 2 * certificate.finest).array() <= cell.array()).all();
       const auto near = [&](const Vec2& z) {
-        if (!beside)
-          return ((z - low).array() >= -4 * certificate.finest.array()).all() &&
-                 ((z - high).array() <= 4 * certificate.finest.array()).all();
+        if (!beside)  // the boxes' edges are a half-width beyond their centres
+          return ((z - low).array() >= -5 * certificate.finest.array()).all() &&
+                 ((z - high).array() <= 5 * certificate.finest.array()).all();
         return std::any_of(set.begin(), set.end(), [&](int k) {
           const Vec2& centre = boxes[static_cast<std::size_t>(k)].centre;
           return ((z - centre).array().abs() <= 5 * certificate.finest.array()).all();
@@ -236,7 +239,7 @@ TouchCertificateReport certifyTouchZeros(const SampledPlane& sampled, Field fiel
         }
       }
       if (accounted) continue;
-      if (beside || kind == ZeroKind::BesideReach) {
+      if (beside) {
         ++r.besideReach;
       } else if (r.unexplained++ == 0) {
         r.firstUnexplained = start;

@@ -15,8 +15,10 @@
 /// zero, and so does one that ends more than a cell and a half from its sample or in a grid cell
 /// whose samples change sign (on the ordinary curve of zeros that marching squares draws there;
 /// where a sample of the cell is out of reach, one where f changes sign on a circle of a tenth,
-/// a hundredth or a thousandth of a cell about it). A loop of zeros smaller than a cell, in a
-/// cell of one sign, is a point.
+/// a hundredth or a thousandth of a cell about it; for the reach, whose zeros are the drawn
+/// boundary of reach, also one where it changes sign a tenth of a cell about it). A loop of zeros
+/// smaller than a cell, in a cell of one sign, is a point; a zero without a sign change in a cell
+/// that a drawn curve crosses is taken as on that curve.
 /// Points within a hundredth of a grid cell of each other are one. No search starts beside
 /// a sample out of the working mode's reach (det C NaN), where a field may fall towards zero only
 /// because it ends there.
@@ -66,7 +68,7 @@ struct TouchCertificateReport {
 /// make sets of neighbours, those beside the boundary of reach apart from the others. A set is
 /// accounted for by one of the points, or else by a zero a search from its box of least |f| (the
 /// simplex) finds: within two boxes of its bounding box, or, beside the boundary of reach, of one
-/// of its boxes and only for a set no more than a grid cell across (a band along the boundary is
+/// of its boxes, and there only a set no more than a grid cell across (a band along the boundary is
 /// not accounted for by one zero). A zero in a grid cell whose samples change sign is on the
 /// curve marching squares draws in it (where curves cross, their gradient zero too), one where f
 /// has one sign about it is added to `points`, and an ordinary one in a cell cut by the boundary

@@ -233,12 +233,9 @@ std::vector<std::string> contourStatements(const Panel& panel, const Scene& scen
     if (c.besideReach > 0) {
       // The band of boxes within 16 turns (MotionBound::spread, h_u + h_v) of the boundary.
       char band[160];
-      // The reach's are where two legs' boundaries meet (one leg's alone are decided).
       std::snprintf(band, sizeof band,
-                    t.factor == Field::Reach
-                        ? ", within about %.2g° of where two legs' boundaries of reach meet"
-                        : ", within about %.2g° of the boundary of reach, where its bounds grow "
-                          "without limit",
+                    ", within about %.2g° of the boundary of reach, where its bounds grow without "
+                    "limit",
                     8 * (c.finest[0] + c.finest[1]));
       said.push_back(unproved + band);
     }
@@ -247,7 +244,7 @@ std::vector<std::string> contourStatements(const Panel& panel, const Scene& scen
       const std::vector<Quantity> q = scene.mechanism->coordinates(*scene.parametrisation);
       char where[200];
       std::snprintf(where, sizeof where,
-                    " at %d place%s its bounds do not decide (the first at %s = %.4g, %s = %.4g)",
+                    ", at %d place%s its bounds do not decide (the first at %s = %.4g, %s = %.4g)",
                     c.unexplained, c.unexplained == 1 ? "" : "s",
                     q[static_cast<std::size_t>(plane.uAxis())].label.c_str(), c.firstUnexplained[0],
                     q[static_cast<std::size_t>(plane.vAxis())].label.c_str(),

@@ -76,6 +76,14 @@ void addZero(std::vector<Vec2>& found, const Vec2& zero, const Vec2& cell) {
   if (!known) found.push_back(zero);
 }
 
+/// max |f| over the finite samples.
+double largestMagnitude(const std::vector<double>& f) {
+  double largest = 0;
+  for (const double x : f)
+    if (std::isfinite(x)) largest = std::max(largest, std::abs(x));
+  return largest;
+}
+
 /// |f| at a point of the plane; outside the domain (the box, a rotation vector's disc) or out of
 /// reach, `outside`.
 double magnitudeAt(const Plane& p, Field field, const Mechanism& mechanism,
@@ -97,9 +105,7 @@ std::vector<Vec2> touchZeros(const SampledPlane& sampled, Field field, const Mec
   const std::vector<double>& f = sampled[field];
   const std::vector<double>& reach = sampled[Field::DetC];
   const int nu = p.uCount(), nv = p.vCount();
-  double largest = 0;
-  for (const double x : f)
-    if (std::isfinite(x)) largest = std::max(largest, std::abs(x));
+  const double largest = largestMagnitude(f);
   TouchZeroReport local;
   TouchZeroReport& r = report ? *report : local;
   r = {};
@@ -173,9 +179,7 @@ TouchCertificateReport certifyTouchZeros(const SampledPlane& sampled, Field fiel
   if (!certificate.bounded || !certificate.complete) return r;
   const Vec2 cell(p.uSpacing(), p.vSpacing());
   const std::vector<double>& f = sampled[field];
-  double largest = 0;
-  for (const double x : f)
-    if (std::isfinite(x)) largest = std::max(largest, std::abs(x));
+  const double largest = largestMagnitude(f);
   const auto magnitude = [&](const Vec2& uv) {
     return magnitudeAt(p, field, mechanism, c, uv, 2 * largest);
   };

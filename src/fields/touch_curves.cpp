@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <span>
 #include <unordered_map>
 
@@ -73,39 +74,79 @@ class Tracer {
 
   Vec3 intoBox(const Vec3& x) const { return x.cwiseMax(Vec3::Zero()).cwiseMin(cells_.top); }
 
-  /// |f| at cell point x; outside the domain or where f is not a number, more than anywhere.
-  double magnitude(const Vec3& x) const {
+  /// f at cell point x; outside the domain, NaN, as out of reach.
+  double value(const Vec3& x) const {
     ++evaluations_;
     // Within a millionth of a cell of the box, the point on it: a curve along a face of the box
     // must not be lost to rounding.
     constexpr double slack = 1e-6;
     for (int a = 0; a < 3; ++a)
-      if (x[a] < -slack || x[a] > cells_.top[a] + slack) return 2 * largest_;
+      if (x[a] < -slack || x[a] > cells_.top[a] + slack)
+        return std::numeric_limits<double>::quiet_NaN();
     const Vec3 q = cells_.q(intoBox(x));
-    if (!volume_.contains(q) && !onSphere(q)) return 2 * largest_;
+    if (!volume_.contains(q) && !onSphere(q)) return std::numeric_limits<double>::quiet_NaN();
     const std::array<double, kMaxDof> all = volume_.coordinates(q);
-    const double value = std::abs(evaluateField(
-        field_, mechanism_, c_, std::span<const double>(all.data(), volume_.coordinateCount)));
-    return std::isfinite(value) ? value : 2 * largest_;
+    return evaluateField(field_, mechanism_, c_,
+                         std::span<const double>(all.data(), volume_.coordinateCount));
+  }
+
+  /// f at cell point x, inside the domain or beyond it.
+  double valueBeyond(const Vec3& x) const {
+    ++evaluations_;
+    const std::array<double, kMaxDof> all = volume_.coordinates(cells_.q(x));
+    return evaluateField(field_, mechanism_, c_,
+                         std::span<const double>(all.data(), volume_.coordinateCount));
+  }
+
+  /// |f| at cell point x; outside the domain or where f is not a number, more than anywhere.
+  double magnitude(const Vec3& x) const {
+    const double v = std::abs(value(x));
+    return std::isfinite(v) ? v : 2 * largest_;
   }
 
   /// The least |f| over the chart (s, t) ↦ chart(s, t) about (0, 0), from a triangle of sides
-  /// `size`; whether it is a zero, and the point in `at`.
+  /// `size`; whether it is a zero, and the point in `at`. A zero that is to be a vertex (`place`)
+  /// is placed by Newton's method on ∇f = 0 within a tenth of a cell (simplex.hpp: a double zero
+  /// to about 1e-10 of a cell, where the simplex leaves it within √(1e-9) of the scale).
   template <typename Chart>
-  bool zeroOn(const Chart& chart, double size, Vec3& at) const {
-    double value = 0;
+  bool zeroOn(const Chart& chart, double size, Vec3& at, bool place = false) const {
+    double least = 0;
     int evaluations = 0;
-    const Vec2 best =
+    Vec2 best =
         simplexMinimum([&](const Vec2& st) { return magnitude(chart(st[0], st[1])); }, Vec2::Zero(),
-                       Vec2(size, size), tolerance_, Vec2(1e-14, 1e-14), 800, value, evaluations);
+                       Vec2(size, size), tolerance_, Vec2(1e-14, 1e-14), 800, least, evaluations);
+    if (place && least <= tolerance_) best = placed(chart, best);
     at = intoBox(chart(best[0], best[1]));
-    return value <= tolerance_;
+    return least <= tolerance_;
   }
 
-  /// The zero nearest `p` in the plane through it across `d`.
-  bool zeroAcross(const Vec3& p, const Vec3& d, double size, Vec3& at) const {
+  /// A zero x, placed by Newton's method on ∇f = 0 in the plane through it across `d`.
+  void placeAcross(Vec3& x, const Vec3& d) const {
     const std::array<Vec3, 2> e = across(d);
-    return zeroOn([&](double s, double t) { return Vec3(p + s * e[0] + t * e[1]); }, size, at);
+    const Vec3 from = x;
+    const auto chart = [&](double s, double t) { return Vec3(from + s * e[0] + t * e[1]); };
+    const Vec2 st = placed(chart, Vec2::Zero());
+    x = intoBox(chart(st[0], st[1]));
+  }
+
+  /// The zero at `st` of the chart, placed by Newton's method on ∇f = 0 within a tenth of a cell:
+  /// f beyond the domain too, for the stencils about a zero on its boundary, an iterate taken
+  /// where it is in the domain (to a millionth of a cell).
+  template <typename Chart>
+  Vec2 placed(const Chart& chart, const Vec2& st) const {
+    double value = this->value(chart(st[0], st[1]));
+    if (!std::isfinite(value)) return st;
+    int evaluations = 0;
+    return newtonTouch([&](const Vec2& y) { return valueBeyond(chart(y[0], y[1])); },
+                       [&](Vec2& y) { return this->value(chart(y[0], y[1])); }, st, value,
+                       Vec2(1e-2, 1e-2), Vec2(0.1, 0.1), tolerance_, value, evaluations);
+  }
+
+  /// The zero nearest `p` in the plane through it across `d` (placed, as zeroOn says).
+  bool zeroAcross(const Vec3& p, const Vec3& d, double size, Vec3& at, bool place = false) const {
+    const std::array<Vec3, 2> e = across(d);
+    return zeroOn([&](double s, double t) { return Vec3(p + s * e[0] + t * e[1]); }, size, at,
+                  place);
   }
 
   /// The curve through `seed` followed along `direction` (cell units) to its end, its chords
@@ -155,6 +196,7 @@ class Tracer {
         step *= 0.5;
         continue;
       }
+      placeAcross(next, direction);
       const Vec3 chord = next - last;
       direction = chord.normalized();
       // Every eighth point: is the zero alone across the curve? Where the zeros make a surface
@@ -334,7 +376,7 @@ class Tracer {
             y[b] += t;
             return y;
           },
-          size, at);
+          size, at, true);
     }
     const double r = volume_.ballRadiusDeg;
     const Vec3 q = cells_.q(x);
@@ -344,7 +386,7 @@ class Tracer {
           const Vec3 tangent = q + (s * e[0] + t * e[1]).cwiseProduct(cells_.spacing);
           return cells_.x(r * tangent.normalized());
         },
-        size, at);
+        size, at, true);
   }
 
   const Volume& volume_;

@@ -13,7 +13,8 @@
 /// Nelder–Mead search), accepted when |f| there is at most 1e-9 of max |f| and the chord to it
 /// leaves the curve by at most `chordTolerance` (the least |f| across the chord's midpoint is
 /// that far from the midpoint); the step halves where either fails and grows where the curve is
-/// straight. A trace ends on the domain's boundary (its last point found on the box's face or the
+/// straight. Each vertex is placed by Newton's method on ∇f = 0 in the plane across the curve
+/// (simplex.hpp), where the zero is double. A trace ends on the domain's boundary (its last point found on the box's face or the
 /// ball's sphere), where it closes on its start, or where no zero continues it (out of reach, or
 /// a point alone).
 #pragma once

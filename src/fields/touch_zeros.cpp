@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <span>
 
 #include "fields/simplex.hpp"
@@ -84,17 +85,50 @@ double largestMagnitude(const std::vector<double>& f) {
   return largest;
 }
 
-/// |f| at a point of the plane; outside the domain (the box, a rotation vector's disc) or out of
-/// reach, `outside`.
-double magnitudeAt(const Plane& p, Field field, const Mechanism& mechanism,
-                   const Parametrisation& c, const Vec2& uv, double outside) {
+/// f at a point of the plane; outside the domain (the box, a rotation vector's disc), NaN, as out
+/// of reach.
+double valueAt(const Plane& p, Field field, const Mechanism& mechanism, const Parametrisation& c,
+               const Vec2& uv) {
   if (uv[0] < p.uRange[0] || uv[0] > p.uRange[1] || uv[1] < p.vRange[0] || uv[1] > p.vRange[1] ||
       !p.contains(uv[0], uv[1]))
-    return outside;
+    return std::numeric_limits<double>::quiet_NaN();
   const std::array<double, kMaxDof> q = p.coordinates(uv[0], uv[1]);
-  const double value = std::abs(
-      evaluateField(field, mechanism, c, std::span<const double>(q.data(), p.coordinateCount)));
+  return evaluateField(field, mechanism, c, std::span<const double>(q.data(), p.coordinateCount));
+}
+
+/// |f| at a point of the plane; outside the domain or out of reach, `outside`.
+double magnitudeAt(const Plane& p, Field field, const Mechanism& mechanism,
+                   const Parametrisation& c, const Vec2& uv, double outside) {
+  const double value = std::abs(valueAt(p, field, mechanism, c, uv));
   return std::isfinite(value) ? value : outside;
+}
+
+/// A zero the simplex found (|f| = `value` there), placed by Newton's method on ∇f = 0
+/// (simplex.hpp) within a tenth of a cell of it: a smooth double zero to about 1e-10 of a cell,
+/// where the simplex leaves it within √(1e-9) of the plane's scale. Where f has a cone there the
+/// simplex's point stays. `value` becomes |f| at the point returned; `tolerance` is the search's
+/// (1e-9 max |f|).
+Vec2 placeZero(const Plane& p, Field field, const Mechanism& mechanism, const Parametrisation& c,
+               const Vec2& found, double tolerance, double& value, int& evaluations) {
+  const Vec2 cell(p.uSpacing(), p.vSpacing());
+  // f beyond the plane's ranges too, for the stencils about a zero on its edge.
+  const auto f = [&](const Vec2& uv) {
+    const std::array<double, kMaxDof> q = p.coordinates(uv[0], uv[1]);
+    return evaluateField(field, mechanism, c, std::span<const double>(q.data(), p.coordinateCount));
+  };
+  // An iterate onto the plane's box (within rounding of its edge), f there.
+  const auto placed = [&](Vec2& uv) {
+    uv[0] = std::clamp(uv[0], p.uRange[0], p.uRange[1]);
+    uv[1] = std::clamp(uv[1], p.vRange[0], p.vRange[1]);
+    return valueAt(p, field, mechanism, c, uv);
+  };
+  double signedValue = valueAt(p, field, mechanism, c, found);
+  ++evaluations;
+  if (!std::isfinite(signedValue)) return found;
+  const Vec2 zero = newtonTouch(f, placed, found, signedValue, 1e-2 * cell, 0.1 * cell, tolerance,
+                                signedValue, evaluations);
+  value = std::min(value, std::abs(signedValue));
+  return zero;
 }
 
 }  // namespace
@@ -154,9 +188,10 @@ std::vector<Vec2> touchZeros(const SampledPlane& sampled, Field field, const Mec
       ++r.candidates;
       double value = 0;
       const Vec2 start(p.u(i), p.v(j));
-      const Vec2 best = simplexMinimum(magnitude, start, 0.5 * cell, r.tolerance, 1e-13 * cell,
-                                       r.evaluations + 600, value, r.evaluations);
+      Vec2 best = simplexMinimum(magnitude, start, 0.5 * cell, r.tolerance, 1e-13 * cell,
+                                 r.evaluations + 600, value, r.evaluations);
       if (!(value <= r.tolerance)) continue;
+      best = placeZero(p, field, mechanism, c, best, r.tolerance, value, r.evaluations);
       // A search that wandered more than a cell and a half from its sample found no zero of its
       // own.
       if (((best - start).array() / cell.array()).abs().maxCoeff() > 1.5) continue;
@@ -229,8 +264,10 @@ TouchCertificateReport certifyTouchZeros(const SampledPlane& sampled, Field fiel
         // From the box of least |f|, the simplex over the set and two boxes about it.
         double value = 0;
         const Vec2 size = (0.5 * (high - low)).cwiseMax(certificate.finest);
-        const Vec2 best = simplexMinimum(magnitude, start, size, tolerance, 1e-13 * cell,
-                                         evaluations + 600, value, evaluations);
+        Vec2 best = simplexMinimum(magnitude, start, size, tolerance, 1e-13 * cell,
+                                   evaluations + 600, value, evaluations);
+        if (value <= tolerance)
+          best = placeZero(p, field, mechanism, c, best, tolerance, value, evaluations);
         if (value <= tolerance && near(best)) {
           kind = kindOfZero(sampled, field, mechanism, c, best, tolerance);
           if (kind == ZeroKind::Touch) {  // one the candidates missed

@@ -11,7 +11,8 @@
 /// the least |f| near it (the Nelder–Mead simplex, which needs no derivative: at such a zero f
 /// may be smooth, |f| ~ d², or have a cone, |f| ~ d, as the Agile Eye's has where a leg's inverse
 /// kinematics is degenerate). A point where |f| falls to 1e-9 of max |f| over the plane is a
-/// zero without a sign change; a search that stops above it found a minimum of |f| that is not a
+/// zero without a sign change, then placed by Newton's method on ∇f = 0 (simplex.hpp) where f is
+/// smooth there (a double zero, which |f| alone places only to √1e-9 of the scale); a search that stops above it found a minimum of |f| that is not a
 /// zero, and so does one that ends more than a cell and a half from its sample or in a grid cell
 /// whose samples change sign (on the ordinary curve of zeros that marching squares draws there;
 /// where a sample of the cell is out of reach, one where f changes sign on a circle of a tenth,

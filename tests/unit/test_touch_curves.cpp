@@ -9,7 +9,9 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "fields/sampling.hpp"
 #include "kinematics/families/spherical_3rrr.hpp"
@@ -19,6 +21,13 @@ namespace loci {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
+
+/// `x` to three significant digits, for a test's recorded properties.
+std::string shortText(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
 
 double closedForm(const Mat3& r) {
   return r(0, 0) * r(1, 1) * r(2, 2) + r(0, 2) * r(1, 0) * r(2, 1);
@@ -87,7 +96,7 @@ void expectTheSixCurves(const Parametrisation& c, const Found& found, int pieces
                                   << ", missed " << c.coordinatesInRangeDeg(r).transpose();
       }
     }
-  ::testing::Test::RecordProperty(std::string(c.name) + "_worst_rad", std::to_string(worst));
+  ::testing::Test::RecordProperty(std::string(c.name) + "_worst_rad", shortText(worst));
 }
 
 // The Agile Eye over tilt and torsion (φ, σ in [−180°, 180°], θ in [0°, 180°]), every orientation
@@ -118,6 +127,36 @@ TEST(TouchCurves, TheAgileEyesSixSingularCurvesInTheRotationVectorsBall) {
     EXPECT_NEAR(curve.back().norm(), 180, 1e-9);
     EXPECT_LE((curve.front() + curve.back()).norm(), 1e-6) << "not opposite";
   }
+}
+
+// The reach (min_i Δ_i, Δ_i = |u_i × v_i|²) has double zeros on the same six curves, where the
+// simplex alone (|f| ≤ 1e-9 max |f|) places a vertex only to √1e-9 rad: Newton's method on ∇f = 0
+// places every vertex on them, a platform axis R v0_i along its base axis ±u_i, to 1e-9 rad.
+TEST(TouchCurves, TheReachsDoubleZerosArePlacedOnTheCurves) {
+  const Parametrisation& c = *findParametrisation("tilt-torsion");
+  Volume v;
+  v.ranges = {{{-180, 180}, {0, 180}, {-180, 180}}};
+  v.step = {4, 4, 4};
+  const auto m = makeSpherical3Rrr(agileEyeDesign());
+  const std::vector<Field> fields{Field::Reach, Field::DetC};
+  const SampledVolume sampled = sampleVolume(*m, c, v, fields);
+  const TouchCurves found = touchCurves(sampled, Field::Reach, *m, c);
+  const Spherical3RrrDesign design = agileEyeDesign();
+  std::size_t vertices = 0;
+  double worst = 0;
+  for (const auto& curve : found.curves)
+    for (const Vec3& q : curve) {
+      const Mat3 r = c.orientation(q * kDeg).rotation;
+      double off = 1e300;  // the sine of the angle from the nearest leg's ±u_i
+      for (int leg = 0; leg < 3; ++leg)
+        off = std::min(off, (r * design.v0[leg]).cross(design.u[leg]).norm());
+      worst = std::max(worst, off);
+      ++vertices;
+    }
+  EXPECT_GE(found.curves.size(), 6u);
+  EXPECT_GE(vertices, 100u);
+  EXPECT_LE(worst, 1e-9);
+  ::testing::Test::RecordProperty("worst_rad", shortText(worst));
 }
 
 }  // namespace

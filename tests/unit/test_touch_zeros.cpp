@@ -84,7 +84,7 @@ std::vector<Vec2> singularPointsByGeometry(double t2, const Spherical3RrrDesign&
 // The Agile Eye in a plane of ZYX angles, θ2 fixed: det D_ω never changes sign there (it touches
 // zero at the points where a leg's axes are in line), every point the search finds is singular by
 // the closed form to 1e-9, and every point computed here from the geometry alone is found, to
-// 1e-6°.
+// 1e-7°.
 TEST(TouchZeros, TheAgileEyesSingularPointsInAPlaneOfZyxAngles) {
   const Parametrisation& c = *findParametrisation("zyx");
   for (const char* mode : {"+++", "-+-"}) {
@@ -109,7 +109,7 @@ TEST(TouchZeros, TheAgileEyesSingularPointsInAPlaneOfZyxAngles) {
       for (const Vec2& q : expected) {
         double nearest = 1e9;
         for (const Vec2& f : found) nearest = std::min(nearest, (f - q).norm());
-        EXPECT_LE(nearest, 1e-6) << mode << " θ2 = " << t2 << ": missed " << q.transpose();
+        EXPECT_LE(nearest, 1e-7) << mode << " θ2 = " << t2 << ": missed " << q.transpose();
       }
       EXPECT_EQ(found.size(), expected.size()) << mode << " θ2 = " << t2;
     }
@@ -185,7 +185,8 @@ TEST(TouchZeros, APlaneTangentToThePapersSingularitySurface) {
   };
   const std::vector<Vec2> found = search(0);
   ASSERT_EQ(found.size(), 1u) << "tangent at " << tangent->transpose();
-  EXPECT_LE((found[0] - tangent->tail<2>()).norm(), 1e-3) << found[0].transpose();
+  // A double zero, placed by Newton's method on ∇f = 0 (the simplex alone: to 1e-3°).
+  EXPECT_LE((found[0] - tangent->tail<2>()).norm(), 1e-9) << found[0].transpose();
   EXPECT_LE(std::abs(evaluateField(Field::DetDOmega, m, c,
                                    Vec3((*tangent)[0], found[0][0], found[0][1]))),
             1e-9 * detDOmegaBound(m));
@@ -218,9 +219,10 @@ TEST(TouchZeros, TheCertificateFindsTheAgileEyesPointsByItself) {
     for (const Vec2& q : candidates) {
       double nearest = 1e9;
       for (const Vec2& f : byItself) nearest = std::min(nearest, (f - q).norm());
-      // The reach, |u_i × v_i|², has double zeros: |f| ≤ 1e-9 max |f| places them to √1e-9 rad
-      // (0.002°); det D_ω has cones, placed to 1e-9.
-      EXPECT_LE(nearest, field == Field::Reach ? 4e-3 : 1e-5)
+      // The reach, |u_i × v_i|², has double zeros, placed by Newton's method on ∇f = 0 (the
+      // simplex alone, |f| ≤ 1e-9 max |f|, places them to √1e-9 rad, 0.002°); det D_ω has cones,
+      // which |f| ≤ 1e-9 max |f| places to about 1e-9 rad.
+      EXPECT_LE(nearest, field == Field::Reach ? 1e-10 : 1e-7)
           << fieldName(field) << " " << q.transpose();
     }
   }

@@ -20,6 +20,7 @@ add_library(loci_kinematics STATIC
   ${LOCI_MECHANISM_FAMILIES}
   kinematics/mechanism_clearance.cpp
   kinematics/mechanism_families.cpp
+  kinematics/assembly_mode_path.cpp
   kinematics/mechanism_path.cpp
   kinematics/parametrisation.cpp
   kinematics/path.cpp
@@ -42,6 +43,7 @@ target_sources(loci_kinematics PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT
   kinematics/manipulator.hpp
   kinematics/mechanism.hpp
   kinematics/mechanism_clearance.hpp
+  kinematics/assembly_mode_path.hpp
   kinematics/mechanism_path.hpp
   kinematics/parametrisation.hpp
   kinematics/path.hpp

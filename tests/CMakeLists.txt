@@ -15,7 +15,8 @@ add_executable(kinematics_tests
   unit/test_mechanisms.cpp
   unit/test_mechanism_clearance.cpp
   unit/test_spherical_3rrr.cpp
-  unit/test_spherical_3rrr_motion.cpp)
+  unit/test_spherical_3rrr_motion.cpp
+  unit/test_assembly_mode_path.cpp)
 target_link_libraries(kinematics_tests PRIVATE loci_kinematics GTest::gtest_main)
 gtest_discover_tests(kinematics_tests PROPERTIES LABELS unit)
 

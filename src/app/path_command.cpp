@@ -18,6 +18,7 @@
 #include "io/input_error.hpp"
 #include "io/manipulator_file.hpp"
 #include "io/path_csv.hpp"
+#include "kinematics/assembly_mode_path.hpp"
 #include "kinematics/forward_position.hpp"
 #include "kinematics/jacobians.hpp"
 #include "kinematics/mechanism_path.hpp"
@@ -215,6 +216,150 @@ int reportPoses(const PosePathFile& path, const std::string& name, const Paramet
   return clear ? kExitSuccess : kExitFailure;
 }
 
+/// The cells each row's clearance visits at most along a path of actuators (a tenth of a second
+/// a row): past it the lower bound is taken, and said.
+constexpr long kActuatorPathClearanceWorkLimit = 20'000;
+
+/// --mode's value, 0-based (default the first).
+int modeArgument(const std::optional<std::string>& text) {
+  if (!text) return 0;
+  const double k = parseFiniteNumber(*text, "--mode");
+  if (k < 1 || k > 1000 || k != std::floor(k))
+    throw InputError("--mode '" + *text + "': must be a whole number from 1");
+  return static_cast<int>(k) - 1;
+}
+
+/// `loci path` of a path of actuators of a design of another family than the paper's: one
+/// assembly mode followed along it (kinematics/assembly_mode_path.hpp).
+int reportActuators(const PosePathFile& path, const PathOptions& options, const Parametrisation& c,
+                    const Mechanism& m, std::ostream& out) {
+  const std::string& name = options.file;
+  const std::string family(m.family());
+  const std::vector<Quantity> names = m.coordinates(c), actuators = m.actuators();
+  if (!m.capabilities().forwardKinematics) {
+    std::string header = "t";
+    for (const Quantity& q : names) header += "," + q.name;
+    throw InputError(name + ": a path of actuators is followed by forward kinematics, which loci " +
+                     "has not for the family " + family + "; give the pose's coordinates (" +
+                     header + ")");
+  }
+  // The clearance along the rows, where the pose is an orientation (the paper's and the 3-RRR's).
+  const bool clearance = m.positionColumns() == 0 && m.capabilities().clearance;
+  if (options.margin && !clearance)
+    throw InputError("--margin: a path of a " + family +
+                     " design's actuators is checked for its events only (no clearance along it)");
+  const double margin = radians(parseFiniteNumber(options.margin.value_or("1"), "--margin"));
+  if (margin < 0 || margin > radians(180.0))
+    throw InputError("--margin '" + *options.margin + "': must be within 0 to 180 degrees");
+  const int mode = modeArgument(options.mode);
+  const std::string workingMode = options.workingMode.value_or("");
+  std::vector<ActuatorRow> rows;
+  for (const PoseRow& r : path.rows) rows.push_back({r.t, r.coordinates});
+  ActuatorPathReport r;
+  try {
+    r = followAssemblyMode(m, c, rows, mode, workingMode);
+  } catch (const std::out_of_range&) {
+    const int count = assemblyModeCount(m, c, rows.front().actuators, workingMode);
+    const std::string inMode = workingMode.empty() ? "" : " in working mode " + workingMode;
+    if (count == 0)
+      throw InputError(name + ": no pose of the " + family + " design has the actuators of its " +
+                       "first row (t = " + shortest(rows.front().t) + ")" + inMode +
+                       ": no assembly mode to follow");
+    throw InputError("--mode " + std::to_string(mode + 1) + ": the first row of " + name + " has " +
+                     std::to_string(count) + " assembly mode" + (count == 1 ? "" : "s") + inMode);
+  } catch (const std::runtime_error& e) {  // a continuum of poses for a row's actuators
+    throw InputError(name + ": " + e.what());
+  }
+  const PathClearance least =
+      clearance ? leastClearanceAlong(m, c, rows, r, kActuatorPathClearanceWorkLimit)
+                : PathClearance{};
+  const bool clear = r.events.empty() && (!clearance || least.least >= margin);
+  const bool hasModes = !m.workingMode().empty();
+  const auto kindName = [](AssemblyModeEvent::Kind k) {
+    return k == AssemblyModeEvent::Kind::TypeII  ? "type II"
+           : k == AssemblyModeEvent::Kind::TypeI ? "type I"
+                                                 : "lost";
+  };
+  if (options.json) {
+    nlohmann::json events = nlohmann::json::array();
+    for (const AssemblyModeEvent& e : r.events) {
+      nlohmann::json entry{{"t", e.t},
+                           {"event", kindName(e.kind)},
+                           {"coordinates", coordinatesJson(names, e.coordinates)}};
+      if (e.kind == AssemblyModeEvent::Kind::TypeI) {
+        entry["leg"] = e.leg;
+        entry["working_mode"] = e.workingMode;
+      }
+      events.push_back(entry);
+    }
+    nlohmann::json j{{"file", name},
+                     {"rows", path.rows.size()},
+                     {"mechanism", family},
+                     {"mode", mode + 1},
+                     {"modes_at_start", r.modesAtStart},
+                     {"rows_followed", r.coordinates.size()},
+                     {"start", coordinatesJson(names, r.coordinates.front())},
+                     {"end", coordinatesJson(names, r.coordinates.back())},
+                     {"events", events},
+                     {"clear", clear}};
+    if (m.dof() - m.positionColumns() == 3) j["convention"] = c.name;
+    if (hasModes) {
+      j["working_mode_at_start"] = r.workingModes.front();
+      j["working_mode_at_end"] = r.workingModes.back();
+    }
+    if (clearance) {
+      j["margin_deg"] = degrees(margin);
+      j["min_clearance_deg"] = degrees(least.least);
+      j["min_clearance_t"] = least.t;
+      j["min_clearance_settled"] = least.settled;
+    }
+    out << jsonText(j) << '\n';
+    return clear ? kExitSuccess : kExitFailure;
+  }
+  std::string columns;
+  for (const Quantity& q : actuators) columns += "," + q.name;
+  out << "path          " << name << ": " << path.rows.size() << " rows of t" << columns << " ("
+      << (actuators.front().unit == Unit::Degree ? "degrees" : "mm") << "), t from "
+      << shortest(path.rows.front().t) << " to " << shortest(path.rows.back().t) << "\n";
+  out << "mechanism     " << family;
+  if (m.dof() - m.positionColumns() == 3) out << ", convention " << c.name << ": " << c.formula;
+  out << "\n";
+  out << "mode          " << mode + 1 << " of the " << r.modesAtStart
+      << " assembly modes at the first row"
+      << (workingMode.empty() ? "" : " in working mode " + workingMode)
+      << " (as `loci fk` numbers them), followed through " << r.coordinates.size() << " of the "
+      << path.rows.size() << " rows\n";
+  out << "start         " << poseCoordinatesText(names, r.coordinates.front())
+      << (hasModes ? "; working mode " + r.workingModes.front() : "") << "\n";
+  out << "end           " << poseCoordinatesText(names, r.coordinates.back())
+      << (hasModes ? "; working mode " + r.workingModes.back() : "") << "\n";
+  if (clearance)
+    out << "clearance     least " << fixed(degrees(least.least), 6)
+        << "° at t = " << timeText(least.t)
+        << (!r.events.empty() ? " (an event)"
+            : least.settled   ? " (over the rows)"
+                            : " (over the rows; a lower bound: a search stopped at its work limit)")
+        << "\n";
+  out << "events        " << r.events.size() << "\n";
+  for (const AssemblyModeEvent& e : r.events)
+    out << "  t = " << timeText(e.t) << "  "
+        << (e.kind == AssemblyModeEvent::Kind::TypeII
+                ? std::string("type II: the mode passes a singularity (det D_ω = 0)")
+            : e.kind == AssemblyModeEvent::Kind::TypeI
+                ? "type I at leg " + std::to_string(e.leg) + " (" + std::string(m.typeIMeaning()) +
+                      "); working mode " + e.workingMode + " after"
+                : std::string(
+                      "the mode is lost: it meets another at a fold and no pose continues it"))
+        << "  " << poseCoordinatesText(names, e.coordinates) << "\n";
+  out << (clear ? (clearance ? "clear         the mode keeps clear of the singularity loci by the "
+                               "margin at every row\n"
+                             : "clear         the mode meets no singularity (its clearance along "
+                               "the way is not computed for this family)\n")
+                : "not clear     the mode meets the singularity loci" +
+                      std::string(clearance ? " or comes within the margin\n" : "\n"));
+  return clear ? kExitSuccess : kExitFailure;
+}
+
 }  // namespace
 
 SubcommandRun pathCommand(CLI::App& command) {
@@ -223,7 +368,9 @@ SubcommandRun pathCommand(CLI::App& command) {
   path->add_option("file", options->file,
                    "The path, a CSV file with a header: t and the pose's coordinates (t,theta1,"
                    "theta2,theta3 as --convention names them; for a design of another family "
-                   "its own, t,x,y,phi or t,x,y,z,theta1,theta2,theta3), or t,L1,L2,L3")
+                   "its own, t,x,y,phi or t,x,y,z,theta1,theta2,theta3), or t and the actuators "
+                   "(t,L1,L2,L3, or t,a1,a2,a3 for every family), along which one assembly mode "
+                   "is followed")
       ->required();
   path->add_option("--convention", options->convention,
                    "The coordinates of the path and of the output (default xyz; as for pose)");
@@ -233,11 +380,14 @@ SubcommandRun pathCommand(CLI::App& command) {
   path->add_option("--margin", options->margin,
                    "Clearance (degrees) below which the path counts as a near miss (default 1)");
   path->add_option("--mode", options->mode,
-                   "For a path of lengths: the assembly mode at the first row to follow, as "
-                   "`loci fk` numbers them (default 1, the one nearest the identity)");
+                   "For a path of actuators (lengths): the assembly mode at the first row to "
+                   "follow, as `loci fk` numbers them (default 1: for the paper's family the one "
+                   "nearest the identity)");
   path->add_option("--working-mode", options->workingMode,
                    "For a design with working modes (spherical-3rrr): which, +++ … --- (default "
-                   "+++); where the path leaves its reach is said (type I)");
+                   "+++); where a path of coordinates leaves its reach is said (type I); for a "
+                   "path of actuators, the first row's assembly modes in it, as `loci fk "
+                   "--working-mode` numbers them (default: all)");
   path->add_flag("--json", options->json, "Print one JSON object");
   return [options] { return runPath(*options, std::cout); };
 }
@@ -253,25 +403,19 @@ int runPath(const PathOptions& options, std::ostream& out) {
       const std::string family(m.family());
       if (!m.capabilities().paths)
         throw InputError("path: the family " + family + " has no paths yet");
+      const PosePathFile path = readPosePathCsv(options.file, m, convention);
+      if (path.columns == PathColumns::Actuators)
+        return reportActuators(path, options, convention, m, out);
       if (options.mode || options.margin)
         throw InputError(std::string(options.mode && options.margin ? "--mode, --margin"
                                      : options.mode                 ? "--mode"
                                                                     : "--margin") +
                          ": a path of a " + family +
-                         " design is checked for its crossings of the loci only (no clearance "
-                         "along it, no assembly mode to follow)");
-      const PosePathFile path = readPosePathCsv(options.file, m, convention);
-      if (path.columns == PathColumns::Lengths)
-        throw InputError(options.file +
-                         ": a path of lengths is followed for the paper's family only; give the "
-                         "pose's coordinates (" +
-                         [&] {
-                           std::string header = "t";
-                           for (const Quantity& q : m.coordinates(convention))
-                             header += "," + q.name;
-                           return header;
-                         }() +
-                         ")");
+                         " design's coordinates is checked for its crossings of the loci only (no "
+                         "clearance along it, no assembly mode to follow" +
+                         (m.capabilities().forwardKinematics
+                              ? std::string(": those are for a path of its actuators)")
+                              : std::string(")")));
       return reportPoses(path, options.file, convention, m, options.json, out);
     }
   }

@@ -26,7 +26,7 @@ std::span<const Subcommand> subcommands() {
       Subcommand{"clearance", "Distance to singularity: the geodesic angle from a pose to the "
                  "nearest orientation where det D_ω = 0, found globally (docs/poses.md, \"Clearance\")",
                  false, &clearanceCommand},
-      Subcommand{"path", "Check a path (CSV: t,theta1,theta2,theta3 or t,L1,L2,L3) against the "
+      Subcommand{"path", "Check a path (CSV: t,theta1,theta2,theta3, or actuators t,L1,L2,L3 or t,a1,a2,a3) against the "
                  "singularity loci: crossings, clearance, near misses, the assembly mode followed",
                  false, &pathCommand},
       Subcommand{"compare", "Compare a rendered PNG with its baseline: exit 0 if they match, 1 if "

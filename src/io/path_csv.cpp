@@ -133,13 +133,29 @@ Table readTable(std::istream& in, const std::string& name, const std::vector<Hea
   return file;
 }
 
-Header lengthsHeader(int count) {
+Header lengthsHeader(int count, const std::string& letter = "L") {
   Header h{{"t"}, {}};
   for (int i = 1; i <= count; ++i) {
-    h.names.push_back("L" + std::to_string(i));
+    h.names.push_back(letter + std::to_string(i));
     h.kinds.push_back(ColumnKind::Length);
   }
   return h;
+}
+
+/// `t` and the actuators' names (a prismatic family's L1 … Ln), or a1 … an, which name every
+/// family's actuators.
+std::vector<Header> actuatorHeaders(const Mechanism& m) {
+  Header named{{"t"}, {}}, numbered{{"t"}, {}};
+  int i = 0;
+  for (const Quantity& q : m.actuators()) {
+    const ColumnKind kind = q.unit == Unit::Degree ? ColumnKind::Angle : ColumnKind::Length;
+    named.names.push_back(q.name);
+    named.kinds.push_back(kind);
+    numbered.names.push_back("a" + std::to_string(++i));
+    numbered.kinds.push_back(kind);
+  }
+  if (named.names == numbered.names) return {named};
+  return {named, numbered};
 }
 
 }  // namespace
@@ -150,12 +166,13 @@ PathFile parsePathCsv(std::istream& in, const std::string& name, const Parametri
     coordinates.names.emplace_back(k.key);
     coordinates.kinds.push_back(ColumnKind::Angle);
   }
-  const Header lengths = lengthsHeader(3);
-  const Table table = readTable(in, name, {coordinates, lengths},
-                                "neither '" + joined(coordinates.names) +
-                                    "' (coordinates of convention " + std::string(c.name) +
-                                    ", degrees) nor '" + joined(lengths.names) + "' (lengths, mm)",
-                                &c, 0);
+  const Header lengths = lengthsHeader(3), numbered = lengthsHeader(3, "a");
+  const Table table =
+      readTable(in, name, {coordinates, lengths, numbered},
+                "neither '" + joined(coordinates.names) + "' (coordinates of convention " +
+                    std::string(c.name) + ", degrees) nor '" + joined(lengths.names) + "' or '" +
+                    joined(numbered.names) + "' (lengths, mm)",
+                &c, 0);
   PathFile file{table.header == 0 ? PathColumns::Coordinates : PathColumns::Lengths, {}};
   for (const PoseRow& r : table.rows)
     file.rows.push_back({r.t, Vec3(r.coordinates[0], r.coordinates[1], r.coordinates[2])});
@@ -169,14 +186,21 @@ PosePathFile parsePosePathCsv(std::istream& in, const std::string& name, const M
     coordinates.names.push_back(q.name);
     coordinates.kinds.push_back(q.unit == Unit::Degree ? ColumnKind::Angle : ColumnKind::Position);
   }
-  const Header lengths = lengthsHeader(m.dof());
+  std::vector<Header> headers{coordinates};
+  const std::vector<Header> actuators = actuatorHeaders(m);
+  headers.insert(headers.end(), actuators.begin(), actuators.end());
+  std::string actuatorNames;
+  for (const Header& h : actuators)
+    actuatorNames += (actuatorNames.empty() ? "'" : " or '") + joined(h.names) + "'";
+  const bool angles = m.actuators().front().unit == Unit::Degree;
   const int firstAngle = m.dof() - m.positionColumns() == 3 ? m.positionColumns() : -1;
-  Table table = readTable(in, name, {coordinates, lengths},
-                          "neither '" + joined(coordinates.names) + "' (coordinates of a " +
-                              std::string(m.family()) + " pose, mm and degrees) nor '" +
-                              joined(lengths.names) + "' (lengths, mm)",
-                          &c, firstAngle);
-  return {table.header == 0 ? PathColumns::Coordinates : PathColumns::Lengths,
+  Table table =
+      readTable(in, name, headers,
+                "neither '" + joined(coordinates.names) + "' (coordinates of a " +
+                    std::string(m.family()) + " pose, mm and degrees) nor " + actuatorNames +
+                    " (its actuators, " + (angles ? "degrees" : "mm") + ")",
+                &c, firstAngle);
+  return {table.header == 0 ? PathColumns::Coordinates : PathColumns::Actuators,
           std::move(table.rows)};
 }
 

@@ -704,10 +704,11 @@ bool readPathOption(const toml::node& n, const std::string& path, Scene& scene, 
     } else {
       loaded = readPosePathCsv(file, *scene.mechanism, *scene.parametrisation);
     }
-    if (loaded.columns == PathColumns::Lengths) {
-      d.error(n.source(), path + ": " + file.string() +
-                              " is a path of lengths; a figure draws a path of coordinates "
-                              "(its orientations do not depend on an assembly mode)");
+    if (loaded.columns != PathColumns::Coordinates) {
+      d.error(n.source(), path + ": " + file.string() + " is a path of " +
+                              (loaded.columns == PathColumns::Lengths ? "lengths" : "actuators") +
+                              "; a figure draws a path of coordinates "
+                              "(its poses do not depend on an assembly mode)");
       return false;
     }
     PanelValue v;

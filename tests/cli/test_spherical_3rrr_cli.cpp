@@ -308,5 +308,48 @@ TEST(Spherical3RrrCli, APathSaysWhereItMeetsEitherTypeAndLeavesTheReach) {
       << away.out;
 }
 
+// A path of actuator angles (t,a1,a2,a3): the assembly mode asked is followed along it. The third
+// of the first row's four (as `loci fk` numbers them) is the pose whose angles the file holds: it
+// passes det D_ω = 0 near θ1 = −35.5° and ends at the last pose, (−30°, −60°, −180°), written
+// (150°, 240°, 0°); the first, in working mode -++, reaches leg 3's boundary of reach and goes
+// on in -+-.
+TEST(Spherical3RrrCli, APathOfActuatorAnglesFollowsAnAssemblyMode) {
+  const std::string file = LOCI_TEST_DATA "/paths/spherical-3rrr-actuators.csv";
+  const nlohmann::json through = jsonOf(
+      {"path", file, "--manipulator", kGeneral, "--convention", "zyx", "--mode", "3", "--json"}, 1);
+  EXPECT_EQ(through["modes_at_start"], 4);
+  EXPECT_EQ(through["rows_followed"], 21);
+  ASSERT_EQ(through["events"].size(), 1u) << through.dump();
+  EXPECT_EQ(through["events"][0]["event"], "type II");
+  EXPECT_NEAR(through["events"][0]["coordinates"]["theta1"].get<double>(), 324.5, 0.1);
+  EXPECT_NEAR(through["end"]["theta1"].get<double>(), 150, 1e-6);
+  EXPECT_NEAR(through["end"]["theta2"].get<double>(), 240, 1e-6);
+  EXPECT_NEAR(std::remainder(through["end"]["theta3"].get<double>(), 360), 0, 1e-6);
+  EXPECT_EQ(through["working_mode_at_start"], "---");
+  EXPECT_EQ(through["clear"], false);
+  const nlohmann::json typeI =
+      jsonOf({"path", file, "--manipulator", kGeneral, "--working-mode", "-++", "--json"}, 1);
+  EXPECT_EQ(typeI["modes_at_start"], 1);
+  ASSERT_EQ(typeI["events"].size(), 1u) << typeI.dump();
+  EXPECT_EQ(typeI["events"][0]["event"], "type I");
+  EXPECT_EQ(typeI["events"][0]["leg"], 3);
+  EXPECT_EQ(typeI["events"][0]["working_mode"], "-+-");
+  EXPECT_EQ(typeI["working_mode_at_end"], "-+-");
+  const test::RunResult text =
+      runLoci({"path", file, "--manipulator", kGeneral, "--working-mode", "-++"});
+  EXPECT_EQ(text.exitStatus, 1);
+  EXPECT_NE(text.out.find("mode          1 of the 1 assembly modes at the first row in working "
+                          "mode -++"),
+            std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("type I at leg 3 ("), std::string::npos) << text.out;
+  // No fifth mode.
+  const test::RunResult fifth = runLoci({"path", file, "--manipulator", kGeneral, "--mode", "5"});
+  EXPECT_EQ(fifth.exitStatus, 2);
+  EXPECT_NE(fifth.err.find("--mode 5: the first row of " + file + " has 4 assembly modes"),
+            std::string::npos)
+      << fifth.err;
+}
+
 }  // namespace
 }  // namespace loci

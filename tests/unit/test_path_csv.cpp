@@ -8,6 +8,8 @@
 
 #include "io/input_error.hpp"
 #include "io/path_csv.hpp"
+#include "kinematics/families/planar_3rpr.hpp"
+#include "kinematics/families/spherical_3rrr.hpp"
 
 namespace loci {
 namespace {
@@ -31,10 +33,35 @@ TEST(PathCsv, ReadsCoordinatesWithSpacesCommentsBlankLinesAndCrlf) {
 
 TEST(PathCsv, ReadsLengthsAndTheHeadersOfOtherConventions) {
   EXPECT_EQ(parse("t,L1,L2,L3\n0,400,233,667\n1,401,234,668\n").columns, PathColumns::Lengths);
+  // a1, a2, a3 name every family's actuators: the paper's lengths too.
+  EXPECT_EQ(parse("t,a1,a2,a3\n0,400,233,667\n1,401,234,668\n").columns, PathColumns::Lengths);
   EXPECT_EQ(parse("t,r1,r2,r3\n0,1,2,3\n1,2,3,4\n", "rotvec").rows.size(), 2u);
   EXPECT_EQ(parse("t,phi,theta,sigma\n0,1,2,3\n1,2,3,4\n", "tilt-torsion").rows.size(), 2u);
   // A header is that of the convention given, not of another.
   EXPECT_THROW(parse("t,r1,r2,r3\n0,1,2,3\n1,2,3,4\n", "xyz"), InputError);
+}
+
+// A design of another family: its actuators by their names (a 3-RRR's a1 … a3, in degrees and of
+// either sign; a 3-RPR's L1 … L3, lengths > 0, or a1 … a3), or its coordinates.
+TEST(PathCsv, ReadsTheActuatorsOfEveryFamily) {
+  const auto parsePose = [](const std::string& text, const Mechanism& m) {
+    std::istringstream in(text);
+    return parsePosePathCsv(in, "path.csv", m, *findParametrisation("zyx"));
+  };
+  const auto rrr = makeSpherical3Rrr(agileEyeDesign());
+  const PosePathFile angles = parsePose("t,a1,a2,a3\n0,-90,10,200\n1,-80,20,210\n", *rrr);
+  EXPECT_EQ(angles.columns, PathColumns::Actuators);
+  EXPECT_EQ(angles.rows[0].coordinates[0], -90);
+  EXPECT_EQ(parsePose("t,theta1,theta2,theta3\n0,1,2,3\n1,2,3,4\n", *rrr).columns,
+            PathColumns::Coordinates);
+  const auto rpr = makePlanar3Rpr({{Vec3(0, 0, 0), Vec3(100, 0, 0), Vec3(0, 100, 0)},
+                                   {Vec3(-10, -10, 0), Vec3(10, -10, 0), Vec3(0, 10, 0)},
+                                   10});
+  EXPECT_EQ(parsePose("t,L1,L2,L3\n0,400,233,667\n1,401,234,668\n", *rpr).columns,
+            PathColumns::Actuators);
+  EXPECT_EQ(parsePose("t,a1,a2,a3\n0,400,233,667\n1,401,234,668\n", *rpr).columns,
+            PathColumns::Actuators);
+  EXPECT_THROW(parsePose("t,a1,a2,a3\n0,-400,233,667\n1,401,234,668\n", *rpr), InputError);
 }
 
 // A header of another convention's coordinates names the convention it looks like, from the
@@ -50,8 +77,8 @@ TEST(PathCsv, AHeaderOfAnotherConventionSaysWhichItLooksLike) {
   };
   EXPECT_EQ(message("t,phi,theta,sigma\n0,1,2,3\n1,2,3,4\n", "xyz"),
             "path.csv:1: the header 't,phi,theta,sigma' is neither 't,theta1,theta2,theta3' "
-            "(coordinates of convention xyz, degrees) nor 't,L1,L2,L3' (lengths, mm); it looks "
-            "like --convention tilt-torsion");
+            "(coordinates of convention xyz, degrees) nor 't,L1,L2,L3' or 't,a1,a2,a3' (lengths, "
+            "mm); it looks like --convention tilt-torsion");
   EXPECT_NE(message("t,r1,r2,r3\n0,1,2,3\n1,2,3,4\n", "zyx")
                 .find("; it looks like --convention "
                       "rotvec"),

@@ -6,7 +6,12 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
+#include <span>
 #include <utility>
+#include <vector>
+
+#include <Eigen/QR>
 
 #include "fields/parallel.hpp"
 
@@ -198,13 +203,133 @@ struct GridDomain {
   double ballRadius;  ///< of the disc or ball the domain is confined to; 0 for none
 };
 
+/// det D_ω over a grid whose free coordinates are all positions, the orientation fixed: a
+/// polynomial of degree Mechanism::positionDegree() in them (a conic for the 3-RPR, a cubic for
+/// the hexapod; mechanism_clearance.hpp), fitted exactly once from its values at (d + 2)^D
+/// Chebyshev nodes over the grid, in the variables s = (x − middle) / half-extent. Over a box its
+/// Taylor coefficients about the centre, a_β, give the tests' terms exactly: f(c) = a_0,
+/// g = Σ_{|β|=1} |a_β| σ^β and, along every line c + tδ (|δ_k| ≤ σ_k, t ∈ [0, 1]),
+/// |d²f/dt²| ≤ K = Σ_{|β|≥2} |β| (|β| − 1) |a_β| σ^β. The fit's residual at the nodes, ten times
+/// over, is added to the value test's margin.
+template <int D>
+class GridPolynomial {
+ public:
+  using VecD = Eigen::Matrix<double, D, 1>;
+
+  /// Nothing where the grid has a coordinate that is not a position, or det D_ω is not a
+  /// polynomial of that degree there (the fit's residual above 1e-9 of its scale).
+  static std::optional<GridPolynomial> of(const GridDomain<D>& grid, Field field,
+                                          const Mechanism& m, const Parametrisation& c) {
+    if (field != Field::DetDOmega || m.positionDegree() <= 0) return std::nullopt;
+    const std::vector<Quantity> names = m.coordinates(c);
+    for (int a = 0; a < D; ++a)
+      if (names[static_cast<std::size_t>(grid.axes[a])].unit != Unit::Millimetre)
+        return std::nullopt;
+    GridPolynomial p;
+    p.middle_ = grid.low + 0.5 * grid.extent;
+    p.half_ = 0.5 * grid.extent;
+    const int degree = m.positionDegree(), nodes = degree + 2;
+    std::array<int, D> e{};
+    p.addExponents(degree, 0, e);
+    int points = 1;
+    for (int a = 0; a < D; ++a) points *= nodes;
+    Eigen::MatrixXd vandermonde(points, static_cast<Eigen::Index>(p.exponents_.size()));
+    Eigen::VectorXd values(points);
+    for (int k = 0; k < points; ++k) {
+      VecD s;
+      for (int a = 0, rest = k; a < D; ++a, rest /= nodes)
+        s[a] = std::cos(std::numbers::pi * (rest % nodes + 0.5) / nodes);
+      std::array<double, kMaxDof> q = grid.at;
+      for (int a = 0; a < D; ++a)
+        q[static_cast<std::size_t>(grid.axes[a])] = p.middle_[a] + p.half_[a] * s[a];
+      values[k] =
+          evaluateField(field, m, c, std::span<const double>(q.data(), grid.coordinateCount));
+      for (std::size_t b = 0; b < p.exponents_.size(); ++b)
+        vandermonde(k, static_cast<Eigen::Index>(b)) = power(s, p.exponents_[b]);
+    }
+    const double scale = values.cwiseAbs().maxCoeff();
+    if (!(scale > 0)) return std::nullopt;
+    const Eigen::VectorXd fitted = vandermonde.colPivHouseholderQr().solve(values);
+    const double residual = (vandermonde * fitted - values).cwiseAbs().maxCoeff();
+    if (!(residual <= 1e-9 * scale)) return std::nullopt;  // NaN too
+    p.coefficients_.assign(fitted.data(), fitted.data() + fitted.size());
+    p.margin_ = 10 * residual + 1e-14 * scale;
+    return p;
+  }
+
+  /// The tests over a box of the grid's coordinates (centre, half-widths).
+  BoxVerdict verdict(const VecD& centre, const VecD& half) const {
+    const VecD s = (centre - middle_).cwiseQuotient(half_), sigma = half.cwiseQuotient(half_);
+    double value = 0, slope = 0, bend = 0;
+    // The Taylor coefficient of each monomial β about s: Σ_{α ≥ β} c_α Π_k C(α_k, β_k) s_k^{α_k −
+    // β_k}.
+    for (const std::array<int, D>& beta : exponents_) {
+      double a = 0;
+      for (std::size_t k = 0; k < exponents_.size(); ++k) {
+        const std::array<int, D>& alpha = exponents_[k];
+        double term = coefficients_[k];
+        for (int j = 0; j < D && term != 0; ++j) {
+          if (alpha[j] < beta[j]) {
+            term = 0;
+            break;
+          }
+          term *= binomial(alpha[j], beta[j]) * std::pow(s[j], alpha[j] - beta[j]);
+        }
+        a += term;
+      }
+      int order = 0;
+      for (int j = 0; j < D; ++j) order += beta[j];
+      const double size = std::abs(a) * power(sigma, beta);
+      if (order == 0)
+        value = a;
+      else if (order == 1)
+        slope += size;
+      else
+        bend += order * (order - 1) * size;
+    }
+    if (std::abs(value) > slope + 0.5 * bend + margin_) return BoxVerdict::NoZero;
+    if (slope > 2 * bend) return BoxVerdict::NoTouch;
+    return BoxVerdict::Undecided;
+  }
+
+ private:
+  void addExponents(int left, int axis, std::array<int, D>& e) {
+    if (axis == D) {
+      exponents_.push_back(e);
+      return;
+    }
+    for (int k = 0; k <= left; ++k) {
+      e[axis] = k;
+      addExponents(left - k, axis + 1, e);
+    }
+    e[axis] = 0;
+  }
+  static double power(const VecD& s, const std::array<int, D>& e) {
+    double x = 1;
+    for (int j = 0; j < D; ++j) x *= std::pow(s[j], e[j]);
+    return x;
+  }
+  static double binomial(int n, int k) {
+    double b = 1;
+    for (int j = 1; j <= k; ++j) b = b * (n - k + j) / j;
+    return b;
+  }
+
+  VecD middle_, half_;
+  std::vector<std::array<int, D>> exponents_;
+  std::vector<double> coefficients_;
+  double margin_ = 0;
+};
+
 template <int D>
 Certificate<D> certifyGrid(const GridDomain<D>& grid, Field field, const Mechanism& m,
                            const Parametrisation& c, double finestFraction, long workLimit) {
   using VecD = Eigen::Matrix<double, D, 1>;
   using Box = CertificateBox<D>;
   Certificate<D> certificate;
-  certificate.bounded = hasBoxBounds(field, m);
+  // At a fixed orientation det D_ω of the positions is a polynomial, whose bounds are exact.
+  const std::optional<GridPolynomial<D>> polynomial = GridPolynomial<D>::of(grid, field, m, c);
+  certificate.bounded = polynomial || hasBoxBounds(field, m);
   if (!certificate.bounded) return certificate;
   constexpr int kBlock = 8;  // grid cells a block's side
   std::array<int, D> blocksAlong;
@@ -246,20 +371,24 @@ Certificate<D> certifyGrid(const GridDomain<D>& grid, Field field, const Mechani
         const auto [box, level] = stack.back();
         stack.pop_back();
         if (!inDomain(box)) continue;
-        CoordinateBox coordinates{PoseVector::Zero(grid.coordinateCount),
-                                  PoseVector::Zero(grid.coordinateCount)};
-        for (int k = 0; k < grid.coordinateCount; ++k) coordinates.centre[k] = grid.at[k];
-        for (int a = 0; a < D; ++a) {
-          coordinates.centre[grid.axes[a]] = box.centre[a];
-          coordinates.half[grid.axes[a]] = box.half[a];
-        }
         if (++work > workLimit) {
           stopped = true;
           break;
         }
         bool nearReach = false;
         ++counted[static_cast<std::size_t>(b)];
-        if (boxVerdict(field, m, c, coordinates, &nearReach) != BoxVerdict::Undecided) continue;
+        if (polynomial) {
+          if (polynomial->verdict(box.centre, box.half) != BoxVerdict::Undecided) continue;
+        } else {
+          CoordinateBox coordinates{PoseVector::Zero(grid.coordinateCount),
+                                    PoseVector::Zero(grid.coordinateCount)};
+          for (int k = 0; k < grid.coordinateCount; ++k) coordinates.centre[k] = grid.at[k];
+          for (int a = 0; a < D; ++a) {
+            coordinates.centre[grid.axes[a]] = box.centre[a];
+            coordinates.half[grid.axes[a]] = box.half[a];
+          }
+          if (boxVerdict(field, m, c, coordinates, &nearReach) != BoxVerdict::Undecided) continue;
+        }
         if (level == depth) {
           Box undecided = box;
           undecided.nearReach = nearReach;

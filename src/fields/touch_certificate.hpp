@@ -16,7 +16,10 @@
 /// The bounds: det D_ω's from the rows of Mechanism::typeIIMatrix (typeIIMotionTest, which also
 /// proves Q invertible over the box outright), det E's from the parametrisation's closed form,
 /// the reach's from each leg's margin (Mechanism::reachRateBound); a box that one leg's margin
-/// proves out of the working mode's reach has no value of any field there.
+/// proves out of the working mode's reach has no value of any field there. Over a plane of
+/// positions at a fixed orientation (the hexapod's, the 3-RPR's), det D_ω is a polynomial of
+/// them, fitted once (certifyPlane), whose Taylor coefficients about a box's centre give f, g and
+/// K exactly.
 #pragma once
 
 #include <vector>
@@ -40,9 +43,10 @@ enum class BoxVerdict {
   Undecided,  ///< the bounds decide neither
 };
 
-/// Whether loci bounds `field` of `mechanism` over boxes: det D_ω (normalised or not) of a family
-/// whose pose is an orientation (the paper's, the 3-RRR), det E, and the reach of a family with
-/// working modes. Not yet det D_ω where the pose has a position, nor a prismatic family's det C.
+/// Whether loci bounds `field` of `mechanism` over every box (boxVerdict): det D_ω (normalised or
+/// not) of a family whose pose is an orientation (the paper's, the 3-RRR), det E, and the reach of
+/// a family with working modes. Not det D_ω where the pose has a position but over a plane of
+/// positions (certifyPlane's polynomial), nor a prismatic family's det C.
 bool hasBoxBounds(Field field, const Mechanism& mechanism);
 
 /// What the bounds say of `field` over `box` (needs hasBoxBounds). `nearReach`, when given, is
@@ -78,7 +82,8 @@ using PlaneCertificate = Certificate<2>;
 /// Boxes a certificate computes at most (a few seconds).
 inline constexpr long kCertificateWorkLimit = 1'000'000;
 
-/// Certifies `plane` for `field`: blocks of up to 8 × 8 grid cells, each split in four where its
+/// Certifies `plane` for `field` (bounded where hasBoxBounds, or where `field` is det D_ω and the
+/// plane's coordinates are positions at a fixed orientation): blocks of up to 8 × 8 grid cells, each split in four where its
 /// bounds decide nothing, down to boxes `finestFraction` of the plane's ranges across. Boxes
 /// wholly outside the plane's domain (a rotation vector's disc) are not examined.
 PlaneCertificate certifyPlane(const Plane& plane, Field field, const Mechanism& mechanism,

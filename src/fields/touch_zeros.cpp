@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <span>
 
 #include "fields/simplex.hpp"
@@ -23,6 +24,25 @@ enum class ZeroKind {
   BesideReach,   ///< a sample of that cell is out of reach (NaN), where marching squares draws
                  ///< nothing, and f changes sign about it: a zero of an ordinary curve, not drawn
 };
+
+/// Whether f takes both signs beyond `tolerance` at eight points on the ellipse of `radius` cells
+/// about `at`.
+bool changesSignAbout(const SampledPlane& sampled, Field field, const Mechanism& mechanism,
+                      const Parametrisation& c, const Vec2& at, double radius, double tolerance) {
+  const Plane& p = sampled.plane;
+  const Vec2 cell(p.uSpacing(), p.vSpacing());
+  bool above = false, below = false;
+  for (int k = 0; k < 8; ++k) {
+    const double a = 2 * std::numbers::pi * k / 8;
+    const Vec2 around = at + radius * Vec2(cell[0] * std::cos(a), cell[1] * std::sin(a));
+    const std::array<double, kMaxDof> q = p.coordinates(around[0], around[1]);
+    const double x =
+        evaluateField(field, mechanism, c, std::span<const double>(q.data(), p.coordinateCount));
+    above = above || x > tolerance;
+    below = below || x < -tolerance;
+  }
+  return above && below;
+}
 
 /// The cell's four samples decide, but where one is out of reach: then f's signs beyond the
 /// tolerance on circles of a tenth, a hundredth and a thousandth of a cell about it (for the
@@ -47,24 +67,39 @@ ZeroKind kindOfZero(const SampledPlane& sampled, Field field, const Mechanism& m
   // Where a sample is out of reach marching squares draws nothing in the cell (contours.cpp
   // cuts its curves there): the circles decide.
   if (positive && negative && !outOfReach) return ZeroKind::OnDrawnCurve;
+  // Curves that cross at a zero near the cell's corner may leave its samples of one sign (and
+  // those on a curve along a grid line zero to rounding): where f changes sign about the zero
+  // and a cell at the nearest sample's corner has both signs, it is where those drawn curves
+  // cross. (A loop smaller than a cell leaves the cells about it of one sign: it is a point.)
+  if (!outOfReach) {
+    const int a0 =
+        std::clamp(static_cast<int>(std::lround((at[0] - p.uRange[0]) / p.uSpacing())), 1, nu - 2);
+    const int b0 =
+        std::clamp(static_cast<int>(std::lround((at[1] - p.vRange[0]) / p.vSpacing())), 1, nv - 2);
+    bool cellOfBoth = false;
+    for (int cb = b0 - 1; cb <= b0 && !cellOfBoth; ++cb)
+      for (int ca = a0 - 1; ca <= a0 && !cellOfBoth; ++ca) {
+        bool above = false, below = false, missing = false;
+        for (int b = cb; b <= cb + 1; ++b)
+          for (int a = ca; a <= ca + 1; ++a) {
+            const double x = f[static_cast<std::size_t>(a + b * nu)];
+            above = above || x > 0;
+            below = below || x < 0;
+            missing = missing || std::isnan(x);
+          }
+        cellOfBoth = above && below && !missing;
+      }
+    if (cellOfBoth && changesSignAbout(sampled, field, mechanism, c, at, 0.1, tolerance))
+      return ZeroKind::OnDrawnCurve;
+  }
   // The reach's zeros are the boundary of reach, drawn: one where it changes sign a tenth of a
   // cell about it is on that boundary, where two legs' boundaries meet in a corner thinner than
   // the cell.
   if (!outOfReach && field != Field::Reach) return ZeroKind::Touch;
-  const Vec2 cell(p.uSpacing(), p.vSpacing());
   for (const double radius : {0.1, 0.01, 0.001}) {
     if (!outOfReach && radius < 0.1) break;
-    bool above = false, below = false;
-    for (int k = 0; k < 8; ++k) {
-      const double a = 2 * 3.141592653589793 * k / 8;
-      const Vec2 around = at + radius * Vec2(cell[0] * std::cos(a), cell[1] * std::sin(a));
-      const std::array<double, kMaxDof> q = p.coordinates(around[0], around[1]);
-      const double x =
-          evaluateField(field, mechanism, c, std::span<const double>(q.data(), p.coordinateCount));
-      above = above || x > tolerance;
-      below = below || x < -tolerance;
-    }
-    if (above && below) return outOfReach ? ZeroKind::BesideReach : ZeroKind::OnDrawnCurve;
+    if (changesSignAbout(sampled, field, mechanism, c, at, radius, tolerance))
+      return outOfReach ? ZeroKind::BesideReach : ZeroKind::OnDrawnCurve;
   }
   return ZeroKind::Touch;
 }

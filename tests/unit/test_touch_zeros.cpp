@@ -15,6 +15,8 @@
 
 #include "fields/sampling.hpp"
 #include "fields/touch_certificate.hpp"
+#include "kinematics/families/gough_stewart.hpp"
+#include "kinematics/families/planar_3rpr.hpp"
 #include "kinematics/families/spherical_3rrr.hpp"
 #include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/manipulator.hpp"
@@ -226,6 +228,60 @@ TEST(TouchZeros, TheCertificateFindsTheAgileEyesPointsByItself) {
           << fieldName(field) << " " << q.transpose();
     }
   }
+}
+
+// Planes of positions at a fixed orientation, where det D_ω is a polynomial of the position (the
+// 3-RPR's a conic, the hexapod's a cubic) and its bounds over boxes exact: the 3-RPR's conic at
+// φ = 0 (Merlet's design) is a pair of lines crossing on the grid line y = 0, where the gradient is
+// zero: the one set of undecided boxes is there, accounted for by the curves drawn through that
+// corner (no point is added), and the plane is certified; the hexapod's plane through its cubic
+// (hexapod-plane.toml) is certified with no set at all.
+TEST(TouchZeros, PlanesOfPositionsAreCertifiedByTheirPolynomials) {
+  const Parametrisation& c = *findParametrisation("zyx");
+  const auto rpr =
+      makePlanar3Rpr({{Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(3, 10, 0)},
+                      {Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(2, 2, 0)},
+                      (Vec3(0, 0, 0).norm() + Vec3(4, 0, 0).norm() + Vec3(2, 2, 0).norm()) / 3});
+  Plane lines;
+  lines.axes = {0, 1};
+  lines.uRange = {-5, 15};
+  lines.vRange = {-5, 15};
+  lines.step = 0.05;
+  const SampledPlane sampledLines = samplePlane(*rpr, c, lines);
+  TouchZeroReport report;
+  std::vector<Vec2> points = touchZeros(sampledLines, Field::DetDOmega, *rpr, c, &report);
+  EXPECT_TRUE(points.empty());
+  const TouchCertificateReport linesCertificate =
+      certifyTouchZeros(sampledLines, Field::DetDOmega, *rpr, c, points, report.tolerance);
+  EXPECT_TRUE(linesCertificate.certified());
+  EXPECT_EQ(linesCertificate.sets, 1);
+  EXPECT_EQ(linesCertificate.onDrawnCurves, 1);
+  EXPECT_TRUE(points.empty()) << points.front().transpose();
+
+  GoughStewartDesign hexapod;
+  hexapod.base = {Vec3(300, 40, 10),   Vec3(120, 280, -15), Vec3(-170, 240, 20),
+                  Vec3(-290, -60, -5), Vec3(-90, -300, 12), Vec3(190, -220, -18)};
+  hexapod.platform = {Vec3(140, 60, 8),    Vec3(20, 150, -12),  Vec3(-110, 100, 5),
+                      Vec3(-150, -30, -9), Vec3(-30, -160, 14), Vec3(120, -90, -6)};
+  hexapod.characteristicLength = 0;
+  for (const Vec3& b : hexapod.platform) hexapod.characteristicLength += b.norm() / 6;
+  const auto gough = makeGoughStewart(hexapod);
+  Plane cubic;
+  cubic.coordinateCount = 6;
+  cubic.axes = {0, 1};
+  cubic.at = {0, 0, 350, 10, -8, 15};
+  cubic.uRange = {-300, 300};
+  cubic.vRange = {-300, 300};
+  cubic.step = 1;
+  const SampledPlane sampledCubic = samplePlane(*gough, c, cubic);
+  points = touchZeros(sampledCubic, Field::DetDOmega, *gough, c, &report);
+  const TouchCertificateReport cubicCertificate =
+      certifyTouchZeros(sampledCubic, Field::DetDOmega, *gough, c, points, report.tolerance);
+  EXPECT_TRUE(cubicCertificate.certified());
+  EXPECT_EQ(cubicCertificate.sets, 0);
+  EXPECT_TRUE(points.empty());
+  // The normalised det D_ω is no polynomial: no bounds.
+  EXPECT_FALSE(certifyPlane(cubic, Field::DetDOmegaNormalised, *gough, c).bounded);
 }
 
 // What a box's verdict claims holds at the points in it: where the bounds say no zero, f has one

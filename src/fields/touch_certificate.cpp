@@ -54,9 +54,13 @@ BoxMotion boxMotion(const Mechanism& m, const Parametrisation& c, const Coordina
     }
   }
   const Vec3 p = b.centre.pose.position;
-  b.motion = MotionBound{
-      p - travel * Vec3::UnitX(), p + travel * Vec3::UnitX(),      travel, rate, acceleration,
-      b.centre.pose.rotation,     std::min(rate, std::numbers::pi)};
+  b.motion = MotionBound{.from = p - travel * Vec3::UnitX(),
+                         .to = p + travel * Vec3::UnitX(),
+                         .speed = travel,
+                         .turnRate = rate,
+                         .turnAcceleration = acceleration,
+                         .around = b.centre.pose.rotation,
+                         .spread = std::min(rate, std::numbers::pi)};
   return b;
 }
 

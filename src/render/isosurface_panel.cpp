@@ -345,6 +345,16 @@ std::vector<std::string> isosurfaceStatements(const Panel& panel, const Scene& s
                    count(typeI->found.curves.size() + typeI->found.points.size(), "curve or point",
                          "curves and points") +
                    " (thin vermillion tubes and balls): " + std::string(m.typeIMeaning()));
+  // The search is not certified in a volume (planes are): where it found such zeros, a reader
+  // would take them for all of them.
+  const bool touchesI = typeI && (!typeI->found.curves.empty() || !typeI->found.points.empty());
+  if (touchesII || touchesI)
+    said.push_back("not proved: that " +
+                   (touchesII && touchesI && !coincide ? label + " and det C have"
+                    : touchesII                        ? label + " has"
+                                                       : std::string("det C has")) +
+                   " no zero without a sign change here but those drawn (loci certifies that in "
+                   "planes, not yet in volumes)");
   for (const VolumeTouches* t : {typeII, typeI})
     if (t && t->report.surfaceSeeds > 0)
       said.push_back((t == typeII ? label : std::string("det C")) +

@@ -216,9 +216,9 @@ int reportPoses(const PosePathFile& path, const std::string& name, const Paramet
   return clear ? kExitSuccess : kExitFailure;
 }
 
-/// The cells each row's clearance visits at most along a path of actuators (a tenth of a second
-/// a row): past it the lower bound is taken, and said.
-constexpr long kActuatorPathClearanceWorkLimit = 20'000;
+/// The cells each row's clearance visits at most along a path of actuators (some 25 ms a row): past
+/// it the lower bound is taken, and said.
+constexpr long kActuatorPathClearanceWorkLimit = 5'000;
 
 /// --mode's value, 0-based (default the first).
 int modeArgument(const std::optional<std::string>& text) {
@@ -255,18 +255,24 @@ int reportActuators(const PosePathFile& path, const PathOptions& options, const 
   const std::string workingMode = options.workingMode.value_or("");
   std::vector<ActuatorRow> rows;
   for (const PoseRow& r : path.rows) rows.push_back({r.t, r.coordinates});
+  // The first row's modes, counted first: a --mode beyond them is the argument's fault.
+  int count = 0;
+  try {
+    count = assemblyModeCount(m, c, rows.front().actuators, workingMode);
+  } catch (const std::runtime_error& e) {  // a continuum of poses for its actuators
+    throw InputError(name + ": " + e.what());
+  }
+  const std::string inMode = workingMode.empty() ? "" : " in working mode " + workingMode;
+  if (count == 0)
+    throw InputError(name + ": no pose of the " + family + " design has the actuators of its " +
+                     "first row (t = " + shortest(rows.front().t) + ")" + inMode +
+                     ": no assembly mode to follow");
+  if (mode >= count)
+    throw InputError("--mode " + std::to_string(mode + 1) + ": the first row of " + name + " has " +
+                     std::to_string(count) + " assembly mode" + (count == 1 ? "" : "s") + inMode);
   ActuatorPathReport r;
   try {
     r = followAssemblyMode(m, c, rows, mode, workingMode);
-  } catch (const std::out_of_range&) {
-    const int count = assemblyModeCount(m, c, rows.front().actuators, workingMode);
-    const std::string inMode = workingMode.empty() ? "" : " in working mode " + workingMode;
-    if (count == 0)
-      throw InputError(name + ": no pose of the " + family + " design has the actuators of its " +
-                       "first row (t = " + shortest(rows.front().t) + ")" + inMode +
-                       ": no assembly mode to follow");
-    throw InputError("--mode " + std::to_string(mode + 1) + ": the first row of " + name + " has " +
-                     std::to_string(count) + " assembly mode" + (count == 1 ? "" : "s") + inMode);
   } catch (const std::runtime_error& e) {  // a continuum of poses for a row's actuators
     throw InputError(name + ": " + e.what());
   }

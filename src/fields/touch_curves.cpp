@@ -191,12 +191,19 @@ class Tracer {
         step *= 0.5;
         continue;
       }
-      const double sagitta = strays(seed, points, next);
+      double sagitta = strays(seed, points, next);
       if (!(sagitta <= stray)) {
         step *= 0.5;
         continue;
       }
+      // Placed, it must still pass both tests (it moves by about √1e-9 of a cell at a double
+      // zero, nothing at a cone).
       placeAcross(next, direction);
+      sagitta = strays(seed, points, next);
+      if ((next - predicted).norm() > 0.5 * step || !(sagitta <= stray)) {
+        step *= 0.5;
+        continue;
+      }
       const Vec3 chord = next - last;
       direction = chord.normalized();
       // Every eighth point: is the zero alone across the curve? Where the zeros make a surface

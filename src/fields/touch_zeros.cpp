@@ -44,6 +44,28 @@ bool changesSignAbout(const SampledPlane& sampled, Field field, const Mechanism&
   return above && below;
 }
 
+/// How many times f changes sign, beyond `tolerance`, going round sixteen points of the ellipse
+/// of `radius` cells about `at` (values within the tolerance are passed over).
+int signAlternations(const SampledPlane& sampled, Field field, const Mechanism& mechanism,
+                     const Parametrisation& c, const Vec2& at, double radius, double tolerance) {
+  const Plane& p = sampled.plane;
+  const Vec2 cell(p.uSpacing(), p.vSpacing());
+  int first = 0, last = 0, changes = 0;
+  for (int k = 0; k < 16; ++k) {
+    const double a = 2 * std::numbers::pi * k / 16;
+    const Vec2 around = at + radius * Vec2(cell[0] * std::cos(a), cell[1] * std::sin(a));
+    const std::array<double, kMaxDof> q = p.coordinates(around[0], around[1]);
+    const double x =
+        evaluateField(field, mechanism, c, std::span<const double>(q.data(), p.coordinateCount));
+    const int sign = x > tolerance ? 1 : x < -tolerance ? -1 : 0;
+    if (sign == 0) continue;
+    if (first == 0) first = sign;
+    if (last != 0 && sign != last) ++changes;
+    last = sign;
+  }
+  return changes + (first != 0 && last != first);
+}
+
 /// The cell's four samples decide, but where one is out of reach: then f's signs beyond the
 /// tolerance on circles of a tenth, a hundredth and a thousandth of a cell about it (for the
 /// reach, also a tenth of a cell where none is).
@@ -68,9 +90,10 @@ ZeroKind kindOfZero(const SampledPlane& sampled, Field field, const Mechanism& m
   // cuts its curves there): the circles decide.
   if (positive && negative && !outOfReach) return ZeroKind::OnDrawnCurve;
   // Curves that cross at a zero near the cell's corner may leave its samples of one sign (and
-  // those on a curve along a grid line zero to rounding): where f changes sign about the zero
-  // and a cell at the nearest sample's corner has both signs, it is where those drawn curves
-  // cross. (A loop smaller than a cell leaves the cells about it of one sign: it is a point.)
+  // those on a curve along a grid line zero to rounding): where f changes sign four times or
+  // more about the zero, a tenth of a cell away, and a cell at the nearest sample's corner has
+  // both signs, it is where those drawn curves cross. (A circle about a zero on a loop smaller
+  // than a cell meets the loop twice: it is a point.)
   if (!outOfReach) {
     const int a0 =
         std::clamp(static_cast<int>(std::lround((at[0] - p.uRange[0]) / p.uSpacing())), 1, nu - 2);
@@ -89,7 +112,7 @@ ZeroKind kindOfZero(const SampledPlane& sampled, Field field, const Mechanism& m
           }
         cellOfBoth = above && below && !missing;
       }
-    if (cellOfBoth && changesSignAbout(sampled, field, mechanism, c, at, 0.1, tolerance))
+    if (cellOfBoth && signAlternations(sampled, field, mechanism, c, at, 0.1, tolerance) >= 4)
       return ZeroKind::OnDrawnCurve;
   }
   // The reach's zeros are the boundary of reach, drawn: one where it changes sign a tenth of a
@@ -162,7 +185,7 @@ Vec2 placeZero(const Plane& p, Field field, const Mechanism& mechanism, const Pa
   if (!std::isfinite(signedValue)) return found;
   const Vec2 zero = newtonTouch(f, placed, found, signedValue, 1e-2 * cell, 0.1 * cell, tolerance,
                                 signedValue, evaluations);
-  value = std::min(value, std::abs(signedValue));
+  value = std::abs(signedValue);
   return zero;
 }
 

@@ -108,8 +108,9 @@ Table readTable(std::istream& in, const std::string& name, const std::vector<Hea
     for (std::size_t j = 1; j < values.size(); ++j)
       row[static_cast<Eigen::Index>(j - 1)] = values[j];
     // The rotation vector's bound on how fast R turns grows as e^|r|: within a turn it is
-    // useful (and every rotation has a vector within half of one).
-    if (rotation && firstAngle >= 0 &&
+    // useful (and every rotation has a vector within half of one). Only the coordinates' header
+    // (the first) holds one: a 3-RRR's actuator angles are none.
+    if (rotation && firstAngle >= 0 && file.header == 0 &&
         h.kinds.at(static_cast<std::size_t>(firstAngle)) == ColumnKind::Angle &&
         rotation->ballRadiusDeg() > 0 &&
         row.segment(firstAngle, 3).norm() > 2 * rotation->ballRadiusDeg())

@@ -24,15 +24,19 @@ struct Followed {
   double detDOmega = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// The mode at `coordinates` with `actuators`. Where no working mode gives the actuators back to
+/// 1e-6 (a leg free, or forward kinematics' rounding), `before`'s is kept, so that the following
+/// always compares like with like.
 Followed followedAt(const Mechanism& m, const Parametrisation& c, const PoseVector& coordinates,
-                    const PoseVector& actuators) {
+                    const PoseVector& actuators, const std::string& before = "") {
   Followed f{coordinates, m.poseOf(c, coordinates).pose, "", {}};
   if (m.workingMode().empty()) {
     f.detDOmega = m.kinematics(f.pose).detDOmega;
-  } else if (const std::optional<std::string> mode = workingModeWith(m, f.pose, actuators, 1e-6)) {
-    f.workingMode = *mode;
-    f.detDOmega = m.inWorkingMode(*mode)->kinematics(f.pose).detDOmega;
+    return f;
   }
+  f.workingMode = workingModeWith(m, f.pose, actuators, 1e-6).value_or(before);
+  if (!f.workingMode.empty())
+    f.detDOmega = m.inWorkingMode(f.workingMode)->kinematics(f.pose).detDOmega;
   return f;
 }
 
@@ -53,9 +57,15 @@ struct Nearest {
 };
 
 Nearest nearestMode(const Mechanism& m, const Parametrisation& c, const PoseVector& actuators,
-                    const Pose& from) {
+                    const Pose& from, double t) {
   Nearest n;
-  for (const PoseVector& q : m.assemblyModes(c, actuators)) {
+  std::vector<PoseVector> modes;
+  try {
+    modes = m.assemblyModes(c, actuators);
+  } catch (const std::runtime_error& e) {  // a continuum of poses: say where
+    throw std::runtime_error("at t = " + std::to_string(t) + ": " + e.what());
+  }
+  for (const PoseVector& q : modes) {
     const double d = poseDistance(m, from, m.poseOf(c, q).pose);
     if (d < n.distance) {
       n.second = n.distance;
@@ -72,20 +82,22 @@ PoseVector actuatorsAlong(const ActuatorRow& a, const ActuatorRow& b, double t) 
   return a.actuators + (t - a.t) / (b.t - a.t) * (b.actuators - a.actuators);
 }
 
-/// The instant between `low` (at `lowT`) and `highT` where `same(low, f)` stops holding along
-/// the followed mode, bisected to 1e-9 in t; the mode there in `at`.
+/// The instant between `lowT` and `highT` where `same(before, f)` stops holding along the followed
+/// mode (`before` the mode at lowT, `after` at highT), bisected to 1e-9 in t, each midpoint's mode
+/// the one nearest the last on the low side; the mode on the high side of it in `at`.
 template <typename Same>
 double bisect(const Mechanism& m, const Parametrisation& c, const ActuatorRow& a,
-              const ActuatorRow& b, double lowT, Followed low, double highT, const Same& same,
-              Followed& at) {
-  at = low;
+              const ActuatorRow& b, double lowT, const Followed& before, double highT,
+              const Followed& after, const Same& same, Followed& at) {
+  Followed low = before;
+  at = after;
   while (highT - lowT > crossingTimeTolerance(highT, b.t - a.t)) {
     const double middle = 0.5 * (lowT + highT);
     const PoseVector actuators = actuatorsAlong(a, b, middle);
-    const Nearest n = nearestMode(m, c, actuators, low.pose);
+    const Nearest n = nearestMode(m, c, actuators, low.pose, middle);
     if (!n.coordinates) break;
-    const Followed f = followedAt(m, c, *n.coordinates, actuators);
-    if (same(low, f)) {
+    const Followed f = followedAt(m, c, *n.coordinates, actuators, low.workingMode);
+    if (same(before, f)) {
       lowT = middle;
       low = f;
     } else {
@@ -104,7 +116,13 @@ bool sameSign(double a, double b) {
 std::vector<Followed> modesOf(const Mechanism& m, const Parametrisation& c,
                               const PoseVector& actuators, const std::string& workingMode) {
   std::vector<Followed> modes;
-  for (const PoseVector& q : m.assemblyModes(c, actuators)) {
+  std::vector<PoseVector> poses;
+  try {
+    poses = m.assemblyModes(c, actuators);
+  } catch (const std::runtime_error& e) {  // a continuum of poses: say where
+    throw std::runtime_error("at the first row: " + std::string(e.what()));
+  }
+  for (const PoseVector& q : poses) {
     Followed f = followedAt(m, c, q, actuators);
     if (workingMode.empty() || hasActuators(*m.inWorkingMode(workingMode), f.pose, actuators, 1e-6))
       modes.push_back(std::move(f));
@@ -147,7 +165,7 @@ ActuatorPathReport followAssemblyMode(const Mechanism& m, const Parametrisation&
     double t = a.t, target = b.t;
     while (t < b.t) {
       const PoseVector actuators = actuatorsAlong(a, b, target);
-      const Nearest n = nearestMode(m, c, actuators, current.pose);
+      const Nearest n = nearestMode(m, c, actuators, current.pose, target);
       const bool clear = n.coordinates && n.distance < 0.5 * n.second && n.distance <= 0.25;
       if (!clear && target - t > crossingTimeTolerance(target, b.t - a.t)) {
         target = 0.5 * (t + target);
@@ -160,7 +178,7 @@ ActuatorPathReport followAssemblyMode(const Mechanism& m, const Parametrisation&
         report.events.push_back({AssemblyModeEvent::Kind::Lost, t, current.coordinates, 0, ""});
         return report;
       }
-      const Followed next = followedAt(m, c, *n.coordinates, actuators);
+      const Followed next = followedAt(m, c, *n.coordinates, actuators, current.workingMode);
       std::vector<AssemblyModeEvent> found;
       const bool changesWorkingMode = !current.workingMode.empty() && !next.workingMode.empty() &&
                                       current.workingMode != next.workingMode;
@@ -169,7 +187,7 @@ ActuatorPathReport followAssemblyMode(const Mechanism& m, const Parametrisation&
       } else if (clear && !sameSign(current.detDOmega, next.detDOmega)) {
         Followed at;
         const double when = bisect(
-            m, c, a, b, t, current, target,
+            m, c, a, b, t, current, target, next,
             [](const Followed& x, const Followed& y) { return sameSign(x.detDOmega, y.detDOmega); },
             at);
         found.push_back({AssemblyModeEvent::Kind::TypeII, when, at.coordinates, 0, ""});
@@ -177,17 +195,16 @@ ActuatorPathReport followAssemblyMode(const Mechanism& m, const Parametrisation&
       if (changesWorkingMode) {  // where two modes meet at a type I pose, too
         Followed at;
         const double when = bisect(
-            m, c, a, b, t, current, target,
-            [](const Followed& x, const Followed& y) {
-              return y.workingMode.empty() || x.workingMode == y.workingMode;
-            },
+            m, c, a, b, t, current, target, next,
+            [](const Followed& x, const Followed& y) { return x.workingMode == y.workingMode; },
             at);
-        int leg = 0;
-        while (current.workingMode[static_cast<std::size_t>(leg)] ==
-               next.workingMode[static_cast<std::size_t>(leg)])
+        // The first leg whose sign has changed there (of two in one step, the first met).
+        std::size_t leg = 0;
+        while (leg + 1 < current.workingMode.size() &&
+               current.workingMode[leg] == at.workingMode[leg])
           ++leg;
-        found.push_back(
-            {AssemblyModeEvent::Kind::TypeI, when, at.coordinates, leg + 1, next.workingMode});
+        found.push_back({AssemblyModeEvent::Kind::TypeI, when, at.coordinates,
+                         static_cast<int>(leg) + 1, at.workingMode});
       }
       std::sort(found.begin(), found.end(),
                 [](const AssemblyModeEvent& x, const AssemblyModeEvent& y) { return x.t < y.t; });

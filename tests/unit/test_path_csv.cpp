@@ -44,9 +44,10 @@ TEST(PathCsv, ReadsLengthsAndTheHeadersOfOtherConventions) {
 // A design of another family: its actuators by their names (a 3-RRR's a1 … a3, in degrees and of
 // either sign; a 3-RPR's L1 … L3, lengths > 0, or a1 … a3), or its coordinates.
 TEST(PathCsv, ReadsTheActuatorsOfEveryFamily) {
-  const auto parsePose = [](const std::string& text, const Mechanism& m) {
+  const auto parsePose = [](const std::string& text, const Mechanism& m,
+                            const char* convention = "zyx") {
     std::istringstream in(text);
-    return parsePosePathCsv(in, "path.csv", m, *findParametrisation("zyx"));
+    return parsePosePathCsv(in, "path.csv", m, *findParametrisation(convention));
   };
   const auto rrr = makeSpherical3Rrr(agileEyeDesign());
   const PosePathFile angles = parsePose("t,a1,a2,a3\n0,-90,10,200\n1,-80,20,210\n", *rrr);
@@ -54,6 +55,10 @@ TEST(PathCsv, ReadsTheActuatorsOfEveryFamily) {
   EXPECT_EQ(angles.rows[0].coordinates[0], -90);
   EXPECT_EQ(parsePose("t,theta1,theta2,theta3\n0,1,2,3\n1,2,3,4\n", *rrr).columns,
             PathColumns::Coordinates);
+  // Actuator angles are no rotation vector, whatever the convention: no bound of a turn on them.
+  EXPECT_EQ(parsePose("t,a1,a2,a3\n0,300,200,100\n1,301,201,101\n", *rrr, "rotvec").columns,
+            PathColumns::Actuators);
+  EXPECT_THROW(parsePose("t,r1,r2,r3\n0,300,200,100\n1,301,201,101\n", *rrr, "rotvec"), InputError);
   const auto rpr = makePlanar3Rpr({{Vec3(0, 0, 0), Vec3(100, 0, 0), Vec3(0, 100, 0)},
                                    {Vec3(-10, -10, 0), Vec3(10, -10, 0), Vec3(0, 10, 0)},
                                    10});

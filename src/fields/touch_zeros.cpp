@@ -44,6 +44,24 @@ bool changesSignAbout(const SampledPlane& sampled, Field field, const Mechanism&
   return above && below;
 }
 
+/// The signs of a grid cell's four samples (the cell from sample (i, j) to (i + 1, j + 1)), and
+/// whether one is out of reach.
+struct CellSigns {
+  bool positive = false, negative = false, outOfReach = false;
+};
+
+CellSigns cellSigns(const std::vector<double>& f, int nu, int i, int j) {
+  CellSigns s;
+  for (int b = j; b <= j + 1; ++b)
+    for (int a = i; a <= i + 1; ++a) {
+      const double x = f[static_cast<std::size_t>(a + b * nu)];
+      s.positive = s.positive || x > 0;
+      s.negative = s.negative || x < 0;
+      s.outOfReach = s.outOfReach || std::isnan(x);
+    }
+  return s;
+}
+
 /// How many times f changes sign, beyond `tolerance`, going round sixteen points of the ellipse
 /// of `radius` cells about `at` (values within the tolerance are passed over).
 int signAlternations(const SampledPlane& sampled, Field field, const Mechanism& mechanism,
@@ -78,14 +96,8 @@ ZeroKind kindOfZero(const SampledPlane& sampled, Field field, const Mechanism& m
       std::clamp(static_cast<int>(std::floor((at[0] - p.uRange[0]) / p.uSpacing())), 0, nu - 2);
   const int j =
       std::clamp(static_cast<int>(std::floor((at[1] - p.vRange[0]) / p.vSpacing())), 0, nv - 2);
-  bool positive = false, negative = false, outOfReach = false;
-  for (int b = j; b <= j + 1; ++b)
-    for (int a = i; a <= i + 1; ++a) {
-      const double x = f[static_cast<std::size_t>(a + b * nu)];
-      positive = positive || x > 0;
-      negative = negative || x < 0;
-      outOfReach = outOfReach || std::isnan(x);
-    }
+  const CellSigns cell = cellSigns(f, nu, i, j);
+  const bool positive = cell.positive, negative = cell.negative, outOfReach = cell.outOfReach;
   // Where a sample is out of reach marching squares draws nothing in the cell (contours.cpp
   // cuts its curves there): the circles decide.
   if (positive && negative && !outOfReach) return ZeroKind::OnDrawnCurve;
@@ -102,15 +114,8 @@ ZeroKind kindOfZero(const SampledPlane& sampled, Field field, const Mechanism& m
     bool cellOfBoth = false;
     for (int cb = b0 - 1; cb <= b0 && !cellOfBoth; ++cb)
       for (int ca = a0 - 1; ca <= a0 && !cellOfBoth; ++ca) {
-        bool above = false, below = false, missing = false;
-        for (int b = cb; b <= cb + 1; ++b)
-          for (int a = ca; a <= ca + 1; ++a) {
-            const double x = f[static_cast<std::size_t>(a + b * nu)];
-            above = above || x > 0;
-            below = below || x < 0;
-            missing = missing || std::isnan(x);
-          }
-        cellOfBoth = above && below && !missing;
+        const CellSigns corner = cellSigns(f, nu, ca, cb);
+        cellOfBoth = corner.positive && corner.negative && !corner.outOfReach;
       }
     if (cellOfBoth && signAlternations(sampled, field, mechanism, c, at, 0.1, tolerance) >= 4)
       return ZeroKind::OnDrawnCurve;

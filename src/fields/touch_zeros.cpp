@@ -62,15 +62,15 @@ CellSigns cellSigns(const std::vector<double>& f, int nu, int i, int j) {
   return s;
 }
 
-/// How many times f changes sign, beyond `tolerance`, going round sixteen points of the ellipse
-/// of `radius` cells about `at` (values within the tolerance are passed over).
+/// How many times f changes sign, beyond `tolerance`, going round 32 points of the ellipse of
+/// `radius` cells about `at` (values within the tolerance are passed over).
 int signAlternations(const SampledPlane& sampled, Field field, const Mechanism& mechanism,
                      const Parametrisation& c, const Vec2& at, double radius, double tolerance) {
   const Plane& p = sampled.plane;
   const Vec2 cell(p.uSpacing(), p.vSpacing());
   int first = 0, last = 0, changes = 0;
-  for (int k = 0; k < 16; ++k) {
-    const double a = 2 * std::numbers::pi * k / 16;
+  for (int k = 0; k < 32; ++k) {
+    const double a = 2 * std::numbers::pi * k / 32;
     const Vec2 around = at + radius * Vec2(cell[0] * std::cos(a), cell[1] * std::sin(a));
     const std::array<double, kMaxDof> q = p.coordinates(around[0], around[1]);
     const double x =
@@ -105,7 +105,8 @@ ZeroKind kindOfZero(const SampledPlane& sampled, Field field, const Mechanism& m
   // those on a curve along a grid line zero to rounding): where f changes sign four times or
   // more about the zero, a tenth of a cell away, and a cell at the nearest sample's corner has
   // both signs, it is where those drawn curves cross. (A circle about a zero on a loop smaller
-  // than a cell meets the loop twice: it is a point.)
+  // than a cell meets the loop twice: it is a point. So, wrongly, does one about curves that
+  // cross at less than some 11°, the circle's 32 points too sparse to see them apart.)
   if (!outOfReach) {
     const int a0 =
         std::clamp(static_cast<int>(std::lround((at[0] - p.uRange[0]) / p.uSpacing())), 1, nu - 2);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -63,7 +64,9 @@ Nearest nearestMode(const Mechanism& m, const Parametrisation& c, const PoseVect
   try {
     modes = m.assemblyModes(c, actuators);
   } catch (const std::runtime_error& e) {  // a continuum of poses: say where
-    throw std::runtime_error("at t = " + std::to_string(t) + ": " + e.what());
+    char when[32];
+    std::snprintf(when, sizeof when, "%.10g", t);
+    throw std::runtime_error("at t = " + std::string(when) + ": " + e.what());
   }
   for (const PoseVector& q : modes) {
     const double d = poseDistance(m, from, m.poseOf(c, q).pose);
@@ -124,8 +127,14 @@ std::vector<Followed> modesOf(const Mechanism& m, const Parametrisation& c,
   }
   for (const PoseVector& q : poses) {
     Followed f = followedAt(m, c, q, actuators);
-    if (workingMode.empty() || hasActuators(*m.inWorkingMode(workingMode), f.pose, actuators, 1e-6))
+    if (workingMode.empty()) {
       modes.push_back(std::move(f));
+    } else if (hasActuators(*m.inWorkingMode(workingMode), f.pose, actuators, 1e-6)) {
+      // The mode asked, where another has these actuators too (on a boundary, a leg free).
+      f.workingMode = workingMode;
+      f.detDOmega = m.inWorkingMode(workingMode)->kinematics(f.pose).detDOmega;
+      modes.push_back(std::move(f));
+    }
   }
   return modes;
 }
@@ -192,19 +201,29 @@ ActuatorPathReport followAssemblyMode(const Mechanism& m, const Parametrisation&
             at);
         found.push_back({AssemblyModeEvent::Kind::TypeII, when, at.coordinates, 0, ""});
       }
-      if (changesWorkingMode) {  // where two modes meet at a type I pose, too
+      // Type I, where two modes meet at a type I pose too: each change of the working mode within
+      // the step, one leg at a time (two legs in one step are two events, bisected in turn; legs
+      // that change at one instant, to 1e-9 in t, are events at that instant).
+      Followed from = current;
+      double fromT = t;
+      for (std::size_t turns = 0; changesWorkingMode && from.workingMode != next.workingMode &&
+                                  turns < 2 * next.workingMode.size();
+           ++turns) {
         Followed at;
         const double when = bisect(
-            m, c, a, b, t, current, target, next,
+            m, c, a, b, fromT, from, target, next,
             [](const Followed& x, const Followed& y) { return x.workingMode == y.workingMode; },
             at);
-        // The first leg whose sign has changed there (of two in one step, the first met).
-        std::size_t leg = 0;
-        while (leg + 1 < current.workingMode.size() &&
-               current.workingMode[leg] == at.workingMode[leg])
-          ++leg;
-        found.push_back({AssemblyModeEvent::Kind::TypeI, when, at.coordinates,
-                         static_cast<int>(leg) + 1, at.workingMode});
+        for (std::size_t leg = 0; leg < from.workingMode.size(); ++leg)
+          if (from.workingMode[leg] != at.workingMode[leg]) {
+            std::string after = from.workingMode;
+            after[leg] = at.workingMode[leg];
+            found.push_back({AssemblyModeEvent::Kind::TypeI, when, at.coordinates,
+                             static_cast<int>(leg) + 1, after});
+            from.workingMode = after;
+          }
+        from = at;
+        fromT = when;
       }
       std::sort(found.begin(), found.end(),
                 [](const AssemblyModeEvent& x, const AssemblyModeEvent& y) { return x.t < y.t; });

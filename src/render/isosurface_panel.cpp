@@ -350,9 +350,9 @@ std::vector<std::string> isosurfaceStatements(const Panel& panel, const Scene& s
   const bool touchesI = typeI && (!typeI->found.curves.empty() || !typeI->found.points.empty());
   if (touchesII || touchesI)
     said.push_back("not proved: that " +
-                   (touchesII && touchesI && !coincide ? label + " and det C have"
-                    : touchesII                        ? label + " has"
-                                                       : std::string("det C has")) +
+                   (touchesII && touchesI ? label + " and det C have"
+                    : touchesII           ? label + " has"
+                                          : std::string("det C has")) +
                    " no zero without a sign change here but those drawn (loci certifies that in "
                    "planes, not yet in volumes)");
   for (const VolumeTouches* t : {typeII, typeI})

@@ -25,19 +25,29 @@ enum class ZeroKind {
                  ///< nothing, and f changes sign about it: a zero of an ordinary curve, not drawn
 };
 
+/// f at `count` points evenly round the ellipse of `radius` cells about `at`, in order.
+std::vector<double> valuesAround(const SampledPlane& sampled, Field field,
+                                 const Mechanism& mechanism, const Parametrisation& c,
+                                 const Vec2& at, double radius, int count) {
+  const Plane& p = sampled.plane;
+  const Vec2 cell(p.uSpacing(), p.vSpacing());
+  std::vector<double> values;
+  for (int k = 0; k < count; ++k) {
+    const double a = 2 * std::numbers::pi * k / count;
+    const Vec2 around = at + radius * Vec2(cell[0] * std::cos(a), cell[1] * std::sin(a));
+    const std::array<double, kMaxDof> q = p.coordinates(around[0], around[1]);
+    values.push_back(
+        evaluateField(field, mechanism, c, std::span<const double>(q.data(), p.coordinateCount)));
+  }
+  return values;
+}
+
 /// Whether f takes both signs beyond `tolerance` at eight points on the ellipse of `radius` cells
 /// about `at`.
 bool changesSignAbout(const SampledPlane& sampled, Field field, const Mechanism& mechanism,
                       const Parametrisation& c, const Vec2& at, double radius, double tolerance) {
-  const Plane& p = sampled.plane;
-  const Vec2 cell(p.uSpacing(), p.vSpacing());
   bool above = false, below = false;
-  for (int k = 0; k < 8; ++k) {
-    const double a = 2 * std::numbers::pi * k / 8;
-    const Vec2 around = at + radius * Vec2(cell[0] * std::cos(a), cell[1] * std::sin(a));
-    const std::array<double, kMaxDof> q = p.coordinates(around[0], around[1]);
-    const double x =
-        evaluateField(field, mechanism, c, std::span<const double>(q.data(), p.coordinateCount));
+  for (const double x : valuesAround(sampled, field, mechanism, c, at, radius, 8)) {
     above = above || x > tolerance;
     below = below || x < -tolerance;
   }
@@ -66,15 +76,8 @@ CellSigns cellSigns(const std::vector<double>& f, int nu, int i, int j) {
 /// `radius` cells about `at` (values within the tolerance are passed over).
 int signAlternations(const SampledPlane& sampled, Field field, const Mechanism& mechanism,
                      const Parametrisation& c, const Vec2& at, double radius, double tolerance) {
-  const Plane& p = sampled.plane;
-  const Vec2 cell(p.uSpacing(), p.vSpacing());
   int first = 0, last = 0, changes = 0;
-  for (int k = 0; k < 32; ++k) {
-    const double a = 2 * std::numbers::pi * k / 32;
-    const Vec2 around = at + radius * Vec2(cell[0] * std::cos(a), cell[1] * std::sin(a));
-    const std::array<double, kMaxDof> q = p.coordinates(around[0], around[1]);
-    const double x =
-        evaluateField(field, mechanism, c, std::span<const double>(q.data(), p.coordinateCount));
+  for (const double x : valuesAround(sampled, field, mechanism, c, at, radius, 32)) {
     const int sign = x > tolerance ? 1 : x < -tolerance ? -1 : 0;
     if (sign == 0) continue;
     if (first == 0) first = sign;

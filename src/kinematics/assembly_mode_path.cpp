@@ -125,14 +125,16 @@ std::vector<Followed> modesOf(const Mechanism& m, const Parametrisation& c,
   } catch (const std::runtime_error& e) {  // a continuum of poses: say where
     throw std::runtime_error("at the first row: " + std::string(e.what()));
   }
+  const std::unique_ptr<Mechanism> asked =
+      workingMode.empty() ? nullptr : m.inWorkingMode(workingMode);
   for (const PoseVector& q : poses) {
     Followed f = followedAt(m, c, q, actuators);
-    if (workingMode.empty()) {
+    if (!asked) {
       modes.push_back(std::move(f));
-    } else if (hasActuators(*m.inWorkingMode(workingMode), f.pose, actuators, 1e-6)) {
+    } else if (hasActuators(*asked, f.pose, actuators, 1e-6)) {
       // The mode asked, where another has these actuators too (on a boundary, a leg free).
       f.workingMode = workingMode;
-      f.detDOmega = m.inWorkingMode(workingMode)->kinematics(f.pose).detDOmega;
+      f.detDOmega = asked->kinematics(f.pose).detDOmega;
       modes.push_back(std::move(f));
     }
   }

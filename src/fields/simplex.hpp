@@ -1,6 +1,7 @@
 /// @file simplex.hpp
 /// @brief The local searches over two variables that the searches for zeros without a sign change
-/// (touch_zeros.hpp, touch_curves.hpp) run: the Nelder–Mead simplex for the least |f|, where f may
+/// (touch_zeros.hpp, touch_curves.hpp) run: the Nelder–Mead simplex for the least |f| (over a
+/// plane, or a volume for the certificate's sets), where f may
 /// have a cone (|f| ~ d) and no derivative to follow, and Newton's method on ∇f = 0, which places
 /// a smooth double zero (|f| ~ d²) that the simplex finds only to √(its tolerance).
 #pragma once
@@ -19,18 +20,26 @@ namespace loci {
 using Vec2 = Eigen::Vector2d;  // as fields/refine.hpp has it
 
 /// The Nelder–Mead simplex (reflection 1, expansion 2, contraction ½, shrink ½) minimising
-/// `g` over the plane from a triangle about `start` of sides `size`; it stops when the least
-/// value is at most `enough`, when the triangle is smaller than `smallest`, or after `budget`
-/// evaluations. Returns the best vertex; `value` its g.
-template <typename G>
-inline Vec2 simplexMinimum(const G& g, const Vec2& start, const Vec2& size, double enough,
-                           const Vec2& smallest, int budget, double& value, int& evaluations) {
-  std::array<Vec2, 3> x{start, start + Vec2(size[0], 0), start + Vec2(0, size[1])};
-  std::array<double, 3> f{g(x[0]), g(x[1]), g(x[2])};
-  evaluations += 3;
-  const auto order = [&] {
-    for (int a = 0; a < 2; ++a)
-      for (int b = 0; b < 2 - a; ++b)
+/// `g` over N variables from a simplex about `start` of sides `size` along the axes; it stops when
+/// the least value is at most `enough`, when the simplex is smaller than `smallest`, or after
+/// `budget` evaluations. Returns the best vertex; `value` its g.
+template <int N, typename G>
+inline Eigen::Matrix<double, N, 1> simplexMinimumOf(const G& g,
+                                                    const Eigen::Matrix<double, N, 1>& start,
+                                                    const Eigen::Matrix<double, N, 1>& size,
+                                                    double enough,
+                                                    const Eigen::Matrix<double, N, 1>& smallest,
+                                                    int budget, double& value, int& evaluations) {
+  using Point = Eigen::Matrix<double, N, 1>;
+  std::array<Point, N + 1> x;
+  std::array<double, N + 1> f;
+  x[0] = start;
+  for (int k = 0; k < N; ++k) x[k + 1] = start + size[k] * Point::Unit(k);
+  for (int k = 0; k <= N; ++k) f[k] = g(x[k]);
+  evaluations += N + 1;
+  const auto order = [&] {  // a bubble sort: stable, and the simplex is small
+    for (int a = 0; a < N; ++a)
+      for (int b = 0; b < N - a; ++b)
         if (f[b + 1] < f[b]) {
           std::swap(f[b], f[b + 1]);
           std::swap(x[b], x[b + 1]);
@@ -38,46 +47,56 @@ inline Vec2 simplexMinimum(const G& g, const Vec2& start, const Vec2& size, doub
   };
   order();
   while (f[0] > enough && evaluations < budget) {
-    const Vec2 extent = (x[1] - x[0]).cwiseAbs().cwiseMax((x[2] - x[0]).cwiseAbs());
-    if (extent[0] < smallest[0] && extent[1] < smallest[1]) break;
-    const Vec2 centre = 0.5 * (x[0] + x[1]);
-    const Vec2 reflected = centre + (centre - x[2]);
+    Point extent = Point::Zero();
+    for (int k = 1; k <= N; ++k) extent = extent.cwiseMax((x[k] - x[0]).cwiseAbs());
+    if ((extent.array() < smallest.array()).all()) break;
+    Point centre = Point::Zero();
+    for (int k = 0; k < N; ++k) centre += x[k];
+    centre /= N;
+    const Point reflected = centre + (centre - x[N]);
     const double fr = g(reflected);
     ++evaluations;
     if (fr < f[0]) {
-      const Vec2 expanded = centre + 2 * (centre - x[2]);
+      const Point expanded = centre + 2 * (centre - x[N]);
       const double fe = g(expanded);
       ++evaluations;
       if (fe < fr) {
-        x[2] = expanded;
-        f[2] = fe;
+        x[N] = expanded;
+        f[N] = fe;
       } else {
-        x[2] = reflected;
-        f[2] = fr;
+        x[N] = reflected;
+        f[N] = fr;
       }
-    } else if (fr < f[1]) {
-      x[2] = reflected;
-      f[2] = fr;
+    } else if (fr < f[N - 1]) {
+      x[N] = reflected;
+      f[N] = fr;
     } else {
-      const Vec2 contracted =
-          fr < f[2] ? centre + 0.5 * (reflected - centre) : centre + 0.5 * (x[2] - centre);
+      const Point contracted =
+          fr < f[N] ? centre + 0.5 * (reflected - centre) : centre + 0.5 * (x[N] - centre);
       const double fc = g(contracted);
       ++evaluations;
-      if (fc < std::min(fr, f[2])) {
-        x[2] = contracted;
-        f[2] = fc;
+      if (fc < std::min(fr, f[N])) {
+        x[N] = contracted;
+        f[N] = fc;
       } else {  // shrink towards the best
-        for (int k = 1; k < 3; ++k) {
+        for (int k = 1; k <= N; ++k) {
           x[k] = x[0] + 0.5 * (x[k] - x[0]);
           f[k] = g(x[k]);
         }
-        evaluations += 2;
+        evaluations += N;
       }
     }
     order();
   }
   value = f[0];
   return x[0];
+}
+
+/// The simplex over the plane (a triangle).
+template <typename G>
+inline Vec2 simplexMinimum(const G& g, const Vec2& start, const Vec2& size, double enough,
+                           const Vec2& smallest, int budget, double& value, int& evaluations) {
+  return simplexMinimumOf<2>(g, start, size, enough, smallest, budget, value, evaluations);
 }
 
 /// Newton's method on ∇f = 0 from `start`, a point where |f| is small, for a zero where f touches

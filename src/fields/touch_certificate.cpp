@@ -69,10 +69,12 @@ PoseVector stepTwist(const BoxMotion& b, int k) {
   return b.centre.e.col(k) * b.half[k];
 }
 
-/// The two tests (touch_certificate.hpp) from f's value, its slope g and its bend K.
-BoxVerdict verdictOf(double value, double slope, double bend) {
-  if (std::abs(value) > slope + 0.5 * bend) return BoxVerdict::NoZero;
+/// The three tests (touch_certificate.hpp) from f's value, its slope g and its bend K, the first
+/// with a margin for the value's error.
+BoxVerdict verdictOf(double value, double slope, double bend, double margin = 0) {
+  if (std::abs(value) > slope + 0.5 * bend + margin) return BoxVerdict::NoZero;
   if (slope > 2 * bend) return BoxVerdict::NoTouch;
+  if (std::abs(value) > 0.5 * bend + margin) return BoxVerdict::NoTouchingZero;
   return BoxVerdict::Undecided;
 }
 
@@ -99,7 +101,7 @@ std::vector<LegReach> legsReach(const Mechanism& m, const BoxMotion& b) {
     const BoxVerdict v = verdictOf(value, slope, bend);
     LegReach& r = reach[static_cast<std::size_t>(i)];
     r.sign = v == BoxVerdict::NoZero ? (value > 0 ? 1 : -1) : 0;
-    r.noTouch = v == BoxVerdict::NoTouch;
+    r.noTouch = v == BoxVerdict::NoTouch || v == BoxVerdict::NoTouchingZero;
   }
   return reach;
 }
@@ -207,133 +209,376 @@ struct GridDomain {
   double ballRadius;  ///< of the disc or ball the domain is confined to; 0 for none
 };
 
-/// det D_ω over a grid whose free coordinates are all positions, the orientation fixed: a
-/// polynomial of degree Mechanism::positionDegree() in them (a conic for the 3-RPR, a cubic for
-/// the hexapod; mechanism_clearance.hpp), fitted exactly once from its values at (d + 2)^D
-/// Chebyshev nodes over the grid, in the variables s = (x − middle) / half-extent. Over a box its
-/// Taylor coefficients about the centre, a_β, give the tests' terms exactly: f(c) = a_0,
-/// g = Σ_{|β|=1} |a_β| σ^β and, along every line c + tδ (|δ_k| ≤ σ_k, t ∈ [0, 1]),
-/// |d²f/dt²| ≤ K = Σ_{|β|≥2} |β| (|β| − 1) |a_β| σ^β. The fit's residual at the nodes, ten times
-/// over, is added to the value test's margin.
+/// det D_ω over a grid of D free coordinates, as a series fitted once: a polynomial of degree
+/// Mechanism::positionDegree() in each position (mm; a conic for the 3-RPR, a cubic for the
+/// hexapod) and a trigonometric polynomial in each angle, of degree Mechanism::rotationDegree()
+/// (det D_ω's degree in R's entries) times the degree of R's entries in that angle (1 for an
+/// Euler angle or the planar φ; for tilt and torsion, R = Rz(φ) Ry(θ) Rz(σ − φ), 2 in φ). In the
+/// variables y (s = (x − middle) / half-range for a position, radians for an angle) it is
+/// Σ_k c_k Π_a b_{a,k_a}(y_a), b one of s^j, or 1, cos jy, sin jy, its coefficients the tensor
+/// product of each axis's interpolation at its nodes (Chebyshev's over the grid's range, d + 1
+/// of them, or 2m + 1 equally spaced round the circle). It is refused where det D_ω differs from
+/// it by more than 1e-9 of its scale at 64 points of the grid (then it is not such a series).
+/// Over a box (centre c, half-widths σ in y) the tests' terms follow from its derivatives at c
+/// and a bound on its third derivatives over the box: f(c), g = Σ_a |∂_a f(c)| σ_a and
+/// K = Σ_{|α|=2} (2!/α!) |∂^α f(c)| σ^α + Σ_{|α|=3} (3!/α!) sup |∂^α f| σ^α ≥ |δᵀ H(x) δ| for
+/// every x in the box and |δ_a| ≤ σ_a, sup |∂^α f| ≤ Σ_k |c_k| Π_a sup |b_{a,k_a}^{(α_a)}| (jⁿ for
+/// cos jy and sin jy). The fit's error, ten times over, and the series' rounding go into the value
+/// test's margin.
 template <int D>
-class GridPolynomial {
+class GridSeries {
  public:
   using VecD = Eigen::Matrix<double, D, 1>;
 
-  /// Nothing where the grid has a coordinate that is not a position, or det D_ω is not a
-  /// polynomial of that degree there (the fit's residual above 1e-9 of its scale).
-  static std::optional<GridPolynomial> of(const GridDomain<D>& grid, Field field,
-                                          const Mechanism& m, const Parametrisation& c) {
-    if (field != Field::DetDOmega || m.positionDegree() <= 0) return std::nullopt;
+  /// Nothing where `field` is not det D_ω, the family's det D_ω is no such series over the grid's
+  /// coordinates, or the parametrisation's R is no product of turns by whole multiples of them.
+  static std::optional<GridSeries> of(const GridDomain<D>& grid, Field field, const Mechanism& m,
+                                      const Parametrisation& c) {
+    if (field != Field::DetDOmega) return std::nullopt;
     const std::vector<Quantity> names = m.coordinates(c);
-    for (int a = 0; a < D; ++a)
-      if (names[static_cast<std::size_t>(grid.axes[a])].unit != Unit::Millimetre)
-        return std::nullopt;
-    GridPolynomial p;
-    p.middle_ = grid.low + 0.5 * grid.extent;
-    p.half_ = 0.5 * grid.extent;
-    const int degree = m.positionDegree(), nodes = degree + 2;
-    std::array<int, D> e{};
-    p.addExponents(degree, 0, e);
+    const int positions = m.positionColumns(), turns = m.dof() - positions;
+    GridSeries p;
+    for (int a = 0; a < D; ++a) {
+      Axis& axis = p.axes_[a];
+      const int coordinate = grid.axes[a];
+      if (names[static_cast<std::size_t>(coordinate)].unit == Unit::Millimetre) {
+        if (m.positionDegree() <= 0) return std::nullopt;
+        axis.trigonometric = false;
+        axis.degree = m.positionDegree();
+        axis.middle = grid.low[a] + 0.5 * grid.extent[a];
+        axis.scale = 0.5 * grid.extent[a];
+      } else {
+        int perTurn = 0;  // the degree of R's entries in this angle
+        if (turns == 1) {
+          perTurn = 1;
+        } else if (const auto* factors = c.axisFactors()) {
+          for (const RotationFactor& f : *factors) {
+            const double w = std::abs(f.weights[static_cast<std::size_t>(coordinate - positions)]);
+            if (w != std::round(w)) return std::nullopt;
+            perTurn += static_cast<int>(w);
+          }
+        }
+        if (m.rotationDegree() <= 0 || perTurn == 0) return std::nullopt;
+        axis.trigonometric = true;
+        axis.degree = m.rotationDegree() * perTurn;
+        axis.middle = 0;
+        axis.scale = 180 / std::numbers::pi;
+      }
+      axis.count = axis.trigonometric ? 2 * axis.degree + 1 : axis.degree + 1;
+      if (axis.count > 16 && !axis.trigonometric) return std::nullopt;  // Axis::tables holds 16
+    }
+    // Each axis's nodes and the inverse of its interpolation matrix.
+    std::array<std::vector<double>, D> nodes;
+    std::array<Eigen::MatrixXd, D> inverse;
     int points = 1;
-    for (int a = 0; a < D; ++a) points *= nodes;
-    Eigen::MatrixXd vandermonde(points, static_cast<Eigen::Index>(p.exponents_.size()));
-    Eigen::VectorXd values(points);
-    for (int k = 0; k < points; ++k) {
-      VecD s;
-      for (int a = 0, rest = k; a < D; ++a, rest /= nodes)
-        s[a] = std::cos(std::numbers::pi * (rest % nodes + 0.5) / nodes);
+    for (int a = 0; a < D; ++a) {
+      const Axis& axis = p.axes_[a];
+      const int n = axis.count;
+      points *= n;
+      Eigen::MatrixXd v(n, n);
+      for (int i = 0; i < n; ++i) {
+        const double y = axis.trigonometric ? 2 * std::numbers::pi * i / n
+                                            : std::cos(std::numbers::pi * (i + 0.5) / n);
+        nodes[a].push_back(y);
+        for (int k = 0; k < n; ++k) v(i, k) = axis.basis(k, 0, y);
+      }
+      inverse[a] = v.inverse();
+    }
+    const auto at = [&](const VecD& y) {
       std::array<double, kMaxDof> q = grid.at;
       for (int a = 0; a < D; ++a)
-        q[static_cast<std::size_t>(grid.axes[a])] = p.middle_[a] + p.half_[a] * s[a];
-      values[k] =
-          evaluateField(field, m, c, std::span<const double>(q.data(), grid.coordinateCount));
-      for (std::size_t b = 0; b < p.exponents_.size(); ++b)
-        vandermonde(k, static_cast<Eigen::Index>(b)) = power(s, p.exponents_[b]);
+        q[static_cast<std::size_t>(grid.axes[a])] = p.axes_[a].middle + p.axes_[a].scale * y[a];
+      return evaluateField(field, m, c, std::span<const double>(q.data(), grid.coordinateCount));
+    };
+    std::vector<double> values(static_cast<std::size_t>(points));
+    double scale = 0;
+    for (int k = 0; k < points; ++k) {
+      VecD y;
+      for (int a = 0, rest = k; a < D; rest /= p.axes_[a].count, ++a)
+        y[a] = nodes[a][static_cast<std::size_t>(rest % p.axes_[a].count)];
+      values[static_cast<std::size_t>(k)] = at(y);
+      if (!std::isfinite(values[static_cast<std::size_t>(k)])) return std::nullopt;
+      scale = std::max(scale, std::abs(values[static_cast<std::size_t>(k)]));
     }
-    const double scale = values.cwiseAbs().maxCoeff();
-    if (!(scale > 0)) return std::nullopt;
-    const Eigen::VectorXd fitted = vandermonde.colPivHouseholderQr().solve(values);
-    const double residual = (vandermonde * fitted - values).cwiseAbs().maxCoeff();
-    if (!(residual <= 1e-9 * scale)) return std::nullopt;  // NaN too
-    p.coefficients_.assign(fitted.data(), fitted.data() + fitted.size());
-    p.margin_ = 10 * residual + 1e-14 * scale;
+    // The coefficients: each axis's inverse applied along it (axis 0 varies fastest).
+    for (int a = 0, stride = 1; a < D; stride *= p.axes_[a].count, ++a) {
+      const int n = p.axes_[a].count;
+      std::vector<double> line(static_cast<std::size_t>(n));
+      for (int k = 0; k < points; ++k) {
+        if ((k / stride) % n != 0) continue;  // the first of each line along axis a
+        for (int i = 0; i < n; ++i) line[static_cast<std::size_t>(i)] = values[k + i * stride];
+        for (int i = 0; i < n; ++i) {
+          double sum = 0;
+          for (int j = 0; j < n; ++j) sum += inverse[a](i, j) * line[static_cast<std::size_t>(j)];
+          values[k + i * stride] = sum;
+        }
+      }
+    }
+    p.coefficients_ = std::move(values);
+    p.magnitudes_.resize(p.coefficients_.size());
+    double terms = 0;
+    for (std::size_t k = 0; k < p.coefficients_.size(); ++k) {
+      p.magnitudes_[k] = std::abs(p.coefficients_[k]);
+      terms += p.magnitudes_[k];
+    }
+    // At 64 points of the grid (a fixed sequence: the figure is the same each time), det D_ω
+    // against the series.
+    double residual = 0;
+    for (int k = 0; k < 64; ++k) {
+      VecD y, low, high;
+      for (int a = 0; a < D; ++a) {
+        const double fraction = std::fmod(0.5 + (k + 1) * (std::numbers::sqrt2 + a * 0.618), 1.0);
+        const double x = grid.low[a] + fraction * grid.extent[a];
+        y[a] = (x - p.axes_[a].middle) / p.axes_[a].scale;
+      }
+      const double value = at(y);
+      scale = std::max(scale, std::abs(value));
+      residual = std::max(residual, std::abs(value - p.value(y)));
+    }
+    if (!(scale > 0) || !(residual <= 1e-9 * scale)) return std::nullopt;  // NaN too
+    p.margin_ = 10 * residual + 1e-13 * terms;
+    p.trim(terms);
     return p;
   }
 
   /// The tests over a box of the grid's coordinates (centre, half-widths).
   BoxVerdict verdict(const VecD& centre, const VecD& half) const {
-    const VecD s = (centre - middle_).cwiseQuotient(half_), sigma = half.cwiseQuotient(half_);
+    // Each axis's basis at the centre (orders 0 to 2) and its bounds over the box (orders 0 to 3).
+    std::array<std::array<std::vector<double>, 4>, D> at, bound;
+    VecD sigma;
+    for (int a = 0; a < D; ++a) {
+      const Axis& axis = axes_[a];
+      sigma[a] = half[a] / axis.scale;
+      axis.tables((centre[a] - axis.middle) / axis.scale, sigma[a], at[a], bound[a]);
+    }
     double value = 0, slope = 0, bend = 0;
-    // The Taylor coefficient of each monomial β about s: Σ_{α ≥ β} c_α Π_k C(α_k, β_k) s_k^{α_k −
-    // β_k}.
-    for (const std::array<int, D>& beta : exponents_) {
-      double a = 0;
-      for (std::size_t k = 0; k < exponents_.size(); ++k) {
-        const std::array<int, D>& alpha = exponents_[k];
-        double term = coefficients_[k];
-        for (int j = 0; j < D && term != 0; ++j) {
-          if (alpha[j] < beta[j]) {
-            term = 0;
-            break;
-          }
-          term *= binomial(alpha[j], beta[j]) * std::pow(s[j], alpha[j] - beta[j]);
-        }
-        a += term;
-      }
-      int order = 0;
-      for (int j = 0; j < D; ++j) order += beta[j];
-      const double size = std::abs(a) * power(sigma, beta);
+    std::array<int, D> alpha{};
+    contract(coefficients_, D, 0, 2, at, alpha, [&](const std::array<int, D>& a, double s) {
+      const int order = orderOf(a);
+      const double size = std::abs(s) * multinomial(a) * power(sigma, a);
       if (order == 0)
-        value = a;
+        value = s;
       else if (order == 1)
         slope += size;
       else
-        bend += order * (order - 1) * size;
-    }
-    if (std::abs(value) > slope + 0.5 * bend + margin_) return BoxVerdict::NoZero;
-    if (slope > 2 * bend) return BoxVerdict::NoTouch;
-    return BoxVerdict::Undecided;
+        bend += size;
+    });
+    contract(magnitudes_, D, 0, 3, bound, alpha, [&](const std::array<int, D>& a, double u) {
+      if (orderOf(a) == 3) bend += u * multinomial(a) * power(sigma, a);
+    });
+    // The terms trimmed: |d^n/dt^n| of their sum ≤ E (Σ_a J_a σ_a)^n along every line.
+    double reach = 0;
+    for (int a = 0; a < D; ++a) reach += axes_[a].fullDegree * sigma[a];
+    return verdictOf(value, slope + trimmed_ * reach, bend + trimmed_ * reach * reach,
+                     margin_ + trimmed_);
   }
 
  private:
-  void addExponents(int left, int axis, std::array<int, D>& e) {
-    if (axis == D) {
-      exponents_.push_back(e);
+  /// Where every axis is an angle and the series' terms of its highest frequencies are rounding
+  /// alone (each below 1e-12 of the sum of all |c_k|: the hexapod's det D_ω, of degree 6 in R by
+  /// its rows, is of degree 3 in each angle), drops them, keeping their sum E for the bounds.
+  void trim(double terms) {
+    for (int a = 0; a < D; ++a) {
+      axes_[a].fullDegree = axes_[a].degree;
+      if (!axes_[a].trigonometric) return;
+    }
+    std::array<int, D> keep;
+    for (int a = 0; a < D; ++a) keep[a] = 0;
+    for (std::size_t k = 0; k < coefficients_.size(); ++k) {
+      if (!(magnitudes_[k] > 1e-12 * terms)) continue;
+      for (int a = 0, rest = static_cast<int>(k); a < D; rest /= axes_[a].count, ++a)
+        keep[a] = std::max(keep[a], (rest % axes_[a].count + 1) / 2);
+    }
+    std::array<int, D> count;
+    int kept = 1;
+    for (int a = 0; a < D; ++a) {
+      count[a] = 2 * keep[a] + 1;
+      kept *= count[a];
+    }
+    if (kept == static_cast<int>(coefficients_.size())) return;
+    std::vector<double> coefficients(static_cast<std::size_t>(kept), 0.0);
+    for (std::size_t k = 0; k < coefficients_.size(); ++k) {
+      int index = 0, stride = 1;
+      bool inside = true;
+      for (int a = 0, rest = static_cast<int>(k); a < D; rest /= axes_[a].count, ++a) {
+        const int i = rest % axes_[a].count;
+        inside = inside && i < count[a];
+        index += i * stride;
+        stride *= count[a];
+      }
+      if (inside)
+        coefficients[static_cast<std::size_t>(index)] = coefficients_[k];
+      else
+        trimmed_ += magnitudes_[k];
+    }
+    for (int a = 0; a < D; ++a) {
+      axes_[a].degree = keep[a];
+      axes_[a].count = count[a];
+    }
+    coefficients_ = std::move(coefficients);
+    magnitudes_.resize(coefficients_.size());
+    for (std::size_t k = 0; k < coefficients_.size(); ++k)
+      magnitudes_[k] = std::abs(coefficients_[k]);
+  }
+
+  /// One axis's basis: s^k (k ≤ degree), or 1, cos jy, sin jy (k = 0, 2j − 1, 2j; j ≤ degree).
+  struct Axis {
+    bool trigonometric = false;
+    int degree = 0, count = 0;
+    int fullDegree = 0;            ///< before trim: the bound on the degree
+    double middle = 0, scale = 1;  ///< x = middle + scale · y
+
+    /// The order-th derivative of basis function k at y.
+    double basis(int k, int order, double y) const {
+      if (!trigonometric) {
+        if (order > k) return 0;
+        double factor = 1;
+        for (int j = 0; j < order; ++j) factor *= k - j;
+        return factor * std::pow(y, k - order);
+      }
+      if (k == 0) return order == 0 ? 1 : 0;
+      const int j = (k + 1) / 2;
+      const double phase =
+          y * j + order * std::numbers::pi / 2 + (k % 2 == 0 ? -std::numbers::pi / 2 : 0);
+      return std::pow(j, order) * std::cos(phase);
+    }
+    /// basis(k, order, y) for orders 0 to 2 (order 3: 0) in `at`, and bounds on |each| over
+    /// [y − σ, y + σ] for orders 0 to 3 in `bound`: the same as basis and bound give, without
+    /// their powers and cosines (cos jy and sin jy by the angle-sum recurrence).
+    void tables(double y, double sigma, std::array<std::vector<double>, 4>& at,
+                std::array<std::vector<double>, 4>& bound) const {
+      const std::size_t n = static_cast<std::size_t>(count);
+      for (int order = 0; order < 4; ++order) {
+        at[order].assign(n, 0.0);
+        bound[order].assign(n, 0.0);
+      }
+      if (!trigonometric) {
+        const double far = std::abs(y) + sigma;
+        std::array<double, 16> yPower{1}, farPower{1};
+        for (int k = 1; k < count; ++k) {
+          yPower[k] = yPower[k - 1] * y;
+          farPower[k] = farPower[k - 1] * far;
+        }
+        for (int k = 0; k < count; ++k) {
+          double factor = 1;
+          for (int order = 0; order <= std::min(k, 3); ++order) {
+            if (order < 3) at[order][static_cast<std::size_t>(k)] = factor * yPower[k - order];
+            bound[order][static_cast<std::size_t>(k)] = factor * farPower[k - order];
+            factor *= k - order;
+          }
+        }
+        return;
+      }
+      at[0][0] = bound[0][0] = 1;
+      const double c1 = std::cos(y), s1 = std::sin(y);
+      double c = 1, sn = 0;
+      for (int j = 1; j <= degree; ++j) {
+        const double next = c * c1 - sn * s1;
+        sn = sn * c1 + c * s1;
+        c = next;
+        const std::size_t cosine = static_cast<std::size_t>(2 * j - 1), sine = cosine + 1;
+        // d/dy (cos, sin) = j (−sin, cos)
+        const double jj = static_cast<double>(j);
+        at[0][cosine] = c;
+        at[0][sine] = sn;
+        at[1][cosine] = -jj * sn;
+        at[1][sine] = jj * c;
+        at[2][cosine] = -jj * jj * c;
+        at[2][sine] = -jj * jj * sn;
+        double power = 1;
+        for (int order = 0; order < 4; ++order, power *= jj)
+          bound[order][cosine] = bound[order][sine] = power;
+      }
+    }
+    /// A bound on |that derivative| over [y − σ, y + σ].
+    double bound(int k, int order, double y, double sigma) const {
+      if (!trigonometric) {
+        if (order > k) return 0;
+        double factor = 1;
+        for (int j = 0; j < order; ++j) factor *= k - j;
+        return factor * std::pow(std::abs(y) + sigma, k - order);
+      }
+      if (k == 0) return order == 0 ? 1 : 0;
+      return std::pow((k + 1) / 2, order);
+    }
+  };
+
+  /// Σ_k t_k Π_a table[a][α_a][k_a] for every α with |α| ≤ most, axis by axis from the last
+  /// (the slowest in t's order), each handed to `out` with its α.
+  template <typename Out>
+  void contract(const std::vector<double>& t, int axes, int used, int most,
+                const std::array<std::array<std::vector<double>, 4>, D>& table,
+                std::array<int, D>& alpha, const Out& out) const {
+    if (axes == 0) {
+      out(alpha, t[0]);
       return;
     }
-    for (int k = 0; k <= left; ++k) {
-      e[axis] = k;
-      addExponents(left - k, axis + 1, e);
+    const int a = axes - 1, n = axes_[a].count;
+    const std::size_t stride = t.size() / static_cast<std::size_t>(n);
+    std::vector<double> reduced(stride);
+    for (int order = 0; used + order <= most; ++order) {
+      const std::vector<double>& row = table[a][order];
+      std::fill(reduced.begin(), reduced.end(), 0.0);
+      for (int k = 0; k < n; ++k) {
+        const double w = row[static_cast<std::size_t>(k)];
+        if (w == 0) continue;
+        const double* block = t.data() + static_cast<std::size_t>(k) * stride;
+        for (std::size_t i = 0; i < stride; ++i) reduced[i] += w * block[i];
+      }
+      alpha[a] = order;
+      contract(reduced, axes - 1, used + order, most, table, alpha, out);
     }
-    e[axis] = 0;
+    alpha[a] = 0;
+  }
+  double value(const VecD& y) const {
+    std::array<std::array<std::vector<double>, 4>, D> at;
+    for (int a = 0; a < D; ++a) {
+      at[a][0].resize(static_cast<std::size_t>(axes_[a].count));
+      for (int k = 0; k < axes_[a].count; ++k)
+        at[a][0][static_cast<std::size_t>(k)] = axes_[a].basis(k, 0, y[a]);
+    }
+    double result = 0;
+    std::array<int, D> alpha{};
+    contract(coefficients_, D, 0, 0, at, alpha, [&](const auto&, double s) { result = s; });
+    return result;
+  }
+  static int orderOf(const std::array<int, D>& a) {
+    int order = 0;
+    for (int j = 0; j < D; ++j) order += a[j];
+    return order;
+  }
+  /// |α|! / α!: the ordered tuples of axes with α_a of axis a.
+  static double multinomial(const std::array<int, D>& a) {
+    double m = 1;
+    for (int j = 1; j <= orderOf(a); ++j) m *= j;
+    for (int j = 0; j < D; ++j)
+      for (int i = 2; i <= a[j]; ++i) m /= i;
+    return m;
   }
   static double power(const VecD& s, const std::array<int, D>& e) {
     double x = 1;
     for (int j = 0; j < D; ++j) x *= std::pow(s[j], e[j]);
     return x;
   }
-  static double binomial(int n, int k) {
-    double b = 1;
-    for (int j = 1; j <= k; ++j) b = b * (n - k + j) / j;
-    return b;
-  }
 
-  VecD middle_, half_;
-  std::vector<std::array<int, D>> exponents_;
-  std::vector<double> coefficients_;
+  std::array<Axis, D> axes_;
+  std::vector<double> coefficients_, magnitudes_;  ///< axis 0's index varies fastest
   double margin_ = 0;
+  double trimmed_ = 0;  ///< the sum of the |c_k| trimmed
 };
 
+/// `motionBounds`: where det D_ω is no series, the boxes' bounds from the pose's motion
+/// (boxVerdict); else nothing is certified but by a series.
 template <int D>
 Certificate<D> certifyGrid(const GridDomain<D>& grid, Field field, const Mechanism& m,
-                           const Parametrisation& c, double finestFraction, long workLimit) {
+                           const Parametrisation& c, double finestFraction, long workLimit,
+                           bool motionBounds) {
   using VecD = Eigen::Matrix<double, D, 1>;
   using Box = CertificateBox<D>;
   Certificate<D> certificate;
-  // At a fixed orientation det D_ω of the positions is a polynomial, whose bounds are exact.
-  const std::optional<GridPolynomial<D>> polynomial = GridPolynomial<D>::of(grid, field, m, c);
-  certificate.bounded = polynomial || hasBoxBounds(field, m);
+  // Where det D_ω is a series in the grid's coordinates, its bounds are near exact.
+  const std::optional<GridSeries<D>> polynomial = GridSeries<D>::of(grid, field, m, c);
+  certificate.bounded = polynomial || (motionBounds && hasBoxBounds(field, m));
   if (!certificate.bounded) return certificate;
   constexpr int kBlock = 8;  // grid cells a block's side
   std::array<int, D> blocksAlong;
@@ -469,12 +714,32 @@ PlaneCertificate certifyPlane(const Plane& plane, Field field, const Mechanism& 
                      plane.at,
                      plane.coordinateCount,
                      plane.discRadiusDeg};
-  return certifyGrid<2>(grid, field, m, c, finestFraction, workLimit);
+  return certifyGrid<2>(grid, field, m, c, finestFraction, workLimit, true);
 }
 
 std::vector<std::vector<int>> undecidedClusters(const PlaneCertificate& certificate,
                                                 const Plane& plane) {
   return clustersOf<2>(certificate, Vec2(plane.uRange[0], plane.vRange[0]));
+}
+
+VolumeCertificate certifyVolume(const Volume& volume, Field field, const Mechanism& m,
+                                const Parametrisation& c, double finestFraction, long workLimit) {
+  GridDomain<3> grid{
+      Vec3(volume.ranges[0][0], volume.ranges[1][0], volume.ranges[2][0]),
+      Vec3(volume.ranges[0][1] - volume.ranges[0][0], volume.ranges[1][1] - volume.ranges[1][0],
+           volume.ranges[2][1] - volume.ranges[2][0]),
+      {volume.count(0) - 1, volume.count(1) - 1, volume.count(2) - 1},
+      volume.axes,
+      volume.at,
+      volume.coordinateCount,
+      volume.ballRadiusDeg};
+  return certifyGrid<3>(grid, field, m, c, finestFraction, workLimit, false);
+}
+
+std::vector<std::vector<int>> undecidedClusters(const VolumeCertificate& certificate,
+                                                const Volume& volume) {
+  return clustersOf<3>(certificate,
+                       Vec3(volume.ranges[0][0], volume.ranges[1][0], volume.ranges[2][0]));
 }
 
 }  // namespace loci

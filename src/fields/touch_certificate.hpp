@@ -1,6 +1,7 @@
 /// @file touch_certificate.hpp
 /// @brief Where a field cannot reach zero without a sign change, proved box by box over a plane
-/// of pose coordinates: the certificate behind touch_zeros.hpp's search.
+/// or a volume of pose coordinates: the certificate behind the searches of touch_zeros.hpp and
+/// touch_curves.hpp.
 ///
 /// Method (docs/MATHEMATICS.md, "Zeros without a sign change", "Certified"): over a box of
 /// coordinates every point x is reached from the centre c along a line q(t) = c + t (x − c),
@@ -10,16 +11,22 @@
 /// - |f(c)| > g + K/2: f has no zero in the box;
 /// - g > 2 K: f's gradient along the plane is nowhere zero in the box (with e and x − c in the
 ///   box's half-widths, |eᵀ H a| ≤ 2 K by polarisation), so every zero there is one where f
-///   changes sign, which marching squares draws: none touches zero without changing sign.
-/// A box neither test decides is split in four, down to `finest` of the plane's ranges; those
-/// left are where a zero without a sign change may be, and the search must account for each.
+///   changes sign, which marching squares draws: none touches zero without changing sign;
+/// - |f(c)| > K/2: no point x of the box has f(x) = 0 and ∇f(x) = 0 both (along the line from c
+///   to x, φ(t) = f(c + t(x − c)), φ(0) = φ(1) − φ'(1) + ∫₀¹ s φ''(s) ds, so |f(c)| ≤ K/2 there),
+///   so again every zero in the box changes sign.
+/// A box none of the tests decides is split in four (eight in a volume), down to `finest` of the
+/// ranges; those left are where a zero without a sign change may be, and the search must
+/// account for each.
 /// The bounds: det D_ω's from the rows of Mechanism::typeIIMatrix (typeIIMotionTest, which also
 /// proves Q invertible over the box outright), det E's from the parametrisation's closed form,
 /// the reach's from each leg's margin (Mechanism::reachRateBound); a box that one leg's margin
-/// proves out of the working mode's reach has no value of any field there. Over a plane of
-/// positions at a fixed orientation (the hexapod's, the 3-RPR's), det D_ω is a polynomial of
-/// them, fitted once (certifyPlane), whose Taylor coefficients about a box's centre give f, g and
-/// K exactly.
+/// proves out of the working mode's reach has no value of any field there. Where det D_ω is a
+/// series of the grid's coordinates (a polynomial of the positions and a trigonometric one of
+/// the angles whose R is a product of turns about axes: the paper's family's rows are linear in
+/// R, the hexapod's and the 3-RPR's affine in R and in the position), it is fitted once, and its
+/// derivatives at a box's centre and a bound on its third derivatives over the box give f, g and
+/// a K near the least: those bounds are used first.
 #pragma once
 
 #include <vector>
@@ -27,6 +34,7 @@
 #include "fields/field.hpp"
 #include "fields/plane.hpp"
 #include "fields/simplex.hpp"
+#include "fields/volume.hpp"
 
 namespace loci {
 
@@ -38,9 +46,10 @@ struct CoordinateBox {
 };
 
 enum class BoxVerdict {
-  NoZero,     ///< f ≠ 0 throughout the box, or the box is out of reach throughout
-  NoTouch,    ///< f's gradient along the box's coordinates is nowhere zero: any zero changes sign
-  Undecided,  ///< the bounds decide neither
+  NoZero,   ///< f ≠ 0 throughout the box, or the box is out of reach throughout
+  NoTouch,  ///< f's gradient along the box's coordinates is nowhere zero: any zero changes sign
+  NoTouchingZero,  ///< f and its gradient are nowhere both zero: any zero changes sign
+  Undecided,       ///< the bounds decide neither
 };
 
 /// Whether loci bounds `field` of `mechanism` over every box (boxVerdict): det D_ω (normalised or
@@ -82,17 +91,34 @@ using PlaneCertificate = Certificate<2>;
 /// Boxes a certificate computes at most (a few seconds).
 inline constexpr long kCertificateWorkLimit = 1'000'000;
 
-/// Certifies `plane` for `field` (bounded where hasBoxBounds, or where `field` is det D_ω and the
-/// plane's coordinates are positions at a fixed orientation): blocks of up to 8 × 8 grid cells, each split in four where its
+/// Certifies `plane` for `field` (bounded where det D_ω is a series of the plane's coordinates, or
+/// else where hasBoxBounds): blocks of up to 8 × 8 grid cells, each split in four where its
 /// bounds decide nothing, down to boxes `finestFraction` of the plane's ranges across. Boxes
 /// wholly outside the plane's domain (a rotation vector's disc) are not examined.
 PlaneCertificate certifyPlane(const Plane& plane, Field field, const Mechanism& mechanism,
                               const Parametrisation& c, double finestFraction = 1e-4,
                               long workLimit = kCertificateWorkLimit);
 
+using VolumeBox = CertificateBox<3>;
+using VolumeCertificate = Certificate<3>;
+
+/// Certifies `volume` for `field` as certifyPlane does a plane: blocks of up to 8 × 8 × 8 grid
+/// cells, each split in eight where its bounds decide nothing, down to `finestFraction` of the
+/// volume's ranges. Boxes wholly outside the ball, when there is one, are not examined. Bounded
+/// only where det D_ω is a series of the volume's coordinates (the paper's family but over the
+/// rotation vector, the hexapod's, the 3-RPR's): the bounds from the pose's motion need boxes so
+/// small along the boundary of reach and the surfaces of det D_ω = 0 that the work limit stops
+/// them in a volume (1,000,000 boxes, 0.3–3 s, for the scenes' 3-RRR and rotation-vector
+/// volumes, at 1e-4 of the ranges).
+VolumeCertificate certifyVolume(const Volume& volume, Field field, const Mechanism& mechanism,
+                                const Parametrisation& c, double finestFraction,
+                                long workLimit = kCertificateWorkLimit);
+
 /// The undecided boxes in sets of neighbours (boxes that touch, corners too), each set as
 /// indices into `certificate.undecided`.
 std::vector<std::vector<int>> undecidedClusters(const PlaneCertificate& certificate,
                                                 const Plane& plane);
+std::vector<std::vector<int>> undecidedClusters(const VolumeCertificate& certificate,
+                                                const Volume& volume);
 
 }  // namespace loci

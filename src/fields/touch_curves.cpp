@@ -11,6 +11,7 @@
 
 #include "fields/parallel.hpp"
 #include "fields/simplex.hpp"
+#include "fields/touch_certificate.hpp"
 #include "fields/touch_zeros.hpp"
 
 namespace loci {
@@ -563,6 +564,121 @@ TouchCurves touchCurves(const SampledVolume& sampled, Field field, const Mechani
   });
   r.evaluations = tracer.evaluations();
   return found;
+}
+
+namespace {
+
+/// Whether the segment from a to b meets the box [low, high] (the slabs' method).
+bool segmentMeetsBox(const Vec3& a, const Vec3& b, const Vec3& low, const Vec3& high) {
+  double enter = 0, leave = 1;
+  for (int k = 0; k < 3; ++k) {
+    const double d = b[k] - a[k];
+    if (d == 0) {
+      if (a[k] < low[k] || a[k] > high[k]) return false;
+      continue;
+    }
+    double t0 = (low[k] - a[k]) / d, t1 = (high[k] - a[k]) / d;
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+    if (enter > leave) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TouchCurveCertificate certifyTouchCurves(const SampledVolume& sampled, Field field,
+                                         const Mechanism& mechanism, const Parametrisation& c,
+                                         TouchCurves& found) {
+  const Volume& v = sampled.volume;
+  TouchCurveCertificate r;
+  const VolumeCertificate certificate = certifyVolume(v, field, mechanism, c, 1e-4);
+  r.bounded = certificate.bounded;
+  r.complete = certificate.complete;
+  r.boxes = certificate.boxes;
+  r.finest = 2 * certificate.finest;
+  if (!certificate.bounded || !certificate.complete) return r;
+  double largest = 0;
+  for (const double x : sampled[field])
+    if (std::isfinite(x)) largest = std::max(largest, std::abs(x));
+  if (!(largest > 0)) return r;
+  const double tolerance = 1e-9 * largest;
+  const Cells cells(v);
+  const Tracer tracer(sampled, field, mechanism, c, largest, 1e-5);
+  // Sets beside the boundary of reach apart from the others, as over a plane.
+  VolumeCertificate besides = certificate, others = certificate;
+  besides.undecided.clear();
+  others.undecided.clear();
+  for (const VolumeBox& box : certificate.undecided)
+    (box.nearReach && field != Field::Reach ? besides : others).undecided.push_back(box);
+  const Vec3 reach = 5 * certificate.finest;  // two boxes beyond a box's centre's half-width
+  for (const bool beside : {false, true}) {
+    const std::vector<VolumeBox>& boxes = (beside ? besides : others).undecided;
+    for (const std::vector<int>& set : undecidedClusters(beside ? besides : others, v)) {
+      ++r.sets;
+      Vec3 start = boxes[static_cast<std::size_t>(set[0])].centre, low = start, high = start;
+      double least = tracer.magnitude(cells.x(start));
+      for (const int k : set) {
+        const Vec3& centre = boxes[static_cast<std::size_t>(k)].centre;
+        low = low.cwiseMin(centre);
+        high = high.cwiseMax(centre);
+        if (const double value = tracer.magnitude(cells.x(centre)); value < least) {
+          least = value;
+          start = centre;
+        }
+      }
+      const bool small =
+          !beside || ((high - low + 2 * certificate.finest).array() <= cells.spacing.array()).all();
+      // Within two boxes of the set's bounding box, or beside the boundary of one of its boxes.
+      const auto boxesNear = [&](const auto& meets) {
+        if (!beside) return meets(low - reach, high + reach);
+        return std::any_of(set.begin(), set.end(), [&](int k) {
+          const Vec3& centre = boxes[static_cast<std::size_t>(k)].centre;
+          return meets(centre - reach, centre + reach);
+        });
+      };
+      const auto pointNear = [&](const Vec3& z) {
+        return boxesNear([&](const Vec3& lo, const Vec3& hi) {
+          return (z.array() >= lo.array()).all() && (z.array() <= hi.array()).all();
+        });
+      };
+      bool accounted = small && std::any_of(found.points.begin(), found.points.end(), pointNear);
+      for (std::size_t n = 0; small && !accounted && n < found.curves.size(); ++n) {
+        const std::vector<Vec3>& curve = found.curves[n];
+        for (std::size_t m = 0; !accounted && m + 1 < curve.size(); ++m)
+          accounted = boxesNear([&](const Vec3& lo, const Vec3& hi) {
+            return segmentMeetsBox(curve[m], curve[m + 1], lo, hi);
+          });
+      }
+      if (small && !accounted) {
+        // From the box of least |f|, the simplex over the set and two boxes about it (cells).
+        double value = 0;
+        int evaluations = 0;
+        const Vec3 size =
+            (0.5 * (high - low)).cwiseMax(certificate.finest).cwiseQuotient(cells.spacing);
+        const Vec3 best = cells.q(
+            simplexMinimumOf<3>([&](const Vec3& x) { return tracer.magnitude(x); }, cells.x(start),
+                                size, tolerance, Vec3::Constant(1e-13), 900, value, evaluations));
+        if (value <= tolerance && pointNear(best)) {
+          accounted = true;
+          if (tracer.signChangesAround(cells.x(best))) {
+            ++r.onDrawnSurfaces;
+          } else {
+            found.points.push_back(best);
+            ++r.foundBySets;
+          }
+        }
+      }
+      if (accounted) continue;
+      if (beside) {
+        ++r.besideReach;
+      } else if (r.unexplained++ == 0) {
+        r.firstUnexplained = start;
+      }
+    }
+  }
+  return r;
 }
 
 }  // namespace loci

@@ -14,9 +14,9 @@
 /// leaves the curve by at most `chordTolerance` (the least |f| across the chord's midpoint is
 /// that far from the midpoint); the step halves where either fails and grows where the curve is
 /// straight. Each vertex is placed by Newton's method on ∇f = 0 in the plane across the curve
-/// (simplex.hpp), where the zero is double. A trace ends on the domain's boundary (its last point found on the box's face or the
-/// ball's sphere), where it closes on its start, or where no zero continues it (out of reach, or
-/// a point alone).
+/// (simplex.hpp), where the zero is double. A trace ends on the domain's boundary (its last point
+/// found on the box's face or the ball's sphere), where it closes on its start, or where no zero
+/// continues it (out of reach, or a point alone).
 #pragma once
 
 #include <vector>
@@ -42,6 +42,36 @@ struct TouchCurveReport {
   double tolerance = 0;       ///< 1e-9 of max |f| over the volume
   double chordTolerance = 0;  ///< as asked, in the coordinates' units along each axis
 };
+
+/// What the certificate over a volume proved of touchCurves' curves and points
+/// (touch_certificate.hpp), as TouchCertificateReport says it of a plane's points.
+struct TouchCurveCertificate {
+  bool bounded = false;        ///< the field has bounds there; else nothing is certified
+  bool complete = true;        ///< the certificate ended before its work limit
+  long boxes = 0;              ///< boxes whose bounds were computed
+  Vec3 finest = Vec3::Zero();  ///< the sides of the smallest boxes, along q1, q2, q3
+  int sets = 0;                ///< sets of boxes the bounds left undecided
+  int foundBySets = 0;         ///< zeros the curves missed, found from a set (added as points)
+  int onDrawnSurfaces = 0;     ///< zeros found from a set where f changes sign about them
+  int besideReach = 0;         ///< sets beside the boundary of reach not accounted for
+  int unexplained = 0;         ///< other sets not accounted for
+  Vec3 firstUnexplained = Vec3::Zero();  ///< the first one's box of least |f|
+  /// Every set is accounted for by a curve or point found (as a whole, as over a plane), but for
+  /// those beside the boundary of reach.
+  bool certified() const { return bounded && complete && unexplained == 0; }
+};
+
+/// Certifies `found` over `sampled`'s volume (certifyVolume, to 1e-4 of its ranges): each set of
+/// boxes the bounds leave undecided is accounted for by a curve of `found` that passes within
+/// two boxes of the set's bounding box, or a point there, or else by a zero a search from its box
+/// of least |f| (the simplex over the volume) finds there: one where f changes sign a tenth of a
+/// cell about it is on a surface marching cubes draws (sheets crossing, a cone of the surface:
+/// where f and ∇f are zero too), any other is one the traces missed, and is added to `found` as a
+/// point alone. Beside the boundary of reach a set is accounted for only where it is no more than
+/// a grid cell across and the zero is within two boxes of one of its boxes, as over a plane.
+TouchCurveCertificate certifyTouchCurves(const SampledVolume& sampled, Field field,
+                                         const Mechanism& mechanism, const Parametrisation& c,
+                                         TouchCurves& found);
 
 /// The curves of `sampled`'s volume where `field` is zero without changing sign, every vertex
 /// with |f| ≤ 1e-9 max |f|. `chordTolerance` is in grid cells (1e-5: 4e-5° on a 4° grid): how far

@@ -16,6 +16,8 @@ namespace loci {
 
 namespace {
 
+constexpr double kBesideReachTurns = 16;  // touch_certificate.cpp's band beside the boundary
+
 /// What kind of zero `at` is (|f| at most the tolerance there).
 enum class ZeroKind {
   Touch,         ///< f has one sign about it: drawn only as a point
@@ -326,6 +328,7 @@ TouchCertificateReport certifyTouchZeros(const SampledPlane& sampled, Field fiel
         });
       };
       ZeroKind kind = ZeroKind::Touch;
+      bool cutByReach = false;  // the zero found is an ordinary one in a cell the boundary cuts
       bool accounted = small && std::any_of(points.begin(), points.end(), near);
       if (small && !accounted) {
         // From the box of least |f|, the simplex over the set and two boxes about it.
@@ -344,11 +347,18 @@ TouchCertificateReport certifyTouchZeros(const SampledPlane& sampled, Field fiel
             ++r.onDrawnCurves;
           }
           accounted = kind != ZeroKind::BesideReach;
+          cutByReach = kind == ZeroKind::BesideReach;
         }
       }
       if (accounted) continue;
-      if (beside) {
+      if (beside || cutByReach) {
+        // The band: within 16 turns (MotionBound::spread, h_u + h_v) of the boundary. A set apart
+        // from the band whose zero is in a cell the boundary of reach cuts (where a
+        // curve of det D_ω = 0 ends on it) is beside the boundary too, within a cell of it.
         ++r.besideReach;
+        r.besideReachWithin =
+            std::max(r.besideReachWithin,
+                     beside ? kBesideReachTurns * certificate.finest.sum() : cell.maxCoeff());
       } else if (r.unexplained++ == 0) {
         r.firstUnexplained = start;
         r.leastUnexplained = least;

@@ -12,15 +12,15 @@
 /// may be smooth, |f| ~ d², or have a cone, |f| ~ d, as the Agile Eye's has where a leg's inverse
 /// kinematics is degenerate). A point where |f| falls to 1e-9 of max |f| over the plane is a
 /// zero without a sign change, then placed by Newton's method on ∇f = 0 (simplex.hpp) where f is
-/// smooth there (a double zero, which |f| alone places only to √1e-9 of the scale); a search that stops above it found a minimum of |f| that is not a
-/// zero, and so does one that ends more than a cell and a half from its sample or in a grid cell
-/// whose samples change sign (on the ordinary curve of zeros that marching squares draws there;
-/// where a sample of the cell is out of reach, one where f changes sign on a circle of a tenth,
-/// a hundredth or a thousandth of a cell about it; for the reach, whose zeros are the drawn
-/// boundary of reach, also one where it changes sign a tenth of a cell about it). A loop of zeros
-/// smaller than a cell, in a cell of one sign, is a point; a zero without a sign change in a cell
-/// that a drawn curve crosses is taken as on that curve.
-/// Points within a hundredth of a grid cell of each other are one. No search starts beside
+/// smooth there (a double zero, which |f| alone places only to √1e-9 of the scale); a search that
+/// stops above it found a minimum of |f| that is not a zero, and so does one that ends more than a
+/// cell and a half from its sample or in a grid cell whose samples change sign (on the ordinary
+/// curve of zeros that marching squares draws there; where a sample of the cell is out of reach,
+/// one where f changes sign on a circle of a tenth, a hundredth or a thousandth of a cell about it;
+/// for the reach, whose zeros are the drawn boundary of reach, also one where it changes sign a
+/// tenth of a cell about it). A loop of zeros smaller than a cell, in a cell of one sign, is a
+/// point; a zero without a sign change in a cell that a drawn curve crosses is taken as on that
+/// curve. Points within a hundredth of a grid cell of each other are one. No search starts beside
 /// a sample out of the working mode's reach (det C NaN), where a field may fall towards zero only
 /// because it ends there.
 #pragma once
@@ -48,15 +48,16 @@ std::vector<Vec2> touchZeros(const SampledPlane& sampled, Field field, const Mec
 
 /// What the certificate (touch_certificate.hpp) says of a plane's search.
 struct TouchCertificateReport {
-  bool bounded = false;        ///< the field has bounds; else nothing is certified
-  bool complete = true;        ///< the certificate ended before its work limit
-  long boxes = 0;              ///< boxes whose bounds were computed
-  Vec2 finest = Vec2::Zero();  ///< the sides of the smallest boxes, in u and v
-  int sets = 0;                ///< sets of boxes the bounds left undecided
-  int foundBySets = 0;         ///< zeros the candidates missed, found from a set
-  int onDrawnCurves = 0;       ///< zeros found from a set in a cell that marching squares draws
-  int besideReach = 0;         ///< sets beside the boundary of reach not accounted for
-  int unexplained = 0;         ///< other sets not accounted for
+  bool bounded = false;          ///< the field has bounds; else nothing is certified
+  bool complete = true;          ///< the certificate ended before its work limit
+  long boxes = 0;                ///< boxes whose bounds were computed
+  Vec2 finest = Vec2::Zero();    ///< the sides of the smallest boxes, in u and v
+  int sets = 0;                  ///< sets of boxes the bounds left undecided
+  int foundBySets = 0;           ///< zeros the candidates missed, found from a set
+  int onDrawnCurves = 0;         ///< zeros found from a set in a cell that marching squares draws
+  int besideReach = 0;           ///< sets beside the boundary of reach not accounted for
+  double besideReachWithin = 0;  ///< how far from it (degrees) those sets may be, at most
+  int unexplained = 0;           ///< other sets not accounted for
   Vec2 firstUnexplained = Vec2::Zero();  ///< the first one's box of least |f|, and that |f|
   double leastUnexplained = 0;
   /// Every set of undecided boxes is accounted for by a zero found, but for those beside the

@@ -236,7 +236,7 @@ std::vector<std::string> contourStatements(const Panel& panel, const Scene& scen
       std::snprintf(band, sizeof band,
                     ", within about %.2g° of the boundary of reach, where its bounds grow without "
                     "limit",
-                    8 * (c.finest[0] + c.finest[1]));
+                    c.besideReachWithin);
       said.push_back(unproved + band);
     }
     if (c.unexplained > 0) {

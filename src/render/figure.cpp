@@ -269,15 +269,16 @@ Figure computeFigure(const Scene& scene) {
     for (const auto& [field, levels] : wanted) {
       if (std::find(levels.begin(), levels.end(), 0.0) == levels.end()) continue;
       if (zeroEverywhereStatement(field, fig.volume(), *scene.mechanism)) continue;
-      VolumeTouches found{field, {}, {}};
+      VolumeTouches found{field, {}, {}, {}};
       found.found = touchCurves(fig.volume(), field, *scene.mechanism, *scene.parametrisation, 1e-5,
                                 &found.report);
+      // That there are no others, or where that is not proved (points it finds are added).
+      found.certificate = certifyTouchCurves(fig.volume(), field, *scene.mechanism,
+                                             *scene.parametrisation, found.found);
       if (!found.found.curves.empty() || !found.found.points.empty())
         parts.push_back(touchCurvesData(found.found, field, fig.volume().volume, *scene.mechanism,
                                         *scene.parametrisation));
-      if (!found.found.curves.empty() || !found.found.points.empty() ||
-          found.report.surfaceSeeds > 0)
-        fig.volumeTouches.push_back(std::move(found));
+      fig.volumeTouches.push_back(std::move(found));
     }
     // Where there are such zeros, which cells are they (representation 2, as over a plane) and
     // which the surfaces (0).

@@ -41,6 +41,7 @@ struct VolumeTouches {
   Field field;
   TouchCurves found;
   TouchCurveReport report;
+  TouchCurveCertificate certificate;  ///< that there are no others (certifyTouchCurves)
 };
 
 /// Everything one scene produces.

@@ -345,16 +345,52 @@ std::vector<std::string> isosurfaceStatements(const Panel& panel, const Scene& s
                    count(typeI->found.curves.size() + typeI->found.points.size(), "curve or point",
                          "curves and points") +
                    " (thin vermillion tubes and balls): " + std::string(m.typeIMeaning()));
-  // The search is not certified in a volume (planes are): where it found such zeros, a reader
-  // would take them for all of them.
-  const bool touchesI = typeI && (!typeI->found.curves.empty() || !typeI->found.points.empty());
-  if (touchesII || touchesI)
+  // What the certificates could not prove: with no bounds at all, one sentence for both fields.
+  const auto unbounded = [](const VolumeTouches* t) { return t && !t->certificate.bounded; };
+  if (unbounded(typeII) || unbounded(typeI))
     said.push_back("not proved: that " +
-                   (touchesII && touchesI ? label + " and det C have"
-                    : touchesII           ? label + " has"
-                                          : std::string("det C has")) +
-                   " no zero without a sign change here but those drawn (loci certifies that in "
-                   "planes, not yet in volumes)");
+                   (unbounded(typeII) && unbounded(typeI) ? label + " and det C have"
+                    : unbounded(typeII)                   ? label + " has"
+                                                          : std::string("det C has")) +
+                   " no zero without a sign change here but those drawn (over a volume loci "
+                   "bounds only " +
+                   label +
+                   ", where it is a polynomial of the positions and of the angles' sines and "
+                   "cosines: " +
+                   (m.rotationDegree() == 0 ? "not for this family" : "not in these coordinates") +
+                   ")");
+  const std::vector<Quantity> q = m.coordinates(*scene.parametrisation);
+  for (const VolumeTouches* t : {typeII, typeI}) {
+    if (!t || !t->certificate.bounded) continue;
+    const TouchCurveCertificate& c = t->certificate;
+    const std::string unproved = "not proved: that " + (t == typeII ? label : "det C") +
+                                 " has no zero without a sign change here but those drawn";
+    if (!c.complete) {
+      said.push_back(unproved + " (its bounds stopped after " + std::to_string(c.boxes) +
+                     " boxes)");
+      continue;
+    }
+    if (c.besideReach > 0) {
+      char band[160];
+      std::snprintf(band, sizeof band,
+                    ", within about %.2g° of the boundary of reach, where its bounds grow without "
+                    "limit",
+                    8 * c.finest.sum());
+      said.push_back(unproved + band);
+    }
+    if (c.unexplained > 0) {
+      const Volume& v = s.volume;
+      char where[240];
+      std::snprintf(where, sizeof where,
+                    ", at %d place%s its bounds do not decide (the first at %s = %.4g, %s = %.4g, "
+                    "%s = %.4g)",
+                    c.unexplained, c.unexplained == 1 ? "" : "s",
+                    q[static_cast<std::size_t>(v.axes[0])].label.c_str(), c.firstUnexplained[0],
+                    q[static_cast<std::size_t>(v.axes[1])].label.c_str(), c.firstUnexplained[1],
+                    q[static_cast<std::size_t>(v.axes[2])].label.c_str(), c.firstUnexplained[2]);
+      said.push_back(unproved + where);
+    }
+  }
   for (const VolumeTouches* t : {typeII, typeI})
     if (t && t->report.surfaceSeeds > 0)
       said.push_back((t == typeII ? label : std::string("det C")) +

@@ -8,13 +8,21 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <random>
 #include <string>
 
 #include "fields/sampling.hpp"
+#include "fields/simplex.hpp"
+#include "fields/touch_certificate.hpp"
+#include "kinematics/families/gough_stewart.hpp"
+#include "kinematics/families/planar_3rpr.hpp"
 #include "kinematics/families/spherical_3rrr.hpp"
+#include "kinematics/families/spherical_3ups.hpp"
+#include "kinematics/manipulator.hpp"
 #include "kinematics/parametrisation.hpp"
 
 namespace loci {
@@ -157,6 +165,127 @@ TEST(TouchCurves, TheReachsDoubleZerosArePlacedOnTheCurves) {
   EXPECT_GE(vertices, 100u);
   EXPECT_LE(worst, 1e-9);
   ::testing::Test::RecordProperty("worst_rad", shortText(worst));
+}
+
+/// The hexapod of the certificates' tests: no symmetry, so that its det D_ω has no factor.
+std::unique_ptr<Mechanism> generalHexapod() {
+  GoughStewartDesign hexapod;
+  hexapod.base = {Vec3(300, 40, 10),   Vec3(120, 280, -15), Vec3(-170, 240, 20),
+                  Vec3(-290, -60, -5), Vec3(-90, -300, 12), Vec3(190, -220, -18)};
+  hexapod.platform = {Vec3(140, 60, 8),    Vec3(20, 150, -12),  Vec3(-110, 100, 5),
+                      Vec3(-150, -30, -9), Vec3(-30, -160, 14), Vec3(120, -90, -6)};
+  hexapod.characteristicLength = 0;
+  for (const Vec3& b : hexapod.platform) hexapod.characteristicLength += b.norm() / 6;
+  return makeGoughStewart(hexapod);
+}
+
+/// Merlet's 3-RPR (scenes/manipulators/merlet-3rpr.toml).
+std::unique_ptr<Mechanism> merlet3Rpr() {
+  const std::array<Vec3, 3> platform{Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(2, 2, 0)};
+  return makePlanar3Rpr({{Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(3, 10, 0)},
+                         platform,
+                         (platform[0].norm() + platform[1].norm() + platform[2].norm()) / 3});
+}
+
+// Where det D_ω is a series of the volume's coordinates, the volume is certified: the paper's
+// design over XYZ angles (its sets of undecided boxes each a zero where det D_ω changes sign about
+// it, where sheets of the surface meet: none touches zero), the hexapod over tilt and torsion at a
+// fixed position (no set), and the 3-RPR over (x, y, φ). Over the rotation vector, and for the
+// 3-RRR (whose rows hold its legs' inverse kinematics), there are no such bounds.
+TEST(TouchCurves, VolumesWhereDetDOmegaIsASeriesAreCertified) {
+  const auto paper = makeSpherical3Ups(paperManipulator());
+  Volume xyz;
+  xyz.step = {6, 6, 6};
+  const Parametrisation& xyzAngles = *findParametrisation("xyz");
+  SampledVolume sampled = sampleVolume(*paper, xyzAngles, xyz, std::vector{Field::DetDOmega});
+  TouchCurves found = touchCurves(sampled, Field::DetDOmega, *paper, xyzAngles);
+  EXPECT_TRUE(found.curves.empty());
+  EXPECT_TRUE(found.points.empty());
+  TouchCurveCertificate c = certifyTouchCurves(sampled, Field::DetDOmega, *paper, xyzAngles, found);
+  EXPECT_TRUE(c.certified());
+  EXPECT_GT(c.sets, 0);
+  EXPECT_EQ(c.onDrawnSurfaces, c.sets);
+  EXPECT_EQ(c.foundBySets, 0);
+  EXPECT_TRUE(found.points.empty());
+  EXPECT_LE(c.finest.maxCoeff(), 360 * 1e-4);
+
+  const auto hexapod = generalHexapod();
+  const Parametrisation& tilt = *findParametrisation("tilt-torsion");
+  Volume orientations;
+  orientations.coordinateCount = 6;
+  orientations.axes = {3, 4, 5};
+  orientations.at = {10, -20, 350, 0, 0, 0};
+  orientations.ranges = {{{-180, 180}, {0, 180}, {-180, 180}}};
+  orientations.step = {12, 6, 12};
+  sampled = sampleVolume(*hexapod, tilt, orientations, std::vector{Field::DetDOmega});
+  found = touchCurves(sampled, Field::DetDOmega, *hexapod, tilt);
+  c = certifyTouchCurves(sampled, Field::DetDOmega, *hexapod, tilt, found);
+  EXPECT_TRUE(c.certified());
+  EXPECT_EQ(c.sets, 0);
+
+  const auto planar = merlet3Rpr();
+  Volume plane;
+  plane.coordinateCount = 3;
+  plane.ranges = {{{-5, 15}, {-5, 15}, {-180, 180}}};
+  plane.step = {0.5, 0.5, 8};
+  sampled = sampleVolume(*planar, xyzAngles, plane, std::vector{Field::DetDOmega});
+  found = touchCurves(sampled, Field::DetDOmega, *planar, xyzAngles);
+  c = certifyTouchCurves(sampled, Field::DetDOmega, *planar, xyzAngles, found);
+  EXPECT_TRUE(c.bounded);
+  EXPECT_TRUE(c.certified());
+
+  Volume ball;
+  ball.ranges = {{{-180, 180}, {-180, 180}, {-180, 180}}};
+  ball.step = {10, 10, 10};
+  ball.ballRadiusDeg = 180;
+  EXPECT_FALSE(
+      certifyVolume(ball, Field::DetDOmega, *paper, *findParametrisation("rotvec"), 1e-2).bounded);
+  const auto eye = makeSpherical3Rrr(agileEyeDesign());
+  EXPECT_FALSE(certifyVolume(xyz, Field::DetDOmega, *eye, xyzAngles, 1e-2).bounded);
+  EXPECT_FALSE(certifyVolume(xyz, Field::Reach, *eye, xyzAngles, 1e-2).bounded);
+}
+
+// The converse: where det D_ω and its gradient are both zero, no volume about the point is
+// certified whole. A design of the paper's family whose first two platform points are its base
+// points has rows 2 A_i × R B_i that vanish at R = I for i = 1, 2, so that det D_ω and its
+// gradient are zero there (det D_ω = O(|ω|²)); about the identity, 40 volumes of XYZ angles of
+// 1° to 10° a side, the identity anywhere in them: each has undecided boxes. (The paper's own
+// design has no such point: where its volume's boxes stay undecided, sheets of det D_ω = 0 pass
+// near each other, and f has a saddle of a small value.)
+TEST(TouchCurves, NoVolumeAboutAZeroOfDetDOmegaAndItsGradientIsCertifiedWhole) {
+  Manipulator design = paperManipulator();
+  design.platform[0] = design.base[0];
+  design.platform[1] = design.base[1];
+  const auto m = makeSpherical3Ups(design);
+  const Parametrisation& xyz = *findParametrisation("xyz");
+  const auto f = [&](const Vec3& q) {
+    return evaluateField(Field::DetDOmega, *m, xyz, std::span<const double>(q.data(), 3));
+  };
+  // That the identity is such a point, by central differences: f and ∇f there against f's size
+  // a degree away.
+  double scale = 0, gradient = 0;
+  for (int j = 0; j < 3; ++j) {
+    const Vec3 e = Vec3::Unit(j);
+    scale = std::max({scale, std::abs(f(e)), std::abs(f(-e))});
+    gradient += std::abs(f(1e-4 * e) - f(-1e-4 * e)) / 2e-4;
+  }
+  ASSERT_GT(scale, 0);
+  EXPECT_LE(std::abs(f(Vec3::Zero())), 1e-12 * scale);
+  EXPECT_LE(gradient, 1e-3 * scale);
+  std::mt19937 random(25);
+  std::uniform_real_distribution<double> fraction(0, 1);
+  for (int trial = 0; trial < 40; ++trial) {
+    Volume v;
+    for (int a = 0; a < 3; ++a) {
+      const double side = 1 + 9 * fraction(random), before = side * fraction(random);
+      v.ranges[a] = {-before, side - before};
+      v.step[a] = side / 4;
+    }
+    const VolumeCertificate about = certifyVolume(v, Field::DetDOmega, *m, xyz, 1e-3);
+    ASSERT_TRUE(about.bounded && about.complete);
+    EXPECT_FALSE(about.undecided.empty())
+        << v.ranges[0][0] << " " << v.ranges[1][0] << " " << v.ranges[2][0];
+  }
 }
 
 }  // namespace

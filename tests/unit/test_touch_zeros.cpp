@@ -8,12 +8,14 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
 #include <random>
 
 #include "fields/sampling.hpp"
+#include "fields/simplex.hpp"
 #include "fields/touch_certificate.hpp"
 #include "kinematics/families/gough_stewart.hpp"
 #include "kinematics/families/planar_3rpr.hpp"
@@ -285,9 +287,11 @@ TEST(TouchZeros, PlanesOfPositionsAreCertifiedByTheirPolynomials) {
 }
 
 // What a box's verdict claims holds at the points in it: where the bounds say no zero, f has one
-// sign at 64 points of the box; where they say no touch, f's gradient along the plane (central
-// differences) is nowhere near zero at them. For the paper's design, the Agile Eye and a general
-// 3-RRR, boxes of 0.5° to 20° at 300 random centres each.
+// sign at 64 points of the box; where they say every zero changes sign (no touch, or no touching
+// zero), f and its gradient are nowhere both zero: the least of |f| + Σ_j |∂f/∂q_j| h_j (central
+// differences) over the box, by the simplex from the least of 64 points, stays above 1e-6 of its
+// largest at them. For the paper's design, the Agile Eye and a general 3-RRR, boxes of 0.5° to
+// 20° at 300 random centres each, over their motion bounds (boxVerdict).
 TEST(TouchZeros, BoxVerdictsHoldAtThePointsOfTheirBoxes) {
   const Parametrisation& zyx = *findParametrisation("zyx");
   const auto paper = makeSpherical3Ups(paperManipulator());
@@ -310,33 +314,55 @@ TEST(TouchZeros, BoxVerdictsHoldAtThePointsOfTheirBoxes) {
         const auto f = [&](const PoseVector& q) {
           return evaluateField(field, *m, zyx, std::span<const double>(q.data(), 3));
         };
-        bool positive = false, negative = false;
-        for (int k = 0; k < 64; ++k) {
+        const int u = fixed == 0 ? 1 : 0, v = fixed == 2 ? 1 : 2;
+        const auto pointOf = [&](const Vec2& uv) {  // in the box's two free coordinates, within it
           PoseVector q = box.centre;
-          for (int j = 0; j < 3; ++j) q[j] += unit(random) * box.half[j];
-          const double value = f(q);
+          q[u] += std::clamp(uv[0], -1.0, 1.0) * box.half[u];
+          q[v] += std::clamp(uv[1], -1.0, 1.0) * box.half[v];
+          return q;
+        };
+        const auto touching = [&](const Vec2& uv) {  // |f| + Σ_j |∂f/∂q_j| h_j
+          const PoseVector q = pointOf(uv);
+          double sum = std::abs(f(q));
+          for (const int j : {u, v}) {
+            PoseVector up = q, down = q;
+            up[j] += 1e-6;
+            down[j] -= 1e-6;
+            sum += std::abs(f(up) - f(down)) / 2e-6 * box.half[j];
+          }
+          return std::isnan(sum) ? 1e300 : sum;
+        };
+        bool positive = false, negative = false;
+        double least = 1e300, largest = 0;
+        Vec2 start = Vec2::Zero();
+        for (int k = 0; k < 64; ++k) {
+          const Vec2 uv(unit(random), unit(random));
+          const double value = f(pointOf(uv));
           if (std::isnan(value)) continue;  // out of reach
           positive = positive || value > 0;
           negative = negative || value < 0;
           if (verdict == BoxVerdict::NoZero) {
             EXPECT_NE(value, 0.0);
-          } else {
-            double gradient = 0;
-            for (int j = 0; j < 3; ++j) {
-              if (box.half[j] == 0) continue;
-              PoseVector up = q, down = q;
-              up[j] += 1e-6;
-              down[j] -= 1e-6;
-              gradient += std::abs(f(up) - f(down)) / 2e-6;
-            }
-            EXPECT_GT(gradient, 0.0) << fieldName(field) << " " << q.transpose();
+            continue;
+          }
+          const double t = touching(uv);
+          largest = std::max(largest, t);
+          if (t < least) {
+            least = t;
+            start = uv;
           }
         }
         if (verdict == BoxVerdict::NoZero) {
           ++noZero;
           EXPECT_FALSE(positive && negative) << fieldName(field) << " " << box.centre.transpose();
-        } else {
+        } else if (largest > 0) {
           ++noTouch;
+          double value = 0;
+          int evaluations = 0;
+          simplexMinimum(touching, start, Vec2(0.1, 0.1), 0, Vec2(1e-12, 1e-12), 600, value,
+                         evaluations);
+          EXPECT_GT(std::min(value, least), 1e-6 * largest)
+              << fieldName(field) << " " << box.centre.transpose();
         }
       }
     }

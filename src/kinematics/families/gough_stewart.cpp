@@ -55,6 +55,8 @@ class GoughStewart final : public Mechanism {
   // p-terms of the last three columns are rows a_i × p, of rank 2, and of the first three rank one:
   // degree 3, a cubic surface (docs/MATHEMATICS.md).
   int positionDegree() const override { return 3; }
+  // Rows (s_i, c_i × s_i), s_i = p + c_i − a_i and c_i = R b_i: each affine in R.
+  int rotationDegree() const override { return 6; }
   // Rows in mm (2 s_i) and mm² (2 c_i × s_i); C = diag(2 L_i).
   std::string_view detDOmegaUnit() const override { return "mm⁹"; }
   std::string_view detCUnit() const override { return "mm⁶"; }

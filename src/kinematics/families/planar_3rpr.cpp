@@ -219,6 +219,8 @@ class Planar3Rpr final : public Mechanism {
   // degree 1 at most in det), in the third, with the moments taken about the base points, (a_i ×
   // p)_z: degree 2, a conic (docs/MATHEMATICS.md).
   int positionDegree() const override { return 2; }
+  // Rows (s_i, (c_i × s_i)_z), c_i = R b_i: each affine in R.
+  int rotationDegree() const override { return 3; }
   // Rows in mm, mm and mm² (2 s_x, 2 s_y, 2 c × s); C = diag(2 L_i).
   std::string_view detDOmegaUnit() const override { return "mm⁴"; }
   std::string_view detCUnit() const override { return "mm³"; }

@@ -50,6 +50,9 @@ class Spherical3Ups final : public Mechanism {
     return k;
   }
 
+  // Rows 2 A_i × R B_i (eq. 9): each linear in R.
+  int rotationDegree() const override { return 3; }
+
   // A bound of its own, the same at every pose: |2 A_i × R B_i| ≤ 2 |A_i| |B_i| (Hadamard).
   double normalisedDetDOmega(const Pose& pose) const override {
     return normalizedDetDOmega(m_, jacobianDOmega(m_, pose.rotation).determinant());

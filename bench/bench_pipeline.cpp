@@ -301,6 +301,30 @@ BENCHMARK(BM_TouchCurvesAgileEyeVolume)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// The certificate over a volume (fields/touch_curves.hpp, certifyTouchCurves: det D_ω's series
+// bounds over boxes down to 1e-4 of the ranges, then the sets left accounted for), the curves'
+// search and the sampling not counted, both cores: the paper's design over volume-xyz's 91³ XYZ
+// angles, and the hexapod of hexapod-orientations over its 61³ tilt and torsion.
+void BM_CertifiedVolume(benchmark::State& state) {
+  const Scene scene = paperScene(state.range(0) == 0 ? "volume-xyz" : "hexapod-orientations");
+  const Volume& v = std::get<Volume>(scene.domain);
+  const std::vector<Field> fields{Field::DetDOmega};
+  const SampledVolume sampled = sampleVolume(*scene.mechanism, *scene.parametrisation, v, fields);
+  const TouchCurves found =
+      touchCurves(sampled, Field::DetDOmega, *scene.mechanism, *scene.parametrisation);
+  TouchCurveCertificate certificate;
+  for (auto _ : state) {
+    TouchCurves copy = found;
+    certificate = certifyTouchCurves(sampled, Field::DetDOmega, *scene.mechanism,
+                                     *scene.parametrisation, copy);
+  }
+  state.counters["boxes"] = static_cast<double>(certificate.boxes);
+  state.counters["sets"] = static_cast<double>(certificate.sets);
+  state.counters["certified"] = certificate.certified();
+  state.SetLabel(state.range(0) == 0 ? "volume-xyz" : "hexapod-orientations");
+}
+BENCHMARK(BM_CertifiedVolume)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // Forward kinematics of the general 3-RRR at the actuators of the zyx pose (10°, 20°, 30°) in
 // working mode +++, one core.
 void BM_ForwardSpherical3Rrr(benchmark::State& state) {

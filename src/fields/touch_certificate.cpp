@@ -209,11 +209,14 @@ struct GridDomain {
   double ballRadius;  ///< of the disc or ball the domain is confined to; 0 for none
 };
 
-/// det D_ω over a grid of D free coordinates, as a series fitted once: a polynomial of degree
-/// Mechanism::positionDegree() in each position (mm; a conic for the 3-RPR, a cubic for the
-/// hexapod) and a trigonometric polynomial in each angle, of degree Mechanism::rotationDegree()
-/// (det D_ω's degree in R's entries) times the degree of R's entries in that angle (1 for an
-/// Euler angle or the planar φ; for tilt and torsion, R = Rz(φ) Ry(θ) Rz(σ − φ), 2 in φ). In the
+/// det Q (Mechanism::typeIIMatrix: D_ω, or for a 3-RRR whose legs' arcs are all 90° its rows
+/// times C_ii, so that det Q = det D_ω det C) over a grid of D free coordinates, as a series
+/// fitted once: a polynomial of degree Mechanism::positionDegree() in each position (mm; a conic
+/// for the 3-RPR, a cubic for the hexapod) and a trigonometric polynomial in each angle, of
+/// degree Mechanism::rotationDegree() (det Q's degree in R's entries) times the degree of R's
+/// entries in that angle (1 for an Euler angle or the planar φ; for tilt and torsion,
+/// R = Rz(φ) Ry(θ) Rz(σ − φ), 2 in φ). Its tests bound det D_ω's zeros without a sign change
+/// within reach: there det Q = 0 and ∇ det Q = det C ∇ det D_ω + det D_ω ∇ det C = 0 too. In the
 /// variables y (s = (x − middle) / half-range for a position, radians for an angle) it is
 /// Σ_k c_k Π_a b_{a,k_a}(y_a), b one of s^j, or 1, cos jy, sin jy, its coefficients the tensor
 /// product of each axis's interpolation at its nodes (Chebyshev's over the grid's range, d + 1
@@ -288,7 +291,10 @@ class GridSeries {
       std::array<double, kMaxDof> q = grid.at;
       for (int a = 0; a < D; ++a)
         q[static_cast<std::size_t>(grid.axes[a])] = p.axes_[a].middle + p.axes_[a].scale * y[a];
-      return evaluateField(field, m, c, std::span<const double>(q.data(), grid.coordinateCount));
+      PoseVector coordinates(grid.coordinateCount);
+      for (int k = 0; k < grid.coordinateCount; ++k)
+        coordinates[k] = q[static_cast<std::size_t>(k)];
+      return m.typeIIMatrix(m.poseOf(c, coordinates).pose).determinant();
     };
     std::vector<double> values(static_cast<std::size_t>(points));
     double scale = 0;

@@ -17,6 +17,11 @@
 namespace loci {
 namespace {
 
+/// The volume's certificate: its finest boxes' sides (of the ranges), its work limit, and how far
+/// (in those boxes) from a curve found its boxes left are that curve's (certifyTouchCurves).
+constexpr double kVolumeFinest = 1e-3;
+constexpr long kVolumeWorkLimit = 4'000'000;
+constexpr double kTubeBoxes = 32;
 constexpr int kMostVertices = 200000;  // a trace's, a guard against a search that never ends
 constexpr double kLeastStep = 1e-4;    // cells: a trace ends where it cannot go on by this much
 
@@ -586,6 +591,43 @@ bool segmentMeetsBox(const Vec3& a, const Vec3& b, const Vec3& low, const Vec3& 
   return true;
 }
 
+/// Boxes of the volume's certificate within kTubeBoxes of a curve or point found (in the finest
+/// boxes' sides along each axis), by a hash of the pieces on a grid of that size.
+class Tubes {
+ public:
+  Tubes(const TouchCurves& found, const Vec3& side) : unit_(side) {
+    for (const std::vector<Vec3>& curve : found.curves)
+      for (std::size_t m = 0; m + 1 < curve.size(); ++m)
+        add(scaled(curve[m]), scaled(curve[m + 1]));
+    for (const Vec3& p : found.points) add(scaled(p), scaled(p));
+  }
+  bool near(const Vec3& q) const {
+    const Vec3 x = scaled(q);
+    const auto it = cells_.find(key(x));
+    if (it == cells_.end()) return false;
+    return std::any_of(it->second.begin(), it->second.end(), [&](const std::size_t k) {
+      return segmentDistance(x, pieces_[k][0], pieces_[k][1]) <= kTubeBoxes;
+    });
+  }
+
+ private:
+  Vec3 scaled(const Vec3& q) const { return q.cwiseQuotient(unit_); }
+  static long long key(const Vec3& x) { return cellKey(x / kTubeBoxes); }
+  void add(const Vec3& a, const Vec3& b) {
+    pieces_.push_back({a, b});
+    // Every grid cell (kTubeBoxes a side) that the piece's box widened by kTubeBoxes meets.
+    const Vec3 low = (a.cwiseMin(b).array() - kTubeBoxes).matrix() / kTubeBoxes;
+    const Vec3 high = (a.cwiseMax(b).array() + kTubeBoxes).matrix() / kTubeBoxes;
+    for (double i = std::floor(low[0]); i <= high[0]; ++i)
+      for (double j = std::floor(low[1]); j <= high[1]; ++j)
+        for (double k = std::floor(low[2]); k <= high[2]; ++k)
+          cells_[cellKey(Vec3(i, j, k))].push_back(pieces_.size() - 1);
+  }
+  Vec3 unit_;
+  std::vector<std::array<Vec3, 2>> pieces_;
+  std::unordered_map<long long, std::vector<std::size_t>> cells_;
+};
+
 }  // namespace
 
 TouchCurveCertificate certifyTouchCurves(const SampledVolume& sampled, Field field,
@@ -593,7 +635,8 @@ TouchCurveCertificate certifyTouchCurves(const SampledVolume& sampled, Field fie
                                          TouchCurves& found) {
   const Volume& v = sampled.volume;
   TouchCurveCertificate r;
-  const VolumeCertificate certificate = certifyVolume(v, field, mechanism, c, 1e-4);
+  const VolumeCertificate certificate =
+      certifyVolume(v, field, mechanism, c, kVolumeFinest, kVolumeWorkLimit);
   r.bounded = certificate.bounded;
   r.complete = certificate.complete;
   r.boxes = certificate.boxes;
@@ -613,6 +656,7 @@ TouchCurveCertificate certifyTouchCurves(const SampledVolume& sampled, Field fie
   for (const VolumeBox& box : certificate.undecided)
     (box.nearReach && field != Field::Reach ? besides : others).undecided.push_back(box);
   const Vec3 reach = 5 * certificate.finest;  // two boxes beyond a box's centre's half-width
+  const Tubes tubes(found, 2 * certificate.finest);
   for (const bool beside : {false, true}) {
     const std::vector<VolumeBox>& boxes = (beside ? besides : others).undecided;
     for (const std::vector<int>& set : undecidedClusters(beside ? besides : others, v)) {
@@ -644,31 +688,66 @@ TouchCurveCertificate certifyTouchCurves(const SampledVolume& sampled, Field fie
         });
       };
       bool accounted = small && std::any_of(found.points.begin(), found.points.end(), pointNear);
-      for (std::size_t n = 0; small && !accounted && n < found.curves.size(); ++n) {
+      bool curveNear = false;
+      for (std::size_t n = 0; small && !accounted && !curveNear && n < found.curves.size(); ++n) {
         const std::vector<Vec3>& curve = found.curves[n];
-        for (std::size_t m = 0; !accounted && m + 1 < curve.size(); ++m)
-          accounted = boxesNear([&](const Vec3& lo, const Vec3& hi) {
+        for (std::size_t m = 0; !curveNear && m + 1 < curve.size(); ++m)
+          curveNear = boxesNear([&](const Vec3& lo, const Vec3& hi) {
             return segmentMeetsBox(curve[m], curve[m + 1], lo, hi);
           });
       }
+      if (curveNear) {
+        // A set along curves found (a tube about them) is theirs where each of its boxes is
+        // within kTubeBoxes of one: a curve not found makes a tube of its own farther off.
+        accounted = std::all_of(set.begin(), set.end(), [&](int k) {
+          return tubes.near(boxes[static_cast<std::size_t>(k)].centre);
+        });
+        if (!accounted) {
+          if (r.unexplained++ == 0) r.firstUnexplained = start;
+          continue;
+        }
+      }
       if (small && !accounted) {
-        // From the box of least |f|, the simplex over the set and two boxes about it (cells).
-        double value = 0;
-        int evaluations = 0;
+        // From the box of least |f| of those left, the simplex over the set and two boxes about
+        // it (cells); each zero accounts for the set's boxes within kTubeBoxes of it. Zeros where
+        // f changes sign (on a surface drawn) may share a set, up to 16 of them: near a chart's
+        // degenerate edge (tilt and torsion's θ = 180°) its sets run along the edge. A point
+        // where f touches zero accounts for a set alone: one that runs on beyond it (a curve the
+        // traces missed) is not accounted for by points.
+        std::vector<int> left = set;
         const Vec3 size =
             (0.5 * (high - low)).cwiseMax(certificate.finest).cwiseQuotient(cells.spacing);
-        const Vec3 best = cells.q(
-            simplexMinimumOf<3>([&](const Vec3& x) { return tracer.magnitude(x); }, cells.x(start),
-                                size, tolerance, Vec3::Constant(1e-13), 900, value, evaluations));
-        if (value <= tolerance && pointNear(best)) {
-          accounted = true;
+        for (int search = 0; search < 16 && !left.empty(); ++search) {
+          Vec3 from = boxes[static_cast<std::size_t>(left[0])].centre;
+          double fromValue = tracer.magnitude(cells.x(from));
+          for (const int k : left)
+            if (const Vec3& centre = boxes[static_cast<std::size_t>(k)].centre;
+                tracer.magnitude(cells.x(centre)) < fromValue) {
+              from = centre;
+              fromValue = tracer.magnitude(cells.x(centre));
+            }
+          double value = 0;
+          int evaluations = 0;
+          const Vec3 best = cells.q(
+              simplexMinimumOf<3>([&](const Vec3& x) { return tracer.magnitude(x); }, cells.x(from),
+                                  size, tolerance, Vec3::Constant(1e-13), 900, value, evaluations));
+          if (!(value <= tolerance) || !pointNear(best)) break;
+          const std::size_t before = left.size();
+          std::erase_if(left, [&](int k) {
+            const Vec3 d = (boxes[static_cast<std::size_t>(k)].centre - best)
+                               .cwiseQuotient(2 * certificate.finest);
+            return d.norm() <= kTubeBoxes;
+          });
           if (tracer.signChangesAround(cells.x(best))) {
             ++r.onDrawnSurfaces;
+            if (left.size() == before) break;  // the zero is beside the boxes left, not in them
           } else {
             found.points.push_back(best);
             ++r.foundBySets;
+            if (search > 0 || !left.empty()) break;
           }
         }
+        accounted = left.empty();
       }
       if (accounted) continue;
       if (beside) {

@@ -227,10 +227,11 @@ class Mechanism {
   /// coordinates (mm), which the clearance within the positions relies on; 0 for a family whose
   /// pose has no position.
   virtual int positionDegree() const { return 0; }
-  /// At a fixed position det D_ω is a polynomial of at most this degree in the entries of the
-  /// rotation R (each row of D_ω affine in R: the number of rows that turn with it), which the
-  /// certificates over grids of angles rely on; 0 where it is no polynomial (the 3-RRR's rows
-  /// hold its legs' inverse kinematics).
+  /// At a fixed position det Q (typeIIMatrix: D_ω, or its rows times nonzero factors) is a
+  /// polynomial of at most this degree in the entries of the rotation R (each row of D_ω affine
+  /// in R: the number of rows that turn with it), which the certificates over grids of angles
+  /// rely on; 0 where it is no polynomial (the 3-RRR's rows hold its legs' inverse kinematics,
+  /// but where every leg's arcs are 90°).
   virtual int rotationDegree() const { return 0; }
 
   /// For a family with working modes: the nearest orientation, at `pose`'s position, on the

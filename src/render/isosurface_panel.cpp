@@ -347,18 +347,22 @@ std::vector<std::string> isosurfaceStatements(const Panel& panel, const Scene& s
                    " (thin vermillion tubes and balls): " + std::string(m.typeIMeaning()));
   // What the certificates could not prove: with no bounds at all, one sentence for both fields.
   const auto unbounded = [](const VolumeTouches* t) { return t && !t->certificate.bounded; };
-  if (unbounded(typeII) || unbounded(typeI))
+  if (unbounded(typeII) || unbounded(typeI)) {
+    // det D_ω is bounded where det Q is a polynomial of the positions and of the angles' sines
+    // and cosines (touch_certificate.hpp); det C never, over a volume.
+    const std::string why =
+        !unbounded(typeII)
+            ? "over a volume loci bounds only " + label
+            : "over a volume loci bounds only " + label +
+                  ", where it is a polynomial of the positions and of the angles' sines and "
+                  "cosines: " +
+                  (m.rotationDegree() == 0 ? "not for this family" : "not in these coordinates");
     said.push_back("not proved: that " +
                    (unbounded(typeII) && unbounded(typeI) ? label + " and det C have"
                     : unbounded(typeII)                   ? label + " has"
                                                           : std::string("det C has")) +
-                   " no zero without a sign change here but those drawn (over a volume loci "
-                   "bounds only " +
-                   label +
-                   ", where it is a polynomial of the positions and of the angles' sines and "
-                   "cosines: " +
-                   (m.rotationDegree() == 0 ? "not for this family" : "not in these coordinates") +
-                   ")");
+                   " no zero without a sign change here but those drawn (" + why + ")");
+  }
   const std::vector<Quantity> q = m.coordinates(*scene.parametrisation);
   for (const VolumeTouches* t : {typeII, typeI}) {
     if (!t || !t->certificate.bounded) continue;

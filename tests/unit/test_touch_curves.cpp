@@ -190,8 +190,9 @@ std::unique_ptr<Mechanism> merlet3Rpr() {
 // Where det D_ω is a series of the volume's coordinates, the volume is certified: the paper's
 // design over XYZ angles (its sets of undecided boxes each a zero where det D_ω changes sign about
 // it, where sheets of the surface meet: none touches zero), the hexapod over tilt and torsion at a
-// fixed position (no set), and the 3-RPR over (x, y, φ). Over the rotation vector, and for the
-// 3-RRR (whose rows hold its legs' inverse kinematics), there are no such bounds.
+// fixed position (every set again on a surface drawn), and the 3-RPR over (x, y, φ). Over the
+// rotation vector, and for the 3-RRR (whose rows hold its legs' inverse kinematics), there are no
+// such bounds.
 TEST(TouchCurves, VolumesWhereDetDOmegaIsASeriesAreCertified) {
   const auto paper = makeSpherical3Ups(paperManipulator());
   Volume xyz;
@@ -207,7 +208,7 @@ TEST(TouchCurves, VolumesWhereDetDOmegaIsASeriesAreCertified) {
   EXPECT_EQ(c.onDrawnSurfaces, c.sets);
   EXPECT_EQ(c.foundBySets, 0);
   EXPECT_TRUE(found.points.empty());
-  EXPECT_LE(c.finest.maxCoeff(), 360 * 1e-4);
+  EXPECT_LE(c.finest.maxCoeff(), 360 * 1e-3);
 
   const auto hexapod = generalHexapod();
   const Parametrisation& tilt = *findParametrisation("tilt-torsion");
@@ -221,7 +222,8 @@ TEST(TouchCurves, VolumesWhereDetDOmegaIsASeriesAreCertified) {
   found = touchCurves(sampled, Field::DetDOmega, *hexapod, tilt);
   c = certifyTouchCurves(sampled, Field::DetDOmega, *hexapod, tilt, found);
   EXPECT_TRUE(c.certified());
-  EXPECT_EQ(c.sets, 0);
+  EXPECT_EQ(c.onDrawnSurfaces, c.sets);
+  EXPECT_TRUE(found.points.empty());
 
   const auto planar = merlet3Rpr();
   Volume plane;
@@ -240,9 +242,42 @@ TEST(TouchCurves, VolumesWhereDetDOmegaIsASeriesAreCertified) {
   ball.ballRadiusDeg = 180;
   EXPECT_FALSE(
       certifyVolume(ball, Field::DetDOmega, *paper, *findParametrisation("rotvec"), 1e-2).bounded);
+  const auto general = makeSpherical3Rrr(symmetricDesign(50, 70, 40, 55));
+  EXPECT_FALSE(certifyVolume(xyz, Field::DetDOmega, *general, xyzAngles, 1e-2).bounded);
   const auto eye = makeSpherical3Rrr(agileEyeDesign());
-  EXPECT_FALSE(certifyVolume(xyz, Field::DetDOmega, *eye, xyzAngles, 1e-2).bounded);
   EXPECT_FALSE(certifyVolume(xyz, Field::Reach, *eye, xyzAngles, 1e-2).bounded);
+}
+
+// The Agile Eye's legs have both arcs 90°, so that det Q = det D_ω det C is a polynomial of R
+// (r11 r22 r33 + r13 r21 r32): its volume of ZYX angles with |θ2| ≤ 81° (at ±90° the angles lock
+// and det D_ω is zero over the whole plane) is certified, every set of boxes left a tube about the
+// curves found. Without one of the curves found, it is not: the tube about it
+// is no other curve's, and no one point accounts for it.
+TEST(TouchCurves, TheAgileEyesVolumeIsCertifiedByItsCurvesAndNotWithoutOne) {
+  const auto eye = makeSpherical3Rrr(agileEyeDesign());
+  const Parametrisation& zyx = *findParametrisation("zyx");
+  Volume v;
+  v.ranges = {{{-180, 180}, {-81, 81}, {-180, 180}}};
+  v.step = {6, 6, 6};
+  const SampledVolume sampled =
+      sampleVolume(*eye, zyx, v, std::vector{Field::DetDOmega, Field::DetC});
+  TouchCurves found = touchCurves(sampled, Field::DetDOmega, *eye, zyx);
+  ASSERT_GE(found.curves.size(), 4u);
+  TouchCurves all = found;
+  const TouchCurveCertificate c = certifyTouchCurves(sampled, Field::DetDOmega, *eye, zyx, all);
+  EXPECT_TRUE(c.certified()) << c.unexplained << " " << c.firstUnexplained.transpose();
+  EXPECT_GE(c.sets, 1);
+  EXPECT_EQ(c.foundBySets, 0);
+  // The longest curve left out.
+  const auto longest =
+      std::max_element(found.curves.begin(), found.curves.end(), [](const auto& a, const auto& b) {
+        return (a.front() - a.back()).norm() + a.size() < (b.front() - b.back()).norm() + b.size();
+      });
+  found.curves.erase(longest);
+  const TouchCurveCertificate without =
+      certifyTouchCurves(sampled, Field::DetDOmega, *eye, zyx, found);
+  EXPECT_FALSE(without.certified());
+  EXPECT_GE(without.unexplained, 1);
 }
 
 // The converse: where det D_ω and its gradient are both zero, no volume about the point is

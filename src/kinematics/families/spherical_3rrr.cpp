@@ -327,6 +327,12 @@ class Spherical3Rrr final : public Mechanism {
   // the same in every working mode, where r_i turns by 180° through v_i = ±u_i; its rate is
   // −ġ v_i − g v̇_i (ġ = u_i · v̇_i), its bounds |·| ≤ 1, 2Ω and 2A + 4Ω². Other legs' rows are
   // D_ω's. det Q = det D_ω times those legs' C_ii (the Agile Eye's: r11 r22 r33 + r13 r21 r32).
+  // With every leg's arcs 90°, Q's rows u_i − (u_i · v_i) v_i are quadratic in R: det Q is a
+  // polynomial of degree 6 in R's entries at most (the Agile Eye's is cubic); else Q holds D_ω's
+  // rows, and those the legs' inverse kinematics.
+  int rotationDegree() const override {
+    return orthogonal_[0] && orthogonal_[1] && orthogonal_[2] ? 6 : 0;
+  }
   SquareMatrix typeIIMatrix(const Pose& pose) const override {
     SquareMatrix q = kinematics(pose).dOmega;
     for (int i = 0; i < 3; ++i)

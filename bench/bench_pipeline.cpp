@@ -302,7 +302,7 @@ BENCHMARK(BM_TouchCurvesAgileEyeVolume)
     ->UseRealTime();
 
 // The certificate over a volume (fields/touch_curves.hpp, certifyTouchCurves: det D_ω's series
-// bounds over boxes down to 1e-4 of the ranges, then the sets left accounted for), the curves'
+// bounds over boxes down to 1e-3 of the ranges, then the sets left accounted for), the curves'
 // search and the sampling not counted, both cores: the paper's design over volume-xyz's 91³ XYZ
 // angles, and the hexapod of hexapod-orientations over its 61³ tilt and torsion.
 void BM_CertifiedVolume(benchmark::State& state) {

@@ -69,12 +69,11 @@ PoseVector stepTwist(const BoxMotion& b, int k) {
   return b.centre.e.col(k) * b.half[k];
 }
 
-/// The three tests (touch_certificate.hpp) from f's value, its slope g and its bend K, the first
-/// with a margin for the value's error.
-BoxVerdict verdictOf(double value, double slope, double bend, double margin = 0) {
-  if (std::abs(value) > slope + 0.5 * bend + margin) return BoxVerdict::NoZero;
+/// The three tests (touch_certificate.hpp) from f's value, its slope g and its bend K.
+BoxVerdict verdictOf(double value, double slope, double bend) {
+  if (std::abs(value) > slope + 0.5 * bend) return BoxVerdict::NoZero;
   if (slope > 2 * bend) return BoxVerdict::NoTouch;
-  if (std::abs(value) > 0.5 * bend + margin) return BoxVerdict::NoTouchingZero;
+  if (std::abs(value) > 0.5 * bend) return BoxVerdict::NoTouchingZero;
   return BoxVerdict::Undecided;
 }
 
@@ -226,8 +225,9 @@ struct GridDomain {
 /// and a bound on its third derivatives over the box: f(c), g = Σ_a |∂_a f(c)| σ_a and
 /// K = Σ_{|α|=2} (2!/α!) |∂^α f(c)| σ^α + Σ_{|α|=3} (3!/α!) sup |∂^α f| σ^α ≥ |δᵀ H(x) δ| for
 /// every x in the box and |δ_a| ≤ σ_a, sup |∂^α f| ≤ Σ_k |c_k| Π_a sup |b_{a,k_a}^{(α_a)}| (jⁿ for
-/// cos jy and sin jy). The fit's error, ten times over, and the series' rounding go into the value
-/// test's margin.
+/// cos jy and sin jy). What it leaves out (terms trimmed, and the fit's error, ten times its
+/// largest at the 64 points plus 1e-13 of Σ|c_k|, taken as terms of its frequencies whose |c_k|
+/// sum to that) widens f(c), g and K by their bounds: g from below for the second test.
 template <int D>
 class GridSeries {
  public:
@@ -372,11 +372,19 @@ class GridSeries {
     contract(magnitudes_, D, 0, 3, bound, alpha, [&](const std::array<int, D>& a, double u) {
       if (orderOf(a) == 3) bend += u * multinomial(a) * power(sigma, a);
     });
-    // The terms trimmed: |d^n/dt^n| of their sum ≤ E (Σ_a J_a σ_a)^n along every line.
+    // What the series leaves out: the terms trimmed (the sum E of their |c_k|) and the fit's
+    // error, taken as terms of the same frequencies whose |c_k| sum to `margin_`. Along every
+    // line in the box, |d^n/dt^n| of them ≤ e (Σ_a J_a σ_a)^n, J_a an axis's degree before trim
+    // (|y| ≤ 1 over the grid for a position's y^k: its n-th derivative ≤ kⁿ).
+    const double e = trimmed_ + margin_;
     double reach = 0;
     for (int a = 0; a < D; ++a) reach += axes_[a].fullDegree * sigma[a];
-    return verdictOf(value, slope + trimmed_ * reach, bend + trimmed_ * reach * reach,
-                     margin_ + trimmed_);
+    const double slopeHigh = slope + e * reach, slopeLow = slope - e * reach;
+    const double bendHigh = bend + e * reach * reach;
+    if (std::abs(value) > slopeHigh + 0.5 * bendHigh + e) return BoxVerdict::NoZero;
+    if (slopeLow > 2 * bendHigh) return BoxVerdict::NoTouch;
+    if (std::abs(value) > 0.5 * bendHigh + e) return BoxVerdict::NoTouchingZero;
+    return BoxVerdict::Undecided;
   }
 
  private:
@@ -384,10 +392,9 @@ class GridSeries {
   /// alone (each below 1e-12 of the sum of all |c_k|: the hexapod's det D_ω, of degree 6 in R by
   /// its rows, is of degree 3 in each angle), drops them, keeping their sum E for the bounds.
   void trim(double terms) {
-    for (int a = 0; a < D; ++a) {
-      axes_[a].fullDegree = axes_[a].degree;
+    for (int a = 0; a < D; ++a) axes_[a].fullDegree = axes_[a].degree;
+    for (int a = 0; a < D; ++a)
       if (!axes_[a].trigonometric) return;
-    }
     std::array<int, D> keep;
     for (int a = 0; a < D; ++a) keep[a] = 0;
     for (std::size_t k = 0; k < coefficients_.size(); ++k) {
@@ -449,8 +456,9 @@ class GridSeries {
       return std::pow(j, order) * std::cos(phase);
     }
     /// basis(k, order, y) for orders 0 to 2 (order 3: 0) in `at`, and bounds on |each| over
-    /// [y − σ, y + σ] for orders 0 to 3 in `bound`: the same as basis and bound give, without
-    /// their powers and cosines (cos jy and sin jy by the angle-sum recurrence).
+    /// [y − σ, y + σ] for orders 0 to 3 in `bound` (jⁿ for cos jy and sin jy,
+    /// k!/(k − n)! (|y| + σ)^{k−n} for y^k), without basis's powers and cosines (cos jy and
+    /// sin jy by the angle-sum recurrence).
     void tables(double y, double sigma, std::array<std::vector<double>, 4>& at,
                 std::array<std::vector<double>, 4>& bound) const {
       const std::size_t n = static_cast<std::size_t>(count);
@@ -495,17 +503,6 @@ class GridSeries {
         for (int order = 0; order < 4; ++order, power *= jj)
           bound[order][cosine] = bound[order][sine] = power;
       }
-    }
-    /// A bound on |that derivative| over [y − σ, y + σ].
-    double bound(int k, int order, double y, double sigma) const {
-      if (!trigonometric) {
-        if (order > k) return 0;
-        double factor = 1;
-        for (int j = 0; j < order; ++j) factor *= k - j;
-        return factor * std::pow(std::abs(y) + sigma, k - order);
-      }
-      if (k == 0) return order == 0 ? 1 : 0;
-      return std::pow((k + 1) / 2, order);
     }
   };
 

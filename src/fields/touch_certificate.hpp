@@ -105,11 +105,11 @@ using VolumeCertificate = Certificate<3>;
 /// Certifies `volume` for `field` as certifyPlane does a plane: blocks of up to 8 × 8 × 8 grid
 /// cells, each split in eight where its bounds decide nothing, down to `finestFraction` of the
 /// volume's ranges. Boxes wholly outside the ball, when there is one, are not examined. Bounded
-/// only where det D_ω is a series of the volume's coordinates (the paper's family but over the
-/// rotation vector, the hexapod's, the 3-RPR's): the bounds from the pose's motion need boxes so
-/// small along the boundary of reach and the surfaces of det D_ω = 0 that the work limit stops
-/// them in a volume (1,000,000 boxes, 0.3–3 s, for the scenes' 3-RRR and rotation-vector
-/// volumes, at 1e-4 of the ranges).
+/// only where det Q is a series of the volume's coordinates (the paper's family but over the
+/// rotation vector, the hexapod's, the 3-RPR's, a 3-RRR's whose legs' arcs are all 90°, the
+/// Agile Eye's): the bounds from the pose's motion need boxes so small along the boundary of
+/// reach and the surfaces of det D_ω = 0 that the work limit stops them in a volume (1,000,000
+/// boxes, 0.3–3 s, for the scenes' 3-RRR and rotation-vector volumes, at 1e-4 of the ranges).
 VolumeCertificate certifyVolume(const Volume& volume, Field field, const Mechanism& mechanism,
                                 const Parametrisation& c, double finestFraction,
                                 long workLimit = kCertificateWorkLimit);

@@ -21,7 +21,11 @@ namespace {
 /// (in those boxes) from a curve found its boxes left are that curve's (certifyTouchCurves).
 constexpr double kVolumeFinest = 1e-3;
 constexpr long kVolumeWorkLimit = 4'000'000;
-constexpr double kTubeBoxes = 32;
+/// The Agile Eye's tubes reach 11 boxes from its curves over ZYX angles and 32 beside tilt and
+/// torsion's face θ = 180°, where the chart degenerates: 40 leaves room.
+constexpr double kTubeBoxes = 40;
+/// How far from a zero where f changes sign its set's boxes are its (a quarter of a tube's).
+constexpr double kSurfaceBoxes = 10;
 constexpr int kMostVertices = 200000;  // a trace's, a guard against a search that never ends
 constexpr double kLeastStep = 1e-4;    // cells: a trace ends where it cannot go on by this much
 
@@ -649,113 +653,81 @@ TouchCurveCertificate certifyTouchCurves(const SampledVolume& sampled, Field fie
   const double tolerance = 1e-9 * largest;
   const Cells cells(v);
   const Tracer tracer(sampled, field, mechanism, c, largest, 1e-5);
-  // Sets beside the boundary of reach apart from the others, as over a plane.
-  VolumeCertificate besides = certificate, others = certificate;
-  besides.undecided.clear();
-  others.undecided.clear();
-  for (const VolumeBox& box : certificate.undecided)
-    (box.nearReach && field != Field::Reach ? besides : others).undecided.push_back(box);
-  const Vec3 reach = 5 * certificate.finest;  // two boxes beyond a box's centre's half-width
-  const Tubes tubes(found, 2 * certificate.finest);
-  for (const bool beside : {false, true}) {
-    const std::vector<VolumeBox>& boxes = (beside ? besides : others).undecided;
-    for (const std::vector<int>& set : undecidedClusters(beside ? besides : others, v)) {
-      ++r.sets;
-      Vec3 start = boxes[static_cast<std::size_t>(set[0])].centre, low = start, high = start;
-      double least = tracer.magnitude(cells.x(start));
-      for (const int k : set) {
-        const Vec3& centre = boxes[static_cast<std::size_t>(k)].centre;
-        low = low.cwiseMin(centre);
-        high = high.cwiseMax(centre);
-        if (const double value = tracer.magnitude(cells.x(centre)); value < least) {
-          least = value;
-          start = centre;
+  // (The series' bounds leave no box beside the boundary of reach: certifyVolume's only bounds.)
+  const std::vector<VolumeBox>& boxes = certificate.undecided;
+  const Vec3 side = 2 * certificate.finest;
+  const Vec3 widen = 5 * certificate.finest;  // two boxes beyond a box's centre's half-width
+  const Tubes tubes(found, side);
+  const auto within = [&](const Vec3& a, const Vec3& b, double count) {
+    return (a - b).cwiseQuotient(side).norm() <= count;
+  };
+  for (const std::vector<int>& set : undecidedClusters(certificate, v)) {
+    ++r.sets;
+    Vec3 low = boxes[static_cast<std::size_t>(set[0])].centre, high = low;
+    for (const int k : set) {
+      low = low.cwiseMin(boxes[static_cast<std::size_t>(k)].centre);
+      high = high.cwiseMax(boxes[static_cast<std::size_t>(k)].centre);
+    }
+    const auto inWidened = [&](const Vec3& z) {
+      return (z.array() >= (low - widen).array()).all() &&
+             (z.array() <= (high + widen).array()).all();
+    };
+    // By the curves and points found: one within two boxes of the set's bounding box, and every
+    // box of the set within kTubeBoxes of one (a tube about them); a curve not found makes a
+    // tube of its own farther off, which a point does not account for.
+    bool near = std::any_of(found.points.begin(), found.points.end(), inWidened);
+    for (std::size_t n = 0; !near && n < found.curves.size(); ++n) {
+      const std::vector<Vec3>& curve = found.curves[n];
+      for (std::size_t m = 0; !near && m + 1 < curve.size(); ++m)
+        near = segmentMeetsBox(curve[m], curve[m + 1], low - widen, high + widen);
+    }
+    std::vector<int> left = set;
+    if (near)
+      std::erase_if(left,
+                    [&](int k) { return tubes.near(boxes[static_cast<std::size_t>(k)].centre); });
+    // Else, or for the boxes left, by zeros the simplex over the volume finds from the box of
+    // least |f| of those left (over the set and two boxes about it, in cells), each within two
+    // boxes of the set. One where f changes sign (a surface drawn: sheets passing near each
+    // other, a cone of the surface) accounts for the boxes within kSurfaceBoxes of it, and up to
+    // 64 may share a set (near a chart's degenerate edge, tilt and torsion's θ = 180°, a set runs
+    // along it); one where f touches zero is added as a point alone, and accounts for a set
+    // alone, every box within kTubeBoxes of it.
+    const Vec3 size =
+        (0.5 * (high - low)).cwiseMax(certificate.finest).cwiseQuotient(cells.spacing);
+    bool failed = false;
+    for (int search = 0; search < 64 && !left.empty() && !failed; ++search) {
+      Vec3 from = boxes[static_cast<std::size_t>(left[0])].centre;
+      double fromValue = tracer.magnitude(cells.x(from));
+      for (const int k : left)
+        if (const Vec3& centre = boxes[static_cast<std::size_t>(k)].centre;
+            tracer.magnitude(cells.x(centre)) < fromValue) {
+          from = centre;
+          fromValue = tracer.magnitude(cells.x(centre));
         }
-      }
-      const bool small =
-          !beside || ((high - low + 2 * certificate.finest).array() <= cells.spacing.array()).all();
-      // Within two boxes of the set's bounding box, or beside the boundary of one of its boxes.
-      const auto boxesNear = [&](const auto& meets) {
-        if (!beside) return meets(low - reach, high + reach);
-        return std::any_of(set.begin(), set.end(), [&](int k) {
-          const Vec3& centre = boxes[static_cast<std::size_t>(k)].centre;
-          return meets(centre - reach, centre + reach);
+      double value = 0;
+      int evaluations = 0;
+      const Vec3 best = cells.q(
+          simplexMinimumOf<3>([&](const Vec3& x) { return tracer.magnitude(x); }, cells.x(from),
+                              size, tolerance, Vec3::Constant(1e-13), 900, value, evaluations));
+      if (!(value <= tolerance) || !inWidened(best)) break;
+      if (tracer.signChangesAround(cells.x(best))) {
+        ++r.onDrawnSurfaces;
+        const std::size_t before = left.size();
+        std::erase_if(left, [&](int k) {
+          return within(boxes[static_cast<std::size_t>(k)].centre, best, kSurfaceBoxes);
         });
-      };
-      const auto pointNear = [&](const Vec3& z) {
-        return boxesNear([&](const Vec3& lo, const Vec3& hi) {
-          return (z.array() >= lo.array()).all() && (z.array() <= hi.array()).all();
-        });
-      };
-      bool accounted = small && std::any_of(found.points.begin(), found.points.end(), pointNear);
-      bool curveNear = false;
-      for (std::size_t n = 0; small && !accounted && !curveNear && n < found.curves.size(); ++n) {
-        const std::vector<Vec3>& curve = found.curves[n];
-        for (std::size_t m = 0; !curveNear && m + 1 < curve.size(); ++m)
-          curveNear = boxesNear([&](const Vec3& lo, const Vec3& hi) {
-            return segmentMeetsBox(curve[m], curve[m + 1], lo, hi);
-          });
-      }
-      if (curveNear) {
-        // A set along curves found (a tube about them) is theirs where each of its boxes is
-        // within kTubeBoxes of one: a curve not found makes a tube of its own farther off.
-        accounted = std::all_of(set.begin(), set.end(), [&](int k) {
-          return tubes.near(boxes[static_cast<std::size_t>(k)].centre);
-        });
-        if (!accounted) {
-          if (r.unexplained++ == 0) r.firstUnexplained = start;
-          continue;
-        }
-      }
-      if (small && !accounted) {
-        // From the box of least |f| of those left, the simplex over the set and two boxes about
-        // it (cells); each zero accounts for the set's boxes within kTubeBoxes of it. Zeros where
-        // f changes sign (on a surface drawn) may share a set, up to 16 of them: near a chart's
-        // degenerate edge (tilt and torsion's θ = 180°) its sets run along the edge. A point
-        // where f touches zero accounts for a set alone: one that runs on beyond it (a curve the
-        // traces missed) is not accounted for by points.
-        std::vector<int> left = set;
-        const Vec3 size =
-            (0.5 * (high - low)).cwiseMax(certificate.finest).cwiseQuotient(cells.spacing);
-        for (int search = 0; search < 16 && !left.empty(); ++search) {
-          Vec3 from = boxes[static_cast<std::size_t>(left[0])].centre;
-          double fromValue = tracer.magnitude(cells.x(from));
-          for (const int k : left)
-            if (const Vec3& centre = boxes[static_cast<std::size_t>(k)].centre;
-                tracer.magnitude(cells.x(centre)) < fromValue) {
-              from = centre;
-              fromValue = tracer.magnitude(cells.x(centre));
-            }
-          double value = 0;
-          int evaluations = 0;
-          const Vec3 best = cells.q(
-              simplexMinimumOf<3>([&](const Vec3& x) { return tracer.magnitude(x); }, cells.x(from),
-                                  size, tolerance, Vec3::Constant(1e-13), 900, value, evaluations));
-          if (!(value <= tolerance) || !pointNear(best)) break;
-          const std::size_t before = left.size();
-          std::erase_if(left, [&](int k) {
-            const Vec3 d = (boxes[static_cast<std::size_t>(k)].centre - best)
-                               .cwiseQuotient(2 * certificate.finest);
-            return d.norm() <= kTubeBoxes;
-          });
-          if (tracer.signChangesAround(cells.x(best))) {
-            ++r.onDrawnSurfaces;
-            if (left.size() == before) break;  // the zero is beside the boxes left, not in them
-          } else {
-            found.points.push_back(best);
-            ++r.foundBySets;
-            if (search > 0 || !left.empty()) break;
-          }
-        }
-        accounted = left.empty();
-      }
-      if (accounted) continue;
-      if (beside) {
-        ++r.besideReach;
-      } else if (r.unexplained++ == 0) {
-        r.firstUnexplained = start;
+        failed = left.size() == before;  // the zero is beside the boxes left, not among them
+      } else {
+        found.points.push_back(best);
+        ++r.foundBySets;
+        failed = near || search > 0 || !std::all_of(left.begin(), left.end(), [&](int k) {
+                   return within(boxes[static_cast<std::size_t>(k)].centre, best, kTubeBoxes);
+                 });
+        if (!failed) left.clear();
       }
     }
+    if (!left.empty() && r.unexplained++ == 0)
+      r.firstUnexplained = boxes[static_cast<std::size_t>(left[0])].centre;
   }
   return r;
 }

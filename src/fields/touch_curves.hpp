@@ -52,23 +52,23 @@ struct TouchCurveCertificate {
   Vec3 finest = Vec3::Zero();  ///< the sides of the smallest boxes, along q1, q2, q3
   int sets = 0;                ///< sets of boxes the bounds left undecided
   int foundBySets = 0;         ///< zeros the curves missed, found from a set (added as points)
-  int onDrawnSurfaces = 0;     ///< zeros found from a set where f changes sign about them
-  int besideReach = 0;         ///< sets beside the boundary of reach not accounted for
-  int unexplained = 0;         ///< other sets not accounted for
-  Vec3 firstUnexplained = Vec3::Zero();  ///< the first one's box of least |f|
-  /// Every set is accounted for by a curve or point found (as a whole, as over a plane), but for
-  /// those beside the boundary of reach.
+  int onDrawnSurfaces = 0;     ///< zeros found from the sets where f changes sign about them
+  int unexplained = 0;         ///< sets not accounted for
+  Vec3 firstUnexplained = Vec3::Zero();  ///< a box of the first of them left unaccounted for
+  /// Every set is accounted for by the curves and points found, or by zeros found from it.
   bool certified() const { return bounded && complete && unexplained == 0; }
 };
 
-/// Certifies `found` over `sampled`'s volume (certifyVolume, to 1e-4 of its ranges): each set of
-/// boxes the bounds leave undecided is accounted for by a curve of `found` that passes within
-/// two boxes of the set's bounding box, or a point there, or else by a zero a search from its box
-/// of least |f| (the simplex over the volume) finds there: one where f changes sign a tenth of a
-/// cell about it is on a surface marching cubes draws (sheets crossing, a cone of the surface:
-/// where f and ∇f are zero too), any other is one the traces missed, and is added to `found` as a
-/// point alone. Beside the boundary of reach a set is accounted for only where it is no more than
-/// a grid cell across and the zero is within two boxes of one of its boxes, as over a plane.
+/// Certifies `found` over `sampled`'s volume (certifyVolume, to 1e-3 of its ranges: only where
+/// det Q is a series of the volume's coordinates). The boxes the bounds leave undecided make sets
+/// of neighbours. A set's boxes within 40 boxes (of the finest sides) of a curve or point of
+/// `found` are accounted for, where one passes within two boxes of the set's bounding box;
+/// others, by zeros that a search from the box of least |f| of those left (the simplex over the
+/// volume) finds within two boxes of the set: one where f changes sign a tenth of a cell about it
+/// (a surface marching cubes draws) accounts for the boxes within 10 boxes of it, and up to 64
+/// may share a set; one where f touches zero is one the traces missed, added to `found` as a point
+/// alone, and accounts for a set only alone (a set that runs on beyond 40 boxes of it is a curve
+/// not found). A set with boxes left is not certified.
 TouchCurveCertificate certifyTouchCurves(const SampledVolume& sampled, Field field,
                                          const Mechanism& mechanism, const Parametrisation& c,
                                          TouchCurves& found);

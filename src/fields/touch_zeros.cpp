@@ -354,11 +354,12 @@ TouchCertificateReport certifyTouchZeros(const SampledPlane& sampled, Field fiel
       if (beside || cutByReach) {
         // The band: within 16 turns (MotionBound::spread, h_u + h_v) of the boundary. A set apart
         // from the band whose zero is in a cell the boundary of reach cuts (where a
-        // curve of det D_ω = 0 ends on it) is beside the boundary too, within a cell of it.
+        // curve of det D_ω = 0 ends on it) is beside the boundary too, within a cell and its own
+        // extent of it.
         ++r.besideReach;
         r.besideReachWithin =
-            std::max(r.besideReachWithin,
-                     beside ? kBesideReachTurns * certificate.finest.sum() : cell.maxCoeff());
+            std::max(r.besideReachWithin, beside ? kBesideReachTurns * certificate.finest.sum()
+                                                 : cell.maxCoeff() + (high - low).maxCoeff());
       } else if (r.unexplained++ == 0) {
         r.firstUnexplained = start;
         r.leastUnexplained = least;

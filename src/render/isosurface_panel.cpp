@@ -374,14 +374,6 @@ std::vector<std::string> isosurfaceStatements(const Panel& panel, const Scene& s
                      " boxes)");
       continue;
     }
-    if (c.besideReach > 0) {
-      char band[160];
-      std::snprintf(band, sizeof band,
-                    ", within about %.2g° of the boundary of reach, where its bounds grow without "
-                    "limit",
-                    8 * c.finest.sum());
-      said.push_back(unproved + band);
-    }
     if (c.unexplained > 0) {
       const Volume& v = s.volume;
       char where[240];

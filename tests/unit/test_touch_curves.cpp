@@ -205,7 +205,7 @@ TEST(TouchCurves, VolumesWhereDetDOmegaIsASeriesAreCertified) {
   TouchCurveCertificate c = certifyTouchCurves(sampled, Field::DetDOmega, *paper, xyzAngles, found);
   EXPECT_TRUE(c.certified());
   EXPECT_GT(c.sets, 0);
-  EXPECT_EQ(c.onDrawnSurfaces, c.sets);
+  EXPECT_GE(c.onDrawnSurfaces, c.sets);  // each set at least one
   EXPECT_EQ(c.foundBySets, 0);
   EXPECT_TRUE(found.points.empty());
   EXPECT_LE(c.finest.maxCoeff(), 360 * 1e-3);
@@ -222,7 +222,7 @@ TEST(TouchCurves, VolumesWhereDetDOmegaIsASeriesAreCertified) {
   found = touchCurves(sampled, Field::DetDOmega, *hexapod, tilt);
   c = certifyTouchCurves(sampled, Field::DetDOmega, *hexapod, tilt, found);
   EXPECT_TRUE(c.certified());
-  EXPECT_EQ(c.onDrawnSurfaces, c.sets);
+  EXPECT_GE(c.onDrawnSurfaces, c.sets);  // each set at least one
   EXPECT_TRUE(found.points.empty());
 
   const auto planar = merlet3Rpr();
@@ -252,7 +252,8 @@ TEST(TouchCurves, VolumesWhereDetDOmegaIsASeriesAreCertified) {
 // (r11 r22 r33 + r13 r21 r32): its volume of ZYX angles with |θ2| ≤ 81° (at ±90° the angles lock
 // and det D_ω is zero over the whole plane) is certified, every set of boxes left a tube about the
 // curves found. Without one of the curves found, it is not: the tube about it
-// is no other curve's, and no one point accounts for it.
+// is no other curve's, and no one point accounts for it: not one the search finds, nor one of
+// the curve's given in its place.
 TEST(TouchCurves, TheAgileEyesVolumeIsCertifiedByItsCurvesAndNotWithoutOne) {
   const auto eye = makeSpherical3Rrr(agileEyeDesign());
   const Parametrisation& zyx = *findParametrisation("zyx");
@@ -273,53 +274,80 @@ TEST(TouchCurves, TheAgileEyesVolumeIsCertifiedByItsCurvesAndNotWithoutOne) {
       std::max_element(found.curves.begin(), found.curves.end(), [](const auto& a, const auto& b) {
         return (a.front() - a.back()).norm() + a.size() < (b.front() - b.back()).norm() + b.size();
       });
+  const Vec3 middle = (*longest)[longest->size() / 2];
   found.curves.erase(longest);
+  TouchCurves withoutIt = found;
   const TouchCurveCertificate without =
-      certifyTouchCurves(sampled, Field::DetDOmega, *eye, zyx, found);
+      certifyTouchCurves(sampled, Field::DetDOmega, *eye, zyx, withoutIt);
   EXPECT_FALSE(without.certified());
   EXPECT_GE(without.unexplained, 1);
+  // Nor with one point of it found in its place: a point accounts for a tube no longer than
+  // 40 boxes about it.
+  found.points.push_back(middle);
+  EXPECT_FALSE(certifyTouchCurves(sampled, Field::DetDOmega, *eye, zyx, found).certified());
 }
 
 // The converse: where det D_ω and its gradient are both zero, no volume about the point is
-// certified whole. A design of the paper's family whose first two platform points are its base
-// points has rows 2 A_i × R B_i that vanish at R = I for i = 1, 2, so that det D_ω and its
-// gradient are zero there (det D_ω = O(|ω|²)); about the identity, 40 volumes of XYZ angles of
-// 1° to 10° a side, the identity anywhere in them: each has undecided boxes. (The paper's own
-// design has no such point: where its volume's boxes stay undecided, sheets of det D_ω = 0 pass
-// near each other, and f has a saddle of a small value.)
+// certified whole. Two designs with such a point where two rows of D_ω vanish, so that det D_ω =
+// O(|ω|²) there: one of the paper's family whose first two platform points are its base points
+// (rows 2 A_i × R B_i, zero at R = I for i = 1, 2), and a hexapod at (0, 0, 350 mm) whose first
+// two legs have no length there (rows (s_i, c_i × s_i), s_i = 0), over its ZYX angles (a series
+// trimmed from degree 6 to 3 an angle). About the identity, 40 volumes of 1° to 10° a side, the
+// identity anywhere in them: each has undecided boxes. (The paper's own design has no such
+// point: where its volume's boxes stay undecided, sheets of det D_ω = 0 pass near each other, and
+// f has a saddle of a small value.)
 TEST(TouchCurves, NoVolumeAboutAZeroOfDetDOmegaAndItsGradientIsCertifiedWhole) {
   Manipulator design = paperManipulator();
   design.platform[0] = design.base[0];
   design.platform[1] = design.base[1];
-  const auto m = makeSpherical3Ups(design);
+  const auto paper = makeSpherical3Ups(design);
+  GoughStewartDesign legs;
+  legs.base = {Vec3(300, 40, 10),   Vec3(120, 280, -15), Vec3(-170, 240, 20),
+               Vec3(-290, -60, -5), Vec3(-90, -300, 12), Vec3(190, -220, -18)};
+  legs.platform = {Vec3(300, 40, -340), Vec3(120, 280, -365), Vec3(-110, 100, 5),
+                   Vec3(-150, -30, -9), Vec3(-30, -160, 14),  Vec3(120, -90, -6)};
+  legs.characteristicLength = 150;
+  const auto hexapod = makeGoughStewart(legs);
   const Parametrisation& xyz = *findParametrisation("xyz");
-  const auto f = [&](const Vec3& q) {
-    return evaluateField(Field::DetDOmega, *m, xyz, std::span<const double>(q.data(), 3));
-  };
-  // That the identity is such a point, by central differences: f and ∇f there against f's size
-  // a degree away.
-  double scale = 0, gradient = 0;
-  for (int j = 0; j < 3; ++j) {
-    const Vec3 e = Vec3::Unit(j);
-    scale = std::max({scale, std::abs(f(e)), std::abs(f(-e))});
-    gradient += std::abs(f(1e-4 * e) - f(-1e-4 * e)) / 2e-4;
-  }
-  ASSERT_GT(scale, 0);
-  EXPECT_LE(std::abs(f(Vec3::Zero())), 1e-12 * scale);
-  EXPECT_LE(gradient, 1e-3 * scale);
+  const Parametrisation& zyx = *findParametrisation("zyx");
   std::mt19937 random(25);
   std::uniform_real_distribution<double> fraction(0, 1);
-  for (int trial = 0; trial < 40; ++trial) {
-    Volume v;
-    for (int a = 0; a < 3; ++a) {
-      const double side = 1 + 9 * fraction(random), before = side * fraction(random);
-      v.ranges[a] = {-before, side - before};
-      v.step[a] = side / 4;
+  for (const bool six : {false, true}) {
+    const Mechanism& m = six ? *hexapod : *paper;
+    const Parametrisation& c = six ? zyx : xyz;
+    std::array<double, kMaxDof> home{};
+    if (six) home = {0, 0, 350, 0, 0, 0};
+    const auto f = [&](const Vec3& q) {
+      std::array<double, kMaxDof> all = home;
+      for (int a = 0; a < 3; ++a) all[static_cast<std::size_t>(m.dof() - 3 + a)] = q[a];
+      return evaluateField(Field::DetDOmega, m, c, std::span<const double>(all.data(), m.dof()));
+    };
+    // That the identity is such a point, by central differences: f and ∇f there against f's size
+    // a degree away.
+    double scale = 0, gradient = 0;
+    for (int j = 0; j < 3; ++j) {
+      const Vec3 e = Vec3::Unit(j);
+      scale = std::max({scale, std::abs(f(e)), std::abs(f(-e))});
+      gradient += std::abs(f(1e-4 * e) - f(-1e-4 * e)) / 2e-4;
     }
-    const VolumeCertificate about = certifyVolume(v, Field::DetDOmega, *m, xyz, 1e-3);
-    ASSERT_TRUE(about.bounded && about.complete);
-    EXPECT_FALSE(about.undecided.empty())
-        << v.ranges[0][0] << " " << v.ranges[1][0] << " " << v.ranges[2][0];
+    ASSERT_GT(scale, 0);
+    EXPECT_LE(std::abs(f(Vec3::Zero())), 1e-12 * scale);
+    EXPECT_LE(gradient, 1e-3 * scale);
+    for (int trial = 0; trial < 40; ++trial) {
+      Volume v;
+      v.coordinateCount = m.dof();
+      v.at = home;
+      for (int a = 0; a < 3; ++a) v.axes[a] = m.dof() - 3 + a;
+      for (int a = 0; a < 3; ++a) {
+        const double side = 1 + 9 * fraction(random), before = side * fraction(random);
+        v.ranges[a] = {-before, side - before};
+        v.step[a] = side / 4;
+      }
+      const VolumeCertificate about = certifyVolume(v, Field::DetDOmega, m, c, 1e-3);
+      ASSERT_TRUE(about.bounded && about.complete) << m.family();
+      EXPECT_FALSE(about.undecided.empty())
+          << m.family() << " " << v.ranges[0][0] << " " << v.ranges[1][0] << " " << v.ranges[2][0];
+    }
   }
 }
 

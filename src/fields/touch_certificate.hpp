@@ -49,13 +49,13 @@ enum class BoxVerdict {
   NoZero,   ///< f ≠ 0 throughout the box, or the box is out of reach throughout
   NoTouch,  ///< f's gradient along the box's coordinates is nowhere zero: any zero changes sign
   NoTouchingZero,  ///< f and its gradient are nowhere both zero: any zero changes sign
-  Undecided,       ///< the bounds decide neither
+  Undecided,       ///< no test decides
 };
 
 /// Whether loci bounds `field` of `mechanism` over every box (boxVerdict): det D_ω (normalised or
 /// not) of a family whose pose is an orientation (the paper's, the 3-RRR), det E, and the reach of
-/// a family with working modes. Not det D_ω where the pose has a position but over a plane of
-/// positions (certifyPlane's polynomial), nor a prismatic family's det C.
+/// a family with working modes. Not det D_ω where the pose has a position (its series serves
+/// there: certifyPlane), nor a prismatic family's det C.
 bool hasBoxBounds(Field field, const Mechanism& mechanism);
 
 /// What the bounds say of `field` over `box` (needs hasBoxBounds). `nearReach`, when given, is

@@ -15,11 +15,11 @@
 #include <random>
 #include <string>
 
+#include "family_designs.hpp"
 #include "fields/sampling.hpp"
 #include "fields/simplex.hpp"
 #include "fields/touch_certificate.hpp"
 #include "kinematics/families/gough_stewart.hpp"
-#include "kinematics/families/planar_3rpr.hpp"
 #include "kinematics/families/spherical_3rrr.hpp"
 #include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/manipulator.hpp"
@@ -167,26 +167,6 @@ TEST(TouchCurves, TheReachsDoubleZerosArePlacedOnTheCurves) {
   ::testing::Test::RecordProperty("worst_rad", shortText(worst));
 }
 
-/// The hexapod of the certificates' tests: no symmetry, so that its det D_ω has no factor.
-std::unique_ptr<Mechanism> generalHexapod() {
-  GoughStewartDesign hexapod;
-  hexapod.base = {Vec3(300, 40, 10),   Vec3(120, 280, -15), Vec3(-170, 240, 20),
-                  Vec3(-290, -60, -5), Vec3(-90, -300, 12), Vec3(190, -220, -18)};
-  hexapod.platform = {Vec3(140, 60, 8),    Vec3(20, 150, -12),  Vec3(-110, 100, 5),
-                      Vec3(-150, -30, -9), Vec3(-30, -160, 14), Vec3(120, -90, -6)};
-  hexapod.characteristicLength = 0;
-  for (const Vec3& b : hexapod.platform) hexapod.characteristicLength += b.norm() / 6;
-  return makeGoughStewart(hexapod);
-}
-
-/// Merlet's 3-RPR (scenes/manipulators/merlet-3rpr.toml).
-std::unique_ptr<Mechanism> merlet3Rpr() {
-  const std::array<Vec3, 3> platform{Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(2, 2, 0)};
-  return makePlanar3Rpr({{Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(3, 10, 0)},
-                         platform,
-                         (platform[0].norm() + platform[1].norm() + platform[2].norm()) / 3});
-}
-
 // Where det D_ω is a series of the volume's coordinates, the volume is certified: the paper's
 // design over XYZ angles (its sets of undecided boxes each a zero where det D_ω changes sign about
 // it, where sheets of the surface meet: none touches zero), the hexapod over tilt and torsion at a
@@ -210,7 +190,7 @@ TEST(TouchCurves, VolumesWhereDetDOmegaIsASeriesAreCertified) {
   EXPECT_TRUE(found.points.empty());
   EXPECT_LE(c.finest.maxCoeff(), 360 * 1e-3);
 
-  const auto hexapod = generalHexapod();
+  const auto hexapod = test::generalHexapod();
   const Parametrisation& tilt = *findParametrisation("tilt-torsion");
   Volume orientations;
   orientations.coordinateCount = 6;
@@ -225,7 +205,7 @@ TEST(TouchCurves, VolumesWhereDetDOmegaIsASeriesAreCertified) {
   EXPECT_GE(c.onDrawnSurfaces, c.sets);  // each set at least one
   EXPECT_TRUE(found.points.empty());
 
-  const auto planar = merlet3Rpr();
+  const auto planar = test::merlet();
   Volume plane;
   plane.coordinateCount = 3;
   plane.ranges = {{{-5, 15}, {-5, 15}, {-180, 180}}};

@@ -14,11 +14,10 @@
 #include <optional>
 #include <random>
 
+#include "family_designs.hpp"
 #include "fields/sampling.hpp"
 #include "fields/simplex.hpp"
 #include "fields/touch_certificate.hpp"
-#include "kinematics/families/gough_stewart.hpp"
-#include "kinematics/families/planar_3rpr.hpp"
 #include "kinematics/families/spherical_3rrr.hpp"
 #include "kinematics/families/spherical_3ups.hpp"
 #include "kinematics/manipulator.hpp"
@@ -240,10 +239,7 @@ TEST(TouchZeros, TheCertificateFindsTheAgileEyesPointsByItself) {
 // (hexapod-plane.toml) is certified with no set at all.
 TEST(TouchZeros, PlanesOfPositionsAreCertifiedByTheirPolynomials) {
   const Parametrisation& c = *findParametrisation("zyx");
-  const auto rpr =
-      makePlanar3Rpr({{Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(3, 10, 0)},
-                      {Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(2, 2, 0)},
-                      (Vec3(0, 0, 0).norm() + Vec3(4, 0, 0).norm() + Vec3(2, 2, 0).norm()) / 3});
+  const auto rpr = test::merlet();
   Plane lines;
   lines.axes = {0, 1};
   lines.uRange = {-5, 15};
@@ -260,14 +256,7 @@ TEST(TouchZeros, PlanesOfPositionsAreCertifiedByTheirPolynomials) {
   EXPECT_EQ(linesCertificate.onDrawnCurves, 1);
   EXPECT_TRUE(points.empty()) << points.front().transpose();
 
-  GoughStewartDesign hexapod;
-  hexapod.base = {Vec3(300, 40, 10),   Vec3(120, 280, -15), Vec3(-170, 240, 20),
-                  Vec3(-290, -60, -5), Vec3(-90, -300, 12), Vec3(190, -220, -18)};
-  hexapod.platform = {Vec3(140, 60, 8),    Vec3(20, 150, -12),  Vec3(-110, 100, 5),
-                      Vec3(-150, -30, -9), Vec3(-30, -160, 14), Vec3(120, -90, -6)};
-  hexapod.characteristicLength = 0;
-  for (const Vec3& b : hexapod.platform) hexapod.characteristicLength += b.norm() / 6;
-  const auto gough = makeGoughStewart(hexapod);
+  const auto gough = test::generalHexapod();
   Plane cubic;
   cubic.coordinateCount = 6;
   cubic.axes = {0, 1};

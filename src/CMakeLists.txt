@@ -69,6 +69,7 @@ add_library(loci_fields STATIC
   fields/touch_curves.cpp
   fields/touch_zeros.cpp)
 target_sources(loci_fields PUBLIC FILE_SET HEADERS BASE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} FILES
+  fields/box_jet.hpp
   fields/common_points.hpp
   fields/field.hpp
   fields/parallel.hpp

@@ -23,7 +23,7 @@ gtest_discover_tests(kinematics_tests PROPERTIES LABELS unit)
 # Unit tests of sampling and refinement: no VTK either.
 add_executable(fields_tests unit/test_sampling.cpp unit/test_refine.cpp unit/test_field.cpp
   unit/test_touch_curves.cpp
-  unit/test_touch_zeros.cpp
+  unit/test_touch_zeros.cpp unit/test_box_jet.cpp
   unit/test_common_points.cpp)
 target_link_libraries(fields_tests PRIVATE loci_fields GTest::gtest_main)
 gtest_discover_tests(fields_tests PROPERTIES LABELS unit)

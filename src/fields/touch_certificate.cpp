@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -13,6 +14,7 @@
 
 #include <Eigen/QR>
 
+#include "fields/box_jet.hpp"
 #include "fields/parallel.hpp"
 
 namespace loci {
@@ -22,6 +24,9 @@ constexpr double kDegree = std::numbers::pi / 180;
 /// An undecided box within this many of its turns (MotionBound::spread) of the boundary of reach
 /// is beside it (boxVerdict).
 constexpr double kBesideReach = 16;
+/// Levels below the finest a box beside the boundary of reach is split to by the legs' square
+/// roots' bounds (certifyGrid).
+constexpr int kBesideReachLevels = 4;
 
 /// The lines from a box's centre to its points, q(t) = c + t Δq, |Δq_k| ≤ h_k: the pose at the
 /// centre, the half-widths in mm and radians, and a MotionBound over every such line anywhere in
@@ -193,6 +198,16 @@ BoxVerdict boxVerdict(Field field, const Mechanism& m, const Parametrisation& c,
   return verdict;
 }
 
+bool seriesCoordinates(const Mechanism& m, const Parametrisation& c) {
+  if (m.dof() - m.positionColumns() == 1) return true;
+  const std::array<RotationFactor, 3>* factors = c.axisFactors();
+  if (!factors) return false;
+  for (const RotationFactor& factor : *factors)
+    for (const double w : factor.weights)
+      if (w != std::round(w)) return false;
+  return true;
+}
+
 namespace {
 
 /// A grid of D free coordinates, as the certificate needs it: the grid's lower corner, its
@@ -238,6 +253,19 @@ class GridSeries {
   static std::optional<GridSeries> of(const GridDomain<D>& grid, Field field, const Mechanism& m,
                                       const Parametrisation& c) {
     if (field != Field::DetDOmega) return std::nullopt;
+    return fit(grid, m, c, m.positionDegree(), m.rotationDegree(), false,
+               [&](const Pose& pose) { return m.typeIIMatrix(pose).determinant(); });
+  }
+
+  /// The series of `f`, a function of the pose that is a polynomial of degree `positionDegree`
+  /// in each position and of degree `rotationDegree` in R's entries; nothing where it is not
+  /// (the fit misses it), or where R is no product of turns by whole multiples of the grid's
+  /// angles. `zeroAllowed`: a function zero at every node and point is the zero series (else
+  /// refused).
+  template <typename Function>
+  static std::optional<GridSeries> fit(const GridDomain<D>& grid, const Mechanism& m,
+                                       const Parametrisation& c, int positionDegree,
+                                       int rotationDegree, bool zeroAllowed, const Function& f) {
     const std::vector<Quantity> names = m.coordinates(c);
     const int positions = m.positionColumns(), turns = m.dof() - positions;
     GridSeries p;
@@ -245,25 +273,24 @@ class GridSeries {
       Axis& axis = p.axes_[a];
       const int coordinate = grid.axes[a];
       if (names[static_cast<std::size_t>(coordinate)].unit == Unit::Millimetre) {
-        if (m.positionDegree() <= 0) return std::nullopt;
+        if (positionDegree <= 0) return std::nullopt;
         axis.trigonometric = false;
-        axis.degree = m.positionDegree();
+        axis.degree = positionDegree;
         axis.middle = grid.low[a] + 0.5 * grid.extent[a];
         axis.scale = 0.5 * grid.extent[a];
       } else {
+        if (!seriesCoordinates(m, c)) return std::nullopt;
         int perTurn = 0;  // the degree of R's entries in this angle
         if (turns == 1) {
           perTurn = 1;
-        } else if (const auto* factors = c.axisFactors()) {
-          for (const RotationFactor& f : *factors) {
-            const double w = std::abs(f.weights[static_cast<std::size_t>(coordinate - positions)]);
-            if (w != std::round(w)) return std::nullopt;
-            perTurn += static_cast<int>(w);
-          }
+        } else {
+          for (const RotationFactor& factor : *c.axisFactors())
+            perTurn += static_cast<int>(
+                std::abs(factor.weights[static_cast<std::size_t>(coordinate - positions)]));
         }
-        if (m.rotationDegree() <= 0 || perTurn == 0) return std::nullopt;
+        if (rotationDegree <= 0 || perTurn == 0) return std::nullopt;
         axis.trigonometric = true;
-        axis.degree = m.rotationDegree() * perTurn;
+        axis.degree = rotationDegree * perTurn;
         axis.middle = 0;
         axis.scale = 180 / std::numbers::pi;
       }
@@ -294,7 +321,7 @@ class GridSeries {
       PoseVector coordinates(grid.coordinateCount);
       for (int k = 0; k < grid.coordinateCount; ++k)
         coordinates[k] = q[static_cast<std::size_t>(k)];
-      return m.typeIIMatrix(m.poseOf(c, coordinates).pose).determinant();
+      return f(m.poseOf(c, coordinates).pose);
     };
     std::vector<double> values(static_cast<std::size_t>(points));
     double scale = 0;
@@ -341,14 +368,26 @@ class GridSeries {
       scale = std::max(scale, std::abs(value));
       residual = std::max(residual, std::abs(value - p.value(y)));
     }
-    if (!(scale > 0) || !(residual <= 1e-9 * scale)) return std::nullopt;  // NaN too
+    if (scale == 0 && zeroAllowed) {
+      std::fill(p.coefficients_.begin(), p.coefficients_.end(), 0.0);
+      std::fill(p.magnitudes_.begin(), p.magnitudes_.end(), 0.0);
+    } else if (!(scale > 0) || !(residual <= 1e-9 * scale)) {
+      return std::nullopt;  // NaN too
+    }
     p.margin_ = 10 * residual + 1e-13 * terms;
     p.trim(terms);
+    p.tabulateThirdDerivatives();
     return p;
   }
 
   /// The tests over a box of the grid's coordinates (centre, half-widths).
   BoxVerdict verdict(const VecD& centre, const VecD& half) const {
+    return verdictOf(jet(centre, half));
+  }
+
+  /// The series over a box (BoxJet): its value and slopes at the centre, its bend from the
+  /// Hessian there and the third derivatives' bound, each widened by what the series leaves out.
+  BoxJet<D> jet(const VecD& centre, const VecD& half) const {
     // Each axis's basis at the centre (orders 0 to 2) and its bounds over the box (orders 0 to 3).
     std::array<std::array<std::vector<double>, 4>, D> at, bound;
     VecD sigma;
@@ -357,21 +396,27 @@ class GridSeries {
       sigma[a] = half[a] / axis.scale;
       axis.tables((centre[a] - axis.middle) / axis.scale, sigma[a], at[a], bound[a]);
     }
-    double value = 0, slope = 0, bend = 0;
+    BoxJet<D> j;
+    double bend = 0;
     std::array<int, D> alpha{};
     contract(coefficients_, D, 0, 2, at, alpha, [&](const std::array<int, D>& a, double s) {
       const int order = orderOf(a);
-      const double size = std::abs(s) * multinomial(a) * power(sigma, a);
-      if (order == 0)
-        value = s;
-      else if (order == 1)
-        slope += size;
-      else
-        bend += size;
+      if (order == 0) {
+        j.value = s;
+      } else if (order == 1) {
+        for (int k = 0; k < D; ++k)
+          if (a[k] == 1) j.slopes[k] = s * sigma[k];
+      } else {
+        bend += std::abs(s) * multinomial(a) * power(sigma, a);
+      }
     });
-    contract(magnitudes_, D, 0, 3, bound, alpha, [&](const std::array<int, D>& a, double u) {
-      if (orderOf(a) == 3) bend += u * multinomial(a) * power(sigma, a);
-    });
+    if (thirdDerivatives_) {
+      for (const auto& [a, u] : *thirdDerivatives_) bend += u * multinomial(a) * power(sigma, a);
+    } else {
+      contract(magnitudes_, D, 0, 3, bound, alpha, [&](const std::array<int, D>& a, double u) {
+        if (orderOf(a) == 3) bend += u * multinomial(a) * power(sigma, a);
+      });
+    }
     // What the series leaves out: the terms trimmed (the sum E of their |c_k|) and the fit's
     // error, taken as terms of the same frequencies whose |c_k| sum to `margin_`. Along every
     // line in the box, |d^n/dt^n| of them ≤ e (Σ_a J_a σ_a)^n, J_a an axis's degree before trim
@@ -379,12 +424,12 @@ class GridSeries {
     const double e = trimmed_ + margin_;
     double reach = 0;
     for (int a = 0; a < D; ++a) reach += axes_[a].fullDegree * sigma[a];
-    const double slopeHigh = slope + e * reach, slopeLow = slope - e * reach;
-    const double bendHigh = bend + e * reach * reach;
-    if (std::abs(value) > slopeHigh + 0.5 * bendHigh + e) return BoxVerdict::NoZero;
-    if (slopeLow > 2 * bendHigh) return BoxVerdict::NoTouch;
-    if (std::abs(value) > 0.5 * bendHigh + e) return BoxVerdict::NoTouchingZero;
-    return BoxVerdict::Undecided;
+    j.valueError = e;
+    j.slopeError = e * reach;
+    j.bend = bend + e * reach * reach;
+    j.size = std::abs(j.value) + j.valueError + j.slope() + j.slopeError + 0.5 * j.bend;
+    j.rate = j.slope() + j.slopeError + 2 * j.bend;
+    return j;
   }
 
  private:
@@ -564,24 +609,247 @@ class GridSeries {
     return x;
   }
 
+  /// Where every axis is an angle, the bounds on |∂^α f| (|α| = 3) are the same over every box
+  /// (jⁿ for cos jy and sin jy): tabulated once.
+  void tabulateThirdDerivatives() {
+    for (int a = 0; a < D; ++a)
+      if (!axes_[a].trigonometric) return;
+    std::array<std::array<std::vector<double>, 4>, D> at, bound;
+    for (int a = 0; a < D; ++a) axes_[a].tables(0, 0, at[a], bound[a]);
+    std::vector<std::pair<std::array<int, D>, double>> table;
+    std::array<int, D> alpha{};
+    contract(magnitudes_, D, 0, 3, bound, alpha, [&](const std::array<int, D>& a, double u) {
+      if (orderOf(a) == 3) table.push_back({a, u});
+    });
+    thirdDerivatives_ = std::move(table);
+  }
+
   std::array<Axis, D> axes_;
+  std::optional<std::vector<std::pair<std::array<int, D>, double>>> thirdDerivatives_;
   std::vector<double> coefficients_, magnitudes_;  ///< axis 0's index varies fastest
   double margin_ = 0;
   double trimmed_ = 0;  ///< the sum of the |c_k| trimmed
 };
 
-/// `motionBounds`: where det D_ω is no series, the boxes' bounds from the pose's motion
-/// (boxVerdict); else nothing is certified but by a series.
+/// det D_ω of a family whose legs' square roots make it a series (Mechanism::RadicalForm: the
+/// spherical 3-RRR's), and the legs' margins of reach Δ_i, each Δ_i and T_S fitted once as a
+/// GridSeries. Over a box where every Δ_i > 0, F = det D_ω · N = Σ_S (Π_{i∈S} C_ii) T_S with
+/// C_ii = ±√Δ_i is bounded by BoxJet's sums, products and square roots, and its tests are det
+/// D_ω's: N > 0 there, so F's zeros are det D_ω's, and where det D_ω and its gradient are zero so
+/// are F and F's. Over a box near leg i's boundary of reach (Δ_i's least over it below half its
+/// value at the centre, or of no sign), where √Δ_i's derivatives grow without bound,
+/// F = Σ_A (Π_{i∈A} C_ii) G_A over the subsets A of such legs, with C_ii within ±[√max(0, min
+/// Δ_i), √max Δ_i]: F's range from those of G_A and C_ii, if it excludes 0, proves F ≠ 0 where
+/// the legs reach (else the box is beside the boundary of reach).
+template <int D>
+class RadicalSeries {
+ public:
+  static std::optional<RadicalSeries> of(const GridDomain<D>& grid, const Mechanism& m,
+                                         const Parametrisation& c) {
+    const Mechanism::RadicalForm form = m.typeIIRadicalForm();
+    if (form.legs <= 0 || form.legs > kMaxLegs) return std::nullopt;
+    RadicalSeries r;
+    r.legs_ = form.legs;
+    const std::string mode = m.workingMode();
+    if (static_cast<int>(mode.size()) != form.legs) return std::nullopt;
+    for (int i = 0; i < form.legs; ++i)
+      r.signs_[static_cast<std::size_t>(i)] = mode[static_cast<std::size_t>(i)] == '-' ? -1 : 1;
+    const int terms = 1 << form.legs;
+    std::vector<double> radicands(static_cast<std::size_t>(form.legs));
+    std::vector<double> values(static_cast<std::size_t>(terms));
+    const auto part = [&](bool radicand, int k) {
+      return [&m, &radicands, &values, radicand, k](const Pose& pose) {
+        m.typeIIRadicals(pose, radicands, values);
+        return (radicand ? radicands : values)[static_cast<std::size_t>(k)];
+      };
+    };
+    for (int i = 0; i < form.legs; ++i) {
+      std::optional<GridSeries<D>> s =
+          GridSeries<D>::fit(grid, m, c, 0, form.radicandDegree, false, part(true, i));
+      if (!s) return std::nullopt;
+      r.radicands_.push_back(std::move(*s));
+    }
+    for (int k = 0; k < terms; ++k) {
+      std::optional<GridSeries<D>> s =
+          GridSeries<D>::fit(grid, m, c, 0, form.termDegree, true, part(false, k));
+      if (!s) return std::nullopt;
+      r.terms_.push_back(std::move(*s));
+    }
+    return r;
+  }
+
+  /// det D_ω's tests over a box; `nearReach` where the boundary of reach may cross it.
+  BoxVerdict detDOmegaVerdict(const Eigen::Matrix<double, D, 1>& centre,
+                              const Eigen::Matrix<double, D, 1>& half, bool& nearReach) const {
+    std::array<BoxJet<D>, kMaxLegs> delta, root;
+    std::array<Interval, kMaxLegs> range;  // C_ii's over the box (where the legs reach)
+    int near = 0;  // the legs near their boundary of reach over the box, as bits
+    for (int i = 0; i < legs_; ++i) {
+      const std::size_t leg = static_cast<std::size_t>(i);
+      delta[leg] = radicands_[leg].jet(centre, half);
+      // Out of reach throughout (below solveLeg's rounding): no value there.
+      if (delta[leg].highest() < -kReachRounding) return BoxVerdict::NoZero;
+      const double least = delta[leg].lowest(), sign = signs_[leg];
+      const double from = std::sqrt(std::max(0.0, least)), to = std::sqrt(delta[leg].highest());
+      range[leg] = sign > 0 ? Interval{from, to} : Interval{-to, -from};
+      // A leg whose Δ_i stays within a factor of 3 over the box is bounded by its square root's
+      // derivatives; nearer its boundary, where they grow as Δ_i^{-3/2}, by C_ii's range.
+      if (least > 0 && least >= delta[leg].value - least)
+        root[leg] = sign * squareRoot(delta[leg], least);
+      else
+        near |= 1 << i;
+    }
+    std::array<BoxJet<D>, 1 << kMaxLegs> t;
+    for (int s = 0; s < (1 << legs_); ++s)
+      t[static_cast<std::size_t>(s)] = terms_[static_cast<std::size_t>(s)].jet(centre, half);
+    // With the legs of `ranged` by C_ii's range, the others by √Δ_i's derivatives: F's tests, or
+    // where a leg is ranged, whether F's range excludes 0.
+    const auto tests = [&](int ranged) {
+      // G_A = Σ over S with S ∩ ranged = A of Π_{i∈S∖A} C_ii T_S (F itself where A = ∅ = ranged).
+      std::array<BoxJet<D>, 1 << kMaxLegs> g{};
+      for (int s = 0; s < (1 << legs_); ++s) {
+        BoxJet<D> term = t[static_cast<std::size_t>(s)];
+        for (int i = 0; i < legs_; ++i)
+          if ((s & (1 << i)) && !(ranged & (1 << i)))
+            term = root[static_cast<std::size_t>(i)] * term;
+        g[static_cast<std::size_t>(s & ranged)] = g[static_cast<std::size_t>(s & ranged)] + term;
+      }
+      if (ranged == 0) return verdictOf(g[0]);
+      Interval f{0, 0};
+      for (int a = 0; a < (1 << legs_); ++a) {
+        if ((a & ranged) != a) continue;
+        Interval product{g[static_cast<std::size_t>(a)].lowest(),
+                         g[static_cast<std::size_t>(a)].highest()};
+        for (int i = 0; i < legs_; ++i)
+          if (a & (1 << i)) product = product * range[static_cast<std::size_t>(i)];
+        f = f + product;
+      }
+      if (f.low > 0 || f.high < 0) return BoxVerdict::NoZero;
+      if (ranged & (ranged - 1)) return BoxVerdict::Undecided;  // two legs or more
+      // One leg near its boundary: F = G_∅ + C_ii G_i, and along δ = the signs of Δ_i's slopes
+      // (a corner of the box), dF/dt = (∇G_∅ + C_ii ∇G_i)·δ + G_i (∇Δ_i·δ) / (2 C_ii). Where G_i
+      // is of one sign and ∇Δ_i·δ > 0 over the box, the last term is of one sign, and at least
+      // min|G_i| min(∇Δ_i·δ) / (2 max|C_ii|); if that exceeds the rest's bound, F is monotone
+      // along δ where the leg reaches: every zero there is one where F changes sign.
+      const int leg = std::countr_zero(static_cast<unsigned>(ranged));
+      const BoxJet<D>& d = delta[static_cast<std::size_t>(leg)];
+      const BoxJet<D>& alone = g[0];
+      const BoxJet<D>& with = g[static_cast<std::size_t>(ranged)];
+      Eigen::Matrix<double, D, 1> direction;
+      for (int a = 0; a < D; ++a) direction[a] = d.slopes[a] < 0 ? -1 : 1;
+      // Along δ at any point of the box, |∇h·δ| ≤ |slopes·δ| + their error + 2 K (polarisation).
+      const auto along = [&](const BoxJet<D>& h) {
+        return std::abs(h.slopes.dot(direction)) + h.slopeError + 2 * h.bend;
+      };
+      const double least = std::min(std::abs(with.lowest()), std::abs(with.highest()));
+      const double rise = d.slope() - d.slopeError - 2 * d.bend;  // ∇Δ_i·δ from below
+      const double largest = std::sqrt(std::max(0.0, d.highest()));
+      if (with.lowest() * with.highest() > 0 && rise > 0 &&
+          least * rise > 2 * largest * (along(alone) + largest * along(with)))
+        return BoxVerdict::NoTouch;
+      return BoxVerdict::Undecided;
+    };
+    const BoxVerdict verdict = tests(near);
+    if (verdict != BoxVerdict::Undecided) return verdict;
+    // The square roots' bends, where Δ_i varies by much over the box, can be far larger than
+    // their ranges make F's: every leg by its range.
+    const int all = (1 << legs_) - 1;
+    if (near != all && tests(all) == BoxVerdict::NoZero) return BoxVerdict::NoZero;
+    // Beside the boundary of reach: a leg near it, or one whose Δ_i falls by more than a 16th of
+    // its least over the box (the boundary within some 16 boxes), where √Δ_i's bend bounds F's.
+    for (int i = 0; i < legs_ && !nearReach; ++i) {
+      const BoxJet<D>& d = delta[static_cast<std::size_t>(i)];
+      nearReach = (near & (1 << i)) || d.lowest() < kBesideReach * (d.value - d.lowest());
+    }
+    return BoxVerdict::Undecided;
+  }
+
+  /// The reach's (min_i Δ_i) tests over a box, as boxVerdict's from the legs' margins; where
+  /// several legs' margins may be zero in the box, whether all of them rise along one direction δ
+  /// (the sum of their slopes' unit vectors, scaled to a box's half-widths at most) over the
+  /// whole box: then so does their least, whose zeros there all change sign along δ.
+  BoxVerdict reachVerdict(const Eigen::Matrix<double, D, 1>& centre,
+                          const Eigen::Matrix<double, D, 1>& half) const {
+    std::array<BoxJet<D>, kMaxLegs> zeroed;  // the legs whose margin may be zero in the box
+    int undecided = 0;
+    bool noTouch = true;
+    for (int i = 0; i < legs_; ++i) {
+      const BoxJet<D> delta = radicands_[static_cast<std::size_t>(i)].jet(centre, half);
+      const BoxVerdict v = verdictOf(delta);
+      if (v == BoxVerdict::NoZero) {
+        if (delta.value < 0) return BoxVerdict::NoZero;  // out of reach throughout: no value
+        continue;
+      }
+      zeroed[static_cast<std::size_t>(undecided++)] = delta;
+      noTouch = noTouch && v != BoxVerdict::Undecided;
+    }
+    if (undecided == 0) return BoxVerdict::NoZero;
+    if (undecided == 1) return noTouch ? BoxVerdict::NoTouch : BoxVerdict::Undecided;
+    Eigen::Matrix<double, D, 1> direction = Eigen::Matrix<double, D, 1>::Zero();
+    for (int k = 0; k < undecided; ++k) {
+      const BoxJet<D>& z = zeroed[static_cast<std::size_t>(k)];
+      if (!(z.slopes.norm() > 0)) return BoxVerdict::Undecided;
+      direction += z.slopes.normalized();  // the bisector, in half-widths
+    }
+    const double largest = direction.cwiseAbs().maxCoeff();
+    if (!(largest > 0)) return BoxVerdict::Undecided;
+    direction /= largest;
+    // Along δ (|δ_a| ≤ 1 in half-widths), d/dt at any point of the box ≥ slopes·δ − their error
+    // − 2 K (polarisation, as the second test).
+    for (int k = 0; k < undecided; ++k) {
+      const BoxJet<D>& z = zeroed[static_cast<std::size_t>(k)];
+      if (!(z.slopes.dot(direction) - z.slopeError - 2 * z.bend > 0)) return BoxVerdict::Undecided;
+    }
+    return BoxVerdict::NoTouch;
+  }
+
+ private:
+  static constexpr int kMaxLegs = 3;
+  int legs_ = 0;
+  std::array<int, kMaxLegs> signs_{};
+  std::vector<GridSeries<D>> radicands_, terms_;
+};
+
+/// The bounds certifyGrid takes over a grid: det Q's series, or det D_ω's and the reach's by the
+/// legs' square roots; nothing where neither is.
+template <int D>
+struct SeriesBounds {
+  Field field;
+  std::optional<GridSeries<D>> detQ;
+  std::optional<RadicalSeries<D>> radical;
+
+  /// `radicalDetDOmega`: det D_ω by the legs' square roots too (else the reach's alone).
+  static SeriesBounds of(const GridDomain<D>& grid, Field field, const Mechanism& m,
+                         const Parametrisation& c, bool radicalDetDOmega) {
+    SeriesBounds b{field, GridSeries<D>::of(grid, field, m, c), std::nullopt};
+    if (!b.detQ && ((field == Field::DetDOmega && radicalDetDOmega) || field == Field::Reach))
+      b.radical = RadicalSeries<D>::of(grid, m, c);
+    return b;
+  }
+  bool any() const { return detQ || radical; }
+  BoxVerdict verdict(const Eigen::Matrix<double, D, 1>& centre,
+                     const Eigen::Matrix<double, D, 1>& half, bool& nearReach) const {
+    if (detQ) return detQ->verdict(centre, half);
+    if (field == Field::Reach) return radical->reachVerdict(centre, half);
+    return radical->detDOmegaVerdict(centre, half, nearReach);
+  }
+};
+
+/// `plane`: det D_ω by the legs' square roots where it is no series, and else the boxes' bounds
+/// from the pose's motion (boxVerdict); in a volume, nothing is certified but by det Q's series
+/// and the reach's. (The square roots' bounds, whose derivatives grow as Δ_i^{-3/2} beside the
+/// boundary of reach, split the boxes along its surfaces so far that spherical-3rrr-volume took
+/// 16 M boxes and 3 minutes at 1e-3 of its ranges.)
 template <int D>
 Certificate<D> certifyGrid(const GridDomain<D>& grid, Field field, const Mechanism& m,
                            const Parametrisation& c, double finestFraction, long workLimit,
-                           bool motionBounds) {
+                           bool plane) {
   using VecD = Eigen::Matrix<double, D, 1>;
   using Box = CertificateBox<D>;
   Certificate<D> certificate;
   // Where det D_ω is a series in the grid's coordinates, its bounds are near exact.
-  const std::optional<GridSeries<D>> polynomial = GridSeries<D>::of(grid, field, m, c);
-  certificate.bounded = polynomial || (motionBounds && hasBoxBounds(field, m));
+  const SeriesBounds<D> series = SeriesBounds<D>::of(grid, field, m, c, plane);
+  certificate.bounded = series.any() || (plane && hasBoxBounds(field, m));
   if (!certificate.bounded) return certificate;
   constexpr int kBlock = 8;  // grid cells a block's side
   std::array<int, D> blocksAlong;
@@ -607,6 +875,28 @@ Certificate<D> certifyGrid(const GridDomain<D>& grid, Field field, const Mechani
     const VecD gap = (box.centre.cwiseAbs() - box.half).cwiseMax(0.0);
     return gap.squaredNorm() <= grid.ballRadius * grid.ballRadius;
   };
+  // Whether every box of `box`'s splits down to `levels` below it is decided (each counted in
+  // `examined`).
+  const auto decidedWithin = [&](const Box& box, int levels, long& examined) {
+    std::vector<std::pair<Box, int>> stack{{box, 0}};
+    while (!stack.empty()) {
+      const auto [b, level] = stack.back();
+      stack.pop_back();
+      if (level > 0) {
+        ++examined;
+        bool nearReach = false;
+        if (series.verdict(b.centre, b.half, nearReach) != BoxVerdict::Undecided) continue;
+      }
+      if (level == levels) return false;
+      const VecD half = 0.5 * b.half;
+      for (int k = 0; k < (1 << D); ++k) {
+        VecD offset;
+        for (int a = 0; a < D; ++a) offset[a] = k & (1 << a) ? half[a] : -half[a];
+        stack.push_back({Box{b.centre + offset, half}, level + 1});
+      }
+    }
+    return true;
+  };
   std::vector<std::vector<Box>> left(static_cast<std::size_t>(blocks));
   std::vector<long> counted(static_cast<std::size_t>(blocks), 0);
   // Blocks handed out one at a time: their work differs by orders of magnitude.
@@ -629,8 +919,8 @@ Certificate<D> certifyGrid(const GridDomain<D>& grid, Field field, const Mechani
         }
         bool nearReach = false;
         ++counted[static_cast<std::size_t>(b)];
-        if (polynomial) {
-          if (polynomial->verdict(box.centre, box.half) != BoxVerdict::Undecided) continue;
+        if (series.any()) {
+          if (series.verdict(box.centre, box.half, nearReach) != BoxVerdict::Undecided) continue;
         } else {
           CoordinateBox coordinates{PoseVector::Zero(grid.coordinateCount),
                                     PoseVector::Zero(grid.coordinateCount)};
@@ -641,6 +931,12 @@ Certificate<D> certifyGrid(const GridDomain<D>& grid, Field field, const Mechani
           }
           if (boxVerdict(field, m, c, coordinates, &nearReach) != BoxVerdict::Undecided) continue;
         }
+        // A box of the finest size beside the boundary of reach, where the square roots' bounds
+        // need boxes a few times smaller than elsewhere: decided if its quarters' quarters (to
+        // 1/16 of its side) all are; else undecided at the finest size.
+        if (level == depth && nearReach && series.radical &&
+            decidedWithin(box, kBesideReachLevels, counted[static_cast<std::size_t>(b)]))
+          continue;
         if (level == depth) {
           Box undecided = box;
           undecided.nearReach = nearReach;
@@ -708,16 +1004,36 @@ std::vector<std::vector<int>> clustersOf(const Certificate<D>& certificate,
 
 }  // namespace
 
+namespace {
+
+GridDomain<2> gridOf(const Plane& plane) {
+  return {Vec2(plane.uRange[0], plane.vRange[0]),
+          Vec2(plane.uRange[1] - plane.uRange[0], plane.vRange[1] - plane.vRange[0]),
+          {plane.uCount() - 1, plane.vCount() - 1},
+          {plane.uAxis(), plane.vAxis()},
+          plane.at,
+          plane.coordinateCount,
+          plane.discRadiusDeg};
+}
+
+}  // namespace
+
 PlaneCertificate certifyPlane(const Plane& plane, Field field, const Mechanism& m,
                               const Parametrisation& c, double finestFraction, long workLimit) {
-  GridDomain<2> grid{Vec2(plane.uRange[0], plane.vRange[0]),
-                     Vec2(plane.uRange[1] - plane.uRange[0], plane.vRange[1] - plane.vRange[0]),
-                     {plane.uCount() - 1, plane.vCount() - 1},
-                     {plane.uAxis(), plane.vAxis()},
-                     plane.at,
-                     plane.coordinateCount,
-                     plane.discRadiusDeg};
-  return certifyGrid<2>(grid, field, m, c, finestFraction, workLimit, true);
+  return certifyGrid<2>(gridOf(plane), field, m, c, finestFraction, workLimit, true);
+}
+
+std::optional<std::vector<BoxVerdict>> seriesVerdicts(const Plane& plane, Field field,
+                                                      const Mechanism& m, const Parametrisation& c,
+                                                      const std::vector<PlaneBox>& boxes) {
+  const SeriesBounds<2> series = SeriesBounds<2>::of(gridOf(plane), field, m, c, true);
+  if (!series.any()) return std::nullopt;
+  std::vector<BoxVerdict> verdicts;
+  for (const PlaneBox& box : boxes) {
+    bool nearReach = false;
+    verdicts.push_back(series.verdict(box.centre, box.half, nearReach));
+  }
+  return verdicts;
 }
 
 std::vector<std::vector<int>> undecidedClusters(const PlaneCertificate& certificate,

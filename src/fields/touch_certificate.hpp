@@ -29,6 +29,7 @@
 /// a K near the least: those bounds are used first.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "fields/field.hpp"
@@ -98,6 +99,19 @@ inline constexpr long kCertificateWorkLimit = 1'000'000;
 PlaneCertificate certifyPlane(const Plane& plane, Field field, const Mechanism& mechanism,
                               const Parametrisation& c, double finestFraction = 1e-4,
                               long workLimit = kCertificateWorkLimit);
+
+/// Whether the certificates' series can take `c`'s coordinates of `mechanism`'s poses: its angles
+/// turn R by whole multiples of them (a product of turns about axes, Parametrisation::axisFactors;
+/// not the rotation vector), or the pose turns about one axis.
+bool seriesCoordinates(const Mechanism& mechanism, const Parametrisation& c);
+
+/// What `plane`'s series bounds say of each of `boxes` (boxes of the plane's (u, v)): det Q's
+/// series, or det D_ω's and the reach's by the legs' square roots (Mechanism::RadicalForm), as
+/// certifyPlane uses them first; nothing where the plane has neither.
+std::optional<std::vector<BoxVerdict>> seriesVerdicts(const Plane& plane, Field field,
+                                                      const Mechanism& mechanism,
+                                                      const Parametrisation& c,
+                                                      const std::vector<PlaneBox>& boxes);
 
 using VolumeBox = CertificateBox<3>;
 using VolumeCertificate = Certificate<3>;

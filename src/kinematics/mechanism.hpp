@@ -233,6 +233,21 @@ class Mechanism {
   /// rely on; 0 where it is no polynomial (the 3-RRR's rows hold its legs' inverse kinematics,
   /// but where every leg's arcs are 90°).
   virtual int rotationDegree() const { return 0; }
+  /// Where det Q is no polynomial of R but its legs' square roots make it one (the spherical
+  /// 3-RRR's): det D_ω · N = Σ_S (Π_{i∈S} C_ii) T_S over the subsets S of the legs, with
+  /// C_ii = ±√Δ_i (reachRate's Δ_i, the sign the working mode's), N > 0 wherever every Δ_i > 0,
+  /// and Δ_i and T_S polynomials of R's entries of degrees `radicandDegree` and `termDegree`.
+  /// `legs` = 0 for a family with no such form.
+  struct RadicalForm {
+    int legs = 0;
+    int radicandDegree = 0, termDegree = 0;
+  };
+  virtual RadicalForm typeIIRadicalForm() const { return {}; }
+  /// RadicalForm's Δ_i (`legs` of them, in `radicands`) and T_S (2^legs, S's bit i for leg i, in
+  /// `terms`) at `pose`; every pose has them, in reach or not. Throws std::logic_error in a
+  /// family with no such form.
+  virtual void typeIIRadicals(const Pose& pose, std::span<double> radicands,
+                              std::span<double> terms) const;
 
   /// For a family with working modes: the nearest orientation, at `pose`'s position, on the
   /// boundary of the working mode's reach (type I: a leg stretched out or folded), which the

@@ -40,6 +40,11 @@ RateBound Mechanism::reachRateBound(int, const MotionBound&) const {
   throw std::logic_error("the family " + std::string(family()) + " has no working modes' reach");
 }
 
+void Mechanism::typeIIRadicals(const Pose&, std::span<double>, std::span<double>) const {
+  throw std::logic_error("the family " + std::string(family()) +
+                         " has no form of det D_omega by its legs' square roots");
+}
+
 double Mechanism::reachRounding(int) const {
   throw std::logic_error("the family " + std::string(family()) + " has no working modes' reach");
 }

@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "fields/touch_certificate.hpp"
 #include "figure/panel_declarations.hpp"
 #include "figure/statements.hpp"
 #include "figure/ticks.hpp"
@@ -348,15 +349,17 @@ std::vector<std::string> isosurfaceStatements(const Panel& panel, const Scene& s
   // What the certificates could not prove: with no bounds at all, one sentence for both fields.
   const auto unbounded = [](const VolumeTouches* t) { return t && !t->certificate.bounded; };
   if (unbounded(typeII) || unbounded(typeI)) {
-    // det D_ω is bounded where det Q is a polynomial of the positions and of the angles' sines
-    // and cosines (touch_certificate.hpp); det C never, over a volume.
+    // Over a volume, det D_ω is bounded where det Q is a polynomial of the positions and of the
+    // angles' sines and cosines, det C where the legs' margins of reach are
+    // (touch_certificate.hpp): neither where the angles are no product of turns by whole multiples
+    // of them.
+    const bool both = unbounded(typeII) && unbounded(typeI);
     const std::string why =
-        !unbounded(typeII)
-            ? "over a volume loci bounds only " + label
-            : "over a volume loci bounds only " + label +
-                  ", where it is a polynomial of the positions and of the angles' sines and "
-                  "cosines: " +
-                  (m.rotationDegree() == 0 ? "not for this family" : "not in these coordinates");
+        std::string("over a volume loci bounds ") + (both ? "them" : "it") + " only where " +
+        (both ? "they are polynomials" : "it is a polynomial") +
+        " of the positions and of the angles' sines and cosines: " +
+        (seriesCoordinates(m, *scene.parametrisation) ? "not for this design"
+                                                      : "not in these coordinates");
     said.push_back("not proved: that " +
                    (unbounded(typeII) && unbounded(typeI) ? label + " and det C have"
                     : unbounded(typeII)                   ? label + " has"

@@ -153,6 +153,46 @@ TEST(Spherical3Rrr, TheAgileEyesDeterminantsMultiplyToTheClosedForm) {
   EXPECT_LE(worst, 1e-12);
 }
 
+// det D_ω by the legs' square roots (Mechanism::typeIIRadicals): det D_ω · Π |u_i × v_i|² equals
+// Σ_S (Π_{i∈S} C_ii) T_S, with the C_ii and det D_ω of the inverse kinematics, and the Δ_i are
+// the legs' margins of reach, for random designs, orientations and every working mode.
+TEST(Spherical3Rrr, DetDOmegaByTheLegsSquareRootsIsItsDeterminant) {
+  std::mt19937 random(57);
+  int checked = 0;
+  double worst = 0, worstRadicand = 0;
+  for (int n = 0; n < 300; ++n) {
+    const Spherical3RrrDesign d = test::randomSpherical3RrrDesign(random);
+    const Mat3 r = test::randomRotationFrom(random);
+    const Pose pose{Vec3::Zero(), r};
+    for (const std::string& mode : kModes) {
+      const auto m = makeSpherical3Rrr(d, signsOf(mode));
+      ASSERT_EQ(m->typeIIRadicalForm().legs, 3);
+      std::array<double, 3> radicands;
+      std::array<double, 8> terms;
+      m->typeIIRadicals(pose, radicands, terms);
+      for (int i = 0; i < 3; ++i)
+        worstRadicand = std::max(
+            worstRadicand, std::abs(radicands[i] - m->reachRate(i, pose, Vec3::Zero()).value));
+      const PoseKinematics k = m->kinematics(pose);
+      if (!k.reachable) continue;
+      double sum = 0, norms = 1;
+      for (int s = 0; s < 8; ++s) {
+        double product = terms[s];
+        for (int i = 0; i < 3; ++i)
+          if (s & (1 << i)) product *= k.c(i, i);
+        sum += product;
+      }
+      for (int i = 0; i < 3; ++i) norms *= d.u[i].cross(r * d.v0[i]).squaredNorm();
+      worst = std::max(worst, std::abs(k.detDOmega * norms - sum));
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 400);
+  EXPECT_LE(worst, 1e-13);
+  EXPECT_LE(worstRadicand, 1e-15);
+  EXPECT_EQ(makeSpherical3Rrr(agileEyeDesign(), {1, 1, 1})->typeIIRadicalForm().termDegree, 6);
+}
+
 // At the identity the Agile Eye's w_i are ±(u_i × v_i): in "---" they are w0 (θ = 0), in "+++"
 // the opposite (θ = 180°).
 TEST(Spherical3Rrr, TheAgileEyesHomePoseIsModeMinusMinusMinusAtZero) {

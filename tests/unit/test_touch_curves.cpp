@@ -171,8 +171,9 @@ TEST(TouchCurves, TheReachsDoubleZerosArePlacedOnTheCurves) {
 // design over XYZ angles (its sets of undecided boxes each a zero where det D_ω changes sign about
 // it, where sheets of the surface meet: none touches zero), the hexapod over tilt and torsion at a
 // fixed position (every set again on a surface drawn), and the 3-RPR over (x, y, φ). Over the
-// rotation vector, and for the 3-RRR (whose rows hold its legs' inverse kinematics), there are no
-// such bounds.
+// rotation vector, and for a general 3-RRR's det D_ω (whose rows hold its legs' inverse
+// kinematics: in a volume loci does not bound it by their square roots), there are no such
+// bounds.
 TEST(TouchCurves, VolumesWhereDetDOmegaIsASeriesAreCertified) {
   const auto paper = makeSpherical3Ups(paperManipulator());
   Volume xyz;
@@ -224,8 +225,46 @@ TEST(TouchCurves, VolumesWhereDetDOmegaIsASeriesAreCertified) {
       certifyVolume(ball, Field::DetDOmega, *paper, *findParametrisation("rotvec"), 1e-2).bounded);
   const auto general = makeSpherical3Rrr(symmetricDesign(50, 70, 40, 55));
   EXPECT_FALSE(certifyVolume(xyz, Field::DetDOmega, *general, xyzAngles, 1e-2).bounded);
+}
+
+// The legs' margins of reach Δ_i are quadratic in R: in a volume each is a series, and the reach
+// (min_i Δ_i, whose zeros are det C's) is certified. A general 3-RRR's over XYZ angles, where
+// boxes that two legs' boundaries cross are decided by a direction both margins rise along: no
+// set is left. The Agile Eye's Δ_i = |u_i × v_i|² touch zero on its six curves: over ZYX angles
+// the reach is certified by the curves found, and not without the longest of them.
+TEST(TouchCurves, TheReachIsCertifiedInVolumesLegByLeg) {
+  const Parametrisation& xyzAngles = *findParametrisation("xyz");
+  const std::vector<Field> fields{Field::DetDOmega, Field::Reach, Field::DetC};
+  const auto general = makeSpherical3Rrr(symmetricDesign(50, 70, 40, 55));
+  Volume xyz;
+  xyz.step = {6, 6, 6};
+  SampledVolume sampled = sampleVolume(*general, xyzAngles, xyz, fields);
+  TouchCurves found = touchCurves(sampled, Field::Reach, *general, xyzAngles);
+  EXPECT_TRUE(found.curves.empty());
+  TouchCurveCertificate c = certifyTouchCurves(sampled, Field::Reach, *general, xyzAngles, found);
+  EXPECT_TRUE(c.certified()) << c.unexplained << " " << c.firstUnexplained.transpose();
+  EXPECT_EQ(c.sets, 0);
+  EXPECT_TRUE(found.points.empty());
+
   const auto eye = makeSpherical3Rrr(agileEyeDesign());
-  EXPECT_FALSE(certifyVolume(xyz, Field::Reach, *eye, xyzAngles, 1e-2).bounded);
+  const Parametrisation& zyx = *findParametrisation("zyx");
+  Volume v;
+  v.ranges = {{{-180, 180}, {-81, 81}, {-180, 180}}};
+  v.step = {6, 6, 6};
+  sampled = sampleVolume(*eye, zyx, v, fields);
+  found = touchCurves(sampled, Field::Reach, *eye, zyx);
+  ASSERT_GE(found.curves.size(), 4u);
+  TouchCurves all = found;
+  c = certifyTouchCurves(sampled, Field::Reach, *eye, zyx, all);
+  EXPECT_TRUE(c.certified()) << c.unexplained << " " << c.firstUnexplained.transpose();
+  EXPECT_GE(c.sets, 1);
+  EXPECT_EQ(c.foundBySets, 0);
+  const auto longest =
+      std::max_element(found.curves.begin(), found.curves.end(), [](const auto& a, const auto& b) {
+        return (a.front() - a.back()).norm() + a.size() < (b.front() - b.back()).norm() + b.size();
+      });
+  found.curves.erase(longest);
+  EXPECT_FALSE(certifyTouchCurves(sampled, Field::Reach, *eye, zyx, found).certified());
 }
 
 // The Agile Eye's legs have both arcs 90°, so that det Q = det D_ω det C is a polynomial of R

@@ -275,19 +275,79 @@ TEST(TouchZeros, PlanesOfPositionsAreCertifiedByTheirPolynomials) {
   EXPECT_FALSE(certifyPlane(cubic, Field::DetDOmegaNormalised, *gough, c).bounded);
 }
 
-// What a box's verdict claims holds at the points in it: where the bounds say no zero, f has one
-// sign at 64 points of the box; where they say every zero changes sign (no touch, or no touching
-// zero), f and its gradient are nowhere both zero: the least of |f| + Σ_j |∂f/∂q_j| h_j (central
-// differences) over the box, by the simplex from the least of 64 points, stays above 1e-6 of its
-// largest at them. For the paper's design, the Agile Eye and a general 3-RRR, boxes of 0.5° to
-// 20° at 300 random centres each, over their motion bounds (boxVerdict).
+/// That `verdict` over `box` (free coordinates u and v, the third held) holds at the points in
+/// it: where it says no zero, f has one sign at 64 points of the box; where it says every zero
+/// changes sign (no touch, or no touching zero), f and its gradient are nowhere both zero: the
+/// least of |f| + Σ_j |∂f/∂q_j| h_j (central differences) over the box, by the simplex from the
+/// least of 64 points, stays above 1e-6 of its largest at them. Counts the boxes checked.
+void expectVerdictHolds(BoxVerdict verdict, const CoordinateBox& box, int u, int v, Field field,
+                        const Mechanism& m, const Parametrisation& c, std::mt19937& random,
+                        int& noZero, int& noTouch) {
+  if (verdict == BoxVerdict::Undecided) return;
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const auto f = [&](const PoseVector& q) {
+    return evaluateField(field, m, c, std::span<const double>(q.data(), 3));
+  };
+  const auto pointOf = [&](const Vec2& uv) {  // in the box's two free coordinates, within it
+    PoseVector q = box.centre;
+    q[u] += std::clamp(uv[0], -1.0, 1.0) * box.half[u];
+    q[v] += std::clamp(uv[1], -1.0, 1.0) * box.half[v];
+    return q;
+  };
+  const auto touching = [&](const Vec2& uv) {  // |f| + Σ_j |∂f/∂q_j| h_j
+    const PoseVector q = pointOf(uv);
+    double sum = std::abs(f(q));
+    for (const int j : {u, v}) {
+      PoseVector up = q, down = q;
+      up[j] += 1e-6;
+      down[j] -= 1e-6;
+      sum += std::abs(f(up) - f(down)) / 2e-6 * box.half[j];
+    }
+    return std::isnan(sum) ? 1e300 : sum;
+  };
+  bool positive = false, negative = false;
+  double least = 1e300, largest = 0;
+  Vec2 start = Vec2::Zero();
+  for (int k = 0; k < 64; ++k) {
+    const Vec2 uv(unit(random), unit(random));
+    const double value = f(pointOf(uv));
+    if (std::isnan(value)) continue;  // out of reach
+    positive = positive || value > 0;
+    negative = negative || value < 0;
+    if (verdict == BoxVerdict::NoZero) {
+      EXPECT_NE(value, 0.0);
+      continue;
+    }
+    const double t = touching(uv);
+    largest = std::max(largest, t);
+    if (t < least) {
+      least = t;
+      start = uv;
+    }
+  }
+  if (verdict == BoxVerdict::NoZero) {
+    ++noZero;
+    EXPECT_FALSE(positive && negative) << fieldName(field) << " " << box.centre.transpose();
+  } else if (largest > 0) {
+    ++noTouch;
+    double value = 0;
+    int evaluations = 0;
+    simplexMinimum(touching, start, Vec2(0.1, 0.1), 0, Vec2(1e-12, 1e-12), 600, value, evaluations);
+    EXPECT_GT(std::min(value, least), 1e-6 * largest)
+        << fieldName(field) << " " << box.centre.transpose() << " half " << box.half.transpose();
+  }
+}
+
+// What a box's verdict claims holds at the points in it (expectVerdictHolds). For the paper's
+// design, the Agile Eye and a general 3-RRR, boxes of 0.5° to 20° at 300 random centres each, over
+// their motion bounds (boxVerdict).
 TEST(TouchZeros, BoxVerdictsHoldAtThePointsOfTheirBoxes) {
   const Parametrisation& zyx = *findParametrisation("zyx");
   const auto paper = makeSpherical3Ups(paperManipulator());
   const auto eye = makeSpherical3Rrr(agileEyeDesign());
   const auto general = makeSpherical3Rrr(symmetricDesign(50, 70, 40, 55));
   std::mt19937 random(23);
-  std::uniform_real_distribution<double> angle(-180, 180), unit(-1, 1), size(0.25, 10);
+  std::uniform_real_distribution<double> angle(-180, 180), size(0.25, 10);
   int noZero = 0, noTouch = 0;
   for (const Mechanism* m : {paper.get(), eye.get(), general.get()})
     for (const Field field : {Field::DetDOmega, Field::DetE, Field::Reach}) {
@@ -298,65 +358,67 @@ TEST(TouchZeros, BoxVerdictsHoldAtThePointsOfTheirBoxes) {
         const int fixed = trial % 3;
         for (int k = 0; k < 3; ++k)
           if (k != fixed) box.half[k] = size(random);
-        const BoxVerdict verdict = boxVerdict(field, *m, zyx, box);
-        if (verdict == BoxVerdict::Undecided) continue;
-        const auto f = [&](const PoseVector& q) {
-          return evaluateField(field, *m, zyx, std::span<const double>(q.data(), 3));
-        };
         const int u = fixed == 0 ? 1 : 0, v = fixed == 2 ? 1 : 2;
-        const auto pointOf = [&](const Vec2& uv) {  // in the box's two free coordinates, within it
-          PoseVector q = box.centre;
-          q[u] += std::clamp(uv[0], -1.0, 1.0) * box.half[u];
-          q[v] += std::clamp(uv[1], -1.0, 1.0) * box.half[v];
-          return q;
-        };
-        const auto touching = [&](const Vec2& uv) {  // |f| + Σ_j |∂f/∂q_j| h_j
-          const PoseVector q = pointOf(uv);
-          double sum = std::abs(f(q));
-          for (const int j : {u, v}) {
-            PoseVector up = q, down = q;
-            up[j] += 1e-6;
-            down[j] -= 1e-6;
-            sum += std::abs(f(up) - f(down)) / 2e-6 * box.half[j];
-          }
-          return std::isnan(sum) ? 1e300 : sum;
-        };
-        bool positive = false, negative = false;
-        double least = 1e300, largest = 0;
-        Vec2 start = Vec2::Zero();
-        for (int k = 0; k < 64; ++k) {
-          const Vec2 uv(unit(random), unit(random));
-          const double value = f(pointOf(uv));
-          if (std::isnan(value)) continue;  // out of reach
-          positive = positive || value > 0;
-          negative = negative || value < 0;
-          if (verdict == BoxVerdict::NoZero) {
-            EXPECT_NE(value, 0.0);
-            continue;
-          }
-          const double t = touching(uv);
-          largest = std::max(largest, t);
-          if (t < least) {
-            least = t;
-            start = uv;
-          }
-        }
-        if (verdict == BoxVerdict::NoZero) {
-          ++noZero;
-          EXPECT_FALSE(positive && negative) << fieldName(field) << " " << box.centre.transpose();
-        } else if (largest > 0) {
-          ++noTouch;
-          double value = 0;
-          int evaluations = 0;
-          simplexMinimum(touching, start, Vec2(0.1, 0.1), 0, Vec2(1e-12, 1e-12), 600, value,
-                         evaluations);
-          EXPECT_GT(std::min(value, least), 1e-6 * largest)
-              << fieldName(field) << " " << box.centre.transpose();
-        }
+        expectVerdictHolds(boxVerdict(field, *m, zyx, box), box, u, v, field, *m, zyx, random,
+                           noZero, noTouch);
       }
     }
   EXPECT_GT(noZero, 500);
   EXPECT_GT(noTouch, 20);
+}
+
+// The series' verdicts (seriesVerdicts) hold as the motion bounds' do: for general 3-RRR designs
+// (the symmetric one and two random ones, each in working modes +++ and -+-), det D_ω by the
+// legs' square roots and the reach by the series of each Δ_i, in a plane of ZYX angles (θ2 held),
+// boxes of 0.25° to 10° half-widths at 300 centres a plane, half of them beside the boundary of
+// reach (the least |min_i Δ_i| of 40 random points).
+TEST(TouchZeros, SeriesVerdictsHoldAtThePointsOfTheirBoxes) {
+  const Parametrisation& zyx = *findParametrisation("zyx");
+  std::mt19937 random(31);
+  std::vector<Spherical3RrrDesign> designs{symmetricDesign(50, 70, 40, 55)};
+  designs.push_back(test::randomSpherical3RrrDesign(random));
+  designs.push_back(test::randomSpherical3RrrDesign(random));
+  std::uniform_real_distribution<double> angle(-180, 180), size(0.25, 10);
+  int noZero = 0, noTouch = 0, besideReach = 0;
+  for (const Spherical3RrrDesign& d : designs)
+    for (const std::array<int, 3>& signs : {std::array{1, 1, 1}, std::array{-1, 1, -1}}) {
+      const auto m = makeSpherical3Rrr(d, signs);
+      Plane plane;
+      plane.fix(1, 0.3 * angle(random));
+      plane.uRange = {-180, 180};
+      plane.vRange = {-180, 180};
+      plane.step = 2;
+      const auto reach = [&](const Vec2& uv) {
+        const std::array<double, kMaxDof> q = plane.coordinates(uv[0], uv[1]);
+        return evaluateField(Field::Reach, *m, zyx, std::span<const double>(q.data(), 3));
+      };
+      std::vector<PlaneBox> boxes;
+      for (int trial = 0; trial < 300; ++trial) {
+        PlaneBox box{Vec2(angle(random), angle(random)), Vec2(size(random), size(random))};
+        if (trial % 2 == 1) {
+          for (int k = 0; k < 40; ++k)
+            if (const Vec2 near(angle(random), angle(random));
+                std::abs(reach(near)) < std::abs(reach(box.centre)))
+              box.centre = near;
+          besideReach += std::abs(reach(box.centre)) < 0.05;
+        }
+        boxes.push_back(box);
+      }
+      for (const Field field : {Field::DetDOmega, Field::Reach}) {
+        const std::optional<std::vector<BoxVerdict>> verdicts =
+            seriesVerdicts(plane, field, *m, zyx, boxes);
+        ASSERT_TRUE(verdicts) << fieldName(field);
+        for (std::size_t k = 0; k < boxes.size(); ++k) {
+          CoordinateBox box{PoseVector(3), PoseVector::Zero(3)};
+          box.centre << boxes[k].centre[0], plane.at[1], boxes[k].centre[1];
+          box.half << boxes[k].half[0], 0, boxes[k].half[1];
+          expectVerdictHolds((*verdicts)[k], box, 0, 2, field, *m, zyx, random, noZero, noTouch);
+        }
+      }
+    }
+  EXPECT_GT(besideReach, 600);
+  EXPECT_GT(noZero, 1000);
+  EXPECT_GT(noTouch, 200);
 }
 
 }  // namespace

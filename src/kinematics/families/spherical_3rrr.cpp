@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -341,6 +342,31 @@ class Spherical3Rrr final : public Mechanism {
         q.row(i) = (d_.u[i] - d_.u[i].dot(v) * v).transpose();
       }
     return q;
+  }
+  // det D_ω by the legs' square roots (docs/MATHEMATICS.md, "Certified, in a volume"): with
+  // g = u_i · v_i, n = u_i × v_i, w_i = ((p − g q) u_i + (q − g p) v_i − C_ii n) / |n|² (solveLeg)
+  // and n × v_i = g v_i − u_i, row i of D_ω times |n|² is P_i + C_ii Q_i, P_i = (p − g q) n and
+  // Q_i = u_i − g v_i, both quadratic in R. D_ω's determinant is linear in each row: det D_ω ·
+  // Π |n_i|² = Σ_S (Π_{i∈S} C_ii) det[rows Q_i for i in S, P_i else], each term of degree 6 in R.
+  // Δ_i = |n|²(1 − q²) − (p − g q)², so |n_i|² > 0 wherever Δ_i > 0.
+  RadicalForm typeIIRadicalForm() const override { return {3, 2, 6}; }
+  void typeIIRadicals(const Pose& pose, std::span<double> radicands,
+                      std::span<double> terms) const override {
+    std::array<Vec3, 3> p, q;
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 v = pose.rotation * d_.v0[i];
+      const double g = d_.u[i].dot(v);
+      const Vec3 n = d_.u[i].cross(v);
+      radicands[static_cast<std::size_t>(i)] =
+          n.squaredNorm() - p_[i] * p_[i] - q_ * q_ + 2 * g * p_[i] * q_;
+      p[i] = (p_[i] - g * q_) * n;
+      q[i] = d_.u[i] - g * v;
+    }
+    for (int s = 0; s < 8; ++s) {
+      Mat3 rows;
+      for (int i = 0; i < 3; ++i) rows.row(i) = (s & (1 << i) ? q[i] : p[i]).transpose();
+      terms[static_cast<std::size_t>(s)] = rows.determinant();
+    }
   }
   SquareMatrix typeIIMatrixRate(const Pose& pose, const PoseVector& twist) const override {
     SquareMatrix rate = dOmegaRate(pose, twist);

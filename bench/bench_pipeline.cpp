@@ -250,9 +250,12 @@ void BM_TouchZerosAgileEyePlane(benchmark::State& state) {
 BENCHMARK(BM_TouchZerosAgileEyePlane)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The same searches with their certificates (fields/touch_certificate.hpp: every box of the
-// plane proved free of zeros without a sign change, or about one found), both cores.
-void BM_CertifiedTouchZerosAgileEyePlane(benchmark::State& state) {
-  const Scene scene = paperScene("agile-eye-plane");
+// plane proved free of zeros without a sign change, or about one found), both cores: the Agile
+// Eye's plane, and the general 3-RRR's of spherical-3rrr-plane (det D_ω by its legs' square
+// roots).
+void BM_CertifiedTouchZerosPlane(benchmark::State& state) {
+  const char* name = state.range(0) == 0 ? "agile-eye-plane" : "spherical-3rrr-plane";
+  const Scene scene = paperScene(name);
   const SampledPlane sampled = samplePlane(*scene.mechanism, *scene.parametrisation, scene.plane());
   std::size_t found = 0;
   long boxes = 0;
@@ -271,8 +274,13 @@ void BM_CertifiedTouchZerosAgileEyePlane(benchmark::State& state) {
   }
   state.counters["points"] = static_cast<double>(found);
   state.counters["boxes"] = static_cast<double>(boxes);
+  state.SetLabel(name);
 }
-BENCHMARK(BM_CertifiedTouchZerosAgileEyePlane)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CertifiedTouchZerosPlane)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The Agile Eye's six singular curves over a 91³ volume, sampling not counted: in the rotation
 // vector's ball (|r| ≤ 180°, step 4°: the curves bend there) and over ZYX angles (−180° to 180°,
@@ -304,26 +312,30 @@ BENCHMARK(BM_TouchCurvesAgileEyeVolume)
 // The certificate over a volume (fields/touch_curves.hpp, certifyTouchCurves: det D_ω's series
 // bounds over boxes down to 1e-3 of the ranges, then the sets left accounted for), the curves'
 // search and the sampling not counted, both cores: the paper's design over volume-xyz's 91³ XYZ
-// angles, and the hexapod of hexapod-orientations over its 61³ tilt and torsion.
+// angles, the hexapod of hexapod-orientations over its 61³ tilt and torsion, and the reach (det
+// C's zeros, by each leg's Δ_i) of the general 3-RRR of spherical-3rrr-volume.
 void BM_CertifiedVolume(benchmark::State& state) {
-  const Scene scene = paperScene(state.range(0) == 0 ? "volume-xyz" : "hexapod-orientations");
+  const char* const names[] = {"volume-xyz", "hexapod-orientations", "spherical-3rrr-volume"};
+  const char* name = names[state.range(0)];
+  const Scene scene = paperScene(name);
   const Volume& v = std::get<Volume>(scene.domain);
-  const std::vector<Field> fields{Field::DetDOmega};
+  const Field field = state.range(0) == 2 ? Field::Reach : Field::DetDOmega;
+  std::vector<Field> fields{Field::DetDOmega};
+  if (field == Field::Reach) fields = {Field::DetDOmega, Field::Reach, Field::DetC};
   const SampledVolume sampled = sampleVolume(*scene.mechanism, *scene.parametrisation, v, fields);
-  const TouchCurves found =
-      touchCurves(sampled, Field::DetDOmega, *scene.mechanism, *scene.parametrisation);
+  const TouchCurves found = touchCurves(sampled, field, *scene.mechanism, *scene.parametrisation);
   TouchCurveCertificate certificate;
   for (auto _ : state) {
     TouchCurves copy = found;
-    certificate = certifyTouchCurves(sampled, Field::DetDOmega, *scene.mechanism,
-                                     *scene.parametrisation, copy);
+    certificate =
+        certifyTouchCurves(sampled, field, *scene.mechanism, *scene.parametrisation, copy);
   }
   state.counters["boxes"] = static_cast<double>(certificate.boxes);
   state.counters["sets"] = static_cast<double>(certificate.sets);
   state.counters["certified"] = certificate.certified();
-  state.SetLabel(state.range(0) == 0 ? "volume-xyz" : "hexapod-orientations");
+  state.SetLabel(name);
 }
-BENCHMARK(BM_CertifiedVolume)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CertifiedVolume)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Forward kinematics of the general 3-RRR at the actuators of the zyx pose (10°, 20°, 30°) in
 // working mode +++, one core.

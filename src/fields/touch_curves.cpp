@@ -694,7 +694,10 @@ TouchCurveCertificate certifyTouchCurves(const SampledVolume& sampled, Field fie
     // alone, every box within kTubeBoxes of it.
     const Vec3 size =
         (0.5 * (high - low)).cwiseMax(certificate.finest).cwiseQuotient(cells.spacing);
-    bool failed = false;
+    // Once a search from the set's size meets no zero among the boxes left (it slid along the
+    // surface to one beside them), the next start from a box's own size.
+    const Vec3 boxSize = (2 * certificate.finest).cwiseQuotient(cells.spacing);
+    bool local = false, failed = false;
     for (int search = 0; search < 64 && !left.empty() && !failed; ++search) {
       Vec3 from = boxes[static_cast<std::size_t>(left[0])].centre;
       double fromValue = tracer.magnitude(cells.x(from));
@@ -706,17 +709,24 @@ TouchCurveCertificate certifyTouchCurves(const SampledVolume& sampled, Field fie
         }
       double value = 0;
       int evaluations = 0;
-      const Vec3 best = cells.q(
-          simplexMinimumOf<3>([&](const Vec3& x) { return tracer.magnitude(x); }, cells.x(from),
-                              size, tolerance, Vec3::Constant(1e-13), 900, value, evaluations));
-      if (!(value <= tolerance) || !inWidened(best)) break;
+      const Vec3 best = cells.q(simplexMinimumOf<3>(
+          [&](const Vec3& x) { return tracer.magnitude(x); }, cells.x(from), local ? boxSize : size,
+          tolerance, Vec3::Constant(1e-13), 900, value, evaluations));
+      if (!(value <= tolerance) || !inWidened(best)) {
+        if (local) break;
+        local = true;
+        continue;
+      }
       if (tracer.signChangesAround(cells.x(best))) {
         ++r.onDrawnSurfaces;
         const std::size_t before = left.size();
         std::erase_if(left, [&](int k) {
           return within(boxes[static_cast<std::size_t>(k)].centre, best, kSurfaceBoxes);
         });
-        failed = left.size() == before;  // the zero is beside the boxes left, not among them
+        if (left.size() == before) {  // the zero is beside the boxes left, not among them
+          failed = local;
+          local = true;
+        }
       } else {
         found.points.push_back(best);
         ++r.foundBySets;

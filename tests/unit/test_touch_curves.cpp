@@ -190,6 +190,19 @@ TEST(TouchCurves, VolumesWhereDetDOmegaIsASeriesAreCertified) {
   EXPECT_EQ(c.foundBySets, 0);
   EXPECT_TRUE(found.points.empty());
   EXPECT_LE(c.finest.maxCoeff(), 360 * 1e-3);
+  // Over tilt and torsion (volume-tilt-torsion's ranges), where a set runs along the chart's
+  // degenerate face θ = 180°: its searches from the set's size slide along the surface to zeros
+  // beside the boxes left, and from a box's own size find those among them.
+  const Parametrisation& tiltTorsion = *findParametrisation("tilt-torsion");
+  Volume tilted;
+  tilted.ranges = {{{-180, 180}, {0, 180}, {-180, 180}}};
+  tilted.step = {6, 6, 6};
+  sampled = sampleVolume(*paper, tiltTorsion, tilted, std::vector{Field::DetDOmega});
+  found = touchCurves(sampled, Field::DetDOmega, *paper, tiltTorsion);
+  c = certifyTouchCurves(sampled, Field::DetDOmega, *paper, tiltTorsion, found);
+  EXPECT_TRUE(c.certified()) << c.unexplained << " " << c.firstUnexplained.transpose();
+  EXPECT_GE(c.onDrawnSurfaces, c.sets);
+  EXPECT_TRUE(found.points.empty());
 
   const auto hexapod = test::generalHexapod();
   const Parametrisation& tilt = *findParametrisation("tilt-torsion");

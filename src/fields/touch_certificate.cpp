@@ -221,6 +221,18 @@ struct GridDomain {
   std::array<double, kMaxDof> at;
   int coordinateCount;
   double ballRadius;  ///< of the disc or ball the domain is confined to; 0 for none
+
+  /// A box of the grid's coordinates as one of the mechanism's.
+  CoordinateBox box(const Eigen::Matrix<double, D, 1>& centre,
+                    const Eigen::Matrix<double, D, 1>& half) const {
+    CoordinateBox b{PoseVector::Zero(coordinateCount), PoseVector::Zero(coordinateCount)};
+    for (int k = 0; k < coordinateCount; ++k) b.centre[k] = at[static_cast<std::size_t>(k)];
+    for (int a = 0; a < D; ++a) {
+      b.centre[axes[a]] = centre[a];
+      b.half[axes[a]] = half[a];
+    }
+    return b;
+  }
 };
 
 /// det Q (Mechanism::typeIIMatrix: D_ω, or for a 3-RRR whose legs' arcs are all 90° its rows
@@ -644,8 +656,9 @@ class GridSeries {
 template <int D>
 class RadicalSeries {
  public:
+  /// `terms`: the T_S too (det D_ω's; the reach needs the Δ_i alone).
   static std::optional<RadicalSeries> of(const GridDomain<D>& grid, const Mechanism& m,
-                                         const Parametrisation& c) {
+                                         const Parametrisation& c, bool terms) {
     const Mechanism::RadicalForm form = m.typeIIRadicalForm();
     if (form.legs <= 0 || form.legs > kMaxLegs) return std::nullopt;
     RadicalSeries r;
@@ -654,9 +667,9 @@ class RadicalSeries {
     if (static_cast<int>(mode.size()) != form.legs) return std::nullopt;
     for (int i = 0; i < form.legs; ++i)
       r.signs_[static_cast<std::size_t>(i)] = mode[static_cast<std::size_t>(i)] == '-' ? -1 : 1;
-    const int terms = 1 << form.legs;
+    const int termCount = terms ? 1 << form.legs : 0;
     std::vector<double> radicands(static_cast<std::size_t>(form.legs));
-    std::vector<double> values(static_cast<std::size_t>(terms));
+    std::vector<double> values(static_cast<std::size_t>(1 << form.legs));
     const auto part = [&](bool radicand, int k) {
       return [&m, &radicands, &values, radicand, k](const Pose& pose) {
         m.typeIIRadicals(pose, radicands, values);
@@ -669,7 +682,7 @@ class RadicalSeries {
       if (!s) return std::nullopt;
       r.radicands_.push_back(std::move(*s));
     }
-    for (int k = 0; k < terms; ++k) {
+    for (int k = 0; k < termCount; ++k) {
       std::optional<GridSeries<D>> s =
           GridSeries<D>::fit(grid, m, c, 0, form.termDegree, true, part(false, k));
       if (!s) return std::nullopt;
@@ -678,9 +691,9 @@ class RadicalSeries {
     return r;
   }
 
-  /// det D_ω's tests over a box; `nearReach` where the boundary of reach may cross it.
+  /// det D_ω's tests over a box.
   BoxVerdict detDOmegaVerdict(const Eigen::Matrix<double, D, 1>& centre,
-                              const Eigen::Matrix<double, D, 1>& half, bool& nearReach) const {
+                              const Eigen::Matrix<double, D, 1>& half) const {
     std::array<BoxJet<D>, kMaxLegs> delta, root;
     std::array<Interval, kMaxLegs> range;  // C_ii's over the box (where the legs reach)
     int near = 0;  // the legs near their boundary of reach over the box, as bits
@@ -690,7 +703,8 @@ class RadicalSeries {
       // Out of reach throughout (below solveLeg's rounding): no value there.
       if (delta[leg].highest() < -kReachRounding) return BoxVerdict::NoZero;
       const double least = delta[leg].lowest(), sign = signs_[leg];
-      const double from = std::sqrt(std::max(0.0, least)), to = std::sqrt(delta[leg].highest());
+      const double from = std::sqrt(std::max(0.0, least));
+      const double to = std::sqrt(std::max(0.0, delta[leg].highest()));
       range[leg] = sign > 0 ? Interval{from, to} : Interval{-to, -from};
       // A leg whose Δ_i stays within a factor of 3 over the box is bounded by its square root's
       // derivatives; nearer its boundary, where they grow as Δ_i^{-3/2}, by C_ii's range.
@@ -744,7 +758,7 @@ class RadicalSeries {
       const double least = std::min(std::abs(with.lowest()), std::abs(with.highest()));
       const double rise = d.slope() - d.slopeError - 2 * d.bend;  // ∇Δ_i·δ from below
       const double largest = std::sqrt(std::max(0.0, d.highest()));
-      if (with.lowest() * with.highest() > 0 && rise > 0 &&
+      if (largest > 0 && with.lowest() * with.highest() > 0 && rise > 0 &&
           least * rise > 2 * largest * (along(alone) + largest * along(with)))
         return BoxVerdict::NoTouch;
       return BoxVerdict::Undecided;
@@ -755,12 +769,6 @@ class RadicalSeries {
     // their ranges make F's: every leg by its range.
     const int all = (1 << legs_) - 1;
     if (near != all && tests(all) == BoxVerdict::NoZero) return BoxVerdict::NoZero;
-    // Beside the boundary of reach: a leg near it, or one whose Δ_i falls by more than a 16th of
-    // its least over the box (the boundary within some 16 boxes), where √Δ_i's bend bounds F's.
-    for (int i = 0; i < legs_ && !nearReach; ++i) {
-      const BoxJet<D>& d = delta[static_cast<std::size_t>(i)];
-      nearReach = (near & (1 << i)) || d.lowest() < kBesideReach * (d.value - d.lowest());
-    }
     return BoxVerdict::Undecided;
   }
 
@@ -776,10 +784,10 @@ class RadicalSeries {
     for (int i = 0; i < legs_; ++i) {
       const BoxJet<D> delta = radicands_[static_cast<std::size_t>(i)].jet(centre, half);
       const BoxVerdict v = verdictOf(delta);
-      if (v == BoxVerdict::NoZero) {
-        if (delta.value < 0) return BoxVerdict::NoZero;  // out of reach throughout: no value
-        continue;
-      }
+      // Out of reach throughout, below solveLeg's rounding (the boundary drawn at −kReachRounding
+      // is not in the box): no value there.
+      if (delta.highest() < -kReachRounding) return BoxVerdict::NoZero;
+      if (v == BoxVerdict::NoZero && delta.value > 0) continue;
       zeroed[static_cast<std::size_t>(undecided++)] = delta;
       noTouch = noTouch && v != BoxVerdict::Undecided;
     }
@@ -814,24 +822,37 @@ class RadicalSeries {
 /// legs' square roots; nothing where neither is.
 template <int D>
 struct SeriesBounds {
+  GridDomain<D> grid;
   Field field;
+  const Mechanism* m;
+  const Parametrisation* c;
   std::optional<GridSeries<D>> detQ;
   std::optional<RadicalSeries<D>> radical;
 
   /// `radicalDetDOmega`: det D_ω by the legs' square roots too (else the reach's alone).
   static SeriesBounds of(const GridDomain<D>& grid, Field field, const Mechanism& m,
                          const Parametrisation& c, bool radicalDetDOmega) {
-    SeriesBounds b{field, GridSeries<D>::of(grid, field, m, c), std::nullopt};
-    if (!b.detQ && ((field == Field::DetDOmega && radicalDetDOmega) || field == Field::Reach))
-      b.radical = RadicalSeries<D>::of(grid, m, c);
+    SeriesBounds b{grid, field, &m, &c, GridSeries<D>::of(grid, field, m, c), std::nullopt};
+    const bool detDOmega = field == Field::DetDOmega && radicalDetDOmega;
+    if (!b.detQ && (detDOmega || field == Field::Reach))
+      b.radical = RadicalSeries<D>::of(grid, m, c, detDOmega);
     return b;
   }
   bool any() const { return detQ || radical; }
+  /// The box's verdict; `nearReach`, where det D_ω's by the legs' square roots is undecided and
+  /// the box is beside the boundary of reach (its centre out of reach, or the boundary's nearest
+  /// orientation within 16 of the box's turns: boxVerdict's band).
   BoxVerdict verdict(const Eigen::Matrix<double, D, 1>& centre,
                      const Eigen::Matrix<double, D, 1>& half, bool& nearReach) const {
     if (detQ) return detQ->verdict(centre, half);
     if (field == Field::Reach) return radical->reachVerdict(centre, half);
-    return radical->detDOmegaVerdict(centre, half, nearReach);
+    const BoxVerdict v = radical->detDOmegaVerdict(centre, half);
+    if (v == BoxVerdict::Undecided) {
+      const BoxMotion b = boxMotion(*m, *c, grid.box(centre, half));
+      const std::optional<ReachBoundary> boundary = m->nearestReachBoundary(b.centre.pose);
+      nearReach = !boundary || boundary->angle <= kBesideReach * b.motion.spread;
+    }
+    return v;
   }
 };
 
@@ -875,14 +896,20 @@ Certificate<D> certifyGrid(const GridDomain<D>& grid, Field field, const Mechani
     const VecD gap = (box.centre.cwiseAbs() - box.half).cwiseMax(0.0);
     return gap.squaredNorm() <= grid.ballRadius * grid.ballRadius;
   };
+  std::atomic<long> work = 0;
+  std::atomic<bool> stopped = false;
   // Whether every box of `box`'s splits down to `levels` below it is decided (each counted in
-  // `examined`).
+  // `examined` and as work: past the work limit, not).
   const auto decidedWithin = [&](const Box& box, int levels, long& examined) {
     std::vector<std::pair<Box, int>> stack{{box, 0}};
     while (!stack.empty()) {
       const auto [b, level] = stack.back();
       stack.pop_back();
       if (level > 0) {
+        if (++work > workLimit) {
+          stopped = true;
+          return false;
+        }
         ++examined;
         bool nearReach = false;
         if (series.verdict(b.centre, b.half, nearReach) != BoxVerdict::Undecided) continue;
@@ -901,8 +928,6 @@ Certificate<D> certifyGrid(const GridDomain<D>& grid, Field field, const Mechani
   std::vector<long> counted(static_cast<std::size_t>(blocks), 0);
   // Blocks handed out one at a time: their work differs by orders of magnitude.
   std::atomic<int> next = 0;
-  std::atomic<long> work = 0;
-  std::atomic<bool> stopped = false;
   inParallel(samplingThreads(), [&](int, int) {
     for (int b = next++; b < blocks && !stopped; b = next++) {
       VecD centre;
@@ -922,14 +947,9 @@ Certificate<D> certifyGrid(const GridDomain<D>& grid, Field field, const Mechani
         if (series.any()) {
           if (series.verdict(box.centre, box.half, nearReach) != BoxVerdict::Undecided) continue;
         } else {
-          CoordinateBox coordinates{PoseVector::Zero(grid.coordinateCount),
-                                    PoseVector::Zero(grid.coordinateCount)};
-          for (int k = 0; k < grid.coordinateCount; ++k) coordinates.centre[k] = grid.at[k];
-          for (int a = 0; a < D; ++a) {
-            coordinates.centre[grid.axes[a]] = box.centre[a];
-            coordinates.half[grid.axes[a]] = box.half[a];
-          }
-          if (boxVerdict(field, m, c, coordinates, &nearReach) != BoxVerdict::Undecided) continue;
+          if (boxVerdict(field, m, c, grid.box(box.centre, box.half), &nearReach) !=
+              BoxVerdict::Undecided)
+            continue;
         }
         // A box of the finest size beside the boundary of reach, where the square roots' bounds
         // need boxes a few times smaller than elsewhere: decided if its quarters' quarters (to

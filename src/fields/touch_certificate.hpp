@@ -26,7 +26,11 @@
 /// the angles whose R is a product of turns about axes: the paper's family's rows are linear in
 /// R, the hexapod's and the 3-RPR's affine in R and in the position), it is fitted once, and its
 /// derivatives at a box's centre and a bound on its third derivatives over the box give f, g and
-/// a K near the least: those bounds are used first.
+/// a K near the least: those bounds are used first. Where det D_ω is a series through the legs'
+/// square roots (Mechanism::RadicalForm, the general 3-RRR's: det D_ω · N = Σ_S Π C_ii T_S), the
+/// T_S and the legs' margins Δ_i are such series, F is bounded through them (box_jet.hpp), and
+/// beside the boundary of reach by C_ii's range and F's monotony along Δ_i's rise; the reach of
+/// such a family, min_i Δ_i, by the Δ_i's series.
 #pragma once
 
 #include <optional>
@@ -93,7 +97,8 @@ using PlaneCertificate = Certificate<2>;
 inline constexpr long kCertificateWorkLimit = 1'000'000;
 
 /// Certifies `plane` for `field` (bounded where det D_ω is a series of the plane's coordinates, or
-/// else where hasBoxBounds): blocks of up to 8 × 8 grid cells, each split in four where its
+/// one through the legs' square roots, or the reach by its legs' margins' series; else where
+/// hasBoxBounds): blocks of up to 8 × 8 grid cells, each split in four where its
 /// bounds decide nothing, down to boxes `finestFraction` of the plane's ranges across. Boxes
 /// wholly outside the plane's domain (a rotation vector's disc) are not examined.
 PlaneCertificate certifyPlane(const Plane& plane, Field field, const Mechanism& mechanism,
@@ -121,9 +126,12 @@ using VolumeCertificate = Certificate<3>;
 /// volume's ranges. Boxes wholly outside the ball, when there is one, are not examined. Bounded
 /// only where det Q is a series of the volume's coordinates (the paper's family but over the
 /// rotation vector, the hexapod's, the 3-RPR's, a 3-RRR's whose legs' arcs are all 90°, the
-/// Agile Eye's): the bounds from the pose's motion need boxes so small along the boundary of
-/// reach and the surfaces of det D_ω = 0 that the work limit stops them in a volume (1,000,000
-/// boxes, 0.3–3 s, for the scenes' 3-RRR and rotation-vector volumes, at 1e-4 of the ranges).
+/// Agile Eye's), and for the reach where the legs' margins Δ_i are (every 3-RRR's but over the
+/// rotation vector); not det D_ω by the legs' square roots (spherical-3rrr-volume: 3.8 million
+/// boxes and 44 s at 3e-3 of its ranges), nor by the motion: the bounds from the pose's motion need
+/// boxes so small along the boundary of reach and the surfaces of det D_ω = 0 that the work limit
+/// stops them in a volume (1,000,000 boxes, 0.3–3 s, for the scenes' 3-RRR and rotation-vector
+/// volumes, at 1e-4 of the ranges).
 VolumeCertificate certifyVolume(const Volume& volume, Field field, const Mechanism& mechanism,
                                 const Parametrisation& c, double finestFraction,
                                 long workLimit = kCertificateWorkLimit);

@@ -653,7 +653,8 @@ TouchCurveCertificate certifyTouchCurves(const SampledVolume& sampled, Field fie
   const double tolerance = 1e-9 * largest;
   const Cells cells(v);
   const Tracer tracer(sampled, field, mechanism, c, largest, 1e-5);
-  // (The series' bounds leave no box beside the boundary of reach: certifyVolume's only bounds.)
+  // (certifyVolume's bounds, det Q's series and the reach's, leave no box beside the boundary of
+  // reach.)
   const std::vector<VolumeBox>& boxes = certificate.undecided;
   const Vec3 side = 2 * certificate.finest;
   const Vec3 widen = 5 * certificate.finest;  // two boxes beyond a box's centre's half-width

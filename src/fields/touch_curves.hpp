@@ -60,16 +60,16 @@ struct TouchCurveCertificate {
 };
 
 /// Certifies `found` over `sampled`'s volume (certifyVolume, to 1e-3 of its ranges: only where
-/// det Q is a series of the volume's coordinates). The boxes the bounds leave undecided make sets
-/// of neighbours. A set's boxes within 40 boxes (of the finest sides) of a curve or point of
-/// `found` are accounted for, where one passes within two boxes of the set's bounding box;
-/// others, by zeros that a search from the box of least |f| of those left (the simplex over the
-/// volume) finds within two boxes of the set: one where f changes sign a tenth of a cell about it
-/// (a surface marching cubes draws) accounts for the boxes within 10 boxes of it, and up to 64
-/// may share a set (once one accounts for none, the next start from a box's size rather than
-/// the set's); one where f touches zero is one the traces missed, added to `found` as a point
-/// alone, and accounts for a set only alone (a set that runs on beyond 40 boxes of it is a curve
-/// not found). A set with boxes left is not certified.
+/// det Q, or for the reach the legs' margins Δ_i, is a series of the volume's coordinates). The
+/// boxes the bounds leave undecided make sets of neighbours. A set's boxes within 40 boxes (of the
+/// finest sides) of a curve or point of `found` are accounted for, where one passes within two
+/// boxes of the set's bounding box; others, by zeros that a search from the box of least |f| of
+/// those left (the simplex over the volume) finds within two boxes of the set: one where f changes
+/// sign a tenth of a cell about it (a surface marching cubes draws) accounts for the boxes within
+/// 10 boxes of it, and up to 64 may share a set (once one accounts for none, the next start from a
+/// box's size rather than the set's); one where f touches zero is one the traces missed, added to
+/// `found` as a point alone, and accounts for a set only alone (a set that runs on beyond 40 boxes
+/// of it is a curve not found). A set with boxes left is not certified.
 TouchCurveCertificate certifyTouchCurves(const SampledVolume& sampled, Field field,
                                          const Mechanism& mechanism, const Parametrisation& c,
                                          TouchCurves& found);

@@ -350,16 +350,28 @@ std::vector<std::string> isosurfaceStatements(const Panel& panel, const Scene& s
   const auto unbounded = [](const VolumeTouches* t) { return t && !t->certificate.bounded; };
   if (unbounded(typeII) || unbounded(typeI)) {
     // Over a volume, det D_ω is bounded where det Q is a polynomial of the positions and of the
-    // angles' sines and cosines, det C where the legs' margins of reach are
-    // (touch_certificate.hpp): neither where the angles are no product of turns by whole multiples
-    // of them.
-    const bool both = unbounded(typeII) && unbounded(typeI);
-    const std::string why =
-        std::string("over a volume loci bounds ") + (both ? "them" : "it") + " only where " +
-        (both ? "they are polynomials" : "it is a polynomial") +
-        " of the positions and of the angles' sines and cosines: " +
-        (seriesCoordinates(m, *scene.parametrisation) ? "not for this design"
-                                                      : "not in these coordinates");
+    // angles' sines and cosines (not for a design whose det Q is no polynomial of R), det C where
+    // the legs' margins of reach are (touch_certificate.hpp): neither where the angles are no
+    // product of turns by whole multiples of them.
+    const std::string coordinates = seriesCoordinates(m, *scene.parametrisation)
+                                        ? "not for this design"
+                                        : "not in these coordinates";
+    const std::string typeIIWhy = m.rotationDegree() == 0 ? "not for this design" : coordinates;
+    const std::string polynomial = " of the positions and of the angles' sines and cosines";
+    std::string why;
+    if (unbounded(typeII) && unbounded(typeI) && typeIIWhy == coordinates)
+      why = "over a volume loci bounds them only where they are polynomials" + polynomial + ": " +
+            coordinates;
+    else if (unbounded(typeII) && unbounded(typeI))
+      why = "over a volume loci bounds " + label + " only where it is a polynomial" + polynomial +
+            ", " + typeIIWhy + ", and det C only where the legs' margins of reach are, " +
+            coordinates;
+    else if (unbounded(typeII))
+      why = "over a volume loci bounds it only where it is a polynomial" + polynomial + ": " +
+            typeIIWhy;
+    else
+      why = "over a volume loci bounds it only where the legs' margins of reach are polynomials" +
+            polynomial + ": " + coordinates;
     said.push_back("not proved: that " +
                    (unbounded(typeII) && unbounded(typeI) ? label + " and det C have"
                     : unbounded(typeII)                   ? label + " has"

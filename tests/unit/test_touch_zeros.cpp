@@ -421,5 +421,22 @@ TEST(TouchZeros, SeriesVerdictsHoldAtThePointsOfTheirBoxes) {
   EXPECT_GT(noTouch, 200);
 }
 
+// The work limit counts every box whose bounds are computed, those split below the finest size
+// beside the boundary of reach too: a general 3-RRR's plane (det D_ω by its legs' square roots)
+// is complete at the limit of the boxes it took, and not one box below it.
+TEST(TouchZeros, TheWorkLimitCountsEveryBox) {
+  const Parametrisation& zyx = *findParametrisation("zyx");
+  const auto m = makeSpherical3Rrr(symmetricDesign(50, 70, 40, 55), {-1, 1, -1});
+  Plane plane;
+  plane.fix(1, 20);
+  plane.uRange = {-180, 180};
+  plane.vRange = {-180, 180};
+  plane.step = 1;
+  const PlaneCertificate all = certifyPlane(plane, Field::DetDOmega, *m, zyx);
+  ASSERT_TRUE(all.bounded && all.complete);
+  EXPECT_TRUE(certifyPlane(plane, Field::DetDOmega, *m, zyx, 1e-4, all.boxes).complete);
+  EXPECT_FALSE(certifyPlane(plane, Field::DetDOmega, *m, zyx, 1e-4, all.boxes - 1).complete);
+}
+
 }  // namespace
 }  // namespace loci

@@ -167,6 +167,14 @@ TEST(TouchCurves, TheReachsDoubleZerosArePlacedOnTheCurves) {
   ::testing::Test::RecordProperty("worst_rad", shortText(worst));
 }
 
+/// The longest of `found`'s curves (by its chord and its vertices).
+std::vector<std::vector<Vec3>>::iterator longestCurve(TouchCurves& found) {
+  return std::max_element(
+      found.curves.begin(), found.curves.end(), [](const auto& a, const auto& b) {
+        return (a.front() - a.back()).norm() + a.size() < (b.front() - b.back()).norm() + b.size();
+      });
+}
+
 // Where det D_ω is a series of the volume's coordinates, the volume is certified: the paper's
 // design over XYZ angles (its sets of undecided boxes each a zero where det D_ω changes sign about
 // it, where sheets of the surface meet: none touches zero), the hexapod over tilt and torsion at a
@@ -272,10 +280,7 @@ TEST(TouchCurves, TheReachIsCertifiedInVolumesLegByLeg) {
   EXPECT_TRUE(c.certified()) << c.unexplained << " " << c.firstUnexplained.transpose();
   EXPECT_GE(c.sets, 1);
   EXPECT_EQ(c.foundBySets, 0);
-  const auto longest =
-      std::max_element(found.curves.begin(), found.curves.end(), [](const auto& a, const auto& b) {
-        return (a.front() - a.back()).norm() + a.size() < (b.front() - b.back()).norm() + b.size();
-      });
+  const auto longest = longestCurve(found);
   found.curves.erase(longest);
   EXPECT_FALSE(certifyTouchCurves(sampled, Field::Reach, *eye, zyx, found).certified());
 }
@@ -302,10 +307,7 @@ TEST(TouchCurves, TheAgileEyesVolumeIsCertifiedByItsCurvesAndNotWithoutOne) {
   EXPECT_GE(c.sets, 1);
   EXPECT_EQ(c.foundBySets, 0);
   // The longest curve left out.
-  const auto longest =
-      std::max_element(found.curves.begin(), found.curves.end(), [](const auto& a, const auto& b) {
-        return (a.front() - a.back()).norm() + a.size() < (b.front() - b.back()).norm() + b.size();
-      });
+  const auto longest = longestCurve(found);
   const Vec3 middle = (*longest)[longest->size() / 2];
   found.curves.erase(longest);
   TouchCurves withoutIt = found;

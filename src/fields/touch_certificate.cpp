@@ -784,10 +784,11 @@ class RadicalSeries {
     for (int i = 0; i < legs_; ++i) {
       const BoxJet<D> delta = radicands_[static_cast<std::size_t>(i)].jet(centre, half);
       const BoxVerdict v = verdictOf(delta);
-      // Out of reach throughout, below solveLeg's rounding (the boundary drawn at −kReachRounding
-      // is not in the box): no value there.
-      if (delta.highest() < -kReachRounding) return BoxVerdict::NoZero;
-      if (v == BoxVerdict::NoZero && delta.value > 0) continue;
+      if (v == BoxVerdict::NoZero) {
+        // A margin negative throughout: the reach, their least, is too, and has no zero.
+        if (delta.value < 0) return BoxVerdict::NoZero;
+        continue;
+      }
       zeroed[static_cast<std::size_t>(undecided++)] = delta;
       noTouch = noTouch && v != BoxVerdict::Undecided;
     }
@@ -839,20 +840,21 @@ struct SeriesBounds {
     return b;
   }
   bool any() const { return detQ || radical; }
-  /// The box's verdict; `nearReach`, where det D_ω's by the legs' square roots is undecided and
-  /// the box is beside the boundary of reach (its centre out of reach, or the boundary's nearest
-  /// orientation within 16 of the box's turns: boxVerdict's band).
   BoxVerdict verdict(const Eigen::Matrix<double, D, 1>& centre,
-                     const Eigen::Matrix<double, D, 1>& half, bool& nearReach) const {
+                     const Eigen::Matrix<double, D, 1>& half) const {
     if (detQ) return detQ->verdict(centre, half);
     if (field == Field::Reach) return radical->reachVerdict(centre, half);
-    const BoxVerdict v = radical->detDOmegaVerdict(centre, half);
-    if (v == BoxVerdict::Undecided) {
-      const BoxMotion b = boxMotion(*m, *c, grid.box(centre, half));
-      const std::optional<ReachBoundary> boundary = m->nearestReachBoundary(b.centre.pose);
-      nearReach = !boundary || boundary->angle <= kBesideReach * b.motion.spread;
-    }
-    return v;
+    return radical->detDOmegaVerdict(centre, half);
+  }
+  /// Whether a box that det D_ω's bounds by the legs' square roots leave undecided is beside the
+  /// boundary of reach: its centre out of reach, or the boundary's nearest orientation within 16
+  /// of the box's turns (boxVerdict's band).
+  bool besideReach(const Eigen::Matrix<double, D, 1>& centre,
+                   const Eigen::Matrix<double, D, 1>& half) const {
+    if (!radical || field == Field::Reach) return false;
+    const BoxMotion b = boxMotion(*m, *c, grid.box(centre, half));
+    const std::optional<ReachBoundary> boundary = m->nearestReachBoundary(b.centre.pose);
+    return !boundary || boundary->angle <= kBesideReach * b.motion.spread;
   }
 };
 
@@ -911,8 +913,7 @@ Certificate<D> certifyGrid(const GridDomain<D>& grid, Field field, const Mechani
           return false;
         }
         ++examined;
-        bool nearReach = false;
-        if (series.verdict(b.centre, b.half, nearReach) != BoxVerdict::Undecided) continue;
+        if (series.verdict(b.centre, b.half) != BoxVerdict::Undecided) continue;
       }
       if (level == levels) return false;
       const VecD half = 0.5 * b.half;
@@ -945,7 +946,8 @@ Certificate<D> certifyGrid(const GridDomain<D>& grid, Field field, const Mechani
         bool nearReach = false;
         ++counted[static_cast<std::size_t>(b)];
         if (series.any()) {
-          if (series.verdict(box.centre, box.half, nearReach) != BoxVerdict::Undecided) continue;
+          if (series.verdict(box.centre, box.half) != BoxVerdict::Undecided) continue;
+          if (level == depth) nearReach = series.besideReach(box.centre, box.half);
         } else {
           if (boxVerdict(field, m, c, grid.box(box.centre, box.half), &nearReach) !=
               BoxVerdict::Undecided)
@@ -1049,10 +1051,7 @@ std::optional<std::vector<BoxVerdict>> seriesVerdicts(const Plane& plane, Field 
   const SeriesBounds<2> series = SeriesBounds<2>::of(gridOf(plane), field, m, c, true);
   if (!series.any()) return std::nullopt;
   std::vector<BoxVerdict> verdicts;
-  for (const PlaneBox& box : boxes) {
-    bool nearReach = false;
-    verdicts.push_back(series.verdict(box.centre, box.half, nearReach));
-  }
+  for (const PlaneBox& box : boxes) verdicts.push_back(series.verdict(box.centre, box.half));
   return verdicts;
 }
 

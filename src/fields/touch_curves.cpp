@@ -699,6 +699,7 @@ TouchCurveCertificate certifyTouchCurves(const SampledVolume& sampled, Field fie
     // surface to one beside them), the next start from a box's own size.
     const Vec3 boxSize = (2 * certificate.finest).cwiseQuotient(cells.spacing);
     bool local = false, failed = false;
+    int zeros = 0;  // found from the set and accepted
     for (int search = 0; search < 64 && !left.empty() && !failed; ++search) {
       Vec3 from = boxes[static_cast<std::size_t>(left[0])].centre;
       double fromValue = tracer.magnitude(cells.x(from));
@@ -727,11 +728,13 @@ TouchCurveCertificate certifyTouchCurves(const SampledVolume& sampled, Field fie
         if (left.size() == before) {  // the zero is beside the boxes left, not among them
           failed = local;
           local = true;
+        } else {
+          ++zeros;
         }
       } else {
         found.points.push_back(best);
         ++r.foundBySets;
-        failed = near || search > 0 || !std::all_of(left.begin(), left.end(), [&](int k) {
+        failed = near || zeros > 0 || !std::all_of(left.begin(), left.end(), [&](int k) {
                    return within(boxes[static_cast<std::size_t>(k)].centre, best, kTubeBoxes);
                  });
         if (!failed) left.clear();

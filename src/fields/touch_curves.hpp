@@ -66,10 +66,11 @@ struct TouchCurveCertificate {
 /// boxes of the set's bounding box; others, by zeros that a search from the box of least |f| of
 /// those left (the simplex over the volume) finds within two boxes of the set: one where f changes
 /// sign a tenth of a cell about it (a surface marching cubes draws) accounts for the boxes within
-/// 10 boxes of it, and up to 64 may share a set (once one accounts for none, the next start from a
-/// box's size rather than the set's); one where f touches zero is one the traces missed, added to
-/// `found` as a point alone, and accounts for a set only alone (a set that runs on beyond 40 boxes
-/// of it is a curve not found). A set with boxes left is not certified.
+/// 10 boxes of it, and up to 64 may share a set (once a search finds none, or one that accounts for
+/// no box, the next start from a box's size rather than the set's); one where f touches zero is one
+/// the traces missed, added to `found` as a point alone, and accounts for a set only alone (a set
+/// that runs on beyond 40 boxes of it is a curve not found). A set with boxes left is not
+/// certified.
 TouchCurveCertificate certifyTouchCurves(const SampledVolume& sampled, Field field,
                                          const Mechanism& mechanism, const Parametrisation& c,
                                          TouchCurves& found);

@@ -353,25 +353,29 @@ std::vector<std::string> isosurfaceStatements(const Panel& panel, const Scene& s
     // angles' sines and cosines (not for a design whose det Q is no polynomial of R), det C where
     // the legs' margins of reach are (touch_certificate.hpp): neither where the angles are no
     // product of turns by whole multiples of them.
-    const std::string coordinates = seriesCoordinates(m, *scene.parametrisation)
-                                        ? "not for this design"
-                                        : "not in these coordinates";
-    const std::string typeIIWhy = m.rotationDegree() == 0 ? "not for this design" : coordinates;
+    // Why each is unbounded: the design (det D_ω, where det Q is no polynomial of R), or the
+    // coordinates; where the coordinates are a series', a fit that failed is the design's.
+    const bool seriesAngles = seriesCoordinates(m, *scene.parametrisation);
+    const bool typeIIForCoordinates = !seriesAngles && m.rotationDegree() > 0;
+    const bool typeIForCoordinates = !seriesAngles;
+    const auto reason = [](bool forCoordinates) {
+      return std::string(forCoordinates ? "not in these coordinates" : "not for this design");
+    };
     const std::string polynomial = " of the positions and of the angles' sines and cosines";
     std::string why;
-    if (unbounded(typeII) && unbounded(typeI) && typeIIWhy == coordinates)
+    if (unbounded(typeII) && unbounded(typeI) && typeIIForCoordinates == typeIForCoordinates)
       why = "over a volume loci bounds them only where they are polynomials" + polynomial + ": " +
-            coordinates;
+            reason(typeIForCoordinates);
     else if (unbounded(typeII) && unbounded(typeI))
       why = "over a volume loci bounds " + label + " only where it is a polynomial" + polynomial +
-            ", " + typeIIWhy + ", and det C only where the legs' margins of reach are, " +
-            coordinates;
+            ", " + reason(typeIIForCoordinates) +
+            ", and det C only where the legs' margins of reach are, " + reason(typeIForCoordinates);
     else if (unbounded(typeII))
       why = "over a volume loci bounds it only where it is a polynomial" + polynomial + ": " +
-            typeIIWhy;
+            reason(typeIIForCoordinates);
     else
       why = "over a volume loci bounds it only where the legs' margins of reach are polynomials" +
-            polynomial + ": " + coordinates;
+            polynomial + ": " + reason(typeIForCoordinates);
     said.push_back("not proved: that " +
                    (unbounded(typeII) && unbounded(typeI) ? label + " and det C have"
                     : unbounded(typeII)                   ? label + " has"

@@ -327,13 +327,9 @@ class GridSeries {
       inverse[a] = v.inverse();
     }
     const auto at = [&](const VecD& y) {
-      std::array<double, kMaxDof> q = grid.at;
-      for (int a = 0; a < D; ++a)
-        q[static_cast<std::size_t>(grid.axes[a])] = p.axes_[a].middle + p.axes_[a].scale * y[a];
-      PoseVector coordinates(grid.coordinateCount);
-      for (int k = 0; k < grid.coordinateCount; ++k)
-        coordinates[k] = q[static_cast<std::size_t>(k)];
-      return f(m.poseOf(c, coordinates).pose);
+      VecD x;
+      for (int a = 0; a < D; ++a) x[a] = p.axes_[a].middle + p.axes_[a].scale * y[a];
+      return f(m.poseOf(c, grid.box(x, VecD::Zero()).centre).pose);
     };
     std::vector<double> values(static_cast<std::size_t>(points));
     double scale = 0;

@@ -37,6 +37,12 @@ struct LegSolution {
   Vec3 w = Vec3::Constant(kNaN);  ///< the intermediate axis w_i
 };
 
+/// A leg's margin of reach Δ = det[u, v, w]² = det Gram(u, v, w) = 1 − g² − p² − q² + 2gpq, with
+/// g = u · v and `across` = 1 − g² (|u × v|², exact where v is along u).
+inline double legMargin(double g, double across, double p, double q) {
+  return across - p * p - q * q + 2 * g * p * q;
+}
+
 /// |u × v|² below which v is along u to rounding (|u × v| ≤ 1e-12).
 constexpr double kInLine = 1e-24;
 
@@ -44,8 +50,7 @@ inline LegSolution solveLeg(const Vec3& u, double p, double q, int sign, const V
   const double g = u.dot(v);
   const Vec3 n = u.cross(v);
   const double nn = n.squaredNorm();
-  // det[u, v, w]² = det Gram(u, v, w) = 1 − g² − p² − q² + 2gpq, with 1 − g² = |n|².
-  const double delta = nn - p * p - q * q + 2 * g * p * q;
+  const double delta = legMargin(g, nn, p, q);
   LegSolution leg;
   leg.delta = delta;
   if (!(delta >= -kReachRounding)) return leg;
@@ -357,8 +362,7 @@ class Spherical3Rrr final : public Mechanism {
       const Vec3 v = pose.rotation * d_.v0[i];
       const double g = d_.u[i].dot(v);
       const Vec3 n = d_.u[i].cross(v);
-      radicands[static_cast<std::size_t>(i)] =
-          n.squaredNorm() - p_[i] * p_[i] - q_ * q_ + 2 * g * p_[i] * q_;
+      radicands[static_cast<std::size_t>(i)] = legMargin(g, n.squaredNorm(), p_[i], q_);
       p[i] = (p_[i] - g * q_) * n;
       q[i] = d_.u[i] - g * v;
     }
@@ -419,7 +423,7 @@ class Spherical3Rrr final : public Mechanism {
     const double xRate = d_.u[leg].dot(omega.cross(v));
     // 1 − x² as |u_i × v_i|², exact where v_i is along u_i (as solveLeg's Δ_i).
     const double across = d_.u[leg].cross(v).squaredNorm();
-    return {across - p_[leg] * p_[leg] - q_ * q_ + 2 * pq * x, (2 * pq - 2 * x) * xRate};
+    return {legMargin(x, across, p_[leg], q_), (2 * pq - 2 * x) * xRate};
   }
   // Near the boundary |u × v|² ≈ p² + q² − 2pqx, so Δ_i's rounding is a few units in the last
   // place of p² + q² + 2|pq| (none for a leg with both arcs 90°, whose Δ_i is |u_i × v_i|²).
@@ -498,7 +502,7 @@ class Spherical3Rrr final : public Mechanism {
     if (from < reachFrom_[i] || to > reachTo_[i]) return 0;
     const auto delta = [&](double angle) {
       const double x = std::cos(angle);
-      return 1 - x * x - p_[i] * p_[i] - q_ * q_ + 2 * p_[i] * q_ * x;
+      return legMargin(x, 1 - x * x, p_[i], q_);
     };
     // Less a margin for the rounding of Δ near zero, so that the bound stays one.
     return std::sqrt(std::max(0.0, std::min(delta(from), delta(to)) - 1e-15));
